@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+project(formsim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(FORMSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FORMSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(FORMSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# Floating-point results must not depend on the optimisation level: no FMA contraction, no
+# fast-math, no host-specific instruction sets. The golden hashes hold in Debug and Release.
+add_library(formsim_warnings INTERFACE)
+target_compile_options(formsim_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Werror -ffp-contract=off)
+if(FORMSIM_SANITIZE)
+  target_compile_options(formsim_warnings INTERFACE
+    -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(formsim_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(box2d REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+# The git revision is recorded in every output file.
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE FORMSIM_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET)
+if(NOT FORMSIM_GIT_REVISION)
+  set(FORMSIM_GIT_REVISION "unknown")
+endif()
+
+add_subdirectory(src)
+
+if(FORMSIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(FORMSIM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

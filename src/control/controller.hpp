@@ -1,0 +1,96 @@
+// The controller interface. A controller sees only what a real robot's controller would: its
+// parameters, its own pose estimate and the messages it received. It never touches the world,
+// the physics or the true pose (ARGoS's CCI_Controller, nav2's nav2_core::Controller).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/params.hpp"
+#include "core/pose.hpp"
+#include "network/message.hpp"
+#include "path/path.hpp"
+
+namespace formsim {
+
+/// What a controller is told once, at configuration.
+struct ControllerContext {
+  std::string robot;           ///< this robot's name
+  std::string leader;          ///< the robot it follows, empty for none
+  double period = 0.01;        ///< time between two compute() calls, s
+  const Path* path = nullptr;  ///< the robot's known path, if the scenario gives one
+};
+
+/// What a controller sees at each of its control steps.
+struct Observation {
+  std::uint64_t tick = 0;             ///< simulation tick
+  double time = 0.0;                  ///< tick * dt, s
+  Pose2 pose;                         ///< the pose from this robot's localization
+  std::span<const Message> inbox;     ///< messages delivered since the previous control step
+};
+
+/// The formation a follower tries to hold, declared so that metrics can judge it from true
+/// poses. Controllers that are not followers declare none.
+struct FormationGoal {
+  enum class Kind { kAlongTrack, kOffset };
+  Kind kind = Kind::kAlongTrack;
+  double d_target = 0.0;       ///< m: along-track distance, or |offset|
+  double band = 0.1;           ///< m: half-width of the band counted as "in formation"
+  Vec2 offset = Vec2::Zero();  ///< kOffset: offset in the leader's path frame, m
+};
+
+/// What a controller produces at a control step.
+struct ControlOutput {
+  Twist cmd;                       ///< held until the next control step
+  std::vector<Message> outbox;     ///< broadcast to the robots that follow this one
+  bool waiting = false;            ///< stopped by a safety rule (counted as wait_time)
+};
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  /// Reads validated parameters; throws ConfigError (via params.error) for bad combinations.
+  virtual void configure(const ParamSet& params, const ControllerContext& context) = 0;
+  /// Clears all memory; called before the first step with the initial pose estimate.
+  virtual void reset(const Pose2& start) = 0;
+  /// One control step.
+  virtual void compute(const Observation& obs, ControlOutput& out) = 0;
+  /// True once the controller's task is done; a run ends when every controller is finished.
+  virtual bool finished() const = 0;
+  /// The formation this controller holds, if it is a follower.
+  virtual std::optional<FormationGoal> formationGoal() const { return std::nullopt; }
+};
+
+/// A registry entry: everything `formsim list controllers` prints and the loader validates.
+struct ControllerInfo {
+  std::string type;
+  std::string description;               ///< one line
+  std::vector<ParamSpec> params;
+  bool needs_path = false;               ///< requires robots.<name>.path
+  bool needs_leader = false;             ///< requires robots.<name>.leader
+  std::function<std::unique_ptr<Controller>()> create;
+};
+
+/// The table of controller types: the built-ins, then any plugins. Explicit, no static
+/// self-registration (which silently vanishes when linked from a static library).
+class ControllerRegistry {
+ public:
+  /// Throws std::invalid_argument if the type is already taken.
+  void add(ControllerInfo info);
+  const ControllerInfo* find(const std::string& type) const;
+  const std::vector<ControllerInfo>& entries() const { return entries_; }
+  std::string typeList() const;  ///< "a, b, c"
+
+ private:
+  std::vector<ControllerInfo> entries_;
+};
+
+/// The registry holding every built-in controller.
+ControllerRegistry builtinControllers();
+
+}  // namespace formsim

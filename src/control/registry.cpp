@@ -1,0 +1,33 @@
+#include <stdexcept>
+
+#include "control/controller.hpp"
+#include "control/giovanni_controller.hpp"
+
+namespace formsim {
+
+void ControllerRegistry::add(ControllerInfo info) {
+  if (find(info.type) != nullptr)
+    throw std::invalid_argument("controller type '" + info.type + "' is already registered");
+  entries_.push_back(std::move(info));
+}
+
+const ControllerInfo* ControllerRegistry::find(const std::string& type) const {
+  for (const ControllerInfo& e : entries_)
+    if (e.type == type) return &e;
+  return nullptr;
+}
+
+std::string ControllerRegistry::typeList() const {
+  std::string s;
+  for (const ControllerInfo& e : entries_) s += (s.empty() ? "" : ", ") + e.type;
+  return s;
+}
+
+// The table of built-in controller types, in the order `formsim list controllers` prints them.
+ControllerRegistry builtinControllers() {
+  ControllerRegistry r;
+  r.add(GiovanniController::info());
+  return r;
+}
+
+}  // namespace formsim

@@ -1,0 +1,1 @@
+formsim_module(core SOURCES random.cpp params.cpp DEPS Eigen3::Eigen)

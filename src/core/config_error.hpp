@@ -1,0 +1,42 @@
+// The one error type for bad input. It carries where the problem is (file, line, dotted key) so
+// that every front end can print the same clear message and exit with code 2.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace formsim {
+
+class ConfigError : public std::runtime_error {
+ public:
+  /// `file` may be "--set" or "" when unknown; `line` is 1-based, 0 when unknown.
+  ConfigError(std::string file, int line, std::string key, std::string message)
+      : std::runtime_error(format(file, line, key, message)),
+        file_(std::move(file)),
+        line_(line),
+        key_(std::move(key)),
+        message_(std::move(message)) {}
+
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }
+  const std::string& key() const { return key_; }
+  const std::string& message() const { return message_; }
+
+ private:
+  static std::string format(const std::string& file, int line, const std::string& key,
+                            const std::string& message) {
+    std::string out;
+    if (!file.empty()) out += file;
+    if (line > 0) out += ":" + std::to_string(line);
+    if (!out.empty()) out += ": ";
+    if (!key.empty()) out += "key '" + key + "': ";
+    return out + message;
+  }
+
+  std::string file_;
+  int line_;
+  std::string key_;
+  std::string message_;
+};
+
+}  // namespace formsim

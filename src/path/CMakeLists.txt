@@ -1,0 +1,1 @@
+formsim_module(path SOURCES path.cpp generators.cpp DEPS formsim::core)

@@ -1,0 +1,158 @@
+#include "physics/world.hpp"
+
+#include <box2d/box2d.h>
+
+#include <cmath>
+
+namespace formsim {
+
+namespace {
+// Box2D's recommended solver iterations for a stable, repeatable step.
+constexpr int kVelocityIterations = 8;
+constexpr int kPositionIterations = 3;
+// Fixture user data: robot index + 1, 0 for static geometry.
+constexpr std::uintptr_t kStaticTag = 0;
+constexpr std::uint16_t kRobotCategory = 0x0002;
+constexpr std::uint16_t kStaticCategory = 0x0001;
+}  // namespace
+
+// Buffers contacts during the step; they are handled after it, as Box2D advises (bodies must
+// not be changed inside callbacks).
+class ContactBuffer : public b2ContactListener {
+ public:
+  struct Pair {
+    int a, b;  // robot index or -1
+  };
+  std::vector<Pair> begun;
+  std::vector<int> touching;
+
+  static int robotOf(b2Fixture* f) {
+    return static_cast<int>(f->GetUserData().pointer) - 1;
+  }
+  void BeginContact(b2Contact* c) override {
+    const int a = robotOf(c->GetFixtureA()), b = robotOf(c->GetFixtureB());
+    begun.push_back({a, b});
+    if (a >= 0) ++touching[a];
+    if (b >= 0) ++touching[b];
+  }
+  void EndContact(b2Contact* c) override {
+    const int a = robotOf(c->GetFixtureA()), b = robotOf(c->GetFixtureB());
+    if (a >= 0) --touching[a];
+    if (b >= 0) --touching[b];
+  }
+};
+
+struct PhysicsWorld::Impl {
+  explicit Impl(double step) : world(b2Vec2(0.0f, 0.0f)), dt(step) {
+    world.SetContactListener(&contacts);
+    const b2BodyDef ground_def;
+    ground = world.CreateBody(&ground_def);
+  }
+  b2World world;
+  double dt;
+  b2Body* ground = nullptr;
+  std::vector<b2Body*> robots;
+  ContactBuffer contacts;
+  bool robot_collisions = true;
+
+  b2FixtureDef staticFixture(const b2Shape* shape) const {
+    b2FixtureDef fd;
+    fd.shape = shape;
+    fd.friction = 0.5f;
+    fd.filter.categoryBits = kStaticCategory;
+    fd.filter.maskBits = kRobotCategory;
+    fd.userData.pointer = kStaticTag;
+    return fd;
+  }
+};
+
+PhysicsWorld::PhysicsWorld(double dt) : impl_(std::make_unique<Impl>(dt)) {}
+PhysicsWorld::~PhysicsWorld() = default;
+
+void PhysicsWorld::addBox(const Vec2& center, const Vec2& size, double angle) {
+  b2PolygonShape box;
+  box.SetAsBox(static_cast<float>(0.5 * size.x()), static_cast<float>(0.5 * size.y()),
+               b2Vec2(static_cast<float>(center.x()), static_cast<float>(center.y())),
+               static_cast<float>(angle));
+  const b2FixtureDef fd = impl_->staticFixture(&box);
+  impl_->ground->CreateFixture(&fd);
+}
+
+void PhysicsWorld::addBoxes(const std::vector<std::pair<Vec2, Vec2>>& boxes) {
+  for (const auto& [center, size] : boxes) addBox(center, size, 0.0);
+}
+
+void PhysicsWorld::addWall(const std::vector<Vec2>& points, bool closed) {
+  std::vector<b2Vec2> v;
+  for (const Vec2& p : points) v.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()));
+  for (std::size_t i = 0; i + 1 < v.size() + (closed ? 1 : 0); ++i) {
+    // Separate two-sided edges: a chain's one-sided ghost edges would let robots pass from
+    // the back side.
+    b2EdgeShape edge;
+    edge.SetTwoSided(v[i], v[(i + 1) % v.size()]);
+    const b2FixtureDef fd = impl_->staticFixture(&edge);
+    impl_->ground->CreateFixture(&fd);
+  }
+}
+
+int PhysicsWorld::addRobot(const Pose2& start, double length, double width, double mass) {
+  b2BodyDef bd;
+  bd.type = b2_dynamicBody;
+  bd.position.Set(static_cast<float>(start.x), static_cast<float>(start.y));
+  bd.angle = static_cast<float>(start.theta);
+  bd.allowSleep = false;
+  bd.bullet = true;  // robots must not tunnel through each other
+  b2Body* body = impl_->world.CreateBody(&bd);
+  b2PolygonShape box;
+  box.SetAsBox(static_cast<float>(0.5 * length), static_cast<float>(0.5 * width));
+  b2FixtureDef fd;
+  fd.shape = &box;
+  fd.density = static_cast<float>(mass / (length * width));
+  fd.friction = 0.3f;
+  fd.filter.categoryBits = kRobotCategory;
+  fd.filter.maskBits = kStaticCategory | (impl_->robot_collisions ? kRobotCategory : 0);
+  fd.userData.pointer = impl_->robots.size() + 1;
+  body->CreateFixture(&fd);
+  impl_->robots.push_back(body);
+  impl_->contacts.touching.push_back(0);
+  return static_cast<int>(impl_->robots.size()) - 1;
+}
+
+void PhysicsWorld::setRobotCollisions(bool enabled) {
+  impl_->robot_collisions = enabled;
+  for (b2Body* body : impl_->robots) {
+    for (b2Fixture* f = body->GetFixtureList(); f; f = f->GetNext()) {
+      b2Filter filter = f->GetFilterData();
+      filter.maskBits = kStaticCategory | (enabled ? kRobotCategory : 0);
+      f->SetFilterData(filter);
+    }
+  }
+}
+
+void PhysicsWorld::drive(int robot, const Twist& body) {
+  b2Body* b = impl_->robots[robot];
+  const double a = b->GetAngle();
+  b->SetLinearVelocity(b2Vec2(static_cast<float>(body.v * std::cos(a)),
+                              static_cast<float>(body.v * std::sin(a))));
+  b->SetAngularVelocity(static_cast<float>(body.omega));
+}
+
+void PhysicsWorld::step() {
+  impl_->contacts.begun.clear();
+  impl_->world.Step(static_cast<float>(impl_->dt), kVelocityIterations, kPositionIterations);
+  begun_.clear();
+  for (const auto& p : impl_->contacts.begun) {
+    if (p.a >= 0) begun_.push_back({p.a, p.b});
+    if (p.b >= 0) begun_.push_back({p.b, p.a});
+  }
+}
+
+Pose2 PhysicsWorld::pose(int robot) const {
+  const b2Body* b = impl_->robots[robot];
+  return {b->GetPosition().x, b->GetPosition().y, wrapAngle(b->GetAngle())};
+}
+
+int PhysicsWorld::touching(int robot) const { return impl_->contacts.touching[robot]; }
+int PhysicsWorld::robotCount() const { return static_cast<int>(impl_->robots.size()); }
+
+}  // namespace formsim

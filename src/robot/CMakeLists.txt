@@ -1,0 +1,1 @@
+formsim_module(robot SOURCES volksbot.cpp odometry.cpp DEPS formsim::core)

@@ -1,0 +1,20 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# formsim_test(name SOURCES a.cpp ... DEPS formsim::x ...): one GoogleTest binary, its tests
+# discovered into ctest. FORMSIM_SOURCE_DIR lets tests find scenarios and fixtures.
+function(formsim_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_DEPS} GTest::gtest_main formsim_warnings)
+  target_compile_definitions(${name} PRIVATE
+    FORMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FORMSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
+                       PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+foreach(dir unit unit/localization unit/sensors unit/batch integration)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
