@@ -1,0 +1,240 @@
+"""Read formsim HDF5 files (docs/hdf5_layout.md) into plain numpy arrays and dicts.
+
+The loaders copy everything they need out of the file, so callers never hold an open h5py
+handle. Optional datasets that are absent are simply missing from the returned dicts; a file
+that is not a formsim file raises FormsimFileError with a message meant for a human.
+"""
+
+import functools
+import os
+import sys
+from dataclasses import dataclass, field
+
+import h5py
+import numpy as np
+
+# Per-robot time series of a run file and their trailing shape; "path" is not time-indexed.
+TIME_SERIES = {
+    "truth": (3,),
+    "odom": (3,),
+    "estimate": (3,),
+    "cmd": (2,),
+    "formation_distance": (),
+    "formation_target": (2,),
+    "particles": (),
+}
+STATUS_OK = "ok"
+
+
+class FormsimFileError(Exception):
+    """The input is missing, unreadable or does not follow the formsim layout."""
+
+
+def decode(value):
+    """Turn HDF5 strings (variable- or fixed-length, scalar or 1-element array) into str.
+
+    h5py returns str for variable-length attributes but bytes / numpy.bytes_ for fixed-length
+    ones, and a C++ writer may pick either, so every string read goes through here.
+    """
+    if isinstance(value, np.ndarray) and value.shape == (1,):
+        value = value[0]
+    if isinstance(value, (bytes, np.bytes_)):
+        return value.decode("utf-8").rstrip("\0")
+    if isinstance(value, np.generic):
+        return value.item()
+    return value
+
+
+def decode_column(array):
+    """Decode a 1-D string dataset to a numpy str array; leave numeric columns alone."""
+    if array.dtype.kind in "SO":
+        return np.array([decode(v) for v in array], dtype=str)
+    return array
+
+
+def _open(path, kind):
+    """Open PATH and check that it is a formsim file of the given kind."""
+    if not os.path.exists(path):
+        raise FormsimFileError(f"{path}: no such file")
+    try:
+        handle = h5py.File(path, "r")
+    except OSError as exc:
+        raise FormsimFileError(f"{path}: not an HDF5 file ({exc})") from None
+    found = decode(handle.attrs["kind"]) if "kind" in handle.attrs else None
+    if found != kind:
+        handle.close()
+        if found is None:
+            raise FormsimFileError(f"{path}: not a formsim file (no root attribute 'kind')")
+        raise FormsimFileError(f"{path}: formsim file of kind '{found}', expected '{kind}'")
+    return handle
+
+
+def _attrs(obj):
+    return {key: decode(obj.attrs[key]) for key in obj.attrs}
+
+
+@dataclass
+class Robot:
+    name: str
+    attrs: dict
+    series: dict  # dataset name -> numpy array, only the datasets present
+    metrics: dict = field(default_factory=dict)
+
+    @property
+    def leader(self):
+        """Name of the robot this one follows, or None for a leader."""
+        return self.attrs.get("leader") or None
+
+    @property
+    def is_follower(self):
+        return self.leader is not None
+
+    @property
+    def d_target(self):
+        return _float_or_none(self.attrs.get("d_target"))
+
+    @property
+    def band(self):
+        return _float_or_none(self.attrs.get("band"))
+
+
+def _float_or_none(value):
+    return None if value is None else float(value)
+
+
+@dataclass
+class Run:
+    path: str
+    attrs: dict
+    time: np.ndarray
+    robots: dict  # name -> Robot, in file order
+
+    @property
+    def followers(self):
+        return [r for r in self.robots.values() if r.is_follower]
+
+    @property
+    def scenario_yaml(self):
+        return self.attrs.get("scenario", "")
+
+
+def _layout_errors(read):
+    """Report a file that breaks the layout in an unforeseen way as FormsimFileError."""
+    @functools.wraps(read)
+    def wrapper(path):
+        try:
+            return read(path)
+        except (KeyError, ValueError, TypeError, AttributeError, OSError) as exc:
+            raise FormsimFileError(f"{path}: does not follow the formsim layout ({exc})") from None
+    return wrapper
+
+
+@_layout_errors
+def read_run(path):
+    """Read a run file: root attributes, /time, every robot's datasets and metrics."""
+    with _open(path, "run") as f:
+        if "time" not in f or "robots" not in f:
+            raise FormsimFileError(f"{path}: run file without /time or /robots")
+        time = f["time"][:].astype(float)
+        metrics = f["metrics"] if "metrics" in f else {}
+        robots = {}
+        for name, group in f["robots"].items():
+            series = {}
+            for key, trailing in TIME_SERIES.items():
+                if key in group:
+                    series[key] = group[key][:]
+                    _check_shape(path, f"/robots/{name}/{key}", series[key],
+                                 (len(time),) + trailing)
+            if "path" in group:
+                series["path"] = group["path"][:]
+                _check_shape(path, f"/robots/{name}/path", series["path"], (None, 2))
+            robot_metrics = ({k: float(v[()]) for k, v in metrics[name].items()}
+                             if name in metrics else {})
+            robots[name] = Robot(name, _attrs(group), series, robot_metrics)
+        return Run(path, _attrs(f), time, robots)
+
+
+def _check_shape(path, name, array, expected):
+    # Plotting arrays of the wrong shape would fail deep inside matplotlib; say it here.
+    ok = len(array.shape) == len(expected) and all(
+        e is None or e == s for e, s in zip(expected, array.shape))
+    if not ok:
+        shape = tuple("M" if e is None else e for e in expected)
+        raise FormsimFileError(f"{path}: {name} has shape {array.shape}, expected {shape}")
+
+
+@dataclass
+class Sweep:
+    path: str
+    attrs: dict
+    index: np.ndarray
+    seed: np.ndarray
+    status: np.ndarray   # str
+    message: np.ndarray  # str
+    params: dict         # dotted key -> column (float or str), rows sorted by index
+    metrics: dict        # "robot/metric" -> float column
+    wall_time: np.ndarray = None
+
+
+@_layout_errors
+def read_sweep(path):
+    """Read a sweep (or shard) file's /runs columns, rows sorted by run index."""
+    with _open(path, "sweep") as f:
+        if "runs" not in f:
+            raise FormsimFileError(f"{path}: sweep file without /runs")
+        runs = f["runs"]
+        for column in ("index", "seed", "status"):
+            if column not in runs:
+                raise FormsimFileError(f"{path}: /runs/{column} is missing")
+        index = runs["index"][:]
+        # A shard or an unfinished merge need not be sorted; the expansion order is what counts.
+        order = np.argsort(index, kind="stable")
+
+        def column(dataset):
+            data = dataset[:]
+            if data.shape != index.shape:
+                raise FormsimFileError(
+                    f"{path}: {dataset.name} has shape {data.shape}, expected {index.shape}")
+            return decode_column(data)[order]
+
+        params = {}
+        if "params" in runs:
+            runs["params"].visititems(
+                lambda name, obj: params.__setitem__(name, column(obj))
+                if isinstance(obj, h5py.Dataset) else None)
+        metrics = {}
+        if "metrics" in runs:
+            runs["metrics"].visititems(
+                lambda name, obj: metrics.__setitem__(name, column(obj).astype(float))
+                if isinstance(obj, h5py.Dataset) else None)
+        n = len(index)
+        return Sweep(
+            path=path,
+            attrs=_attrs(f),
+            index=index[order],
+            seed=column(runs["seed"]),
+            status=column(runs["status"]),
+            message=column(runs["message"]) if "message" in runs else np.full(n, "", dtype=str),
+            params=params,
+            metrics=metrics,
+            wall_time=column(runs["wall_time"]) if "wall_time" in runs else None,
+        )
+
+
+def provenance(attrs):
+    """One-line origin of a file for figure titles: scenario/experiment, seed, revision."""
+    name = attrs.get("scenario_name") or os.path.basename(str(attrs.get("experiment_file", "")))
+    parts = [name or "?"]
+    if "seed" in attrs:
+        parts.append(f"seed {attrs['seed']}")
+    parts.append(f"rev {attrs.get('git_revision', 'unknown')}")
+    return ", ".join(parts)
+
+
+def run_cli(main, prog):
+    """Run main(); turn FormsimFileError into a one-line message and exit status 2."""
+    try:
+        return main()
+    except FormsimFileError as exc:
+        print(f"{prog}: error: {exc}", file=sys.stderr)
+        return 2

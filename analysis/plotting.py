@@ -1,0 +1,68 @@
+"""Matplotlib plumbing shared by plot_run.py and plot_sweep.py (headless, PNG/SVG output)."""
+
+import argparse
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")  # analysis runs on cluster nodes and in CI without a display
+import matplotlib.pyplot as plt  # noqa: E402  (must follow the backend choice)
+
+FORMATS = ("png", "svg")
+
+
+def format_list(text):
+    """argparse type for --format: comma-separated subset of FORMATS."""
+    formats = [f.strip().lower() for f in text.split(",") if f.strip()]
+    bad = [f for f in formats if f not in FORMATS]
+    if bad or not formats:
+        raise argparse.ArgumentTypeError(
+            f"unknown format {', '.join(bad) or repr(text)}; choose from {', '.join(FORMATS)}")
+    return formats
+
+
+def add_output_args(parser):
+    parser.add_argument("-o", "--outdir", help="output directory (default: next to the input)")
+    parser.add_argument("--format", type=format_list, default=list(FORMATS),
+                        help="comma-separated image formats (default: png,svg)")
+
+
+def new_axes(title, xlabel, ylabel, figsize=(8, 5)):
+    fig, ax = plt.subplots(figsize=figsize, constrained_layout=True)
+    ax.set_title(title, fontsize=10)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.grid(True, alpha=0.3)
+    return fig, ax
+
+
+def save(fig, outdir, stem, formats):
+    """Write fig as OUTDIR/STEM.<fmt> for each format, close it, return the paths."""
+    os.makedirs(outdir, exist_ok=True)
+    paths = []
+    for fmt in formats:
+        path = os.path.join(outdir, f"{stem}.{fmt}")
+        fig.savefig(path, dpi=120)
+        paths.append(path)
+    plt.close(fig)
+    return paths
+
+
+def output_location(input_path, outdir):
+    """(directory, file stem) for the figures of INPUT_PATH."""
+    stem = os.path.splitext(os.path.basename(input_path))[0]
+    return outdir or os.path.dirname(os.path.abspath(input_path)), stem
+
+
+def robot_colours(names):
+    """A stable colour per robot, so one robot looks the same in every figure of a run."""
+    cycle = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    return {name: cycle[i % len(cycle)] for i, name in enumerate(names)}
+
+
+def line_by_label(ax, label):
+    """The Line2D with this legend label (used by tests and --print to read plotted data)."""
+    for line in ax.get_lines():
+        if line.get_label() == label:
+            return line
+    raise KeyError(label)
