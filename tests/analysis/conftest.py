@@ -30,3 +30,11 @@ def sweep_file(tmp_path, request):
 def script():
     """Path of an analysis script, for running it as a subprocess like a user would."""
     return lambda name: os.path.join(ANALYSIS, name)
+
+
+@pytest.fixture(autouse=True)
+def close_figures():
+    """Tests inspect figures without saving them; close them so they do not pile up."""
+    yield
+    import matplotlib.pyplot as plt
+    plt.close("all")
