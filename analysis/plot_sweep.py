@@ -14,11 +14,11 @@ import os
 import sys
 
 import numpy as np
-from matplotlib.transforms import blended_transform_factory
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import formsim_h5  # noqa: E402
-import plotting  # noqa: E402
+import plotting  # noqa: E402  (selects the Agg backend first)
+from matplotlib.transforms import blended_transform_factory  # noqa: E402
 
 SPREADS = ("std", "minmax", "iqr")
 
