@@ -90,3 +90,15 @@ def test_wrong_kind_and_malformed_shapes(tmp_path):
         f["robots/dist/formation_distance"] = np.zeros(5)
     with pytest.raises(formsim_h5.FormsimFileError, match="formation_distance has shape"):
         formsim_h5.read_run(str(run))
+
+
+def test_numeric_robot_attrs_written_as_strings(tmp_path):
+    # The layout does not give the type of d_target/band; a writer keeping all robot attributes
+    # in one string map would store "2.0", which must read the same as the double 2.0.
+    path = tmp_path / "run.h5"
+    synthetic.write_run(path)
+    with h5py.File(path, "a") as f:
+        f["robots/dist"].attrs["d_target"] = "2.0"
+        f["robots/dist"].attrs["band"] = "0.1"
+    dist = formsim_h5.read_run(str(path)).robots["dist"]
+    assert dist.d_target == 2.0 and dist.band == 0.1
