@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(formsim VERSION 0.1.0 LANGUAGES CXX)
+project(formsim VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -12,6 +12,7 @@ endif()
 
 option(FORMSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FORMSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+set(FORMSIM_EXCLUDE "" CACHE STRING "Subsystems to leave out of the build (developer use)")
 option(FORMSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 # Floating-point results must not depend on the optimisation level: no FMA contraction, no

@@ -8,7 +8,7 @@ function(formsim_bench name)
 endfunction()
 
 foreach(dir sim localization)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt AND NOT dir IN_LIST FORMSIM_EXCLUDE)
     add_subdirectory(${dir})
   endif()
 endforeach()

@@ -10,7 +10,8 @@ endfunction()
 
 foreach(module core path physics robot network control sensors localization metrics sim
                scenario io batch cli)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt AND
+     NOT module IN_LIST FORMSIM_EXCLUDE)
     add_subdirectory(${module})
   endif()
 endforeach()

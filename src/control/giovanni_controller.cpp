@@ -8,6 +8,11 @@ std::vector<ParamSpec> giovanniParamSpecs() {
       ParamSpec::number("speed", 0.3, "m/s", "constant forward speed u", 0.0, 0.8),
       ParamSpec::number("h", 2.0, "", "Indiveri gain h, > 1 (2.6)", 1.0, 1e6),
       ParamSpec::number("beta", 2.5, "", "Indiveri gain beta, 2 < beta < h + 1 (2.6)", 2.0, 1e6),
+      ParamSpec::number("e_min", 0.05, "m", "floor on e in (2.5), keeps c finite on the target",
+                        1e-4, 10.0),
+      ParamSpec::number("lookahead", 0.3, "m",
+                        "also advance targets nearer than this; 0 = pure perpendicular switching",
+                        0.0, 10.0),
   };
 }
 
@@ -15,6 +20,8 @@ GiovanniGains readGiovanniGains(const ParamSet& params) {
   GiovanniGains g;
   g.h = params.number("h");
   g.beta = params.number("beta");
+  g.min_distance = params.number("e_min");
+  g.lookahead = params.number("lookahead");
   if (!(g.h > 1.0)) throw params.error("h", "must be > 1 (thesis (2.6)), got " + std::to_string(g.h));
   if (!(g.beta > 2.0 && g.beta < g.h + 1.0))
     throw params.error("beta", "must satisfy 2 < beta < h + 1 = " + std::to_string(g.h + 1.0) +
@@ -34,7 +41,7 @@ void GiovanniController::configure(const ParamSet& params, const ControllerConte
 void GiovanniController::reset(const Pose2&) { tracker_.setPath(path_); }
 
 void GiovanniController::compute(const Observation& obs, ControlOutput& out) {
-  tracker_.advance(obs.pose.position());
+  tracker_.advance(obs.pose.position(), gains_.lookahead);
   out.cmd = tracker_.command(obs.pose, speed_, gains_);
 }
 

@@ -23,8 +23,9 @@ class PathTracker {
   void appendPoint(const Vec2& p) { path_.append(p); }
   const Path& path() const { return path_; }
 
-  /// Advances the target past every perpendicular the robot has crossed; returns how many.
-  std::size_t advance(const Vec2& position);
+  /// Advances the target past every perpendicular the robot has crossed, and past targets
+  /// nearer than `lookahead` m (never past the last point); returns how many.
+  std::size_t advance(const Vec2& position, double lookahead = 0.0);
   /// Index of the current target point (>= 1 while a segment exists).
   std::size_t target() const { return target_; }
   /// A segment to drive exists (at least two points and the last not yet crossed).

@@ -2,6 +2,7 @@
 // that every front end can print the same clear message and exit with code 2.
 #pragma once
 
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -23,14 +24,16 @@ class ConfigError : public std::runtime_error {
   const std::string& message() const { return message_; }
 
  private:
+  // Built with a stream: GCC 12's -Wrestrict misfires on chained std::string operator+.
   static std::string format(const std::string& file, int line, const std::string& key,
                             const std::string& message) {
-    std::string out;
-    if (!file.empty()) out += file;
-    if (line > 0) out += ":" + std::to_string(line);
-    if (!out.empty()) out += ": ";
-    if (!key.empty()) out += "key '" + key + "': ";
-    return out + message;
+    std::ostringstream out;
+    if (!file.empty()) out << file;
+    if (line > 0) out << ':' << line;
+    if (!file.empty() || line > 0) out << ": ";
+    if (!key.empty()) out << "key '" << key << "': ";
+    out << message;
+    return out.str();
   }
 
   std::string file_;

@@ -1,5 +1,6 @@
 #include "path/generators.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <fstream>

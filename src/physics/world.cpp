@@ -152,6 +152,11 @@ Pose2 PhysicsWorld::pose(int robot) const {
   return {b->GetPosition().x, b->GetPosition().y, wrapAngle(b->GetAngle())};
 }
 
+void PhysicsWorld::setPose(int robot, const Pose2& p) {
+  impl_->robots[robot]->SetTransform(b2Vec2(static_cast<float>(p.x), static_cast<float>(p.y)),
+                                     static_cast<float>(p.theta));
+}
+
 int PhysicsWorld::touching(int robot) const { return impl_->contacts.touching[robot]; }
 int PhysicsWorld::robotCount() const { return static_cast<int>(impl_->robots.size()); }
 

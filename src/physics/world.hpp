@@ -43,6 +43,8 @@ class PhysicsWorld {
   void step();
 
   Pose2 pose(int robot) const;
+  /// Moves a robot instantly (a kidnapping); its velocity is kept.
+  void setPose(int robot, const Pose2& pose);
   /// Contacts that began in the last step.
   const std::vector<ContactEvent>& contactsBegun() const { return begun_; }
   /// Number of contacts the robot is in now.

@@ -1,0 +1,7 @@
+add_library(formsim_cli STATIC commands.cpp)
+target_include_directories(formsim_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(formsim_cli PUBLIC formsim::scenario formsim::io formsim::sim CLI11::CLI11
+                      PRIVATE formsim_warnings)
+add_executable(formsim main.cpp)
+target_link_libraries(formsim PRIVATE formsim_cli formsim_warnings)
+install(TARGETS formsim RUNTIME DESTINATION bin)

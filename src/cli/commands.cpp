@@ -1,0 +1,143 @@
+#include "cli/commands.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "control/controller.hpp"
+#include "core/config_error.hpp"
+#include "io/run_file.hpp"
+#include "scenario/loader.hpp"
+#include "sim/simulation.hpp"
+
+namespace formsim::cli {
+
+namespace {
+
+int g_exit = 0;
+
+std::string jsonNumber(double v) {
+  if (!std::isfinite(v)) return "null";
+  std::ostringstream os;
+  os << std::setprecision(17) << v;
+  return os.str();
+}
+
+void printMetrics(const RunResult& result, bool json) {
+  if (json) {
+    std::cout << "{";
+    bool first_robot = true;
+    for (const RobotResult& r : result.robots) {
+      std::cout << (first_robot ? "" : ",") << "\"" << r.name << "\":{";
+      first_robot = false;
+      bool first = true;
+      for (const auto& [k, v] : r.metrics) {
+        std::cout << (first ? "" : ",") << "\"" << k << "\":" << jsonNumber(v);
+        first = false;
+      }
+      std::cout << "}";
+    }
+    std::cout << "}\n";
+    return;
+  }
+  std::printf("%-12s %-28s %14s\n", "robot", "metric", "value");
+  for (const RobotResult& r : result.robots)
+    for (const auto& [k, v] : r.metrics) std::printf("%-12s %-28s %14.6g\n", r.name.c_str(), k.c_str(), v);
+}
+
+struct RunArgs {
+  std::string scenario;
+  std::string output;
+  std::vector<std::string> sets;
+  std::int64_t seed = -1;
+  bool force = false;
+  bool json = false;
+};
+
+LoadOptions loadOptions(const std::vector<std::string>& sets, std::int64_t seed) {
+  LoadOptions o;
+  o.overrides = sets;
+  if (seed >= 0) o.seed = static_cast<std::uint64_t>(seed);
+  return o;
+}
+
+}  // namespace
+
+int exitCode() { return g_exit; }
+
+int guarded(const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const ConfigError& e) {
+    std::cerr << "formsim: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "formsim: error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+void addCommands(CLI::App& app) {
+  auto run_args = std::make_shared<RunArgs>();
+  CLI::App* run = app.add_subcommand("run", "Run one scenario and write an HDF5 run file");
+  run->add_option("scenario", run_args->scenario, "scenario YAML file")->required();
+  run->add_option("-o,--output", run_args->output, "output HDF5 file")->required();
+  run->add_option("--set", run_args->sets, "override a value: dotted.key=value (repeatable)");
+  run->add_option("--seed", run_args->seed, "override the scenario's seed");
+  run->add_flag("--force", run_args->force, "overwrite an existing output file");
+  run->add_flag("--json", run_args->json, "print metrics as JSON");
+  run->callback([run_args] {
+    g_exit = guarded([&] {
+      ControllerRegistry registry = builtinControllers();
+      const ScenarioSpec spec =
+          loadScenario(run_args->scenario, loadOptions(run_args->sets, run_args->seed), registry);
+      checkWritable(run_args->output, run_args->force);
+      const RunResult result = runScenario(spec, registry);
+      writeRunFile(run_args->output, spec, result, run_args->force);
+      if (!run_args->json)
+        std::printf("%s: seed %llu, %llu ticks (%.2f s simulated, end: %s) -> %s\n",
+                    spec.name.c_str(), static_cast<unsigned long long>(spec.seed),
+                    static_cast<unsigned long long>(result.ticks),
+                    static_cast<double>(result.ticks) * spec.dt, result.end_reason.c_str(),
+                    run_args->output.c_str());
+      printMetrics(result, run_args->json);
+      return 0;
+    });
+  });
+
+  auto validate_args = std::make_shared<RunArgs>();
+  CLI::App* validate = app.add_subcommand("validate", "Check a scenario file without running it");
+  validate->add_option("scenario", validate_args->scenario, "scenario YAML file")->required();
+  validate->add_option("--set", validate_args->sets, "override a value: dotted.key=value");
+  validate->callback([validate_args] {
+    g_exit = guarded([&] {
+      ControllerRegistry registry = builtinControllers();
+      const ScenarioSpec spec =
+          loadScenario(validate_args->scenario, loadOptions(validate_args->sets, -1), registry);
+      std::printf("%s: ok (%zu robots, %.1f s at %.0f Hz)\n", validate_args->scenario.c_str(),
+                  spec.robots.size(), static_cast<double>(spec.max_ticks) * spec.dt, 1.0 / spec.dt);
+      return 0;
+    });
+  });
+
+  CLI::App* list = app.add_subcommand("list", "List built-in types");
+  auto what = std::make_shared<std::string>();
+  list->add_option("what", *what, "what to list")->required()->check(CLI::IsMember({"controllers"}));
+  list->callback([what] {
+    g_exit = guarded([&] {
+      const ControllerRegistry registry = builtinControllers();
+      for (const ControllerInfo& c : registry.entries()) {
+        std::printf("%s - %s\n", c.type.c_str(), c.description.c_str());
+        for (const ParamSpec& p : c.params)
+          std::printf("    %-18s %-6s default %-10s %s\n", p.name.c_str(),
+                      p.unit.empty() ? "-" : p.unit.c_str(), p.defaultText().c_str(),
+                      p.description.c_str());
+      }
+      return 0;
+    });
+  });
+}
+
+}  // namespace formsim::cli

@@ -1,0 +1,21 @@
+// formsim: the command-line front end. Exit codes: 0 ok, 1 runtime failure, 2 bad input.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <iostream>
+
+#include "cli/commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"formsim - deterministic leader-follower formation simulator"};
+  app.require_subcommand(1);
+  formsim::cli::addCommands(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // CLI11 exits 0 for --help; usage errors are bad input (2).
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  return formsim::cli::exitCode();
+}

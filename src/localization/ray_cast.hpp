@@ -1,0 +1,47 @@
+// Exact ray casting on an occupancy grid, shared by the simulated laser and AMCL's beam model.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "localization/occupancy_map.hpp"
+
+namespace formsim {
+
+/// Casts rays against the occupied cells (value 100) of a grid. The hit is found by an exact
+/// Amanatides-Woo cell traversal; to skip open space it first jumps along the ray by the
+/// clearance of the current cell (distance transform to the nearest occupied cell minus one
+/// cell diagonal, which can never skip an occupied cell: every point of the current cell is at
+/// least clearance - diagonal/2 from any occupied cell's square). The result is the exact
+/// distance at which the ray enters the first occupied cell. Unknown cells do not stop rays.
+/// Immutable after construction; safe to share between threads.
+class GridRayCaster {
+ public:
+  GridRayCaster() = default;
+  explicit GridRayCaster(const OccupancyMap& map);
+
+  /// Distance (m) from `origin` (world) along heading `angle` (rad, world frame) to the first
+  /// occupied cell, or `max_range` if there is none within it. 0 if `origin` is inside an
+  /// occupied cell.
+  double cast(const Vec2& origin, double angle, double max_range) const;
+  /// As cast(), with the direction given as a unit vector in the MAP frame and the origin in
+  /// map-frame metres (see toMap); for callers that cast many rays from one pose.
+  double castMap(double ox, double oy, double dx, double dy, double max_range) const;
+
+  /// World point -> map frame (m).
+  Vec2 toMap(const Vec2& world) const {
+    const double x = world.x() - ox_, y = world.y() - oy_;
+    return {cos_ * x + sin_ * y, -sin_ * x + cos_ * y};
+  }
+  double mapYaw() const { return yaw_; }
+  bool empty() const { return width_ == 0; }
+
+ private:
+  std::vector<std::uint8_t> blocked_;  // 1 = occupied
+  std::vector<float> clearance_;       // distance to the nearest occupied cell centre, cells
+  int width_ = 0, height_ = 0;
+  double res_ = 1.0, inv_res_ = 1.0;
+  double ox_ = 0.0, oy_ = 0.0, yaw_ = 0.0, cos_ = 1.0, sin_ = 0.0;
+};
+
+}  // namespace formsim

@@ -1,0 +1,239 @@
+#include "localization/ros_map.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "core/config_error.hpp"
+
+namespace formsim {
+
+namespace {
+
+// A cursor over the PGM bytes that tracks the line number for error messages.
+struct PgmCursor {
+  const std::string& bytes;
+  std::size_t pos = 0;
+  int line = 1;
+
+  bool atEnd() const { return pos >= bytes.size(); }
+  // Skips whitespace and '#' comments (to end of line), which the format allows between any
+  // two header tokens.
+  void skipSpaceAndComments() {
+    while (!atEnd()) {
+      const char c = bytes[pos];
+      if (c == '#') {
+        while (!atEnd() && bytes[pos] != '\n') ++pos;
+      } else if (std::isspace(static_cast<unsigned char>(c))) {
+        if (c == '\n') ++line;
+        ++pos;
+      } else {
+        return;
+      }
+    }
+  }
+  // Reads a decimal integer token; false when there is none.
+  bool readInt(long& out) {
+    skipSpaceAndComments();
+    if (atEnd() || !std::isdigit(static_cast<unsigned char>(bytes[pos]))) return false;
+    long v = 0;
+    while (!atEnd() && std::isdigit(static_cast<unsigned char>(bytes[pos]))) {
+      v = v * 10 + (bytes[pos++] - '0');
+      if (v > 1000000000L) return false;
+    }
+    out = v;
+    return true;
+  }
+};
+
+std::string yamlDir(const std::string& yaml_path) {
+  return std::filesystem::path(yaml_path).parent_path().string();
+}
+
+int lineOf(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
+
+// Fetches a required key of the root map, or throws naming the file and the root's line.
+YAML::Node require(const YAML::Node& root, const std::string& file, const std::string& key) {
+  const YAML::Node n = root[key];
+  if (!n) throw ConfigError(file, lineOf(root), key, "missing required key");
+  return n;
+}
+
+template <typename T>
+T scalar(const YAML::Node& n, const std::string& file, const std::string& key,
+         const char* what) {
+  try {
+    if (!n.IsScalar()) throw YAML::Exception(n.Mark(), "not a scalar");
+    return n.as<T>();
+  } catch (const YAML::Exception&) {
+    throw ConfigError(file, lineOf(n), key, std::string("expected ") + what);
+  }
+}
+
+}  // namespace
+
+GrayImage readPgm(const std::string& path, const std::string& key) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path, 0, key, "cannot open image file");
+  const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  PgmCursor cur{bytes};
+  if (bytes.size() < 2 || bytes[0] != 'P' || (bytes[1] != '5' && bytes[1] != '2')) {
+    throw ConfigError(path, 1, key, "not a PGM file (magic must be P5 or P2)");
+  }
+  const bool binary = bytes[1] == '5';
+  cur.pos = 2;
+  long w = 0, h = 0, maxval = 0;
+  if (!cur.readInt(w) || !cur.readInt(h) || !cur.readInt(maxval) || w <= 0 || h <= 0 ||
+      maxval <= 0 || maxval > 65535) {
+    throw ConfigError(path, cur.line, key, "bad PGM header (width, height, maxval 1..65535)");
+  }
+  GrayImage img;
+  img.width = static_cast<int>(w);
+  img.height = static_cast<int>(h);
+  img.maxval = static_cast<int>(maxval);
+  const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+  img.pixels.resize(n);
+  if (binary) {
+    // Exactly one whitespace byte separates maxval from the raster.
+    if (cur.atEnd() || !std::isspace(static_cast<unsigned char>(bytes[cur.pos]))) {
+      throw ConfigError(path, cur.line, key, "bad PGM header: no whitespace after maxval");
+    }
+    ++cur.pos;
+    const std::size_t bpp = maxval > 255 ? 2 : 1;  // 16-bit samples are big-endian
+    if (bytes.size() - cur.pos < n * bpp) {
+      throw ConfigError(path, cur.line, key,
+                        "truncated PGM data: expected " + std::to_string(n * bpp) +
+                            " bytes, found " + std::to_string(bytes.size() - cur.pos));
+    }
+    const auto* raw = reinterpret_cast<const unsigned char*>(bytes.data() + cur.pos);
+    for (std::size_t i = 0; i < n; ++i) {
+      img.pixels[i] = bpp == 1 ? raw[i] : static_cast<std::uint16_t>(raw[2 * i] << 8 | raw[2 * i + 1]);
+    }
+  } else {
+    for (std::size_t i = 0; i < n; ++i) {
+      long v = 0;
+      if (!cur.readInt(v)) {
+        throw ConfigError(path, cur.line, key,
+                          "truncated PGM data: " + std::to_string(i) + " of " +
+                              std::to_string(n) + " samples");
+      }
+      if (v > maxval) throw ConfigError(path, cur.line, key, "PGM sample above maxval");
+      img.pixels[i] = static_cast<std::uint16_t>(v);
+    }
+  }
+  return img;
+}
+
+OccupancyMap loadRosMap(const std::string& yaml_path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(yaml_path);
+  } catch (const YAML::BadFile&) {
+    throw ConfigError(yaml_path, 0, "", "cannot open map file");
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(yaml_path, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", e.msg);
+  }
+  if (!root.IsMap()) throw ConfigError(yaml_path, 1, "", "a map file must be a YAML mapping");
+
+  const YAML::Node image_node = require(root, yaml_path, "image");
+  const auto image = scalar<std::string>(image_node, yaml_path, "image", "a file name");
+  const YAML::Node res_node = require(root, yaml_path, "resolution");
+  const double resolution = scalar<double>(res_node, yaml_path, "resolution", "a number");
+  if (!(resolution > 0.0) || !std::isfinite(resolution)) {
+    throw ConfigError(yaml_path, lineOf(res_node), "resolution", "must be > 0 (m per cell)");
+  }
+  const YAML::Node origin_node = require(root, yaml_path, "origin");
+  if (!origin_node.IsSequence() || origin_node.size() != 3) {
+    throw ConfigError(yaml_path, lineOf(origin_node), "origin", "expected [x, y, yaw]");
+  }
+  Pose2 origin;
+  origin.x = scalar<double>(origin_node[0], yaml_path, "origin", "a number");
+  origin.y = scalar<double>(origin_node[1], yaml_path, "origin", "a number");
+  origin.theta = scalar<double>(origin_node[2], yaml_path, "origin", "a number");
+
+  // negate is written as 0/1 by map_saver, sometimes as true/false by hand.
+  const YAML::Node negate_node = require(root, yaml_path, "negate");
+  bool negate = false;
+  try {
+    negate = negate_node.as<int>() != 0;
+  } catch (const YAML::Exception&) {
+    negate = scalar<bool>(negate_node, yaml_path, "negate", "0, 1, true or false");
+  }
+  const YAML::Node occ_node = require(root, yaml_path, "occupied_thresh");
+  const double occ_th = scalar<double>(occ_node, yaml_path, "occupied_thresh", "a number");
+  const YAML::Node free_node = require(root, yaml_path, "free_thresh");
+  const double free_th = scalar<double>(free_node, yaml_path, "free_thresh", "a number");
+  if (!(occ_th >= 0.0 && occ_th <= 1.0)) {
+    throw ConfigError(yaml_path, lineOf(occ_node), "occupied_thresh", "must be in [0, 1]");
+  }
+  if (!(free_th >= 0.0 && free_th <= occ_th)) {
+    throw ConfigError(yaml_path, lineOf(free_node), "free_thresh",
+                      "must be in [0, occupied_thresh]");
+  }
+  enum class Mode { kTrinary, kScale, kRaw } mode = Mode::kTrinary;
+  if (const YAML::Node mode_node = root["mode"]) {
+    const auto m = scalar<std::string>(mode_node, yaml_path, "mode", "a string");
+    if (m == "trinary") {
+      mode = Mode::kTrinary;
+    } else if (m == "scale") {
+      mode = Mode::kScale;
+    } else if (m == "raw") {
+      mode = Mode::kRaw;
+    } else {
+      throw ConfigError(yaml_path, lineOf(mode_node), "mode",
+                        "must be trinary, scale or raw, got '" + m + "'");
+    }
+  }
+
+  std::filesystem::path image_path(image);
+  if (image_path.is_relative()) image_path = std::filesystem::path(yamlDir(yaml_path)) / image;
+  if (!std::filesystem::exists(image_path)) {
+    throw ConfigError(yaml_path, lineOf(image_node), "image",
+                      "image file '" + image_path.string() + "' does not exist");
+  }
+  const GrayImage img = readPgm(image_path.string(), "image");
+
+  OccupancyMap map;
+  map.resolution = resolution;
+  map.origin = origin;
+  map.width = img.width;
+  map.height = img.height;
+  map.cells.resize(img.pixels.size());
+  const double inv_max = 1.0 / img.maxval;
+  for (int row = 0; row < img.height; ++row) {
+    const int y = img.height - 1 - row;  // the image's top row is the grid's top row
+    for (int x = 0; x < img.width; ++x) {
+      const std::uint16_t v = img.pixels[static_cast<std::size_t>(row) * img.width + x];
+      const double shade = v * inv_max;
+      const double occ = negate ? shade : 1.0 - shade;
+      std::int8_t cell = OccupancyMap::kUnknown;
+      switch (mode) {
+        case Mode::kTrinary:
+          cell = occ > occ_th ? OccupancyMap::kOccupied
+                 : occ < free_th ? OccupancyMap::kFree
+                                 : OccupancyMap::kUnknown;
+          break;
+        case Mode::kScale:
+          if (occ > occ_th) {
+            cell = OccupancyMap::kOccupied;
+          } else if (occ < free_th) {
+            cell = OccupancyMap::kFree;
+          } else if (occ_th > free_th) {
+            cell = static_cast<std::int8_t>(std::rint((occ - free_th) / (occ_th - free_th) * 100.0));
+          }
+          break;
+        case Mode::kRaw:
+          cell = v <= 100 ? static_cast<std::int8_t>(v) : OccupancyMap::kUnknown;
+          break;
+      }
+      map.cells[map.index(x, y)] = cell;
+    }
+  }
+  return map;
+}
+
+}  // namespace formsim

@@ -1,0 +1,1 @@
+formsim_module(metrics SOURCES tracking_metrics.cpp DEPS formsim::core formsim::path)

@@ -1,0 +1,36 @@
+#include "metrics/tracking_metrics.hpp"
+
+namespace formsim {
+
+void TrackingMetrics::add(const Pose2& seen, const Pose2& truth, const Pose2& odom) {
+  // Cross-track error: distance to the nearest point of the whole path (on the Eight's crossing
+  // either branch is "on the path").
+  if (path_ != nullptr && !path_->empty()) {
+    tracking_.add(path_->project(seen.position()).distance);
+    path_error_.add(path_->project(truth.position()).distance);
+  }
+  last_truth_ = truth;
+  last_odom_ = odom;
+  has_sample_ = true;
+}
+
+void TrackingMetrics::addContacts(int begun, bool touching, double dt) {
+  collisions_ += begun;
+  if (touching) contact_time_ += dt;
+}
+
+void TrackingMetrics::write(MetricMap& out, double distance_travelled) const {
+  if (path_ != nullptr) {
+    out["tracking_error_rms"] = tracking_.rms();
+    out["tracking_error_max"] = tracking_.max();
+    out["path_error_rms"] = path_error_.rms();
+    out["path_error_max"] = path_error_.max();
+  }
+  if (has_sample_)
+    out["odometry_error_final"] = (last_odom_.position() - last_truth_.position()).norm();
+  out["distance_travelled"] = distance_travelled;
+  out["collisions"] = collisions_;
+  out["contact_time"] = contact_time_;
+}
+
+}  // namespace formsim

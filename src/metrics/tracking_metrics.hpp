@@ -1,0 +1,37 @@
+// Per-robot path-tracking and odometry metrics, accumulated tick by tick from const views of
+// the robot's state.
+#pragma once
+
+#include <map>
+#include <string>
+
+#include "core/pose.hpp"
+#include "metrics/running_stats.hpp"
+#include "path/path.hpp"
+
+namespace formsim {
+
+/// Named scalar metrics of one robot, in a stable (sorted) order.
+using MetricMap = std::map<std::string, double>;
+
+class TrackingMetrics {
+ public:
+  /// `path` may be null (a robot without a known path gets no path metrics).
+  explicit TrackingMetrics(const Path* path) : path_(path) {}
+
+  /// One sample: the pose the controller saw, the true pose, the odometry pose.
+  void add(const Pose2& seen, const Pose2& truth, const Pose2& odom);
+  /// Adds contact counts: `begun` contact begin events this tick, `touching` whether in contact.
+  void addContacts(int begun, bool touching, double dt);
+
+  void write(MetricMap& out, double distance_travelled) const;
+
+ private:
+  const Path* path_;
+  RunningStats tracking_, path_error_;
+  Pose2 last_truth_, last_odom_;
+  bool has_sample_ = false;
+  double collisions_ = 0.0, contact_time_ = 0.0;
+};
+
+}  // namespace formsim

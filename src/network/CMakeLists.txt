@@ -1,0 +1,1 @@
+formsim_module(network SOURCES network.cpp DEPS formsim::core)

@@ -1,0 +1,337 @@
+#include "scenario/yaml_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace formsim {
+
+namespace {
+
+int lineOf(const YAML::Node& n) {
+  if (!n.IsDefined()) return 0;
+  const YAML::Mark m = n.Mark();
+  return m.line >= 0 ? m.line + 1 : 0;
+}
+
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j)
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] != b[j - 1])});
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+std::string show(const YAML::Node& n) {
+  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (n.IsSequence()) return "a list";
+  if (n.IsMap()) return "a map";
+  return "nothing";
+}
+
+std::string fmt(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+}  // namespace
+
+ConfigError YamlSource::error(const std::string& key, const YAML::Node& node,
+                              const std::string& message) const {
+  // A key set (or one of its parents set) on the command line is reported as such.
+  for (std::string k = key;; k = k.substr(0, k.rfind('.'))) {
+    if (overridden.count(k)) return ConfigError("--set", 0, key, message);
+    if (k.find('.') == std::string::npos) break;
+  }
+  return ConfigError(file, lineOf(node), key, message);
+}
+
+std::string didYouMean(const std::string& word, const std::vector<std::string>& candidates) {
+  std::string best;
+  std::size_t best_d = std::max<std::size_t>(2, word.size() / 3) + 1;
+  for (const std::string& c : candidates) {
+    const std::size_t d = editDistance(word, c);
+    if (d < best_d) {
+      best_d = d;
+      best = c;
+    }
+  }
+  return best;
+}
+
+MapReader::MapReader(std::shared_ptr<const YamlSource> source, YAML::Node node, std::string key,
+                     YAML::Node out)
+    : source_(std::move(source)), node_(node), key_(std::move(key)), out_(out) {
+  if (node_.IsDefined() && !node_.IsNull() && !node_.IsMap())
+    throw source_->error(key_, node_, "expected a map, got " + show(node_));
+}
+
+std::string MapReader::keyOf(const std::string& name) const {
+  return key_.empty() ? name : key_ + "." + name;
+}
+
+YAML::Node MapReader::child(const std::string& name) const {
+  const YAML::Node& n = node_;
+  if (!n.IsDefined() || !n.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+  return n[name];
+}
+
+bool MapReader::has(const std::string& name) const {
+  const YAML::Node c = child(name);
+  return c.IsDefined() && !c.IsNull();
+}
+
+ConfigError MapReader::error(const std::string& name, const std::string& message) const {
+  const YAML::Node c = child(name);
+  return source_->error(keyOf(name), c.IsDefined() ? c : node_, message);
+}
+
+double MapReader::toNumber(const std::string& name, const YAML::Node& n) const {
+  if (!n.IsScalar()) throw source_->error(keyOf(name), n, "expected a number, got " + show(n));
+  double v = 0.0;
+  try {
+    v = n.as<double>();
+  } catch (const YAML::Exception&) {
+    throw source_->error(keyOf(name), n, "expected a number, got " + show(n));
+  }
+  if (!std::isfinite(v)) throw source_->error(keyOf(name), n, "must be finite, got " + show(n));
+  return v;
+}
+
+void MapReader::checkRange(const std::string& name, const YAML::Node& n, double v, double min,
+                           double max) const {
+  if (v < min || v > max)
+    throw source_->error(keyOf(name), n,
+                         "out of range: must be in [" + fmt(min) + ", " + fmt(max) + "], got " +
+                             fmt(v));
+}
+
+double MapReader::number(const std::string& name, double def, double min, double max) {
+  known_.push_back(name);
+  const YAML::Node c = child(name);
+  double v = def;
+  if (c.IsDefined() && !c.IsNull()) {
+    v = toNumber(name, c);
+    checkRange(name, c, v, min, max);
+  }
+  out_[name] = v;
+  return v;
+}
+
+double MapReader::requiredNumber(const std::string& name, double min, double max) {
+  if (!has(name)) throw error(name, "missing required number");
+  return number(name, 0.0, min, max);
+}
+
+long MapReader::integer(const std::string& name, long def, long min, long max) {
+  known_.push_back(name);
+  const YAML::Node c = child(name);
+  long v = def;
+  if (c.IsDefined() && !c.IsNull()) {
+    const double d = toNumber(name, c);
+    if (d != std::floor(d)) throw source_->error(keyOf(name), c, "expected an integer, got " + show(c));
+    checkRange(name, c, d, static_cast<double>(min), static_cast<double>(max));
+    v = static_cast<long>(d);
+  }
+  out_[name] = v;
+  return v;
+}
+
+bool MapReader::boolean(const std::string& name, bool def) {
+  known_.push_back(name);
+  const YAML::Node c = child(name);
+  bool v = def;
+  if (c.IsDefined() && !c.IsNull()) {
+    try {
+      if (!c.IsScalar()) throw YAML::Exception(YAML::Mark(), "");
+      v = c.as<bool>();
+    } catch (const YAML::Exception&) {
+      throw source_->error(keyOf(name), c, "expected true or false, got " + show(c));
+    }
+  }
+  out_[name] = v;
+  return v;
+}
+
+std::string MapReader::text(const std::string& name, const std::string& def) {
+  known_.push_back(name);
+  const YAML::Node c = child(name);
+  std::string v = def;
+  if (c.IsDefined() && !c.IsNull()) {
+    if (!c.IsScalar()) throw source_->error(keyOf(name), c, "expected a string, got " + show(c));
+    v = c.Scalar();
+  }
+  out_[name] = v;
+  return v;
+}
+
+std::string MapReader::choice(const std::string& name, const std::string& def,
+                              const std::vector<std::string>& choices) {
+  const std::string v = text(name, def);
+  if (std::find(choices.begin(), choices.end(), v) == choices.end()) {
+    std::string list;
+    for (const std::string& c : choices) list += (list.empty() ? "" : ", ") + c;
+    const std::string hint = didYouMean(v, choices);
+    throw error(name, "'" + v + "' is not one of: " + list +
+                          (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+  }
+  return v;
+}
+
+std::vector<double> MapReader::numbers(const std::string& name, std::size_t size) {
+  known_.push_back(name);
+  const YAML::Node c = child(name);
+  if (!c.IsDefined() || c.IsNull()) throw error(name, "missing required list of numbers");
+  if (!c.IsSequence() || (size && c.size() != size))
+    throw source_->error(keyOf(name), c,
+                         "expected a list of " + (size ? std::to_string(size) + " " : "") +
+                             "numbers, got " + show(c));
+  std::vector<double> v;
+  for (std::size_t i = 0; i < c.size(); ++i) v.push_back(toNumber(name, c[i]));
+  YAML::Node seq(YAML::NodeType::Sequence);
+  for (double x : v) seq.push_back(x);
+  seq.SetStyle(YAML::EmitterStyle::Flow);
+  out_[name] = seq;
+  return v;
+}
+
+Vec2 MapReader::vec2(const std::string& name, const Vec2& def) {
+  if (!has(name)) {
+    known_.push_back(name);
+    YAML::Node seq(YAML::NodeType::Sequence);
+    seq.push_back(def.x());
+    seq.push_back(def.y());
+    seq.SetStyle(YAML::EmitterStyle::Flow);
+    out_[name] = seq;
+    return def;
+  }
+  const std::vector<double> v = numbers(name, 2);
+  return {v[0], v[1]};
+}
+
+Pose2 MapReader::pose(const std::string& name) {
+  const std::vector<double> v = numbers(name, 3);
+  return {v[0], v[1], v[2]};
+}
+
+std::vector<Vec2> MapReader::points(const std::string& name, std::size_t min_points) {
+  known_.push_back(name);
+  const YAML::Node c = child(name);
+  if (!c.IsDefined() || !c.IsSequence() || c.size() < min_points)
+    throw error(name, "expected a list of at least " + std::to_string(min_points) +
+                          " [x, y] points");
+  std::vector<Vec2> pts;
+  YAML::Node seq(YAML::NodeType::Sequence);
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const YAML::Node p = c[i];
+    if (!p.IsSequence() || p.size() != 2)
+      throw source_->error(keyOf(name) + "[" + std::to_string(i) + "]", p,
+                           "expected a point [x, y], got " + show(p));
+    pts.emplace_back(toNumber(name, p[0]), toNumber(name, p[1]));
+    YAML::Node q(YAML::NodeType::Sequence);
+    q.push_back(pts.back().x());
+    q.push_back(pts.back().y());
+    q.SetStyle(YAML::EmitterStyle::Flow);
+    seq.push_back(q);
+  }
+  out_[name] = seq;
+  return pts;
+}
+
+MapReader MapReader::map(const std::string& name) {
+  known_.push_back(name);
+  YAML::Node sub(YAML::NodeType::Map);
+  out_[name] = sub;
+  return MapReader(source_, child(name), keyOf(name), out_[name]);
+}
+
+std::vector<std::string> MapReader::keysOf(const std::string& name) const {
+  std::vector<std::string> keys;
+  const YAML::Node c = child(name);
+  if (c.IsDefined() && c.IsMap())
+    for (const auto& kv : c) keys.push_back(kv.first.Scalar());
+  return keys;
+}
+
+std::vector<YAML::Node> MapReader::sequence(const std::string& name) {
+  known_.push_back(name);
+  const YAML::Node c = child(name);
+  std::vector<YAML::Node> items;
+  if (!c.IsDefined() || c.IsNull()) return items;
+  if (!c.IsSequence()) throw source_->error(keyOf(name), c, "expected a list, got " + show(c));
+  for (std::size_t i = 0; i < c.size(); ++i) items.push_back(c[i]);
+  out_[name] = YAML::Clone(c);
+  return items;
+}
+
+void MapReader::consume(const std::string& name) { known_.push_back(name); }
+
+ParamSet MapReader::params(const std::vector<ParamSpec>& specs,
+                           const std::set<std::string>& reserved) {
+  ParamSet set(source_->file, key_);
+  for (const ParamSpec& s : specs) {
+    ParamValue v = s.def;
+    const YAML::Node c = child(s.name);
+    v.line = c.IsDefined() ? lineOf(c) : 0;
+    switch (s.def.type) {
+      case ParamType::kNumber: {
+        v.number = number(s.name, s.def.number, s.min, s.max);
+        if (s.min_exclusive && v.number <= s.min)
+          throw error(s.name, "must be > " + fmt(s.min) + ", got " + fmt(v.number));
+        break;
+      }
+      case ParamType::kInteger:
+        v.number = static_cast<double>(integer(s.name, static_cast<long>(s.def.number),
+                                               static_cast<long>(std::max(s.min, -1e15)),
+                                               static_cast<long>(std::min(s.max, 1e15))));
+        break;
+      case ParamType::kBool:
+        v.flag = boolean(s.name, s.def.flag);
+        break;
+      case ParamType::kString:
+        v.text = s.choices.empty() ? text(s.name, s.def.text) : choice(s.name, s.def.text, s.choices);
+        break;
+      case ParamType::kVector:
+        if (has(s.name)) {
+          v.vec = numbers(s.name, s.vec_size);
+        } else {
+          known_.push_back(s.name);
+          YAML::Node seq(YAML::NodeType::Sequence);
+          for (double x : s.def.vec) seq.push_back(x);
+          seq.SetStyle(YAML::EmitterStyle::Flow);
+          out_[s.name] = seq;
+        }
+        break;
+    }
+    set.set(s.name, std::move(v));
+  }
+  for (const std::string& r : reserved) known_.push_back(r);
+  return set;
+}
+
+void MapReader::finish(const std::vector<std::string>& extra_known) const {
+  const YAML::Node& n = node_;
+  if (!n.IsDefined() || !n.IsMap()) return;
+  std::vector<std::string> known = known_;
+  known.insert(known.end(), extra_known.begin(), extra_known.end());
+  for (const auto& kv : n) {
+    const std::string k = kv.first.Scalar();
+    if (std::find(known.begin(), known.end(), k) != known.end()) continue;
+    const std::string hint = didYouMean(k, known);
+    std::vector<std::string> sorted = known;
+    std::sort(sorted.begin(), sorted.end());
+    sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+    std::string list;
+    for (const std::string& s : sorted) list += (list.empty() ? "" : ", ") + s;
+    throw source_->error(keyOf(k), kv.first,
+                         "unknown key" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
+                             "; valid keys here: " + list);
+  }
+}
+
+}  // namespace formsim

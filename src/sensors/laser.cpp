@@ -1,0 +1,153 @@
+#include "sensors/laser.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace formsim {
+
+std::vector<ParamSpec> laserParamSpecs() {
+  return {
+      ParamSpec::number("fov", 4.712389, "rad", "field of view (270 deg, SICK LMS1xx)", 1e-6,
+                        2.0 * std::numbers::pi),
+      ParamSpec::integer("beams", 271, "beams across the field of view", 2, 100000),
+      ParamSpec::number("range_min", 0.05, "m", "minimum range; closer returns read range_min",
+                        0.0),
+      ParamSpec::number("range_max", 20.0, "m", "maximum range; no return reads range_max", 1e-6),
+      ParamSpec::integer("every", 1, "scan every k physics ticks", 1, 1000000),
+      ParamSpec::vector("mount", {0.2, 0.0, 0.0}, 3, "m, m, rad",
+                        "sensor pose in the robot frame [x, y, yaw]"),
+      ParamSpec::number("noise_sigma", 0.0, "m", "Gaussian range noise standard deviation", 0.0),
+      ParamSpec::number("dropout_prob", 0.0, "", "probability of a max-range reading", 0.0, 1.0),
+      ParamSpec::number("short_prob", 0.0, "", "probability of a short U[range_min, r] reading",
+                        0.0, 1.0),
+  };
+}
+
+LaserParams readLaserParams(const ParamSet& p) {
+  LaserParams l;
+  l.fov = p.number("fov");
+  l.beams = static_cast<int>(p.integer("beams"));
+  l.range_min = p.number("range_min");
+  l.range_max = p.number("range_max");
+  l.every = static_cast<int>(p.integer("every"));
+  const std::vector<double>& m = p.vec("mount");
+  if (m.size() != 3) throw p.error("mount", "expected [x, y, yaw]");
+  l.mount = Pose2{m[0], m[1], m[2]};
+  l.noise_sigma = p.number("noise_sigma");
+  l.dropout_prob = p.number("dropout_prob");
+  l.short_prob = p.number("short_prob");
+  if (!(l.fov > 0.0 && l.fov <= 2.0 * std::numbers::pi)) {
+    throw p.error("fov", "must be in (0, 2 pi] rad");
+  }
+  if (l.beams < 2) throw p.error("beams", "must be at least 2");
+  if (!(l.range_min >= 0.0)) throw p.error("range_min", "must be >= 0 m");
+  if (!(l.range_max > l.range_min)) throw p.error("range_max", "must be > range_min");
+  if (l.every < 1) throw p.error("every", "must be >= 1 tick");
+  if (!(l.noise_sigma >= 0.0)) throw p.error("noise_sigma", "must be >= 0 m");
+  if (!(l.dropout_prob >= 0.0 && l.dropout_prob <= 1.0)) {
+    throw p.error("dropout_prob", "must be a probability in [0, 1]");
+  }
+  if (!(l.short_prob >= 0.0 && l.short_prob <= 1.0)) {
+    throw p.error("short_prob", "must be a probability in [0, 1]");
+  }
+  if (l.dropout_prob + l.short_prob > 1.0) {
+    throw p.error("short_prob", "dropout_prob + short_prob must not exceed 1");
+  }
+  return l;
+}
+
+double rayFootprintDistance(const Vec2& origin, const Vec2& dir, const Footprint& box) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  // Slab test in the box frame: the ray is inside the box for t in [t0, t1] on both axes.
+  const double c = std::cos(box.pose.theta), s = std::sin(box.pose.theta);
+  const double rx = origin.x() - box.pose.x, ry = origin.y() - box.pose.y;
+  const double o[2] = {c * rx + s * ry, -s * rx + c * ry};
+  const double d[2] = {c * dir.x() + s * dir.y(), -s * dir.x() + c * dir.y()};
+  const double half[2] = {0.5 * box.length, 0.5 * box.width};
+  double t0 = -kInf, t1 = kInf;
+  for (int i = 0; i < 2; ++i) {
+    if (d[i] == 0.0) {
+      if (std::abs(o[i]) > half[i]) return kInf;
+      continue;
+    }
+    double a = (-half[i] - o[i]) / d[i], b = (half[i] - o[i]) / d[i];
+    if (a > b) std::swap(a, b);
+    t0 = std::max(t0, a);
+    t1 = std::min(t1, b);
+  }
+  // t0 < 0 means the origin is inside (or the box is behind): a sensor inside a body sees
+  // nothing of it.
+  if (t0 > t1 || t0 < 0.0) return kInf;
+  return t0;
+}
+
+LaserScanner::LaserScanner(const LaserParams& params, const OccupancyMap& map,
+                           std::uint64_t seed)
+    : params_(params), caster_(map), rng_(seed) {
+  const int n = params_.beams;
+  cos_.resize(n);
+  sin_.resize(n);
+  const double inc = params_.fov / (n - 1);
+  for (int i = 0; i < n; ++i) {
+    const double a = -0.5 * params_.fov + i * inc;
+    cos_[i] = std::cos(a);
+    sin_[i] = std::sin(a);
+  }
+}
+
+double LaserScanner::trueRange(const Pose2& sensor, double beam_angle,
+                               std::span<const Footprint> others) const {
+  const double a = sensor.theta + beam_angle;
+  double r = caster_.cast(sensor.position(), a, params_.range_max);
+  const Vec2 dir{std::cos(a), std::sin(a)};
+  for (const Footprint& f : others) r = std::min(r, rayFootprintDistance(sensor.position(), dir, f));
+  return r;
+}
+
+void LaserScanner::scan(const Pose2& robot, std::span<const Footprint> others, LaserScan& out) {
+  const LaserParams& p = params_;
+  const int n = p.beams;
+  out.angle_min = -0.5 * p.fov;
+  out.angle_increment = p.fov / (n - 1);
+  out.range_min = p.range_min;
+  out.range_max = p.range_max;
+  out.ranges.resize(n);
+
+  // Sensor pose in the world: robot pose composed with the mount.
+  const Vec2 s = robot.position() + rotate(p.mount.position(), robot.theta);
+  const double heading = robot.theta + p.mount.theta;
+  const double cw = std::cos(heading), sw = std::sin(heading);
+  // The same heading in the grid's frame, for the grid caster.
+  const Vec2 sm = caster_.toMap(s);
+  const double cm = std::cos(heading - caster_.mapYaw()), smn = std::sin(heading - caster_.mapYaw());
+
+  for (int i = 0; i < n; ++i) {
+    // Beam direction = heading rotated by the beam angle (angle-sum identities, no trig).
+    const double dmx = cm * cos_[i] - smn * sin_[i], dmy = smn * cos_[i] + cm * sin_[i];
+    double r = caster_.castMap(sm.x(), sm.y(), dmx, dmy, p.range_max);
+    if (!others.empty()) {
+      const Vec2 dw{cw * cos_[i] - sw * sin_[i], sw * cos_[i] + cw * sin_[i]};
+      for (const Footprint& f : others) r = std::min(r, rayFootprintDistance(s, dw, f));
+    }
+    // Failure modes, drawn in a fixed order from one uniform: dropout (no return), else a short
+    // reading uniform in [range_min, r] (a beam without return is short of range_max), else the
+    // true range with Gaussian noise.
+    bool hit = r < p.range_max;
+    if (p.dropout_prob > 0.0 || p.short_prob > 0.0) {
+      const double u = rng_.uniform();
+      if (u < p.dropout_prob) {
+        out.ranges[i] = p.range_max;
+        continue;
+      }
+      if (u < p.dropout_prob + p.short_prob) {
+        out.ranges[i] = rng_.uniform(p.range_min, std::max(r, p.range_min));
+        continue;
+      }
+    }
+    if (hit && p.noise_sigma > 0.0) r += rng_.normal(0.0, p.noise_sigma);
+    out.ranges[i] = hit ? std::clamp(r, p.range_min, p.range_max) : p.range_max;
+  }
+}
+
+}  // namespace formsim

@@ -1,0 +1,75 @@
+// A simulated 2-D laser scanner (defaults: SICK LMS1xx, 270 degrees, 20 m) that casts on the
+// occupancy grid and against other robots' rectangular footprints.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/params.hpp"
+#include "core/pose.hpp"
+#include "core/random.hpp"
+#include "localization/occupancy_map.hpp"
+#include "localization/ray_cast.hpp"
+#include "sensors/laser_scan.hpp"
+
+namespace formsim {
+
+struct LaserParams {
+  double fov = 4.712389;      ///< field of view, rad (270 degrees, SICK LMS1xx)
+  int beams = 271;            ///< beams across the field of view, first and last at +-fov/2
+  double range_min = 0.05;    ///< m; true ranges below it read range_min
+  double range_max = 20.0;    ///< m (LMS1xx: 20 m); no return reads range_max
+  int every = 1;              ///< scan every k physics ticks (an integer rate divisor)
+  Pose2 mount{0.2, 0.0, 0.0}; ///< sensor pose in the robot frame (m, m, rad)
+  double noise_sigma = 0.0;   ///< Gaussian range noise standard deviation, m (typical 0.01)
+  double dropout_prob = 0.0;  ///< per-beam probability of a max-range reading (no return)
+  double short_prob = 0.0;    ///< per-beam probability of a short reading U[range_min, true]
+};
+
+/// Parameters as declared to the scenario loader (names as the LaserParams fields; the mount is
+/// the vector `mount` [x, y, yaw]).
+std::vector<ParamSpec> laserParamSpecs();
+/// Reads and cross-checks the values (range_min < range_max, beams >= 2 ...); throws
+/// params.error(key, ...) naming the offending key.
+LaserParams readLaserParams(const ParamSet& params);
+
+/// Another robot as the laser sees it: an oriented rectangle centred on `pose`.
+struct Footprint {
+  Pose2 pose;           ///< centre and heading, world frame
+  double length = 0.0;  ///< extent along the heading, m
+  double width = 0.0;   ///< extent across it, m
+};
+
+/// Distance along a ray (origin, unit direction) to an oriented rectangle, or +infinity if the
+/// ray misses it or starts inside it.
+double rayFootprintDistance(const Vec2& origin, const Vec2& dir, const Footprint& box);
+
+/// One robot's laser. Owns its random stream; scans are a deterministic function of the seed,
+/// the map, the poses and the call sequence.
+class LaserScanner {
+ public:
+  LaserScanner(const LaserParams& params, const OccupancyMap& map, std::uint64_t seed);
+
+  /// Scans from the robot pose (world) with the other robots' footprints; reuses out's buffer.
+  void scan(const Pose2& robot_pose, std::span<const Footprint> others, LaserScan& out);
+  LaserScan scan(const Pose2& robot_pose, std::span<const Footprint> others = {}) {
+    LaserScan s;
+    scan(robot_pose, others, s);
+    return s;
+  }
+  /// Noise-free range of one beam (for tests and the beam model's checks).
+  double trueRange(const Pose2& sensor_pose_world, double beam_angle,
+                   std::span<const Footprint> others) const;
+
+  const LaserParams& params() const { return params_; }
+  const GridRayCaster& caster() const { return caster_; }
+
+ private:
+  LaserParams params_;
+  GridRayCaster caster_;
+  RandomStream rng_;
+  std::vector<double> cos_, sin_;  // beam directions in the sensor frame
+};
+
+}  // namespace formsim

@@ -1,0 +1,45 @@
+// What a run produces: recorded time series and scalar metrics, as plain data for the writers.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "metrics/tracking_metrics.hpp"
+
+namespace formsim {
+
+/// A recorded N x cols array, row-major.
+struct Series {
+  std::string name;
+  std::size_t cols = 1;
+  std::vector<double> data;
+  std::size_t rows() const { return cols ? data.size() / cols : 0; }
+};
+
+struct RobotResult {
+  std::string name;
+  std::map<std::string, std::string> attrs;  ///< controller, localization, leader, ...
+  std::vector<Series> series;                ///< truth, odom, estimate, cmd, ...
+  std::vector<double> path_xy;               ///< the known path, M x 2, may be empty
+  MetricMap metrics;
+
+  const Series* find(const std::string& series_name) const {
+    for (const Series& s : series)
+      if (s.name == series_name) return &s;
+    return nullptr;
+  }
+};
+
+struct RunResult {
+  std::vector<double> time;  ///< s
+  std::vector<RobotResult> robots;
+  std::uint64_t ticks = 0;
+  std::string end_reason;    ///< "duration" or "finished"
+
+  /// FNV-1a over every recorded value and metric, in a fixed order: the determinism fingerprint.
+  std::uint64_t hash() const;
+};
+
+}  // namespace formsim

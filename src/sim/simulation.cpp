@@ -1,0 +1,219 @@
+#include "sim/simulation.hpp"
+
+#include <stdexcept>
+
+#include "metrics/tracking_metrics.hpp"
+#include "physics/world.hpp"
+#include "robot/odometry.hpp"
+
+namespace formsim {
+
+namespace {
+
+// One robot's mutable state: hardware, belief, controller memory, metrics, records.
+struct RobotState {
+  const RobotSpec* spec = nullptr;
+  int body = -1;
+  std::unique_ptr<Controller> controller;
+  WheelEncoders encoders;
+  Odometry odom;
+  WheelSpeeds wheels;  // true wheel speeds, rad/s
+  Twist cmd;
+  bool waiting = false;
+  Pose2 truth, estimate;
+  std::vector<Message> inbox;
+  std::vector<std::uint64_t> followers;  // robot indices this one sends to
+  TrackingMetrics metrics{nullptr};
+  double true_distance = 0.0;
+  double wait_time = 0.0;
+  Series truth_rec{"truth", 3, {}}, odom_rec{"odom", 3, {}}, est_rec{"estimate", 3, {}},
+      cmd_rec{"cmd", 2, {}};
+};
+
+void push(Series& s, const Pose2& p) { s.data.insert(s.data.end(), {p.x, p.y, p.theta}); }
+void push(Series& s, const Twist& t) { s.data.insert(s.data.end(), {t.v, t.omega}); }
+
+const char* localizationName(LocalizationKind k) {
+  switch (k) {
+    case LocalizationKind::kTruth:
+      return "truth";
+    case LocalizationKind::kOdometry:
+      return "odometry";
+  }
+  return "?";
+}
+
+}  // namespace
+
+struct Simulation::State {
+  const ScenarioSpec& spec;
+  PhysicsWorld physics;
+  Network network;
+  std::vector<RobotState> robots;
+  std::vector<std::vector<Message>> inboxes;
+  std::vector<double> time;
+  std::uint64_t tick = 0;
+  std::uint64_t seq = 0;
+  bool all_finished = false;
+
+  State(const ScenarioSpec& s, const ControllerRegistry& registry)
+      : spec(s), physics(s.dt), network(s.seed) {
+    for (const WorldSpec::Box& b : spec.world.boxes) physics.addBox(b.center, b.size, b.angle);
+    for (const WorldSpec::Wall& w : spec.world.walls) physics.addWall(w.points, w.closed);
+    physics.setRobotCollisions(spec.world.robot_collisions);
+
+    robots.resize(spec.robots.size());
+    inboxes.resize(spec.robots.size());
+    for (std::size_t i = 0; i < spec.robots.size(); ++i) {
+      const RobotSpec& rs = spec.robots[i];
+      RobotState& r = robots[i];
+      r.spec = &rs;
+      r.body = physics.addRobot(rs.start, rs.body.length, rs.body.width, rs.body.mass);
+      r.encoders = WheelEncoders(rs.encoders, streamSeed(spec.seed, rs.name, "encoders"));
+      r.odom = Odometry(rs.body, rs.encoders.ticks_per_rev, rs.start);
+      r.truth = r.estimate = rs.start;
+      r.metrics = TrackingMetrics(rs.path ? &*rs.path : nullptr);
+
+      const ControllerInfo* info = registry.find(rs.controller_type);
+      if (info == nullptr)
+        throw std::invalid_argument("unknown controller type '" + rs.controller_type +
+                                    "'; valid types: " + registry.typeList());
+      r.controller = info->create();
+      ControllerContext ctx;
+      ctx.robot = rs.name;
+      ctx.leader = rs.leader;
+      ctx.period = spec.dt * rs.control_every;
+      ctx.path = rs.path ? &*rs.path : nullptr;
+      r.controller->configure(rs.controller_params, ctx);
+      r.controller->reset(r.estimate);
+    }
+    // Formation links: each leader -> follower edge carries the leader's messages.
+    for (std::size_t i = 0; i < spec.robots.size(); ++i) {
+      const RobotSpec& rs = spec.robots[i];
+      if (rs.leader.empty()) continue;
+      const int l = spec.robotIndex(rs.leader);
+      LinkParams params = spec.network;
+      for (const auto& o : spec.links)
+        if (o.from == rs.leader && o.to == rs.name) params = o.params;
+      network.addLink(l, static_cast<int>(i), rs.leader, rs.name, params);
+    }
+  }
+
+  void step() {
+    const double dt = spec.dt;
+    // 1-2 sense and localize.
+    for (RobotState& r : robots) {
+      r.truth = physics.pose(r.body);
+      r.odom.update(r.encoders.leftCount(), r.encoders.rightCount());
+      r.estimate = r.spec->localization == LocalizationKind::kTruth ? r.truth : r.odom.pose();
+    }
+    // 3 communicate.
+    network.deliver(tick, inboxes);
+    // 4 control.
+    bool finished = true;
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      RobotState& r = robots[i];
+      if (tick % static_cast<std::uint64_t>(r.spec->control_every) == 0) {
+        Observation obs;
+        obs.tick = tick;
+        obs.time = static_cast<double>(tick) * dt;
+        obs.pose = r.estimate;
+        obs.inbox = inboxes[i];
+        ControlOutput out;
+        r.controller->compute(obs, out);
+        r.cmd = out.cmd;
+        r.waiting = out.waiting;
+        inboxes[i].clear();
+        for (Message& m : out.outbox) {
+          m.from = r.spec->name;
+          m.sent_tick = tick;
+          m.seq = seq++;
+          network.send(static_cast<int>(i), m, tick);
+        }
+      }
+      finished = finished && r.controller->finished();
+    }
+    all_finished = finished;
+    // 5 actuate: the firmware maps the command with the nominal geometry; the true wheels move
+    // the body.
+    for (RobotState& r : robots) {
+      const WheelSpeeds target = wheelTargets(r.cmd, r.spec->body);
+      r.wheels = limitAcceleration(target, r.wheels, dt, r.spec->body);
+      const WheelEncoders::Slip slip = r.encoders.turn(r.wheels.left * dt, r.wheels.right * dt);
+      const WheelSpeeds ground{r.wheels.left * slip.left, r.wheels.right * slip.right};
+      physics.drive(r.body, trueBodyTwist(ground, r.spec->body));
+    }
+    // 6 physics.
+    physics.step();
+    // 7 record (const views only).
+    std::vector<int> begun(robots.size(), 0);
+    for (const ContactEvent& c : physics.contactsBegun()) ++begun[static_cast<std::size_t>(c.robot)];
+    const bool record = (tick + 1) % static_cast<std::uint64_t>(spec.record_every) == 0;
+    if (record) time.push_back(static_cast<double>(tick + 1) * dt);
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      RobotState& r = robots[i];
+      const Pose2 now = physics.pose(r.body);
+      r.true_distance += (now.position() - r.truth.position()).norm();
+      r.metrics.add(r.estimate, now, r.odom.pose());
+      r.metrics.addContacts(begun[i], physics.touching(r.body) > 0, dt);
+      if (r.waiting) r.wait_time += dt;
+      if (record) {
+        push(r.truth_rec, now);
+        push(r.odom_rec, r.odom.pose());
+        push(r.est_rec, r.estimate);
+        push(r.cmd_rec, r.cmd);
+      }
+    }
+    ++tick;
+  }
+};
+
+Simulation::Simulation(const ScenarioSpec& spec, const ControllerRegistry& registry)
+    : state_(std::make_unique<State>(spec, registry)) {}
+Simulation::~Simulation() = default;
+
+void Simulation::step() { state_->step(); }
+bool Simulation::done() const {
+  return state_->tick >= state_->spec.max_ticks || state_->all_finished;
+}
+void Simulation::run() {
+  while (!done()) step();
+}
+std::uint64_t Simulation::tick() const { return state_->tick; }
+std::size_t Simulation::robotCount() const { return state_->robots.size(); }
+Pose2 Simulation::truePose(std::size_t i) const { return state_->physics.pose(state_->robots[i].body); }
+Pose2 Simulation::estimate(std::size_t i) const { return state_->robots[i].estimate; }
+Pose2 Simulation::odometry(std::size_t i) const { return state_->robots[i].odom.pose(); }
+void Simulation::teleport(std::size_t i, const Pose2& pose) {
+  state_->physics.setPose(state_->robots[i].body, pose);
+}
+Twist Simulation::command(std::size_t i) const { return state_->robots[i].cmd; }
+
+RunResult Simulation::result() const {
+  const State& s = *state_;
+  RunResult out;
+  out.time = s.time;
+  out.ticks = s.tick;
+  out.end_reason = s.all_finished ? "finished" : "duration";
+  for (const RobotState& r : s.robots) {
+    RobotResult rr;
+    rr.name = r.spec->name;
+    rr.attrs["controller"] = r.spec->controller_type;
+    rr.attrs["localization"] = localizationName(r.spec->localization);
+    if (!r.spec->leader.empty()) rr.attrs["leader"] = r.spec->leader;
+    rr.series = {r.truth_rec, r.odom_rec, r.est_rec, r.cmd_rec};
+    if (r.spec->path)
+      for (const Vec2& p : r.spec->path->points()) rr.path_xy.insert(rr.path_xy.end(), {p.x(), p.y()});
+    r.metrics.write(rr.metrics, r.true_distance);
+    out.robots.push_back(std::move(rr));
+  }
+  return out;
+}
+
+RunResult runScenario(const ScenarioSpec& spec, const ControllerRegistry& registry) {
+  Simulation sim(spec, registry);
+  sim.run();
+  return sim.result();
+}
+
+}  // namespace formsim

@@ -1,0 +1,59 @@
+// spec + seed -> run state -> tick loop -> result. Simulation::step() is the one function that
+// owns the tick order:
+//   1 sense       encoders are read (the wheel turns of the previous physics step)
+//   2 localize    odometry integrates the counts; the estimate each controller sees is formed
+//   3 communicate messages due this tick are delivered to inboxes
+//   4 control     controllers whose rate divides the tick compute a command; outboxes are sent
+//   5 actuate     commands become wheel speeds (limits), encoders count, bodies get velocities
+//   6 physics     Box2D steps by dt; contact events are buffered and counted
+//   7 record      metrics accumulate; every record_every ticks the state is recorded
+// Time is the integer tick; time in seconds is tick * dt, never accumulated.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "control/controller.hpp"
+#include "sim/result.hpp"
+#include "sim/spec.hpp"
+
+namespace formsim {
+
+class Simulation {
+ public:
+  /// Builds the world and the robots; throws ConfigError for a controller that rejects its
+  /// parameters or an unknown controller type.
+  Simulation(const ScenarioSpec& spec, const ControllerRegistry& registry);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// Advances one tick.
+  void step();
+  /// True once the duration is reached or every controller is finished.
+  bool done() const;
+  /// Runs until done().
+  void run();
+
+  std::uint64_t tick() const;
+  std::size_t robotCount() const;
+  Pose2 truePose(std::size_t robot) const;
+  Pose2 estimate(std::size_t robot) const;
+  Pose2 odometry(std::size_t robot) const;
+  Twist command(std::size_t robot) const;
+  /// Teleports a robot (a "kidnapping"): true pose only, the robot's belief is untouched.
+  void teleport(std::size_t robot, const Pose2& pose);
+
+  /// The recorded series and final metrics.
+  RunResult result() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+/// Runs a scenario to the end.
+RunResult runScenario(const ScenarioSpec& spec, const ControllerRegistry& registry);
+
+}  // namespace formsim

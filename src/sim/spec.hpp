@@ -1,0 +1,74 @@
+// The immutable description of a run: a loaded, validated scenario. A run is spec + seed ->
+// result; nothing else can change it (MuJoCo's mjModel, Drake's System).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/params.hpp"
+#include "core/pose.hpp"
+#include "network/network.hpp"
+#include "path/path.hpp"
+#include "robot/odometry.hpp"
+#include "robot/volksbot.hpp"
+
+namespace formsim {
+
+struct WorldSpec {
+  struct Box {
+    Vec2 center = Vec2::Zero();
+    Vec2 size = Vec2(1.0, 1.0);  ///< m
+    double angle = 0.0;          ///< rad
+  };
+  struct Wall {
+    std::vector<Vec2> points;
+    bool closed = false;
+  };
+  std::vector<Box> boxes;
+  std::vector<Wall> walls;  ///< polylines; a closed one is a polygon's outline
+  bool robot_collisions = true;
+};
+
+enum class LocalizationKind { kTruth, kOdometry };
+
+struct RobotSpec {
+  std::string name;
+  Pose2 start;
+  VolksbotParams body;
+  EncoderParams encoders;
+  LocalizationKind localization = LocalizationKind::kOdometry;
+  std::string controller_type;
+  ParamSet controller_params;
+  int control_every = 1;       ///< ticks between control steps
+  std::optional<Path> path;    ///< the robot's known path
+  std::string leader;          ///< empty for none
+};
+
+struct ScenarioSpec {
+  std::string name;
+  std::string source_file;
+  std::uint64_t seed = 1;
+  double dt = 0.01;            ///< physics step, s (1 / physics.rate)
+  std::uint64_t max_ticks = 0; ///< duration / dt
+  int record_every = 1;        ///< ticks between recorded samples
+  WorldSpec world;
+  std::vector<RobotSpec> robots;  ///< creation order = file order
+  std::vector<std::string> plugins;
+  LinkParams network;          ///< every leader -> follower link
+  struct LinkOverride {
+    std::string from, to;
+    LinkParams params;
+  };
+  std::vector<LinkOverride> links;  ///< per-link settings replacing `network`
+  std::string resolved_yaml;   ///< the scenario with overrides applied and defaults filled
+
+  int robotIndex(const std::string& robot) const {
+    for (std::size_t i = 0; i < robots.size(); ++i)
+      if (robots[i].name == robot) return static_cast<int>(i);
+    return -1;
+  }
+};
+
+}  // namespace formsim
