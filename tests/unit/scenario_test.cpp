@@ -1,0 +1,111 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "scenario/loader.hpp"
+
+namespace formsim {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kSource = FORMSIM_SOURCE_DIR;
+
+struct Expectation {
+  std::string message;
+  int line = 0;
+};
+
+Expectation readExpectation(const fs::path& file) {
+  std::ifstream in(file);
+  Expectation e;
+  std::string l;
+  while (std::getline(in, l) && l.rfind("#", 0) == 0) {
+    if (l.rfind("# expect: ", 0) == 0) e.message = l.substr(10);
+    if (l.rfind("# line: ", 0) == 0) e.line = std::stoi(l.substr(8));
+  }
+  return e;
+}
+
+// Every file in tests/data/invalid must fail with the message (and line) it states.
+TEST(InvalidScenarios, EachGivesItsMessageFileAndLine) {
+  int checked = 0;
+  for (const auto& entry : fs::directory_iterator(kSource + "/tests/data/invalid")) {
+    if (entry.path().extension() != ".yaml") continue;
+    const Expectation want = readExpectation(entry.path());
+    ASSERT_FALSE(want.message.empty()) << entry.path() << " lacks '# expect:'";
+    ControllerRegistry registry = builtinControllers();
+    try {
+      loadScenario(entry.path().string(), {}, registry);
+      ADD_FAILURE() << entry.path() << " loaded without error";
+    } catch (const ConfigError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(want.message), std::string::npos)
+          << entry.path().filename() << "\n  got:  " << what << "\n  want: " << want.message;
+      EXPECT_EQ(e.file(), entry.path().string()) << what;
+      if (want.line > 0) {
+        EXPECT_EQ(e.line(), want.line) << what;
+      }
+    }
+    ++checked;
+  }
+  EXPECT_GE(checked, 15);
+}
+
+TEST(Scenarios, EveryShippedScenarioValidates) {
+  int n = 0;
+  for (const auto& entry : fs::directory_iterator(kSource + "/scenarios")) {
+    if (entry.path().extension() != ".yaml") continue;
+    ControllerRegistry registry = builtinControllers();
+    EXPECT_NO_THROW(loadScenario(entry.path().string(), {}, registry)) << entry.path();
+    ++n;
+  }
+  EXPECT_GE(n, 1);
+}
+
+TEST(Overrides, SetReplacesValuesAndIsRecorded) {
+  ControllerRegistry registry = builtinControllers();
+  LoadOptions o;
+  o.overrides = {"robots.solo.controller.speed=0.25", "seed=9", "robots.solo.start=[1, 2, 0.5]"};
+  const ScenarioSpec s = loadScenario(kSource + "/scenarios/eight_single.yaml", o, registry);
+  EXPECT_DOUBLE_EQ(s.robots[0].controller_params.number("speed"), 0.25);
+  EXPECT_EQ(s.seed, 9u);
+  EXPECT_DOUBLE_EQ(s.robots[0].start.y, 2.0);
+  // The resolved YAML holds overrides and filled-in defaults.
+  EXPECT_NE(s.resolved_yaml.find("speed: 0.25"), std::string::npos) << s.resolved_yaml;
+  EXPECT_NE(s.resolved_yaml.find("ticks_per_rev: 36271"), std::string::npos);
+}
+
+TEST(Overrides, SeedOptionWins) {
+  ControllerRegistry registry = builtinControllers();
+  LoadOptions o;
+  o.seed = 77;
+  EXPECT_EQ(loadScenario(kSource + "/scenarios/eight_single.yaml", o, registry).seed, 77u);
+}
+
+TEST(Overrides, BadSetIsReportedAsComingFromTheCommandLine) {
+  ControllerRegistry registry = builtinControllers();
+  LoadOptions o;
+  o.overrides = {"robots.solo.controller.sped=0.25"};
+  try {
+    loadScenario(kSource + "/scenarios/eight_single.yaml", o, registry);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.file(), "--set");
+    EXPECT_EQ(e.key(), "robots.solo.controller.sped");
+    EXPECT_NE(std::string(e.what()).find("did you mean 'speed'"), std::string::npos);
+  }
+  o.overrides = {"novalue"};
+  EXPECT_THROW(loadScenario(kSource + "/scenarios/eight_single.yaml", o, registry), ConfigError);
+  o.overrides = {"robots.solo.start.x=1"};  // start is a list, not a map
+  EXPECT_THROW(loadScenario(kSource + "/scenarios/eight_single.yaml", o, registry), ConfigError);
+}
+
+TEST(Scenarios, MissingFileIsAConfigError) {
+  ControllerRegistry registry = builtinControllers();
+  EXPECT_THROW(loadScenario("/no/such/scenario.yaml", {}, registry), ConfigError);
+}
+
+}  // namespace
+}  // namespace formsim
