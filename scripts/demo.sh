@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# The main job: set up, build, run the thesis's Eight scenario, write out/<scenario>.h5 and
+# print its metrics.
+set -euo pipefail
+top=$(cd "$(dirname "$0")/.." && pwd)
+scenario=${FORMSIM_DEMO_SCENARIO:-eight_single}
+"$top/scripts/setup.sh"
+"$top/scripts/build.sh" release
+mkdir -p "$top/out"
+"$top/build/release/src/cli/formsim" run "$top/scenarios/$scenario.yaml" \
+  -o "$top/out/$scenario.h5" --force

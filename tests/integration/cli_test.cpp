@@ -1,0 +1,116 @@
+// End to end: the formsim binary runs a scenario, writes HDF5, and the file reads back.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "io/h5.hpp"
+
+namespace formsim {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kCli = FORMSIM_CLI;
+const std::string kScenarios = std::string(FORMSIM_SOURCE_DIR) + "/scenarios/";
+
+struct Result {
+  int code;
+  std::string out;
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = kCli + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+std::string tempPath(const std::string& name) {
+  const std::string p = testing::TempDir() + "/formsim_cli_" + name;
+  fs::remove(p);
+  return p;
+}
+
+TEST(Cli, RunWritesAReadableRunFile) {
+  const std::string out = tempPath("run.h5");
+  const Result r = run("run " + kScenarios + "eight_single.yaml -o " + out + " --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  h5::Handle f = h5::openFile(out, false);
+  const std::vector<double> time = h5::readDoubles(f.id(), "/time");
+  const std::vector<double> truth = h5::readDoubles(f.id(), "/robots/solo/truth");
+  const std::vector<double> cmd = h5::readDoubles(f.id(), "/robots/solo/cmd");
+  ASSERT_GT(time.size(), 6000u);
+  EXPECT_EQ(truth.size(), 3 * time.size());
+  EXPECT_EQ(cmd.size(), 2 * time.size());
+  EXPECT_NEAR(time[1] - time[0], 0.01, 1e-12);
+  EXPECT_NE(h5::readStringAttr(f.id(), "scenario").find("type: giovanni"), std::string::npos);
+  EXPECT_FALSE(h5::readStringAttr(f.id(), "git_revision").empty());
+  // The printed JSON metric equals the stored one.
+  const double rms = h5::readDoubles(f.id(), "/metrics/solo/tracking_error_rms")[0];
+  const std::size_t at = r.out.find("\"tracking_error_rms\":");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  EXPECT_DOUBLE_EQ(std::stod(r.out.substr(at + 21)), rms);
+  EXPECT_LT(rms, 0.03);
+  // The robot starts at P(0,0) heading 45 degrees; the file records it.
+  EXPECT_NEAR(truth[0], 0.0, 0.01);
+  EXPECT_NEAR(truth[2], 0.785398, 0.01);
+}
+
+TEST(Cli, SetAndSeedOverrideAndAreRecorded) {
+  const std::string out = tempPath("set.h5");
+  const Result r = run("run " + kScenarios + "eight_single.yaml -o " + out +
+                       " --seed 5 --set robots.solo.controller.speed=0.2 --set duration=5");
+  ASSERT_EQ(r.code, 0) << r.out;
+  h5::Handle f = h5::openFile(out, false);
+  EXPECT_NE(h5::readStringAttr(f.id(), "scenario").find("speed: 0.2"), std::string::npos);
+  EXPECT_EQ(h5::readDoubles(f.id(), "/time").size(), 500u);
+}
+
+TEST(Cli, BadInputExitsWithTwoAndWritesNothing) {
+  const std::string out = tempPath("bad.h5");
+  const Result r = run("run " + std::string(FORMSIM_SOURCE_DIR) +
+                       "/tests/data/invalid/unknown_key.yaml -o " + out);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("unknown_key.yaml:9: key 'robots.solo.controller.spede'"),
+            std::string::npos)
+      << r.out;
+  EXPECT_FALSE(fs::exists(out));
+  const Result set = run("run " + kScenarios + "eight_single.yaml -o " + out + " --set nokey");
+  EXPECT_EQ(set.code, 2) << set.out;
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(run("run").code, 2);
+}
+
+TEST(Cli, ExistingOutputIsKeptWithoutForce) {
+  const std::string out = tempPath("keep.h5");
+  std::ofstream(out) << "precious";
+  const Result r = run("run " + kScenarios + "eight_single.yaml -o " + out);
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find("--force"), std::string::npos);
+  std::ifstream in(out);
+  std::string content;
+  in >> content;
+  EXPECT_EQ(content, "precious");
+  EXPECT_EQ(run("run " + kScenarios + "eight_single.yaml --set duration=1 -o " + out + " --force").code, 0);
+  // No temporary file is left beside it.
+  for (const auto& e : fs::directory_iterator(fs::path(out).parent_path()))
+    EXPECT_EQ(e.path().string().find(out + ".tmp"), std::string::npos);
+}
+
+TEST(Cli, ValidateAndList) {
+  EXPECT_EQ(run("validate " + kScenarios + "eight_single.yaml").code, 0);
+  const Result l = run("list controllers");
+  EXPECT_EQ(l.code, 0);
+  EXPECT_NE(l.out.find("giovanni"), std::string::npos);
+  EXPECT_NE(l.out.find("beta"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace formsim

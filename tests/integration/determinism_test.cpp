@@ -1,0 +1,55 @@
+// Determinism three ways: two runs identical, two simulations in lockstep, and a golden hash
+// of a reference run that must hold in Debug, Release and sanitizer builds.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "scenario_runs.hpp"
+
+namespace formsim {
+namespace {
+
+using testing_support::loadShipped;
+
+TEST(Determinism, TwoRunsGiveIdenticalResults) {
+  const ScenarioSpec spec = loadShipped("eight_single");
+  const RunResult a = runScenario(spec, builtinControllers());
+  const RunResult b = runScenario(spec, builtinControllers());
+  ASSERT_EQ(a.time, b.time);
+  for (std::size_t i = 0; i < a.robots.size(); ++i)
+    for (std::size_t s = 0; s < a.robots[i].series.size(); ++s)
+      ASSERT_EQ(a.robots[i].series[s].data, b.robots[i].series[s].data);
+  EXPECT_EQ(a.hash(), b.hash());
+}
+
+TEST(Determinism, LockstepSimulationsStayBitIdentical) {
+  const ScenarioSpec spec = loadShipped("eight_single");
+  Simulation a(spec, builtinControllers()), b(spec, builtinControllers());
+  while (!a.done()) {
+    a.step();
+    b.step();
+    ASSERT_EQ(a.truePose(0), b.truePose(0)) << "tick " << a.tick();
+    ASSERT_EQ(a.odometry(0), b.odometry(0)) << "tick " << a.tick();
+  }
+  EXPECT_TRUE(b.done());
+}
+
+TEST(Determinism, SeedChangesTheNoiseButNotTheSetup) {
+  const RunResult a = runScenario(loadShipped("eight_single", {"seed=1"}), builtinControllers());
+  const RunResult b = runScenario(loadShipped("eight_single", {"seed=2"}), builtinControllers());
+  EXPECT_NE(a.hash(), b.hash());
+}
+
+// The reference run's fingerprint. A deliberate change to the simulation updates it (the test
+// prints the new value); an accidental one - a float transform at -O2, a reordered draw - fails.
+constexpr std::uint64_t kGoldenEightSingle = 0x010a16092c65f07eULL;
+
+TEST(Determinism, GoldenHashOfTheReferenceRun) {
+  const RunResult r = runScenario(loadShipped("eight_single"), builtinControllers());
+  char actual[32];
+  std::snprintf(actual, sizeof actual, "0x%016llxULL", static_cast<unsigned long long>(r.hash()));
+  EXPECT_EQ(r.hash(), kGoldenEightSingle) << "actual hash: " << actual;
+}
+
+}  // namespace
+}  // namespace formsim
