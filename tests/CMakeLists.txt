@@ -13,7 +13,7 @@ function(formsim_test name)
                        PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(dir unit unit/localization unit/sensors unit/batch integration)
+foreach(dir unit unit/localization unit/sensors batch integration regression)
   get_filename_component(leaf ${dir} NAME)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt AND NOT leaf IN_LIST FORMSIM_EXCLUDE)
     add_subdirectory(${dir})
