@@ -13,8 +13,8 @@ namespace {
 // Samples without a feature hold kFar, a large finite value, so every intersection is finite.
 constexpr double kFar = 1e20;
 
-void transform1d(double* f, int n, std::size_t stride, std::vector<double>& d,
-                 std::vector<int>& v, std::vector<double>& z) {
+void transform1d(double* f, int n, std::size_t stride, std::vector<double>& d, std::vector<int>& v,
+                 std::vector<double>& z) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   int k = 0;  // index of the rightmost parabola of the envelope
   v[0] = 0;

@@ -16,8 +16,8 @@ std::vector<MapRectangle> mergeOccupiedRectangles(const OccupancyMap& map) {
   const auto close = [&](const Open& o, int y1) {
     const double r = map.resolution;
     const Vec2 local{0.5 * (o.x0 + o.x1) * r, 0.5 * (o.y0 + y1) * r};
-    out.push_back({map.mapToWorld(local), Vec2{(o.x1 - o.x0) * r, (y1 - o.y0) * r},
-                   map.origin.theta});
+    out.push_back(
+        {map.mapToWorld(local), Vec2{(o.x1 - o.x0) * r, (y1 - o.y0) * r}, map.origin.theta});
   };
   for (int y = 0; y <= map.height; ++y) {
     next.clear();
@@ -77,6 +77,12 @@ OccupancyMap makeMapFromSegments(const std::vector<std::pair<Vec2, Vec2>>& segme
     for (int i = 0;; ++i) {
       if (map.inside(cx, cy)) map.cells[map.index(cx, cy)] = OccupancyMap::kOccupied;
       if (i >= steps) break;
+      // Through a cell corner exactly: mark both cells beside the corner (a supercover), since
+      // rounding may put points of the segment in either.
+      if (std::abs(tx - ty) < 1e-9) {
+        if (map.inside(cx + sx, cy)) map.cells[map.index(cx + sx, cy)] = OccupancyMap::kOccupied;
+        if (map.inside(cx, cy + sy)) map.cells[map.index(cx, cy + sy)] = OccupancyMap::kOccupied;
+      }
       if (tx < ty) {
         cx += sx;
         tx += tdx;

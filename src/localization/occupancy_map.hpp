@@ -17,10 +17,10 @@ struct OccupancyMap {
   static constexpr std::int8_t kOccupied = 100;
   static constexpr std::int8_t kUnknown = -1;
 
-  double resolution = 0.05;  ///< cell edge length, m (typical 0.05)
-  Pose2 origin;              ///< world pose of the lower-left corner of cell (0, 0)
-  int width = 0;             ///< cells along the map's x axis
-  int height = 0;            ///< cells along the map's y axis
+  double resolution = 0.05;        ///< cell edge length, m (typical 0.05)
+  Pose2 origin;                    ///< world pose of the lower-left corner of cell (0, 0)
+  int width = 0;                   ///< cells along the map's x axis
+  int height = 0;                  ///< cells along the map's y axis
   std::vector<std::int8_t> cells;  ///< width * height values, index = y * width + x
 
   bool inside(int cx, int cy) const { return cx >= 0 && cy >= 0 && cx < width && cy < height; }

@@ -49,8 +49,7 @@ double GridRayCaster::cast(const Vec2& origin, double angle, double max_range) c
   return castMap(o.x(), o.y(), std::cos(a), std::sin(a), max_range);
 }
 
-double GridRayCaster::castMap(double ox, double oy, double dx, double dy,
-                              double max_range) const {
+double GridRayCaster::castMap(double ox, double oy, double dx, double dy, double max_range) const {
   if (width_ == 0 || !(max_range > 0.0)) return max_range;
   constexpr double kInf = std::numeric_limits<double>::infinity();
   // Work in cell units: p(t) = (px, py) + t (dx, dy), t in cells.

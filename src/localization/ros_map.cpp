@@ -64,8 +64,7 @@ YAML::Node require(const YAML::Node& root, const std::string& file, const std::s
 }
 
 template <typename T>
-T scalar(const YAML::Node& n, const std::string& file, const std::string& key,
-         const char* what) {
+T scalar(const YAML::Node& n, const std::string& file, const std::string& key, const char* what) {
   try {
     if (!n.IsScalar()) throw YAML::Exception(n.Mark(), "not a scalar");
     return n.as<T>();
@@ -111,15 +110,16 @@ GrayImage readPgm(const std::string& path, const std::string& key) {
     }
     const auto* raw = reinterpret_cast<const unsigned char*>(bytes.data() + cur.pos);
     for (std::size_t i = 0; i < n; ++i) {
-      img.pixels[i] = bpp == 1 ? raw[i] : static_cast<std::uint16_t>(raw[2 * i] << 8 | raw[2 * i + 1]);
+      img.pixels[i] =
+          bpp == 1 ? raw[i] : static_cast<std::uint16_t>(raw[2 * i] << 8 | raw[2 * i + 1]);
     }
   } else {
     for (std::size_t i = 0; i < n; ++i) {
       long v = 0;
       if (!cur.readInt(v)) {
-        throw ConfigError(path, cur.line, key,
-                          "truncated PGM data: " + std::to_string(i) + " of " +
-                              std::to_string(n) + " samples");
+        throw ConfigError(
+            path, cur.line, key,
+            "truncated PGM data: " + std::to_string(i) + " of " + std::to_string(n) + " samples");
       }
       if (v > maxval) throw ConfigError(path, cur.line, key, "PGM sample above maxval");
       img.pixels[i] = static_cast<std::uint16_t>(v);
@@ -213,7 +213,7 @@ OccupancyMap loadRosMap(const std::string& yaml_path) {
       std::int8_t cell = OccupancyMap::kUnknown;
       switch (mode) {
         case Mode::kTrinary:
-          cell = occ > occ_th ? OccupancyMap::kOccupied
+          cell = occ > occ_th    ? OccupancyMap::kOccupied
                  : occ < free_th ? OccupancyMap::kFree
                                  : OccupancyMap::kUnknown;
           break;
@@ -223,7 +223,8 @@ OccupancyMap loadRosMap(const std::string& yaml_path) {
           } else if (occ < free_th) {
             cell = OccupancyMap::kFree;
           } else if (occ_th > free_th) {
-            cell = static_cast<std::int8_t>(std::rint((occ - free_th) / (occ_th - free_th) * 100.0));
+            cell =
+                static_cast<std::int8_t>(std::rint((occ - free_th) / (occ_th - free_th) * 100.0));
           }
           break;
         case Mode::kRaw:

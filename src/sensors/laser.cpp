@@ -82,8 +82,7 @@ double rayFootprintDistance(const Vec2& origin, const Vec2& dir, const Footprint
   return t0;
 }
 
-LaserScanner::LaserScanner(const LaserParams& params, const OccupancyMap& map,
-                           std::uint64_t seed)
+LaserScanner::LaserScanner(const LaserParams& params, const OccupancyMap& map, std::uint64_t seed)
     : params_(params), caster_(map), rng_(seed) {
   const int n = params_.beams;
   cos_.resize(n);
@@ -101,7 +100,8 @@ double LaserScanner::trueRange(const Pose2& sensor, double beam_angle,
   const double a = sensor.theta + beam_angle;
   double r = caster_.cast(sensor.position(), a, params_.range_max);
   const Vec2 dir{std::cos(a), std::sin(a)};
-  for (const Footprint& f : others) r = std::min(r, rayFootprintDistance(sensor.position(), dir, f));
+  for (const Footprint& f : others)
+    r = std::min(r, rayFootprintDistance(sensor.position(), dir, f));
   return r;
 }
 
@@ -120,7 +120,8 @@ void LaserScanner::scan(const Pose2& robot, std::span<const Footprint> others, L
   const double cw = std::cos(heading), sw = std::sin(heading);
   // The same heading in the grid's frame, for the grid caster.
   const Vec2 sm = caster_.toMap(s);
-  const double cm = std::cos(heading - caster_.mapYaw()), smn = std::sin(heading - caster_.mapYaw());
+  const double cm = std::cos(heading - caster_.mapYaw()),
+               smn = std::sin(heading - caster_.mapYaw());
 
   for (int i = 0; i < n; ++i) {
     // Beam direction = heading rotated by the beam angle (angle-sum identities, no trig).

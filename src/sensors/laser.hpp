@@ -16,15 +16,15 @@
 namespace formsim {
 
 struct LaserParams {
-  double fov = 4.712389;      ///< field of view, rad (270 degrees, SICK LMS1xx)
-  int beams = 271;            ///< beams across the field of view, first and last at +-fov/2
-  double range_min = 0.05;    ///< m; true ranges below it read range_min
-  double range_max = 20.0;    ///< m (LMS1xx: 20 m); no return reads range_max
-  int every = 1;              ///< scan every k physics ticks (an integer rate divisor)
-  Pose2 mount{0.2, 0.0, 0.0}; ///< sensor pose in the robot frame (m, m, rad)
-  double noise_sigma = 0.0;   ///< Gaussian range noise standard deviation, m (typical 0.01)
-  double dropout_prob = 0.0;  ///< per-beam probability of a max-range reading (no return)
-  double short_prob = 0.0;    ///< per-beam probability of a short reading U[range_min, true]
+  double fov = 4.712389;       ///< field of view, rad (270 degrees, SICK LMS1xx)
+  int beams = 271;             ///< beams across the field of view, first and last at +-fov/2
+  double range_min = 0.05;     ///< m; true ranges below it read range_min
+  double range_max = 20.0;     ///< m (LMS1xx: 20 m); no return reads range_max
+  int every = 1;               ///< scan every k physics ticks (an integer rate divisor)
+  Pose2 mount{0.2, 0.0, 0.0};  ///< sensor pose in the robot frame (m, m, rad)
+  double noise_sigma = 0.0;    ///< Gaussian range noise standard deviation, m (typical 0.01)
+  double dropout_prob = 0.0;   ///< per-beam probability of a max-range reading (no return)
+  double short_prob = 0.0;     ///< per-beam probability of a short reading U[range_min, true]
 };
 
 /// Parameters as declared to the scenario loader (names as the LaserParams fields; the mount is

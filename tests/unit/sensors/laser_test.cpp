@@ -1,0 +1,176 @@
+// The simulated laser: analytic ranges in a square room, robot footprints, noise and failure
+// statistics, determinism.
+#include "sensors/laser.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+namespace formsim {
+namespace {
+
+// A room whose inner faces are exactly x, y = +-2 m: 0.05 m cells, origin (-3, -3), cells with
+// index < 20 or >= 100 are wall.
+OccupancyMap squareRoom() {
+  OccupancyMap m;
+  m.resolution = 0.05;
+  m.origin = {-3.0, -3.0, 0.0};
+  m.width = m.height = 120;
+  m.cells.assign(120 * 120, 0);
+  for (int y = 0; y < 120; ++y)
+    for (int x = 0; x < 120; ++x)
+      if (x < 20 || x >= 100 || y < 20 || y >= 100) m.cells[m.index(x, y)] = 100;
+  return m;
+}
+
+// Distance from p along heading a to the inside of the square [-2, 2]^2.
+double squareDistance(const Vec2& p, double a) {
+  const double dx = std::cos(a), dy = std::sin(a);
+  double t = std::numeric_limits<double>::infinity();
+  if (dx > 1e-12) t = std::min(t, (2.0 - p.x()) / dx);
+  if (dx < -1e-12) t = std::min(t, (-2.0 - p.x()) / dx);
+  if (dy > 1e-12) t = std::min(t, (2.0 - p.y()) / dy);
+  if (dy < -1e-12) t = std::min(t, (-2.0 - p.y()) / dy);
+  return t;
+}
+
+TEST(Laser, SeesAnalyticWallDistancesOnEveryBeam) {
+  const OccupancyMap room = squareRoom();
+  LaserParams p;  // 271 beams, 270 degrees, mount 0.2 m forward
+  LaserScanner laser(p, room, 1);
+  for (const Pose2 robot : {Pose2{0.3, -0.2, 0.4}, Pose2{-1.1, 1.3, -2.5}, Pose2{1.5, 1.5, 3.0}}) {
+    const LaserScan s = laser.scan(robot);
+    ASSERT_EQ(s.ranges.size(), 271u);
+    EXPECT_NEAR(s.angle_min, -0.5 * 4.712389, 1e-12);
+    EXPECT_NEAR(s.angle_increment, 4.712389 / 270.0, 1e-12);
+    const Vec2 sensor = robot.position() + rotate({0.2, 0.0}, robot.theta);
+    for (std::size_t i = 0; i < s.ranges.size(); ++i) {
+      EXPECT_NEAR(s.ranges[i], squareDistance(sensor, robot.theta + s.angle(i)), 1e-9) << i;
+    }
+  }
+}
+
+TEST(Laser, SeesAnotherRobotsBox) {
+  const OccupancyMap room = squareRoom();
+  LaserParams p;
+  p.mount = {0.0, 0.0, 0.0};
+  LaserScanner laser(p, room, 1);
+  const Pose2 robot{-1.0, 0.0, 0.0};
+  // Beam 135 points straight ahead (angle 0).
+  const Footprint axis{{0.0, 0.0, 0.0}, 0.4, 0.3};
+  LaserScan s = laser.scan(robot, std::span<const Footprint>(&axis, 1));
+  EXPECT_NEAR(s.angle(135), 0.0, 1e-12);
+  EXPECT_NEAR(s.ranges[135], 1.0 - 0.2, 1e-12);
+  // Rotated 45 degrees, a 0.4 m square shows its corner at 0.4 / sqrt(2) from its centre.
+  const Footprint diamond{{0.0, 0.0, std::numbers::pi / 4}, 0.4, 0.4};
+  s = laser.scan(robot, std::span<const Footprint>(&diamond, 1));
+  EXPECT_NEAR(s.ranges[135], 1.0 - 0.4 / std::sqrt(2.0), 1e-12);
+  // Beam 10 degrees left: the ray y = tan(10 deg)(x + 1) meets the box side x = -0.2 at
+  // y = 0.141 < 0.15, so at distance 0.8 / cos(10 deg).
+  EXPECT_NEAR(s.angle(145), 10.0 * std::numbers::pi / 180.0, 1e-6);
+  s = laser.scan(robot, std::span<const Footprint>(&axis, 1));
+  EXPECT_NEAR(s.ranges[145], 0.8 / std::cos(s.angle(145)), 1e-9);
+  // Beams that miss the box see the wall.
+  EXPECT_NEAR(s.ranges[0], squareDistance(robot.position(), s.angle(0)), 1e-9);
+  // A box behind the wall is hidden by it; a box containing the sensor is not seen.
+  const Footprint own{{-1.0, 0.0, 0.0}, 0.6, 0.5};
+  s = laser.scan(robot, std::span<const Footprint>(&own, 1));
+  EXPECT_NEAR(s.ranges[135], 3.0, 1e-9);
+}
+
+TEST(Laser, GaussianNoiseStatistics) {
+  const OccupancyMap room = squareRoom();
+  LaserParams p;
+  p.noise_sigma = 0.02;
+  LaserScanner laser(p, room, 42);
+  const Pose2 robot{0.1, 0.2, 0.3};
+  const Vec2 sensor = robot.position() + rotate({0.2, 0.0}, robot.theta);
+  double sum = 0.0, sum2 = 0.0;
+  std::size_t n = 0;
+  LaserScan s;
+  for (int k = 0; k < 200; ++k) {
+    laser.scan(robot, {}, s);
+    for (std::size_t i = 0; i < s.ranges.size(); ++i) {
+      const double e = s.ranges[i] - squareDistance(sensor, robot.theta + s.angle(i));
+      sum += e;
+      sum2 += e * e;
+      ++n;
+    }
+  }
+  const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
+  // n = 54,200: the mean is within 4 standard errors (4 * 0.02 / sqrt(n) = 3.4e-4) of 0, and
+  // the sample std within 2 % of 0.02 (its standard error is 0.3 %).
+  EXPECT_NEAR(mean, 0.0, 3.5e-4);
+  EXPECT_NEAR(sd, 0.02, 0.0004);
+}
+
+TEST(Laser, DropoutAndShortReadingRates) {
+  const OccupancyMap room = squareRoom();
+  LaserParams p;
+  p.dropout_prob = 0.1;
+  p.short_prob = 0.2;
+  LaserScanner laser(p, room, 7);
+  const Pose2 robot{0.0, 0.0, 0.0};
+  const Vec2 sensor{0.2, 0.0};
+  std::size_t n = 0, drop = 0, shorter = 0;
+  double short_frac_sum = 0.0;
+  LaserScan s;
+  for (int k = 0; k < 200; ++k) {
+    laser.scan(robot, {}, s);
+    for (std::size_t i = 0; i < s.ranges.size(); ++i) {
+      const double truth = squareDistance(sensor, s.angle(i));
+      ++n;
+      if (s.ranges[i] == p.range_max) {
+        ++drop;
+      } else if (s.ranges[i] < truth - 1e-9) {
+        ++shorter;
+        short_frac_sum += (s.ranges[i] - p.range_min) / (truth - p.range_min);
+      } else {
+        EXPECT_NEAR(s.ranges[i], truth, 1e-9);
+      }
+    }
+  }
+  // Binomial tolerances: 5 standard deviations.
+  const auto tol = [&](double q) { return 5.0 * std::sqrt(n * q * (1 - q)); };
+  EXPECT_NEAR(static_cast<double>(drop), n * 0.1, tol(0.1));
+  EXPECT_NEAR(static_cast<double>(shorter), n * 0.2, tol(0.2));
+  // A short reading is uniform in [range_min, truth]: its mean relative position is 1/2.
+  EXPECT_NEAR(short_frac_sum / shorter, 0.5, 5.0 * std::sqrt(1.0 / 12.0 / shorter));
+}
+
+TEST(Laser, DeterministicForASeed) {
+  const OccupancyMap room = squareRoom();
+  LaserParams p;
+  p.noise_sigma = 0.01;
+  p.dropout_prob = 0.05;
+  p.short_prob = 0.05;
+  LaserScanner a(p, room, 99), b(p, room, 99), c(p, room, 100);
+  const Pose2 robot{0.5, -0.5, 1.0};
+  for (int k = 0; k < 5; ++k) {
+    const LaserScan sa = a.scan(robot), sb = b.scan(robot), sc = c.scan(robot);
+    EXPECT_EQ(sa.ranges, sb.ranges);
+    EXPECT_NE(sa.ranges, sc.ranges);
+  }
+}
+
+TEST(Laser, ParamsValidateAndNameTheKey) {
+  ParamSet ok = defaultParams(laserParamSpecs());
+  const LaserParams d = readLaserParams(ok);
+  EXPECT_EQ(d.beams, 271);
+  EXPECT_DOUBLE_EQ(d.range_max, 20.0);
+  EXPECT_DOUBLE_EQ(d.mount.x, 0.2);
+  ParamSet bad = ok;
+  ParamValue v = bad.values().at("range_max");
+  v.number = 0.01;  // below range_min 0.05
+  bad.set("range_max", v);
+  try {
+    readLaserParams(bad);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "range_max");
+  }
+}
+
+}  // namespace
+}  // namespace formsim
