@@ -21,7 +21,7 @@ double kldBound(std::size_t k, double pf_err, double z);
 /// Histogram bin of a pose for KLD-sampling and clustering: 0.5 m x 0.5 m x 10 degrees, as
 /// nav2_amcl's pf kd-tree.
 struct PoseBin {
-  static constexpr double kXY = 0.5;                        ///< m
+  static constexpr double kXY = 0.5;                                       ///< m
   static constexpr double kTheta = 10.0 * 3.14159265358979323846 / 180.0;  ///< rad
   static constexpr int kThetaBins = 36;
   int x = 0, y = 0, theta = 0;  ///< theta in [0, 36), wraps around

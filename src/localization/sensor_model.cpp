@@ -31,6 +31,17 @@ void LaserSensorModel::setScan(const LaserScan& scan, const Pose2& mount) {
   const double range_min = params_.laser_min_range > 0.0
                                ? std::max(scan.range_min, params_.laser_min_range)
                                : scan.range_min;
+  // The product needs log(pz) per cell; it depends on range_max, so rebuild on a change only.
+  if (params_.product && params_.type == LaserModelType::kLikelihoodField &&
+      range_max_ != log_table_range_max_) {
+    const double zr = params_.z_rand / range_max_;
+    log_table_.resize(hit_table_.size());
+    for (std::size_t i = 0; i < hit_table_.size(); ++i) {
+      log_table_[i] = static_cast<float>(std::log(hit_table_[i] + zr));
+    }
+    log_outside_ = static_cast<float>(std::log(hit_outside_ + zr));
+    log_table_range_max_ = range_max_;
+  }
   beams_.clear();
   const std::size_t n = scan.ranges.size();
   if (n == 0) return;
@@ -60,9 +71,22 @@ double LaserSensorModel::likelihoodField(const Pose2& mp) const {
   const double c = std::cos(mp.theta), s = std::sin(mp.theta);
   const double z_rand_term = params_.z_rand / range_max_;
   const int w = field_.width(), h = field_.height();
+  if (params_.product) {
+    // Sum of tabulated log pz: one lookup per beam.
+    double l = 0.0;
+    for (const Beam& b : beams_) {
+      if (b.max) continue;  // nav2: a beam without return says nothing in this model
+      const double x = (mp.x + c * b.ex - s * b.ey) * inv_res_;
+      const double y = (mp.y + s * b.ex + c * b.ey) * inv_res_;
+      l += (x >= 0.0 && y >= 0.0 && x < w && y < h)
+               ? log_table_[static_cast<std::size_t>(static_cast<int>(y)) * w + static_cast<int>(x)]
+               : log_outside_;
+    }
+    return l;
+  }
   double p = 1.0;
   for (const Beam& b : beams_) {
-    if (b.max) continue;  // nav2: a beam without return says nothing in this model
+    if (b.max) continue;
     const double x = (mp.x + c * b.ex - s * b.ey) * inv_res_;
     const double y = (mp.y + s * b.ex + c * b.ey) * inv_res_;
     double pz = hit_outside_;
@@ -72,7 +96,7 @@ double LaserSensorModel::likelihoodField(const Pose2& mp) const {
     pz += z_rand_term;
     p += pz * pz * pz;
   }
-  return p;
+  return std::log(p);
 }
 
 double LaserSensorModel::beamModel(const Pose2& mp) const {
@@ -80,7 +104,7 @@ double LaserSensorModel::beamModel(const Pose2& mp) const {
   const double lt = mp.theta + mount_.theta;
   const double c = std::cos(lt), s = std::sin(lt);
   const double k = 1.0 / (2.0 * params_.sigma_hit * params_.sigma_hit);
-  double p = 1.0;
+  double p = params_.product ? 0.0 : 1.0;
   for (const Beam& b : beams_) {
     const double dx = c * b.ca - s * b.sa, dy = s * b.ca + c * b.sa;
     const double expected = caster_.castMap(lp.x(), lp.y(), dx, dy, range_max_);
@@ -95,21 +119,28 @@ double LaserSensorModel::beamModel(const Pose2& mp) const {
     } else {
       pz += params_.z_rand / range_max_;
     }
-    p += pz * pz * pz;
+    p += params_.product ? std::log(std::max(pz, 1e-300)) : pz * pz * pz;
   }
-  return p;
+  return params_.product ? p : std::log(p);
 }
 
-double LaserSensorModel::likelihood(const Pose2& pose) const {
+double LaserSensorModel::logLikelihood(const Pose2& pose) const {
   // World pose -> map frame pose.
   const Vec2 m = field_.toMap(pose.position());
   const Pose2 mp{m.x(), m.y(), pose.theta - map_yaw_};
   return params_.type == LaserModelType::kBeam ? beamModel(mp) : likelihoodField(mp);
 }
 
-void LaserSensorModel::likelihoods(std::span<const Particle> particles,
-                                   std::span<double> out) const {
-  for (std::size_t i = 0; i < particles.size(); ++i) out[i] = likelihood(particles[i].pose);
+void LaserSensorModel::logLikelihoods(std::span<const Particle> particles,
+                                      std::span<double> out) const {
+  for (std::size_t i = 0; i < particles.size(); ++i) out[i] = logLikelihood(particles[i].pose);
+}
+
+double LaserSensorModel::averageExponent() const {
+  if (!params_.product) return 1.0;
+  std::size_t n = 0;
+  for (const Beam& b : beams_) n += (params_.type == LaserModelType::kBeam || !b.max) ? 1 : 0;
+  return n > 0 ? 1.0 / static_cast<double>(n) : 1.0;
 }
 
 }  // namespace formsim

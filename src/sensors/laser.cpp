@@ -129,7 +129,17 @@ void LaserScanner::scan(const Pose2& robot, std::span<const Footprint> others, L
     double r = caster_.castMap(sm.x(), sm.y(), dmx, dmy, p.range_max);
     if (!others.empty()) {
       const Vec2 dw{cw * cos_[i] - sw * sin_[i], sw * cos_[i] + cw * sin_[i]};
-      for (const Footprint& f : others) r = std::min(r, rayFootprintDistance(s, dw, f));
+      for (const Footprint& f : others) {
+        // Cheap reject: the ray passes farther from the box centre than its half diagonal, or
+        // the box is behind the sensor beyond that radius.
+        const Vec2 rel = f.pose.position() - s;
+        const double along = rel.dot(dw),
+                     radius2 = 0.25 * (f.length * f.length + f.width * f.width);
+        if (along * along < rel.squaredNorm() - radius2 &&
+            (along < 0.0 || rel.squaredNorm() - along * along > radius2))
+          continue;
+        r = std::min(r, rayFootprintDistance(s, dw, f));
+      }
     }
     // Failure modes, drawn in a fixed order from one uniform: dropout (no return), else a short
     // reading uniform in [range_min, r] (a beam without return is short of range_max), else the

@@ -1,0 +1,245 @@
+#include "localization/particle_filter.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace formsim {
+
+void systematicResample(std::span<const double> weights, double u, std::span<std::size_t> out) {
+  const std::size_t n = out.size(), m = weights.size();
+  if (n == 0 || m == 0) return;
+  std::size_t i = 0;
+  double cum = weights[0];
+  const double step = 1.0 / static_cast<double>(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    const double target = (u + static_cast<double>(j)) * step;
+    // Advance to the particle whose interval [cum - w_i, cum) holds the target; the bound on i
+    // absorbs a total weight a rounding error below 1.
+    while (target >= cum && i + 1 < m) cum += weights[++i];
+    out[j] = i;
+  }
+}
+
+FreeSpaceSampler::FreeSpaceSampler(const OccupancyMap& map)
+    : res_(map.resolution), origin_(map.origin), width_(map.width) {
+  for (std::size_t i = 0; i < map.cells.size(); ++i) {
+    if (map.cells[i] == OccupancyMap::kFree) free_.push_back(static_cast<std::uint32_t>(i));
+  }
+  if (free_.empty()) throw std::invalid_argument("FreeSpaceSampler: the map has no free cell");
+}
+
+Pose2 FreeSpaceSampler::sample(RandomStream& rng) const {
+  const std::uint32_t c = free_[rng.below(free_.size())];
+  const double mx = (static_cast<double>(c % width_) + rng.uniform()) * res_;
+  const double my = (static_cast<double>(c / width_) + rng.uniform()) * res_;
+  const Vec2 w = origin_.position() + rotate(Vec2{mx, my}, origin_.theta);
+  return {w.x(), w.y(), rng.uniform(-std::numbers::pi, std::numbers::pi)};
+}
+
+ParticleFilter::ParticleFilter(const FilterParams& params)
+    : params_(params), z_(inverseNormalCdf(params.pf_z)) {
+  if (params_.min_particles < 1 || params_.max_particles < params_.min_particles) {
+    throw std::invalid_argument("ParticleFilter: need 1 <= min_particles <= max_particles");
+  }
+  const std::size_t n = params_.max_particles;
+  particles_.reserve(n);
+  scratch_.reserve(n);
+  likelihood_.resize(n);
+  weights_.resize(n);
+  picks_.resize(n);
+  bins_.reserve(n);
+  bin_of_.resize(n);
+  parent_.resize(n);
+  cluster_of_root_.resize(n);
+  hypotheses_.reserve(n);
+  acc_.reserve(n);
+}
+
+void ParticleFilter::initGaussian(const Pose2& mean, const Eigen::Matrix3d& cov,
+                                  RandomStream& rng) {
+  // x = mean + V sqrt(D) n, n standard normal: correct also for a singular covariance.
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(0.5 * (cov + cov.transpose()));
+  const Eigen::Matrix3d a =
+      eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+  const std::size_t n = params_.max_particles;
+  particles_.resize(n);
+  for (Particle& p : particles_) {
+    const Eigen::Vector3d z(rng.normal(), rng.normal(), rng.normal());
+    const Eigen::Vector3d d = a * z;
+    p.pose = {mean.x + d.x(), mean.y + d.y(), wrapAngle(mean.theta + d.z())};
+    p.weight = 1.0 / static_cast<double>(n);
+  }
+  w_slow_ = w_fast_ = 0.0;
+  computeEstimate();
+}
+
+void ParticleFilter::initUniform(const FreeSpaceSampler& free, RandomStream& rng) {
+  const std::size_t n = params_.max_particles;
+  particles_.resize(n);
+  for (Particle& p : particles_) {
+    p.pose = free.sample(rng);
+    p.weight = 1.0 / static_cast<double>(n);
+  }
+  w_slow_ = w_fast_ = 0.0;
+  computeEstimate();
+}
+
+void ParticleFilter::applyLogLikelihoods(double avg_exponent) {
+  const std::size_t n = particles_.size();
+  if (n == 0) return;
+  double lmax = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i) lmax = std::max(lmax, likelihood_[i]);
+  if (!std::isfinite(lmax)) {
+    // Every particle impossible: start over from equal weights.
+    for (Particle& p : particles_) p.weight = 1.0 / static_cast<double>(n);
+    return;
+  }
+  double total = 0.0, w_avg = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    Particle& p = particles_[i];
+    // The mean measurement likelihood under the predicted belief (nav2 sums p / N instead,
+    // which jumps whenever KLD changes N).
+    w_avg += p.weight * std::exp(avg_exponent * likelihood_[i]);
+    p.weight *= std::exp(likelihood_[i] - lmax);
+    total += p.weight;
+  }
+  for (Particle& p : particles_) p.weight /= total;
+  if (w_slow_ == 0.0) {
+    w_slow_ = w_avg;
+  } else {
+    w_slow_ += params_.alpha_slow * (w_avg - w_slow_);
+  }
+  if (w_fast_ == 0.0) {
+    w_fast_ = w_avg;
+  } else {
+    w_fast_ += params_.alpha_fast * (w_avg - w_fast_);
+  }
+}
+
+double ParticleFilter::recoveryProbability() const {
+  if (params_.alpha_slow <= 0.0 || params_.alpha_fast <= 0.0 || w_slow_ <= 0.0) return 0.0;
+  return std::max(0.0, 1.0 - w_fast_ / w_slow_);
+}
+
+void ParticleFilter::resample(const FreeSpaceSampler& free, RandomStream& rng) {
+  const std::size_t m = particles_.size();
+  if (m == 0) return;
+  for (std::size_t i = 0; i < m; ++i) weights_[i] = particles_[i].weight;
+  const std::span<const double> w(weights_.data(), m);
+  const double w_diff = recoveryProbability();
+
+  std::size_t n = params_.min_particles;
+  for (int iter = 0;; ++iter) {
+    // Draw n particles: a Bernoulli(w_diff) count of them uniform, the rest systematic.
+    std::size_t n_rand = 0;
+    if (w_diff > 0.0) {
+      for (std::size_t j = 0; j < n; ++j) n_rand += rng.bernoulli(w_diff) ? 1 : 0;
+    }
+    const std::size_t n_sys = n - n_rand;
+    systematicResample(w, rng.uniform(), std::span<std::size_t>(picks_.data(), n_sys));
+    scratch_.resize(n);
+    for (std::size_t j = 0; j < n_sys; ++j) scratch_[j] = particles_[picks_[j]];
+    for (std::size_t j = n_sys; j < n; ++j) scratch_[j].pose = free.sample(rng);
+    // KLD: the bins the new set occupies decide how many particles it should have.
+    bins_.clear();
+    for (std::size_t j = 0; j < n; ++j) bins_.insert(PoseBin::of(scratch_[j].pose).key());
+    const double bound = kldBound(bins_.size(), params_.pf_err, z_);
+    const std::size_t want = std::clamp(static_cast<std::size_t>(std::ceil(bound)),
+                                        params_.min_particles, params_.max_particles);
+    // Accept when large enough; the count only grows, so this ends within a few passes.
+    if (want <= n || iter >= 8) break;
+    n = want;
+  }
+  for (Particle& p : scratch_) p.weight = 1.0 / static_cast<double>(n);
+  std::swap(particles_, scratch_);
+  // nav2 resets w_slow = w_fast = 0 after injecting; the next update then restarts both at the
+  // (low) likelihood of the lost belief and recovery stops after one small injection. Here the
+  // averages run on as in Probabilistic Robotics' Augmented MCL (table 8.3), so injection
+  // continues until the belief explains the scans as well as it used to.
+}
+
+int ParticleFilter::findRoot(int i) {
+  while (parent_[i] != i) {
+    parent_[i] = parent_[parent_[i]];  // path halving
+    i = parent_[i];
+  }
+  return i;
+}
+
+const PoseHypothesis& ParticleFilter::computeEstimate() {
+  const std::size_t m = particles_.size();
+  hypotheses_.clear();
+  if (m == 0) {
+    hypotheses_.push_back(PoseHypothesis{});
+    return hypotheses_.front();
+  }
+  // Bin every particle.
+  bins_.clear();
+  for (std::size_t i = 0; i < m; ++i)
+    bin_of_[i] = bins_.insert(PoseBin::of(particles_[i].pose).key());
+  const int nb = static_cast<int>(bins_.size());
+  // Union the occupied bins with their occupied neighbours; visiting the 13 "forward"
+  // neighbours of each bin covers every adjacent pair once.
+  for (int b = 0; b < nb; ++b) parent_[b] = b;
+  for (int b = 0; b < nb; ++b) {
+    const PoseBin pb = PoseBin::fromKey(bins_.keyOf(b));
+    for (int dx = -1; dx <= 1; ++dx) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dt = -1; dt <= 1; ++dt) {
+          const int order = dx * 9 + dy * 3 + dt;
+          if (order <= 0) continue;
+          PoseBin q{pb.x + dx, pb.y + dy,
+                    (pb.theta + dt + PoseBin::kThetaBins) % PoseBin::kThetaBins};
+          const int nbr = bins_.find(q.key());
+          if (nbr < 0) continue;
+          const int ra = findRoot(b), rb = findRoot(nbr);
+          if (ra != rb) parent_[std::max(ra, rb)] = std::min(ra, rb);
+        }
+      }
+    }
+  }
+  // Per-cluster weight, mean position and mean heading vector.
+  acc_.clear();
+  for (int b = 0; b < nb; ++b) cluster_of_root_[b] = -1;
+  for (std::size_t i = 0; i < m; ++i) {
+    const int r = findRoot(bin_of_[i]);
+    if (cluster_of_root_[r] < 0) {
+      cluster_of_root_[r] = static_cast<int>(acc_.size());
+      acc_.push_back({0, 0, 0, 0, 0});
+    }
+    Acc& a = acc_[static_cast<std::size_t>(cluster_of_root_[r])];
+    const Particle& p = particles_[i];
+    a.w += p.weight;
+    a.x += p.weight * p.pose.x;
+    a.y += p.weight * p.pose.y;
+    a.c += p.weight * std::cos(p.pose.theta);
+    a.s += p.weight * std::sin(p.pose.theta);
+  }
+  std::size_t best = 0;
+  for (std::size_t c = 0; c < acc_.size(); ++c) {
+    const Acc& a = acc_[c];
+    PoseHypothesis h;
+    h.weight = a.w;
+    if (a.w > 0.0) h.mean = {a.x / a.w, a.y / a.w, std::atan2(a.s, a.c)};
+    hypotheses_.push_back(h);
+    if (a.w > acc_[best].w) best = c;
+  }
+  // Covariance of the heaviest cluster, heading deviations taken from the circular mean.
+  PoseHypothesis& h = hypotheses_[best];
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (std::size_t i = 0; i < m; ++i) {
+    if (cluster_of_root_[findRoot(bin_of_[i])] != static_cast<int>(best)) continue;
+    const Particle& p = particles_[i];
+    const Eigen::Vector3d d(p.pose.x - h.mean.x, p.pose.y - h.mean.y,
+                            wrapAngle(p.pose.theta - h.mean.theta));
+    cov += p.weight * d * d.transpose();
+  }
+  if (h.weight > 0.0) cov /= h.weight;
+  h.covariance = cov;
+  return h;
+}
+
+}  // namespace formsim
