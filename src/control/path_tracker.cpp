@@ -1,25 +1,26 @@
 #include "control/path_tracker.hpp"
 
+#include <algorithm>
+
 namespace formsim {
 
 std::size_t PathTracker::advance(const Vec2& position, double lookahead) {
   std::size_t n = 0;
-  while (hasSegment()) {
-    const Vec2 a = path_[target_ - 1], b = path_[target_];
-    // Crossed the perpendicular through b: the robot is beyond b along the segment direction.
-    const bool crossed = (position - b).dot(b - a) >= 0.0;
-    const bool too_near = target_ + 1 < path_.size() && (b - position).norm() < lookahead;
-    if (!crossed && !too_near) break;
-    ++target_;
+  // Crossing the perpendicular through point passed_+1 of segment passed_ passes that point.
+  while (passed_ + 1 < path_.size()) {
+    const Vec2 a = path_[passed_], b = path_[passed_ + 1];
+    if ((position - b).dot(b - a) < 0.0) break;
+    ++passed_;
     ++n;
   }
+  target_ = std::max(target_, passed_ + 1);
+  while (target_ + 1 < path_.size() && (path_[target_] - position).norm() < lookahead) ++target_;
   return n;
 }
 
 Twist PathTracker::command(const Pose2& pose, double speed, const GiovanniGains& gains) const {
-  if (!hasSegment()) return {};
-  const PolarError err =
-      polarError(pose, path_[target_], path_.segmentHeading(target_ - 1));
+  if (!hasSegment() || target_ >= path_.size()) return {};
+  const PolarError err = polarError(pose, path_[target_], path_.segmentHeading(target_ - 1));
   return {speed, speed * giovanniCurvature(err, gains)};
 }
 

@@ -1,7 +1,8 @@
-// Segment-by-segment path following with the Giovanni law: the target is the end point of the
-// current segment and advances when the robot crosses the line through the target that is
-// perpendicular to the segment (thesis Figure 2.2). Points may be appended while driving, which
-// is how followers build their track from received messages.
+// Segment-by-segment path following with the Giovanni law. Segment k runs from point k to
+// point k+1; the robot has passed point k+1 when it crosses the line through it perpendicular to
+// segment k (thesis Figure 2.2). The steering target is the next unpassed point, or a point
+// further on while that one is nearer than a lookahead distance. Points may be appended while
+// driving, which is how followers build their track from received messages.
 #pragma once
 
 #include <cstddef>
@@ -18,27 +19,32 @@ class PathTracker {
 
   void setPath(Path path) {
     path_ = std::move(path);
+    passed_ = 0;
     target_ = 1;
   }
   void appendPoint(const Vec2& p) { path_.append(p); }
   const Path& path() const { return path_; }
 
-  /// Advances the target past every perpendicular the robot has crossed, and past targets
-  /// nearer than `lookahead` m (never past the last point); returns how many.
+  /// Marks every point whose perpendicular the robot has crossed as passed, then moves the
+  /// steering target past points nearer than `lookahead` m (never past the last point).
+  /// Returns how many points were newly passed (> 0 means a new segment began).
   std::size_t advance(const Vec2& position, double lookahead = 0.0);
-  /// Index of the current target point (>= 1 while a segment exists).
+  /// Index of the last point passed (0 at the start: the first point counts as passed).
+  std::size_t passed() const { return passed_; }
+  /// Index of the steering target (> passed() while a segment exists).
   std::size_t target() const { return target_; }
-  /// A segment to drive exists (at least two points and the last not yet crossed).
-  bool hasSegment() const { return target_ < path_.size(); }
-  /// The robot has crossed the perpendicular through the last point.
-  bool passedEnd() const { return path_.size() >= 2 && target_ >= path_.size(); }
+  /// A segment to drive exists (the last point is not yet passed).
+  bool hasSegment() const { return passed_ + 1 < path_.size(); }
+  /// The robot has passed the last point of a path of at least two points.
+  bool passedEnd() const { return path_.size() >= 2 && passed_ + 1 >= path_.size(); }
 
-  /// Forward speed `speed` (m/s, >= 0) and turn rate u*c toward the current segment; zero
-  /// when there is no segment.
+  /// Forward speed `speed` (m/s, >= 0) and turn rate u*c toward the steering target; zero
+  /// when no segment is left.
   Twist command(const Pose2& pose, double speed, const GiovanniGains& gains) const;
 
  private:
   Path path_;
+  std::size_t passed_ = 0;
   std::size_t target_ = 1;
 };
 

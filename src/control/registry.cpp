@@ -1,7 +1,10 @@
 #include <stdexcept>
 
 #include "control/controller.hpp"
+#include "control/distance_follower.hpp"
 #include "control/giovanni_controller.hpp"
+#include "control/leader_controller.hpp"
+#include "control/offset_follower.hpp"
 
 namespace formsim {
 
@@ -27,6 +30,9 @@ std::string ControllerRegistry::typeList() const {
 ControllerRegistry builtinControllers() {
   ControllerRegistry r;
   r.add(GiovanniController::info());
+  r.add(LeaderController::info());
+  r.add(DistanceFollower::info());
+  r.add(OffsetFollower::info());
   return r;
 }
 

@@ -24,6 +24,7 @@ void writeRunGroup(hid_t group, const RunResult& result, bool compress) {
   for (const RobotResult& r : result.robots) {
     h5::Handle g = h5::createGroup(group, "robots/" + r.name);
     for (const auto& [k, v] : r.attrs) h5::writeAttr(g.id(), k, v);
+    for (const auto& [k, v] : r.number_attrs) h5::writeAttr(g.id(), k, v);
     for (const Series& s : r.series)
       h5::writeMatrix(g.id(), s.name, s.data, s.rows(), s.cols == 1 ? 0 : s.cols, compress);
     if (!r.path_xy.empty()) h5::writeMatrix(g.id(), "path", r.path_xy, r.path_xy.size() / 2, 2);

@@ -38,6 +38,12 @@ Vec2 Path::pointAt(double s) const {
   return points_[i] + (s - cumulative_[i]) / seg * (points_[i + 1] - points_[i]);
 }
 
+std::size_t Path::segmentAt(double s) const {
+  const auto it = std::upper_bound(cumulative_.begin(), cumulative_.end(), s);
+  const std::size_t i = it == cumulative_.begin() ? 0 : static_cast<std::size_t>(it - cumulative_.begin()) - 1;
+  return std::min(i, points_.size() - 2);
+}
+
 double Path::segmentHeading(std::size_t i) const {
   const Vec2 d = points_[i + 1] - points_[i];
   return std::atan2(d.y(), d.x());

@@ -26,6 +26,8 @@ class Path {
   double arcLengthAt(std::size_t i) const { return cumulative_[i]; }
   /// The point at arc length s (clamped to the path).
   Vec2 pointAt(double s) const;
+  /// Index of the segment holding arc length s (clamped to the path; needs two points).
+  std::size_t segmentAt(double s) const;
   /// Heading of segment i (from point i to i+1), radians.
   double segmentHeading(std::size_t i) const;
 

@@ -3,6 +3,7 @@
 #include <box2d/box2d.h>
 
 #include <cmath>
+#include <stdexcept>
 
 namespace formsim {
 
@@ -14,6 +15,9 @@ constexpr int kPositionIterations = 3;
 constexpr std::uintptr_t kStaticTag = 0;
 constexpr std::uint16_t kRobotCategory = 0x0002;
 constexpr std::uint16_t kStaticCategory = 0x0001;
+// With robot-robot collisions off, a sensor fixture per robot still reports overlaps, so they
+// are counted like contacts (never ignored) without pushing the bodies apart.
+constexpr std::uint16_t kOverlapCategory = 0x0004;
 }  // namespace
 
 // Buffers contacts during the step; they are handled after it, as Box2D advises (bodies must
@@ -113,20 +117,23 @@ int PhysicsWorld::addRobot(const Pose2& start, double length, double width, doub
   fd.filter.maskBits = kStaticCategory | (impl_->robot_collisions ? kRobotCategory : 0);
   fd.userData.pointer = impl_->robots.size() + 1;
   body->CreateFixture(&fd);
+  if (!impl_->robot_collisions) {
+    b2FixtureDef sensor = fd;
+    sensor.isSensor = true;
+    sensor.density = 0.0f;
+    sensor.filter.categoryBits = kOverlapCategory;
+    sensor.filter.maskBits = kOverlapCategory;
+    body->CreateFixture(&sensor);
+  }
   impl_->robots.push_back(body);
   impl_->contacts.touching.push_back(0);
   return static_cast<int>(impl_->robots.size()) - 1;
 }
 
 void PhysicsWorld::setRobotCollisions(bool enabled) {
+  if (!impl_->robots.empty())
+    throw std::logic_error("setRobotCollisions must be called before robots are added");
   impl_->robot_collisions = enabled;
-  for (b2Body* body : impl_->robots) {
-    for (b2Fixture* f = body->GetFixtureList(); f; f = f->GetNext()) {
-      b2Filter filter = f->GetFilterData();
-      filter.maskBits = kStaticCategory | (enabled ? kRobotCategory : 0);
-      f->SetFilterData(filter);
-    }
-  }
 }
 
 void PhysicsWorld::drive(int robot, const Twist& body) {

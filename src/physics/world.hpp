@@ -34,7 +34,8 @@ class PhysicsWorld {
 
   /// A robot with a box footprint (length along its heading). Returns its index.
   int addRobot(const Pose2& start, double length, double width, double mass);
-  /// When false, robots pass through each other (they still hit static geometry).
+  /// When false, robots pass through each other (they still hit static geometry); their
+  /// overlaps are still reported as contacts. Call before adding robots.
   void setRobotCollisions(bool enabled);
 
   /// Sets the robot's velocity for the next step from a body-frame twist.

@@ -235,6 +235,9 @@ ScenarioSpec loadScenario(const std::string& file, const LoadOptions& options,
   physics.finish();
   const double duration = top.number("duration", 120.0, 0.0, 1e7);
   spec.max_ticks = static_cast<std::uint64_t>(std::llround(duration * rate));
+  MapReader metrics = top.map("metrics");
+  spec.steady_after = metrics.number("steady_after", -1.0, -1.0, 1e7);
+  metrics.finish();
   MapReader record = top.map("record");
   spec.record_every = static_cast<int>(record.integer("every", 1, 1, 1000000));
   record.finish();

@@ -21,6 +21,7 @@ struct Series {
 struct RobotResult {
   std::string name;
   std::map<std::string, std::string> attrs;  ///< controller, localization, leader, ...
+  std::map<std::string, double> number_attrs;  ///< d_target, band, offset_x, offset_y
   std::vector<Series> series;                ///< truth, odom, estimate, cmd, ...
   std::vector<double> path_xy;               ///< the known path, M x 2, may be empty
   MetricMap metrics;

@@ -1,7 +1,9 @@
 #include "sim/simulation.hpp"
 
+#include <limits>
 #include <stdexcept>
 
+#include "metrics/formation_metrics.hpp"
 #include "metrics/tracking_metrics.hpp"
 #include "physics/world.hpp"
 #include "robot/odometry.hpp"
@@ -24,8 +26,11 @@ struct RobotState {
   std::vector<Message> inbox;
   std::vector<std::uint64_t> followers;  // robot indices this one sends to
   TrackingMetrics metrics{nullptr};
+  std::unique_ptr<FormationMetrics> formation;  // followers only
+  int leader = -1;
+  double min_separation = std::numeric_limits<double>::infinity();
+  Series formation_distance_rec{"formation_distance", 1, {}}, formation_target_rec{"formation_target", 2, {}};
   double true_distance = 0.0;
-  double wait_time = 0.0;
   Series truth_rec{"truth", 3, {}}, odom_rec{"odom", 3, {}}, est_rec{"estimate", 3, {}},
       cmd_rec{"cmd", 2, {}};
 };
@@ -92,11 +97,29 @@ struct Simulation::State {
       const RobotSpec& rs = spec.robots[i];
       if (rs.leader.empty()) continue;
       const int l = spec.robotIndex(rs.leader);
+      robots[i].leader = l;
+      if (const auto goal = robots[i].controller->formationGoal()) {
+        robots[i].formation = std::make_unique<FormationMetrics>(
+            *goal, referencePath(static_cast<int>(i), goal->kind), spec.steady_after);
+      }
       LinkParams params = spec.network;
       for (const auto& o : spec.links)
         if (o.from == rs.leader && o.to == rs.name) params = o.params;
       network.addLink(l, static_cast<int>(i), rs.leader, rs.name, params);
     }
+  }
+
+  // The path a follower's formation is judged on: its leader's known path, or for along-track
+  // chains the first known path up the chain (they all drive the root's track).
+  const Path* referencePath(int follower, FormationGoal::Kind kind) const {
+    int at = spec.robotIndex(spec.robots[static_cast<std::size_t>(follower)].leader);
+    while (at >= 0) {
+      const RobotSpec& rs = spec.robots[static_cast<std::size_t>(at)];
+      if (rs.path) return &*rs.path;
+      if (kind == FormationGoal::Kind::kOffset) return nullptr;
+      at = spec.robotIndex(rs.leader);
+    }
+    return nullptr;
   }
 
   void step() {
@@ -150,13 +173,27 @@ struct Simulation::State {
     for (const ContactEvent& c : physics.contactsBegun()) ++begun[static_cast<std::size_t>(c.robot)];
     const bool record = (tick + 1) % static_cast<std::uint64_t>(spec.record_every) == 0;
     if (record) time.push_back(static_cast<double>(tick + 1) * dt);
+    std::vector<Pose2> now_poses(robots.size());
+    for (std::size_t i = 0; i < robots.size(); ++i) now_poses[i] = physics.pose(robots[i].body);
+    const double t_now = static_cast<double>(tick + 1) * dt;
     for (std::size_t i = 0; i < robots.size(); ++i) {
       RobotState& r = robots[i];
-      const Pose2 now = physics.pose(r.body);
+      const Pose2& now = now_poses[i];
+      for (std::size_t j = 0; j < robots.size(); ++j)
+        if (j != i)
+          r.min_separation =
+              std::min(r.min_separation, (now.position() - now_poses[j].position()).norm());
+      if (r.formation) {
+        r.formation->add(t_now, now, now_poses[static_cast<std::size_t>(r.leader)], r.waiting, dt);
+        if (record) {
+          r.formation_distance_rec.data.push_back(r.formation->distance());
+          r.formation_target_rec.data.insert(r.formation_target_rec.data.end(),
+                                             {r.formation->target().x(), r.formation->target().y()});
+        }
+      }
       r.true_distance += (now.position() - r.truth.position()).norm();
       r.metrics.add(r.estimate, now, r.odom.pose());
       r.metrics.addContacts(begun[i], physics.touching(r.body) > 0, dt);
-      if (r.waiting) r.wait_time += dt;
       if (record) {
         push(r.truth_rec, now);
         push(r.odom_rec, r.odom.pose());
@@ -202,6 +239,25 @@ RunResult Simulation::result() const {
     rr.attrs["localization"] = localizationName(r.spec->localization);
     if (!r.spec->leader.empty()) rr.attrs["leader"] = r.spec->leader;
     rr.series = {r.truth_rec, r.odom_rec, r.est_rec, r.cmd_rec};
+    if (s.robots.size() > 1) rr.metrics["min_separation"] = r.min_separation;
+    if (r.formation) {
+      const FormationGoal& g = r.formation->goal();
+      rr.series.push_back(r.formation_distance_rec);
+      rr.series.push_back(r.formation_target_rec);
+      rr.attrs["formation_kind"] = g.kind == FormationGoal::Kind::kOffset ? "offset" : "along_track";
+      rr.number_attrs["d_target"] = g.d_target;
+      rr.number_attrs["band"] = g.band;
+      if (g.kind == FormationGoal::Kind::kOffset) {
+        rr.number_attrs["offset_x"] = g.offset.x();
+        rr.number_attrs["offset_y"] = g.offset.y();
+      }
+      r.formation->write(rr.metrics);
+      // String stability along a chain: how much this follower's steady error amplifies its
+      // leader's (> 1 grows down the chain).
+      const RobotState& l = s.robots[static_cast<std::size_t>(r.leader)];
+      if (l.formation)
+        rr.metrics["error_amplification"] = r.formation->steadyErrorRms() / l.formation->steadyErrorRms();
+    }
     if (r.spec->path)
       for (const Vec2& p : r.spec->path->points()) rr.path_xy.insert(rr.path_xy.end(), {p.x(), p.y()});
     r.metrics.write(rr.metrics, r.true_distance);

@@ -53,6 +53,8 @@ struct ScenarioSpec {
   double dt = 0.01;            ///< physics step, s (1 / physics.rate)
   std::uint64_t max_ticks = 0; ///< duration / dt
   int record_every = 1;        ///< ticks between recorded samples
+  /// s after which formation errors count as steady; < 0: from the first entry into the band.
+  double steady_after = -1.0;
   WorldSpec world;
   std::vector<RobotSpec> robots;  ///< creation order = file order
   std::vector<std::string> plugins;

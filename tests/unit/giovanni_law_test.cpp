@@ -84,8 +84,10 @@ TEST(PathTracker, SwitchesWhenThePerpendicularIsCrossed) {
   PathTracker t(Path({{0, 0}, {1, 0}, {2, 0}}));
   EXPECT_EQ(t.advance({0.99, 0.3}), 0u);
   EXPECT_EQ(t.target(), 1u);
+  EXPECT_EQ(t.passed(), 0u);
   EXPECT_EQ(t.advance({1.0, 0.3}), 1u);
   EXPECT_EQ(t.target(), 2u);
+  EXPECT_EQ(t.passed(), 1u);
   EXPECT_FALSE(t.passedEnd());
   t.advance({2.5, 0.0});
   EXPECT_TRUE(t.passedEnd());
@@ -94,8 +96,9 @@ TEST(PathTracker, SwitchesWhenThePerpendicularIsCrossed) {
 
 TEST(PathTracker, LookaheadSkipsNearTargetsButNotTheLast) {
   PathTracker t(Path({{0, 0}, {0.1, 0}, {0.2, 0}, {1.0, 0}}));
-  t.advance({0.0, 0.0}, 0.3);
+  EXPECT_EQ(t.advance({0.0, 0.0}, 0.3), 0u);  // nothing passed: lookahead only steers
   EXPECT_EQ(t.target(), 3u);
+  EXPECT_EQ(t.passed(), 0u);
   PathTracker end(Path({{0, 0}, {0.1, 0}}));
   end.advance({0.0, 0.0}, 0.3);
   EXPECT_EQ(end.target(), 1u);

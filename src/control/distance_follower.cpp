@@ -1,0 +1,103 @@
+#include "control/distance_follower.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "path/track.hpp"
+
+namespace formsim {
+
+double HysteresisSpeed::update(double d) {
+  if (d > d_target + leader_margin) {
+    level = std::max(level, d > d_target + far_margin ? 2 : 1);
+  } else if (d <= d_target) {
+    level = 0;
+  }
+  return level == 2 ? huge_bonus : level == 1 ? bonus : 0.0;
+}
+
+void DistanceFollower::configure(const ParamSet& params, const ControllerContext& context) {
+  configureCommon(params, context);
+  d_target_ = params.number("d_target");
+  leader_margin_ = params.number("leader_margin");
+  hysteresis_ = params.text("speed_control") == "hysteresis";
+  speed_control_.d_target = d_target_;
+  speed_control_.leader_margin = leader_margin_;
+  speed_control_.far_margin = params.number("far_margin");
+  speed_control_.bonus = params.number("bonus");
+  speed_control_.huge_bonus = params.number("huge_bonus");
+  if (speed_control_.far_margin < leader_margin_)
+    throw params.error("far_margin", "must be >= leader_margin");
+  if (base_speed_ + speed_control_.huge_bonus > 0.8 || base_speed_ + speed_control_.bonus > 0.8)
+    throw params.error("huge_bonus", "speed + bonus must stay within the robot's 0.8 m/s");
+}
+
+void DistanceFollower::reset(const Pose2& start) {
+  FollowerBase::reset(start);
+  track_index_.clear();
+  received_ = 0;
+  release_ = false;
+  finished_ = false;
+  d_ = std::numeric_limits<double>::quiet_NaN();
+  speed_control_.level = 0;
+}
+
+void DistanceFollower::onPathPoint(const Vec2& p, std::size_t index) {
+  if (track_index_.count(index)) return;  // a repeat
+  appendToTrack(p);
+  track_index_[index] = tracker_.path().size() - 1;
+  received_ = std::max(received_, index + 1);
+}
+
+void DistanceFollower::step(const Observation& obs, ControlOutput& out) {
+  const Vec2 me = obs.pose.position();
+  const std::size_t new_points = tracker_.advance(me, gains_.lookahead);
+
+  // (3.4): j = received - 1, so the leader's last passed point is received - 2.
+  d_ = std::numeric_limits<double>::quiet_NaN();
+  if (leader_pose_ && received_ >= 2 && track_index_.count(received_ - 2)) {
+    const std::size_t last_passed = track_index_.at(received_ - 2);
+    const std::size_t target = std::min(tracker_.passed() + 1, tracker_.path().size() - 1);
+    d_ = trackDistance(tracker_.path(), me, target, leader_pose_->position(), last_passed);
+  }
+
+  // Algorithm 1: a new segment must be released again by d > d_target.
+  if (new_points > 0) release_ = false;
+  if (!release_ && std::isfinite(d_) && d_ > d_target_) release_ = true;
+
+  double speed = base_speed_;
+  if (hysteresis_ && std::isfinite(d_)) speed += speed_control_.update(d_);
+  if (release_ && tracker_.hasSegment()) {
+    out.cmd = tracker_.command(obs.pose, speed, gains_);
+  } else {
+    out.cmd = {};
+    // After the finish notice the follower holds d_target: stopped is done.
+    if (finish_received_) finished_ = true;
+  }
+  if (finish_received_ && tracker_.passedEnd()) finished_ = true;
+}
+
+std::optional<FormationGoal> DistanceFollower::formationGoal() const {
+  return FormationGoal{FormationGoal::Kind::kAlongTrack, d_target_, leader_margin_, Vec2::Zero()};
+}
+
+ControllerInfo DistanceFollower::info() {
+  ControllerInfo i;
+  i.type = "distance_follower";
+  i.description = "keeps d_target behind its leader on the same track (thesis Algorithm 1)";
+  i.params = commonParamSpecs();
+  i.params.push_back(ParamSpec::number("d_target", 2.0, "m", "distance along the track (3.4)", 0.0, 100.0));
+  i.params.push_back(ParamSpec::choice("speed_control", "constant", {"constant", "hysteresis"},
+                                       "constant base speed, or multi-step with hysteresis"));
+  i.params.push_back(ParamSpec::number("leader_margin", 0.1, "m",
+                                       "half-width of the band around d_target", 0.0, 10.0));
+  i.params.push_back(ParamSpec::number("far_margin", 0.5, "m",
+                                       "hysteresis: beyond d_target + this use huge_bonus", 0.0, 100.0));
+  i.params.push_back(ParamSpec::number("bonus", 0.1, "m/s", "hysteresis: level-1 speed bonus", 0.0, 0.8));
+  i.params.push_back(ParamSpec::number("huge_bonus", 0.2, "m/s", "hysteresis: level-2 speed bonus", 0.0, 0.8));
+  i.needs_leader = true;
+  i.create = [] { return std::make_unique<DistanceFollower>(); };
+  return i;
+}
+
+}  // namespace formsim

@@ -1,0 +1,47 @@
+// What every follower shares: it listens to its direct leader only (the network delivers just
+// that link), keeps the leader's latest position, learns of the finish, and builds a track that
+// the Giovanni law follows. To its own followers it is a leader: it announces its own track
+// point by point as it passes them, its position, and the finish it has reached - so chains
+// (1 -> 2 -> 3) need no other messages.
+#pragma once
+
+#include <optional>
+
+#include "control/controller.hpp"
+#include "control/path_tracker.hpp"
+
+namespace formsim {
+
+class FollowerBase : public Controller {
+ public:
+  void reset(const Pose2& start) override;
+  void compute(const Observation& obs, ControlOutput& out) final;
+
+  /// The parameters every follower has on top of the Giovanni ones.
+  static std::vector<ParamSpec> commonParamSpecs();
+
+ protected:
+  /// Reads the Giovanni and common parameters.
+  void configureCommon(const ParamSet& params, const ControllerContext& context);
+  /// A "path" message from the leader: point `index` of the leader's track.
+  virtual void onPathPoint(const Vec2& p, std::size_t index) = 0;
+  /// One control step after the inbox was read: sets out.cmd (and out.waiting).
+  virtual void step(const Observation& obs, ControlOutput& out) = 0;
+
+  /// Appends a point to the track, splitting segments longer than max_segment.
+  void appendToTrack(const Vec2& p);
+
+  GiovanniGains gains_;
+  double base_speed_ = 0.3;
+  double max_segment_ = 0.0;
+  PathTracker tracker_;
+  std::optional<Pose2> leader_pose_;
+  bool finish_received_ = false;
+
+ private:
+  long position_every_ = 10;
+  long steps_ = 0;
+  std::size_t announced_ = 0;
+};
+
+}  // namespace formsim

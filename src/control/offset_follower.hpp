@@ -1,0 +1,76 @@
+// `offset_follower`: keeps a constant offset vector to its leader (thesis 3.3): it builds its
+// own path from the leader's path points shifted by the rotated offset (3.3.1, (3.6)), filters
+// implausible points, and sets its speed by Algorithm 2.
+#pragma once
+
+#include <cmath>
+
+#include "control/follower_base.hpp"
+
+namespace formsim {
+
+struct OffsetSpeedParams {
+  double base = 0.3;            ///< m/s
+  double safety_margin = 0.5;   ///< m, wait when nearer to the leader; <= 0 disables the rule
+  double head_margin = 0.4;     ///< m, boost when farther than this from the path end
+  double leader_margin = 0.1;   ///< m, band around d_target
+  double bonus = 0.1;           ///< m/s
+  double huge_bonus = 0.2;      ///< m/s
+  double d_target = std::sqrt(2.0);  ///< m, |offset|
+};
+
+/// Algorithm 2 as the reading notes restore it, branch by branch. Returns the speed (m/s);
+/// sets *waiting when the safety rule stopped the robot.
+double offsetFollowerSpeed(const OffsetSpeedParams& p, double distance_to_leader,
+                           double distance_to_path_end, bool* waiting);
+
+/// The point filter of 3.3.2. kLastStep compares a new point's step to the last accepted step
+/// (the thesis's filter: after a communication gap every later point is rejected). kGlobalAverage
+/// compares it to the average accepted step times the number of leader points it spans, so a gap
+/// of k lost messages allows k steps (the thesis's suggested improvement, made gap-aware).
+class PointFilter {
+ public:
+  enum class Mode { kOff, kLastStep, kGlobalAverage };
+  PointFilter() = default;
+  PointFilter(Mode mode, double factor) : mode_(mode), factor_(factor) {}
+
+  /// `span` = leader index difference to the last accepted point (1 without loss).
+  bool accept(const Vec2& p, std::size_t span);
+  std::size_t rejected() const { return rejected_; }
+
+ private:
+  Mode mode_ = Mode::kOff;
+  double factor_ = 3.0;
+  bool has_last_ = false;
+  Vec2 last_ = Vec2::Zero();
+  double last_step_ = -1.0;  // < 0 until two points were accepted
+  double step_sum_ = 0.0;
+  std::size_t steps_ = 0, rejected_ = 0;
+};
+
+class OffsetFollower : public FollowerBase {
+ public:
+  void configure(const ParamSet& params, const ControllerContext& context) override;
+  void reset(const Pose2& start) override;
+  bool finished() const override { return finished_; }
+  std::optional<FormationGoal> formationGoal() const override;
+
+  static ControllerInfo info();
+
+ protected:
+  void onPathPoint(const Vec2& p, std::size_t index) override;
+  void step(const Observation& obs, ControlOutput& out) override;
+
+ private:
+  Vec2 offset_ = Vec2(1.0, 1.0);
+  OffsetSpeedParams speed_;
+  PointFilter::Mode filter_mode_ = PointFilter::Mode::kOff;
+  double filter_factor_ = 3.0;
+  PointFilter filter_;
+  bool has_previous_ = false;
+  Vec2 previous_ = Vec2::Zero();          // P_p: the previous received leader point
+  std::size_t last_accepted_index_ = 0;   // leader index of the last accepted point
+  bool finished_ = false;
+};
+
+}  // namespace formsim

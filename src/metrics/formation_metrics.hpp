@@ -1,0 +1,56 @@
+// Formation metrics of one follower, judged from true poses (the controllers only ever see
+// their localisation). Along-track followers are measured by (3.4) on the reference path (the
+// leader's known path), offset followers by the Euclidean distance to the leader; both have an
+// optimal position - d_target behind the leader on the track, or the leader plus the offset
+// rotated into the leader's path direction - and (2.12)/(2.13) sum the distance to it.
+#pragma once
+
+#include "control/controller.hpp"
+#include "metrics/running_stats.hpp"
+#include "metrics/tracking_metrics.hpp"
+#include "path/path.hpp"
+
+namespace formsim {
+
+/// Follows a robot's progress s along a path that may cross itself, by projecting only onto
+/// the stretch near the previous progress. Before the first point s is negative.
+class PathProgress {
+ public:
+  explicit PathProgress(const Path* path) : path_(path) {}
+  double update(const Vec2& p);
+  double s() const { return s_; }
+
+ private:
+  const Path* path_;
+  double s_ = 0.0;
+  bool started_ = false;
+};
+
+class FormationMetrics {
+ public:
+  /// `reference` may be null: offset followers then use the leader's true heading.
+  /// `steady_after` < 0: the steady part starts when the follower first enters the band.
+  FormationMetrics(const FormationGoal& goal, const Path* reference, double steady_after);
+
+  /// One tick: true poses of the follower and its leader.
+  void add(double time, const Pose2& self, const Pose2& leader, bool waiting, double dt);
+
+  double distance() const { return distance_; }
+  const Vec2& target() const { return target_; }
+  const FormationGoal& goal() const { return goal_; }
+  double steadyErrorRms() const { return steady_.rms(); }
+  void write(MetricMap& out) const;
+
+ private:
+  FormationGoal goal_;
+  const Path* reference_;
+  double steady_after_;
+  PathProgress self_progress_, leader_progress_;
+  double distance_ = 0.0;
+  Vec2 target_ = Vec2::Zero();
+  bool steady_started_ = false;
+  RunningStats error_, steady_, formation_error_;
+  double in_band_ticks_ = 0.0, ticks_ = 0.0, wait_time_ = 0.0, integral_ = 0.0;
+};
+
+}  // namespace formsim
