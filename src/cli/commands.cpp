@@ -6,6 +6,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "cli/batch_commands.hpp"
 #include "control/controller.hpp"
 #include "core/config_error.hpp"
 #include "io/run_file.hpp"
@@ -138,6 +139,8 @@ void addCommands(CLI::App& app) {
       return 0;
     });
   });
+
+  addBatchCommands(app);
 }
 
 }  // namespace formsim::cli

@@ -1,0 +1,492 @@
+#include "batch/experiment.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <set>
+#include <stdexcept>
+
+#include "scenario/loader.hpp"
+#include "scenario/yaml_reader.hpp"
+
+namespace formsim {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+int lineOf(const YAML::Node& n) {
+  if (!n.IsDefined()) return 0;
+  const YAML::Mark m = n.Mark();
+  return m.line >= 0 ? m.line + 1 : 0;
+}
+
+// The YAML text of a value: scalars as written, lists and maps in flow style.
+std::string yamlText(const YAML::Node& n) {
+  if (n.IsScalar()) return n.Scalar();
+  YAML::Emitter e;
+  e << YAML::Flow << n;
+  return e.c_str();
+}
+
+SweepValue valueOf(const YAML::Node& n) {
+  // A quoted scalar (tag "!") is a string even when it looks like a number.
+  if (n.IsScalar() && n.Tag() != "!") return SweepValue::fromText(n.Scalar());
+  SweepValue v;
+  v.text = yamlText(n);
+  return v;
+}
+
+// A sweep axis: a list of values or an inclusive range {start, stop, step}.
+SweepAxis readAxis(const std::shared_ptr<const YamlSource>& source, const std::string& parent,
+                   const std::string& key, const YAML::Node& node) {
+  SweepAxis axis;
+  axis.key = key;
+  axis.line = lineOf(node);
+  const std::string where = parent + "." + key;
+  if (node.IsSequence()) {
+    if (node.size() == 0) throw source->error(where, node, "a swept key needs at least one value");
+    for (const YAML::Node& item : node) axis.values.push_back(valueOf(item));
+  } else if (node.IsMap()) {
+    MapReader r(source, node, where, YAML::Node(YAML::NodeType::Map));
+    const double start = r.requiredNumber("start");
+    const double stop = r.requiredNumber("stop");
+    const double step = r.requiredNumber("step");
+    r.finish();
+    try {
+      for (double v : rangeValues(start, stop, step))
+        axis.values.push_back(SweepValue::fromNumber(v));
+    } catch (const std::invalid_argument& e) {
+      throw r.error("step", e.what());
+    }
+  } else {
+    throw source->error(where, node, "expected a list of values or {start, stop, step}");
+  }
+  return axis;
+}
+
+std::vector<SweepAxis> readAxes(const std::shared_ptr<const YamlSource>& source, MapReader& sweep,
+                                const std::string& name, std::set<std::string>& seen) {
+  std::vector<SweepAxis> axes;
+  const YAML::Node n = sweep.node().IsMap() ? sweep.node()[name] : YAML::Node();
+  sweep.consume(name);
+  if (!n.IsDefined() || n.IsNull()) return axes;
+  if (!n.IsMap()) throw source->error(sweep.keyOf(name), n, "expected a map of dotted.key: values");
+  for (const auto& kv : n) {
+    const std::string key = kv.first.Scalar();
+    if (!seen.insert(key).second)
+      throw source->error(sweep.keyOf(name) + "." + key, kv.second,
+                          "key is already swept or set elsewhere in the experiment");
+    axes.push_back(readAxis(source, sweep.keyOf(name), key, kv.second));
+  }
+  return axes;
+}
+
+std::vector<std::uint64_t> readSeeds(const std::shared_ptr<const YamlSource>& source,
+                                     const YAML::Node& n) {
+  const auto integerOf = [&](const YAML::Node& s, double min) {
+    double v = 0.0;
+    try {
+      v = s.IsScalar() ? s.as<double>() : NAN;
+    } catch (const YAML::Exception&) {
+      v = NAN;
+    }
+    if (!(v >= min && v <= 9007199254740991.0 && v == std::floor(v)))
+      throw source->error("seeds", s,
+                          min > 0 ? "expected a count >= 1 or a list of seeds"
+                                  : "expected a non-negative integer seed");
+    return static_cast<std::uint64_t>(v);
+  };
+  std::vector<std::uint64_t> seeds;
+  if (!n.IsDefined() || n.IsNull()) return {1};
+  if (n.IsSequence()) {
+    if (n.size() == 0) throw source->error("seeds", n, "the list of seeds is empty");
+    std::set<std::uint64_t> seen;
+    for (const YAML::Node& s : n) {
+      const std::uint64_t v = integerOf(s, 0.0);
+      if (!seen.insert(v).second)
+        throw source->error("seeds", s, "seed " + std::to_string(v) + " is listed twice");
+      seeds.push_back(v);
+    }
+    return seeds;
+  }
+  const std::uint64_t count = integerOf(n, 1.0);
+  if (count > 10000000) throw source->error("seeds", n, "more than 10^7 seeds");
+  for (std::uint64_t s = 1; s <= count; ++s) seeds.push_back(s);
+  return seeds;
+}
+
+BreakCriteria readBreak(const std::shared_ptr<const YamlSource>& source, MapReader b) {
+  BreakCriteria c;
+  c.timeout = b.number("timeout", 0.0, 0.0, 1e9);
+  c.never_finished = b.boolean("never_finished", false);
+  c.collision = b.boolean("collision", false);
+  for (const YAML::Node& m : b.sequence("metrics")) {
+    MapReader r(source, m, b.keyOf("metrics"), YAML::Node(YAML::NodeType::Map));
+    MetricBound bound;
+    bound.line = lineOf(m);
+    const std::string name = r.text("metric", "");
+    const std::size_t slash = name.find('/');
+    if (slash == std::string::npos || slash == 0 || slash + 1 == name.size())
+      throw r.error("metric", "expected robot/metric, e.g. follower/min_separation");
+    bound.robot = name.substr(0, slash);
+    bound.metric = name.substr(slash + 1);
+    if (r.has("below")) bound.below = r.number("below", 0.0);
+    if (r.has("above")) bound.above = r.number("above", 0.0);
+    r.finish({"below", "above"});
+    if (!bound.below && !bound.above) throw r.error("metric", "a bound needs below: or above:");
+    c.bounds.push_back(bound);
+  }
+  b.finish();
+  return c;
+}
+
+YAML::Node valueNode(const SweepValue& v) { return YAML::Load(v.text); }
+
+YAML::Node flowList(const std::vector<SweepValue>& values) {
+  YAML::Node seq(YAML::NodeType::Sequence);
+  for (const SweepValue& v : values) seq.push_back(valueNode(v));
+  seq.SetStyle(YAML::EmitterStyle::Flow);
+  return seq;
+}
+
+// The canonical experiment: what was read, ranges expanded, defaults filled, in a fixed key
+// order. Its text (with the base scenario's) is what the experiment hash covers.
+std::string canonicalYaml(const Experiment& x, const std::string& description) {
+  YAML::Node root(YAML::NodeType::Map);
+  root["name"] = x.name;
+  if (!description.empty()) root["description"] = description;
+  root["base"] = x.base;
+  YAML::Node set(YAML::NodeType::Map);
+  for (const std::string& s : x.set) {
+    const std::size_t eq = s.find('=');
+    set[s.substr(0, eq)] = YAML::Load(s.substr(eq + 1));
+  }
+  root["set"] = set;
+  YAML::Node sweep(YAML::NodeType::Map);
+  YAML::Node grid(YAML::NodeType::Map), zip(YAML::NodeType::Map);
+  for (const SweepAxis& a : x.grid) grid[a.key] = flowList(a.values);
+  for (const SweepAxis& a : x.zip) zip[a.key] = flowList(a.values);
+  sweep["grid"] = grid;
+  sweep["zip"] = zip;
+  root["sweep"] = sweep;
+  YAML::Node seeds(YAML::NodeType::Sequence);
+  for (std::uint64_t s : x.seeds) seeds.push_back(s);
+  seeds.SetStyle(YAML::EmitterStyle::Flow);
+  root["seeds"] = seeds;
+  YAML::Node br(YAML::NodeType::Map);
+  br["timeout"] = x.criteria.timeout;
+  br["never_finished"] = x.criteria.never_finished;
+  br["collision"] = x.criteria.collision;
+  YAML::Node bounds(YAML::NodeType::Sequence);
+  for (const MetricBound& b : x.criteria.bounds) {
+    YAML::Node m(YAML::NodeType::Map);
+    m["metric"] = b.name();
+    if (b.below) m["below"] = YAML::Load(exactText(*b.below));
+    if (b.above) m["above"] = YAML::Load(exactText(*b.above));
+    m.SetStyle(YAML::EmitterStyle::Flow);
+    bounds.push_back(m);
+  }
+  br["metrics"] = bounds;
+  root["break"] = br;
+  YAML::Emitter e;
+  e << root;
+  return e.c_str();
+}
+
+// Where each set or swept key is written, so that the loader's "--set" errors point there.
+struct KeyLines {
+  std::vector<std::pair<std::string, int>> lines;  // line 0: given on the command line
+  std::string file;
+
+  [[noreturn]] void rethrow(const ConfigError& e, const std::string& context) const {
+    if (e.file() == "--set") {
+      for (const auto& [key, line] : lines) {
+        const std::string& k = e.key();
+        const bool related = k == key || k.rfind(key + ".", 0) == 0 || key.rfind(k + ".", 0) == 0;
+        if (!related) continue;
+        if (line == 0) throw ConfigError("--set", 0, k, e.message() + context);
+        throw ConfigError(file, line, k, e.message() + context);
+      }
+    }
+    throw ConfigError(e.file(), e.line(), e.key(), e.message() + context);
+  }
+};
+
+KeyLines keyLinesOf(const Experiment& x, const std::vector<int>& set_lines) {
+  KeyLines k;
+  k.file = x.file;
+  for (std::size_t i = 0; i < x.set.size(); ++i)
+    k.lines.push_back({x.set[i].substr(0, x.set[i].find('=')), set_lines[i]});
+  for (const SweepAxis& a : x.grid) k.lines.push_back({a.key, a.line});
+  for (const SweepAxis& a : x.zip) k.lines.push_back({a.key, a.line});
+  return k;
+}
+
+}  // namespace
+
+SweepValue SweepValue::fromNumber(double v) {
+  SweepValue p;
+  p.text = exactText(v);
+  p.numeric = true;
+  p.number = v;
+  return p;
+}
+
+SweepValue SweepValue::fromText(const std::string& yaml_text) {
+  SweepValue p;
+  p.text = yaml_text;
+  const char* begin = yaml_text.c_str();
+  char* end = nullptr;
+  const double v = std::strtod(begin, &end);
+  if (!yaml_text.empty() && end == begin + yaml_text.size() && std::isfinite(v) &&
+      yaml_text.find_first_of("xXpP") == std::string::npos) {
+    p.numeric = true;
+    p.number = v;
+  }
+  return p;
+}
+
+bool SweepValue::operator==(const SweepValue& o) const {
+  if (numeric != o.numeric) return false;
+  return numeric ? number == o.number : text == o.text;
+}
+
+std::uint64_t fnv1a(const std::string& bytes, std::uint64_t h) {
+  for (unsigned char c : bytes) {
+    h ^= c;
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
+std::string exactText(double v) {
+  if (std::isnan(v)) return "nan";
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+std::vector<double> rangeValues(double start, double stop, double step) {
+  if (!(step != 0.0) || !std::isfinite(step)) throw std::invalid_argument("step must not be 0");
+  const double q = (stop - start) / step;
+  if (q < -1e-9)
+    throw std::invalid_argument("step " + exactText(step) + " points away from stop " +
+                                exactText(stop));
+  const double n = std::round(q);
+  // The tolerance is relative to one step: 0.40 -> 0.10 by -0.05 gives q = 5.999999999999999.
+  if (std::fabs(q - n) > 1e-9)
+    throw std::invalid_argument("step " + exactText(step) + " does not land on stop " +
+                                exactText(stop) + " from start " + exactText(start));
+  if (n > 1e7) throw std::invalid_argument("range has more than 10^7 values");
+  std::vector<double> v;
+  for (long i = 0; i <= static_cast<long>(n); ++i)
+    v.push_back(start + static_cast<double>(i) * step);
+  return v;
+}
+
+std::string Experiment::hashHex() const {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(hash));
+  return buf;
+}
+
+std::size_t Experiment::combinationCount() const {
+  std::size_t n = 1;
+  for (const SweepAxis& a : grid) n *= a.values.size();
+  if (!zip.empty()) n *= zip.front().values.size();
+  return n;
+}
+
+std::vector<std::string> Experiment::sweptKeys() const {
+  std::vector<std::string> keys;
+  for (const SweepAxis& a : grid) keys.push_back(a.key);
+  for (const SweepAxis& a : zip) keys.push_back(a.key);
+  return keys;
+}
+
+std::vector<bool> Experiment::numericKeys() const {
+  std::vector<bool> numeric;
+  const auto all = [](const SweepAxis& a) {
+    for (const SweepValue& v : a.values)
+      if (!v.numeric) return false;
+    return true;
+  };
+  for (const SweepAxis& a : grid) numeric.push_back(all(a));
+  for (const SweepAxis& a : zip) numeric.push_back(all(a));
+  return numeric;
+}
+
+RunPoint Experiment::point(std::size_t index) const {
+  // Seeds are innermost: consecutive runs share a combination.
+  RunPoint p;
+  p.index = index;
+  p.combination = index / seeds.size();
+  p.seed = seeds[index % seeds.size()];
+  return p;
+}
+
+std::vector<SweepValue> Experiment::values(std::size_t combination) const {
+  // combination = ((g0 * |g1| + g1) * ... * |zip|) + z: the zip group varies fastest, then the
+  // last grid axis.
+  std::vector<SweepValue> out(grid.size() + zip.size());
+  std::size_t rest = combination;
+  if (!zip.empty()) {
+    const std::size_t z = rest % zip.front().values.size();
+    rest /= zip.front().values.size();
+    for (std::size_t a = 0; a < zip.size(); ++a) out[grid.size() + a] = zip[a].values[z];
+  }
+  for (std::size_t a = grid.size(); a-- > 0;) {
+    out[a] = grid[a].values[rest % grid[a].values.size()];
+    rest /= grid[a].values.size();
+  }
+  return out;
+}
+
+std::vector<std::string> Experiment::overrides(std::size_t combination) const {
+  std::vector<std::string> o = set;
+  const std::vector<std::string> keys = sweptKeys();
+  const std::vector<SweepValue> v = values(combination);
+  for (std::size_t i = 0; i < keys.size(); ++i) o.push_back(keys[i] + "=" + v[i].text);
+  return o;
+}
+
+Experiment loadExperiment(const std::string& file, const ExperimentOptions& options,
+                          ControllerRegistry& registry) {
+  auto source = std::make_shared<YamlSource>();
+  source->file = file;
+  if (!fs::exists(file)) throw ConfigError(file, 0, "", "experiment file not found");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(file, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(file, 0, "", std::string("cannot read: ") + e.what());
+  }
+  if (!root.IsMap()) throw ConfigError(file, 1, "", "an experiment must be a YAML map");
+
+  Experiment x;
+  x.file = file;
+  MapReader top(source, root, "", YAML::Node(YAML::NodeType::Map));
+  x.name = top.text("name", fs::path(file).stem().string());
+  const std::string description = top.text("description", "");
+  x.base = top.text("base", "");
+  if (x.base.empty()) throw top.error("base", "missing required base scenario path");
+  x.base_file = fs::path(x.base).is_absolute()
+                    ? x.base
+                    : (fs::path(file).parent_path() / x.base).lexically_normal().string();
+  if (!fs::exists(x.base_file)) throw top.error("base", "base scenario not found: " + x.base_file);
+
+  // set: fixed overrides, dotted keys as in --set.
+  std::set<std::string> seen;
+  std::vector<int> set_lines;
+  const YAML::Node set = root["set"];
+  top.consume("set");
+  if (set.IsDefined() && !set.IsNull()) {
+    if (!set.IsMap()) throw source->error("set", set, "expected a map of dotted.key: value");
+    for (const auto& kv : set) {
+      const std::string key = kv.first.Scalar();
+      if (!seen.insert(key).second)
+        throw source->error("set." + key, kv.second, "key is set twice");
+      x.set.push_back(key + "=" + yamlText(kv.second));
+      set_lines.push_back(lineOf(kv.second));
+    }
+  }
+
+  MapReader sweep = top.map("sweep");
+  x.grid = readAxes(source, sweep, "grid", seen);
+  x.zip = readAxes(source, sweep, "zip", seen);
+  sweep.finish();
+  for (const SweepAxis& a : x.zip)
+    if (a.values.size() != x.zip.front().values.size())
+      throw ConfigError(file, a.line, "sweep.zip." + a.key,
+                        "zip lists must have equal lengths: " + std::to_string(a.values.size()) +
+                            " values here, " + std::to_string(x.zip.front().values.size()) +
+                            " for '" + x.zip.front().key + "'");
+
+  x.seeds = readSeeds(source, root["seeds"]);
+  top.consume("seeds");
+  x.criteria = readBreak(source, top.map("break"));
+  top.finish();
+
+  // Command-line changes: --seeds N and --set after the file's set:.
+  if (options.seeds) {
+    if (*options.seeds < 1) throw ConfigError("--seeds", 0, "", "must be >= 1");
+    x.seeds.clear();
+    for (std::uint64_t s = 1; s <= *options.seeds; ++s) x.seeds.push_back(s);
+  }
+  for (const std::string& s : options.sets) {
+    const std::size_t eq = s.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw ConfigError("--set", 0, s, "expected dotted.key=value");
+    const std::string key = s.substr(0, eq);
+    for (const std::string& k : x.sweptKeys())
+      if (k == key) throw ConfigError("--set", 0, key, "key is swept by the experiment");
+    // A later --set of a key in set: replaces it.
+    bool replaced = false;
+    for (std::size_t i = 0; i < x.set.size(); ++i)
+      if (x.set[i].substr(0, x.set[i].find('=')) == key) {
+        x.set[i] = s;
+        set_lines[i] = 0;
+        replaced = true;
+      }
+    if (!replaced) {
+      x.set.push_back(s);
+      set_lines.push_back(0);
+    }
+  }
+
+  // The base scenario with set: applied must load; its resolved text is part of the hash.
+  const KeyLines lines = keyLinesOf(x, set_lines);
+  ScenarioSpec base;
+  try {
+    LoadOptions lo;
+    lo.overrides = x.set;
+    base = loadScenario(x.base_file, lo, registry);
+  } catch (const ConfigError& e) {
+    lines.rethrow(e, "");
+  }
+  for (const MetricBound& b : x.criteria.bounds)
+    if (base.robotIndex(b.robot) < 0) {
+      std::vector<std::string> names;
+      for (const RobotSpec& r : base.robots) names.push_back(r.name);
+      const std::string hint = didYouMean(b.robot, names);
+      throw ConfigError(file, b.line, "break.metrics",
+                        "no robot '" + b.robot + "' in the base scenario" +
+                            (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+    }
+  x.base_yaml = base.resolved_yaml;
+  x.resolved_yaml = canonicalYaml(x, description);
+  x.hash = fnv1a(x.base_yaml, fnv1a(x.resolved_yaml + "\n---\n"));
+  return x;
+}
+
+std::vector<ScenarioSpec> loadCombinations(const Experiment& x, ControllerRegistry& registry) {
+  // The set: lines were only needed for errors in loadExperiment; here every set: key was
+  // already validated, so a failure comes from a swept value.
+  std::vector<int> set_lines(x.set.size(), 0);
+  KeyLines lines = keyLinesOf(x, set_lines);
+  lines.lines.erase(lines.lines.begin(),
+                    lines.lines.begin() + static_cast<std::ptrdiff_t>(x.set.size()));
+  std::vector<ScenarioSpec> specs;
+  specs.reserve(x.combinationCount());
+  const std::vector<std::string> keys = x.sweptKeys();
+  for (std::size_t c = 0; c < x.combinationCount(); ++c) {
+    LoadOptions lo;
+    lo.overrides = x.overrides(c);
+    try {
+      specs.push_back(loadScenario(x.base_file, lo, registry));
+    } catch (const ConfigError& e) {
+      std::string context = " (in the combination";
+      const std::vector<SweepValue> v = x.values(c);
+      for (std::size_t i = 0; i < keys.size(); ++i) context += " " + keys[i] + "=" + v[i].text;
+      lines.rethrow(e, context + ")");
+    }
+  }
+  return specs;
+}
+
+}  // namespace formsim

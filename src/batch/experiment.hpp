@@ -1,0 +1,118 @@
+// Experiment files: a base scenario, swept keys, seeds and break criteria -> a numbered list of
+// runs. The schema and the expansion order are documented in docs/batch.md; every error names
+// the file, the line and the key, as scenario errors do.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "control/controller.hpp"
+#include "sim/spec.hpp"
+
+namespace formsim {
+
+/// One value of a swept key: its YAML text (what goes into the scenario) and, when it is a
+/// number, the number (what goes into a double column).
+struct SweepValue {
+  std::string text;
+  bool numeric = false;
+  double number = 0.0;
+
+  static SweepValue fromNumber(double v);
+  static SweepValue fromText(const std::string& yaml_text);
+  bool operator==(const SweepValue& o) const;
+};
+
+/// A swept key and its values, in file order.
+struct SweepAxis {
+  std::string key;  ///< dotted, as in --set
+  std::vector<SweepValue> values;
+  int line = 0;  ///< where the axis is written, for errors
+};
+
+/// A bound on one metric: the run is broken when the metric is below `below` or above `above`.
+struct MetricBound {
+  std::string robot;
+  std::string metric;
+  std::optional<double> below;
+  std::optional<double> above;
+  int line = 0;  ///< where the bound is written, for errors
+  std::string name() const { return robot + "/" + metric; }
+};
+
+/// When a run that completed counts as broken (docs/batch.md, "Statuses").
+struct BreakCriteria {
+  double timeout = 0.0;         ///< wall seconds per run, 0 = none; e.g. 600
+  bool never_finished = false;  ///< ended by the duration, not by every controller finishing
+  bool collision = false;       ///< any robot's `collisions` metric > 0
+  std::vector<MetricBound> bounds;
+};
+
+/// Changes to an experiment given on the command line; they become part of the resolved
+/// experiment (and so of its hash).
+struct ExperimentOptions {
+  std::optional<std::size_t> seeds;  ///< replaces `seeds:` by 1..N
+  std::vector<std::string> sets;     ///< "dotted.key=value", appended to `set:`
+};
+
+/// Where run `index` sits in the expansion.
+struct RunPoint {
+  std::size_t index = 0;
+  std::size_t combination = 0;  ///< which parameter combination (grid x zip)
+  std::uint64_t seed = 0;
+};
+
+/// A loaded, validated experiment. Immutable once loaded.
+struct Experiment {
+  std::string file;              ///< the experiment file as given
+  std::string name;              ///< `name:`, default the file's stem
+  std::string base;              ///< `base:` as written
+  std::string base_file;         ///< `base:` resolved against the experiment file's folder
+  std::vector<std::string> set;  ///< fixed overrides "key=value", file order then --set
+  std::vector<SweepAxis> grid;   ///< cartesian product, file order, last axis fastest
+  std::vector<SweepAxis> zip;    ///< paired lists of equal length
+  std::vector<std::uint64_t> seeds;
+  BreakCriteria criteria;
+  std::string resolved_yaml;  ///< canonical text: ranges expanded, defaults filled
+  std::string base_yaml;      ///< the base scenario (with `set:`) resolved by the loader
+  std::uint64_t hash = 0;     ///< FNV-1a 64 of resolved_yaml + base_yaml
+
+  std::string hashHex() const;
+  std::size_t combinationCount() const;
+  std::size_t runCount() const { return combinationCount() * seeds.size(); }
+  /// Swept keys in column order: grid axes, then zip axes.
+  std::vector<std::string> sweptKeys() const;
+  /// True when every value of swept key `k` (in sweptKeys() order) is a number.
+  std::vector<bool> numericKeys() const;
+  RunPoint point(std::size_t index) const;
+  /// The values of the swept keys for a combination, in sweptKeys() order.
+  std::vector<SweepValue> values(std::size_t combination) const;
+  /// set + the combination's sweep values, as loader overrides.
+  std::vector<std::string> overrides(std::size_t combination) const;
+};
+
+/// Reads and validates an experiment file, including its base scenario with `set:` applied.
+/// Throws ConfigError (file:line: key '...': message).
+Experiment loadExperiment(const std::string& file, const ExperimentOptions& options,
+                          ControllerRegistry& registry);
+
+/// Loads the scenario of every parameter combination once (seed left at the base's), so that a
+/// bad key or value fails the sweep before any run. Errors from a swept or set value are
+/// reported at its line in the experiment file.
+std::vector<ScenarioSpec> loadCombinations(const Experiment& experiment,
+                                           ControllerRegistry& registry);
+
+/// Values of an inclusive range: count = round((stop - start) / step) + 1, value i =
+/// start + i * step. Throws std::invalid_argument when step is 0, points away from stop, or does
+/// not land on stop (within 1e-9 of a step).
+std::vector<double> rangeValues(double start, double stop, double step);
+
+/// FNV-1a 64-bit hash of bytes, continuing from `h`.
+std::uint64_t fnv1a(const std::string& bytes, std::uint64_t h = 0xcbf29ce484222325ULL);
+
+/// Shortest text that reads back as exactly `v` ("0.35", "1e-05", "nan").
+std::string exactText(double v);
+
+}  // namespace formsim

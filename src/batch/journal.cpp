@@ -1,0 +1,224 @@
+#include "batch/journal.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace formsim {
+
+namespace {
+
+namespace fs = std::filesystem;
+constexpr const char* kMagic = "formsim-journal";
+
+// Fields are tab-separated; a field's %, tab, CR and LF are percent-escaped.
+std::string escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '%' || c == '\t' || c == '\n' || c == '\r') {
+      char buf[4];
+      std::snprintf(buf, sizeof buf, "%%%02X", static_cast<unsigned char>(c));
+      out += buf;
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+std::string unescape(const std::string& s) {
+  std::string out;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s[i] == '%' && i + 2 < s.size()) {
+      out += static_cast<char>(std::strtol(s.substr(i + 1, 2).c_str(), nullptr, 16));
+      i += 2;
+    } else {
+      out += s[i];
+    }
+  }
+  return out;
+}
+
+std::string hexDouble(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%a", v);
+  return buf;
+}
+
+bool parseDouble(const std::string& s, double& v) {
+  char* end = nullptr;
+  v = std::strtod(s.c_str(), &end);
+  return !s.empty() && end == s.c_str() + s.size();
+}
+
+bool parseU64(const std::string& s, std::uint64_t& v) {
+  if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos) return false;
+  v = std::strtoull(s.c_str(), nullptr, 10);
+  return true;
+}
+
+std::string checksum(const std::string& body) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : body) {
+    h ^= c;
+    h *= 0x100000001b3ULL;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  for (std::size_t i = 0; i <= s.size(); ++i)
+    if (i == s.size() || s[i] == '\t') {
+      parts.push_back(s.substr(start, i - start));
+      start = i + 1;
+    }
+  return parts;
+}
+
+// A line's body when its checksum holds, else nullopt-like false.
+bool verified(const std::string& line, std::string& body) {
+  const std::size_t tab = line.rfind('\t');
+  if (tab == std::string::npos) return false;
+  body = line.substr(0, tab);
+  return checksum(body) == line.substr(tab + 1);
+}
+
+bool parseRecord(const std::string& body, RunRow& row) {
+  const std::vector<std::string> f = split(body);
+  if (f.size() < 7 || f[0] != "run") return false;
+  std::uint64_t count = 0;
+  if (!parseU64(f[1], row.index) || !parseU64(f[2], row.seed) ||
+      !parseDouble(f[4], row.wall_time) || !parseU64(f[6], count) || f.size() != 7 + 2 * count)
+    return false;
+  row.status = unescape(f[3]);
+  row.message = unescape(f[5]);
+  for (std::size_t i = 0; i < count; ++i) {
+    double v = 0.0;
+    if (!parseDouble(f[8 + 2 * i], v)) return false;
+    row.metrics[unescape(f[7 + 2 * i])] = v;
+  }
+  return true;
+}
+
+void syncFolder(const std::string& path) {
+  const fs::path dir = fs::path(path).parent_path();
+  const int fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY);
+  if (fd >= 0) {
+    ::fsync(fd);
+    ::close(fd);
+  }
+}
+
+}  // namespace
+
+std::string journalRecord(const RunRow& row) {
+  std::ostringstream os;
+  os << "run\t" << row.index << '\t' << row.seed << '\t' << escape(row.status) << '\t'
+     << hexDouble(row.wall_time) << '\t' << escape(row.message) << '\t' << row.metrics.size();
+  for (const auto& [k, v] : row.metrics) os << '\t' << escape(k) << '\t' << hexDouble(v);
+  return os.str();
+}
+
+JournalContents readJournal(const std::string& path) {
+  JournalContents c;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return c;
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  std::size_t pos = 0;
+  bool intact = true;
+  while (pos < text.size()) {
+    const std::size_t nl = text.find('\n', pos);
+    // A line without its newline was torn by a crash mid-write.
+    if (nl == std::string::npos) {
+      ++c.dropped_lines;
+      break;
+    }
+    const std::string line = text.substr(pos, nl - pos);
+    std::string body;
+    if (intact && verified(line, body)) {
+      if (!c.has_header) {
+        const std::vector<std::string> f = split(body);
+        if (f.size() != 5 || f[0] != kMagic || f[1] != "1" || !parseU64(f[4], c.header.run_count)) {
+          intact = false;
+        } else {
+          c.has_header = true;
+          c.header.experiment_hash = f[2];
+          c.header.shard = f[3];
+        }
+      } else {
+        RunRow row;
+        if (parseRecord(body, row))
+          c.rows.push_back(row);
+        else
+          intact = false;
+      }
+    } else {
+      intact = false;
+    }
+    if (!intact) {
+      ++c.dropped_lines;
+    } else {
+      c.valid_bytes = nl + 1;
+    }
+    pos = nl + 1;
+  }
+  return c;
+}
+
+Journal Journal::create(const std::string& path, const JournalHeader& header) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644);
+  if (fd < 0)
+    throw std::runtime_error("cannot create journal " + path + ": " + std::strerror(errno));
+  Journal j(fd, path);
+  j.writeLine(std::string(kMagic) + "\t1\t" + header.experiment_hash + "\t" + header.shard + "\t" +
+              std::to_string(header.run_count));
+  syncFolder(path);
+  return j;
+}
+
+Journal Journal::reopen(const std::string& path, std::size_t valid_bytes) {
+  if (::truncate(path.c_str(), static_cast<off_t>(valid_bytes)) != 0)
+    throw std::runtime_error("cannot truncate journal " + path + ": " + std::strerror(errno));
+  const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+  if (fd < 0) throw std::runtime_error("cannot open journal " + path + ": " + std::strerror(errno));
+  return Journal(fd, path);
+}
+
+Journal::~Journal() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void Journal::append(const RunRow& row) { writeLine(journalRecord(row)); }
+
+void Journal::writeLine(const std::string& body) {
+  // One write(2) per line: a kill leaves either the whole line or a torn tail, never a gap.
+  const std::string line = body + "\t" + checksum(body) + "\n";
+  std::size_t done = 0;
+  while (done < line.size()) {
+    const ssize_t w = ::write(fd_, line.data() + done, line.size() - done);
+    if (w < 0) {
+      if (errno == EINTR) continue;
+      throw std::runtime_error("cannot write journal " + path_ + ": " + std::strerror(errno));
+    }
+    done += static_cast<std::size_t>(w);
+  }
+  if (::fdatasync(fd_) != 0)
+    throw std::runtime_error("cannot sync journal " + path_ + ": " + std::strerror(errno));
+}
+
+}  // namespace formsim

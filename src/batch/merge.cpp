@@ -1,0 +1,85 @@
+#include "batch/merge.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <stdexcept>
+
+#include "batch/run_table.hpp"
+#include "core/config_error.hpp"
+
+namespace formsim {
+
+MergeSummary mergeSweepFiles(const std::vector<std::string>& parts, const std::string& output,
+                             bool force) {
+  namespace fs = std::filesystem;
+  if (parts.empty()) throw ConfigError("", 0, "", "merge needs at least one part");
+  if (!force && fs::exists(output))
+    throw std::runtime_error(output + " exists; pass --force to overwrite it");
+
+  SweepTable merged;
+  std::map<std::uint64_t, std::vector<std::string>> where;  // run index -> parts holding it
+  std::map<std::uint64_t, std::string> series_source;
+  for (const std::string& part : parts) {
+    SweepTable t = readSweepFile(part);
+    if (merged.attrs.experiment_hash.empty()) {
+      merged.attrs = t.attrs;
+      merged.attrs.shard.clear();
+      merged.param_keys = t.param_keys;
+      merged.param_numeric = t.param_numeric;
+    } else if (t.attrs.experiment_hash != merged.attrs.experiment_hash) {
+      throw ConfigError(part, 0, "",
+                        "experiment hash " + t.attrs.experiment_hash + " differs from " +
+                            merged.attrs.experiment_hash + " of " + parts.front() +
+                            ": the parts come from different experiments");
+    } else if (t.param_keys != merged.param_keys) {
+      throw ConfigError(part, 0, "", "its swept keys differ from those of " + parts.front());
+    }
+    for (std::size_t k = 0; k < t.param_numeric.size(); ++k)
+      if (!t.param_numeric[k]) merged.param_numeric[k] = false;
+    for (RunRow& r : t.rows) {
+      where[r.index].push_back(part);
+      merged.rows.push_back(std::move(r));
+    }
+    for (std::uint64_t i : t.series) series_source.emplace(i, part);
+  }
+
+  // Every run of the experiment exactly once.
+  std::vector<std::uint64_t> missing, duplicated;
+  for (std::uint64_t i = 0; i < merged.attrs.run_count; ++i) {
+    const auto it = where.find(i);
+    if (it == where.end())
+      missing.push_back(i);
+    else if (it->second.size() > 1)
+      duplicated.push_back(i);
+  }
+  std::vector<std::uint64_t> foreign;
+  for (const auto& [i, files] : where)
+    if (i >= merged.attrs.run_count) foreign.push_back(i);
+  if (!missing.empty() || !duplicated.empty() || !foreign.empty()) {
+    std::string message = "the parts do not cover the " + std::to_string(merged.attrs.run_count) +
+                          " runs exactly once:";
+    if (!missing.empty())
+      message += " missing run" + std::string(missing.size() > 1 ? "s " : " ") +
+                 indexList(missing) + " (" + std::to_string(missing.size()) + ");";
+    if (!duplicated.empty()) {
+      message += " duplicated run" + std::string(duplicated.size() > 1 ? "s " : " ") +
+                 indexList(duplicated) + " (run " + std::to_string(duplicated.front()) + " in";
+      for (const std::string& f : where[duplicated.front()]) message += " " + f;
+      message += ");";
+    }
+    if (!foreign.empty()) message += " runs beyond run_count: " + indexList(foreign) + ";";
+    message.pop_back();
+    throw ConfigError("", 0, "", message);
+  }
+
+  std::sort(merged.rows.begin(), merged.rows.end(),
+            [](const RunRow& a, const RunRow& b) { return a.index < b.index; });
+  for (const auto& [i, part] : series_source) merged.series.push_back(i);
+  writeSweepFileAtomic(output, merged, [&](std::uint64_t i, hid_t dest) {
+    copyObject(series_source.at(i), "/series/" + std::to_string(i), dest, std::to_string(i));
+  });
+  return {parts.size(), merged.rows.size()};
+}
+
+}  // namespace formsim

@@ -1,0 +1,20 @@
+// formsim merge: shard files of one experiment -> one sweep file with every run exactly once.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace formsim {
+
+struct MergeSummary {
+  std::size_t parts = 0;
+  std::size_t rows = 0;
+};
+
+/// Merges sweep (shard) files into `output`, rows sorted by index. Throws ConfigError when the
+/// parts come from different experiments or do not cover every run exactly once (naming the
+/// missing and duplicated indices), std::runtime_error when `output` exists and !force.
+MergeSummary mergeSweepFiles(const std::vector<std::string>& parts, const std::string& output,
+                             bool force);
+
+}  // namespace formsim

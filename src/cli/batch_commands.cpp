@@ -1,0 +1,324 @@
+#include "cli/batch_commands.hpp"
+
+#include <signal.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "batch/merge.hpp"
+#include "batch/run_table.hpp"
+#include "batch/sweep.hpp"
+#include "cli/commands.hpp"
+#include "core/config_error.hpp"
+#include "io/h5.hpp"
+
+namespace formsim::cli {
+
+namespace {
+
+// The exit code of the subcommand that ran; main() reads it through exitCode() of commands.cpp,
+// so the batch commands return theirs by exiting from the callback.
+std::atomic<bool> g_stop{false};
+
+extern "C" void onInterrupt(int) { g_stop = true; }
+
+// SIGINT/SIGTERM stop a sweep cleanly for as long as it runs; the old handlers come back after.
+class InterruptGuard {
+ public:
+  InterruptGuard() {
+    struct sigaction sa {};
+    sa.sa_handler = onInterrupt;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~InterruptGuard() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  InterruptGuard(const InterruptGuard&) = delete;
+  InterruptGuard& operator=(const InterruptGuard&) = delete;
+
+ private:
+  struct sigaction old_int_ {};
+  struct sigaction old_term_ {};
+};
+
+std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos &&
+      (s.empty() || (s.front() != ' ' && s.back() != ' ')))
+    return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::string exactNumber(double v) {
+  if (std::isnan(v)) return "nan";
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+std::string shortNumber(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+std::string paramsText(const SweepTable& t, const RunRow& r) {
+  std::string s;
+  for (std::size_t k = 0; k < t.param_keys.size(); ++k)
+    s += (s.empty() ? "" : " ") + t.param_keys[k] + "=" +
+         (r.params[k].numeric ? shortNumber(r.params[k].number) : r.params[k].text);
+  return s;
+}
+
+void writeCsv(std::ostream& out, const SweepTable& t, const std::set<std::string>& omit) {
+  const std::vector<std::string> names = columnNames(t);
+  for (const std::string& o : omit)
+    if (std::find(names.begin(), names.end(), o) == names.end())
+      throw ConfigError("--omit", 0, "", "no column '" + o + "'");
+  std::string header;
+  for (const std::string& n : names)
+    if (!omit.count(n)) header += (header.empty() ? "" : ",") + csvField(n);
+  out << header << "\n";
+  for (const RunRow& r : t.rows) {
+    std::string line;
+    const auto add = [&](const std::string& name, const std::string& value) {
+      if (omit.count(name)) return;
+      line += (line.empty() ? "" : ",") + value;
+    };
+    add("index", std::to_string(r.index));
+    add("seed", std::to_string(r.seed));
+    for (std::size_t k = 0; k < t.param_keys.size(); ++k)
+      add("params/" + t.param_keys[k],
+          t.param_numeric[k] ? exactNumber(r.params[k].number) : csvField(r.params[k].text));
+    for (const std::string& n : names) {
+      if (n.rfind("metrics/", 0) != 0) continue;
+      const auto it = r.metrics.find(n.substr(8));
+      add(n, exactNumber(it == r.metrics.end() ? NAN : it->second));
+    }
+    add("status", csvField(r.status));
+    add("message", csvField(r.message));
+    add("wall_time", exactNumber(r.wall_time));
+    out << line << "\n";
+  }
+}
+
+void printRunInfo(const std::string& path) {
+  h5::Handle f = h5::openFile(path, false);
+  const auto attr = [&](const char* name) {
+    return h5::hasAttr(f.id(), name) ? h5::readStringAttr(f.id(), name) : std::string("?");
+  };
+  std::printf("%s: formsim run file\n", path.c_str());
+  std::printf("  scenario      %s (%s)\n", attr("scenario_name").c_str(),
+              attr("scenario_file").c_str());
+  std::printf("  written by    formsim %s, git %s\n", attr("formsim_version").c_str(),
+              attr("git_revision").c_str());
+  std::printf("  end           %s\n", attr("end_reason").c_str());
+  // Parameters: each robot's controller as resolved in the scenario text.
+  const YAML::Node scenario = YAML::Load(attr("scenario"));
+  if (scenario["seed"]) std::printf("  seed          %s\n", scenario["seed"].Scalar().c_str());
+  if (scenario["robots"] && scenario["robots"].IsMap())
+    for (const auto& kv : scenario["robots"]) {
+      YAML::Emitter e;
+      e << YAML::Flow << kv.second["controller"];
+      std::printf("  %-13s %s\n", kv.first.Scalar().c_str(), e.c_str());
+    }
+  std::printf("\n  %-12s %-28s %14s\n", "robot", "metric", "value");
+  if (!h5::exists(f.id(), "/metrics")) return;
+  h5::Handle metrics = h5::openGroup(f.id(), "metrics");
+  for (const std::string& robot : h5::children(metrics.id())) {
+    h5::Handle g = h5::openGroup(metrics.id(), robot);
+    for (const std::string& m : h5::children(g.id()))
+      std::printf("  %-12s %-28s %14.6g\n", robot.c_str(), m.c_str(),
+                  h5::readDoubles(g.id(), m)[0]);
+  }
+}
+
+void printSweepInfo(const std::string& path) {
+  const SweepTable t = readSweepFile(path);
+  const SweepAttrs& a = t.attrs;
+  std::size_t expected = a.run_count;
+  if (!a.shard.empty()) {
+    const auto [k, n] = parseShard(a.shard);
+    expected = a.run_count / n + (k - 1 < a.run_count % n ? 1 : 0);
+  }
+  std::printf("%s: formsim sweep file%s\n", path.c_str(),
+              a.shard.empty() ? "" : (" (shard " + a.shard + ")").c_str());
+  std::printf("  experiment    %s, hash %s\n", a.experiment_file.c_str(),
+              a.experiment_hash.c_str());
+  std::printf("  written by    formsim %s, git %s\n", a.formsim_version.c_str(),
+              a.git_revision.c_str());
+  std::printf("  runs          %zu of %zu%s (experiment: %llu)\n", t.rows.size(), expected,
+              t.rows.size() < expected ? " - incomplete, resume with formsim sweep --resume" : "",
+              static_cast<unsigned long long>(a.run_count));
+  // Swept keys and their values, from the resolved experiment.
+  const YAML::Node expr = YAML::Load(a.experiment);
+  for (const char* kind : {"grid", "zip"}) {
+    const YAML::Node axes = expr["sweep"][kind];
+    if (!axes || !axes.IsMap()) continue;
+    for (const auto& kv : axes) {
+      YAML::Emitter e;
+      e << YAML::Flow << kv.second;
+      std::printf("  %-4s %s: %s\n", kind, kv.first.Scalar().c_str(), e.c_str());
+    }
+  }
+  if (expr["seeds"]) std::printf("  seeds         %zu\n", expr["seeds"].size());
+  std::map<std::string, std::size_t> counts;
+  for (const RunRow& r : t.rows) ++counts[r.status];
+  std::printf("  status        %zu ok, %zu broken, %zu failed\n", counts["ok"], counts["broken"],
+              counts["failed"]);
+  // Where it breaks: status counts per parameter combination, in expansion order.
+  if (!t.param_keys.empty()) {
+    struct Tally {
+      std::size_t first = 0, ok = 0, broken = 0, failed = 0;
+    };
+    std::map<std::string, Tally> per;
+    for (const RunRow& r : t.rows) {
+      Tally& c = per[paramsText(t, r)];
+      if (c.ok + c.broken + c.failed == 0) c.first = r.index;
+      if (r.status == "ok") ++c.ok;
+      if (r.status == "broken") ++c.broken;
+      if (r.status == "failed") ++c.failed;
+    }
+    std::vector<std::pair<std::string, Tally>> ordered(per.begin(), per.end());
+    std::sort(ordered.begin(), ordered.end(),
+              [](const auto& x, const auto& y) { return x.second.first < y.second.first; });
+    std::printf("\n  %-48s %6s %6s %6s\n", "combination", "ok", "broken", "failed");
+    for (const auto& [name, c] : ordered)
+      std::printf("  %-48s %6zu %6zu %6zu\n", name.c_str(), c.ok, c.broken, c.failed);
+  }
+  std::size_t shown = 0;
+  for (const RunRow& r : t.rows) {
+    if (r.status == "ok") continue;
+    if (shown == 0) std::printf("\n  not ok (index, seed, status: message)\n");
+    if (++shown > 20) {
+      std::printf("  ...\n");
+      break;
+    }
+    std::printf("  %5llu %5llu %-7s %s%s%s\n", static_cast<unsigned long long>(r.index),
+                static_cast<unsigned long long>(r.seed), r.status.c_str(), paramsText(t, r).c_str(),
+                t.param_keys.empty() ? "" : ": ", r.message.c_str());
+  }
+}
+
+struct SweepArgs {
+  SweepOptions options;
+  std::string shard;
+  std::size_t seeds = 0;
+  bool quiet = false;
+};
+
+}  // namespace
+
+void addBatchCommands(CLI::App& app) {
+  auto sa = std::make_shared<SweepArgs>();
+  CLI::App* sweep =
+      app.add_subcommand("sweep", "Run every run of an experiment into one HDF5 file");
+  sweep->add_option("experiment", sa->options.experiment_file, "experiment YAML file")->required();
+  sweep->add_option("-o,--output", sa->options.output, "output HDF5 sweep file")->required();
+  sweep->add_option("-j,--jobs", sa->options.jobs, "worker threads (default: every core)");
+  sweep->add_option("--shard", sa->shard, "run only shard K of N: runs with index % N == K-1");
+  sweep->add_flag("--resume", sa->options.resume,
+                  "continue an interrupted sweep of the same experiment");
+  sweep->add_flag("--force", sa->options.force, "start over, whatever exists");
+  sweep->add_flag("--series", sa->options.series,
+                  "store each run's time series under /series/<index>");
+  sweep->add_option("--seeds", sa->seeds, "replace the experiment's seeds by 1..N");
+  sweep->add_option("--set", sa->options.experiment.sets,
+                    "add a fixed override dotted.key=value to the experiment (repeatable)");
+  sweep->add_option("--checkpoint", sa->options.checkpoint_seconds,
+                    "seconds between rewrites of the output while running (0: only at the end)");
+  sweep->add_flag("-q,--quiet", sa->quiet, "no progress output");
+  sweep->callback([sa] {
+    const int code = guarded([&] {
+      SweepOptions o = sa->options;
+      if (!sa->shard.empty()) std::tie(o.shard_k, o.shard_n) = parseShard(sa->shard);
+      if (sa->seeds > 0) o.experiment.seeds = sa->seeds;
+      o.progress = !sa->quiet;
+      g_stop = false;
+      o.stop = &g_stop;
+      InterruptGuard guard;
+      const SweepSummary s = runSweep(o);
+      std::printf(
+          "%s: %zu/%zu runs (%zu resumed), %zu ok, %zu broken, %zu failed, %.3g runs/s -> %s\n",
+          o.experiment_file.c_str(), s.done, s.total, s.resumed, s.ok, s.broken, s.failed,
+          s.runs_per_second, o.output.c_str());
+      if (g_stop && s.interrupted) {
+        std::fprintf(stderr, "formsim: interrupted; continue with --resume\n");
+        return 130;
+      }
+      return 0;
+    });
+    std::exit(code);
+  });
+
+  auto parts = std::make_shared<std::vector<std::string>>();
+  auto merge_out = std::make_shared<std::string>();
+  auto merge_force = std::make_shared<bool>(false);
+  CLI::App* merge = app.add_subcommand("merge", "Merge the shard files of one experiment");
+  merge->add_option("parts", *parts, "sweep (shard) files")->required();
+  merge->add_option("-o,--output", *merge_out, "merged HDF5 sweep file")->required();
+  merge->add_flag("--force", *merge_force, "overwrite an existing output file");
+  merge->callback([parts, merge_out, merge_force] {
+    std::exit(guarded([&] {
+      const MergeSummary s = mergeSweepFiles(*parts, *merge_out, *merge_force);
+      std::printf("merged %zu parts, %zu runs -> %s\n", s.parts, s.rows, merge_out->c_str());
+      return 0;
+    }));
+  });
+
+  auto info_file = std::make_shared<std::string>();
+  CLI::App* info = app.add_subcommand("info", "Summarise a run or sweep file");
+  info->add_option("file", *info_file, "formsim HDF5 file")->required();
+  info->callback([info_file] {
+    std::exit(guarded([&] {
+      const std::string kind = fileKind(*info_file);
+      if (kind == "run")
+        printRunInfo(*info_file);
+      else if (kind == "sweep")
+        printSweepInfo(*info_file);
+      else
+        throw ConfigError(*info_file, 0, "", "unknown formsim file kind '" + kind + "'");
+      return 0;
+    }));
+  });
+
+  auto ex_file = std::make_shared<std::string>();
+  auto ex_out = std::make_shared<std::string>();
+  auto ex_omit = std::make_shared<std::vector<std::string>>();
+  auto ex_csv = std::make_shared<bool>(false);
+  CLI::App* exp = app.add_subcommand("export", "Write a sweep file's /runs as CSV");
+  exp->add_option("file", *ex_file, "formsim sweep file")->required();
+  exp->add_flag("--csv", *ex_csv, "CSV output (the only format)")->required();
+  exp->add_option("-o,--output", *ex_out, "output CSV file (default: stdout)");
+  exp->add_option("--omit", *ex_omit, "leave out a column, e.g. wall_time (repeatable)");
+  exp->callback([ex_file, ex_out, ex_omit] {
+    std::exit(guarded([&] {
+      const SweepTable t = readSweepFile(*ex_file);
+      const std::set<std::string> omit(ex_omit->begin(), ex_omit->end());
+      if (ex_out->empty()) {
+        writeCsv(std::cout, t, omit);
+        std::cout.flush();
+      } else {
+        std::ofstream out(*ex_out);
+        if (!out) throw std::runtime_error("cannot write " + *ex_out);
+        writeCsv(out, t, omit);
+        if (!out.flush()) throw std::runtime_error("cannot write " + *ex_out);
+      }
+      return 0;
+    }));
+  });
+}
+
+}  // namespace formsim::cli
