@@ -27,7 +27,7 @@ robots:
       type: leader
       speed: 0.3
   follower:
-    start: [-1.0, 0.6, 0.7853981633974483]
+    start: [-0.4, 1.2, 0.7853981633974483]   # behind-left of the leader, off its path
     localization: truth
     leader: leader
     controller:
