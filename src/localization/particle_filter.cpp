@@ -72,7 +72,7 @@ void ParticleFilter::initGaussian(const Pose2& mean, const Eigen::Matrix3d& cov,
     p.pose = {mean.x + d.x(), mean.y + d.y(), wrapAngle(mean.theta + d.z())};
     p.weight = 1.0 / static_cast<double>(n);
   }
-  w_slow_ = w_fast_ = 0.0;
+  resetAverages();
   computeEstimate();
 }
 
@@ -83,7 +83,7 @@ void ParticleFilter::initUniform(const FreeSpaceSampler& free, RandomStream& rng
     p.pose = free.sample(rng);
     p.weight = 1.0 / static_cast<double>(n);
   }
-  w_slow_ = w_fast_ = 0.0;
+  resetAverages();
   computeEstimate();
 }
 
@@ -93,30 +93,42 @@ void ParticleFilter::applyLogLikelihoods(double avg_exponent) {
   double lmax = -std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n; ++i) lmax = std::max(lmax, likelihood_[i]);
   if (!std::isfinite(lmax)) {
-    // Every particle impossible: start over from equal weights.
+    // Every particle impossible: start over from equal weights; the belief explains nothing.
     for (Particle& p : particles_) p.weight = 1.0 / static_cast<double>(n);
+    updateAverages(0.0);
     return;
   }
   double total = 0.0, w_avg = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     Particle& p = particles_[i];
-    // The mean measurement likelihood under the predicted belief (nav2 sums p / N instead,
-    // which jumps whenever KLD changes N).
+    // w_avg: the mean raw measurement likelihood under the predicted belief, each p_i taken
+    // per beam (p_i^e, the geometric mean of its beams) so it stays O(1) for any beam count.
+    // This averages over every particle, the ones injected at the last resampling included
+    // (table 8.3); nav2 sums p / N instead, which jumps whenever KLD changes N.
     w_avg += p.weight * std::exp(avg_exponent * likelihood_[i]);
+    // New weight, shifted by exp(-lmax) so nothing underflows.
     p.weight *= std::exp(likelihood_[i] - lmax);
     total += p.weight;
   }
   for (Particle& p : particles_) p.weight /= total;
-  if (w_slow_ == 0.0) {
-    w_slow_ = w_avg;
-  } else {
-    w_slow_ += params_.alpha_slow * (w_avg - w_slow_);
-  }
-  if (w_fast_ == 0.0) {
-    w_fast_ = w_avg;
-  } else {
-    w_fast_ += params_.alpha_fast * (w_avg - w_fast_);
-  }
+  updateAverages(w_avg);
+}
+
+void ParticleFilter::updateAverages(double w_avg) {
+  // Bias-corrected exponential averages: the gain alpha / (1 - (1 - alpha)^k) at the k-th
+  // sample is 1 at the first (w = the first w_avg, as nav2), ~1/k while k << 1/alpha (the
+  // running mean) and alpha later (Probabilistic Robotics table 8.3). Seeding a plain average
+  // with the first w_avg instead lets that one sample - the likelihood of the initial, still
+  // unconverged belief - dominate w_slow for ~1/alpha_slow = 1000 updates.
+  ++avg_samples_;
+  decay_slow_ *= 1.0 - params_.alpha_slow;
+  decay_fast_ *= 1.0 - params_.alpha_fast;
+  const auto gain = [this](double alpha, double decay) {
+    if (avg_samples_ == 1) return 1.0;
+    return alpha > 0.0 ? alpha / (1.0 - decay) : 0.0;  // alpha 0: recovery off
+  };
+  w_slow_ += gain(params_.alpha_slow, decay_slow_) * (w_avg - w_slow_);
+  w_fast_ += gain(params_.alpha_fast, decay_fast_) * (w_avg - w_fast_);
 }
 
 double ParticleFilter::recoveryProbability() const {

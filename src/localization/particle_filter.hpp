@@ -68,7 +68,10 @@ class ParticleFilter {
 
   /// w_i <- w_i p_i with log p = likelihoodBuffer(), then normalise (shifted by the largest
   /// log p, so nothing underflows); updates the Augmented-MCL averages w_slow, w_fast from
-  /// w_avg = sum_i w_i p_i^e, e = `avg_exponent` (see LaserSensorModel::averageExponent).
+  /// w_avg = sum_i w_i p_i^e, e = `avg_exponent` (see LaserSensorModel::averageExponent), the
+  /// prior-weighted mean of the raw per-beam likelihoods. The averages are bias-corrected
+  /// exponential averages (gain alpha / (1 - (1 - alpha)^k) at the k-th update): the running
+  /// mean at first, Probabilistic Robotics' w += alpha (w_avg - w) once k >> 1 / alpha.
   void applyLogLikelihoods(double avg_exponent);
   /// KLD-sampling resample: draws n particles systematically, where n is the smallest count
   /// with n >= clamp(kldBound(k(n)), min, max), k(n) the bins the new set occupies; with
@@ -88,6 +91,12 @@ class ParticleFilter {
 
  private:
   int findRoot(int i);
+  void updateAverages(double w_avg);
+  void resetAverages() {
+    w_slow_ = w_fast_ = 0.0;
+    decay_slow_ = decay_fast_ = 1.0;
+    avg_samples_ = 0;
+  }
 
   FilterParams params_;
   double z_ = 0.0;
@@ -102,6 +111,8 @@ class ParticleFilter {
   };
   std::vector<Acc> acc_;
   double w_slow_ = 0.0, w_fast_ = 0.0;
+  double decay_slow_ = 1.0, decay_fast_ = 1.0;  // (1 - alpha)^samples
+  std::uint64_t avg_samples_ = 0;
 };
 
 }  // namespace formsim

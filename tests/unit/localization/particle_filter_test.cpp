@@ -192,5 +192,35 @@ TEST(ParticleFilter, KldResampleSizeFollowsTheBound) {
   EXPECT_EQ(pf.particles().size(), 100u);
 }
 
+// The Augmented-MCL averages start as the running mean (bias-corrected exponential averages),
+// so the likelihood of the first, unconverged belief does not hold w_slow down for 1/alpha_slow
+// updates; a drop in the likelihood then shows as w_fast < w_slow at once.
+TEST(ParticleFilter, RecoveryAveragesStartAtTheRunningMean) {
+  FilterParams fp;
+  fp.min_particles = fp.max_particles = 10;
+  fp.alpha_slow = 0.001;
+  fp.alpha_fast = 0.1;
+  ParticleFilter pf(fp);
+  RandomStream rng(3);
+  pf.initGaussian({0, 0, 0}, Eigen::Matrix3d::Identity() * 0.01, rng);
+  // Every particle has likelihood x, so w_avg = x (exponent 1).
+  const auto feed = [&pf](double x) {
+    for (double& l : pf.likelihoodBuffer()) l = std::log(x);
+    pf.applyLogLikelihoods(1.0);
+  };
+  feed(0.5);
+  EXPECT_DOUBLE_EQ(pf.wSlow(), 0.5);
+  EXPECT_DOUBLE_EQ(pf.wFast(), 0.5);
+  for (int k = 0; k < 99; ++k) feed(0.9);
+  // Bias-corrected: sum_k (1 - a)^(100 - k) x_k / sum_k (1 - a)^(100 - k) ~ (0.5 + 99 0.9) / 100
+  // (a plain average seeded with 0.5 would be at 0.54).
+  EXPECT_NEAR(pf.wSlow(), 0.896, 0.001);
+  EXPECT_NEAR(pf.wFast(), 0.9, 1e-4);
+  EXPECT_EQ(pf.recoveryProbability(), 0.0);
+  for (int k = 0; k < 10; ++k) feed(0.6);
+  EXPECT_NEAR(pf.wFast(), 0.6 + 0.3 * std::pow(0.9, 10), 1e-4);
+  EXPECT_GT(pf.recoveryProbability(), 0.15);  // 1 - 0.705 / 0.869
+}
+
 }  // namespace
 }  // namespace formsim
