@@ -70,7 +70,8 @@ SweepAxis readAxis(const std::shared_ptr<const YamlSource>& source, const std::s
 std::vector<SweepAxis> readAxes(const std::shared_ptr<const YamlSource>& source, MapReader& sweep,
                                 const std::string& name, std::set<std::string>& seen) {
   std::vector<SweepAxis> axes;
-  const YAML::Node n = sweep.node().IsMap() ? sweep.node()[name] : YAML::Node();
+  const YAML::Node parent = sweep.node();
+  const YAML::Node n = parent.IsDefined() && parent.IsMap() ? parent[name] : YAML::Node();
   sweep.consume(name);
   if (!n.IsDefined() || n.IsNull()) return axes;
   if (!n.IsMap()) throw source->error(sweep.keyOf(name), n, "expected a map of dotted.key: values");
@@ -383,7 +384,7 @@ Experiment loadExperiment(const std::string& file, const ExperimentOptions& opti
   // set: fixed overrides, dotted keys as in --set.
   std::set<std::string> seen;
   std::vector<int> set_lines;
-  const YAML::Node set = root["set"];
+  const YAML::Node set = static_cast<const YAML::Node&>(root)["set"];
   top.consume("set");
   if (set.IsDefined() && !set.IsNull()) {
     if (!set.IsMap()) throw source->error("set", set, "expected a map of dotted.key: value");
@@ -407,7 +408,7 @@ Experiment loadExperiment(const std::string& file, const ExperimentOptions& opti
                             " values here, " + std::to_string(x.zip.front().values.size()) +
                             " for '" + x.zip.front().key + "'");
 
-  x.seeds = readSeeds(source, root["seeds"]);
+  x.seeds = readSeeds(source, static_cast<const YAML::Node&>(root)["seeds"]);
   top.consume("seeds");
   x.criteria = readBreak(source, top.map("break"));
   top.finish();

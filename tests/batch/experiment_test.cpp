@@ -1,0 +1,153 @@
+// Experiment files: ranges, expansion order, seeds, strict validation and the hash.
+#include "batch/experiment.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/config_error.hpp"
+
+namespace formsim {
+namespace {
+
+const std::string kBase = std::string(FORMSIM_SOURCE_DIR) + "/scenarios/eight_single.yaml";
+
+std::string writeExperiment(const std::string& name, const std::string& body) {
+  const std::string path = testing::TempDir() + "/formsim_exp_" + name + ".yaml";
+  std::ofstream(path) << "base: " << kBase << "\n" << body;
+  return path;
+}
+
+Experiment load(const std::string& path, ExperimentOptions o = {}) {
+  ControllerRegistry registry = builtinControllers();
+  return loadExperiment(path, o, registry);
+}
+
+std::string errorOf(const std::string& path) {
+  try {
+    ControllerRegistry registry = builtinControllers();
+    const Experiment x = loadExperiment(path, {}, registry);
+    loadCombinations(x, registry);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(Range, FloatSafeCountsAndValues) {
+  const std::vector<double> v = rangeValues(0.40, 0.20, -0.05);
+  ASSERT_EQ(v.size(), 5u);
+  for (std::size_t i = 0; i < v.size(); ++i) EXPECT_EQ(v[i], 0.40 + static_cast<double>(i) * -0.05);
+  EXPECT_EQ(rangeValues(0.40, 0.10, -0.05).size(), 7u);
+  EXPECT_EQ(rangeValues(0.0, 1.0, 0.1).size(), 11u);
+  EXPECT_EQ(rangeValues(1.0, 1.0, 0.5).size(), 1u);
+  EXPECT_THROW(rangeValues(0.0, 1.0, 0.3), std::invalid_argument);   // does not land on stop
+  EXPECT_THROW(rangeValues(0.0, 1.0, 0.0), std::invalid_argument);   // zero step
+  EXPECT_THROW(rangeValues(0.0, 1.0, -0.1), std::invalid_argument);  // points away
+}
+
+TEST(Expansion, GridLastAxisFastestSeedsInnermost) {
+  const Experiment x =
+      load(writeExperiment("grid",
+                           "sweep:\n  grid:\n"
+                           "    robots.solo.controller.speed: [0.2, 0.3]\n"
+                           "    robots.solo.controller.h: {start: 2, stop: 3, step: 0.5}\n"
+                           "seeds: 2\n"));
+  ASSERT_EQ(x.combinationCount(), 6u);
+  ASSERT_EQ(x.runCount(), 12u);
+  EXPECT_EQ(x.sweptKeys(),
+            (std::vector<std::string>{"robots.solo.controller.speed", "robots.solo.controller.h"}));
+  // index = (speed * 3 + h) * 2 + seed
+  const RunPoint p7 = x.point(7);
+  EXPECT_EQ(p7.combination, 3u);
+  EXPECT_EQ(p7.seed, 2u);
+  const std::vector<SweepValue> v = x.values(3);
+  EXPECT_EQ(v[0].number, 0.3);
+  EXPECT_EQ(v[1].number, 2.0);
+  EXPECT_EQ(x.values(2)[1].number, 3.0);
+  EXPECT_EQ(x.point(0).seed, 1u);
+  EXPECT_EQ(x.overrides(5).back(), "robots.solo.controller.h=3");
+}
+
+TEST(Expansion, ZipPairsInsideGridAndExplicitSeeds) {
+  const Experiment x = load(writeExperiment("zip",
+                                            "sweep:\n  grid:\n"
+                                            "    robots.solo.controller.beta: [2.2, 2.4]\n"
+                                            "  zip:\n"
+                                            "    robots.solo.controller.speed: [0.2, 0.25, 0.3]\n"
+                                            "    robots.solo.controller.h: [2.0, 2.5, 3.0]\n"
+                                            "seeds: [7, 3]\n"));
+  ASSERT_EQ(x.combinationCount(), 6u);
+  EXPECT_EQ(x.seeds, (std::vector<std::uint64_t>{7, 3}));
+  const std::vector<SweepValue> v = x.values(4);  // beta 2.4, zip pair 1
+  EXPECT_EQ(v[0].number, 2.4);
+  EXPECT_EQ(v[1].number, 0.25);
+  EXPECT_EQ(v[2].number, 2.5);
+  EXPECT_EQ(x.point(9).seed, 3u);
+  ExperimentOptions o;
+  o.seeds = 4;
+  EXPECT_EQ(load(writeExperiment("zip2", "seeds: [7, 3]\n"), o).runCount(), 4u);
+}
+
+TEST(Validation, ErrorsNameFileLineAndKey) {
+  const std::string typo = writeExperiment("typo", "sweeep:\n  grid: {}\n");
+  EXPECT_EQ(errorOf(typo).rfind(typo + ":2: key 'sweeep'", 0), 0u) << errorOf(typo);
+  EXPECT_NE(errorOf(typo).find("did you mean 'sweep'"), std::string::npos) << errorOf(typo);
+
+  const std::string step = writeExperiment(
+      "step",
+      "sweep:\n  grid:\n    robots.solo.controller.speed: {start: 0.1, stop: 0.3, step: 0.15}\n");
+  EXPECT_NE(errorOf(step).find(":4: key 'sweep.grid.robots.solo.controller.speed.step'"),
+            std::string::npos)
+      << errorOf(step);
+
+  // A swept key the scenario does not know is reported at the axis, with a suggestion.
+  const std::string key =
+      writeExperiment("key",
+                      "set:\n  duration: 2\n"
+                      "sweep:\n  grid:\n    robots.solo.controller.sped: [0.2]\n");
+  EXPECT_NE(errorOf(key).find(key + ":6: key 'robots.solo.controller.sped'"), std::string::npos)
+      << errorOf(key);
+  EXPECT_NE(errorOf(key).find("did you mean 'speed'"), std::string::npos) << errorOf(key);
+
+  // A value out of range in one combination fails before any run, naming the combination.
+  const std::string range =
+      writeExperiment("range", "sweep:\n  grid:\n    robots.solo.controller.speed: [0.2, -5]\n");
+  EXPECT_NE(errorOf(range).find(range + ":4:"), std::string::npos) << errorOf(range);
+  EXPECT_NE(errorOf(range).find("speed=-5"), std::string::npos) << errorOf(range);
+
+  const std::string zip =
+      writeExperiment("zipbad",
+                      "sweep:\n  zip:\n    robots.solo.controller.speed: [0.2, 0.3]\n"
+                      "    robots.solo.controller.h: [2.0]\n");
+  EXPECT_NE(errorOf(zip).find("equal lengths"), std::string::npos) << errorOf(zip);
+
+  const std::string robot =
+      writeExperiment("robot", "break:\n  metrics:\n    - {metric: sollo/collisions, above: 0}\n");
+  EXPECT_NE(errorOf(robot).find("did you mean 'solo'"), std::string::npos) << errorOf(robot);
+  EXPECT_NE(errorOf(robot).find(":4:"), std::string::npos) << errorOf(robot);
+}
+
+TEST(Hash, CoversTheResolvedExperimentNotItsSpelling) {
+  const Experiment a = load(writeExperiment(
+      "h1",
+      "sweep:\n  grid:\n    robots.solo.controller.speed: {start: 0.2, stop: 0.3, step: 0.1}\n"));
+  const Experiment b = load(writeExperiment(
+      "h2", "sweep:\n  grid:\n    robots.solo.controller.speed: [0.2, 0.30000000000000004]\n"));
+  const Experiment c = load(
+      writeExperiment("h3", "sweep:\n  grid:\n    robots.solo.controller.speed: [0.2, 0.3]\n"));
+  // The names differ (file stems), so compare the same file with and without a change.
+  EXPECT_NE(a.resolved_yaml, c.resolved_yaml);
+  EXPECT_EQ(a.resolved_yaml.substr(a.resolved_yaml.find("base:")),
+            b.resolved_yaml.substr(b.resolved_yaml.find("base:")));
+  ExperimentOptions o;
+  o.sets = {"duration=3"};
+  const std::string path = writeExperiment("h4", "seeds: 2\n");
+  EXPECT_EQ(load(path).hash, load(path).hash);
+  EXPECT_NE(load(path).hash, load(path, o).hash);
+  EXPECT_EQ(load(path).hashHex().size(), 16u);
+}
+
+}  // namespace
+}  // namespace formsim

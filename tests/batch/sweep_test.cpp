@@ -1,0 +1,244 @@
+// Sweeps through the library: determinism across thread counts and shards, merge coverage,
+// failures, interruption and resume, hash checks, series and the journal's torn-tail handling.
+#include "batch/sweep.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "batch/journal.hpp"
+#include "batch/merge.hpp"
+#include "core/config_error.hpp"
+#include "io/h5.hpp"
+#include "scenario/loader.hpp"
+#include "sim/simulation.hpp"
+
+namespace formsim {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kSmoke = std::string(FORMSIM_SOURCE_DIR) + "/experiments/smoke.yaml";
+
+std::string out(const std::string& name) {
+  const std::string p = testing::TempDir() + "/formsim_sweep_" + name + ".h5";
+  fs::remove(p);
+  fs::remove(p + ".journal");
+  fs::remove_all(p + ".series.d");
+  return p;
+}
+
+SweepOptions options(const std::string& output, std::size_t jobs = 2) {
+  SweepOptions o;
+  o.experiment_file = kSmoke;
+  o.output = output;
+  o.jobs = jobs;
+  o.progress = false;
+  return o;
+}
+
+void expectSameRuns(const std::string& a, const std::string& b) {
+  const SweepTable ta = readSweepFile(a), tb = readSweepFile(b);
+  EXPECT_EQ(ta.attrs.experiment_hash, tb.attrs.experiment_hash);
+  ASSERT_EQ(ta.rows.size(), tb.rows.size());
+  for (std::size_t i = 0; i < ta.rows.size(); ++i)
+    EXPECT_TRUE(ta.rows[i].sameResult(tb.rows[i])) << "row " << i;
+}
+
+TEST(Sweep, WritesTheLayoutAndStatuses) {
+  const std::string f = out("layout");
+  const SweepSummary s = runSweep(options(f));
+  EXPECT_EQ(s.total, 12u);
+  EXPECT_EQ(s.done, 12u);
+  EXPECT_FALSE(s.interrupted);
+  EXPECT_FALSE(fs::exists(f + ".journal"));  // a complete sweep leaves only its output
+  const SweepTable t = readSweepFile(f);
+  ASSERT_EQ(t.rows.size(), 12u);
+  for (std::size_t i = 0; i < 12; ++i) EXPECT_EQ(t.rows[i].index, i);
+  EXPECT_EQ(t.attrs.run_count, 12u);
+  EXPECT_TRUE(t.attrs.shard.empty());
+  EXPECT_NE(t.attrs.base_scenario.find("eight_single"), std::string::npos);
+  // speed 0.2 m/s for 4 s travels 0.8 m < 0.9: broken by the metric bound; the others are ok.
+  EXPECT_EQ(t.rows[0].status, "broken");
+  EXPECT_NE(t.rows[0].message.find("solo/distance_travelled"), std::string::npos);
+  EXPECT_EQ(t.rows[11].status, "ok");
+  EXPECT_EQ(t.rows[11].message, "");
+  h5::Handle h = h5::openFile(f, false);
+  EXPECT_TRUE(h5::exists(h.id(), "/runs/params/robots.solo.controller.speed"));
+  EXPECT_EQ(h5::readDoubles(h.id(), "/runs/params/robots.solo.controller.speed")[4], 0.25);
+  EXPECT_EQ(h5::readStringAttr(h.id(), "kind"), "sweep");
+}
+
+TEST(Sweep, ARowEqualsTheSingleRunOfItsScenario) {
+  const std::string f = out("single");
+  runSweep(options(f));
+  const SweepTable t = readSweepFile(f);
+  ControllerRegistry registry = builtinControllers();
+  const Experiment x = loadExperiment(kSmoke, {}, registry);
+  LoadOptions lo;
+  lo.overrides = x.overrides(x.point(7).combination);
+  lo.seed = x.point(7).seed;
+  const RunResult r = runScenario(loadScenario(x.base_file, lo, registry), registry);
+  for (const auto& [k, v] : r.robots[0].metrics)
+    EXPECT_EQ(t.rows[7].metrics.at("solo/" + k), v) << k;
+}
+
+TEST(Sweep, IdenticalWithOneAndTwoThreads) {
+  const std::string a = out("j1"), b = out("j2");
+  runSweep(options(a, 1));
+  runSweep(options(b, 2));
+  expectSameRuns(a, b);
+}
+
+TEST(Sweep, ShardsMergeIntoTheUnshardedSweep) {
+  const std::string whole = out("whole");
+  runSweep(options(whole));
+  std::vector<std::string> parts;
+  for (std::size_t k = 1; k <= 3; ++k) {
+    parts.push_back(out("shard" + std::to_string(k)));
+    SweepOptions o = options(parts.back(), 1);
+    o.shard_k = k;
+    o.shard_n = 3;
+    const SweepSummary s = runSweep(o);
+    EXPECT_EQ(s.total, 4u);
+    const SweepTable t = readSweepFile(parts.back());
+    EXPECT_EQ(t.attrs.shard, std::to_string(k) + "/3");
+    for (const RunRow& r : t.rows) EXPECT_EQ(r.index % 3, k - 1);
+  }
+  const std::string merged = out("merged");
+  mergeSweepFiles({parts[2], parts[0], parts[1]}, merged, false);
+  expectSameRuns(whole, merged);
+  EXPECT_TRUE(readSweepFile(merged).attrs.shard.empty());
+
+  // Missing and duplicated runs are named.
+  try {
+    mergeSweepFiles({parts[0], parts[1]}, out("missing"), false);
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("missing runs 2, 5, 8, 11"), std::string::npos)
+        << e.what();
+  }
+  try {
+    mergeSweepFiles({parts[0], parts[1], parts[2], parts[0]}, out("dup"), false);
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("duplicated runs 0, 3, 6, 9"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(Sweep, AFailingRunIsRecordedAndTheSweepGoesOn) {
+  const std::string f = out("fail");
+  SweepOptions o = options(f);
+  o.before_run = [](const RunPoint& p) {
+    if (p.index == 5) throw std::runtime_error("injected failure");
+  };
+  const SweepSummary s = runSweep(o);
+  EXPECT_EQ(s.failed, 1u);
+  EXPECT_EQ(s.done, 12u);
+  const SweepTable t = readSweepFile(f);
+  EXPECT_EQ(t.rows[5].status, "failed");
+  EXPECT_EQ(t.rows[5].message, "injected failure");
+  EXPECT_TRUE(std::isnan(t.rows[5].metrics.at("solo/collisions")));
+  EXPECT_NE(t.rows[6].status, "failed");
+}
+
+TEST(Sweep, NanMetricsFailTheRun) {
+  RunResult r;
+  r.end_reason = "finished";
+  r.robots.push_back({});
+  r.robots[0].name = "solo";
+  r.robots[0].metrics["tracking_error_rms"] = NAN;
+  RunRow row;
+  classifyRun({}, r, false, row);
+  EXPECT_EQ(row.status, "failed");
+  EXPECT_EQ(row.message, "NaN metric: solo/tracking_error_rms");
+  r.robots[0].metrics["tracking_error_rms"] = 0.1;
+  r.robots[0].metrics["collisions"] = 2;
+  BreakCriteria c;
+  c.collision = true;
+  c.never_finished = true;
+  classifyRun(c, r, false, row);
+  EXPECT_EQ(row.status, "broken");
+  EXPECT_EQ(row.message, "collision: solo (2)");
+}
+
+TEST(Sweep, StopWritesAValidFileAndResumeCompletesIt) {
+  const std::string ref = out("ref"), f = out("stopped");
+  runSweep(options(ref));
+  std::atomic<bool> stop{false};
+  SweepOptions o = options(f, 1);
+  o.stop = &stop;
+  o.before_run = [&](const RunPoint& p) {
+    if (p.index == 4) stop = true;
+  };
+  const SweepSummary s = runSweep(o);
+  EXPECT_TRUE(s.interrupted);
+  EXPECT_LT(s.done, 12u);
+  EXPECT_EQ(readSweepFile(f).rows.size(), s.done);
+  EXPECT_TRUE(fs::exists(f + ".journal"));
+  // Without --resume the existing output is refused.
+  EXPECT_THROW(runSweep(options(f)), std::runtime_error);
+  SweepOptions r = options(f);
+  r.resume = true;
+  const SweepSummary s2 = runSweep(r);
+  EXPECT_EQ(s2.resumed, s.done);
+  EXPECT_EQ(s2.done, 12u);
+  expectSameRuns(ref, f);
+}
+
+TEST(Sweep, AnotherExperimentIsRefusedWithoutForce) {
+  const std::string f = out("hash");
+  runSweep(options(f));
+  SweepOptions o = options(f);
+  o.resume = true;
+  o.experiment.sets = {"duration=3"};
+  try {
+    runSweep(o);
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("another experiment"), std::string::npos) << e.what();
+  }
+  o.force = true;
+  EXPECT_EQ(runSweep(o).done, 12u);
+}
+
+TEST(Sweep, SeriesAreStoredPerRun) {
+  const std::string f = out("series");
+  SweepOptions o = options(f);
+  o.series = true;
+  runSweep(o);
+  h5::Handle h = h5::openFile(f, false);
+  EXPECT_EQ(h5::readDoubles(h.id(), "/series/11/time").size(), 400u);
+  EXPECT_TRUE(h5::exists(h.id(), "/series/0/robots/solo/truth"));
+  EXPECT_FALSE(fs::exists(f + ".series.d"));
+}
+
+TEST(Journal, ATornTailIsDroppedAndEverythingBeforeItKept) {
+  const std::string path = testing::TempDir() + "/formsim_journal_test";
+  {
+    Journal j = Journal::create(path, {"0123456789abcdef", "1/1", 3});
+    RunRow r;
+    r.index = 1;
+    r.seed = 2;
+    r.status = "broken";
+    r.message = "tab\there, 100%\nnewline";
+    r.metrics["a/b"] = 0.1;
+    r.metrics["a/c"] = NAN;
+    r.wall_time = 1.5;
+    j.append(r);
+  }
+  std::ofstream(path, std::ios::app) << "run\t2\t3\tok\t0x1p+0\t\t0";  // torn: no checksum, no \n
+  const JournalContents c = readJournal(path);
+  ASSERT_TRUE(c.has_header);
+  EXPECT_EQ(c.header.run_count, 3u);
+  ASSERT_EQ(c.rows.size(), 1u);
+  EXPECT_EQ(c.rows[0].message, "tab\there, 100%\nnewline");
+  EXPECT_EQ(c.rows[0].metrics.at("a/b"), 0.1);
+  EXPECT_TRUE(std::isnan(c.rows[0].metrics.at("a/c")));
+  EXPECT_EQ(c.dropped_lines, 1u);
+  EXPECT_LT(c.valid_bytes, fs::file_size(path));
+}
+
+}  // namespace
+}  // namespace formsim
