@@ -50,3 +50,15 @@ endif()
 if(FORMSIM_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# `cmake --install` puts formsim, the headers a controller plugin needs and a CMake package
+# (find_package(formsim) -> formsim::plugin) under the prefix.
+include(CMakePackageConfigHelpers)
+foreach(dir core path network control)
+  install(DIRECTORY src/${dir}/ DESTINATION include/formsim/${dir} FILES_MATCHING PATTERN "*.hpp")
+endforeach()
+configure_file(cmake/formsimConfig.cmake.in ${PROJECT_BINARY_DIR}/formsimConfig.cmake @ONLY)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/formsimConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/formsimConfig.cmake ${PROJECT_BINARY_DIR}/formsimConfigVersion.cmake
+        DESTINATION lib/cmake/formsim)

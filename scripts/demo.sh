@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# The main job: set up, build, run the thesis's Eight scenario, write out/<scenario>.h5 and
+# The main job: set up, build, run the thesis's Eight formation scenario (offset follower),
 # print its metrics.
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
-scenario=${FORMSIM_DEMO_SCENARIO:-eight_single}
+scenario=${FORMSIM_DEMO_SCENARIO:-eight_offset}
 "$top/scripts/setup.sh"
 "$top/scripts/build.sh" release
 mkdir -p "$top/out"

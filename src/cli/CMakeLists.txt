@@ -5,3 +5,5 @@ target_link_libraries(formsim_cli PUBLIC formsim::scenario formsim::io formsim::
 add_executable(formsim main.cpp)
 target_link_libraries(formsim PRIVATE formsim_cli formsim_warnings)
 install(TARGETS formsim RUNTIME DESTINATION bin)
+# Plugins resolve formsim's symbols (ParamSpec, Path, ...) from the executable that loads them.
+set_target_properties(formsim PROPERTIES ENABLE_EXPORTS ON)

@@ -8,6 +8,7 @@
 
 #include "cli/batch_commands.hpp"
 #include "control/controller.hpp"
+#include "control/plugin.hpp"
 #include "core/config_error.hpp"
 #include "io/run_file.hpp"
 #include "scenario/loader.hpp"
@@ -123,12 +124,21 @@ void addCommands(CLI::App& app) {
     });
   });
 
-  CLI::App* list = app.add_subcommand("list", "List built-in types");
+  CLI::App* list = app.add_subcommand("list", "List controller types with their parameters");
   auto what = std::make_shared<std::string>();
+  auto plugins = std::make_shared<std::vector<std::string>>();
   list->add_option("what", *what, "what to list")->required()->check(CLI::IsMember({"controllers"}));
-  list->callback([what] {
+  list->add_option("--plugin", *plugins, "also load this controller plugin (repeatable)");
+  list->callback([what, plugins] {
     g_exit = guarded([&] {
-      const ControllerRegistry registry = builtinControllers();
+      ControllerRegistry registry = builtinControllers();
+      for (const std::string& p : *plugins) {
+        try {
+          loadControllerPlugin(p, registry);
+        } catch (const std::runtime_error& e) {
+          throw ConfigError("--plugin", 0, "", e.what());
+        }
+      }
       for (const ControllerInfo& c : registry.entries()) {
         std::printf("%s - %s\n", c.type.c_str(), c.description.c_str());
         for (const ParamSpec& p : c.params)

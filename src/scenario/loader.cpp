@@ -6,6 +6,7 @@
 #include <functional>
 #include <map>
 
+#include "control/plugin.hpp"
 #include "path/generators.hpp"
 #include "scenario/yaml_reader.hpp"
 
@@ -246,6 +247,13 @@ ScenarioSpec loadScenario(const std::string& file, const LoadOptions& options,
   for (const YAML::Node& p : top.sequence("plugins")) {
     if (!p.IsScalar()) throw source->error("plugins", p, "expected a library path");
     spec.plugins.push_back(resolvePath(file, p.Scalar()));
+    if (!fs::exists(spec.plugins.back()))
+      throw source->error("plugins", p, "plugin not found: " + spec.plugins.back());
+    try {
+      loadControllerPlugin(spec.plugins.back(), registry);
+    } catch (const std::runtime_error& e) {
+      throw source->error("plugins", p, e.what());
+    }
   }
 
   MapReader world = top.map("world");

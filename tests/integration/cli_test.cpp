@@ -114,3 +114,34 @@ TEST(Cli, ValidateAndList) {
 
 }  // namespace
 }  // namespace formsim
+
+namespace formsim {
+namespace {
+
+TEST(Cli, BadPluginsAreRefusedClearly) {
+  const std::string out = tempPath("plugin.h5");
+  const std::string scen = kScenarios + "eight_single.yaml -o " + out;
+  const Result missing = run("run " + scen + " --set plugins=[/no/such/plugin.so]");
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.out.find("plugin not found"), std::string::npos) << missing.out;
+  const Result no_entry =
+      run("run " + scen + " --set plugins=[" + std::string(FORMSIM_PLUGIN_NO_ENTRY) + "]");
+  EXPECT_EQ(no_entry.code, 2);
+  EXPECT_NE(no_entry.out.find("lacks the entry point"), std::string::npos) << no_entry.out;
+  const Result taken =
+      run("run " + scen + " --set plugins=[" + std::string(FORMSIM_PLUGIN_TAKEN_NAME) + "]");
+  EXPECT_EQ(taken.code, 2);
+  EXPECT_NE(taken.out.find("'giovanni' is already registered"), std::string::npos) << taken.out;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Cli, ListShowsEveryBuiltInWithParameters) {
+  const Result l = run("list controllers");
+  for (const char* type : {"giovanni", "leader", "distance_follower", "offset_follower"})
+    EXPECT_NE(l.out.find(std::string(type) + " - "), std::string::npos) << type;
+  EXPECT_NE(l.out.find("head_margin"), std::string::npos);
+  EXPECT_NE(l.out.find("m/s"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace formsim

@@ -1,0 +1,38 @@
+#include <dlfcn.h>
+
+#include <stdexcept>
+
+#include "control/plugin.hpp"
+
+namespace formsim {
+
+void loadControllerPlugin(const std::string& library, ControllerRegistry& registry) {
+  // RTLD_NOW: an unresolved symbol is reported here, not as a crash mid-run.
+  void* handle = dlopen(library.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (handle == nullptr) {
+    const char* why = dlerror();
+    throw std::runtime_error("cannot load plugin " + library + ": " + (why ? why : "unknown"));
+  }
+  using VersionFn = int (*)();
+  using RegisterFn = void (*)(ControllerRegistry*);
+  auto version = reinterpret_cast<VersionFn>(dlsym(handle, kPluginVersionSymbol));
+  auto reg = reinterpret_cast<RegisterFn>(dlsym(handle, kPluginRegisterSymbol));
+  if (version == nullptr || reg == nullptr)
+    throw std::runtime_error("plugin " + library + " lacks the entry point '" +
+                             (version == nullptr ? kPluginVersionSymbol : kPluginRegisterSymbol) +
+                             "'");
+  if (version() != FORMSIM_PLUGIN_API_VERSION)
+    throw std::runtime_error("plugin " + library + " was built for plugin API " +
+                             std::to_string(version()) + ", this formsim has " +
+                             std::to_string(FORMSIM_PLUGIN_API_VERSION));
+  // Register into a scratch copy first so a failing plugin leaves the registry unchanged.
+  ControllerRegistry scratch = registry;
+  try {
+    reg(&scratch);
+  } catch (const std::exception& e) {
+    throw std::runtime_error("plugin " + library + ": " + e.what());
+  }
+  registry = std::move(scratch);
+}
+
+}  // namespace formsim

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs formsim into a temporary prefix, builds examples/pure_pursuit against
+# find_package(formsim), and runs the plugin in a scenario with the installed formsim.
+# Usage: plugin_install_test.sh SOURCE_DIR BINARY_DIR
+set -euo pipefail
+src=$1
+bin=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+cmake --install "$bin" --prefix "$work/prefix" >/dev/null
+test -f "$work/prefix/lib/cmake/formsim/formsimConfig.cmake"
+test -f "$work/prefix/include/formsim/control/plugin.hpp"
+cmake -S "$src/examples/pure_pursuit" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" >/dev/null
+cmake --build "$work/build" >/dev/null
+plugin="$work/build/pure_pursuit.so"
+test -f "$plugin"
+
+formsim="$work/prefix/bin/formsim"
+"$formsim" list controllers --plugin "$plugin" | grep -q "^pure_pursuit - "
+json=$("$formsim" run "$src/examples/pure_pursuit/eight_pure_pursuit.yaml" -o "$work/run.h5" \
+         --set "plugins=[$plugin]" --json)
+# The plugin drives the Eight: it finishes the path and stays within 5 cm of it.
+/usr/bin/python3 - "$json" <<'PY'
+import json, sys
+m = json.loads(sys.argv[1])["solo"]
+assert m["path_error_rms"] < 0.05, m
+assert abs(m["distance_travelled"] - 19.4) < 0.5, m
+print("pure_pursuit path_error_rms", m["path_error_rms"])
+PY
+echo "plugin install test passed"
