@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The main job: set up, build, run the thesis's Eight formation scenario (offset follower),
-# print its metrics.
+# The main job: set up, build, run the thesis's Eight formation scenario (the offset follower,
+# override with FORMSIM_DEMO_SCENARIO=eight_single etc.), write out/<scenario>.h5 and print its
+# metrics.
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 scenario=${FORMSIM_DEMO_SCENARIO:-eight_offset}
