@@ -24,8 +24,9 @@ namespace formsim::cli {
 
 namespace {
 
-// The exit code of the subcommand that ran; main() reads it through exitCode() of commands.cpp,
-// so the batch commands return theirs by exiting from the callback.
+// Set by SIGINT/SIGTERM while a sweep runs. (The batch commands end with std::exit(code) from
+// their callbacks: commands.cpp keeps its exit code private and main() maps CLI11 errors to 0/2,
+// so there is no other way to return 1 or 130.)
 std::atomic<bool> g_stop{false};
 
 extern "C" void onInterrupt(int) { g_stop = true; }
