@@ -3,8 +3,9 @@
 
 Room interior x in [-6.5, 6.5], y in [-3.5, 3.5] m (world (0, 0) = room centre), 0.15 m walls,
 six 0.1 m table legs and a cabinet and a pillar placed asymmetrically (global localisation needs
-a map without symmetries). The Eight (x in [-5.1, 5.1], y in [-2.3, 2.3] m) stays >= 0.6 m from
-every obstacle. 0.05 m cells, 0.35 m of unknown space around the walls.
+a map without symmetries). The Eight (x in [-3.4, 3.4], y in [-1.8, 1.25] m) and the offset
+follower's path for O = (1 m, 1 m) (reaching x = 4.6 and y = -3.0 in the outer curve of the right
+lobe) stay >= 0.6 m from every obstacle. 0.05 m cells, 0.35 m of unknown space around the walls.
 Run: python3 make_lab_map.py (writes into this script's folder).
 """
 import os
@@ -26,10 +27,10 @@ walls = [
 def square(cx, cy, s):
     return (cx - s / 2, cx + s / 2, cy - s / 2, cy + s / 2)
 legs = [square(-1.5, 3.0, 0.1), square(-0.5, 3.0, 0.1),      # table by the top wall
-        square(1.0, -3.0, 0.1), square(2.0, -3.0, 0.1),      # bench by the bottom wall
+        square(-4.5, -3.0, 0.1), square(-3.5, -3.0, 0.1),    # bench by the bottom wall
         square(6.0, 1.0, 0.1), square(6.0, -0.2, 0.1)]       # stand by the right wall
 cabinet = (-6.5, -6.0, 1.2, 2.8)       # against the left wall, upper half only
-pillar = square(0.5, -3.05, 0.3)       # near the bottom wall, right of centre
+pillar = square(-2.0, -3.05, 0.3)      # near the bottom wall, left of centre
 obstacles = walls + legs + [cabinet, pillar]
 
 def cell_center(i, j):

@@ -1,5 +1,6 @@
 #include "scenario/loader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -7,6 +8,7 @@
 #include <map>
 
 #include "control/plugin.hpp"
+#include "localization/ros_map.hpp"
 #include "path/generators.hpp"
 #include "scenario/yaml_reader.hpp"
 
@@ -133,6 +135,23 @@ LinkParams readLink(MapReader& r, double dt, const LinkParams& def) {
     r.consume("outages");
   }
   return l;
+}
+
+// Walls and box outlines rasterised at 5 cm, with a 1 m margin, for lasers and AMCL in worlds
+// given as geometry rather than as a ROS map.
+OccupancyMap rasterizeWorld(const WorldSpec& w) {
+  std::vector<std::pair<Vec2, Vec2>> segments;
+  for (const WorldSpec::Wall& wall : w.walls)
+    for (std::size_t i = 0; i + 1 < wall.points.size() + (wall.closed ? 1 : 0); ++i)
+      segments.emplace_back(wall.points[i], wall.points[(i + 1) % wall.points.size()]);
+  for (const WorldSpec::Box& b : w.boxes) {
+    const Vec2 h = 0.5 * b.size;
+    const Vec2 c[4] = {{-h.x(), -h.y()}, {h.x(), -h.y()}, {h.x(), h.y()}, {-h.x(), h.y()}};
+    for (int k = 0; k < 4; ++k)
+      segments.emplace_back(b.center + rotate(c[k], b.angle), b.center + rotate(c[(k + 1) % 4], b.angle));
+  }
+  if (segments.empty()) segments.emplace_back(Vec2(-0.05, 0.0), Vec2(0.05, 0.0));
+  return makeMapFromSegments(segments, 0.05, 1.0);
 }
 
 void checkFormationGraph(const ScenarioSpec& spec, MapReader& robots) {
@@ -276,6 +295,18 @@ ScenarioSpec loadScenario(const std::string& file, const LoadOptions& options,
     wr.finish();
     spec.world.walls.push_back(wall);
   }
+  if (world.has("map")) {
+    const std::string map_file = resolvePath(file, world.text("map", ""));
+    if (!fs::exists(map_file)) throw world.error("map", "map file not found: " + map_file);
+    try {
+      spec.world.map = std::make_shared<const OccupancyMap>(loadRosMap(map_file));
+    } catch (const ConfigError& e) {
+      throw world.error("map", std::string("bad map: ") + e.what());
+    }
+    spec.world.map_file = map_file;
+  } else {
+    world.consume("map");
+  }
   world.finish();
 
   MapReader net = top.map("network");
@@ -292,8 +323,41 @@ ScenarioSpec loadScenario(const std::string& file, const LoadOptions& options,
     rs.start = r.pose("start");
     rs.body = readBody(r.map("body"));
     rs.encoders = readEncoders(r.map("encoders"));
-    const std::string loc = r.choice("localization", "odometry", {"truth", "odometry"});
-    rs.localization = loc == "truth" ? LocalizationKind::kTruth : LocalizationKind::kOdometry;
+    const std::string loc =
+        r.choice("localization", "odometry", {"truth", "odometry", "amcl"});
+    rs.localization = loc == "truth"      ? LocalizationKind::kTruth
+                      : loc == "odometry" ? LocalizationKind::kOdometry
+                                          : LocalizationKind::kAmcl;
+    if (r.has("laser")) {
+      MapReader lr = r.map("laser");
+      rs.record_scans = lr.boolean("record", false);
+      rs.laser = readLaserParams(lr.params(laserParamSpecs(), {}));
+      lr.finish();
+    } else {
+      r.consume("laser");
+    }
+    if (rs.localization == LocalizationKind::kAmcl) {
+      if (!rs.laser) throw r.error("localization", "amcl needs a laser: add robots." + name + ".laser");
+      MapReader ar = r.map("amcl");
+      AmclSpec a;
+      a.params = readAmclParams(ar.params(amclParamSpecs(), {}));
+      a.initial_pose = ar.has("initial_pose") ? ar.pose("initial_pose") : rs.start;
+      if (!ar.has("initial_pose")) ar.consume("initial_pose");
+      // nav2_amcl's defaults: 0.5 m and pi/12 rad standard deviations.
+      const std::vector<double> cov = ar.has("initial_cov") ? ar.numbers("initial_cov", 3)
+                                                            : std::vector<double>{0.25, 0.25, 0.0685};
+      if (!ar.has("initial_cov")) ar.consume("initial_cov");
+      for (double c : cov)
+        if (c < 0.0) throw ar.error("initial_cov", "variances must be >= 0");
+      a.initial_cov = Eigen::Vector3d(cov[0], cov[1], cov[2]).asDiagonal();
+      a.global_localization = ar.boolean("global_localization", false);
+      ar.finish();
+      rs.amcl = a;
+    } else if (r.has("amcl")) {
+      throw r.error("amcl", "amcl parameters need localization: amcl");
+    } else {
+      r.consume("amcl");
+    }
     rs.leader = r.text("leader", "");
     if (r.has("path")) {
       rs.path = readPath(r.map("path"), file);
@@ -325,6 +389,12 @@ ScenarioSpec loadScenario(const std::string& file, const LoadOptions& options,
   }
   robots.finish();
   checkFormationGraph(spec, robots);
+  const bool any_laser =
+      std::any_of(spec.robots.begin(), spec.robots.end(), [](const RobotSpec& r) { return r.laser.has_value(); });
+  if (spec.world.map)
+    spec.world.sensor_map = spec.world.map;
+  else if (any_laser)
+    spec.world.sensor_map = std::make_shared<const OccupancyMap>(rasterizeWorld(spec.world));
   for (const YAML::Node& l : top.sequence("links")) {
     MapReader lr(source, l, "links", YAML::Node(YAML::NodeType::Map));
     ScenarioSpec::LinkOverride o;

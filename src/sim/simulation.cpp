@@ -1,12 +1,16 @@
 #include "sim/simulation.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
 #include "metrics/formation_metrics.hpp"
 #include "metrics/tracking_metrics.hpp"
 #include "physics/world.hpp"
+#include "localization/amcl.hpp"
 #include "robot/odometry.hpp"
+#include "sensors/laser.hpp"
 
 namespace formsim {
 
@@ -30,10 +34,27 @@ struct RobotState {
   int leader = -1;
   double min_separation = std::numeric_limits<double>::infinity();
   Series formation_distance_rec{"formation_distance", 1, {}}, formation_target_rec{"formation_target", 2, {}};
+  // Sensing and localisation beyond odometry.
+  std::unique_ptr<LaserScanner> laser;
+  LaserScan scan;
+  bool scanned = false;  // a scan was taken this tick
+  std::unique_ptr<AmclLocalizer> amcl;
+  Series particles_rec{"particles", 1, {}}, scan_rec{"scan", 1, {}}, scan_time_rec{"scan_time", 1, {}};
+  std::vector<double> loc_errors;  // position error per tick once converged, for p95
+  RunningStats loc_error, heading_error;
+  bool loc_converged = false;
   double true_distance = 0.0;
   Series truth_rec{"truth", 3, {}}, odom_rec{"odom", 3, {}}, est_rec{"estimate", 3, {}},
       cmd_rec{"cmd", 2, {}};
 };
+
+// Nearest-rank percentile; NaN for no samples.
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t k = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size()))) - 1;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
 
 void push(Series& s, const Pose2& p) { s.data.insert(s.data.end(), {p.x, p.y, p.theta}); }
 void push(Series& s, const Twist& t) { s.data.insert(s.data.end(), {t.v, t.omega}); }
@@ -44,6 +65,8 @@ const char* localizationName(LocalizationKind k) {
       return "truth";
     case LocalizationKind::kOdometry:
       return "odometry";
+    case LocalizationKind::kAmcl:
+      return "amcl";
   }
   return "?";
 }
@@ -60,11 +83,15 @@ struct Simulation::State {
   std::uint64_t tick = 0;
   std::uint64_t seq = 0;
   bool all_finished = false;
+  std::vector<Footprint> footprints;  // scratch
 
   State(const ScenarioSpec& s, const ControllerRegistry& registry)
       : spec(s), physics(s.dt), network(s.seed) {
     for (const WorldSpec::Box& b : spec.world.boxes) physics.addBox(b.center, b.size, b.angle);
     for (const WorldSpec::Wall& w : spec.world.walls) physics.addWall(w.points, w.closed);
+    if (spec.world.map)
+      for (const MapRectangle& m : mergeOccupiedRectangles(*spec.world.map))
+        physics.addBox(m.center, m.size, m.angle);
     physics.setRobotCollisions(spec.world.robot_collisions);
 
     robots.resize(spec.robots.size());
@@ -78,6 +105,18 @@ struct Simulation::State {
       r.odom = Odometry(rs.body, rs.encoders.ticks_per_rev, rs.start);
       r.truth = r.estimate = rs.start;
       r.metrics = TrackingMetrics(rs.path ? &*rs.path : nullptr);
+      if (rs.laser)
+        r.laser = std::make_unique<LaserScanner>(*rs.laser, *spec.world.sensor_map,
+                                                 streamSeed(spec.seed, rs.name, "laser"));
+      if (rs.amcl) {
+        r.amcl = std::make_unique<AmclLocalizer>(rs.amcl->params, *spec.world.sensor_map,
+                                                 streamSeed(spec.seed, rs.name, "amcl"));
+        if (rs.amcl->global_localization)
+          r.amcl->initializeGlobal();
+        else
+          r.amcl->initialize(rs.amcl->initial_pose, rs.amcl->initial_cov);
+        r.estimate = r.amcl->pose(r.odom.pose());
+      }
 
       const ControllerInfo* info = registry.find(rs.controller_type);
       if (info == nullptr)
@@ -124,11 +163,34 @@ struct Simulation::State {
 
   void step() {
     const double dt = spec.dt;
-    // 1-2 sense and localize.
-    for (RobotState& r : robots) {
-      r.truth = physics.pose(r.body);
+    // 1 sense: true poses for the lasers, which see the map and the other robots.
+    for (RobotState& r : robots) r.truth = physics.pose(r.body);
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      RobotState& r = robots[i];
       r.odom.update(r.encoders.leftCount(), r.encoders.rightCount());
-      r.estimate = r.spec->localization == LocalizationKind::kTruth ? r.truth : r.odom.pose();
+      r.scanned = r.laser && tick % static_cast<std::uint64_t>(r.spec->laser->every) == 0;
+      if (r.scanned) {
+        footprints.clear();
+        for (std::size_t j = 0; j < robots.size(); ++j)
+          if (j != i)
+            footprints.push_back({robots[j].truth, robots[j].spec->body.length, robots[j].spec->body.width});
+        r.laser->scan(r.truth, footprints, r.scan);
+      }
+    }
+    // 2 localize.
+    for (RobotState& r : robots) {
+      switch (r.spec->localization) {
+        case LocalizationKind::kTruth:
+          r.estimate = r.truth;
+          break;
+        case LocalizationKind::kOdometry:
+          r.estimate = r.odom.pose();
+          break;
+        case LocalizationKind::kAmcl:
+          r.amcl->update(r.odom.pose(), r.scanned ? &r.scan : nullptr, r.spec->laser->mount);
+          r.estimate = r.amcl->pose(r.odom.pose());
+          break;
+      }
     }
     // 3 communicate.
     network.deliver(tick, inboxes);
@@ -193,6 +255,23 @@ struct Simulation::State {
       }
       r.true_distance += (now.position() - r.truth.position()).norm();
       r.metrics.add(r.estimate, now, r.odom.pose());
+      if (r.spec->localization != LocalizationKind::kTruth) {
+        // Localisation error of the pose the controller used this tick, against the truth it
+        // was formed from; "converged" from the first tick under 10 cm (the thesis's e_max).
+        const double err = (r.estimate.position() - r.truth.position()).norm();
+        if (!r.loc_converged && err <= 0.1) r.loc_converged = true;
+        if (r.loc_converged) {
+          r.loc_error.add(err);
+          r.heading_error.add(wrapAngle(r.estimate.theta - r.truth.theta));
+          r.loc_errors.push_back(err);
+        }
+      }
+      if (r.amcl && record) r.particles_rec.data.push_back(static_cast<double>(r.amcl->particleCount()));
+      if (r.scanned && r.spec->record_scans) {
+        r.scan_rec.cols = r.scan.ranges.size();
+        r.scan_rec.data.insert(r.scan_rec.data.end(), r.scan.ranges.begin(), r.scan.ranges.end());
+        r.scan_time_rec.data.push_back(static_cast<double>(tick) * dt);
+      }
       r.metrics.addContacts(begun[i], physics.touching(r.body) > 0, dt);
       if (record) {
         push(r.truth_rec, now);
@@ -240,6 +319,17 @@ RunResult Simulation::result() const {
     if (!r.spec->leader.empty()) rr.attrs["leader"] = r.spec->leader;
     rr.series = {r.truth_rec, r.odom_rec, r.est_rec, r.cmd_rec};
     if (s.robots.size() > 1) rr.metrics["min_separation"] = r.min_separation;
+    if (r.amcl) rr.series.push_back(r.particles_rec);
+    if (r.spec->record_scans) {
+      rr.series.push_back(r.scan_rec);
+      rr.series.push_back(r.scan_time_rec);
+    }
+    if (r.spec->localization != LocalizationKind::kTruth) {
+      rr.metrics["localization_error_rms"] = r.loc_error.rms();
+      rr.metrics["localization_error_max"] = r.loc_error.max();
+      rr.metrics["heading_error_rms"] = r.heading_error.rms();
+      rr.metrics["localization_error_p95"] = percentile(r.loc_errors, 0.95);
+    }
     if (r.formation) {
       const FormationGoal& g = r.formation->goal();
       rr.series.push_back(r.formation_distance_rec);

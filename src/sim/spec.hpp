@@ -2,17 +2,22 @@
 // result; nothing else can change it (MuJoCo's mjModel, Drake's System).
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "core/params.hpp"
 #include "core/pose.hpp"
+#include "localization/amcl.hpp"
+#include "localization/occupancy_map.hpp"
 #include "network/network.hpp"
 #include "path/path.hpp"
 #include "robot/odometry.hpp"
 #include "robot/volksbot.hpp"
+#include "sensors/laser.hpp"
 
 namespace formsim {
 
@@ -29,9 +34,21 @@ struct WorldSpec {
   std::vector<Box> boxes;
   std::vector<Wall> walls;  ///< polylines; a closed one is a polygon's outline
   bool robot_collisions = true;
+  /// A ROS map (occupied cells become static geometry), when the scenario names one.
+  std::shared_ptr<const OccupancyMap> map;
+  std::string map_file;
+  /// What lasers see and AMCL localises in: the ROS map, or the walls and boxes rasterised.
+  std::shared_ptr<const OccupancyMap> sensor_map;
 };
 
-enum class LocalizationKind { kTruth, kOdometry };
+enum class LocalizationKind { kTruth, kOdometry, kAmcl };
+
+struct AmclSpec {
+  AmclParams params;
+  Pose2 initial_pose;                                       ///< mean of the initial belief
+  Eigen::Matrix3d initial_cov = Eigen::Matrix3d::Identity();  ///< x, y, yaw variances
+  bool global_localization = false;                         ///< uniform initial particles
+};
 
 struct RobotSpec {
   std::string name;
@@ -43,6 +60,9 @@ struct RobotSpec {
   ParamSet controller_params;
   int control_every = 1;       ///< ticks between control steps
   std::optional<Path> path;    ///< the robot's known path
+  std::optional<LaserParams> laser;
+  bool record_scans = false;   ///< write every scan to the run file
+  std::optional<AmclSpec> amcl;  ///< with LocalizationKind::kAmcl
   std::string leader;          ///< empty for none
 };
 
