@@ -6,13 +6,14 @@ set -euo pipefail
 src=$1
 bin=$2
 work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+log="$work/log"
+trap 'status=$?; [ $status -ne 0 ] && cat "$log" >&2; rm -rf "$work"' EXIT
 
-cmake --install "$bin" --prefix "$work/prefix" >/dev/null
+cmake --install "$bin" --prefix "$work/prefix" >>"$log" 2>&1
 test -f "$work/prefix/lib/cmake/formsim/formsimConfig.cmake"
 test -f "$work/prefix/include/formsim/control/plugin.hpp"
-cmake -S "$src/examples/pure_pursuit" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" >/dev/null
-cmake --build "$work/build" >/dev/null
+cmake -S "$src/examples/pure_pursuit" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" >>"$log" 2>&1
+cmake --build "$work/build" >>"$log" 2>&1
 plugin="$work/build/pure_pursuit.so"
 test -f "$plugin"
 

@@ -1,4 +1,4 @@
-# expect: key 'robots.solo.localization': 'odometri' is not one of: truth, odometry (did you mean 'odometry'?)
+# expect: key 'robots.solo.localization': 'odometri' is not one of: truth, odometry, amcl (did you mean 'odometry'?)
 # line: 5
 robots:
   solo:
