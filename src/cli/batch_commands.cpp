@@ -24,9 +24,7 @@ namespace formsim::cli {
 
 namespace {
 
-// Set by SIGINT/SIGTERM while a sweep runs. (The batch commands end with std::exit(code) from
-// their callbacks: commands.cpp keeps its exit code private and main() maps CLI11 errors to 0/2,
-// so there is no other way to return 1 or 130.)
+// Set by SIGINT/SIGTERM while a sweep runs.
 std::atomic<bool> g_stop{false};
 
 extern "C" void onInterrupt(int) { g_stop = true; }
@@ -261,7 +259,7 @@ void addBatchCommands(CLI::App& app) {
       }
       return 0;
     });
-    std::exit(code);
+    setExitCode(code);
   });
 
   auto parts = std::make_shared<std::vector<std::string>>();
@@ -272,7 +270,7 @@ void addBatchCommands(CLI::App& app) {
   merge->add_option("-o,--output", *merge_out, "merged HDF5 sweep file")->required();
   merge->add_flag("--force", *merge_force, "overwrite an existing output file");
   merge->callback([parts, merge_out, merge_force] {
-    std::exit(guarded([&] {
+    setExitCode(guarded([&] {
       const MergeSummary s = mergeSweepFiles(*parts, *merge_out, *merge_force);
       std::printf("merged %zu parts, %zu runs -> %s\n", s.parts, s.rows, merge_out->c_str());
       return 0;
@@ -283,7 +281,7 @@ void addBatchCommands(CLI::App& app) {
   CLI::App* info = app.add_subcommand("info", "Summarise a run or sweep file");
   info->add_option("file", *info_file, "formsim HDF5 file")->required();
   info->callback([info_file] {
-    std::exit(guarded([&] {
+    setExitCode(guarded([&] {
       const std::string kind = fileKind(*info_file);
       if (kind == "run")
         printRunInfo(*info_file);
@@ -305,7 +303,7 @@ void addBatchCommands(CLI::App& app) {
   exp->add_option("-o,--output", *ex_out, "output CSV file (default: stdout)");
   exp->add_option("--omit", *ex_omit, "leave out a column, e.g. wall_time (repeatable)");
   exp->callback([ex_file, ex_out, ex_omit] {
-    std::exit(guarded([&] {
+    setExitCode(guarded([&] {
       const SweepTable t = readSweepFile(*ex_file);
       const std::set<std::string> omit(ex_omit->begin(), ex_omit->end());
       if (ex_out->empty()) {

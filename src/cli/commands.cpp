@@ -68,6 +68,7 @@ LoadOptions loadOptions(const std::vector<std::string>& sets, std::int64_t seed)
 }  // namespace
 
 int exitCode() { return g_exit; }
+void setExitCode(int code) { g_exit = code; }
 
 int guarded(const std::function<int()>& body) {
   try {
