@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 
 #include "localization/likelihood_field.hpp"
@@ -12,16 +13,41 @@ namespace {
 // Clearances beyond this many cells do not speed up a cast noticeably; capping keeps floats
 // small and is conservative.
 constexpr double kMaxClearanceCells = 4096.0;
-// Below this clearance (cells) the traversal walks cell by cell instead of jumping.
-constexpr double kMinJumpCells = 2.5;
-constexpr double kSqrt2 = 1.4142135623730951;
+// Jumps stop short of the guaranteed clearance by this much (cells), so a jump never lands
+// on an occupied square's boundary through rounding; the exact walk finds the entry point.
+constexpr double kJumpMargin = 1e-3;
+// Below this jump (cells) the traversal walks cell by cell instead of jumping.
+constexpr float kMinJumpCells = 1.0f;
 // Cells walked exactly before the clearance is consulted again.
 constexpr int kWalkCells = 12;
+// Cell markers (jumps are >= 0).
+constexpr float kOccupied = -1.0f;
+constexpr float kOutside = -2.0f;
+
+// Slab clipping of p + t d to [0, W] x [0, H]: narrows [t, t_exit]; false if the ray runs
+// parallel outside the box.
+bool clip(double px, double py, double dx, double dy, double W, double H, double& t,
+          double& t_exit) {
+  for (int axis = 0; axis < 2; ++axis) {
+    const double p = axis == 0 ? px : py, d = axis == 0 ? dx : dy, hi = axis == 0 ? W : H;
+    if (d == 0.0) {
+      if (p < 0.0 || p >= hi) return false;
+      continue;
+    }
+    double t0 = (0.0 - p) / d, t1 = (hi - p) / d;
+    if (t0 > t1) std::swap(t0, t1);
+    t = std::max(t, t0);
+    t_exit = std::min(t_exit, t1);
+  }
+  return true;
+}
+
 }  // namespace
 
 GridRayCaster::GridRayCaster(const OccupancyMap& map)
     : width_(map.width),
       height_(map.height),
+      stride_(map.width + 2),
       res_(map.resolution),
       inv_res_(1.0 / map.resolution),
       ox_(map.origin.x),
@@ -30,16 +56,32 @@ GridRayCaster::GridRayCaster(const OccupancyMap& map)
       cos_(std::cos(map.origin.theta)),
       sin_(std::sin(map.origin.theta)) {
   const std::size_t n = map.cells.size();
-  blocked_.resize(n);
-  std::vector<bool> occ(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    occ[i] = map.cells[i] == OccupancyMap::kOccupied;
-    blocked_[i] = occ[i] ? 1 : 0;
+  // The square-to-square distance from cell c to occupied cell o is |(max(|dx| - 1, 0),
+  // max(|dy| - 1, 0))|: the centre distance from c to the nearest cell of o's 3 x 3
+  // neighbourhood. So the clearance is the distance transform of the dilated occupied set.
+  std::vector<bool> dilated(n);
+  for (int y = 0; y < height_; ++y) {
+    for (int x = 0; x < width_; ++x) {
+      if (map.cells[static_cast<std::size_t>(y) * width_ + x] != OccupancyMap::kOccupied) {
+        continue;
+      }
+      for (int v = std::max(y - 1, 0); v <= std::min(y + 1, height_ - 1); ++v) {
+        for (int u = std::max(x - 1, 0); u <= std::min(x + 1, width_ - 1); ++u) {
+          dilated[static_cast<std::size_t>(v) * width_ + u] = true;
+        }
+      }
+    }
   }
-  const std::vector<double> sq = squaredDistanceTransform(occ, width_, height_);
-  clearance_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    clearance_[i] = static_cast<float>(std::min(std::sqrt(sq[i]), kMaxClearanceCells));
+  const std::vector<double> sq = squaredDistanceTransform(dilated, width_, height_);
+  cells_.assign(static_cast<std::size_t>(stride_) * (height_ + 2), kOutside);
+  for (int y = 0; y < height_; ++y) {
+    for (int x = 0; x < width_; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * width_ + x;
+      const double jump = std::min(std::sqrt(sq[i]), kMaxClearanceCells) - kJumpMargin;
+      cells_[index(x, y)] = map.cells[i] == OccupancyMap::kOccupied
+                                ? kOccupied
+                                : static_cast<float>(std::max(jump, 0.0));
+    }
   }
 }
 
@@ -57,34 +99,42 @@ double GridRayCaster::castMap(double ox, double oy, double dx, double dy, double
   const double tmax = max_range * inv_res_;
   const double W = width_, H = height_;
 
-  // Clip the ray to the grid's box [0, W] x [0, H] (slab method).
+  // Clip the ray to the grid's box [0, W] x [0, H] (slab method); from inside the box (the
+  // common case) only the exit distances are needed.
   double t = 0.0, t_exit = tmax;
-  for (int axis = 0; axis < 2; ++axis) {
-    const double p = axis == 0 ? px : py, d = axis == 0 ? dx : dy, hi = axis == 0 ? W : H;
-    if (d == 0.0) {
-      if (p < 0.0 || p >= hi) return max_range;
-      continue;
-    }
-    double t0 = (0.0 - p) / d, t1 = (hi - p) / d;
-    if (t0 > t1) std::swap(t0, t1);
-    t = std::max(t, t0);
-    t_exit = std::min(t_exit, t1);
+  if (px >= 0.0 && px < W && py >= 0.0 && py < H) {
+    if (dx != 0.0) t_exit = std::min(t_exit, ((dx > 0.0 ? W : 0.0) - px) / dx);
+    if (dy != 0.0) t_exit = std::min(t_exit, ((dy > 0.0 ? H : 0.0) - py) / dy);
+  } else {
+    if (!clip(px, py, dx, dy, W, H, t, t_exit)) return max_range;
   }
   if (t > t_exit) return max_range;
 
   const int sx = dx > 0.0 ? 1 : -1, sy = dy > 0.0 ? 1 : -1;
+  const std::ptrdiff_t step_x = sx, step_y = sy * static_cast<std::ptrdiff_t>(stride_);
   const double tdx = dx != 0.0 ? std::abs(1.0 / dx) : kInf;
   const double tdy = dy != 0.0 ? std::abs(1.0 / dy) : kInf;
+  const float* cells = cells_.data();
   while (t < t_exit) {
     const double x = px + t * dx, y = py + t * dy;
-    int cx = std::clamp(static_cast<int>(std::floor(x)), 0, width_ - 1);
-    int cy = std::clamp(static_cast<int>(std::floor(y)), 0, height_ - 1);
-    std::size_t idx = static_cast<std::size_t>(cy) * width_ + cx;
-    if (blocked_[idx]) return t * res_;
+    // The point is inside the box up to rounding, so truncation is floor (and gives cell 0 for
+    // x in (-1, 0), as a clamp would); x = W through rounding reads the border.
+    int cx = static_cast<int>(x), cy = static_cast<int>(y);
+    std::size_t idx = index(cx, cy);
+    float c = cells[idx];
+    if (c < 0.0f) {
+      if (c == kOccupied) return t * res_;
+      // On the far boundary by rounding (a jump never lands there: it stops short of every
+      // occupied square, and beyond the grid the ray ends): continue from the edge cell.
+      cx = std::min(cx, width_ - 1);
+      cy = std::min(cy, height_ - 1);
+      idx = index(cx, cy);
+      c = cells[idx];
+      if (c == kOccupied) return t * res_;
+    }
     // Open space: jump by the guaranteed free distance.
-    const double c = clearance_[idx];
-    if (c > kMinJumpCells) {
-      t += c - kSqrt2;
+    if (c >= kMinJumpCells) {
+      t += c;
       continue;
     }
     // Near an obstacle: exact cell traversal from the current point. tx/ty are the ray
@@ -92,18 +142,16 @@ double GridRayCaster::castMap(double ox, double oy, double dx, double dy, double
     double tx = dx != 0.0 ? t + (sx > 0 ? cx + 1 - x : x - cx) * tdx : kInf;
     double ty = dy != 0.0 ? t + (sy > 0 ? cy + 1 - y : y - cy) * tdy : kInf;
     for (int i = 0; i < kWalkCells; ++i) {
-      if (tx < ty) {
-        t = tx;
-        tx += tdx;
-        cx += sx;
-      } else {
-        t = ty;
-        ty += tdy;
-        cy += sy;
-      }
-      if (t >= t_exit || cx < 0 || cy < 0 || cx >= width_ || cy >= height_) return max_range;
-      idx = static_cast<std::size_t>(cy) * width_ + cx;
-      if (blocked_[idx]) return t * res_;
+      // Branch-free step to the nearer boundary (ties step in y); the padded border makes
+      // leaving the grid one more cell value.
+      const bool step_in_x = tx < ty;
+      t = step_in_x ? tx : ty;
+      tx += step_in_x ? tdx : 0.0;
+      ty += step_in_x ? 0.0 : tdy;
+      idx += static_cast<std::size_t>(step_in_x ? step_x : step_y);
+      if (t >= t_exit) return max_range;
+      const float v = cells[idx];
+      if (v < 0.0f) return v == kOccupied ? t * res_ : max_range;
     }
     // Resume from the cell the walk reached (t is on its boundary; its floor is that cell or
     // the previous one, both already known free).

@@ -1,7 +1,6 @@
 // Exact ray casting on an occupancy grid, shared by the simulated laser and AMCL's beam model.
 #pragma once
 
-#include <cstdint>
 #include <vector>
 
 #include "localization/occupancy_map.hpp"
@@ -10,11 +9,12 @@ namespace formsim {
 
 /// Casts rays against the occupied cells (value 100) of a grid. The hit is found by an exact
 /// Amanatides-Woo cell traversal; to skip open space it first jumps along the ray by the
-/// clearance of the current cell (distance transform to the nearest occupied cell minus one
-/// cell diagonal, which can never skip an occupied cell: every point of the current cell is at
-/// least clearance - diagonal/2 from any occupied cell's square). The result is the exact
-/// distance at which the ray enters the first occupied cell. Unknown cells do not stop rays.
-/// Immutable after construction; safe to share between threads.
+/// clearance of the current cell: the distance from the cell's square to the nearest occupied
+/// cell's square (the distance transform of the occupied cells dilated by one cell), which can
+/// never skip an occupied cell since every point of the current cell is at least that far from
+/// every occupied square. The result is the exact distance at which the ray enters the first
+/// occupied cell. Unknown cells do not stop rays. Immutable after construction; safe to share
+/// between threads.
 class GridRayCaster {
  public:
   GridRayCaster() = default;
@@ -37,9 +37,15 @@ class GridRayCaster {
   bool empty() const { return width_ == 0; }
 
  private:
-  std::vector<std::uint8_t> blocked_;  // 1 = occupied
-  std::vector<float> clearance_;       // distance to the nearest occupied cell centre, cells
-  int width_ = 0, height_ = 0;
+  // One float per cell of the grid padded by a one-cell border (row stride width_ + 2):
+  // >= 0 the safe jump in cells from anywhere in the cell, kOccupied, or kOutside for the
+  // border. One load answers "blocked?", "left the grid?" and "how far may I jump?".
+  std::vector<float> cells_;
+  std::size_t index(int x, int y) const {
+    return static_cast<std::size_t>(y + 1) * static_cast<std::size_t>(stride_) +
+           static_cast<std::size_t>(x + 1);
+  }
+  int width_ = 0, height_ = 0, stride_ = 0;
   double res_ = 1.0, inv_res_ = 1.0;
   double ox_ = 0.0, oy_ = 0.0, yaw_ = 0.0, cos_ = 1.0, sin_ = 0.0;
 };

@@ -57,21 +57,44 @@ LaserParams readLaserParams(const ParamSet& p) {
   return l;
 }
 
-double rayFootprintDistance(const Vec2& origin, const Vec2& dir, const Footprint& box) {
+namespace {
+// A footprint prepared for many rays from one origin: the origin in the box frame, the box's
+// rotation, and its bounding circle relative to the origin.
+struct BoxFrame {
+  double c, s;     // cos, sin of the box heading
+  double o[2];     // ray origin in the box frame
+  double half[2];  // half length, half width
+  Vec2 rel;        // box centre - origin (world)
+  double rel2;     // |rel|^2
+  double radius2;  // bounding circle radius^2 (half diagonal)
+};
+
+BoxFrame boxFrame(const Vec2& origin, const Footprint& box) {
+  BoxFrame f;
+  f.c = std::cos(box.pose.theta);
+  f.s = std::sin(box.pose.theta);
+  const double rx = origin.x() - box.pose.x, ry = origin.y() - box.pose.y;
+  f.o[0] = f.c * rx + f.s * ry;
+  f.o[1] = -f.s * rx + f.c * ry;
+  f.half[0] = 0.5 * box.length;
+  f.half[1] = 0.5 * box.width;
+  f.rel = box.pose.position() - origin;
+  f.rel2 = f.rel.squaredNorm();
+  f.radius2 = 0.25 * (box.length * box.length + box.width * box.width);
+  return f;
+}
+
+double rayBoxDistance(const BoxFrame& f, const Vec2& dir) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   // Slab test in the box frame: the ray is inside the box for t in [t0, t1] on both axes.
-  const double c = std::cos(box.pose.theta), s = std::sin(box.pose.theta);
-  const double rx = origin.x() - box.pose.x, ry = origin.y() - box.pose.y;
-  const double o[2] = {c * rx + s * ry, -s * rx + c * ry};
-  const double d[2] = {c * dir.x() + s * dir.y(), -s * dir.x() + c * dir.y()};
-  const double half[2] = {0.5 * box.length, 0.5 * box.width};
+  const double d[2] = {f.c * dir.x() + f.s * dir.y(), -f.s * dir.x() + f.c * dir.y()};
   double t0 = -kInf, t1 = kInf;
   for (int i = 0; i < 2; ++i) {
     if (d[i] == 0.0) {
-      if (std::abs(o[i]) > half[i]) return kInf;
+      if (std::abs(f.o[i]) > f.half[i]) return kInf;
       continue;
     }
-    double a = (-half[i] - o[i]) / d[i], b = (half[i] - o[i]) / d[i];
+    double a = (-f.half[i] - f.o[i]) / d[i], b = (f.half[i] - f.o[i]) / d[i];
     if (a > b) std::swap(a, b);
     t0 = std::max(t0, a);
     t1 = std::min(t1, b);
@@ -80,6 +103,15 @@ double rayFootprintDistance(const Vec2& origin, const Vec2& dir, const Footprint
   // nothing of it.
   if (t0 > t1 || t0 < 0.0) return kInf;
   return t0;
+}
+
+// At most this many other robots are prepared on the stack per scan; more are handled in
+// chunks.
+constexpr std::size_t kBoxChunk = 16;
+}  // namespace
+
+double rayFootprintDistance(const Vec2& origin, const Vec2& dir, const Footprint& box) {
+  return rayBoxDistance(boxFrame(origin, box), dir);
 }
 
 LaserScanner::LaserScanner(const LaserParams& params, const OccupancyMap& map, std::uint64_t seed)
@@ -123,24 +155,36 @@ void LaserScanner::scan(const Pose2& robot, std::span<const Footprint> others, L
   const double cm = std::cos(heading - caster_.mapYaw()),
                smn = std::sin(heading - caster_.mapYaw());
 
+  // Grid ranges first (beam direction = heading rotated by the beam angle: angle-sum
+  // identities on the per-scanner table, no trig per beam).
   for (int i = 0; i < n; ++i) {
-    // Beam direction = heading rotated by the beam angle (angle-sum identities, no trig).
     const double dmx = cm * cos_[i] - smn * sin_[i], dmy = smn * cos_[i] + cm * sin_[i];
-    double r = caster_.castMap(sm.x(), sm.y(), dmx, dmy, p.range_max);
-    if (!others.empty()) {
+    out.ranges[i] = caster_.castMap(sm.x(), sm.y(), dmx, dmy, p.range_max);
+  }
+  // Other robots: the nearer hit wins. Each box is prepared once per scan; a beam is tested
+  // only if it passes within the box's bounding circle.
+  for (std::size_t first = 0; first < others.size(); first += kBoxChunk) {
+    BoxFrame boxes[kBoxChunk];
+    const std::size_t nb = std::min(kBoxChunk, others.size() - first);
+    for (std::size_t b = 0; b < nb; ++b) boxes[b] = boxFrame(s, others[first + b]);
+    for (int i = 0; i < n; ++i) {
       const Vec2 dw{cw * cos_[i] - sw * sin_[i], sw * cos_[i] + cw * sin_[i]};
-      for (const Footprint& f : others) {
+      double r = out.ranges[i];
+      for (std::size_t b = 0; b < nb; ++b) {
+        const BoxFrame& f = boxes[b];
         // Cheap reject: the ray passes farther from the box centre than its half diagonal, or
         // the box is behind the sensor beyond that radius.
-        const Vec2 rel = f.pose.position() - s;
-        const double along = rel.dot(dw),
-                     radius2 = 0.25 * (f.length * f.length + f.width * f.width);
-        if (along * along < rel.squaredNorm() - radius2 &&
-            (along < 0.0 || rel.squaredNorm() - along * along > radius2))
+        const double along = f.rel.dot(dw);
+        if (along * along < f.rel2 - f.radius2 &&
+            (along < 0.0 || f.rel2 - along * along > f.radius2))
           continue;
-        r = std::min(r, rayFootprintDistance(s, dw, f));
+        r = std::min(r, rayBoxDistance(f, dw));
       }
+      out.ranges[i] = r;
     }
+  }
+  for (int i = 0; i < n; ++i) {
+    double r = out.ranges[i];
     // Failure modes, drawn in a fixed order from one uniform: dropout (no return), else a short
     // reading uniform in [range_min, r] (a beam without return is short of range_max), else the
     // true range with Gaussian noise.
