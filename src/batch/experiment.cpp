@@ -358,16 +358,7 @@ Experiment loadExperiment(const std::string& file, const ExperimentOptions& opti
                           ControllerRegistry& registry) {
   auto source = std::make_shared<YamlSource>();
   source->file = file;
-  if (!fs::exists(file)) throw ConfigError(file, 0, "", "experiment file not found");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError(file, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(file, 0, "", std::string("cannot read: ") + e.what());
-  }
-  if (!root.IsMap()) throw ConfigError(file, 1, "", "an experiment must be a YAML map");
+  YAML::Node root = loadYamlMap(file, "experiment");
 
   Experiment x;
   x.file = file;

@@ -223,16 +223,7 @@ ScenarioSpec loadScenario(const std::string& file, const LoadOptions& options,
                           ControllerRegistry& registry) {
   auto source = std::make_shared<YamlSource>();
   source->file = file;
-  if (!fs::exists(file)) throw ConfigError(file, 0, "", "scenario file not found");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError(file, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(file, 0, "", std::string("cannot read: ") + e.what());
-  }
-  if (!root.IsMap()) throw ConfigError(file, 1, "", "a scenario must be a YAML map");
+  YAML::Node root = loadYamlMap(file, "scenario");
   applyOverrides(root, options.overrides, source->overridden);
 
   YAML::Node resolved(YAML::NodeType::Map);

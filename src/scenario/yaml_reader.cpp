@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 namespace formsim {
@@ -49,6 +50,20 @@ ConfigError YamlSource::error(const std::string& key, const YAML::Node& node,
     if (k.find('.') == std::string::npos) break;
   }
   return ConfigError(file, lineOf(node), key, message);
+}
+
+YAML::Node loadYamlMap(const std::string& file, const std::string& what) {
+  if (!std::filesystem::exists(file)) throw ConfigError(file, 0, "", what + " file not found");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(file, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(file, 0, "", std::string("cannot read: ") + e.what());
+  }
+  if (!root.IsMap()) throw ConfigError(file, 1, "", "the top level of a " + what + " file must be a YAML map");
+  return root;
 }
 
 std::string didYouMean(const std::string& word, const std::vector<std::string>& candidates) {

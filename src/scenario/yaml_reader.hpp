@@ -29,6 +29,10 @@ struct YamlSource {
                     const std::string& message) const;
 };
 
+/// Reads a YAML file whose top level must be a map; `what` names it in errors ("scenario").
+/// Throws ConfigError with the file and, for syntax errors, the line.
+YAML::Node loadYamlMap(const std::string& file, const std::string& what);
+
 /// The closest candidate by edit distance, or "" when none is close.
 std::string didYouMean(const std::string& word, const std::vector<std::string>& candidates);
 
