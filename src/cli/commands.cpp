@@ -119,7 +119,7 @@ void addCommands(CLI::App& app) {
       ControllerRegistry registry = builtinControllers();
       const ScenarioSpec spec =
           loadScenario(validate_args->scenario, loadOptions(validate_args->sets, -1), registry);
-      std::printf("%s: ok (%zu robots, %.1f s at %.0f Hz)\n", validate_args->scenario.c_str(),
+      std::printf("%s: ok (%zu robot(s), %.1f s at %.0f Hz)\n", validate_args->scenario.c_str(),
                   spec.robots.size(), static_cast<double>(spec.max_ticks) * spec.dt, 1.0 / spec.dt);
       return 0;
     });

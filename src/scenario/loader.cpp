@@ -331,9 +331,26 @@ ScenarioSpec loadScenario(const std::string& file, const LoadOptions& options,
       if (!rs.laser) throw r.error("localization", "amcl needs a laser: add robots." + name + ".laser");
       MapReader ar = r.map("amcl");
       AmclSpec a;
-      a.params = readAmclParams(ar.params(amclParamSpecs(), {}));
-      a.initial_pose = ar.has("initial_pose") ? ar.pose("initial_pose") : rs.start;
-      if (!ar.has("initial_pose")) ar.consume("initial_pose");
+      // nav2_amcl's ROS plumbing keys are accepted so a nav2 parameter block pastes unchanged;
+      // they mean nothing in a simulation without ROS.
+      const std::set<std::string> ros_only = {
+          "base_frame_id", "global_frame_id", "odom_frame_id", "scan_topic", "map_topic",
+          "tf_broadcast", "transform_tolerance", "save_pose_rate", "use_sim_time",
+          "set_initial_pose", "always_reset_initial_pose", "first_map_only_",
+          "bond_heartbeat_period", "introspection_mode"};
+      a.params = readAmclParams(ar.params(amclParamSpecs(), ros_only));
+      if (!ar.has("initial_pose")) {
+        ar.consume("initial_pose");
+        a.initial_pose = rs.start;
+      } else if (ar.node()["initial_pose"].IsMap()) {
+        MapReader ip = ar.map("initial_pose");  // nav2's form: {x, y, z, yaw}
+        a.initial_pose = {ip.number("x", rs.start.x), ip.number("y", rs.start.y),
+                          ip.number("yaw", rs.start.theta)};
+        ip.number("z", 0.0);
+        ip.finish();
+      } else {
+        a.initial_pose = ar.pose("initial_pose");
+      }
       // nav2_amcl's defaults: 0.5 m and pi/12 rad standard deviations.
       const std::vector<double> cov = ar.has("initial_cov") ? ar.numbers("initial_cov", 3)
                                                             : std::vector<double>{0.25, 0.25, 0.0685};
