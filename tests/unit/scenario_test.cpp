@@ -109,3 +109,60 @@ TEST(Scenarios, MissingFileIsAConfigError) {
 
 }  // namespace
 }  // namespace formsim
+
+namespace formsim {
+namespace {
+
+TEST(AmclScenario, Nav2ParameterBlockPastesUnchanged) {
+  // A block as in a nav2 params file: ROS plumbing keys are accepted, the nav2 initial_pose
+  // map form is read, the filter parameters keep their nav2 names.
+  const std::string file = testing::TempDir() + "/nav2_paste.yaml";
+  std::ofstream(file) << "world: {map: " << kSource << "/scenarios/maps/lab.yaml}\n"
+                      << "robots:\n  solo:\n    start: [0, 0, 0]\n    localization: amcl\n"
+                      << "    laser: {beams: 61}\n    path: {type: line}\n"
+                      << "    controller: {type: giovanni}\n    amcl:\n"
+                      << "      alpha1: 0.2\n      base_frame_id: base_footprint\n"
+                      << "      global_frame_id: map\n      odom_frame_id: odom\n"
+                      << "      scan_topic: scan\n      tf_broadcast: true\n"
+                      << "      transform_tolerance: 1.0\n      set_initial_pose: true\n"
+                      << "      initial_pose: {x: 0.5, y: -0.25, z: 0.0, yaw: 0.1}\n"
+                      << "      max_particles: 2000\n      min_particles: 500\n"
+                      << "      laser_model_type: likelihood_field\n";
+  ControllerRegistry registry = builtinControllers();
+  const ScenarioSpec s = loadScenario(file, {}, registry);
+  ASSERT_TRUE(s.robots[0].amcl.has_value());
+  EXPECT_DOUBLE_EQ(s.robots[0].amcl->initial_pose.x, 0.5);
+  EXPECT_DOUBLE_EQ(s.robots[0].amcl->initial_pose.theta, 0.1);
+  EXPECT_EQ(s.robots[0].amcl->params.max_particles, 2000);
+  LoadOptions typo;
+  typo.overrides = {"robots.solo.amcl.z_hitt=0.5"};
+  EXPECT_THROW(loadScenario(file, typo, registry), ConfigError);
+}
+
+TEST(AmclScenario, AmclWithoutALaserNamesTheKey) {
+  ControllerRegistry registry = builtinControllers();
+  LoadOptions o;
+  o.overrides = {"robots.solo.localization=amcl"};
+  try {
+    loadScenario(kSource + "/scenarios/eight_single.yaml", o, registry);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("amcl needs a laser"), std::string::npos) << e.what();
+  }
+}
+
+TEST(AmclScenario, BadMapIsReportedWithTheScenarioKey) {
+  ControllerRegistry registry = builtinControllers();
+  LoadOptions o;
+  o.overrides = {"world.map=/no/such/map.yaml"};
+  try {
+    loadScenario(kSource + "/scenarios/eight_single.yaml", o, registry);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "world.map");
+    EXPECT_NE(std::string(e.what()).find("map file not found"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace formsim
