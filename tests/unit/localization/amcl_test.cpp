@@ -185,7 +185,7 @@ TEST(Amcl, GlobalLocalisationInTheLab) {
 // shifted by (-2, 0) m (x in [-2, 2.5] m, clear of the walls). Claim: w_fast drops clearly
 // below w_slow within a few updates, and the error is below 0.10 m (heading below 0.1 rad) for
 // good within 60 filter updates (20 s at 0.5 m/s) after the teleport. Over seeds 31..50 the
-// recovery took 6..57 updates (median 24); this seed takes 28.
+// recovery took 8..53 updates (median 22); this seed takes 24 (6.7 s).
 TEST(Amcl, RecoversFromKidnapping) {
   const OccupancyMap& map = labMap();
   const auto path = eightPath(1.5);
