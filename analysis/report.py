@@ -1,0 +1,289 @@
+#!/usr/bin/python3
+"""Write report.md: formsim's results beside the thesis's numbers (seeds/NOTES.md).
+
+usage: report.py OUTDIR [-o REPORT.md] [--figures DIR] [--elapsed SECONDS]
+
+Reads the run and sweep files that scripts/reproduce.sh writes into OUTDIR (names in RUNS and
+SWEEP below); a missing file gives a row saying so. Every number in the table is a metric that
+formsim wrote into /metrics (run files) or /runs/metrics (the sweep), named in the table, or a
+plain function of them (d_target + mean error); nothing is recomputed from the time series.
+"""
+
+import argparse
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import formsim_h5  # noqa: E402
+import plot_sweep  # noqa: E402
+
+# File stem in OUTDIR -> what the run is (the scripts/reproduce.sh command that writes it).
+RUNS = {
+    "distance_constant": "eight_distance.yaml, speed_control=constant",
+    "distance_hysteresis": "eight_distance.yaml, speed_control=hysteresis",
+    "distance_far_constant": "eight_distance_far.yaml, constant, steady_after=20",
+    "distance_far_hysteresis": "eight_distance_far.yaml, hysteresis, steady_after=20",
+    "offset": "eight_offset.yaml",
+    "offset_nosafety": "eight_offset.yaml, safety=false",
+    "distance_amcl_constant": "eight_distance_amcl.yaml, constant",
+    "distance_amcl_hysteresis": "eight_distance_amcl.yaml, hysteresis",
+    "offset_amcl": "eight_offset_amcl.yaml",
+    "single_odometry": "eight_single.yaml",
+    "single_amcl": "eight_single_amcl.yaml",
+}
+SWEEP = "headmargin"
+HEAD_MARGIN = "robots.follower.controller.head_margin"
+FOLLOWER = "follower"
+
+
+def load(outdir):
+    """{stem: Run or None} for RUNS and the sweep (Sweep or None)."""
+    runs = {}
+    for stem in RUNS:
+        path = os.path.join(outdir, f"{stem}.h5")
+        runs[stem] = formsim_h5.read_run(path) if os.path.exists(path) else None
+    path = os.path.join(outdir, f"{SWEEP}.h5")
+    sweep = formsim_h5.read_sweep(path) if os.path.exists(path) else None
+    return runs, sweep
+
+
+def m(run, robot, metric):
+    """A metric of a run, NaN when the run or the metric is absent."""
+    if run is None or robot not in run.robots:
+        return math.nan
+    return run.robots[robot].metrics.get(metric, math.nan)
+
+
+def num(value, digits=3, unit=""):
+    if value is None or (isinstance(value, float) and math.isnan(value)):
+        return "n/a"
+    return f"{value:.{digits}f}{unit}"
+
+
+def d_target(run, robot=FOLLOWER):
+    if run is None or robot not in run.robots or run.robots[robot].d_target is None:
+        return math.nan
+    return run.robots[robot].d_target
+
+
+def headmargin_rows(sweep, metric=f"{FOLLOWER}/formation_error_mean"):
+    """Per headMargin value: plot_sweep's statistics of METRIC (ok runs only) and counts."""
+    for name, valid in (("parameter", sweep.params), ("metric", sweep.metrics)):
+        key = HEAD_MARGIN if name == "parameter" else metric
+        if key not in valid:
+            raise formsim_h5.FormsimFileError(f"{sweep.path}: sweep has no {name} '{key}'")
+    return plot_sweep.x_stats(sweep, HEAD_MARGIN, metric)
+
+
+def smallest_working(rows):
+    """Smallest headMargin down to which every value so far had no broken or failed run.
+
+    The thesis lowered headMargin in 5 cm steps "until the experiment breaks"; this follows that
+    procedure: walk the values in sweep order and stop before the first one with a bad run.
+    Also returns every value that had no bad run at all (formsim's sweep is not monotone).
+    """
+    last = None
+    for r in rows:
+        if r["broken"] or r["failed"]:
+            break
+        last = r["x"]
+    clean = [r["x"] for r in rows if not (r["broken"] or r["failed"])]
+    return last, clean
+
+
+def table_rows(runs, sweep):
+    """The comparison table: (claim, thesis, formsim, formsim metric shown)."""
+    rows = []
+    dc, dh = runs["distance_constant"], runs["distance_hysteresis"]
+    for label, run, thesis in [("constant", dc, "0.137 m"), ("hysteresis", dh, "0.133 m")]:
+        rows.append((
+            f"distance follower, P(0,0) start, {label}: (3.5) error",
+            thesis,
+            f"{num(m(run, FOLLOWER, 'distance_error_abs_mean'))} m abs mean; "
+            f"{num(m(run, FOLLOWER, 'distance_error_mean'), unit=' m')} signed; "
+            f"{num(m(run, FOLLOWER, 'distance_error_abs_mean_steady'), unit=' m')} abs steady",
+            "follower/distance_error_abs_mean, distance_error_mean, "
+            "distance_error_abs_mean_steady"))
+    rows.append((
+        "distance follower, P(0,0) start: distance held to ~0.1 m",
+        "both variants",
+        f"time in band {num(m(dc, FOLLOWER, 'time_in_formation'), 2)} (constant), "
+        f"{num(m(dh, FOLLOWER, 'time_in_formation'), 2)} (hysteresis)",
+        "follower/time_in_formation"))
+    fc, fh = runs["distance_far_constant"], runs["distance_far_hysteresis"]
+    for label, run, thesis in [("constant", fc, "stays at ~2.5 m"),
+                               ("hysteresis", fh, "catches up, holds 2 m")]:
+        steady = d_target(run) + m(run, FOLLOWER, "distance_error_mean_steady")
+        rows.append((
+            f"distance follower, far start, {label}: distance after t = 20 s",
+            thesis,
+            f"{num(steady, unit=' m')} mean; |e| {num(m(run, FOLLOWER, 'distance_error_abs_mean_steady'), unit=' m')}",
+            "d_target + follower/distance_error_mean_steady; distance_error_abs_mean_steady"))
+    ac, ah = runs["distance_amcl_constant"], runs["distance_amcl_hysteresis"]
+    for label, run, thesis in [("constant", ac, "0.074 m"), ("hysteresis", ah, "0.098 m")]:
+        rows.append((
+            f"distance follower with AMCL, {label}: (3.5) error",
+            thesis,
+            f"{num(m(run, FOLLOWER, 'distance_error_abs_mean'))} m abs mean; "
+            f"{num(m(run, FOLLOWER, 'distance_error_mean'), unit=' m')} signed",
+            "follower/distance_error_abs_mean, distance_error_mean"))
+    amcl_runs = [("distance constant", ac), ("distance hysteresis", ah),
+                 ("offset", runs["offset_amcl"]), ("single", runs["single_amcl"])]
+    parts = []
+    for label, run in amcl_runs:
+        if run is None:
+            parts.append(f"{label}: n/a")
+            continue
+        per = ", ".join(f"{name} {num(rob.metrics.get('localization_error_max', math.nan))}"
+                        for name, rob in run.robots.items()
+                        if "localization_error_max" in rob.metrics)
+        parts.append(f"{label}: {per}")
+    rows.append(("AMCL position error", "assumed ≤ 0.10 m",
+                 "; ".join(parts) + " (m)", "<robot>/localization_error_max"))
+    so, sa = runs["single_odometry"], runs["single_amcl"]
+    rows.append((
+        "single robot, odometry vs AMCL: true cross-track error",
+        "AMCL better than odometry",
+        f"RMS {num(m(so, 'solo', 'path_error_rms'))} m (odometry), "
+        f"{num(m(sa, 'solo', 'path_error_rms'))} m (AMCL); localisation RMS "
+        f"{num(m(so, 'solo', 'localization_error_rms'))} / "
+        f"{num(m(sa, 'solo', 'localization_error_rms'))} m",
+        "solo/path_error_rms, solo/localization_error_rms"))
+    off, ons = runs["offset"], runs["offset_nosafety"]
+    rows.append((
+        "offset follower, O = (1 m, 1 m): distance to the leader",
+        "oscillates around √2 = 1.414 m",
+        f"{num(d_target(off) + m(off, FOLLOWER, 'distance_error_mean'), unit=' m')} mean, "
+        f"RMS deviation {num(m(off, FOLLOWER, 'distance_error_rms'), unit=' m')}, "
+        f"time in band {num(m(off, FOLLOWER, 'time_in_formation'), 2)}",
+        "|O| + follower/distance_error_mean; distance_error_rms; time_in_formation"))
+    rows.append((
+        "offset follower: nearest approach with / without the safety check",
+        "without: within 0.1 m",
+        f"{num(m(off, FOLLOWER, 'min_separation'), unit=' m')} with, "
+        f"{num(m(ons, FOLLOWER, 'min_separation'), unit=' m')} without; waited "
+        f"{num(m(off, FOLLOWER, 'wait_time'), 1)} s / {num(m(ons, FOLLOWER, 'wait_time'), 1)} s",
+        "follower/min_separation (centre distance), wait_time"))
+    oa = runs["offset_amcl"]
+    rows.append((
+        "offset follower with AMCL: distance to the leader",
+        "(not given)",
+        f"{num(d_target(oa) + m(oa, FOLLOWER, 'distance_error_mean'), unit=' m')} mean, "
+        f"time in band {num(m(oa, FOLLOWER, 'time_in_formation'), 2)}",
+        "|O| + follower/distance_error_mean; time_in_formation"))
+    if sweep is None:
+        rows.append(("headMargin sweep: smallest working value", "0.25 m", "n/a (not run)", ""))
+    else:
+        hm = headmargin_rows(sweep)
+        last, clean = smallest_working(hm)
+        breaks = ", ".join(f"{r['x']:.2f} {r['broken'] + r['failed']}/{r['runs']}" for r in hm)
+        errors = ", ".join(f"{r['x']:.2f} {num(r['mean'])}" for r in hm if r["n"])
+        stop = f"{last:.2f} m" if last is not None else "none (the first value breaks)"
+        rows.append((
+            "headMargin sweep (0.40 → 0.10 m): smallest working value",
+            "0.25 m; smaller converges faster",
+            f"lowering stops at {stop}; no broken run at "
+            f"{', '.join(f'{x:.2f}' for x in clean) or 'none'}; broken/runs: {breaks}; "
+            f"mean formation error of ok runs (m): {errors}",
+            "/runs/status; follower/formation_error_mean of ok runs"))
+    return rows
+
+
+def markdown(rows):
+    def cell(text):
+        return str(text).replace("|", "\\|")
+
+    lines = ["| claim | thesis | formsim | formsim metric shown |", "|---|---|---|---|"]
+    lines += [f"| {' | '.join(cell(c) for c in row)} |" for row in rows]
+    return "\n".join(lines)
+
+
+def headmargin_table(sweep):
+    hm = headmargin_rows(sweep)
+    sep_metric = f"{FOLLOWER}/min_separation"
+    sep = (headmargin_rows(sweep, sep_metric) if sep_metric in sweep.metrics
+           else [dict(mean=math.nan)] * len(hm))
+    lines = ["| head_margin [m] | runs | ok | broken | failed | formation error mean [m] "
+             "| std [m] | min separation mean [m] |",
+             "|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    for r, s in zip(hm, sep):
+        lines.append(f"| {r['x']:.2f} | {r['runs']} | {r['n']} | {r['broken']} | {r['failed']} "
+                     f"| {num(r['mean'], 4)} | {num(r['std'], 4)} | {num(s['mean'], 3)} |")
+    return "\n".join(lines)
+
+
+def broken_messages(sweep, limit=5):
+    bad = [(int(i), s, msg) for i, s, msg in zip(sweep.index, sweep.status, sweep.message)
+           if s != formsim_h5.STATUS_OK]
+    return [f"- run {i} ({s}): {msg}" for i, s, msg in bad[:limit]], len(bad)
+
+
+def provenance(runs, sweep):
+    files = [r for r in runs.values() if r is not None] + ([sweep] if sweep else [])
+    revs = sorted({str(f.attrs.get("git_revision", "unknown")) for f in files})
+    versions = sorted({str(f.attrs.get("formsim_version", "?")) for f in files})
+    return f"formsim {', '.join(versions)}, git {', '.join(revs)}"
+
+
+def figures_section(figdir):
+    if not figdir or not os.path.isdir(figdir):
+        return []
+    names = sorted(n for n in os.listdir(figdir) if n.endswith(".png"))
+    return ["## Figures", "", f"In `{figdir}` ({len(names)} PNG, each also as SVG):", ""] + [
+        f"- `{n}`" for n in names]
+
+
+def report(outdir, figdir=None, elapsed=None):
+    runs, sweep = load(outdir)
+    parts = ["# formsim vs the thesis", "",
+             f"Generated by `analysis/report.py` from the files in `{outdir}` "
+             f"({provenance(runs, sweep)}).", ""]
+    if elapsed is not None:
+        parts += [f"scripts/reproduce.sh took {elapsed:.0f} s up to this report.", ""]
+    parts += [
+        "Notes on the comparison:", "",
+        "- The thesis's (3.5) errors 0.137 m / 0.133 m are means over the whole run, start "
+        "transient included; they compare best with formsim's `distance_error_abs_mean` (mean of "
+        "|d − d_target| over the whole run). The signed mean `distance_error_mean` is (3.5) as "
+        "written; `_steady` leaves out the transient (from the first entry into the band, or "
+        "after `metrics.steady_after` s).",
+        "- Distances are from true poses: (3.4) along the track for the distance follower, "
+        "Euclidean for the offset follower. `min_separation` is the centre-to-centre distance.",
+        "- The thesis's runs are single real-robot runs; formsim's are seed 1 of its scenarios, "
+        "so agreement is expected in shape, not to the digit.", "",
+        "## Thesis claims", "", markdown(table_rows(runs, sweep)), ""]
+    if sweep is not None:
+        messages, n_bad = broken_messages(sweep)
+        parts += ["## headMargin sweep", "",
+                  f"`{sweep.attrs.get('experiment_file', SWEEP)}`, {len(sweep.index)} runs. "
+                  "Statistics over the ok runs (sample std, ddof = 1); broken runs are counted, "
+                  "not averaged.", "", headmargin_table(sweep), ""]
+        if n_bad:
+            parts += [f"Not-ok runs ({n_bad}; first {len(messages)}):", ""] + messages + [""]
+    missing = [f"`{stem}.h5` ({what})" for stem, what in RUNS.items() if runs[stem] is None]
+    if missing:
+        parts += ["Missing run files: " + ", ".join(missing), ""]
+    parts += figures_section(figdir)
+    return "\n".join(parts).rstrip() + "\n"
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(prog="report.py", description=__doc__.split("\n")[1])
+    parser.add_argument("outdir", metavar="OUTDIR", help="folder with the reproduce.sh files")
+    parser.add_argument("-o", "--output", help="report file (default: OUTDIR/report.md)")
+    parser.add_argument("--figures", help="folder of the figures to list")
+    parser.add_argument("--elapsed", type=float, help="seconds the reproduction took so far")
+    args = parser.parse_args(argv)
+    if not os.path.isdir(args.outdir):
+        raise formsim_h5.FormsimFileError(f"{args.outdir}: no such folder")
+    text = report(args.outdir, args.figures, args.elapsed)
+    output = args.output or os.path.join(args.outdir, "report.md")
+    with open(output, "w") as f:
+        f.write(text)
+    print(f"wrote {output}", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(formsim_h5.run_cli(main, "report.py"))
