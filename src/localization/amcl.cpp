@@ -168,19 +168,23 @@ void AmclLocalizer::initializeGlobal() {
   resample_count_ = 0;
 }
 
+bool AmclLocalizer::wantsScan(const Pose2& odom) const {
+  if (!odom_init_ || force_update_) return true;
+  const Pose2 delta = relativePose(filter_odom_, odom);
+  const double dx = odom.x - filter_odom_.x, dy = odom.y - filter_odom_.y;
+  return std::abs(dx) > params_.update_min_d || std::abs(dy) > params_.update_min_d ||
+         std::abs(delta.theta) > params_.update_min_a;
+}
+
 bool AmclLocalizer::update(const Pose2& odom, const LaserScan* scan, const Pose2& mount) {
   if (scan == nullptr) return false;  // nav2 runs the filter only on scans
+  const bool due = wantsScan(odom);
   if (!odom_init_) {
     // First scan after an initialisation: no motion to apply, but weigh the belief.
     filter_odom_ = odom;
     odom_init_ = true;
-    force_update_ = true;
   }
-  const Pose2 delta = relativePose(filter_odom_, odom);
-  const double dx = odom.x - filter_odom_.x, dy = odom.y - filter_odom_.y;
-  const bool moved = std::abs(dx) > params_.update_min_d || std::abs(dy) > params_.update_min_d ||
-                     std::abs(delta.theta) > params_.update_min_a;
-  if (!moved && !force_update_) return false;
+  if (!due) return false;
   force_update_ = false;
 
   // Prediction: the odometry step since the last filter update, applied to every particle.

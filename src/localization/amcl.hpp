@@ -79,6 +79,10 @@ class AmclLocalizer {
   /// update_min_a since the last filter update (nav2's test) and a scan is given; otherwise the
   /// odometry keeps accumulating. Returns true when the filter was updated.
   bool update(const Pose2& odom_pose, const LaserScan* scan, const Pose2& laser_mount);
+  /// True when a scan arriving with this odometry would run a filter update (moved at least
+  /// update_min_d / update_min_a since the last one, or the first scan after initialisation):
+  /// the simulation skips casting scans the filter would ignore.
+  bool wantsScan(const Pose2& odom_pose) const;
   /// Forces the next update() with a scan to run the filter (nav2's force_update).
   void forceUpdate() { force_update_ = true; }
 

@@ -115,7 +115,7 @@ double rayFootprintDistance(const Vec2& origin, const Vec2& dir, const Footprint
 }
 
 LaserScanner::LaserScanner(const LaserParams& params, const OccupancyMap& map, std::uint64_t seed)
-    : params_(params), caster_(map), rng_(seed) {
+    : params_(params), caster_(map), seed_(seed), rng_(seed) {
   const int n = params_.beams;
   cos_.resize(n);
   sin_.resize(n);
@@ -138,6 +138,7 @@ double LaserScanner::trueRange(const Pose2& sensor, double beam_angle,
 }
 
 void LaserScanner::scan(const Pose2& robot, std::span<const Footprint> others, LaserScan& out) {
+  rng_.reseed(mix64(seed_ ^ mix64(scans_++)));
   const LaserParams& p = params_;
   const int n = p.beams;
   out.angle_min = -0.5 * p.fov;

@@ -45,8 +45,9 @@ struct Footprint {
 /// ray misses it or starts inside it.
 double rayFootprintDistance(const Vec2& origin, const Vec2& dir, const Footprint& box);
 
-/// One robot's laser. Owns its random stream; scans are a deterministic function of the seed,
-/// the map, the poses and the call sequence.
+/// One robot's laser. Scan k draws its noise from a stream seeded by (seed, k), so a scan that
+/// nobody reads can be skipped (skipScan) without changing any later scan: a run gives the
+/// same scans whether or not they are all computed or recorded.
 class LaserScanner {
  public:
   LaserScanner(const LaserParams& params, const OccupancyMap& map, std::uint64_t seed);
@@ -58,6 +59,8 @@ class LaserScanner {
     scan(robot_pose, others, s);
     return s;
   }
+  /// Counts a scan that is due but not needed, without casting it.
+  void skipScan() { ++scans_; }
   /// Noise-free range of one beam (for tests and the beam model's checks).
   double trueRange(const Pose2& sensor_pose_world, double beam_angle,
                    std::span<const Footprint> others) const;
@@ -68,6 +71,8 @@ class LaserScanner {
  private:
   LaserParams params_;
   GridRayCaster caster_;
+  std::uint64_t seed_;
+  std::uint64_t scans_ = 0;  // scans taken or skipped so far
   RandomStream rng_;
   std::vector<double> cos_, sin_;  // beam directions in the sensor frame
 };

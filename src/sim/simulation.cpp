@@ -168,7 +168,10 @@ struct Simulation::State {
     for (std::size_t i = 0; i < robots.size(); ++i) {
       RobotState& r = robots[i];
       r.odom.update(r.encoders.leftCount(), r.encoders.rightCount());
-      r.scanned = r.laser && tick % static_cast<std::uint64_t>(r.spec->laser->every) == 0;
+      const bool due = r.laser && tick % static_cast<std::uint64_t>(r.spec->laser->every) == 0;
+      // A due scan that nobody reads is skipped, not cast (it would not change any result).
+      r.scanned = due && (r.spec->record_scans || (r.amcl && r.amcl->wantsScan(r.odom.pose())));
+      if (due && !r.scanned) r.laser->skipScan();
       if (r.scanned) {
         footprints.clear();
         for (std::size_t j = 0; j < robots.size(); ++j)
