@@ -25,7 +25,8 @@ RUNS = {
     "distance_far_constant": "eight_distance_far.yaml, constant, steady_after=20",
     "distance_far_hysteresis": "eight_distance_far.yaml, hysteresis, steady_after=20",
     "offset": "eight_offset.yaml",
-    "offset_nosafety": "eight_offset.yaml, safety=false",
+    "offset_safety": "eight_offset.yaml, follower starting in the leader's way",
+    "offset_nosafety": "eight_offset.yaml, same start, safety=false",
     "distance_amcl_constant": "eight_distance_amcl.yaml, constant",
     "distance_amcl_hysteresis": "eight_distance_amcl.yaml, hysteresis",
     "offset_amcl": "eight_offset_amcl.yaml",
@@ -150,7 +151,7 @@ def table_rows(runs, sweep):
         f"{num(m(so, 'solo', 'localization_error_rms'))} / "
         f"{num(m(sa, 'solo', 'localization_error_rms'))} m",
         "solo/path_error_rms, solo/localization_error_rms"))
-    off, ons = runs["offset"], runs["offset_nosafety"]
+    off, ons, osf = runs["offset"], runs["offset_nosafety"], runs["offset_safety"]
     rows.append((
         "offset follower, O = (1 m, 1 m): distance to the leader",
         "oscillates around √2 = 1.414 m",
@@ -159,11 +160,12 @@ def table_rows(runs, sweep):
         f"time in band {num(m(off, FOLLOWER, 'time_in_formation'), 2)}",
         "|O| + follower/distance_error_mean; distance_error_rms; time_in_formation"))
     rows.append((
-        "offset follower: nearest approach with / without the safety check",
+        "offset follower starting in the leader's way: nearest approach with / without the "
+        "safety check",
         "without: within 0.1 m",
-        f"{num(m(off, FOLLOWER, 'min_separation'), unit=' m')} with, "
+        f"{num(m(osf, FOLLOWER, 'min_separation'), unit=' m')} with, "
         f"{num(m(ons, FOLLOWER, 'min_separation'), unit=' m')} without; waited "
-        f"{num(m(off, FOLLOWER, 'wait_time'), 1)} s / {num(m(ons, FOLLOWER, 'wait_time'), 1)} s",
+        f"{num(m(osf, FOLLOWER, 'wait_time'), 1)} s / {num(m(ons, FOLLOWER, 'wait_time'), 1)} s",
         "follower/min_separation (centre distance), wait_time"))
     oa = runs["offset_amcl"]
     rows.append((

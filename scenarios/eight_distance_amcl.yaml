@@ -1,8 +1,9 @@
 # Thesis 3.2.2, "experiment" run: the distance follower on the Eight with both robots localising
 # with AMCL (odometry + laser + particle filter) in the lab map (walls, a cabinet, table legs).
 # Encoders are noisy with small systematic errors; the SICK LMS1xx-like laser sees the map and
-# the other robot. The follower starts 2.2 m behind the leader on the track, so bodies never
-# overlap. Speed variant: --set robots.follower.controller.speed_control=hysteresis
+# the other robot. The follower starts 1 m behind the leader on the track (closer than
+# d_target = 2 m, as in the thesis, where both started near P(0,0); two bodies cannot share it).
+# Speed variant: --set robots.follower.controller.speed_control=hysteresis
 name: eight_distance_amcl
 seed: 1
 duration: 150
@@ -47,7 +48,7 @@ robots:
       type: leader
       speed: 0.3
   follower:
-    start: [-1.5556349186104046, -1.5556349186104046, 0.7853981633974483]   # 2.2 m behind P(0,0)
+    start: [-0.7071067811865476, -0.7071067811865476, 0.7853981633974483]   # 1 m behind P(0,0)
     localization: amcl
     leader: leader
     body: {e_d: 0.998, e_b: 0.99}

@@ -36,9 +36,12 @@ run distance_hysteresis eight_distance.yaml --set $sc=hysteresis
 # 3.2.2: start farther than d_target; the steady part from t = 20 s.
 run distance_far_constant eight_distance_far.yaml --set $sc=constant --set metrics.steady_after=20
 run distance_far_hysteresis eight_distance_far.yaml --set $sc=hysteresis --set metrics.steady_after=20
-# 3.3.2: offset follower with and without the safety check.
+# 3.3.2: offset follower; the safety check, from a start in the leader's way (from the
+# shipped start the two never come within the 0.5 m margin, so the rule never acts).
 run offset eight_offset.yaml
-run offset_nosafety eight_offset.yaml --set robots.follower.controller.safety=false
+enc="robots.follower.start=[0.0, -0.4, 0.785]"
+run offset_safety eight_offset.yaml --set "$enc"
+run offset_nosafety eight_offset.yaml --set "$enc" --set robots.follower.controller.safety=false
 # 3.2.2 / 3.3.2 with AMCL.
 run distance_amcl_constant eight_distance_amcl.yaml --set $sc=constant
 run distance_amcl_hysteresis eight_distance_amcl.yaml --set $sc=hysteresis

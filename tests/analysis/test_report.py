@@ -17,12 +17,13 @@ FOLLOWER_METRICS = {
     "distance_far_constant": dict(distance_error_mean_steady=0.6784,
                                   distance_error_abs_mean_steady=0.6808),
     "offset": dict(distance_error_mean=-0.1678, distance_error_rms=0.1989,
-                   time_in_formation=0.222, min_separation=0.7898, wait_time=3.5),
+                   time_in_formation=0.222, min_separation=0.7898, wait_time=0.0),
+    "offset_safety": dict(min_separation=0.4004, wait_time=1.8),
     "offset_nosafety": dict(min_separation=0.0612, wait_time=0.0),
     "distance_amcl_constant": dict(distance_error_abs_mean=0.235, distance_error_mean=0.2333,
                                    localization_error_max=0.0512),
 }
-D_TARGET = {"offset": math.sqrt(2), "offset_nosafety": math.sqrt(2)}
+D_TARGET = {"offset": math.sqrt(2), "offset_safety": math.sqrt(2), "offset_nosafety": math.sqrt(2)}
 
 
 def write_run(path, metrics, d_target=2.0):
@@ -68,8 +69,9 @@ def test_table_numbers_equal_the_metrics(outdir):
     off = row(rows, "offset follower, O = (1 m, 1 m)")
     expected = math.sqrt(2) + FOLLOWER_METRICS["offset"]["distance_error_mean"]
     assert f"{expected:.3f} m mean" in off[2]
-    sep = row(rows, "offset follower: nearest approach")
-    assert "0.790 m with, 0.061 m without" in sep[2]
+    sep = row(rows, "offset follower starting in the leader's way")
+    assert "0.400 m with, 0.061 m without" in sep[2]
+    assert "waited 1.8 s / 0.0 s" in sep[2]
     amcl = row(rows, "AMCL position error")
     assert "follower 0.051" in amcl[2] and "leader 0.059" in amcl[2]
     # Runs not written are reported as n/a, not invented.
