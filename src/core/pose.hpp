@@ -13,6 +13,16 @@ using Vec2 = Eigen::Vector2d;
 /// Wraps an angle to [-pi, pi).
 inline double wrapAngle(double a) {
   constexpr double kTwoPi = 2.0 * std::numbers::pi;
+  // Most angles are at most one turn out of range: two compares instead of an fmod call.
+  if (a >= -std::numbers::pi && a < std::numbers::pi) return a;
+  if (a >= std::numbers::pi && a < 3.0 * std::numbers::pi) {
+    const double w = a - kTwoPi;
+    return w < std::numbers::pi ? w : -std::numbers::pi;
+  }
+  if (a < -std::numbers::pi && a >= -3.0 * std::numbers::pi) {
+    const double w = a + kTwoPi;
+    return w < std::numbers::pi ? w : -std::numbers::pi;  // rounding can land on +pi
+  }
   a = std::fmod(a + std::numbers::pi, kTwoPi);
   if (a < 0.0) a += kTwoPi;
   return a - std::numbers::pi;

@@ -6,8 +6,12 @@ void TrackingMetrics::add(const Pose2& seen, const Pose2& truth, const Pose2& od
   // Cross-track error: distance to the nearest point of the whole path (on the Eight's crossing
   // either branch is "on the path").
   if (path_ != nullptr && !path_->empty()) {
-    tracking_.add(path_->project(seen.position()).distance);
-    path_error_.add(path_->project(truth.position()).distance);
+    const Path::Projection a = path_->project(seen.position(), seen_hint_);
+    const Path::Projection b = path_->project(truth.position(), truth_hint_);
+    seen_hint_ = a.segment;
+    truth_hint_ = b.segment;
+    tracking_.add(a.distance);
+    path_error_.add(b.distance);
   }
   last_truth_ = truth;
   last_odom_ = odom;

@@ -28,6 +28,7 @@ class TrackingMetrics {
 
  private:
   const Path* path_;
+  std::size_t seen_hint_ = 0, truth_hint_ = 0;  // last nearest segments, to speed the search
   RunningStats tracking_, path_error_;
   Pose2 last_truth_, last_odom_;
   bool has_sample_ = false;

@@ -24,6 +24,11 @@ Path::Path(std::vector<Vec2> points) {
 
 void Path::append(const Vec2& p) {
   if (!points_.empty() && points_.back() == p) return;
+  if (!points_.empty()) {
+    const Vec2& q = points_.back();
+    boxes_.push_back({std::min(p.x(), q.x()), std::min(p.y(), q.y()), std::max(p.x(), q.x()),
+                      std::max(p.y(), q.y())});
+  }
   cumulative_.push_back(points_.empty() ? 0.0 : cumulative_.back() + (p - points_.back()).norm());
   points_.push_back(p);
 }
@@ -49,6 +54,23 @@ double Path::segmentHeading(std::size_t i) const {
   return std::atan2(d.y(), d.x());
 }
 
+void Path::consider(const Vec2& p, std::size_t i, Projection& best) const {
+  // A segment whose bounding box is no nearer than the best so far cannot win.
+  const Box& b = boxes_[i];
+  const double dx = std::max({b.x0 - p.x(), 0.0, p.x() - b.x1});
+  const double dy = std::max({b.y0 - p.y(), 0.0, p.y() - b.y1});
+  if (dx * dx + dy * dy > best.distance * best.distance) return;
+  double t = 0.0;
+  const double d = pointSegmentDistance(p, points_[i], points_[i + 1], &t);
+  // Ties go to the lower index, so the answer does not depend on the search order.
+  if (d < best.distance || (d == best.distance && i < best.segment)) {
+    best.distance = d;
+    best.segment = i;
+    best.s = cumulative_[i] + t * (cumulative_[i + 1] - cumulative_[i]);
+    best.point = points_[i] + t * (points_[i + 1] - points_[i]);
+  }
+}
+
 Path::Projection Path::projectSegments(const Vec2& p, std::size_t first, std::size_t last) const {
   Projection best;
   best.distance = std::numeric_limits<double>::infinity();
@@ -57,22 +79,19 @@ Path::Projection Path::projectSegments(const Vec2& p, std::size_t first, std::si
     best.point = points_[0];
     return best;
   }
-  for (std::size_t i = first; i <= last; ++i) {
-    double t = 0.0;
-    const double d = pointSegmentDistance(p, points_[i], points_[i + 1], &t);
-    if (d < best.distance) {
-      best.distance = d;
-      best.segment = i;
-      best.s = cumulative_[i] + t * (cumulative_[i + 1] - cumulative_[i]);
-      best.point = points_[i] + t * (points_[i + 1] - points_[i]);
-    }
-  }
+  for (std::size_t i = first; i <= last; ++i) consider(p, i, best);
   return best;
 }
 
-Path::Projection Path::project(const Vec2& p) const {
+Path::Projection Path::project(const Vec2& p, std::size_t hint) const {
   if (points_.empty()) throw std::logic_error("Path::project on an empty path");
-  return projectSegments(p, 0, points_.size() >= 2 ? points_.size() - 2 : 0);
+  if (points_.size() < 2) return projectSegments(p, 0, 0);
+  Projection best;
+  best.distance = std::numeric_limits<double>::infinity();
+  const std::size_t n = points_.size() - 1;
+  consider(p, std::min(hint, n - 1), best);
+  for (std::size_t i = 0; i < n; ++i) consider(p, i, best);
+  return best;
 }
 
 Path::Projection Path::projectWithin(const Vec2& p, double s_lo, double s_hi) const {

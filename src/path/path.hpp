@@ -38,7 +38,10 @@ class Path {
     Vec2 point = Vec2::Zero(); ///< the closest point
   };
   /// Closest point over the whole path. A path of one point projects onto that point.
-  Projection project(const Vec2& p) const;
+  /// `hint`, the segment closest at the previous call, only speeds the search up: segments
+  /// whose bounding box is farther than the best so far are skipped, and a good first guess
+  /// makes that prune most of them. The result does not depend on it.
+  Projection project(const Vec2& p, std::size_t hint = 0) const;
   /// Closest point among segments overlapping [s_lo, s_hi]; for tracking progress along a path
   /// that crosses itself (the Eight), where the global closest point may lie on the other branch.
   Projection projectWithin(const Vec2& p, double s_lo, double s_hi) const;
@@ -51,9 +54,14 @@ class Path {
 
  private:
   Projection projectSegments(const Vec2& p, std::size_t first, std::size_t last) const;
+  void consider(const Vec2& p, std::size_t i, Projection& best) const;
 
+  struct Box {
+    double x0, y0, x1, y1;
+  };
   std::vector<Vec2> points_;
   std::vector<double> cumulative_;
+  std::vector<Box> boxes_;  // bounding box of segment i
 };
 
 /// Distance from point p to segment [a, b] and the parameter t in [0, 1] of the closest point.

@@ -18,7 +18,9 @@ plugin="$work/build/pure_pursuit.so"
 test -f "$plugin"
 
 formsim="$work/prefix/bin/formsim"
-"$formsim" list controllers --plugin "$plugin" | grep -q "^pure_pursuit - "
+# Captured first: `| grep -q` would close the pipe early and, with pipefail, fail on SIGPIPE.
+listing=$("$formsim" list controllers --plugin "$plugin")
+grep -q "^pure_pursuit - " <<<"$listing"
 json=$("$formsim" run "$src/examples/pure_pursuit/eight_pure_pursuit.yaml" -o "$work/run.h5" \
          --set "plugins=[$plugin]" --json)
 # The plugin drives the Eight: it finishes the path and stays within 5 cm of it.

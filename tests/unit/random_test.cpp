@@ -1,8 +1,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <vector>
 
+#include "core/pose.hpp"
 #include "core/random.hpp"
 
 namespace formsim {
@@ -85,6 +87,21 @@ TEST(RandomStream, StreamsAreIndependentOfEachOthersUse) {
   for (int i = 0; i < 1000; ++i) enc2.next();
   for (int i = 0; i < 10; ++i) EXPECT_EQ(net2.next(), ref[static_cast<std::size_t>(i)]);
   (void)enc;
+}
+
+TEST(WrapAngle, StaysInRangeAndKeepsTheDirection) {
+  RandomStream r(21);
+  for (int i = 0; i < 100000; ++i) {
+    const double scale = i % 3 == 0 ? 4.0 : (i % 3 == 1 ? 12.0 : 1000.0);
+    const double a = r.uniform(-scale, scale);
+    const double w = wrapAngle(a);
+    ASSERT_GE(w, -std::numbers::pi);
+    ASSERT_LT(w, std::numbers::pi);
+    ASSERT_NEAR(std::cos(w), std::cos(a), 1e-9);
+    ASSERT_NEAR(std::sin(w), std::sin(a), 1e-9);
+  }
+  EXPECT_EQ(wrapAngle(std::numbers::pi), -std::numbers::pi);
+  EXPECT_EQ(wrapAngle(0.5), 0.5);
 }
 
 }  // namespace
