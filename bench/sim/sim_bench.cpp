@@ -27,5 +27,9 @@ void runScenarioBench(benchmark::State& state, const char* name) {
 BENCHMARK_CAPTURE(runScenarioBench, eight_single, "eight_single")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(runScenarioBench, eight_offset, "eight_offset")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(runScenarioBench, eight_distance, "eight_distance")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(runScenarioBench, eight_offset_amcl, "eight_offset_amcl")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(runScenarioBench, eight_distance_amcl, "eight_distance_amcl")
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
