@@ -20,13 +20,14 @@ void runScenarioBench(benchmark::State& state, const char* name) {
   }
   state.counters["ticks_per_s"] =
       benchmark::Counter(static_cast<double>(ticks), benchmark::Counter::kIsRate);
-  state.counters["realtime_factor"] = benchmark::Counter(
-      static_cast<double>(ticks) * spec.dt, benchmark::Counter::kIsRate);
+  state.counters["realtime_factor"] =
+      benchmark::Counter(static_cast<double>(ticks) * spec.dt, benchmark::Counter::kIsRate);
 }
 
 BENCHMARK_CAPTURE(runScenarioBench, eight_single, "eight_single")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(runScenarioBench, eight_offset, "eight_offset")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(runScenarioBench, eight_distance, "eight_distance")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(runScenarioBench, eight_distance, "eight_distance")
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(runScenarioBench, eight_offset_amcl, "eight_offset_amcl")
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(runScenarioBench, eight_distance_amcl, "eight_distance_amcl")

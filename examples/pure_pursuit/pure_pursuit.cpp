@@ -7,9 +7,9 @@
 
 namespace {
 
-using formsim::ControlOutput;
 using formsim::ControllerContext;
 using formsim::ControllerInfo;
+using formsim::ControlOutput;
 using formsim::Observation;
 using formsim::ParamSet;
 using formsim::ParamSpec;
@@ -61,8 +61,9 @@ extern "C" void formsim_register_controllers(formsim::ControllerRegistry* regist
   ControllerInfo info;
   info.type = "pure_pursuit";
   info.description = "pure pursuit on the robot's known path (example plugin)";
-  info.params = {ParamSpec::number("speed", 0.3, "m/s", "constant forward speed", 0.0, 0.8),
-                 ParamSpec::number("lookahead", 0.5, "m", "distance to the goal point", 0.05, 10.0)};
+  info.params = {
+      ParamSpec::number("speed", 0.3, "m/s", "constant forward speed", 0.0, 0.8),
+      ParamSpec::number("lookahead", 0.5, "m", "distance to the goal point", 0.05, 10.0)};
   info.needs_path = true;
   info.create = [] { return std::make_unique<PurePursuit>(); };
   registry->add(std::move(info));

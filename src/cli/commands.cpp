@@ -46,7 +46,8 @@ void printMetrics(const RunResult& result, bool json) {
   }
   std::printf("%-12s %-28s %14s\n", "robot", "metric", "value");
   for (const RobotResult& r : result.robots)
-    for (const auto& [k, v] : r.metrics) std::printf("%-12s %-28s %14.6g\n", r.name.c_str(), k.c_str(), v);
+    for (const auto& [k, v] : r.metrics)
+      std::printf("%-12s %-28s %14.6g\n", r.name.c_str(), k.c_str(), v);
 }
 
 struct RunArgs {
@@ -128,7 +129,9 @@ void addCommands(CLI::App& app) {
   CLI::App* list = app.add_subcommand("list", "List controller types with their parameters");
   auto what = std::make_shared<std::string>();
   auto plugins = std::make_shared<std::vector<std::string>>();
-  list->add_option("what", *what, "what to list")->required()->check(CLI::IsMember({"controllers"}));
+  list->add_option("what", *what, "what to list")
+      ->required()
+      ->check(CLI::IsMember({"controllers"}));
   list->add_option("--plugin", *plugins, "also load this controller plugin (repeatable)");
   list->callback([what, plugins] {
     g_exit = guarded([&] {

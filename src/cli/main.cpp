@@ -1,6 +1,5 @@
 // formsim: the command-line front end. Exit codes: 0 ok, 1 runtime failure, 2 bad input.
 #include <CLI/CLI.hpp>
-
 #include <cstdio>
 #include <iostream>
 

@@ -28,10 +28,10 @@ struct ControllerContext {
 
 /// What a controller sees at each of its control steps.
 struct Observation {
-  std::uint64_t tick = 0;             ///< simulation tick
-  double time = 0.0;                  ///< tick * dt, s
-  Pose2 pose;                         ///< the pose from this robot's localization
-  std::span<const Message> inbox;     ///< messages delivered since the previous control step
+  std::uint64_t tick = 0;          ///< simulation tick
+  double time = 0.0;               ///< tick * dt, s
+  Pose2 pose;                      ///< the pose from this robot's localization
+  std::span<const Message> inbox;  ///< messages delivered since the previous control step
 };
 
 /// The formation a follower tries to hold, declared so that metrics can judge it from true
@@ -46,9 +46,9 @@ struct FormationGoal {
 
 /// What a controller produces at a control step.
 struct ControlOutput {
-  Twist cmd;                       ///< held until the next control step
-  std::vector<Message> outbox;     ///< broadcast to the robots that follow this one
-  bool waiting = false;            ///< stopped by a safety rule (counted as wait_time)
+  Twist cmd;                    ///< held until the next control step
+  std::vector<Message> outbox;  ///< broadcast to the robots that follow this one
+  bool waiting = false;         ///< stopped by a safety rule (counted as wait_time)
 };
 
 class Controller {
@@ -69,10 +69,10 @@ class Controller {
 /// A registry entry: everything `formsim list controllers` prints and the loader validates.
 struct ControllerInfo {
   std::string type;
-  std::string description;               ///< one line
+  std::string description;  ///< one line
   std::vector<ParamSpec> params;
-  bool needs_path = false;               ///< requires robots.<name>.path
-  bool needs_leader = false;             ///< requires robots.<name>.leader
+  bool needs_path = false;    ///< requires robots.<name>.path
+  bool needs_leader = false;  ///< requires robots.<name>.leader
   std::function<std::unique_ptr<Controller>()> create;
 };
 

@@ -86,15 +86,18 @@ ControllerInfo DistanceFollower::info() {
   i.type = "distance_follower";
   i.description = "keeps d_target behind its leader on the same track (thesis Algorithm 1)";
   i.params = commonParamSpecs();
-  i.params.push_back(ParamSpec::number("d_target", 2.0, "m", "distance along the track (3.4)", 0.0, 100.0));
+  i.params.push_back(
+      ParamSpec::number("d_target", 2.0, "m", "distance along the track (3.4)", 0.0, 100.0));
   i.params.push_back(ParamSpec::choice("speed_control", "constant", {"constant", "hysteresis"},
                                        "constant base speed, or multi-step with hysteresis"));
   i.params.push_back(ParamSpec::number("leader_margin", 0.1, "m",
                                        "half-width of the band around d_target", 0.0, 10.0));
-  i.params.push_back(ParamSpec::number("far_margin", 0.5, "m",
-                                       "hysteresis: beyond d_target + this use huge_bonus", 0.0, 100.0));
-  i.params.push_back(ParamSpec::number("bonus", 0.1, "m/s", "hysteresis: level-1 speed bonus", 0.0, 0.8));
-  i.params.push_back(ParamSpec::number("huge_bonus", 0.2, "m/s", "hysteresis: level-2 speed bonus", 0.0, 0.8));
+  i.params.push_back(ParamSpec::number(
+      "far_margin", 0.5, "m", "hysteresis: beyond d_target + this use huge_bonus", 0.0, 100.0));
+  i.params.push_back(
+      ParamSpec::number("bonus", 0.1, "m/s", "hysteresis: level-1 speed bonus", 0.0, 0.8));
+  i.params.push_back(
+      ParamSpec::number("huge_bonus", 0.2, "m/s", "hysteresis: level-2 speed bonus", 0.0, 0.8));
   i.needs_leader = true;
   i.create = [] { return std::make_unique<DistanceFollower>(); };
   return i;

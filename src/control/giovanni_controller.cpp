@@ -22,7 +22,8 @@ GiovanniGains readGiovanniGains(const ParamSet& params) {
   g.beta = params.number("beta");
   g.min_distance = params.number("e_min");
   g.lookahead = params.number("lookahead");
-  if (!(g.h > 1.0)) throw params.error("h", "must be > 1 (thesis (2.6)), got " + std::to_string(g.h));
+  if (!(g.h > 1.0))
+    throw params.error("h", "must be > 1 (thesis (2.6)), got " + std::to_string(g.h));
   if (!(g.beta > 2.0 && g.beta < g.h + 1.0))
     throw params.error("beta", "must satisfy 2 < beta < h + 1 = " + std::to_string(g.h + 1.0) +
                                    " (thesis (2.6)), got " + std::to_string(g.beta));

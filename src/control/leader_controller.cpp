@@ -31,7 +31,8 @@ void LeaderController::compute(const Observation& obs, ControlOutput& out) {
   // drives, and j - 1 in (3.4), the number of received points minus 2, is the last point the
   // leader passed.
   const std::size_t known = std::min(tracker_.passed() + 2, path_.size());
-  for (; announced_ < known; ++announced_) out.outbox.push_back(pathMessage(path_[announced_], announced_));
+  for (; announced_ < known; ++announced_)
+    out.outbox.push_back(pathMessage(path_[announced_], announced_));
   if (steps_ % position_every_ == 0) {
     out.outbox.push_back(positionMessage(obs.pose));
     // Repeated while finished, so a lossy link cannot swallow the only notice.
@@ -45,8 +46,8 @@ ControllerInfo LeaderController::info() {
   i.type = "leader";
   i.description = "Giovanni path follower that broadcasts path points, position and finish";
   i.params = giovanniParamSpecs();
-  i.params.push_back(ParamSpec::number("position_period", 0.1, "s",
-                                       "time between position messages", 0.0, 60.0));
+  i.params.push_back(
+      ParamSpec::number("position_period", 0.1, "s", "time between position messages", 0.0, 60.0));
   i.needs_path = true;
   i.create = [] { return std::make_unique<LeaderController>(); };
   return i;

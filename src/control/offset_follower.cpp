@@ -103,8 +103,8 @@ void OffsetFollower::step(const Observation& obs, ControlOutput& out) {
     return;
   }
   const double to_leader = (leader_pose_->position() - me).norm();
-  const double to_end =
-      distanceToTrackEnd(tracker_.path(), me, std::min(tracker_.passed() + 1, tracker_.path().size() - 1));
+  const double to_end = distanceToTrackEnd(
+      tracker_.path(), me, std::min(tracker_.passed() + 1, tracker_.path().size() - 1));
   const double speed = offsetFollowerSpeed(speed_, to_leader, to_end, &out.waiting);
   if (speed > 0.0) out.cmd = tracker_.command(obs.pose, speed, gains_);
   // Done once the leader has finished and the follower reached its last formation point.
@@ -123,14 +123,20 @@ ControllerInfo OffsetFollower::info() {
   i.params.push_back(ParamSpec::vector("offset", {1.0, 1.0}, 2, "m",
                                        "offset in the leader's path frame: [along, left]"));
   i.params.push_back(ParamSpec::boolean("safety", true, "wait while nearer than safety_margin"));
-  i.params.push_back(ParamSpec::number("safety_margin", 0.5, "m", "Algorithm 2 safetyMargin", 0.0, 100.0));
-  i.params.push_back(ParamSpec::number("head_margin", 0.4, "m", "Algorithm 2 headMargin", 0.0, 100.0));
-  i.params.push_back(ParamSpec::number("leader_margin", 0.1, "m", "Algorithm 2 leaderMargin", 0.0, 100.0));
+  i.params.push_back(
+      ParamSpec::number("safety_margin", 0.5, "m", "Algorithm 2 safetyMargin", 0.0, 100.0));
+  i.params.push_back(
+      ParamSpec::number("head_margin", 0.4, "m", "Algorithm 2 headMargin", 0.0, 100.0));
+  i.params.push_back(
+      ParamSpec::number("leader_margin", 0.1, "m", "Algorithm 2 leaderMargin", 0.0, 100.0));
   i.params.push_back(ParamSpec::number("bonus", 0.1, "m/s", "Algorithm 2 bonus", 0.0, 0.8));
-  i.params.push_back(ParamSpec::number("huge_bonus", 0.2, "m/s", "Algorithm 2 hugeBonus", 0.0, 0.8));
-  i.params.push_back(ParamSpec::choice("point_filter", "off", {"off", "last_step", "global_average"},
+  i.params.push_back(
+      ParamSpec::number("huge_bonus", 0.2, "m/s", "Algorithm 2 hugeBonus", 0.0, 0.8));
+  i.params.push_back(ParamSpec::choice("point_filter", "off",
+                                       {"off", "last_step", "global_average"},
                                        "drop computed points whose step is implausible"));
-  i.params.push_back(ParamSpec::number("filter_factor", 3.0, "", "point filter: allowed multiple", 1.0, 1000.0));
+  i.params.push_back(
+      ParamSpec::number("filter_factor", 3.0, "", "point filter: allowed multiple", 1.0, 1000.0));
   i.needs_leader = true;
   i.create = [] { return std::make_unique<OffsetFollower>(); };
   return i;

@@ -10,12 +10,12 @@
 namespace formsim {
 
 struct OffsetSpeedParams {
-  double base = 0.3;            ///< m/s
-  double safety_margin = 0.5;   ///< m, wait when nearer to the leader; <= 0 disables the rule
-  double head_margin = 0.4;     ///< m, boost when farther than this from the path end
-  double leader_margin = 0.1;   ///< m, band around d_target
-  double bonus = 0.1;           ///< m/s
-  double huge_bonus = 0.2;      ///< m/s
+  double base = 0.3;                 ///< m/s
+  double safety_margin = 0.5;        ///< m, wait when nearer to the leader; <= 0 disables the rule
+  double head_margin = 0.4;          ///< m, boost when farther than this from the path end
+  double leader_margin = 0.1;        ///< m, band around d_target
+  double bonus = 0.1;                ///< m/s
+  double huge_bonus = 0.2;           ///< m/s
   double d_target = std::sqrt(2.0);  ///< m, |offset|
 };
 
@@ -68,8 +68,8 @@ class OffsetFollower : public FollowerBase {
   double filter_factor_ = 3.0;
   PointFilter filter_;
   bool has_previous_ = false;
-  Vec2 previous_ = Vec2::Zero();          // P_p: the previous received leader point
-  std::size_t last_accepted_index_ = 0;   // leader index of the last accepted point
+  Vec2 previous_ = Vec2::Zero();         // P_p: the previous received leader point
+  std::size_t last_accepted_index_ = 0;  // leader index of the last accepted point
   bool finished_ = false;
 };
 

@@ -18,8 +18,7 @@ ParamSpec ParamSpec::number(std::string name, double def, std::string unit, std:
   return s;
 }
 
-ParamSpec ParamSpec::integer(std::string name, long def, std::string desc, double min,
-                             double max) {
+ParamSpec ParamSpec::integer(std::string name, long def, std::string desc, double min, double max) {
   ParamSpec s;
   s.name = std::move(name);
   s.def.type = ParamType::kInteger;

@@ -17,18 +17,18 @@ enum class ParamType { kNumber, kInteger, kBool, kString, kVector };
 
 struct ParamValue {
   ParamType type = ParamType::kNumber;
-  double number = 0.0;          ///< kNumber and kInteger
-  bool flag = false;            ///< kBool
-  std::string text;             ///< kString
-  std::vector<double> vec;      ///< kVector
-  int line = 0;                 ///< source line, 0 for a default
+  double number = 0.0;      ///< kNumber and kInteger
+  bool flag = false;        ///< kBool
+  std::string text;         ///< kString
+  std::vector<double> vec;  ///< kVector
+  int line = 0;             ///< source line, 0 for a default
 };
 
 struct ParamSpec {
   std::string name;
-  ParamValue def;               ///< default; its type is the parameter's type
-  std::string unit;             ///< "m", "m/s", "rad", "" for dimensionless
-  std::string description;      ///< one line
+  ParamValue def;           ///< default; its type is the parameter's type
+  std::string unit;         ///< "m", "m/s", "rad", "" for dimensionless
+  std::string description;  ///< one line
   double min = -std::numeric_limits<double>::infinity();  ///< inclusive bounds for numbers
   double max = std::numeric_limits<double>::infinity();
   bool min_exclusive = false;

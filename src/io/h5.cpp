@@ -22,8 +22,7 @@ Handle stringType() {
 }
 }  // namespace
 
-Handle::Handle(hid_t id, herr_t (*close)(hid_t), const std::string& what)
-    : id_(id), close_(close) {
+Handle::Handle(hid_t id, herr_t (*close)(hid_t), const std::string& what) : id_(id), close_(close) {
   if (id_ < 0) throw std::runtime_error("HDF5: cannot open " + what);
 }
 
@@ -131,8 +130,8 @@ void writeMatrix(hid_t parent, const std::string& name, const std::vector<double
 
 void writeScalar(hid_t parent, const std::string& name, double value) {
   Handle space(H5Screate(H5S_SCALAR), H5Sclose, "scalar space");
-  Handle ds(H5Dcreate2(parent, name.c_str(), H5T_IEEE_F64LE, space.id(), H5P_DEFAULT,
-                       H5P_DEFAULT, H5P_DEFAULT),
+  Handle ds(H5Dcreate2(parent, name.c_str(), H5T_IEEE_F64LE, space.id(), H5P_DEFAULT, H5P_DEFAULT,
+                       H5P_DEFAULT),
             H5Dclose, "dataset " + name);
   check(H5Dwrite(ds.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &value),
         "write " + name);

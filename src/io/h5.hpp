@@ -28,7 +28,7 @@ class Handle {
   herr_t (*close_)(hid_t) = nullptr;
 };
 
-Handle createFile(const std::string& path);   ///< truncates
+Handle createFile(const std::string& path);  ///< truncates
 Handle openFile(const std::string& path, bool writable);
 Handle createGroup(hid_t parent, const std::string& name);  ///< creates intermediate groups
 Handle openGroup(hid_t parent, const std::string& name);

@@ -53,13 +53,13 @@ void FormationMetrics::add(double time, const Pose2& self, const Pose2& leader, 
   } else {
     distance_ = (leader.position() - self.position()).norm();
     double heading = leader.theta;
-    if (reference_ != nullptr) heading = headingAt(*reference_, leader_progress_.update(leader.position()));
+    if (reference_ != nullptr)
+      heading = headingAt(*reference_, leader_progress_.update(leader.position()));
     target_ = leader.position() + rotate(goal_.offset, heading);
   }
   const double e = distance_ - goal_.d_target;
   const bool in_band = std::abs(e) <= goal_.band;
-  if (!steady_started_)
-    steady_started_ = steady_after_ < 0.0 ? in_band : time >= steady_after_;
+  if (!steady_started_) steady_started_ = steady_after_ < 0.0 ? in_band : time >= steady_after_;
   error_.add(e);
   if (steady_started_) steady_.add(e);
   const double fe = (self.position() - target_).norm();  // (2.13)

@@ -14,9 +14,9 @@ inline constexpr const char* kTopicFinish = "finish";      ///< data: [] the pat
 
 struct Message {
   std::string topic;
-  std::string from;              ///< sending robot
-  std::uint64_t sent_tick = 0;   ///< tick of the control step that sent it
-  std::uint64_t seq = 0;         ///< per-sender sequence number, for ordering and loss checks
+  std::string from;             ///< sending robot
+  std::uint64_t sent_tick = 0;  ///< tick of the control step that sent it
+  std::uint64_t seq = 0;        ///< per-sender sequence number, for ordering and loss checks
   std::vector<double> data;
 };
 

@@ -18,10 +18,10 @@ struct Outage {
 };
 
 struct LinkParams {
-  std::uint64_t latency = 1;   ///< ticks from send to delivery (>= 0)
-  std::uint64_t jitter = 0;    ///< extra ticks, uniform in [0, jitter]
-  double loss = 0.0;           ///< probability that a message is lost
-  std::vector<Outage> outages; ///< messages sent inside an outage are lost (a blackout)
+  std::uint64_t latency = 1;    ///< ticks from send to delivery (>= 0)
+  std::uint64_t jitter = 0;     ///< extra ticks, uniform in [0, jitter]
+  double loss = 0.0;            ///< probability that a message is lost
+  std::vector<Outage> outages;  ///< messages sent inside an outage are lost (a blackout)
 };
 
 class Network {

@@ -33,7 +33,8 @@ class Turtle {
   void arc(double turn, double radius, double spacing) {
     const double side = turn > 0 ? 1.0 : -1.0;
     const Vec2 center = pos_ + side * radius * Vec2(-std::sin(heading_), std::cos(heading_));
-    const int n = std::max(1, static_cast<int>(std::ceil(std::abs(turn) * radius / spacing - 1e-9)));
+    const int n =
+        std::max(1, static_cast<int>(std::ceil(std::abs(turn) * radius / spacing - 1e-9)));
     const double h0 = heading_;
     for (int k = 1; k <= n; ++k) {
       const double h = h0 + turn * k / n;
@@ -55,8 +56,7 @@ class Turtle {
 Vec2 arcDisplacement(double h0, double turn, double radius) {
   const double side = turn > 0 ? 1.0 : -1.0;
   const double h1 = h0 + turn;
-  return side * radius *
-         (Vec2(-std::sin(h0), std::cos(h0)) + Vec2(std::sin(h1), -std::cos(h1)));
+  return side * radius * (Vec2(-std::sin(h0), std::cos(h0)) + Vec2(std::sin(h1), -std::cos(h1)));
 }
 
 }  // namespace
@@ -123,7 +123,7 @@ Path makeRectangle(const RectangleParams& p) {
   if (!(p.width > 0.0) || !(p.height > 0.0)) throw std::invalid_argument("sides must be > 0");
   std::vector<Vec2> pts;
   const Vec2 corners[4] = {p.corner, p.corner + Vec2(p.width, 0),
-                               p.corner + Vec2(p.width, p.height), p.corner + Vec2(0, p.height)};
+                           p.corner + Vec2(p.width, p.height), p.corner + Vec2(0, p.height)};
   pts.push_back(p.corner);
   for (int lap = 0; lap < p.laps; ++lap) {
     for (int side = 0; side < 4; ++side) {

@@ -45,7 +45,8 @@ Vec2 Path::pointAt(double s) const {
 
 std::size_t Path::segmentAt(double s) const {
   const auto it = std::upper_bound(cumulative_.begin(), cumulative_.end(), s);
-  const std::size_t i = it == cumulative_.begin() ? 0 : static_cast<std::size_t>(it - cumulative_.begin()) - 1;
+  const std::size_t i =
+      it == cumulative_.begin() ? 0 : static_cast<std::size_t>(it - cumulative_.begin()) - 1;
   return std::min(i, points_.size() - 2);
 }
 

@@ -32,10 +32,10 @@ class Path {
   double segmentHeading(std::size_t i) const;
 
   struct Projection {
-    double distance = 0.0;     ///< Euclidean distance to the path, metres
-    double s = 0.0;            ///< arc length of the closest point, metres
-    std::size_t segment = 0;   ///< index of the segment holding the closest point
-    Vec2 point = Vec2::Zero(); ///< the closest point
+    double distance = 0.0;      ///< Euclidean distance to the path, metres
+    double s = 0.0;             ///< arc length of the closest point, metres
+    std::size_t segment = 0;    ///< index of the segment holding the closest point
+    Vec2 point = Vec2::Zero();  ///< the closest point
   };
   /// Closest point over the whole path. A path of one point projects onto that point.
   /// `hint`, the segment closest at the previous call, only speeds the search up: segments

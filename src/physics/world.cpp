@@ -30,9 +30,7 @@ class ContactBuffer : public b2ContactListener {
   std::vector<Pair> begun;
   std::vector<int> touching;
 
-  static int robotOf(b2Fixture* f) {
-    return static_cast<int>(f->GetUserData().pointer) - 1;
-  }
+  static int robotOf(b2Fixture* f) { return static_cast<int>(f->GetUserData().pointer) - 1; }
   void BeginContact(b2Contact* c) override {
     const int a = robotOf(c->GetFixtureA()), b = robotOf(c->GetFixtureB());
     begun.push_back({a, b});
@@ -139,8 +137,8 @@ void PhysicsWorld::setRobotCollisions(bool enabled) {
 void PhysicsWorld::drive(int robot, const Twist& body) {
   b2Body* b = impl_->robots[robot];
   const double a = b->GetAngle();
-  b->SetLinearVelocity(b2Vec2(static_cast<float>(body.v * std::cos(a)),
-                              static_cast<float>(body.v * std::sin(a))));
+  b->SetLinearVelocity(
+      b2Vec2(static_cast<float>(body.v * std::cos(a)), static_cast<float>(body.v * std::sin(a))));
   b->SetAngularVelocity(static_cast<float>(body.omega));
 }
 

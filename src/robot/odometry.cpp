@@ -28,7 +28,7 @@ WheelEncoders::Slip WheelEncoders::turn(double left_rad, double right_rad) {
 Pose2 integrateWheelStep(const Pose2& p, double dd_left, double dd_right, double separation) {
   const double dd = 0.5 * (dd_right + dd_left);
   const double dth = (dd_right - dd_left) / separation;  // (2.9), corrected: / b, not / 2
-  const double mid = p.theta + 0.5 * dth;                 // (2.10) midpoint
+  const double mid = p.theta + 0.5 * dth;                // (2.10) midpoint
   return {p.x + dd * std::cos(mid), p.y + dd * std::sin(mid), wrapAngle(p.theta + dth)};
 }
 

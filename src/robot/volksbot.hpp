@@ -16,17 +16,17 @@ struct VolksbotParams {
   double wheel_separation = 0.44;  ///< nominal wheel base b, m
   // The group's ROS 1 navigation config caps forward speed at 0.8 m/s; as a wheel limit that is
   // 0.8 / 0.125 = 6.4 rad/s.
-  double max_wheel_speed = 6.4;    ///< rad/s, each wheel
+  double max_wheel_speed = 6.4;  ///< rad/s, each wheel
   // Not published for the Volksbot; 8 rad/s^2 (1 m/s^2 at the rim) is a typical indoor value
   // and lets the robot reach 0.3 m/s in 0.3 s.
-  double max_wheel_accel = 8.0;    ///< rad/s^2, each wheel
+  double max_wheel_accel = 8.0;  ///< rad/s^2, each wheel
   // Volksbot RT3 chassis footprint (Fraunhofer IAIS product sheet), about 0.58 m x 0.52 m;
   // formation experiments with a 0.5 m safety margin need the real size, not a point.
-  double length = 0.58;            ///< collision box along the heading, m
-  double width = 0.52;             ///< collision box across, m
-  double mass = 20.0;              ///< kg (RT3 sheet: about 20 kg without payload)
-  double e_d = 1.0;                ///< UMBmark E_d (true D_R / D_L), 1 = none
-  double e_b = 1.0;                ///< UMBmark E_b (true b / nominal b), 1 = none
+  double length = 0.58;  ///< collision box along the heading, m
+  double width = 0.52;   ///< collision box across, m
+  double mass = 20.0;    ///< kg (RT3 sheet: about 20 kg without payload)
+  double e_d = 1.0;      ///< UMBmark E_d (true D_R / D_L), 1 = none
+  double e_b = 1.0;      ///< UMBmark E_b (true b / nominal b), 1 = none
 
   /// True radii per Borenstein: D_L = 2/(E_d+1) D, D_R = 2/(1/E_d+1) D (mean diameter kept).
   double trueLeftRadius() const { return wheel_radius * 2.0 / (e_d + 1.0); }

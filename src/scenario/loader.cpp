@@ -117,8 +117,10 @@ EncoderParams readEncoders(MapReader r) {
 
 LinkParams readLink(MapReader& r, double dt, const LinkParams& def) {
   LinkParams l = def;
-  l.latency = static_cast<std::uint64_t>(r.integer("latency", static_cast<long>(def.latency), 0, 1000000));
-  l.jitter = static_cast<std::uint64_t>(r.integer("jitter", static_cast<long>(def.jitter), 0, 1000000));
+  l.latency =
+      static_cast<std::uint64_t>(r.integer("latency", static_cast<long>(def.latency), 0, 1000000));
+  l.jitter =
+      static_cast<std::uint64_t>(r.integer("jitter", static_cast<long>(def.jitter), 0, 1000000));
   l.loss = r.number("loss", def.loss, 0.0, 1.0);
   if (r.has("outages")) {
     l.outages.clear();
@@ -148,7 +150,8 @@ OccupancyMap rasterizeWorld(const WorldSpec& w) {
     const Vec2 h = 0.5 * b.size;
     const Vec2 c[4] = {{-h.x(), -h.y()}, {h.x(), -h.y()}, {h.x(), h.y()}, {-h.x(), h.y()}};
     for (int k = 0; k < 4; ++k)
-      segments.emplace_back(b.center + rotate(c[k], b.angle), b.center + rotate(c[(k + 1) % 4], b.angle));
+      segments.emplace_back(b.center + rotate(c[k], b.angle),
+                            b.center + rotate(c[(k + 1) % 4], b.angle));
   }
   if (segments.empty()) segments.emplace_back(Vec2(-0.05, 0.0), Vec2(0.05, 0.0));
   return makeMapFromSegments(segments, 0.05, 1.0);
@@ -163,9 +166,9 @@ void checkFormationGraph(const ScenarioSpec& spec, MapReader& robots) {
       std::vector<std::string> names;
       for (const RobotSpec& o : spec.robots) names.push_back(o.name);
       const std::string hint = didYouMean(r.leader, names);
-      throw robots.map(r.name).error(
-          "leader", "unknown leader '" + r.leader + "'" +
-                        (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+      throw robots.map(r.name).error("leader",
+                                     "unknown leader '" + r.leader + "'" +
+                                         (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
     }
   }
   // Acyclic: walking up the leaders from any robot must end within N steps.
@@ -173,8 +176,8 @@ void checkFormationGraph(const ScenarioSpec& spec, MapReader& robots) {
     std::string at = r.name;
     for (std::size_t steps = 0; !at.empty(); ++steps) {
       if (steps > spec.robots.size())
-        throw robots.map(r.name).error("leader", "the formation graph has a cycle through '" +
-                                                     r.name + "'");
+        throw robots.map(r.name).error("leader",
+                                       "the formation graph has a cycle through '" + r.name + "'");
       at = spec.robots[static_cast<std::size_t>(spec.robotIndex(at))].leader;
     }
   }
@@ -314,8 +317,7 @@ ScenarioSpec loadScenario(const std::string& file, const LoadOptions& options,
     rs.start = r.pose("start");
     rs.body = readBody(r.map("body"));
     rs.encoders = readEncoders(r.map("encoders"));
-    const std::string loc =
-        r.choice("localization", "odometry", {"truth", "odometry", "amcl"});
+    const std::string loc = r.choice("localization", "odometry", {"truth", "odometry", "amcl"});
     rs.localization = loc == "truth"      ? LocalizationKind::kTruth
                       : loc == "odometry" ? LocalizationKind::kOdometry
                                           : LocalizationKind::kAmcl;
@@ -328,16 +330,26 @@ ScenarioSpec loadScenario(const std::string& file, const LoadOptions& options,
       r.consume("laser");
     }
     if (rs.localization == LocalizationKind::kAmcl) {
-      if (!rs.laser) throw r.error("localization", "amcl needs a laser: add robots." + name + ".laser");
+      if (!rs.laser)
+        throw r.error("localization", "amcl needs a laser: add robots." + name + ".laser");
       MapReader ar = r.map("amcl");
       AmclSpec a;
       // nav2_amcl's ROS plumbing keys are accepted so a nav2 parameter block pastes unchanged;
       // they mean nothing in a simulation without ROS.
-      const std::set<std::string> ros_only = {
-          "base_frame_id", "global_frame_id", "odom_frame_id", "scan_topic", "map_topic",
-          "tf_broadcast", "transform_tolerance", "save_pose_rate", "use_sim_time",
-          "set_initial_pose", "always_reset_initial_pose", "first_map_only_",
-          "bond_heartbeat_period", "introspection_mode"};
+      const std::set<std::string> ros_only = {"base_frame_id",
+                                              "global_frame_id",
+                                              "odom_frame_id",
+                                              "scan_topic",
+                                              "map_topic",
+                                              "tf_broadcast",
+                                              "transform_tolerance",
+                                              "save_pose_rate",
+                                              "use_sim_time",
+                                              "set_initial_pose",
+                                              "always_reset_initial_pose",
+                                              "first_map_only_",
+                                              "bond_heartbeat_period",
+                                              "introspection_mode"};
       a.params = readAmclParams(ar.params(amclParamSpecs(), ros_only));
       if (!ar.has("initial_pose")) {
         ar.consume("initial_pose");
@@ -352,8 +364,9 @@ ScenarioSpec loadScenario(const std::string& file, const LoadOptions& options,
         a.initial_pose = ar.pose("initial_pose");
       }
       // nav2_amcl's defaults: 0.5 m and pi/12 rad standard deviations.
-      const std::vector<double> cov = ar.has("initial_cov") ? ar.numbers("initial_cov", 3)
-                                                            : std::vector<double>{0.25, 0.25, 0.0685};
+      const std::vector<double> cov = ar.has("initial_cov")
+                                          ? ar.numbers("initial_cov", 3)
+                                          : std::vector<double>{0.25, 0.25, 0.0685};
       if (!ar.has("initial_cov")) ar.consume("initial_cov");
       for (double c : cov)
         if (c < 0.0) throw ar.error("initial_cov", "variances must be >= 0");
@@ -389,7 +402,8 @@ ScenarioSpec loadScenario(const std::string& file, const LoadOptions& options,
     rs.control_every = static_cast<int>(c.integer("every", 1, 1, 1000000));
     rs.controller_params = c.params(info->params, {});
     c.finish();
-    if (info->needs_path && !rs.path) throw r.error("path", "controller '" + type + "' needs a path");
+    if (info->needs_path && !rs.path)
+      throw r.error("path", "controller '" + type + "' needs a path");
     if (info->needs_leader && rs.leader.empty())
       throw r.error("leader", "controller '" + type + "' needs a leader");
     r.finish();
@@ -397,8 +411,8 @@ ScenarioSpec loadScenario(const std::string& file, const LoadOptions& options,
   }
   robots.finish();
   checkFormationGraph(spec, robots);
-  const bool any_laser =
-      std::any_of(spec.robots.begin(), spec.robots.end(), [](const RobotSpec& r) { return r.laser.has_value(); });
+  const bool any_laser = std::any_of(spec.robots.begin(), spec.robots.end(),
+                                     [](const RobotSpec& r) { return r.laser.has_value(); });
   if (spec.world.map)
     spec.world.sensor_map = spec.world.map;
   else if (any_laser)

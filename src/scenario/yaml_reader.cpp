@@ -62,7 +62,8 @@ YAML::Node loadYamlMap(const std::string& file, const std::string& what) {
   } catch (const YAML::Exception& e) {
     throw ConfigError(file, 0, "", std::string("cannot read: ") + e.what());
   }
-  if (!root.IsMap()) throw ConfigError(file, 1, "", "the top level of a " + what + " file must be a YAML map");
+  if (!root.IsMap())
+    throw ConfigError(file, 1, "", "the top level of a " + what + " file must be a YAML map");
   return root;
 }
 
@@ -121,9 +122,9 @@ double MapReader::toNumber(const std::string& name, const YAML::Node& n) const {
 void MapReader::checkRange(const std::string& name, const YAML::Node& n, double v, double min,
                            double max) const {
   if (v < min || v > max)
-    throw source_->error(keyOf(name), n,
-                         "out of range: must be in [" + fmt(min) + ", " + fmt(max) + "], got " +
-                             fmt(v));
+    throw source_->error(
+        keyOf(name), n,
+        "out of range: must be in [" + fmt(min) + ", " + fmt(max) + "], got " + fmt(v));
 }
 
 double MapReader::number(const std::string& name, double def, double min, double max) {
@@ -149,7 +150,8 @@ long MapReader::integer(const std::string& name, long def, long min, long max) {
   long v = def;
   if (c.IsDefined() && !c.IsNull()) {
     const double d = toNumber(name, c);
-    if (d != std::floor(d)) throw source_->error(keyOf(name), c, "expected an integer, got " + show(c));
+    if (d != std::floor(d))
+      throw source_->error(keyOf(name), c, "expected an integer, got " + show(c));
     checkRange(name, c, d, static_cast<double>(min), static_cast<double>(max));
     v = static_cast<long>(d);
   }
@@ -238,8 +240,8 @@ std::vector<Vec2> MapReader::points(const std::string& name, std::size_t min_poi
   known_.push_back(name);
   const YAML::Node c = child(name);
   if (!c.IsDefined() || !c.IsSequence() || c.size() < min_points)
-    throw error(name, "expected a list of at least " + std::to_string(min_points) +
-                          " [x, y] points");
+    throw error(name,
+                "expected a list of at least " + std::to_string(min_points) + " [x, y] points");
   std::vector<Vec2> pts;
   YAML::Node seq(YAML::NodeType::Sequence);
   for (std::size_t i = 0; i < c.size(); ++i) {
@@ -309,7 +311,8 @@ ParamSet MapReader::params(const std::vector<ParamSpec>& specs,
         v.flag = boolean(s.name, s.def.flag);
         break;
       case ParamType::kString:
-        v.text = s.choices.empty() ? text(s.name, s.def.text) : choice(s.name, s.def.text, s.choices);
+        v.text =
+            s.choices.empty() ? text(s.name, s.def.text) : choice(s.name, s.def.text, s.choices);
         break;
       case ParamType::kVector:
         if (has(s.name)) {

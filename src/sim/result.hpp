@@ -20,10 +20,10 @@ struct Series {
 
 struct RobotResult {
   std::string name;
-  std::map<std::string, std::string> attrs;  ///< controller, localization, leader, ...
+  std::map<std::string, std::string> attrs;    ///< controller, localization, leader, ...
   std::map<std::string, double> number_attrs;  ///< d_target, band, offset_x, offset_y
-  std::vector<Series> series;                ///< truth, odom, estimate, cmd, ...
-  std::vector<double> path_xy;               ///< the known path, M x 2, may be empty
+  std::vector<Series> series;                  ///< truth, odom, estimate, cmd, ...
+  std::vector<double> path_xy;                 ///< the known path, M x 2, may be empty
   MetricMap metrics;
 
   const Series* find(const std::string& series_name) const {
@@ -37,7 +37,7 @@ struct RunResult {
   std::vector<double> time;  ///< s
   std::vector<RobotResult> robots;
   std::uint64_t ticks = 0;
-  std::string end_reason;    ///< "duration" or "finished"
+  std::string end_reason;  ///< "duration" or "finished"
 
   /// FNV-1a over every recorded value and metric, in a fixed order: the determinism fingerprint.
   std::uint64_t hash() const;

@@ -5,10 +5,10 @@
 #include <limits>
 #include <stdexcept>
 
+#include "localization/amcl.hpp"
 #include "metrics/formation_metrics.hpp"
 #include "metrics/tracking_metrics.hpp"
 #include "physics/world.hpp"
-#include "localization/amcl.hpp"
 #include "robot/odometry.hpp"
 #include "sensors/laser.hpp"
 
@@ -33,13 +33,15 @@ struct RobotState {
   std::unique_ptr<FormationMetrics> formation;  // followers only
   int leader = -1;
   double min_separation = std::numeric_limits<double>::infinity();
-  Series formation_distance_rec{"formation_distance", 1, {}}, formation_target_rec{"formation_target", 2, {}};
+  Series formation_distance_rec{"formation_distance", 1, {}},
+      formation_target_rec{"formation_target", 2, {}};
   // Sensing and localisation beyond odometry.
   std::unique_ptr<LaserScanner> laser;
   LaserScan scan;
   bool scanned = false;  // a scan was taken this tick
   std::unique_ptr<AmclLocalizer> amcl;
-  Series particles_rec{"particles", 1, {}}, scan_rec{"scan", 1, {}}, scan_time_rec{"scan_time", 1, {}};
+  Series particles_rec{"particles", 1, {}}, scan_rec{"scan", 1, {}},
+      scan_time_rec{"scan_time", 1, {}};
   std::vector<double> loc_errors;  // position error per tick once converged, for p95
   RunningStats loc_error, heading_error;
   bool loc_converged = false;
@@ -176,7 +178,8 @@ struct Simulation::State {
         footprints.clear();
         for (std::size_t j = 0; j < robots.size(); ++j)
           if (j != i)
-            footprints.push_back({robots[j].truth, robots[j].spec->body.length, robots[j].spec->body.width});
+            footprints.push_back(
+                {robots[j].truth, robots[j].spec->body.length, robots[j].spec->body.width});
         r.laser->scan(r.truth, footprints, r.scan);
       }
     }
@@ -235,7 +238,8 @@ struct Simulation::State {
     physics.step();
     // 7 record (const views only).
     std::vector<int> begun(robots.size(), 0);
-    for (const ContactEvent& c : physics.contactsBegun()) ++begun[static_cast<std::size_t>(c.robot)];
+    for (const ContactEvent& c : physics.contactsBegun())
+      ++begun[static_cast<std::size_t>(c.robot)];
     const bool record = (tick + 1) % static_cast<std::uint64_t>(spec.record_every) == 0;
     if (record) time.push_back(static_cast<double>(tick + 1) * dt);
     std::vector<Pose2> now_poses(robots.size());
@@ -252,8 +256,9 @@ struct Simulation::State {
         r.formation->add(t_now, now, now_poses[static_cast<std::size_t>(r.leader)], r.waiting, dt);
         if (record) {
           r.formation_distance_rec.data.push_back(r.formation->distance());
-          r.formation_target_rec.data.insert(r.formation_target_rec.data.end(),
-                                             {r.formation->target().x(), r.formation->target().y()});
+          r.formation_target_rec.data.insert(
+              r.formation_target_rec.data.end(),
+              {r.formation->target().x(), r.formation->target().y()});
         }
       }
       r.true_distance += (now.position() - r.truth.position()).norm();
@@ -269,7 +274,8 @@ struct Simulation::State {
           r.loc_errors.push_back(err);
         }
       }
-      if (r.amcl && record) r.particles_rec.data.push_back(static_cast<double>(r.amcl->particleCount()));
+      if (r.amcl && record)
+        r.particles_rec.data.push_back(static_cast<double>(r.amcl->particleCount()));
       if (r.scanned && r.spec->record_scans) {
         r.scan_rec.cols = r.scan.ranges.size();
         r.scan_rec.data.insert(r.scan_rec.data.end(), r.scan.ranges.begin(), r.scan.ranges.end());
@@ -300,7 +306,9 @@ void Simulation::run() {
 }
 std::uint64_t Simulation::tick() const { return state_->tick; }
 std::size_t Simulation::robotCount() const { return state_->robots.size(); }
-Pose2 Simulation::truePose(std::size_t i) const { return state_->physics.pose(state_->robots[i].body); }
+Pose2 Simulation::truePose(std::size_t i) const {
+  return state_->physics.pose(state_->robots[i].body);
+}
 Pose2 Simulation::estimate(std::size_t i) const { return state_->robots[i].estimate; }
 Pose2 Simulation::odometry(std::size_t i) const { return state_->robots[i].odom.pose(); }
 void Simulation::teleport(std::size_t i, const Pose2& pose) {
@@ -337,7 +345,8 @@ RunResult Simulation::result() const {
       const FormationGoal& g = r.formation->goal();
       rr.series.push_back(r.formation_distance_rec);
       rr.series.push_back(r.formation_target_rec);
-      rr.attrs["formation_kind"] = g.kind == FormationGoal::Kind::kOffset ? "offset" : "along_track";
+      rr.attrs["formation_kind"] =
+          g.kind == FormationGoal::Kind::kOffset ? "offset" : "along_track";
       rr.number_attrs["d_target"] = g.d_target;
       rr.number_attrs["band"] = g.band;
       if (g.kind == FormationGoal::Kind::kOffset) {
@@ -349,10 +358,12 @@ RunResult Simulation::result() const {
       // leader's (> 1 grows down the chain).
       const RobotState& l = s.robots[static_cast<std::size_t>(r.leader)];
       if (l.formation)
-        rr.metrics["error_amplification"] = r.formation->steadyErrorRms() / l.formation->steadyErrorRms();
+        rr.metrics["error_amplification"] =
+            r.formation->steadyErrorRms() / l.formation->steadyErrorRms();
     }
     if (r.spec->path)
-      for (const Vec2& p : r.spec->path->points()) rr.path_xy.insert(rr.path_xy.end(), {p.x(), p.y()});
+      for (const Vec2& p : r.spec->path->points())
+        rr.path_xy.insert(rr.path_xy.end(), {p.x(), p.y()});
     r.metrics.write(rr.metrics, r.true_distance);
     out.robots.push_back(std::move(rr));
   }

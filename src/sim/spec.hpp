@@ -45,9 +45,9 @@ enum class LocalizationKind { kTruth, kOdometry, kAmcl };
 
 struct AmclSpec {
   AmclParams params;
-  Pose2 initial_pose;                                       ///< mean of the initial belief
+  Pose2 initial_pose;                                         ///< mean of the initial belief
   Eigen::Matrix3d initial_cov = Eigen::Matrix3d::Identity();  ///< x, y, yaw variances
-  bool global_localization = false;                         ///< uniform initial particles
+  bool global_localization = false;                           ///< uniform initial particles
 };
 
 struct RobotSpec {
@@ -58,33 +58,33 @@ struct RobotSpec {
   LocalizationKind localization = LocalizationKind::kOdometry;
   std::string controller_type;
   ParamSet controller_params;
-  int control_every = 1;       ///< ticks between control steps
-  std::optional<Path> path;    ///< the robot's known path
+  int control_every = 1;     ///< ticks between control steps
+  std::optional<Path> path;  ///< the robot's known path
   std::optional<LaserParams> laser;
-  bool record_scans = false;   ///< write every scan to the run file
+  bool record_scans = false;     ///< write every scan to the run file
   std::optional<AmclSpec> amcl;  ///< with LocalizationKind::kAmcl
-  std::string leader;          ///< empty for none
+  std::string leader;            ///< empty for none
 };
 
 struct ScenarioSpec {
   std::string name;
   std::string source_file;
   std::uint64_t seed = 1;
-  double dt = 0.01;            ///< physics step, s (1 / physics.rate)
-  std::uint64_t max_ticks = 0; ///< duration / dt
-  int record_every = 1;        ///< ticks between recorded samples
+  double dt = 0.01;             ///< physics step, s (1 / physics.rate)
+  std::uint64_t max_ticks = 0;  ///< duration / dt
+  int record_every = 1;         ///< ticks between recorded samples
   /// s after which formation errors count as steady; < 0: from the first entry into the band.
   double steady_after = -1.0;
   WorldSpec world;
   std::vector<RobotSpec> robots;  ///< creation order = file order
   std::vector<std::string> plugins;
-  LinkParams network;          ///< every leader -> follower link
+  LinkParams network;  ///< every leader -> follower link
   struct LinkOverride {
     std::string from, to;
     LinkParams params;
   };
   std::vector<LinkOverride> links;  ///< per-link settings replacing `network`
-  std::string resolved_yaml;   ///< the scenario with overrides applied and defaults filled
+  std::string resolved_yaml;        ///< the scenario with overrides applied and defaults filled
 
   int robotIndex(const std::string& robot) const {
     for (std::size_t i = 0; i < robots.size(); ++i)

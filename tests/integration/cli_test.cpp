@@ -78,8 +78,7 @@ TEST(Cli, BadInputExitsWithTwoAndWritesNothing) {
   const Result r = run("run " + std::string(FORMSIM_SOURCE_DIR) +
                        "/tests/data/invalid/unknown_key.yaml -o " + out);
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.out.find("unknown_key.yaml:9: key 'robots.solo.controller.spede'"),
-            std::string::npos)
+  EXPECT_NE(r.out.find("unknown_key.yaml:9: key 'robots.solo.controller.spede'"), std::string::npos)
       << r.out;
   EXPECT_FALSE(fs::exists(out));
   const Result set = run("run " + kScenarios + "eight_single.yaml -o " + out + " --set nokey");
@@ -98,7 +97,9 @@ TEST(Cli, ExistingOutputIsKeptWithoutForce) {
   std::string content;
   in >> content;
   EXPECT_EQ(content, "precious");
-  EXPECT_EQ(run("run " + kScenarios + "eight_single.yaml --set duration=1 -o " + out + " --force").code, 0);
+  EXPECT_EQ(
+      run("run " + kScenarios + "eight_single.yaml --set duration=1 -o " + out + " --force").code,
+      0);
   // No temporary file is left beside it.
   for (const auto& e : fs::directory_iterator(fs::path(out).parent_path()))
     EXPECT_EQ(e.path().string().find(out + ".tmp"), std::string::npos);

@@ -89,9 +89,10 @@ TEST(OffsetFollower, GapAwareFilterSurvivesAnOutageThatBreaksTheLastStepFilter) 
   // A 2 s blackout loses path points; the thesis's last-step filter then rejects every later
   // point, the global-average filter (gap-aware) does not.
   auto run = [](const char* filter) {
-    return runShipped("eight_offset", {"network.outages=[[20, 22]]",
-                                       std::string("robots.follower.controller.point_filter=") + filter,
-                                       "duration=100"});
+    return runShipped(
+        "eight_offset",
+        {"network.outages=[[20, 22]]",
+         std::string("robots.follower.controller.point_filter=") + filter, "duration=100"});
   };
   const RunResult last = run("last_step");
   const RunResult global = run("global_average");
@@ -105,11 +106,11 @@ TEST(OffsetFollower, GapAwareFilterSurvivesAnOutageThatBreaksTheLastStepFilter) 
 TEST(FormationGraph, ChainOfThreeKeepsEachDistanceToItsDirectLeader) {
   // 1 -> 2 -> 3: each follower hears only its direct leader; robot 3 keeps 2 m to robot 2
   // (so 4 m to the root), proving it tracks its own leader's relayed track and position.
-  const RunResult r = runShipped(
-      "eight_distance",
-      {"robots.third={start: [0, 0, 0.785], localization: truth, leader: follower, "
-       "controller: {type: distance_follower, speed: 0.3, d_target: 2.0}}",
-       "duration=150"});
+  const RunResult r =
+      runShipped("eight_distance",
+                 {"robots.third={start: [0, 0, 0.785], localization: truth, leader: follower, "
+                  "controller: {type: distance_follower, speed: 0.3, d_target: 2.0}}",
+                  "duration=150"});
   EXPECT_LT(metric(r, "third", "distance_error_rms_steady"), 0.12);
   EXPECT_LT(metric(r, "follower", "distance_error_rms_steady"), 0.12);
   EXPECT_TRUE(std::isfinite(metric(r, "third", "error_amplification")));
@@ -117,10 +118,10 @@ TEST(FormationGraph, ChainOfThreeKeepsEachDistanceToItsDirectLeader) {
 }
 
 TEST(FormationGraph, TreeWithTwoFollowersOfOneLeader) {
-  const RunResult r = runShipped(
-      "eight_distance",
-      {"robots.second={start: [0, 0, 0.785], localization: truth, leader: leader, "
-       "controller: {type: distance_follower, speed: 0.3, d_target: 1.0}}"});
+  const RunResult r =
+      runShipped("eight_distance",
+                 {"robots.second={start: [0, 0, 0.785], localization: truth, leader: leader, "
+                  "controller: {type: distance_follower, speed: 0.3, d_target: 1.0}}"});
   EXPECT_LT(metric(r, "second", "distance_error_rms_steady"), 0.12);
   EXPECT_LT(metric(r, "follower", "distance_error_rms_steady"), 0.12);
 }

@@ -23,9 +23,10 @@ struct Start {
 
 // A 6 m line along +x inside the 13 m x 7 m room; the robot starts off it, possibly facing away.
 TEST(GiovanniSim, ConvergesToALineFromManyStartsNeverDrivingBackwards) {
-  const std::vector<Start> starts = {{0, 1.0, 0},         {0, -1.0, 0},    {0, 1.5, kPi},
-                                     {0, -0.8, -kPi / 2}, {0, 0.5, kPi / 2}, {-1, 2.0, -3 * kPi / 4},
-                                     {0, 0, kPi},         {0.5, -1.5, 2.5}};
+  const std::vector<Start> starts = {{0, 1.0, 0},       {0, -1.0, 0},
+                                     {0, 1.5, kPi},     {0, -0.8, -kPi / 2},
+                                     {0, 0.5, kPi / 2}, {-1, 2.0, -3 * kPi / 4},
+                                     {0, 0, kPi},       {0.5, -1.5, 2.5}};
   for (const Start& s : starts) {
     std::ostringstream start;
     start << "robots.solo.start=[" << s.x << ", " << s.y << ", " << s.theta << "]";
@@ -66,10 +67,10 @@ TEST(GiovanniSim, FollowsTheEightClosely) {
 
 TEST(GiovanniSim, SystematicWheelErrorsMakeOdometryDriftWithDistance) {
   // UMBmark E_b and E_d: odometry error grows lap after lap.
-  const ScenarioSpec spec = loadShipped(
-      "eight_single", {"robots.solo.localization=truth", "robots.solo.path.laps=3",
-                       "robots.solo.encoders.noise=0", "robots.solo.encoders.slip_probability=0",
-                       "duration=400"});
+  const ScenarioSpec spec =
+      loadShipped("eight_single", {"robots.solo.localization=truth", "robots.solo.path.laps=3",
+                                   "robots.solo.encoders.noise=0",
+                                   "robots.solo.encoders.slip_probability=0", "duration=400"});
   Simulation sim(spec, builtinControllers());
   std::vector<double> err_at_lap;
   const double lap_time = 19.45 / 0.3;
@@ -93,10 +94,10 @@ TEST(GiovanniSim, SystematicWheelErrorsMakeOdometryDriftWithDistance) {
 
 TEST(GiovanniSim, CollisionsWithWallsAreCounted) {
   // Drive straight into the room's wall: contacts are counted, never ignored.
-  const RunResult r = runShipped(
-      "eight_single", {"robots.solo.localization=truth",
-                       "robots.solo.path={type: line, from: [0, 0], to: [20, 0]}",
-                       "robots.solo.start=[0, 0, 0]", "duration=40"});
+  const RunResult r =
+      runShipped("eight_single", {"robots.solo.localization=truth",
+                                  "robots.solo.path={type: line, from: [0, 0], to: [20, 0]}",
+                                  "robots.solo.start=[0, 0, 0]", "duration=40"});
   EXPECT_GE(metric(r, "solo", "collisions"), 1.0);
   EXPECT_GT(metric(r, "solo", "contact_time"), 1.0);
 }

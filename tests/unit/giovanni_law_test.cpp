@@ -1,10 +1,11 @@
+#include "control/giovanni_law.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
 #include "control/giovanni_controller.hpp"
-#include "control/giovanni_law.hpp"
 #include "control/path_tracker.hpp"
 
 namespace formsim {
@@ -37,8 +38,8 @@ TEST(PolarError, SignsInTheTargetFrame) {
 TEST(GiovanniLaw, CurvatureMatchesCorrectedFormula) {
   const PolarError err{0.8, 0.3, -0.2};
   const GiovanniGains g{2.0, 2.5, 1e-3, 0.0};
-  const double expected = std::sin(0.3) / 0.8 + 2.0 * (-0.2 / 0.8) * (std::sin(0.3) / 0.3) +
-                          2.5 * 0.3 / 0.8;
+  const double expected =
+      std::sin(0.3) / 0.8 + 2.0 * (-0.2 / 0.8) * (std::sin(0.3) / 0.3) + 2.5 * 0.3 / 0.8;
   EXPECT_NEAR(giovanniCurvature(err, g), expected, 1e-15);
   // sin(a)/a -> 1 at a = 0: no NaN.
   EXPECT_NEAR(giovanniCurvature({1.0, 0.0, 0.5}, g), 2.0 * 0.5, 1e-15);

@@ -1,8 +1,8 @@
+#include "network/network.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "network/network.hpp"
 
 namespace formsim {
 namespace {

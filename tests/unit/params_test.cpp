@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "core/params.hpp"
+
+#include <gtest/gtest.h>
 
 namespace formsim {
 namespace {

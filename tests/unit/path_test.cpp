@@ -79,8 +79,10 @@ TEST(Eight, HasTwoLeftAndTwoRightCurvesAndDenserCurves) {
     if (sign != 0 && sign != last) ++runs;
     last = sign;
     const double len = (e[i + 1] - e[i]).norm();
-    if (sign == 0) straight_seg = std::max(straight_seg, len);
-    else curve_seg = std::min(curve_seg, len);
+    if (sign == 0)
+      straight_seg = std::max(straight_seg, len);
+    else
+      curve_seg = std::min(curve_seg, len);
   }
   EXPECT_EQ(runs, 4);
   EXPECT_GT(straight_seg, curve_seg);

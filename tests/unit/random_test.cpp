@@ -1,3 +1,5 @@
+#include "core/random.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -5,7 +7,6 @@
 #include <vector>
 
 #include "core/pose.hpp"
-#include "core/random.hpp"
 
 namespace formsim {
 namespace {
