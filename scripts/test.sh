@@ -6,6 +6,10 @@ top=$(cd "$(dirname "$0")/.." && pwd)
 jobs=$(nproc)
 "$top/scripts/setup.sh"
 
+# The checked-in .clang-format is followed (Debian 12's clang-format 14).
+(cd "$top" && git ls-files -z 'src/*.[ch]pp' 'tests/*.[ch]pp' 'bench/*.cpp' 'examples/*.cpp' |
+  xargs -0 clang-format --dry-run --Werror)
+
 "$top/scripts/build.sh" release
 ctest --test-dir "$top/build/release" --output-on-failure -j "$jobs"
 
