@@ -302,7 +302,8 @@ void addBatchCommands(CLI::App& app) {
   exp->add_flag("--csv", *ex_csv, "CSV output (the only format)")->required();
   exp->add_option("-o,--output", *ex_out, "output CSV file (default: stdout)");
   exp->add_option("--omit", *ex_omit, "leave out a column, e.g. wall_time (repeatable)");
-  exp->callback([ex_file, ex_out, ex_omit] {
+  // Every option target is captured: CLI11 writes through the reference after this returns.
+  exp->callback([ex_file, ex_out, ex_omit, ex_csv] {
     setExitCode(guarded([&] {
       const SweepTable t = readSweepFile(*ex_file);
       const std::set<std::string> omit(ex_omit->begin(), ex_omit->end());
