@@ -10,6 +10,7 @@
 #include "core/params.hpp"
 #include "core/pose.hpp"
 #include "core/random.hpp"
+#include "localization/map_fields.hpp"
 #include "localization/motion_model.hpp"
 #include "localization/occupancy_map.hpp"
 #include "localization/particle_filter.hpp"
@@ -66,6 +67,9 @@ AmclParams readAmclParams(const ParamSet& params);
 class AmclLocalizer {
  public:
   AmclLocalizer(const AmclParams& params, const OccupancyMap& map, std::uint64_t seed);
+  /// Uses the map's precomputed fields (the likelihood field with this filter's cap, and the
+  /// ray caster for the beam model) instead of computing its own.
+  AmclLocalizer(const AmclParams& params, const MapFields& fields, std::uint64_t seed);
 
   /// Gaussian initial belief (nav2's initial pose): max_particles samples; cov is x, y, yaw.
   void initialize(const Pose2& mean, const Eigen::Matrix3d& cov);

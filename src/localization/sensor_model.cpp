@@ -6,20 +6,30 @@
 namespace formsim {
 
 LaserSensorModel::LaserSensorModel(const OccupancyMap& map, const LaserModelParams& params)
+    : LaserSensorModel(
+          map, params, std::make_shared<const LikelihoodField>(map, params.likelihood_max_dist),
+          params.type == LaserModelType::kBeam ? std::make_shared<const GridRayCaster>(map)
+                                               : nullptr) {}
+
+LaserSensorModel::LaserSensorModel(const OccupancyMap& map, const LaserModelParams& params,
+                                   std::shared_ptr<const LikelihoodField> field,
+                                   std::shared_ptr<const GridRayCaster> caster)
     : params_(params),
-      field_(map, params.likelihood_max_dist),
+      field_(std::move(field)),
+      caster_(std::move(caster)),
       inv_res_(1.0 / map.resolution),
       map_yaw_(map.origin.theta) {
-  if (params_.type == LaserModelType::kBeam) caster_ = GridRayCaster(map);
+  if (params_.type == LaserModelType::kBeam && !caster_)
+    caster_ = std::make_shared<const GridRayCaster>(map);
   // Gaussian of the distance to the nearest obstacle, tabulated once per map: the per-beam
   // cost is then one lookup instead of an exp.
   const double k = 1.0 / (2.0 * params_.sigma_hit * params_.sigma_hit);
-  const std::vector<float>& d = field_.distances();
+  const std::vector<float>& d = field_->distances();
   hit_table_.resize(d.size());
   for (std::size_t i = 0; i < d.size(); ++i) {
     hit_table_[i] = static_cast<float>(params_.z_hit * std::exp(-double(d[i]) * d[i] * k));
   }
-  const double dm = field_.maxDistance();
+  const double dm = field_->maxDistance();
   hit_outside_ = static_cast<float>(params_.z_hit * std::exp(-dm * dm * k));
 }
 
@@ -70,7 +80,7 @@ double LaserSensorModel::likelihoodField(const Pose2& mp) const {
   // mp is the robot pose in the map frame (m); cells are floor(point / resolution).
   const double c = std::cos(mp.theta), s = std::sin(mp.theta);
   const double z_rand_term = params_.z_rand / range_max_;
-  const int w = field_.width(), h = field_.height();
+  const int w = field_->width(), h = field_->height();
   if (params_.product) {
     // Sum of tabulated log pz: one lookup per beam.
     double l = 0.0;
@@ -107,7 +117,7 @@ double LaserSensorModel::beamModel(const Pose2& mp) const {
   double p = params_.product ? 0.0 : 1.0;
   for (const Beam& b : beams_) {
     const double dx = c * b.ca - s * b.sa, dy = s * b.ca + c * b.sa;
-    const double expected = caster_.castMap(lp.x(), lp.y(), dx, dy, range_max_);
+    const double expected = caster_->castMap(lp.x(), lp.y(), dx, dy, range_max_);
     const double z = b.range - expected;
     // Probabilistic Robotics (6.12): hit, short, max and random parts, weighted.
     double pz = params_.z_hit * std::exp(-z * z * k);
@@ -126,7 +136,7 @@ double LaserSensorModel::beamModel(const Pose2& mp) const {
 
 double LaserSensorModel::logLikelihood(const Pose2& pose) const {
   // World pose -> map frame pose.
-  const Vec2 m = field_.toMap(pose.position());
+  const Vec2 m = field_->toMap(pose.position());
   const Pose2 mp{m.x(), m.y(), pose.theta - map_yaw_};
   return params_.type == LaserModelType::kBeam ? beamModel(mp) : likelihoodField(mp);
 }

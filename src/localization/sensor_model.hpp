@@ -2,6 +2,7 @@
 // beam model (6.3), with nav2_amcl's parameters and its way of combining beams.
 #pragma once
 
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -44,6 +45,11 @@ struct LaserModelParams {
 class LaserSensorModel {
  public:
   LaserSensorModel(const OccupancyMap& map, const LaserModelParams& params);
+  /// Shares the distance field (and, for the beam model, the ray caster) of the map; `field`
+  /// must have params.likelihood_max_dist as its cap.
+  LaserSensorModel(const OccupancyMap& map, const LaserModelParams& params,
+                   std::shared_ptr<const LikelihoodField> field,
+                   std::shared_ptr<const GridRayCaster> caster);
 
   /// Selects max_beams beams spread evenly over the scan (first and last included) and
   /// precomputes their end points in the robot frame; `mount` is the laser pose on the robot.
@@ -58,7 +64,7 @@ class LaserSensorModel {
   double averageExponent() const;
 
   const LaserModelParams& params() const { return params_; }
-  const LikelihoodField& field() const { return field_; }
+  const LikelihoodField& field() const { return *field_; }
   std::size_t beamsUsed() const { return beams_.size(); }
 
  private:
@@ -72,10 +78,10 @@ class LaserSensorModel {
   double beamModel(const Pose2& map_pose) const;
 
   LaserModelParams params_;
-  LikelihoodField field_;
-  GridRayCaster caster_;
-  std::vector<float> hit_table_;  // z_hit exp(-d^2 / (2 sigma^2)) per cell
-  float hit_outside_ = 0.0f;      // the same at max distance, for points off the map
+  std::shared_ptr<const LikelihoodField> field_;
+  std::shared_ptr<const GridRayCaster> caster_;  // beam model only
+  std::vector<float> hit_table_;                 // z_hit exp(-d^2 / (2 sigma^2)) per cell
+  float hit_outside_ = 0.0f;                     // the same at max distance, for points off the map
   std::vector<float> log_table_;  // log(hit + z_rand / range_max) per cell, for the product
   float log_outside_ = 0.0f;
   double log_table_range_max_ = -1.0;  // range_max the log table was built for

@@ -413,10 +413,15 @@ ScenarioSpec loadScenario(const std::string& file, const LoadOptions& options,
   checkFormationGraph(spec, robots);
   const bool any_laser = std::any_of(spec.robots.begin(), spec.robots.end(),
                                      [](const RobotSpec& r) { return r.laser.has_value(); });
-  if (spec.world.map)
-    spec.world.sensor_map = spec.world.map;
-  else if (any_laser)
-    spec.world.sensor_map = std::make_shared<const OccupancyMap>(rasterizeWorld(spec.world));
+  if (any_laser) {
+    std::vector<double> caps;
+    for (const RobotSpec& r : spec.robots)
+      if (r.amcl) caps.push_back(r.amcl->params.laser_likelihood_max_dist);
+    spec.world.sensor_fields = MapFields::build(
+        spec.world.map ? spec.world.map
+                       : std::make_shared<const OccupancyMap>(rasterizeWorld(spec.world)),
+        caps);
+  }
   for (const YAML::Node& l : top.sequence("links")) {
     MapReader lr(source, l, "links", YAML::Node(YAML::NodeType::Map));
     ScenarioSpec::LinkOverride o;

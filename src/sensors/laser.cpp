@@ -115,7 +115,11 @@ double rayFootprintDistance(const Vec2& origin, const Vec2& dir, const Footprint
 }
 
 LaserScanner::LaserScanner(const LaserParams& params, const OccupancyMap& map, std::uint64_t seed)
-    : params_(params), caster_(map), seed_(seed), rng_(seed) {
+    : LaserScanner(params, std::make_shared<const GridRayCaster>(map), seed) {}
+
+LaserScanner::LaserScanner(const LaserParams& params, std::shared_ptr<const GridRayCaster> caster,
+                           std::uint64_t seed)
+    : params_(params), caster_(std::move(caster)), seed_(seed), rng_(seed) {
   const int n = params_.beams;
   cos_.resize(n);
   sin_.resize(n);
@@ -130,7 +134,7 @@ LaserScanner::LaserScanner(const LaserParams& params, const OccupancyMap& map, s
 double LaserScanner::trueRange(const Pose2& sensor, double beam_angle,
                                std::span<const Footprint> others) const {
   const double a = sensor.theta + beam_angle;
-  double r = caster_.cast(sensor.position(), a, params_.range_max);
+  double r = caster_->cast(sensor.position(), a, params_.range_max);
   const Vec2 dir{std::cos(a), std::sin(a)};
   for (const Footprint& f : others)
     r = std::min(r, rayFootprintDistance(sensor.position(), dir, f));
@@ -152,15 +156,15 @@ void LaserScanner::scan(const Pose2& robot, std::span<const Footprint> others, L
   const double heading = robot.theta + p.mount.theta;
   const double cw = std::cos(heading), sw = std::sin(heading);
   // The same heading in the grid's frame, for the grid caster.
-  const Vec2 sm = caster_.toMap(s);
-  const double cm = std::cos(heading - caster_.mapYaw()),
-               smn = std::sin(heading - caster_.mapYaw());
+  const Vec2 sm = caster_->toMap(s);
+  const double cm = std::cos(heading - caster_->mapYaw()),
+               smn = std::sin(heading - caster_->mapYaw());
 
   // Grid ranges first (beam direction = heading rotated by the beam angle: angle-sum
   // identities on the per-scanner table, no trig per beam).
   for (int i = 0; i < n; ++i) {
     const double dmx = cm * cos_[i] - smn * sin_[i], dmy = smn * cos_[i] + cm * sin_[i];
-    out.ranges[i] = caster_.castMap(sm.x(), sm.y(), dmx, dmy, p.range_max);
+    out.ranges[i] = caster_->castMap(sm.x(), sm.y(), dmx, dmy, p.range_max);
   }
   // Other robots: the nearer hit wins. Each box is prepared once per scan; a beam is tested
   // only if it passes within the box's bounding circle.

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -51,6 +52,9 @@ double rayFootprintDistance(const Vec2& origin, const Vec2& dir, const Footprint
 class LaserScanner {
  public:
   LaserScanner(const LaserParams& params, const OccupancyMap& map, std::uint64_t seed);
+  /// Shares a ray caster built once per map (every laser in a run, every run of a sweep).
+  LaserScanner(const LaserParams& params, std::shared_ptr<const GridRayCaster> caster,
+               std::uint64_t seed);
 
   /// Scans from the robot pose (world) with the other robots' footprints; reuses out's buffer.
   void scan(const Pose2& robot_pose, std::span<const Footprint> others, LaserScan& out);
@@ -66,11 +70,11 @@ class LaserScanner {
                    std::span<const Footprint> others) const;
 
   const LaserParams& params() const { return params_; }
-  const GridRayCaster& caster() const { return caster_; }
+  const GridRayCaster& caster() const { return *caster_; }
 
  private:
   LaserParams params_;
-  GridRayCaster caster_;
+  std::shared_ptr<const GridRayCaster> caster_;
   std::uint64_t seed_;
   std::uint64_t scans_ = 0;  // scans taken or skipped so far
   RandomStream rng_;

@@ -108,10 +108,10 @@ struct Simulation::State {
       r.truth = r.estimate = rs.start;
       r.metrics = TrackingMetrics(rs.path ? &*rs.path : nullptr);
       if (rs.laser)
-        r.laser = std::make_unique<LaserScanner>(*rs.laser, *spec.world.sensor_map,
+        r.laser = std::make_unique<LaserScanner>(*rs.laser, spec.world.sensor_fields.caster,
                                                  streamSeed(spec.seed, rs.name, "laser"));
       if (rs.amcl) {
-        r.amcl = std::make_unique<AmclLocalizer>(rs.amcl->params, *spec.world.sensor_map,
+        r.amcl = std::make_unique<AmclLocalizer>(rs.amcl->params, spec.world.sensor_fields,
                                                  streamSeed(spec.seed, rs.name, "amcl"));
         if (rs.amcl->global_localization)
           r.amcl->initializeGlobal();

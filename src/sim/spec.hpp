@@ -12,6 +12,7 @@
 #include "core/params.hpp"
 #include "core/pose.hpp"
 #include "localization/amcl.hpp"
+#include "localization/map_fields.hpp"
 #include "localization/occupancy_map.hpp"
 #include "network/network.hpp"
 #include "path/path.hpp"
@@ -37,8 +38,9 @@ struct WorldSpec {
   /// A ROS map (occupied cells become static geometry), when the scenario names one.
   std::shared_ptr<const OccupancyMap> map;
   std::string map_file;
-  /// What lasers see and AMCL localises in: the ROS map, or the walls and boxes rasterised.
-  std::shared_ptr<const OccupancyMap> sensor_map;
+  /// What lasers see and AMCL localises in (the ROS map, or the walls and boxes rasterised),
+  /// with its ray caster and likelihood fields computed once when the scenario is loaded.
+  MapFields sensor_fields;
 };
 
 enum class LocalizationKind { kTruth, kOdometry, kAmcl };
