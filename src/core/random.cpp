@@ -15,8 +15,6 @@ void RandomStream::reseed(std::uint64_t seed) {
     s = mix64(z);
     z += 0x9e3779b97f4a7c15ULL;
   }
-  has_spare_ = false;
-  spare_ = 0.0;
 }
 
 std::uint64_t RandomStream::next() {
@@ -41,21 +39,68 @@ std::uint64_t RandomStream::below(std::uint64_t n) {
   return r % n;
 }
 
-double RandomStream::normal() {
-  if (has_spare_) {
-    has_spare_ = false;
-    return spare_;
+namespace {
+
+// Marsaglia & Tsang's ziggurat (J. Stat. Softw. 5(8), 2000) with 128 layers: a draw is one
+// 32-bit value, a table lookup and a multiply 98.8 % of the time; only the rest needs exp/log.
+// The polar method it replaces spent a log and a sqrt on every pair, and the laser draws one
+// normal per beam.
+struct Ziggurat {
+  static constexpr int kLayers = 128;
+  static constexpr double kR = 3.442619855899;          // start of the tail
+  static constexpr double kArea = 9.91256303526217e-3;  // area of each layer
+  std::uint32_t k[kLayers];
+  double w[kLayers], f[kLayers];
+
+  Ziggurat() {
+    const double m = 2147483648.0;  // 2^31
+    double d = kR, t = kR;
+    const double q = kArea / std::exp(-0.5 * d * d);
+    k[0] = static_cast<std::uint32_t>((d / q) * m);
+    k[1] = 0;
+    w[0] = q / m;
+    w[kLayers - 1] = d / m;
+    f[0] = 1.0;
+    f[kLayers - 1] = std::exp(-0.5 * d * d);
+    for (int i = kLayers - 2; i >= 1; --i) {
+      d = std::sqrt(-2.0 * std::log(kArea / d + std::exp(-0.5 * d * d)));
+      k[i + 1] = static_cast<std::uint32_t>((d / t) * m);
+      t = d;
+      f[i] = std::exp(-0.5 * d * d);
+      w[i] = d / m;
+    }
   }
-  double u, v, s;
-  do {
-    u = 2.0 * uniform() - 1.0;
-    v = 2.0 * uniform() - 1.0;
-    s = u * u + v * v;
-  } while (s >= 1.0 || s == 0.0);
-  const double f = std::sqrt(-2.0 * std::log(s) / s);
-  spare_ = v * f;
-  has_spare_ = true;
-  return u * f;
+};
+
+const Ziggurat& ziggurat() {
+  static const Ziggurat z;
+  return z;
+}
+
+}  // namespace
+
+double RandomStream::normal() {
+  const Ziggurat& z = ziggurat();
+  // A uniform in (0, 1), never 0, for the logs of the tail.
+  auto open_uniform = [this] { return (static_cast<double>(next() >> 11) + 0.5) * 0x1.0p-53; };
+  for (;;) {
+    const auto hz = static_cast<std::int32_t>(static_cast<std::uint32_t>(next() >> 32));
+    const int iz = static_cast<int>(static_cast<std::uint32_t>(hz) & (Ziggurat::kLayers - 1));
+    const double x = hz * z.w[iz];
+    const std::int64_t mag = hz < 0 ? -static_cast<std::int64_t>(hz) : hz;
+    if (mag < static_cast<std::int64_t>(z.k[iz])) return x;  // inside the layer's rectangle
+    if (iz == 0) {
+      // The tail beyond kR (Marsaglia 1964).
+      double tx, ty;
+      do {
+        tx = -std::log(open_uniform()) / Ziggurat::kR;
+        ty = -std::log(open_uniform());
+      } while (ty + ty < tx * tx);
+      return hz > 0 ? Ziggurat::kR + tx : -Ziggurat::kR - tx;
+    }
+    // The wedge between the layer's rectangle and the curve.
+    if (z.f[iz] + open_uniform() * (z.f[iz - 1] - z.f[iz]) < std::exp(-0.5 * x * x)) return x;
+  }
 }
 
 }  // namespace formsim

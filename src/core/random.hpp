@@ -48,7 +48,7 @@ class RandomStream {
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
   /// Uniform integer in [0, n), unbiased; n > 0.
   std::uint64_t below(std::uint64_t n);
-  /// Standard normal by the Marsaglia polar method (the spare value is cached).
+  /// Standard normal by the ziggurat method (Marsaglia & Tsang 2000).
   double normal();
   /// Normal with mean and standard deviation.
   double normal(double mean, double stddev) { return mean + stddev * normal(); }
@@ -57,8 +57,6 @@ class RandomStream {
 
  private:
   std::uint64_t s_[4] = {};
-  double spare_ = 0.0;
-  bool has_spare_ = false;
 };
 
 }  // namespace formsim

@@ -70,6 +70,26 @@ TEST(RandomStream, NormalMoments) {
   EXPECT_NEAR(static_cast<double>(beyond2) / n, 0.0455, 0.003);
 }
 
+TEST(RandomStream, NormalFollowsTheCdfIncludingTheZigguratTail) {
+  // Empirical CDF at fixed points against Phi, and the tail beyond the ziggurat's r = 3.44.
+  RandomStream r(13);
+  const int n = 1000000;
+  const double qs[] = {-3.0, -2.0, -1.0, -0.5, 0.0, 0.5, 1.0, 2.0, 3.0};
+  int below[9] = {}, tail = 0;
+  for (int i = 0; i < n; ++i) {
+    const double z = r.normal();
+    for (int k = 0; k < 9; ++k) below[k] += z < qs[k];
+    tail += std::abs(z) > 3.5;
+  }
+  for (int k = 0; k < 9; ++k) {
+    const double p = 0.5 * std::erfc(-qs[k] / std::sqrt(2.0));
+    EXPECT_NEAR(static_cast<double>(below[k]) / n, p, 5 * std::sqrt(p * (1 - p) / n) + 1e-6)
+        << "q = " << qs[k];
+  }
+  const double p_tail = std::erfc(3.5 / std::sqrt(2.0));  // 4.65e-4
+  EXPECT_NEAR(tail, p_tail * n, 5 * std::sqrt(p_tail * n));
+}
+
 TEST(RandomStream, BelowIsUniform) {
   RandomStream r(3);
   std::vector<int> counts(7, 0);
