@@ -129,9 +129,14 @@ void printRunInfo(const std::string& path) {
   if (scenario["seed"]) std::printf("  seed          %s\n", scenario["seed"].Scalar().c_str());
   if (scenario["robots"] && scenario["robots"].IsMap())
     for (const auto& kv : scenario["robots"]) {
-      YAML::Emitter e;
-      e << YAML::Flow << kv.second["controller"];
-      std::printf("  %-13s %s\n", kv.first.Scalar().c_str(), e.c_str());
+      // One line per robot: key=value pairs of its resolved controller.
+      std::string line;
+      for (const auto& p : kv.second["controller"]) {
+        YAML::Emitter e;
+        e << YAML::Flow << p.second;
+        line += (line.empty() ? "" : ", ") + p.first.Scalar() + "=" + e.c_str();
+      }
+      std::printf("  %-13s %s\n", kv.first.Scalar().c_str(), line.c_str());
     }
   std::printf("\n  %-12s %-28s %14s\n", "robot", "metric", "value");
   if (!h5::exists(f.id(), "/metrics")) return;

@@ -1,6 +1,7 @@
 #include "scenario/yaml_reader.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -32,6 +33,14 @@ std::string show(const YAML::Node& n) {
   if (n.IsSequence()) return "a list";
   if (n.IsMap()) return "a map";
   return "nothing";
+}
+
+// The shortest text that reads back as exactly v (std::to_chars), so resolved scenarios say
+// 0.3, not 0.29999999999999999.
+YAML::Node exactNode(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return YAML::Node(std::string(buf, r.ptr));
 }
 
 std::string fmt(double v) {
@@ -135,7 +144,7 @@ double MapReader::number(const std::string& name, double def, double min, double
     v = toNumber(name, c);
     checkRange(name, c, v, min, max);
   }
-  out_[name] = v;
+  out_[name] = exactNode(v);
   return v;
 }
 
@@ -211,7 +220,7 @@ std::vector<double> MapReader::numbers(const std::string& name, std::size_t size
   std::vector<double> v;
   for (std::size_t i = 0; i < c.size(); ++i) v.push_back(toNumber(name, c[i]));
   YAML::Node seq(YAML::NodeType::Sequence);
-  for (double x : v) seq.push_back(x);
+  for (double x : v) seq.push_back(exactNode(x));
   seq.SetStyle(YAML::EmitterStyle::Flow);
   out_[name] = seq;
   return v;
@@ -221,8 +230,8 @@ Vec2 MapReader::vec2(const std::string& name, const Vec2& def) {
   if (!has(name)) {
     known_.push_back(name);
     YAML::Node seq(YAML::NodeType::Sequence);
-    seq.push_back(def.x());
-    seq.push_back(def.y());
+    seq.push_back(exactNode(def.x()));
+    seq.push_back(exactNode(def.y()));
     seq.SetStyle(YAML::EmitterStyle::Flow);
     out_[name] = seq;
     return def;
@@ -251,8 +260,8 @@ std::vector<Vec2> MapReader::points(const std::string& name, std::size_t min_poi
                            "expected a point [x, y], got " + show(p));
     pts.emplace_back(toNumber(name, p[0]), toNumber(name, p[1]));
     YAML::Node q(YAML::NodeType::Sequence);
-    q.push_back(pts.back().x());
-    q.push_back(pts.back().y());
+    q.push_back(exactNode(pts.back().x()));
+    q.push_back(exactNode(pts.back().y()));
     q.SetStyle(YAML::EmitterStyle::Flow);
     seq.push_back(q);
   }
@@ -320,7 +329,7 @@ ParamSet MapReader::params(const std::vector<ParamSpec>& specs,
         } else {
           known_.push_back(s.name);
           YAML::Node seq(YAML::NodeType::Sequence);
-          for (double x : s.def.vec) seq.push_back(x);
+          for (double x : s.def.vec) seq.push_back(exactNode(x));
           seq.SetStyle(YAML::EmitterStyle::Flow);
           out_[s.name] = seq;
         }
