@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "batch/experiment.hpp"
+#include "batch/metric_values.hpp"
 
 namespace formsim {
 
@@ -18,11 +19,11 @@ namespace formsim {
 struct RunRow {
   std::uint64_t index = 0;
   std::uint64_t seed = 0;
-  std::vector<SweepValue> params;         ///< in the file's param key order
-  std::map<std::string, double> metrics;  ///< "robot/metric" -> value
-  std::string status;                     ///< ok | broken | failed
-  std::string message;                    ///< why it broke or failed, empty when ok
-  double wall_time = 0.0;                 ///< s, not part of determinism
+  std::vector<SweepValue> params;  ///< in the file's param key order
+  MetricValues metrics;            ///< "robot/metric" -> value
+  std::string status;              ///< ok | broken | failed
+  std::string message;             ///< why it broke or failed, empty when ok
+  double wall_time = 0.0;          ///< s, not part of determinism
 
   /// Equal in everything but wall_time (NaN equals NaN).
   bool sameResult(const RunRow& o) const;
