@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "control/giovanni_controller.hpp"
-#include "control/leader_controller.hpp"
 
 namespace formsim {
 
@@ -22,7 +21,7 @@ void FollowerBase::configureCommon(const ParamSet& params, const ControllerConte
   gains_ = readGiovanniGains(params);
   base_speed_ = params.number("speed");
   max_segment_ = params.number("max_segment");
-  position_every_ = stepsFor(params.number("position_period"), context.period);
+  announcer_.configure(params.number("position_period"), context.period);
   if (context.leader.empty()) throw params.error("type", "a follower needs a leader");
 }
 
@@ -32,8 +31,7 @@ void FollowerBase::reset(const Pose2& start) {
   tracker_.setPath(Path({start.position()}));
   leader_pose_.reset();
   finish_received_ = false;
-  steps_ = 0;
-  announced_ = 0;
+  announcer_.reset();
 }
 
 void FollowerBase::appendToTrack(const Vec2& p) {
@@ -58,15 +56,7 @@ void FollowerBase::compute(const Observation& obs, ControlOutput& out) {
     }
   }
   step(obs, out);
-  const Path& track = tracker_.path();
-  const std::size_t known = std::min(tracker_.passed() + 2, track.size());
-  for (; announced_ < known; ++announced_)
-    out.outbox.push_back(pathMessage(track[announced_], announced_));
-  if (steps_ % position_every_ == 0) {
-    out.outbox.push_back(positionMessage(obs.pose));
-    if (finished()) out.outbox.push_back({kTopicFinish, "", 0, 0, {}});
-  }
-  ++steps_;
+  announcer_.announce(tracker_, obs.pose, finished(), out.outbox);
 }
 
 }  // namespace formsim

@@ -7,6 +7,7 @@
 
 #include <optional>
 
+#include "control/announcer.hpp"
 #include "control/controller.hpp"
 #include "control/path_tracker.hpp"
 
@@ -39,9 +40,7 @@ class FollowerBase : public Controller {
   bool finish_received_ = false;
 
  private:
-  long position_every_ = 10;
-  long steps_ = 0;
-  std::size_t announced_ = 0;
+  Announcer announcer_;
 };
 
 }  // namespace formsim

@@ -3,6 +3,7 @@
 // rate, and "finish" once the path is done.
 #pragma once
 
+#include "control/announcer.hpp"
 #include "control/giovanni_controller.hpp"
 
 namespace formsim {
@@ -16,16 +17,7 @@ class LeaderController : public GiovanniController {
   static ControllerInfo info();
 
  private:
-  long position_every_ = 10;  // control steps between position messages
-  long steps_ = 0;
-  std::size_t announced_ = 0;  // path points sent so far
+  Announcer announcer_;
 };
-
-/// A "path" message for point `index` of a track.
-Message pathMessage(const Vec2& p, std::size_t index);
-/// A "position" message.
-Message positionMessage(const Pose2& p);
-/// Steps of `period_s` seconds at a control period, at least 1.
-long stepsFor(double period_s, double control_period);
 
 }  // namespace formsim
