@@ -203,15 +203,20 @@ def markdown(rows):
 
 def headmargin_table(sweep):
     hm = headmargin_rows(sweep)
-    sep_metric = f"{FOLLOWER}/min_separation"
-    sep = (headmargin_rows(sweep, sep_metric) if sep_metric in sweep.metrics
-           else [dict(mean=math.nan)] * len(hm))
+
+    def column(metric):
+        key = f"{FOLLOWER}/{metric}"
+        return (headmargin_rows(sweep, key) if key in sweep.metrics
+                else [dict(mean=math.nan)] * len(hm))
+
+    sep, conv = column("min_separation"), column("time_to_formation")
     lines = ["| head_margin [m] | runs | ok | broken | failed | formation error mean [m] "
-             "| std [m] | min separation mean [m] |",
-             "|---:|---:|---:|---:|---:|---:|---:|---:|"]
-    for r, s in zip(hm, sep):
+             "| std [m] | min separation mean [m] | time to formation mean [s] |",
+             "|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    for r, s, c in zip(hm, sep, conv):
         lines.append(f"| {r['x']:.2f} | {r['runs']} | {r['n']} | {r['broken']} | {r['failed']} "
-                     f"| {num(r['mean'], 4)} | {num(r['std'], 4)} | {num(s['mean'], 3)} |")
+                     f"| {num(r['mean'], 4)} | {num(r['std'], 4)} | {num(s['mean'], 3)} "
+                     f"| {num(c['mean'], 2)} |")
     return "\n".join(lines)
 
 

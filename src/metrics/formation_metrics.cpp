@@ -1,6 +1,7 @@
 #include "metrics/formation_metrics.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace formsim {
 
@@ -59,6 +60,7 @@ void FormationMetrics::add(double time, const Pose2& self, const Pose2& leader, 
   }
   const double e = distance_ - goal_.d_target;
   const bool in_band = std::abs(e) <= goal_.band;
+  if (in_band && entered_band_at_ < 0.0) entered_band_at_ = time;
   if (!steady_started_) steady_started_ = steady_after_ < 0.0 ? in_band : time >= steady_after_;
   error_.add(e);
   if (steady_started_) steady_.add(e);
@@ -82,6 +84,9 @@ void FormationMetrics::write(MetricMap& out) const {
   out["formation_error_integral"] = integral_;
   out["time_in_formation"] = ticks_ > 0.0 ? in_band_ticks_ / ticks_ : 0.0;
   out["wait_time"] = wait_time_;
+  // How fast the formation is first reached (the thesis: smaller headMargin converges faster).
+  out["time_to_formation"] =
+      entered_band_at_ >= 0.0 ? entered_band_at_ : std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace formsim

@@ -50,6 +50,7 @@ class FormationMetrics {
   Vec2 target_ = Vec2::Zero();
   bool steady_started_ = false;
   RunningStats error_, steady_, formation_error_;
+  double entered_band_at_ = -1.0;  // s, time of the first tick in the band
   double in_band_ticks_ = 0.0, ticks_ = 0.0, wait_time_ = 0.0, integral_ = 0.0;
 };
 

@@ -85,6 +85,16 @@ TEST(OffsetFollower, KeepsTheOffsetDistanceOnTheEight) {
               metric(r, "follower", "formation_error_sum") * 0.01, 1e-9);
 }
 
+TEST(OffsetFollower, SmallerHeadMarginConvergesFaster) {
+  // The thesis's observation for its headMargin study, in formsim's terms: the follower first
+  // reaches the band around |O| sooner with a smaller margin.
+  const RunResult wide = runShipped("eight_offset", {"robots.follower.controller.head_margin=0.4"});
+  const RunResult narrow =
+      runShipped("eight_offset", {"robots.follower.controller.head_margin=0.1"});
+  EXPECT_LT(metric(narrow, "follower", "time_to_formation"),
+            0.8 * metric(wide, "follower", "time_to_formation"));
+}
+
 TEST(OffsetFollower, GapAwareFilterSurvivesAnOutageThatBreaksTheLastStepFilter) {
   // A 2 s blackout loses path points; the thesis's last-step filter then rejects every later
   // point, the global-average filter (gap-aware) does not.
