@@ -122,9 +122,13 @@ def markdown_table(key, metric, rows):
     lines = [f"{metric} by {key}", "",
              f"| {key} | runs | n | mean | std | min | max | broken | failed |",
              "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    def fmt_x(x):
+        # Swept ranges are start + i*step: print 0.35, not 0.35000000000000003.
+        return f"{x:.12g}" if isinstance(x, (float, np.floating)) else str(x)
+
     for r in rows:
         stats = " | ".join(fmt(r[k]) for k in ("mean", "std", "min", "max"))
-        lines.append(f"| {r['x']} | {r['runs']} | {r['n']} | {stats} | {r['broken']} | "
+        lines.append(f"| {fmt_x(r['x'])} | {r['runs']} | {r['n']} | {stats} | {r['broken']} | "
                      f"{r['failed']} |")
     return "\n".join(lines)
 
