@@ -37,7 +37,6 @@ void DistanceFollower::reset(const Pose2& start) {
   track_index_.clear();
   received_ = 0;
   release_ = false;
-  finished_ = false;
   d_ = std::numeric_limits<double>::quiet_NaN();
   speed_control_.level = 0;
 }

@@ -27,7 +27,6 @@ class DistanceFollower : public FollowerBase {
  public:
   void configure(const ParamSet& params, const ControllerContext& context) override;
   void reset(const Pose2& start) override;
-  bool finished() const override { return finished_; }
   std::optional<FormationGoal> formationGoal() const override;
 
   static ControllerInfo info();
@@ -48,7 +47,6 @@ class DistanceFollower : public FollowerBase {
   std::map<std::size_t, std::size_t> track_index_;  // leader point index -> own track index
   std::size_t received_ = 0;
   bool release_ = false;
-  bool finished_ = false;
   double d_ = 0.0;
 };
 

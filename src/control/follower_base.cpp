@@ -31,6 +31,7 @@ void FollowerBase::reset(const Pose2& start) {
   tracker_.setPath(Path({start.position()}));
   leader_pose_.reset();
   finish_received_ = false;
+  finished_ = false;
   announcer_.reset();
 }
 

@@ -16,6 +16,7 @@ namespace formsim {
 class FollowerBase : public Controller {
  public:
   void reset(const Pose2& start) override;
+  bool finished() const override { return finished_; }
   void compute(const Observation& obs, ControlOutput& out) final;
 
   /// The parameters every follower has on top of the Giovanni ones.
@@ -38,6 +39,7 @@ class FollowerBase : public Controller {
   PathTracker tracker_;
   std::optional<Pose2> leader_pose_;
   bool finish_received_ = false;
+  bool finished_ = false;  ///< set by step(): the follower's task is done
 
  private:
   Announcer announcer_;

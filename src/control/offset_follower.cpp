@@ -73,7 +73,6 @@ void OffsetFollower::reset(const Pose2& start) {
   filter_ = PointFilter(filter_mode_, filter_factor_);
   has_previous_ = false;
   last_accepted_index_ = 0;
-  finished_ = false;
 }
 
 void OffsetFollower::onPathPoint(const Vec2& p, std::size_t index) {

@@ -52,7 +52,6 @@ class OffsetFollower : public FollowerBase {
  public:
   void configure(const ParamSet& params, const ControllerContext& context) override;
   void reset(const Pose2& start) override;
-  bool finished() const override { return finished_; }
   std::optional<FormationGoal> formationGoal() const override;
 
   static ControllerInfo info();
@@ -70,7 +69,6 @@ class OffsetFollower : public FollowerBase {
   bool has_previous_ = false;
   Vec2 previous_ = Vec2::Zero();         // P_p: the previous received leader point
   std::size_t last_accepted_index_ = 0;  // leader index of the last accepted point
-  bool finished_ = false;
 };
 
 }  // namespace formsim

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
 
 #include "localization/likelihood_field.hpp"
 #include "localization/ros_map.hpp"
@@ -50,8 +51,10 @@ struct DriveResult {
   std::vector<int> updates_at;  // filter updates done by each step
 };
 
+// `after_step`, when given, is called after each step (to sample the filter's internals).
 DriveResult drive(AmclLocalizer& amcl, LaserScanner& laser, const std::vector<Pose2>& truth,
-                  const std::vector<Pose2>& odom) {
+                  const std::vector<Pose2>& odom,
+                  const std::function<void()>& after_step = nullptr) {
   DriveResult r;
   LaserScan scan;
   for (std::size_t k = 0; k < truth.size(); ++k) {
@@ -61,6 +64,7 @@ DriveResult drive(AmclLocalizer& amcl, LaserScanner& laser, const std::vector<Po
     r.error.push_back(std::hypot(est.x - truth[k].x, est.y - truth[k].y));
     r.heading_error.push_back(std::abs(wrapAngle(est.theta - truth[k].theta)));
     r.updates_at.push_back(static_cast<int>(amcl.updates()));
+    if (after_step) after_step();
   }
   return r;
 }
@@ -203,18 +207,9 @@ TEST(Amcl, RecoversFromKidnapping) {
   AmclLocalizer amcl(p, map, 31);
   amcl.initialize(truth[0], Eigen::Vector3d(0.01, 0.01, 0.01).asDiagonal());
   LaserScanner laser(noisyLaser(), map, 32);
-  DriveResult r;
   std::vector<double> w_diff;  // recovery probability after each step
-  LaserScan scan;
-  for (std::size_t k = 0; k < truth.size(); ++k) {
-    laser.scan(truth[k], {}, scan);
-    amcl.update(odom[k], &scan, laser.params().mount);
-    const Pose2 est = amcl.pose(odom[k]);
-    r.error.push_back(std::hypot(est.x - truth[k].x, est.y - truth[k].y));
-    r.heading_error.push_back(std::abs(wrapAngle(est.theta - truth[k].theta)));
-    r.updates_at.push_back(static_cast<int>(amcl.updates()));
-    w_diff.push_back(amcl.filter().recoveryProbability());
-  }
+  const DriveResult r = drive(amcl, laser, truth, odom,
+                              [&] { w_diff.push_back(amcl.filter().recoveryProbability()); });
   const int at_kidnap = r.updates_at[kidnap];
   // Tracking before the teleport.
   double max_before = 0.0;
