@@ -1,2 +1,2 @@
 formsim_bench(localization_bench SOURCES localization_bench.cpp
-  DEPS formsim::localization formsim::sensors formsim_maps)
+  DEPS formsim::localization formsim::sensors formsim::maps)

@@ -2,7 +2,7 @@
 #include <benchmark/benchmark.h>
 
 #include "localization/amcl.hpp"
-#include "localization/ros_map.hpp"
+#include "maps/ros_map.hpp"
 #include "sensors/laser.hpp"
 
 namespace formsim {

@@ -11,7 +11,7 @@
 #include "core/random.hpp"
 #include "localization/kld.hpp"
 #include "localization/motion_model.hpp"
-#include "localization/occupancy_map.hpp"
+#include "maps/occupancy_map.hpp"
 
 namespace formsim {
 

@@ -8,10 +8,10 @@
 #include <vector>
 
 #include "core/pose.hpp"
-#include "localization/likelihood_field.hpp"
+#include "maps/likelihood_field.hpp"
 #include "localization/motion_model.hpp"
-#include "localization/occupancy_map.hpp"
-#include "localization/ray_cast.hpp"
+#include "maps/occupancy_map.hpp"
+#include "maps/ray_cast.hpp"
 #include "sensors/laser_scan.hpp"
 
 namespace formsim {

@@ -8,7 +8,7 @@
 #include <map>
 
 #include "control/plugin.hpp"
-#include "localization/ros_map.hpp"
+#include "maps/ros_map.hpp"
 #include "path/generators.hpp"
 #include "scenario/yaml_reader.hpp"
 

@@ -1,2 +1,1 @@
-# formsim_maps is defined in src/localization (processed later; CMake resolves it at generation).
-formsim_module(sensors SOURCES laser.cpp DEPS formsim::core formsim_maps)
+formsim_module(sensors SOURCES laser.cpp DEPS formsim::core formsim::maps)

@@ -10,8 +10,8 @@
 #include "core/params.hpp"
 #include "core/pose.hpp"
 #include "core/random.hpp"
-#include "localization/occupancy_map.hpp"
-#include "localization/ray_cast.hpp"
+#include "maps/occupancy_map.hpp"
+#include "maps/ray_cast.hpp"
 #include "sensors/laser_scan.hpp"
 
 namespace formsim {

@@ -9,8 +9,8 @@
 #include <cstdio>
 #include <functional>
 
-#include "localization/likelihood_field.hpp"
-#include "localization/ros_map.hpp"
+#include "maps/likelihood_field.hpp"
+#include "maps/ros_map.hpp"
 #include "sensors/laser.hpp"
 
 namespace formsim {

@@ -1,12 +1,12 @@
 // The exact distance transform against brute force; grid ray casting against fine marching.
-#include "localization/likelihood_field.hpp"
+#include "maps/likelihood_field.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "core/random.hpp"
-#include "localization/ray_cast.hpp"
+#include "maps/ray_cast.hpp"
 
 namespace formsim {
 namespace {

@@ -6,8 +6,8 @@
 #include <set>
 
 #include "core/config_error.hpp"
-#include "localization/occupancy_map.hpp"
-#include "localization/ros_map.hpp"
+#include "maps/occupancy_map.hpp"
+#include "maps/ros_map.hpp"
 
 namespace formsim {
 namespace {

@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "localization/occupancy_map.hpp"
+#include "maps/occupancy_map.hpp"
 
 namespace formsim {
 

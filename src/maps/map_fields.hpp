@@ -6,9 +6,9 @@
 #include <memory>
 #include <vector>
 
-#include "localization/likelihood_field.hpp"
-#include "localization/occupancy_map.hpp"
-#include "localization/ray_cast.hpp"
+#include "maps/likelihood_field.hpp"
+#include "maps/occupancy_map.hpp"
+#include "maps/ray_cast.hpp"
 
 namespace formsim {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "localization/occupancy_map.hpp"
+#include "maps/occupancy_map.hpp"
 
 namespace formsim {
 

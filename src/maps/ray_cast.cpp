@@ -1,11 +1,11 @@
-#include "localization/ray_cast.hpp"
+#include "maps/ray_cast.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <limits>
 
-#include "localization/likelihood_field.hpp"
+#include "maps/likelihood_field.hpp"
 
 namespace formsim {
 

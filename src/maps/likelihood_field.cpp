@@ -1,4 +1,4 @@
-#include "localization/likelihood_field.hpp"
+#include "maps/likelihood_field.hpp"
 
 #include <algorithm>
 #include <limits>

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "localization/occupancy_map.hpp"
+#include "maps/occupancy_map.hpp"
 
 namespace formsim {
 

@@ -1,4 +1,4 @@
-#include "localization/ros_map.hpp"
+#include "maps/ros_map.hpp"
 
 #include <yaml-cpp/yaml.h>
 

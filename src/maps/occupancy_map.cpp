@@ -1,4 +1,4 @@
-#include "localization/occupancy_map.hpp"
+#include "maps/occupancy_map.hpp"
 
 #include <algorithm>
 #include <limits>
