@@ -3,8 +3,8 @@
 
 usage: report.py OUTDIR [-o REPORT.md] [--figures DIR] [--elapsed SECONDS]
 
-Reads the run and sweep files that scripts/reproduce.sh writes into OUTDIR (names in RUNS and
-SWEEP below); a missing file gives a row saying so. Every number in the table is a metric that
+Reads the run and sweep files that scripts/reproduce.sh writes into OUTDIR, one <id>.h5 per
+entry of experiments/thesis.yaml; a missing file gives a row saying so. Every number in the table is a metric that
 formsim wrote into /metrics (run files) or /runs/metrics (the sweep), named in the table, or a
 plain function of them (d_target + mean error); nothing is recomputed from the time series.
 """
@@ -18,32 +18,29 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import formsim_h5  # noqa: E402
 import plot_sweep  # noqa: E402
 
-# File stem in OUTDIR -> what the run is (the scripts/reproduce.sh command that writes it).
-RUNS = {
-    "distance_constant": "eight_distance.yaml, speed_control=constant",
-    "distance_hysteresis": "eight_distance.yaml, speed_control=hysteresis",
-    "distance_far_constant": "eight_distance_far.yaml, constant, steady_after=20",
-    "distance_far_hysteresis": "eight_distance_far.yaml, hysteresis, steady_after=20",
-    "offset": "eight_offset.yaml",
-    "offset_safety": "eight_offset.yaml, follower starting in the leader's way",
-    "offset_nosafety": "eight_offset.yaml, same start, safety=false",
-    "distance_amcl_constant": "eight_distance_amcl.yaml, constant",
-    "distance_amcl_hysteresis": "eight_distance_amcl.yaml, hysteresis",
-    "offset_amcl": "eight_offset_amcl.yaml",
-    "single_odometry": "eight_single.yaml",
-    "single_amcl": "eight_single_amcl.yaml",
-}
+# The thesis's runs (experiments/thesis.yaml, read by scripts/thesis_runs.py): reproduce.sh
+# writes each entry with `reproduce: true` to OUTDIR/<id>.h5. The table below names the ids.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts"))
+import thesis_runs  # noqa: E402
+
 SWEEP = "headmargin"
 HEAD_MARGIN = "robots.follower.controller.head_margin"
 FOLLOWER = "follower"
 
 
+def thesis_entries():
+    """id -> entry of every experiments/thesis.yaml run and sweep that reproduce.sh writes."""
+    return {k: e for k, e in thesis_runs.load().items() if e["reproduce"]}
+
+
 def load(outdir):
-    """{stem: Run or None} for RUNS and the sweep (Sweep or None)."""
+    """{id: Run or None} for the thesis's runs and the headMargin sweep (Sweep or None)."""
     runs = {}
-    for stem in RUNS:
-        path = os.path.join(outdir, f"{stem}.h5")
-        runs[stem] = formsim_h5.read_run(path) if os.path.exists(path) else None
+    for run_id, entry in thesis_entries().items():
+        if entry["kind"] != "run":
+            continue
+        path = os.path.join(outdir, f"{run_id}.h5")
+        runs[run_id] = formsim_h5.read_run(path) if os.path.exists(path) else None
     path = os.path.join(outdir, f"{SWEEP}.h5")
     sweep = formsim_h5.read_sweep(path) if os.path.exists(path) else None
     return runs, sweep
@@ -96,7 +93,7 @@ def smallest_working(rows):
 def table_rows(runs, sweep):
     """The comparison table: (claim, thesis, formsim, formsim metric shown)."""
     rows = []
-    dc, dh = runs["distance_constant"], runs["distance_hysteresis"]
+    dc, dh = runs["eight_distance.constant"], runs["eight_distance.hysteresis"]
     for label, run, thesis in [("constant", dc, "0.137 m"), ("hysteresis", dh, "0.133 m")]:
         rows.append((
             f"distance follower, P(0,0) start, {label}: (3.5) error",
@@ -112,7 +109,7 @@ def table_rows(runs, sweep):
         f"time in band {num(m(dc, FOLLOWER, 'time_in_formation'), 2)} (constant), "
         f"{num(m(dh, FOLLOWER, 'time_in_formation'), 2)} (hysteresis)",
         "follower/time_in_formation"))
-    fc, fh = runs["distance_far_constant"], runs["distance_far_hysteresis"]
+    fc, fh = runs["eight_distance_far.constant"], runs["eight_distance_far.hysteresis"]
     for label, run, thesis in [("constant", fc, "stays at ~2.5 m"),
                                ("hysteresis", fh, "catches up, holds 2 m")]:
         steady = d_target(run) + m(run, FOLLOWER, "distance_error_mean_steady")
@@ -121,7 +118,7 @@ def table_rows(runs, sweep):
             thesis,
             f"{num(steady, unit=' m')} mean; |e| {num(m(run, FOLLOWER, 'distance_error_abs_mean_steady'), unit=' m')}",
             "d_target + follower/distance_error_mean_steady; distance_error_abs_mean_steady"))
-    ac, ah = runs["distance_amcl_constant"], runs["distance_amcl_hysteresis"]
+    ac, ah = runs["eight_distance_amcl.constant"], runs["eight_distance_amcl.hysteresis"]
     for label, run, thesis in [("constant", ac, "0.074 m"), ("hysteresis", ah, "0.098 m")]:
         rows.append((
             f"distance follower with AMCL, {label}: (3.5) error",
@@ -130,7 +127,7 @@ def table_rows(runs, sweep):
             f"{num(m(run, FOLLOWER, 'distance_error_mean'), unit=' m')} signed",
             "follower/distance_error_abs_mean, distance_error_mean"))
     amcl_runs = [("distance constant", ac), ("distance hysteresis", ah),
-                 ("offset", runs["offset_amcl"]), ("single", runs["single_amcl"])]
+                 ("offset", runs["eight_offset_amcl"]), ("single", runs["eight_single_amcl"])]
     parts = []
     for label, run in amcl_runs:
         if run is None:
@@ -142,7 +139,7 @@ def table_rows(runs, sweep):
         parts.append(f"{label}: {per}")
     rows.append(("AMCL position error", "assumed ≤ 0.10 m",
                  "; ".join(parts) + " (m)", "<robot>/localization_error_max"))
-    so, sa = runs["single_odometry"], runs["single_amcl"]
+    so, sa = runs["eight_single"], runs["eight_single_amcl"]
     rows.append((
         "single robot, odometry vs AMCL: true cross-track error",
         "AMCL better than odometry",
@@ -151,7 +148,8 @@ def table_rows(runs, sweep):
         f"{num(m(so, 'solo', 'localization_error_rms'))} / "
         f"{num(m(sa, 'solo', 'localization_error_rms'))} m",
         "solo/path_error_rms, solo/localization_error_rms"))
-    off, ons, osf = runs["offset"], runs["offset_nosafety"], runs["offset_safety"]
+    off = runs["eight_offset"]
+    osf, ons = runs["eight_offset.blocked"], runs["eight_offset.blocked.no_safety"]
     rows.append((
         "offset follower, O = (1 m, 1 m): distance to the leader",
         "oscillates around √2 = 1.414 m",
@@ -167,7 +165,7 @@ def table_rows(runs, sweep):
         f"{num(m(ons, FOLLOWER, 'min_separation'), unit=' m')} without; waited "
         f"{num(m(osf, FOLLOWER, 'wait_time'), 1)} s / {num(m(ons, FOLLOWER, 'wait_time'), 1)} s",
         "follower/min_separation (centre distance), wait_time"))
-    oa = runs["offset_amcl"]
+    oa = runs["eight_offset_amcl"]
     rows.append((
         "offset follower with AMCL: distance to the leader",
         "(not given)",
@@ -233,6 +231,17 @@ def provenance(runs, sweep):
     return f"formsim {', '.join(versions)}, git {', '.join(revs)}"
 
 
+def runs_section(runs, sweep):
+    """One row per experiments/thesis.yaml entry: what it is, what of the thesis it reproduces."""
+    files = dict(runs, **{SWEEP: sweep})
+    lines = ["## Runs (experiments/thesis.yaml)", "", "| id | run | thesis | file |",
+             "|---|---|---|---|"]
+    for entry_id, entry in thesis_entries().items():
+        present = "yes" if files.get(entry_id) is not None else "missing"
+        lines.append(f"| `{entry_id}` | {entry['what']} | {entry['thesis']} | {present} |")
+    return lines + [""]
+
+
 def figures_section(figdir):
     if not figdir or not os.path.isdir(figdir):
         return []
@@ -268,7 +277,9 @@ def report(outdir, figdir=None, elapsed=None):
                   "not averaged.", "", headmargin_table(sweep), ""]
         if n_bad:
             parts += [f"Not-ok runs ({n_bad}; first {len(messages)}):", ""] + messages + [""]
-    missing = [f"`{stem}.h5` ({what})" for stem, what in RUNS.items() if runs[stem] is None]
+    parts += runs_section(runs, sweep)
+    missing = [f"`{run_id}.h5` ({thesis_entries()[run_id]['what']})"
+               for run_id, run in runs.items() if run is None]
     if missing:
         parts += ["Missing run files: " + ", ".join(missing), ""]
     parts += figures_section(figdir)

@@ -12,18 +12,19 @@ import synthetic
 
 # Per stem: follower metrics written into the synthetic run file (and d_target).
 FOLLOWER_METRICS = {
-    "distance_constant": dict(distance_error_abs_mean=0.1388, distance_error_mean=-0.0742,
+    "eight_distance.constant": dict(distance_error_abs_mean=0.1388, distance_error_mean=-0.0742,
                               distance_error_abs_mean_steady=0.0362, time_in_formation=0.901),
-    "distance_far_constant": dict(distance_error_mean_steady=0.6784,
+    "eight_distance_far.constant": dict(distance_error_mean_steady=0.6784,
                                   distance_error_abs_mean_steady=0.6808),
-    "offset": dict(distance_error_mean=-0.1678, distance_error_rms=0.1989,
+    "eight_offset": dict(distance_error_mean=-0.1678, distance_error_rms=0.1989,
                    time_in_formation=0.222, min_separation=0.7898, wait_time=0.0),
-    "offset_safety": dict(min_separation=0.4004, wait_time=1.8),
-    "offset_nosafety": dict(min_separation=0.0612, wait_time=0.0),
-    "distance_amcl_constant": dict(distance_error_abs_mean=0.235, distance_error_mean=0.2333,
+    "eight_offset.blocked": dict(min_separation=0.4004, wait_time=1.8),
+    "eight_offset.blocked.no_safety": dict(min_separation=0.0612, wait_time=0.0),
+    "eight_distance_amcl.constant": dict(distance_error_abs_mean=0.235, distance_error_mean=0.2333,
                                    localization_error_max=0.0512),
 }
-D_TARGET = {"offset": math.sqrt(2), "offset_safety": math.sqrt(2), "offset_nosafety": math.sqrt(2)}
+D_TARGET = {run_id: math.sqrt(2) for run_id in
+            ("eight_offset", "eight_offset.blocked", "eight_offset.blocked.no_safety")}
 
 
 def write_run(path, metrics, d_target=2.0):
@@ -55,7 +56,7 @@ def test_table_numbers_equal_the_metrics(outdir):
     path, _ = outdir
     runs, sweep = report.load(str(path))
     rows = report.table_rows(runs, sweep)
-    c = FOLLOWER_METRICS["distance_constant"]
+    c = FOLLOWER_METRICS["eight_distance.constant"]
     claim = row(rows, "distance follower, P(0,0) start, constant")
     assert claim[1] == "0.137 m"
     assert f"{c['distance_error_abs_mean']:.3f} m abs mean" in claim[2]
@@ -63,11 +64,11 @@ def test_table_numbers_equal_the_metrics(outdir):
     assert "distance_error_abs_mean" in claim[3]
     # The far start: d_target + steady signed mean.
     far = row(rows, "distance follower, far start, constant")
-    expected = 2.0 + FOLLOWER_METRICS["distance_far_constant"]["distance_error_mean_steady"]
+    expected = 2.0 + FOLLOWER_METRICS["eight_distance_far.constant"]["distance_error_mean_steady"]
     assert f"{expected:.3f} m mean" in far[2]
     # Offset: |O| + mean error, and the separations with and without safety.
     off = row(rows, "offset follower, O = (1 m, 1 m)")
-    expected = math.sqrt(2) + FOLLOWER_METRICS["offset"]["distance_error_mean"]
+    expected = math.sqrt(2) + FOLLOWER_METRICS["eight_offset"]["distance_error_mean"]
     assert f"{expected:.3f} m mean" in off[2]
     sep = row(rows, "offset follower starting in the leader's way")
     assert "0.400 m with, 0.061 m without" in sep[2]
@@ -110,7 +111,24 @@ def test_report_file_and_cli(outdir, script):
     assert "| claim | thesis | formsim | formsim metric shown |" in text
     assert "took 12 s" in text
     assert "| 0.25 | 3 | 3 | 0 | 0 |" in text
-    assert "Missing run files" in text and "distance_hysteresis.h5" in text
+    assert "Missing run files" in text and "eight_distance.hysteresis.h5" in text
+    # The runs section lists every reproduced thesis.yaml entry with its thesis reference.
+    assert "| `eight_distance.constant` | distance follower from P(0,0), constant speed | " \
+        "3.2.2, Figures 3.2 and 3.3; (3.5) error 0.137 m | yes |" in text
+    assert "| `eight_offset_amcl` |" in text and "| `headmargin` |" in text
+    assert "eight_offset.no_safety" not in text   # a regression-only case, not reproduced
+
+
+def test_report_reads_its_runs_from_thesis_yaml(tmp_path):
+    # Every id the table names is a reproduced thesis.yaml run: with no files at all the table
+    # is built (all n/a) instead of failing on an id that is not in the file.
+    runs, sweep = report.load(str(tmp_path))
+    entries = report.thesis_entries()
+    assert set(runs) == {k for k, e in entries.items() if e["kind"] == "run"}
+    assert report.SWEEP in entries and entries[report.SWEEP]["kind"] == "sweep"
+    assert all(run is None for run in runs.values()) and sweep is None
+    rows = report.table_rows(runs, sweep)
+    assert all("n/a" in r[2] for r in rows)
 
 
 def test_missing_folder_is_a_clean_error(tmp_path, script):

@@ -1,9 +1,11 @@
-# Regression on error metrics: every case of cases.yaml is run fresh and compared with its
-# checked-in baseline (docs/regression.md). One ctest per case, so a failure names its case.
+# Regression on error metrics: every regression case of experiments/thesis.yaml (the one list of
+# the thesis's runs) is run fresh and compared with its checked-in baseline (docs/regression.md).
+# One ctest per case, so a failure names its case.
 set(FORMSIM_REGRESSION_PYTHON /usr/bin/python3 CACHE FILEPATH
     "Python with PyYAML for the regression driver (Debian's /usr/bin/python3)")
 set(_regression ${CMAKE_CURRENT_SOURCE_DIR})
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_regression}/cases.yaml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${PROJECT_SOURCE_DIR}/experiments/thesis.yaml ${PROJECT_SOURCE_DIR}/scripts/thesis_runs.py)
 execute_process(COMMAND ${FORMSIM_REGRESSION_PYTHON} ${_regression}/compare.py --list
                 OUTPUT_VARIABLE _cases RESULT_VARIABLE _rc OUTPUT_STRIP_TRAILING_WHITESPACE)
 if(NOT _rc EQUAL 0)

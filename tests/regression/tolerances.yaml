@@ -1,6 +1,6 @@
 # Tolerance rules of the regression baselines, first match wins. `case` and `metric` are
-# shell-style globs over the case id (cases.yaml) and the metric name; kind is abs (|a - b| <= tol)
-# or rel (|a - b| <= tol * |baseline|) or exact (strings, e.g. a sweep run's status).
+# shell-style globs over the case id (experiments/thesis.yaml) and the metric name; kind is abs
+# (|a - b| <= tol) or rel (|a - b| <= tol * |baseline|) or exact (strings, e.g. a run's status).
 # The numbers come from perturbation runs (docs/regression.md, "How the tolerances were chosen"):
 # formsim is bit-deterministic, so a tolerance only decides how large a numeric change may be
 # before a human must look at it and rewrite the baseline.
