@@ -2,12 +2,17 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
+#include <string>
 
 #include "cli/commands.hpp"
+#include "io/version.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"formsim - deterministic leader-follower formation simulator"};
   app.require_subcommand(1);
+  // The same version and revision that every output file records (io/version.hpp).
+  app.set_version_flag("--version", std::string("formsim ") + formsim::kVersion + " (git " +
+                                        formsim::kGitRevision + ")");
   formsim::cli::addCommands(app);
   try {
     app.parse(argc, argv);

@@ -6,9 +6,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <string>
 
 #include "io/h5.hpp"
+#include "io/version.hpp"
 
 namespace formsim {
 namespace {
@@ -61,6 +63,22 @@ TEST(Cli, RunWritesAReadableRunFile) {
   // The robot starts at P(0,0) heading 45 degrees; the file records it.
   EXPECT_NEAR(truth[0], 0.0, 0.01);
   EXPECT_NEAR(truth[2], 0.785398, 0.01);
+}
+
+TEST(Cli, VersionPrintsTheVersionAndTheRevisionThatFilesRecord) {
+  const Result r = run("--version");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(r.out, std::string("formsim ") + kVersion + " (git " + kGitRevision + ")\n");
+  // A semantic version and git's 12-digit short hash (or "unknown" outside a checkout).
+  EXPECT_TRUE(std::regex_match(
+      r.out, std::regex(R"(formsim \d+\.\d+\.\d+ \(git ([0-9a-f]{12}|unknown)\)\n)")))
+      << r.out;
+  // The revision --version names is the one a run file records.
+  const std::string out = tempPath("version.h5");
+  ASSERT_EQ(run("run " + kScenarios + "eight_single.yaml -o " + out + " --set duration=1").code, 0);
+  h5::Handle f = h5::openFile(out, false);
+  EXPECT_EQ(h5::readStringAttr(f.id(), "git_revision"), kGitRevision);
+  EXPECT_EQ(h5::readStringAttr(f.id(), "formsim_version"), kVersion);
 }
 
 TEST(Cli, SetAndSeedOverrideAndAreRecorded) {
