@@ -1,6 +1,10 @@
 #!/usr/bin/env bash
 # Configures and builds formsim. Usage: scripts/build.sh [release|debug|asan] (default release).
-# Build trees live in build/<variant>/ at the top of the checkout.
+# Build trees live in build/<variant>/ at the top of the checkout. The release build is then
+# installed with `cmake --install` into FORMSIM_PREFIX (default /usr/local; with sudo when not
+# root and the prefix is not writable), so `formsim` is on the PATH as the README and
+# docs/guide.md write it; FORMSIM_PREFIX= (empty) skips the install. The debug and asan builds
+# are for tests and are never installed.
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 variant=${1:-release}
@@ -14,3 +18,19 @@ generator=()
 command -v ninja >/dev/null && generator=(-G Ninja)
 cmake -S "$top" -B "$top/build/$variant" "${generator[@]}" "${args[@]}" >/dev/null
 cmake --build "$top/build/$variant" -j "$(nproc)"
+
+prefix=${FORMSIM_PREFIX-/usr/local}
+if [ "$variant" = release ] && [ -n "$prefix" ]; then
+  sudo_cmd=()
+  if [ "$(id -u)" -ne 0 ] && ! [ -w "$prefix" ]; then sudo_cmd=(sudo); fi
+  "${sudo_cmd[@]}" cmake --install "$top/build/release" --prefix "$prefix" >/dev/null
+  echo "build: installed $prefix/bin/formsim ($("$prefix/bin/formsim" --version))" >&2
+  case ":$PATH:" in
+    *":$prefix/bin:"*) ;;
+    *) echo "build: note: $prefix/bin is not on your PATH; add it to run \`formsim\`" >&2 ;;
+  esac
+  found=$(command -v formsim || true)
+  if [ -n "$found" ] && [ "$found" != "$prefix/bin/formsim" ]; then
+    echo "build: note: \`formsim\` runs $found, which comes first on the PATH" >&2
+  fi
+fi

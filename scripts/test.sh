@@ -10,6 +10,7 @@ jobs=$(nproc)
 (cd "$top" && git ls-files -z 'src/*.[ch]pp' 'tests/*.[ch]pp' 'bench/*.cpp' 'examples/*.cpp' |
   xargs -0 clang-format --dry-run --Werror)
 
+# Only the release build is installed (formsim on the PATH); the asan build never is.
 "$top/scripts/build.sh" release
 ctest --test-dir "$top/build/release" --output-on-failure -j "$jobs"
 
