@@ -1,6 +1,8 @@
-formsim_test(core_test SOURCES random_test.cpp params_test.cpp DEPS formsim::core)
-formsim_test(path_test SOURCES path_test.cpp DEPS formsim::path)
-formsim_test(control_test SOURCES giovanni_law_test.cpp announcer_test.cpp DEPS formsim::control)
-formsim_test(robot_test SOURCES kinematics_test.cpp DEPS formsim::robot)
-formsim_test(network_test SOURCES network_test.cpp DEPS formsim::network)
+# Unit tests mirror src/: tests/unit/<module>/ holds the tests of src/<module>/, one
+# add_subdirectory per module (localization/ and sensors/ are added by tests/CMakeLists.txt).
+foreach(module core path control robot network physics)
+  add_subdirectory(${module})
+endforeach()
+
+formsim_test(params_test SOURCES params_test.cpp DEPS formsim::core)
 formsim_test(scenario_test SOURCES scenario_test.cpp DEPS formsim::scenario)

@@ -1,0 +1,1 @@
+formsim_test(physics_test SOURCES world_test.cpp DEPS formsim::physics)
