@@ -90,3 +90,10 @@ def test_checked_in_baselines_cover_every_case():
     for case in compare.load_cases():
         rows = compare.read_baseline(os.path.join(compare.HERE, "baselines", f"{case}.csv"))
         assert rows, case
+
+
+def test_every_baseline_file_belongs_to_a_case():
+    # A case renamed or dropped in experiments/thesis.yaml must not leave a stale baseline.
+    files = {name[:-len(".csv")] for name in os.listdir(os.path.join(compare.HERE, "baselines"))
+             if name.endswith(".csv")}
+    assert files == set(compare.load_cases())
