@@ -7,17 +7,12 @@
 #include <cstdint>
 #include <string_view>
 
+#include "core/hash.hpp"
+
 namespace formsim {
 
-/// FNV-1a, 64 bit: a stable hash of a name, used to derive stream seeds.
-constexpr std::uint64_t hashName(std::string_view s) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (char c : s) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
+/// A stable hash of a name, used to derive stream seeds.
+constexpr std::uint64_t hashName(std::string_view s) { return fnv1a(s); }
 
 /// SplitMix64 finaliser: mixes a 64-bit value into a well-distributed one.
 constexpr std::uint64_t mix64(std::uint64_t z) {

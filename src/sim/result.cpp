@@ -1,24 +1,18 @@
 #include "sim/result.hpp"
 
-#include <cstring>
+#include "core/hash.hpp"
 
 namespace formsim {
 
 namespace {
-void hashBytes(std::uint64_t& h, const void* data, std::size_t n) {
-  const auto* p = static_cast<const unsigned char*>(data);
-  for (std::size_t i = 0; i < n; ++i) {
-    h ^= p[i];
-    h *= 0x100000001b3ULL;
-  }
-}
+void hashBytes(std::uint64_t& h, const void* data, std::size_t n) { h = fnv1a(data, n, h); }
 void hashDoubles(std::uint64_t& h, const std::vector<double>& v) {
   hashBytes(h, v.data(), v.size() * sizeof(double));
 }
 }  // namespace
 
 std::uint64_t RunResult::hash() const {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
+  std::uint64_t h = kFnv1aOffset;
   hashDoubles(h, time);
   for (const RobotResult& r : robots) {
     hashBytes(h, r.name.data(), r.name.size());
