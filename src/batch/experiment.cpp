@@ -1,6 +1,5 @@
 #include "batch/experiment.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -8,6 +7,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "core/hash.hpp"
 #include "scenario/loader.hpp"
 #include "scenario/yaml_reader.hpp"
 
@@ -227,48 +227,6 @@ KeyLines keyLinesOf(const Experiment& x, const std::vector<int>& set_lines) {
 }
 
 }  // namespace
-
-SweepValue SweepValue::fromNumber(double v) {
-  SweepValue p;
-  p.text = exactText(v);
-  p.numeric = true;
-  p.number = v;
-  return p;
-}
-
-SweepValue SweepValue::fromText(const std::string& yaml_text) {
-  SweepValue p;
-  p.text = yaml_text;
-  const char* begin = yaml_text.c_str();
-  char* end = nullptr;
-  const double v = std::strtod(begin, &end);
-  if (!yaml_text.empty() && end == begin + yaml_text.size() && std::isfinite(v) &&
-      yaml_text.find_first_of("xXpP") == std::string::npos) {
-    p.numeric = true;
-    p.number = v;
-  }
-  return p;
-}
-
-bool SweepValue::operator==(const SweepValue& o) const {
-  if (numeric != o.numeric) return false;
-  return numeric ? number == o.number : text == o.text;
-}
-
-std::uint64_t fnv1a(const std::string& bytes, std::uint64_t h) {
-  for (unsigned char c : bytes) {
-    h ^= c;
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
-
-std::string exactText(double v) {
-  if (std::isnan(v)) return "nan";
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
 
 std::vector<double> rangeValues(double start, double stop, double step) {
   if (!(step != 0.0) || !std::isfinite(step)) throw std::invalid_argument("step must not be 0");

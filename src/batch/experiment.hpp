@@ -9,21 +9,10 @@
 #include <vector>
 
 #include "control/controller.hpp"
+#include "io/sweep_file.hpp"
 #include "sim/spec.hpp"
 
 namespace formsim {
-
-/// One value of a swept key: its YAML text (what goes into the scenario) and, when it is a
-/// number, the number (what goes into a double column).
-struct SweepValue {
-  std::string text;
-  bool numeric = false;
-  double number = 0.0;
-
-  static SweepValue fromNumber(double v);
-  static SweepValue fromText(const std::string& yaml_text);
-  bool operator==(const SweepValue& o) const;
-};
 
 /// A swept key and its values, in file order.
 struct SweepAxis {
@@ -108,11 +97,5 @@ std::vector<ScenarioSpec> loadCombinations(const Experiment& experiment,
 /// start + i * step. Throws std::invalid_argument when step is 0, points away from stop, or does
 /// not land on stop (within 1e-9 of a step).
 std::vector<double> rangeValues(double start, double stop, double step);
-
-/// FNV-1a 64-bit hash of bytes, continuing from `h`.
-std::uint64_t fnv1a(const std::string& bytes, std::uint64_t h = 0xcbf29ce484222325ULL);
-
-/// Shortest text that reads back as exactly `v` ("0.35", "1e-05", "nan").
-std::string exactText(double v);
 
 }  // namespace formsim

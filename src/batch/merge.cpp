@@ -5,10 +5,32 @@
 #include <map>
 #include <stdexcept>
 
-#include "batch/run_table.hpp"
 #include "core/config_error.hpp"
+#include "io/sweep_file.hpp"
 
 namespace formsim {
+
+std::string indexList(const std::vector<std::uint64_t>& indices, std::size_t max_items) {
+  std::string out;
+  std::size_t items = 0;
+  for (std::size_t i = 0; i < indices.size();) {
+    std::size_t j = i;
+    while (j + 1 < indices.size() && indices[j + 1] == indices[j] + 1) ++j;
+    if (items == max_items) {
+      out += ", ...";
+      break;
+    }
+    if (!out.empty()) out += ", ";
+    out += std::to_string(indices[i]);
+    if (j > i) {
+      out += '-';
+      out += std::to_string(indices[j]);
+    }
+    ++items;
+    i = j + 1;
+  }
+  return out;
+}
 
 MergeSummary mergeSweepFiles(const std::vector<std::string>& parts, const std::string& output,
                              bool force) {
@@ -19,7 +41,6 @@ MergeSummary mergeSweepFiles(const std::vector<std::string>& parts, const std::s
 
   SweepTable merged;
   std::map<std::uint64_t, std::vector<std::string>> where;  // run index -> parts holding it
-  std::map<std::uint64_t, std::string> series_source;
   for (const std::string& part : parts) {
     SweepTable t = readSweepFile(part);
     if (merged.attrs.experiment_hash.empty()) {
@@ -41,7 +62,7 @@ MergeSummary mergeSweepFiles(const std::vector<std::string>& parts, const std::s
       where[r.index].push_back(part);
       merged.rows.push_back(std::move(r));
     }
-    for (std::uint64_t i : t.series) series_source.emplace(i, part);
+    merged.series.merge(t.series);  // a run's series from the first part that has it
   }
 
   // Every run of the experiment exactly once.
@@ -75,10 +96,7 @@ MergeSummary mergeSweepFiles(const std::vector<std::string>& parts, const std::s
 
   std::sort(merged.rows.begin(), merged.rows.end(),
             [](const RunRow& a, const RunRow& b) { return a.index < b.index; });
-  for (const auto& [i, part] : series_source) merged.series.push_back(i);
-  writeSweepFileAtomic(output, merged, [&](std::uint64_t i, hid_t dest) {
-    copyObject(series_source.at(i), "/series/" + std::to_string(i), dest, std::to_string(i));
-  });
+  writeSweepFile(output, merged);
   return {parts.size(), merged.rows.size()};
 }
 

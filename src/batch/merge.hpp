@@ -1,6 +1,7 @@
 // formsim merge: shard files of one experiment -> one sweep file with every run exactly once.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,9 @@ struct MergeSummary {
   std::size_t parts = 0;
   std::size_t rows = 0;
 };
+
+/// "0, 3-7, 9": compact list of indices for messages.
+std::string indexList(const std::vector<std::uint64_t>& indices, std::size_t max_items = 20);
 
 /// Merges sweep (shard) files into `output`, rows sorted by index. Throws ConfigError when the
 /// parts come from different experiments or do not cover every run exactly once (naming the

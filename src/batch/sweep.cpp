@@ -1,6 +1,5 @@
 #include "batch/sweep.hpp"
 
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -14,9 +13,8 @@
 #include <stdexcept>
 #include <thread>
 
-#include "batch/journal.hpp"
 #include "core/config_error.hpp"
-#include "io/h5.hpp"
+#include "io/journal.hpp"
 #include "io/run_file.hpp"
 #include "io/version.hpp"
 #include "sim/simulation.hpp"
@@ -85,38 +83,11 @@ Outcome executeRun(const Experiment& x, const ScenarioSpec& combination, const R
     if (options.series) out.series = std::move(result);
   } catch (const std::exception& e) {
     row.metrics.clear();
-    row.status = "failed";
+    row.status = RunStatus::failed;
     row.message = e.what();
   }
   row.wall_time = secondsSince(t0);
   return out;
-}
-
-// Writes a run's series into its own small file, atomically, before the run is journaled, so a
-// journaled run always has its series on disk.
-void writeSeriesPart(const std::string& path, const RunResult& result) {
-  const std::string tmp = path + ".tmp";
-  {
-    h5::Handle f = h5::createFile(tmp);
-    writeRunGroup(f.id(), result, true);
-    if (H5Fflush(f.id(), H5F_SCOPE_GLOBAL) < 0) throw std::runtime_error("cannot flush " + tmp);
-  }
-  const int fd = ::open(tmp.c_str(), O_RDONLY);
-  if (fd >= 0) {
-    ::fdatasync(fd);
-    ::close(fd);
-  }
-  fs::rename(tmp, path);
-}
-
-bool hasSeries(const std::string& file, std::uint64_t index) {
-  if (!fs::exists(file)) return false;
-  try {
-    h5::Handle f = h5::openFile(file, false);
-    return h5::exists(f.id(), "/series/" + std::to_string(index));
-  } catch (const std::exception&) {
-    return false;
-  }
 }
 
 class Progress {
@@ -168,7 +139,7 @@ std::pair<std::size_t, std::size_t> parseShard(const std::string& text) {
 
 void classifyRun(const BreakCriteria& criteria, const RunResult& result, bool timed_out,
                  RunRow& row) {
-  row.status = "ok";
+  row.status = RunStatus::ok;
   row.message.clear();
   std::vector<std::string> reasons;
   // A NaN metric means the run computed garbage: failed, whatever the criteria say.
@@ -178,7 +149,7 @@ void classifyRun(const BreakCriteria& criteria, const RunResult& result, bool ti
       for (const auto& [k, v] : r.metrics)
         if (std::isnan(v)) nan += (nan.empty() ? "" : ", ") + r.name + "/" + k;
     if (!nan.empty()) {
-      row.status = "failed";
+      row.status = RunStatus::failed;
       row.message = "NaN metric: " + nan;
       return;
     }
@@ -191,12 +162,12 @@ void classifyRun(const BreakCriteria& criteria, const RunResult& result, bool ti
         reasons.push_back("collision: " + r.name + " (" + exactText(it->second) + ")");
     }
   }
-  if (criteria.never_finished && result.end_reason != "finished" && !timed_out)
+  if (criteria.never_finished && result.end_reason != EndReason::finished && !timed_out)
     reasons.push_back("never finished: ended by the duration");
   for (const MetricBound& b : criteria.bounds) {
     const auto m = row.metrics.find(b.name());
     if (m == row.metrics.end()) {
-      row.status = "failed";
+      row.status = RunStatus::failed;
       row.message = "break metric " + b.name() + " is not produced by this run";
       return;
     }
@@ -206,7 +177,7 @@ void classifyRun(const BreakCriteria& criteria, const RunResult& result, bool ti
       reasons.push_back(b.name() + " " + fmt("%.6g", m->second) + " above " + exactText(*b.above));
   }
   if (reasons.empty()) return;
-  row.status = "broken";
+  row.status = RunStatus::broken;
   for (const std::string& r : reasons)
     if (!r.empty()) row.message += (row.message.empty() ? "" : "; ") + r;
 }
@@ -236,6 +207,7 @@ SweepSummary runSweep(const SweepOptions& options) {
                              "over");
   std::map<std::uint64_t, RunRow> done;
   std::optional<JournalContents> journal_contents;
+  std::map<std::uint64_t, SeriesRef> output_series;  // the previous output's series
   bool use_output = false;
   if (options.resume) {
     const auto mismatch = [&](const std::string& file, const std::string& hash,
@@ -263,8 +235,11 @@ SweepSummary runSweep(const SweepOptions& options) {
           !mismatch(journal_path, c.header.experiment_hash, c.header.shard, shard_id))
         journal_contents = std::move(c);
     }
-    if (use_output)
-      for (RunRow& r : readSweepFile(output).rows) done[r.index] = std::move(r);
+    if (use_output) {
+      SweepTable previous = readSweepFile(output);
+      for (RunRow& r : previous.rows) done[r.index] = std::move(r);
+      output_series = std::move(previous.series);
+    }
     if (journal_contents)
       for (const RunRow& r : journal_contents->rows) done[r.index] = r;
   }
@@ -294,13 +269,13 @@ SweepSummary runSweep(const SweepOptions& options) {
   const auto partOf = [&](std::uint64_t i) {
     return (fs::path(parts_dir) / (std::to_string(i) + ".h5")).string();
   };
-  std::map<std::uint64_t, std::string> series_source;
+  std::map<std::uint64_t, SeriesRef> series_source;
   for (auto it = done.begin(); it != done.end();) {
     const std::uint64_t i = it->first;
     if (fs::exists(partOf(i)))
-      series_source[i] = partOf(i);
-    else if (use_output && hasSeries(output, i))
-      series_source[i] = output;
+      series_source[i] = {partOf(i), "/"};
+    else if (output_series.count(i))
+      series_source[i] = output_series.at(i);
     if (options.series && !series_source.count(i)) {
       it = done.erase(it);
       continue;
@@ -325,27 +300,13 @@ SweepSummary runSweep(const SweepOptions& options) {
   table.param_numeric = x.numericKeys();
   // The output is replaced atomically, so the previous one stays readable as a series source
   // until the rename.
-  const std::string carried = output + ".carry";
   const auto writeOutput = [&] {
     table.rows.clear();
-    table.series.clear();
     for (const auto& [i, r] : done) table.rows.push_back(r);
-    for (const auto& [i, src] : series_source) table.series.push_back(i);
-    const bool from_output = std::any_of(series_source.begin(), series_source.end(),
-                                         [&](const auto& s) { return s.second == output; });
-    // The old output is moved aside (a hard link) so it survives its own replacement.
-    std::error_code ec;
-    if (from_output) {
-      fs::remove(carried, ec);
-      fs::create_hard_link(output, carried);
-    }
-    writeSweepFileAtomic(output, table, [&](std::uint64_t i, hid_t dest) {
-      const std::string& src = series_source.at(i);
-      copyObject(src == output ? carried : src,
-                 src == output ? "/series/" + std::to_string(i) : "/", dest, std::to_string(i));
-    });
-    if (from_output) fs::remove(carried, ec);
-    for (auto& [i, src] : series_source) src = output;  // everything now lives in the output
+    table.series = series_source;
+    writeSweepFile(output, table);
+    // Everything now lives in the output.
+    for (auto& [i, src] : series_source) src = {output, "/series/" + std::to_string(i)};
   };
 
   // Workers take the next index to run; the main thread alone writes files.
@@ -378,9 +339,9 @@ SweepSummary runSweep(const SweepOptions& options) {
   if (workers.empty()) running = 0;
 
   const auto count = [&](const RunRow& r) {
-    if (r.status == "ok") ++summary.ok;
-    if (r.status == "broken") ++summary.broken;
-    if (r.status == "failed") ++summary.failed;
+    if (r.status == RunStatus::ok) ++summary.ok;
+    if (r.status == RunStatus::broken) ++summary.broken;
+    if (r.status == RunStatus::failed) ++summary.failed;
   };
   for (const auto& [i, r] : done) count(r);
   Progress progress(options.progress, total, done.size());
@@ -403,7 +364,7 @@ SweepSummary runSweep(const SweepOptions& options) {
         if (o.abandoned) continue;
         if (o.series) {
           writeSeriesPart(partOf(o.row.index), *o.series);
-          series_source[o.row.index] = partOf(o.row.index);
+          series_source[o.row.index] = {partOf(o.row.index), "/"};
         }
         journal.append(o.row);
         count(o.row);

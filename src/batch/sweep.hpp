@@ -10,7 +10,7 @@
 #include <string>
 
 #include "batch/experiment.hpp"
-#include "batch/run_table.hpp"
+#include "io/sweep_file.hpp"
 #include "sim/result.hpp"
 
 namespace formsim {

@@ -5,20 +5,20 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <set>
 #include <sstream>
 
 #include "batch/merge.hpp"
-#include "batch/run_table.hpp"
 #include "batch/sweep.hpp"
 #include "cli/commands.hpp"
 #include "core/config_error.hpp"
-#include "io/h5.hpp"
+#include "io/file_kind.hpp"
+#include "io/run_file.hpp"
+#include "io/sweep_csv.hpp"
+#include "io/sweep_file.hpp"
 
 namespace formsim::cli {
 
@@ -51,22 +51,6 @@ class InterruptGuard {
   struct sigaction old_term_ {};
 };
 
-std::string csvField(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos &&
-      (s.empty() || (s.front() != ' ' && s.back() != ' ')))
-    return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
-std::string exactNumber(double v) {
-  if (std::isnan(v)) return "nan";
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
 std::string shortNumber(double v) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.6g", v);
@@ -81,51 +65,18 @@ std::string paramsText(const SweepTable& t, const RunRow& r) {
   return s;
 }
 
-void writeCsv(std::ostream& out, const SweepTable& t, const std::set<std::string>& omit) {
-  const std::vector<std::string> names = columnNames(t);
-  for (const std::string& o : omit)
-    if (std::find(names.begin(), names.end(), o) == names.end())
-      throw ConfigError("--omit", 0, "", "no column '" + o + "'");
-  std::string header;
-  for (const std::string& n : names)
-    if (!omit.count(n)) header += (header.empty() ? "" : ",") + csvField(n);
-  out << header << "\n";
-  for (const RunRow& r : t.rows) {
-    std::string line;
-    const auto add = [&](const std::string& name, const std::string& value) {
-      if (omit.count(name)) return;
-      line += (line.empty() ? "" : ",") + value;
-    };
-    add("index", std::to_string(r.index));
-    add("seed", std::to_string(r.seed));
-    for (std::size_t k = 0; k < t.param_keys.size(); ++k)
-      add("params/" + t.param_keys[k],
-          t.param_numeric[k] ? exactNumber(r.params[k].number) : csvField(r.params[k].text));
-    for (const std::string& n : names) {
-      if (n.rfind("metrics/", 0) != 0) continue;
-      const auto it = r.metrics.find(n.substr(8));
-      add(n, exactNumber(it == r.metrics.end() ? NAN : it->second));
-    }
-    add("status", csvField(r.status));
-    add("message", csvField(r.message));
-    add("wall_time", exactNumber(r.wall_time));
-    out << line << "\n";
-  }
-}
-
 void printRunInfo(const std::string& path) {
-  h5::Handle f = h5::openFile(path, false);
-  const auto attr = [&](const char* name) {
-    return h5::hasAttr(f.id(), name) ? h5::readStringAttr(f.id(), name) : std::string("?");
-  };
+  const RunFileInfo run = readRunFile(path);
+  const auto shown = [](const std::string& s) { return s.empty() ? std::string("?") : s; };
   std::printf("%s: formsim run file\n", path.c_str());
-  std::printf("  scenario      %s (%s)\n", attr("scenario_name").c_str(),
-              attr("scenario_file").c_str());
-  std::printf("  written by    formsim %s, git %s\n", attr("formsim_version").c_str(),
-              attr("git_revision").c_str());
-  std::printf("  end           %s\n", attr("end_reason").c_str());
+  std::printf("  scenario      %s (%s)\n", shown(run.scenario_name).c_str(),
+              shown(run.scenario_file).c_str());
+  std::printf("  written by    formsim %s, git %s\n", shown(run.formsim_version).c_str(),
+              shown(run.git_revision).c_str());
+  std::printf("  end           %s\n",
+              run.end_reason ? std::string(toString(*run.end_reason)).c_str() : "?");
   // Parameters: each robot's controller as resolved in the scenario text.
-  const YAML::Node scenario = YAML::Load(attr("scenario"));
+  const YAML::Node scenario = YAML::Load(shown(run.scenario_yaml));
   if (scenario["seed"]) std::printf("  seed          %s\n", scenario["seed"].Scalar().c_str());
   if (scenario["robots"] && scenario["robots"].IsMap())
     for (const auto& kv : scenario["robots"]) {
@@ -139,14 +90,9 @@ void printRunInfo(const std::string& path) {
       std::printf("  %-13s %s\n", kv.first.Scalar().c_str(), line.c_str());
     }
   std::printf("\n  %-12s %-28s %14s\n", "robot", "metric", "value");
-  if (!h5::exists(f.id(), "/metrics")) return;
-  h5::Handle metrics = h5::openGroup(f.id(), "metrics");
-  for (const std::string& robot : h5::children(metrics.id())) {
-    h5::Handle g = h5::openGroup(metrics.id(), robot);
-    for (const std::string& m : h5::children(g.id()))
-      std::printf("  %-12s %-28s %14.6g\n", robot.c_str(), m.c_str(),
-                  h5::readDoubles(g.id(), m)[0]);
-  }
+  for (const auto& [robot, metrics] : run.metrics)
+    for (const auto& [m, v] : metrics)
+      std::printf("  %-12s %-28s %14.6g\n", robot.c_str(), m.c_str(), v);
 }
 
 void printSweepInfo(const std::string& path) {
@@ -178,10 +124,10 @@ void printSweepInfo(const std::string& path) {
     }
   }
   if (expr["seeds"]) std::printf("  seeds         %zu\n", expr["seeds"].size());
-  std::map<std::string, std::size_t> counts;
+  std::map<RunStatus, std::size_t> counts;
   for (const RunRow& r : t.rows) ++counts[r.status];
-  std::printf("  status        %zu ok, %zu broken, %zu failed\n", counts["ok"], counts["broken"],
-              counts["failed"]);
+  std::printf("  status        %zu ok, %zu broken, %zu failed\n", counts[RunStatus::ok],
+              counts[RunStatus::broken], counts[RunStatus::failed]);
   // Where it breaks: status counts per parameter combination, in expansion order.
   if (!t.param_keys.empty()) {
     struct Tally {
@@ -191,9 +137,9 @@ void printSweepInfo(const std::string& path) {
     for (const RunRow& r : t.rows) {
       Tally& c = per[paramsText(t, r)];
       if (c.ok + c.broken + c.failed == 0) c.first = r.index;
-      if (r.status == "ok") ++c.ok;
-      if (r.status == "broken") ++c.broken;
-      if (r.status == "failed") ++c.failed;
+      if (r.status == RunStatus::ok) ++c.ok;
+      if (r.status == RunStatus::broken) ++c.broken;
+      if (r.status == RunStatus::failed) ++c.failed;
     }
     std::vector<std::pair<std::string, Tally>> ordered(per.begin(), per.end());
     std::sort(ordered.begin(), ordered.end(),
@@ -204,15 +150,15 @@ void printSweepInfo(const std::string& path) {
   }
   std::size_t shown = 0;
   for (const RunRow& r : t.rows) {
-    if (r.status == "ok") continue;
+    if (r.status == RunStatus::ok) continue;
     if (shown == 0) std::printf("\n  not ok (index, seed, status: message)\n");
     if (++shown > 20) {
       std::printf("  ...\n");
       break;
     }
     std::printf("  %5llu %5llu %-7s %s%s%s\n", static_cast<unsigned long long>(r.index),
-                static_cast<unsigned long long>(r.seed), r.status.c_str(), paramsText(t, r).c_str(),
-                t.param_keys.empty() ? "" : ": ", r.message.c_str());
+                static_cast<unsigned long long>(r.seed), std::string(toString(r.status)).c_str(),
+                paramsText(t, r).c_str(), t.param_keys.empty() ? "" : ": ", r.message.c_str());
   }
 }
 
@@ -313,13 +259,10 @@ void addBatchCommands(CLI::App& app) {
       const SweepTable t = readSweepFile(*ex_file);
       const std::set<std::string> omit(ex_omit->begin(), ex_omit->end());
       if (ex_out->empty()) {
-        writeCsv(std::cout, t, omit);
+        writeSweepCsv(std::cout, t, omit);
         std::cout.flush();
       } else {
-        std::ofstream out(*ex_out);
-        if (!out) throw std::runtime_error("cannot write " + *ex_out);
-        writeCsv(out, t, omit);
-        if (!out.flush()) throw std::runtime_error("cannot write " + *ex_out);
+        writeSweepCsvFile(*ex_out, t, omit);
       }
       return 0;
     }));

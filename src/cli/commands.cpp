@@ -104,8 +104,8 @@ void addCommands(CLI::App& app) {
         std::printf("%s: seed %llu, %llu ticks (%.2f s simulated, end: %s) -> %s\n",
                     spec.name.c_str(), static_cast<unsigned long long>(spec.seed),
                     static_cast<unsigned long long>(result.ticks),
-                    static_cast<double>(result.ticks) * spec.dt, result.end_reason.c_str(),
-                    run_args->output.c_str());
+                    static_cast<double>(result.ticks) * spec.dt,
+                    std::string(toString(result.end_reason)).c_str(), run_args->output.c_str());
       printMetrics(result, run_args->json);
       return 0;
     });

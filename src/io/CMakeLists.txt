@@ -1,4 +1,7 @@
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/io/version.hpp @ONLY)
-formsim_module(io SOURCES h5.cpp run_file.cpp DEPS formsim::sim hdf5::hdf5)
+formsim_module(io SOURCES atomic_write.cpp file_kind.cpp h5.cpp journal.cpp metric_values.cpp
+               run_file.cpp sweep_csv.cpp sweep_file.cpp DEPS formsim::sim)
 target_include_directories(formsim_io PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_include_directories(formsim_io PUBLIC ${HDF5_INCLUDE_DIRS})
+# Only io/*.cpp include <hdf5.h>: no io header names an HDF5 type, so HDF5 stays private.
+target_link_libraries(formsim_io PRIVATE hdf5::hdf5)
+target_include_directories(formsim_io PRIVATE ${HDF5_INCLUDE_DIRS})

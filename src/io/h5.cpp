@@ -1,8 +1,27 @@
 #include "io/h5.hpp"
 
+#include <hdf5.h>
+
+#include <algorithm>
 #include <stdexcept>
+#include <type_traits>
 
 namespace formsim::h5 {
+
+// The header stores identifiers and close functions without naming HDF5's types.
+static_assert(std::is_same_v<hid_t, std::int64_t>, "h5::Handle stores hid_t as int64_t");
+static_assert(std::is_same_v<herr_t, int>, "h5::Handle stores H5*close as int(*)(int64_t)");
+
+struct Access {
+  static hid_t id(const Handle& h) { return h.id_; }
+  static Handle make(hid_t id, herr_t (*close)(hid_t), const std::string& what) {
+    if (id < 0) throw std::runtime_error("HDF5: cannot open " + what);
+    Handle h;
+    h.id_ = id;
+    h.close_ = close;
+    return h;
+  }
+};
 
 namespace {
 struct Silence {
@@ -10,21 +29,61 @@ struct Silence {
 };
 const Silence kSilence;
 
+hid_t id(const Handle& h) { return Access::id(h); }
+Handle make(hid_t i, herr_t (*close)(hid_t), const std::string& what) {
+  return Access::make(i, close, what);
+}
+
 void check(herr_t status, const std::string& what) {
   if (status < 0) throw std::runtime_error("HDF5: cannot " + what);
 }
 
 Handle stringType() {
-  Handle t(H5Tcopy(H5T_C_S1), H5Tclose, "string type");
-  check(H5Tset_size(t.id(), H5T_VARIABLE), "set string size");
-  check(H5Tset_cset(t.id(), H5T_CSET_UTF8), "set string charset");
+  Handle t = make(H5Tcopy(H5T_C_S1), H5Tclose, "string type");
+  check(H5Tset_size(id(t), H5T_VARIABLE), "set string size");
+  check(H5Tset_cset(id(t), H5T_CSET_UTF8), "set string charset");
   return t;
 }
-}  // namespace
 
-Handle::Handle(hid_t id, herr_t (*close)(hid_t), const std::string& what) : id_(id), close_(close) {
-  if (id_ < 0) throw std::runtime_error("HDF5: cannot open " + what);
+Handle scalarSpace() { return make(H5Screate(H5S_SCALAR), H5Sclose, "scalar space"); }
+
+Handle openDataset(const Handle& parent, const std::string& name) {
+  return make(H5Dopen2(id(parent), name.c_str(), H5P_DEFAULT), H5Dclose, "dataset " + name);
 }
+
+std::size_t elementCount(const Handle& ds) {
+  Handle space = make(H5Dget_space(id(ds)), H5Sclose, "dataset space");
+  const hssize_t n = H5Sget_simple_extent_npoints(id(space));
+  return n < 0 ? 0 : static_cast<std::size_t>(n);
+}
+
+template <typename T>
+void writeNumberAttr(const Handle& obj, const std::string& name, hid_t file_type, hid_t mem_type,
+                     T value) {
+  Handle space = scalarSpace();
+  Handle attr =
+      make(H5Acreate2(id(obj), name.c_str(), file_type, id(space), H5P_DEFAULT, H5P_DEFAULT),
+           H5Aclose, "attribute " + name);
+  check(H5Awrite(id(attr), mem_type, &value), "write attribute " + name);
+}
+
+template <typename T>
+T readNumberAttr(const Handle& obj, const std::string& name, hid_t mem_type) {
+  Handle attr = make(H5Aopen(id(obj), name.c_str(), H5P_DEFAULT), H5Aclose, "attribute " + name);
+  T v{};
+  check(H5Aread(id(attr), mem_type, &v), "read attribute " + name);
+  return v;
+}
+
+template <typename T>
+std::vector<T> readNumbers(const Handle& parent, const std::string& name, hid_t mem_type) {
+  Handle ds = openDataset(parent, name);
+  std::vector<T> v(elementCount(ds));
+  if (!v.empty())
+    check(H5Dread(id(ds), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), "read " + name);
+  return v;
+}
+}  // namespace
 
 Handle& Handle::operator=(Handle&& o) noexcept {
   if (this != &o) {
@@ -41,171 +100,174 @@ void Handle::reset() {
   id_ = -1;
 }
 
+bool isHdf5File(const std::string& path) { return H5Fis_hdf5(path.c_str()) > 0; }
+
 Handle createFile(const std::string& path) {
-  return Handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
-                "file " + path + " for writing");
+  return make(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
+              "file " + path + " for writing");
 }
 
 Handle openFile(const std::string& path, bool writable) {
-  return Handle(H5Fopen(path.c_str(), writable ? H5F_ACC_RDWR : H5F_ACC_RDONLY, H5P_DEFAULT),
-                H5Fclose, "file " + path);
+  return make(H5Fopen(path.c_str(), writable ? H5F_ACC_RDWR : H5F_ACC_RDONLY, H5P_DEFAULT),
+              H5Fclose, "file " + path);
 }
 
-Handle createGroup(hid_t parent, const std::string& name) {
-  Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose, "link property list");
-  check(H5Pset_create_intermediate_group(lcpl.id(), 1), "set intermediate groups");
-  return Handle(H5Gcreate2(parent, name.c_str(), lcpl.id(), H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
-                "group " + name + " for writing");
+void flush(const Handle& file) { check(H5Fflush(id(file), H5F_SCOPE_GLOBAL), "flush file"); }
+
+Handle createGroup(const Handle& parent, const std::string& name) {
+  Handle lcpl = make(H5Pcreate(H5P_LINK_CREATE), H5Pclose, "link property list");
+  check(H5Pset_create_intermediate_group(id(lcpl), 1), "set intermediate groups");
+  return make(H5Gcreate2(id(parent), name.c_str(), id(lcpl), H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
+              "group " + name + " for writing");
 }
 
-Handle openGroup(hid_t parent, const std::string& name) {
-  return Handle(H5Gopen2(parent, name.c_str(), H5P_DEFAULT), H5Gclose, "group " + name);
+Handle openGroup(const Handle& parent, const std::string& name) {
+  return make(H5Gopen2(id(parent), name.c_str(), H5P_DEFAULT), H5Gclose, "group " + name);
 }
 
-bool exists(hid_t parent, const std::string& path) {
+bool exists(const Handle& parent, const std::string& path) {
   // Check each component: H5Lexists fails on a missing intermediate link.
   std::size_t pos = 0;
   while (true) {
     pos = path.find('/', pos + 1);
     const std::string prefix = path.substr(0, pos);
-    if (!prefix.empty() && prefix != "/" && H5Lexists(parent, prefix.c_str(), H5P_DEFAULT) <= 0)
+    if (!prefix.empty() && prefix != "/" && H5Lexists(id(parent), prefix.c_str(), H5P_DEFAULT) <= 0)
       return false;
     if (pos == std::string::npos) return true;
   }
 }
 
-void writeAttr(hid_t obj, const std::string& name, const std::string& value) {
+void copy(const Handle& src, const std::string& src_path, const Handle& dest,
+          const std::string& dest_name) {
+  check(H5Ocopy(id(src), src_path.c_str(), id(dest), dest_name.c_str(), H5P_DEFAULT, H5P_DEFAULT),
+        "copy " + src_path + " to " + dest_name);
+}
+
+void writeAttr(const Handle& obj, const std::string& name, const std::string& value) {
   Handle type = stringType();
-  Handle space(H5Screate(H5S_SCALAR), H5Sclose, "scalar space");
-  Handle attr(H5Acreate2(obj, name.c_str(), type.id(), space.id(), H5P_DEFAULT, H5P_DEFAULT),
-              H5Aclose, "attribute " + name);
+  Handle space = scalarSpace();
+  Handle attr =
+      make(H5Acreate2(id(obj), name.c_str(), id(type), id(space), H5P_DEFAULT, H5P_DEFAULT),
+           H5Aclose, "attribute " + name);
   const char* p = value.c_str();
-  check(H5Awrite(attr.id(), type.id(), &p), "write attribute " + name);
+  check(H5Awrite(id(attr), id(type), &p), "write attribute " + name);
 }
 
-void writeAttr(hid_t obj, const std::string& name, std::uint64_t value) {
-  Handle space(H5Screate(H5S_SCALAR), H5Sclose, "scalar space");
-  Handle attr(H5Acreate2(obj, name.c_str(), H5T_STD_U64LE, space.id(), H5P_DEFAULT, H5P_DEFAULT),
-              H5Aclose, "attribute " + name);
-  check(H5Awrite(attr.id(), H5T_NATIVE_UINT64, &value), "write attribute " + name);
+void writeAttr(const Handle& obj, const std::string& name, std::uint64_t value) {
+  writeNumberAttr(obj, name, H5T_STD_U64LE, H5T_NATIVE_UINT64, value);
 }
 
-void writeAttr(hid_t obj, const std::string& name, double value) {
-  Handle space(H5Screate(H5S_SCALAR), H5Sclose, "scalar space");
-  Handle attr(H5Acreate2(obj, name.c_str(), H5T_IEEE_F64LE, space.id(), H5P_DEFAULT, H5P_DEFAULT),
-              H5Aclose, "attribute " + name);
-  check(H5Awrite(attr.id(), H5T_NATIVE_DOUBLE, &value), "write attribute " + name);
+void writeAttr(const Handle& obj, const std::string& name, double value) {
+  writeNumberAttr(obj, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, value);
 }
 
-bool hasAttr(hid_t obj, const std::string& name) { return H5Aexists(obj, name.c_str()) > 0; }
+bool hasAttr(const Handle& obj, const std::string& name) {
+  return H5Aexists(id(obj), name.c_str()) > 0;
+}
 
-std::string readStringAttr(hid_t obj, const std::string& name) {
-  Handle attr(H5Aopen(obj, name.c_str(), H5P_DEFAULT), H5Aclose, "attribute " + name);
+std::string readStringAttr(const Handle& obj, const std::string& name) {
+  Handle attr = make(H5Aopen(id(obj), name.c_str(), H5P_DEFAULT), H5Aclose, "attribute " + name);
   Handle type = stringType();
   char* p = nullptr;
-  check(H5Aread(attr.id(), type.id(), &p), "read attribute " + name);
+  check(H5Aread(id(attr), id(type), &p), "read attribute " + name);
   std::string s = p ? p : "";
-  Handle space(H5Aget_space(attr.id()), H5Sclose, "attribute space");
-  H5Dvlen_reclaim(type.id(), space.id(), H5P_DEFAULT, &p);
+  Handle space = make(H5Aget_space(id(attr)), H5Sclose, "attribute space");
+  H5Dvlen_reclaim(id(type), id(space), H5P_DEFAULT, &p);
   return s;
 }
 
-void writeMatrix(hid_t parent, const std::string& name, const std::vector<double>& data,
+std::uint64_t readU64Attr(const Handle& obj, const std::string& name) {
+  return readNumberAttr<std::uint64_t>(obj, name, H5T_NATIVE_UINT64);
+}
+
+double readDoubleAttr(const Handle& obj, const std::string& name) {
+  return readNumberAttr<double>(obj, name, H5T_NATIVE_DOUBLE);
+}
+
+void writeMatrix(const Handle& parent, const std::string& name, const std::vector<double>& data,
                  std::size_t rows, std::size_t cols, bool compress) {
   const hsize_t dims[2] = {rows, cols};
-  Handle space(H5Screate_simple(cols ? 2 : 1, dims, nullptr), H5Sclose, "space of " + name);
-  Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset properties");
+  Handle space = make(H5Screate_simple(cols ? 2 : 1, dims, nullptr), H5Sclose, "space of " + name);
+  Handle dcpl = make(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset properties");
   if (compress && rows > 0) {
     const hsize_t chunk[2] = {std::min<hsize_t>(rows, 4096), cols ? cols : 1};
-    check(H5Pset_chunk(dcpl.id(), cols ? 2 : 1, chunk), "chunk " + name);
-    check(H5Pset_deflate(dcpl.id(), 4), "compress " + name);
+    check(H5Pset_chunk(id(dcpl), cols ? 2 : 1, chunk), "chunk " + name);
+    check(H5Pset_deflate(id(dcpl), 4), "compress " + name);
   }
-  Handle ds(H5Dcreate2(parent, name.c_str(), H5T_IEEE_F64LE, space.id(), H5P_DEFAULT, dcpl.id(),
-                       H5P_DEFAULT),
-            H5Dclose, "dataset " + name);
+  Handle ds = make(H5Dcreate2(id(parent), name.c_str(), H5T_IEEE_F64LE, id(space), H5P_DEFAULT,
+                              id(dcpl), H5P_DEFAULT),
+                   H5Dclose, "dataset " + name);
   if (!data.empty())
-    check(H5Dwrite(ds.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()),
+    check(H5Dwrite(id(ds), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()),
           "write " + name);
 }
 
-void writeScalar(hid_t parent, const std::string& name, double value) {
-  Handle space(H5Screate(H5S_SCALAR), H5Sclose, "scalar space");
-  Handle ds(H5Dcreate2(parent, name.c_str(), H5T_IEEE_F64LE, space.id(), H5P_DEFAULT, H5P_DEFAULT,
-                       H5P_DEFAULT),
-            H5Dclose, "dataset " + name);
-  check(H5Dwrite(ds.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &value),
+void writeScalar(const Handle& parent, const std::string& name, double value) {
+  Handle space = scalarSpace();
+  Handle ds = make(H5Dcreate2(id(parent), name.c_str(), H5T_IEEE_F64LE, id(space), H5P_DEFAULT,
+                              H5P_DEFAULT, H5P_DEFAULT),
+                   H5Dclose, "dataset " + name);
+  check(H5Dwrite(id(ds), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &value),
         "write " + name);
 }
 
-void writeStrings(hid_t parent, const std::string& name, const std::vector<std::string>& v) {
+void writeStrings(const Handle& parent, const std::string& name,
+                  const std::vector<std::string>& v) {
   Handle type = stringType();
   const hsize_t dims[1] = {v.size()};
-  Handle space(H5Screate_simple(1, dims, nullptr), H5Sclose, "space of " + name);
-  Handle ds(H5Dcreate2(parent, name.c_str(), type.id(), space.id(), H5P_DEFAULT, H5P_DEFAULT,
-                       H5P_DEFAULT),
-            H5Dclose, "dataset " + name);
+  Handle space = make(H5Screate_simple(1, dims, nullptr), H5Sclose, "space of " + name);
+  Handle ds = make(H5Dcreate2(id(parent), name.c_str(), id(type), id(space), H5P_DEFAULT,
+                              H5P_DEFAULT, H5P_DEFAULT),
+                   H5Dclose, "dataset " + name);
   std::vector<const char*> ptrs;
   for (const std::string& s : v) ptrs.push_back(s.c_str());
   if (!v.empty())
-    check(H5Dwrite(ds.id(), type.id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()),
-          "write " + name);
+    check(H5Dwrite(id(ds), id(type), H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()), "write " + name);
 }
 
-void writeU64(hid_t parent, const std::string& name, const std::vector<std::uint64_t>& v) {
+void writeU64(const Handle& parent, const std::string& name, const std::vector<std::uint64_t>& v) {
   const hsize_t dims[1] = {v.size()};
-  Handle space(H5Screate_simple(1, dims, nullptr), H5Sclose, "space of " + name);
-  Handle ds(H5Dcreate2(parent, name.c_str(), H5T_STD_U64LE, space.id(), H5P_DEFAULT, H5P_DEFAULT,
-                       H5P_DEFAULT),
-            H5Dclose, "dataset " + name);
+  Handle space = make(H5Screate_simple(1, dims, nullptr), H5Sclose, "space of " + name);
+  Handle ds = make(H5Dcreate2(id(parent), name.c_str(), H5T_STD_U64LE, id(space), H5P_DEFAULT,
+                              H5P_DEFAULT, H5P_DEFAULT),
+                   H5Dclose, "dataset " + name);
   if (!v.empty())
-    check(H5Dwrite(ds.id(), H5T_NATIVE_UINT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()),
+    check(H5Dwrite(id(ds), H5T_NATIVE_UINT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()),
           "write " + name);
 }
 
-namespace {
-std::size_t elementCount(hid_t ds) {
-  Handle space(H5Dget_space(ds), H5Sclose, "dataset space");
-  const hssize_t n = H5Sget_simple_extent_npoints(space.id());
-  return n < 0 ? 0 : static_cast<std::size_t>(n);
-}
-}  // namespace
-
-std::vector<double> readDoubles(hid_t parent, const std::string& name) {
-  Handle ds(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), H5Dclose, "dataset " + name);
-  std::vector<double> v(elementCount(ds.id()));
-  if (!v.empty())
-    check(H5Dread(ds.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()),
-          "read " + name);
-  return v;
+std::vector<double> readDoubles(const Handle& parent, const std::string& name) {
+  return readNumbers<double>(parent, name, H5T_NATIVE_DOUBLE);
 }
 
-std::vector<std::uint64_t> readU64(hid_t parent, const std::string& name) {
-  Handle ds(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), H5Dclose, "dataset " + name);
-  std::vector<std::uint64_t> v(elementCount(ds.id()));
-  if (!v.empty())
-    check(H5Dread(ds.id(), H5T_NATIVE_UINT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()),
-          "read " + name);
-  return v;
+std::vector<std::uint64_t> readU64(const Handle& parent, const std::string& name) {
+  return readNumbers<std::uint64_t>(parent, name, H5T_NATIVE_UINT64);
 }
 
-std::vector<std::string> readStrings(hid_t parent, const std::string& name) {
-  Handle ds(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), H5Dclose, "dataset " + name);
-  const std::size_t n = elementCount(ds.id());
+std::vector<std::string> readStrings(const Handle& parent, const std::string& name) {
+  Handle ds = openDataset(parent, name);
+  const std::size_t n = elementCount(ds);
   std::vector<char*> ptrs(n, nullptr);
   Handle type = stringType();
   std::vector<std::string> v;
   if (n == 0) return v;
-  check(H5Dread(ds.id(), type.id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()), "read " + name);
+  check(H5Dread(id(ds), id(type), H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()), "read " + name);
   for (char* p : ptrs) v.emplace_back(p ? p : "");
-  Handle space(H5Dget_space(ds.id()), H5Sclose, "dataset space");
-  H5Dvlen_reclaim(type.id(), space.id(), H5P_DEFAULT, ptrs.data());
+  Handle space = make(H5Dget_space(id(ds)), H5Sclose, "dataset space");
+  H5Dvlen_reclaim(id(type), id(space), H5P_DEFAULT, ptrs.data());
   return v;
 }
 
-std::vector<std::string> children(hid_t group) {
+bool isStringDataset(const Handle& parent, const std::string& name) {
+  Handle ds = openDataset(parent, name);
+  Handle type = make(H5Dget_type(id(ds)), H5Tclose, "type of " + name);
+  return H5Tget_class(id(type)) == H5T_STRING;
+}
+
+std::vector<std::string> children(const Handle& group) {
   std::vector<std::string> names;
   H5Literate(
-      group, H5_INDEX_NAME, H5_ITER_INC, nullptr,
+      id(group), H5_INDEX_NAME, H5_ITER_INC, nullptr,
       [](hid_t, const char* name, const H5L_info_t*, void* op) -> herr_t {
         static_cast<std::vector<std::string>*>(op)->push_back(name);
         return 0;

@@ -1,8 +1,8 @@
 // A thin RAII layer over the HDF5 C API: just what formsim's files need. Every failure throws
-// std::runtime_error naming the object; HDF5's own error stack printing is silenced.
+// std::runtime_error naming the object; HDF5's own error stack printing is silenced. This header
+// names no HDF5 type: only io/*.cpp include <hdf5.h>, so a change of HDF5 (or of the format
+// library) touches src/io/ alone.
 #pragma once
-
-#include <hdf5.h>
 
 #include <cstdint>
 #include <string>
@@ -10,48 +10,60 @@
 
 namespace formsim::h5 {
 
-/// Owns one hid_t and closes it with the matching H5*close.
+/// An open HDF5 file, group or dataset; closes it when destroyed. Move-only.
 class Handle {
  public:
   Handle() = default;
-  Handle(hid_t id, herr_t (*close)(hid_t), const std::string& what);
   ~Handle() { reset(); }
   Handle(Handle&& o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = -1; }
   Handle& operator=(Handle&& o) noexcept;
   Handle(const Handle&) = delete;
   Handle& operator=(const Handle&) = delete;
-  hid_t id() const { return id_; }
+  bool isOpen() const { return id_ >= 0; }
   void reset();
 
  private:
-  hid_t id_ = -1;
-  herr_t (*close_)(hid_t) = nullptr;
+  friend struct Access;  // io/h5.cpp: the one place that sees the HDF5 identifier
+  std::int64_t id_ = -1;
+  int (*close_)(std::int64_t) = nullptr;
 };
 
+/// True when `path` is an HDF5 file (false when it is missing or something else).
+bool isHdf5File(const std::string& path);
 Handle createFile(const std::string& path);  ///< truncates
 Handle openFile(const std::string& path, bool writable);
-Handle createGroup(hid_t parent, const std::string& name);  ///< creates intermediate groups
-Handle openGroup(hid_t parent, const std::string& name);
-bool exists(hid_t parent, const std::string& path);
+/// Writes everything buffered for `file` to the operating system (not yet to the disk).
+void flush(const Handle& file);
+Handle createGroup(const Handle& parent, const std::string& name);  ///< creates intermediates
+Handle openGroup(const Handle& parent, const std::string& name);
+bool exists(const Handle& parent, const std::string& path);
+/// Copies the object at `src_path` under `src` (with everything below it) to `dest_name`
+/// under `dest`.
+void copy(const Handle& src, const std::string& src_path, const Handle& dest,
+          const std::string& dest_name);
 
-void writeAttr(hid_t obj, const std::string& name, const std::string& value);
-void writeAttr(hid_t obj, const std::string& name, std::uint64_t value);
-void writeAttr(hid_t obj, const std::string& name, double value);
-std::string readStringAttr(hid_t obj, const std::string& name);
-bool hasAttr(hid_t obj, const std::string& name);
+void writeAttr(const Handle& obj, const std::string& name, const std::string& value);
+void writeAttr(const Handle& obj, const std::string& name, std::uint64_t value);
+void writeAttr(const Handle& obj, const std::string& name, double value);
+std::string readStringAttr(const Handle& obj, const std::string& name);
+std::uint64_t readU64Attr(const Handle& obj, const std::string& name);
+double readDoubleAttr(const Handle& obj, const std::string& name);
+bool hasAttr(const Handle& obj, const std::string& name);
 
 /// A (rows x cols) double dataset (1-D when cols == 0), optionally chunked + gzip.
-void writeMatrix(hid_t parent, const std::string& name, const std::vector<double>& data,
+void writeMatrix(const Handle& parent, const std::string& name, const std::vector<double>& data,
                  std::size_t rows, std::size_t cols, bool compress = false);
-void writeScalar(hid_t parent, const std::string& name, double value);
+void writeScalar(const Handle& parent, const std::string& name, double value);
 /// 1-D datasets of strings and integers (columns of tables).
-void writeStrings(hid_t parent, const std::string& name, const std::vector<std::string>& v);
-void writeU64(hid_t parent, const std::string& name, const std::vector<std::uint64_t>& v);
+void writeStrings(const Handle& parent, const std::string& name, const std::vector<std::string>& v);
+void writeU64(const Handle& parent, const std::string& name, const std::vector<std::uint64_t>& v);
 
-std::vector<double> readDoubles(hid_t parent, const std::string& name);
-std::vector<std::uint64_t> readU64(hid_t parent, const std::string& name);
-std::vector<std::string> readStrings(hid_t parent, const std::string& name);
+std::vector<double> readDoubles(const Handle& parent, const std::string& name);
+std::vector<std::uint64_t> readU64(const Handle& parent, const std::string& name);
+std::vector<std::string> readStrings(const Handle& parent, const std::string& name);
+/// True when the dataset `name` holds strings.
+bool isStringDataset(const Handle& parent, const std::string& name);
 /// Names of the links in a group, in name order.
-std::vector<std::string> children(hid_t group);
+std::vector<std::string> children(const Handle& group);
 
 }  // namespace formsim::h5

@@ -1,4 +1,4 @@
-#include "batch/journal.hpp"
+#include "io/journal.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -8,16 +8,17 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+
+#include "core/hash.hpp"
+#include "io/atomic_write.hpp"
 
 namespace formsim {
 
 namespace {
 
-namespace fs = std::filesystem;
 constexpr const char* kMagic = "formsim-journal";
 
 // Fields are tab-separated; a field's %, tab, CR and LF are percent-escaped.
@@ -67,11 +68,7 @@ bool parseU64(const std::string& s, std::uint64_t& v) {
 }
 
 std::string checksum(const std::string& body) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char c : body) {
-    h ^= c;
-    h *= 0x100000001b3ULL;
-  }
+  const std::uint64_t h = fnv1a(body);
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;
@@ -103,7 +100,9 @@ bool parseRecord(const std::string& body, RunRow& row) {
   if (!parseU64(f[1], row.index) || !parseU64(f[2], row.seed) ||
       !parseDouble(f[4], row.wall_time) || !parseU64(f[6], count) || f.size() != 7 + 2 * count)
     return false;
-  row.status = unescape(f[3]);
+  const std::optional<RunStatus> status = parseRunStatus(unescape(f[3]));
+  if (!status) return false;
+  row.status = *status;
   row.message = unescape(f[5]);
   for (std::size_t i = 0; i < count; ++i) {
     double v = 0.0;
@@ -113,21 +112,13 @@ bool parseRecord(const std::string& body, RunRow& row) {
   return true;
 }
 
-void syncFolder(const std::string& path) {
-  const fs::path dir = fs::path(path).parent_path();
-  const int fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY);
-  if (fd >= 0) {
-    ::fsync(fd);
-    ::close(fd);
-  }
-}
-
 }  // namespace
 
 std::string journalRecord(const RunRow& row) {
   std::ostringstream os;
-  os << "run\t" << row.index << '\t' << row.seed << '\t' << escape(row.status) << '\t'
-     << hexDouble(row.wall_time) << '\t' << escape(row.message) << '\t' << row.metrics.size();
+  os << "run\t" << row.index << '\t' << row.seed << '\t'
+     << escape(std::string(toString(row.status))) << '\t' << hexDouble(row.wall_time) << '\t'
+     << escape(row.message) << '\t' << row.metrics.size();
   for (const auto& [k, v] : row.metrics) os << '\t' << escape(k) << '\t' << hexDouble(v);
   return os.str();
 }
@@ -187,7 +178,7 @@ Journal Journal::create(const std::string& path, const JournalHeader& header) {
   Journal j(fd, path);
   j.writeLine(std::string(kMagic) + "\t1\t" + header.experiment_hash + "\t" + header.shard + "\t" +
               std::to_string(header.run_count));
-  syncFolder(path);
+  syncFolderOf(path);
   return j;
 }
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "batch/run_table.hpp"
+#include "io/sweep_file.hpp"
 
 namespace formsim {
 

@@ -1,4 +1,4 @@
-#include "batch/metric_values.hpp"
+#include "io/metric_values.hpp"
 
 #include <mutex>
 #include <unordered_set>

@@ -1,15 +1,36 @@
 #include "io/run_file.hpp"
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <stdexcept>
 
+#include "core/config_error.hpp"
+#include "io/atomic_write.hpp"
+#include "io/file_kind.hpp"
+#include "io/h5.hpp"
 #include "io/version.hpp"
 
 namespace formsim {
 
+namespace {
+
 namespace fs = std::filesystem;
+
+// The run's datasets and metrics under `group` (a run file's root, or a series part's).
+void writeRunGroup(const h5::Handle& group, const RunResult& result, bool compress) {
+  h5::writeMatrix(group, "time", result.time, result.time.size(), 0, compress);
+  for (const RobotResult& r : result.robots) {
+    h5::Handle g = h5::createGroup(group, "robots/" + r.name);
+    for (const auto& [k, v] : r.attrs) h5::writeAttr(g, k, v);
+    for (const auto& [k, v] : r.number_attrs) h5::writeAttr(g, k, v);
+    for (const Series& s : r.series)
+      h5::writeMatrix(g, s.name, s.data, s.rows(), s.cols == 1 ? 0 : s.cols, compress);
+    if (!r.path_xy.empty()) h5::writeMatrix(g, "path", r.path_xy, r.path_xy.size() / 2, 2);
+    h5::Handle m = h5::createGroup(group, "metrics/" + r.name);
+    for (const auto& [k, v] : r.metrics) h5::writeScalar(m, k, v);
+  }
+}
+
+}  // namespace
 
 void checkWritable(const std::string& path, bool force) {
   if (!force && fs::exists(path))
@@ -19,46 +40,58 @@ void checkWritable(const std::string& path, bool force) {
     throw std::runtime_error("output folder " + dir.string() + " does not exist");
 }
 
-void writeRunGroup(hid_t group, const RunResult& result, bool compress) {
-  h5::writeMatrix(group, "time", result.time, result.time.size(), 0, compress);
-  for (const RobotResult& r : result.robots) {
-    h5::Handle g = h5::createGroup(group, "robots/" + r.name);
-    for (const auto& [k, v] : r.attrs) h5::writeAttr(g.id(), k, v);
-    for (const auto& [k, v] : r.number_attrs) h5::writeAttr(g.id(), k, v);
-    for (const Series& s : r.series)
-      h5::writeMatrix(g.id(), s.name, s.data, s.rows(), s.cols == 1 ? 0 : s.cols, compress);
-    if (!r.path_xy.empty()) h5::writeMatrix(g.id(), "path", r.path_xy, r.path_xy.size() / 2, 2);
-    h5::Handle m = h5::createGroup(group, "metrics/" + r.name);
-    for (const auto& [k, v] : r.metrics) h5::writeScalar(m.id(), k, v);
-  }
-}
-
 void writeRunFile(const std::string& path, const ScenarioSpec& spec, const RunResult& result,
                   bool force) {
   checkWritable(path, force);
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  try {
-    {
-      h5::Handle f = h5::createFile(tmp);
-      h5::writeAttr(f.id(), "formsim_version", std::string(kVersion));
-      h5::writeAttr(f.id(), "git_revision", std::string(kGitRevision));
-      h5::writeAttr(f.id(), "kind", std::string("run"));
-      h5::writeAttr(f.id(), "scenario_name", spec.name);
-      h5::writeAttr(f.id(), "scenario_file", spec.source_file);
-      h5::writeAttr(f.id(), "scenario", spec.resolved_yaml);
-      h5::writeAttr(f.id(), "seed", spec.seed);
-      h5::writeAttr(f.id(), "dt", spec.dt);
-      h5::writeAttr(f.id(), "ticks", result.ticks);
-      h5::writeAttr(f.id(), "end_reason", result.end_reason);
-      writeRunGroup(f.id(), result, false);
-      if (H5Fflush(f.id(), H5F_SCOPE_GLOBAL) < 0) throw std::runtime_error("cannot flush " + tmp);
-    }
-    fs::rename(tmp, path);
-  } catch (...) {
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    throw;
+  writeAtomically(path, [&](const std::string& tmp) {
+    h5::Handle f = h5::createFile(tmp);
+    h5::writeAttr(f, "formsim_version", std::string(kVersion));
+    h5::writeAttr(f, "git_revision", std::string(kGitRevision));
+    h5::writeAttr(f, "kind", std::string("run"));
+    h5::writeAttr(f, "scenario_name", spec.name);
+    h5::writeAttr(f, "scenario_file", spec.source_file);
+    h5::writeAttr(f, "scenario", spec.resolved_yaml);
+    h5::writeAttr(f, "seed", spec.seed);
+    h5::writeAttr(f, "dt", spec.dt);
+    h5::writeAttr(f, "ticks", result.ticks);
+    h5::writeAttr(f, "end_reason", std::string(toString(result.end_reason)));
+    writeRunGroup(f, result, false);
+    h5::flush(f);
+  });
+}
+
+void writeSeriesPart(const std::string& path, const RunResult& result) {
+  writeAtomically(path, [&](const std::string& tmp) {
+    h5::Handle f = h5::createFile(tmp);
+    writeRunGroup(f, result, true);
+    h5::flush(f);
+  });
+}
+
+RunFileInfo readRunFile(const std::string& path) {
+  const std::string kind = fileKind(path);
+  if (kind != "run")
+    throw ConfigError(path, 0, "", "formsim file of kind '" + kind + "', expected 'run'");
+  h5::Handle f = h5::openFile(path, false);
+  const auto text = [&](const char* name) {
+    return h5::hasAttr(f, name) ? h5::readStringAttr(f, name) : std::string();
+  };
+  RunFileInfo info;
+  info.formsim_version = text("formsim_version");
+  info.git_revision = text("git_revision");
+  info.scenario_name = text("scenario_name");
+  info.scenario_file = text("scenario_file");
+  info.scenario_yaml = text("scenario");
+  info.end_reason = parseEndReason(text("end_reason"));
+  if (h5::hasAttr(f, "ticks")) info.ticks = h5::readU64Attr(f, "ticks");
+  if (h5::hasAttr(f, "dt")) info.dt = h5::readDoubleAttr(f, "dt");
+  if (!h5::exists(f, "/metrics")) return info;
+  h5::Handle metrics = h5::openGroup(f, "metrics");
+  for (const std::string& robot : h5::children(metrics)) {
+    h5::Handle g = h5::openGroup(metrics, robot);
+    for (const std::string& m : h5::children(g)) info.metrics[robot][m] = h5::readDoubles(g, m)[0];
   }
+  return info;
 }
 
 }  // namespace formsim

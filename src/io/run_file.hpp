@@ -1,25 +1,45 @@
-// The run file: one scenario run as HDF5 (layout in docs/hdf5_layout.md).
+// The run file: one scenario run as HDF5 (layout in docs/hdf5_layout.md), its writer and its
+// reader side by side. A sweep's series parts are run groups in files of their own.
 #pragma once
 
+#include <cstdint>
+#include <map>
+#include <optional>
 #include <string>
 
-#include "io/h5.hpp"
 #include "sim/result.hpp"
 #include "sim/spec.hpp"
 
 namespace formsim {
 
-/// Writes the run's datasets and metrics under `group` (the root of a run file, or a sweep's
-/// /series/<index>).
-void writeRunGroup(hid_t group, const RunResult& result, bool compress);
-
-/// Writes `path` atomically: the data goes to a temporary name in the same folder, which is
-/// renamed over `path` only when complete. Throws std::runtime_error if `path` exists and
-/// `force` is false.
+/// Writes `path` with writeAtomically. Throws std::runtime_error if `path` exists and `force`
+/// is false.
 void writeRunFile(const std::string& path, const ScenarioSpec& spec, const RunResult& result,
                   bool force);
 
 /// Refuses early (before simulating) when `path` exists and `force` is false.
 void checkWritable(const std::string& path, bool force);
+
+/// Writes a run's datasets and metrics (compressed) as the root of `path`, with
+/// writeAtomically: a sweep's series part, later copied to the sweep file's /series/<index>.
+void writeSeriesPart(const std::string& path, const RunResult& result);
+
+/// What `formsim info` shows of a run file: its provenance and its metrics.
+struct RunFileInfo {
+  std::string formsim_version;
+  std::string git_revision;
+  std::string scenario_name;
+  std::string scenario_file;
+  std::string scenario_yaml;  ///< the resolved scenario
+  std::optional<EndReason> end_reason;
+  std::uint64_t ticks = 0;
+  double dt = 0.0;  ///< s
+  /// robot -> metric -> value, both in name order.
+  std::map<std::string, std::map<std::string, double>> metrics;
+};
+
+/// Reads a run file's root attributes (absent ones empty) and /metrics. Throws ConfigError when
+/// `path` is not a formsim run file.
+RunFileInfo readRunFile(const std::string& path);
 
 }  // namespace formsim

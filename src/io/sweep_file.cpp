@@ -1,37 +1,21 @@
-#include "batch/run_table.hpp"
-
-#include <fcntl.h>
-#include <unistd.h>
+#include "io/sweep_file.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <set>
 #include <stdexcept>
 
 #include "core/config_error.hpp"
+#include "io/atomic_write.hpp"
+#include "io/file_kind.hpp"
 #include "io/h5.hpp"
 
 namespace formsim {
 
 namespace {
-
-namespace fs = std::filesystem;
-
-// h5.hpp reads string attributes only; run_count is a uint64.
-std::uint64_t readU64Attr(hid_t obj, const std::string& name) {
-  h5::Handle attr(H5Aopen(obj, name.c_str(), H5P_DEFAULT), H5Aclose, "attribute " + name);
-  std::uint64_t v = 0;
-  if (H5Aread(attr.id(), H5T_NATIVE_UINT64, &v) < 0)
-    throw std::runtime_error("HDF5: cannot read attribute " + name);
-  return v;
-}
-
-bool isStringDataset(hid_t parent, const std::string& name) {
-  h5::Handle ds(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), H5Dclose, "dataset " + name);
-  h5::Handle type(H5Dget_type(ds.id()), H5Tclose, "type of " + name);
-  return H5Tget_class(type.id()) == H5T_STRING;
-}
 
 std::set<std::string> metricKeys(const std::vector<RunRow>& rows) {
   std::set<std::string> keys;
@@ -40,14 +24,7 @@ std::set<std::string> metricKeys(const std::vector<RunRow>& rows) {
   return keys;
 }
 
-void fsyncPath(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY);
-  if (fd < 0) return;
-  ::fsync(fd);
-  ::close(fd);
-}
-
-SweepAttrs attrsOf(hid_t f) {
+SweepAttrs attrsOf(const h5::Handle& f) {
   SweepAttrs a;
   const auto text = [&](const char* name) {
     return h5::hasAttr(f, name) ? h5::readStringAttr(f, name) : std::string();
@@ -59,11 +36,199 @@ SweepAttrs attrsOf(hid_t f) {
   a.experiment_file = text("experiment_file");
   a.base_scenario = text("base_scenario");
   a.shard = text("shard");
-  if (h5::hasAttr(f, "run_count")) a.run_count = readU64Attr(f, "run_count");
+  if (h5::hasAttr(f, "run_count")) a.run_count = h5::readU64Attr(f, "run_count");
   return a;
 }
 
+void writeAttrs(const h5::Handle& f, const SweepAttrs& a) {
+  h5::writeAttr(f, "formsim_version", a.formsim_version);
+  h5::writeAttr(f, "git_revision", a.git_revision);
+  h5::writeAttr(f, "kind", std::string("sweep"));
+  h5::writeAttr(f, "experiment", a.experiment);
+  h5::writeAttr(f, "experiment_hash", a.experiment_hash);
+  h5::writeAttr(f, "experiment_file", a.experiment_file);
+  h5::writeAttr(f, "base_scenario", a.base_scenario);
+  h5::writeAttr(f, "run_count", a.run_count);
+  if (!a.shard.empty()) h5::writeAttr(f, "shard", a.shard);
+}
+
+void writeParamColumns(const h5::Handle& runs, const SweepTable& t) {
+  if (t.param_keys.empty()) return;
+  h5::Handle params = h5::createGroup(runs, "params");
+  for (std::size_t k = 0; k < t.param_keys.size(); ++k) {
+    if (t.param_numeric[k]) {
+      std::vector<double> col;
+      for (const RunRow& r : t.rows) col.push_back(r.params[k].number);
+      h5::writeMatrix(params, t.param_keys[k], col, t.rows.size(), 0);
+    } else {
+      std::vector<std::string> col;
+      for (const RunRow& r : t.rows) col.push_back(r.params[k].text);
+      h5::writeStrings(params, t.param_keys[k], col);
+    }
+  }
+}
+
+// Metric columns: the union over rows, in name order; keys sharing a robot are contiguous.
+void writeMetricColumns(const h5::Handle& runs, const std::vector<RunRow>& rows) {
+  h5::Handle metrics = h5::createGroup(runs, "metrics");
+  std::string robot;
+  h5::Handle group;
+  for (const std::string& key : metricKeys(rows)) {
+    const std::size_t slash = key.rfind('/');
+    const std::string r = key.substr(0, slash);
+    if (!group.isOpen() || r != robot) {
+      robot = r;
+      group = h5::createGroup(metrics, robot);
+    }
+    std::vector<double> col;
+    col.reserve(rows.size());
+    for (const RunRow& row : rows) {
+      const auto it = row.metrics.find(key);
+      col.push_back(it == row.metrics.end() ? NAN : it->second);
+    }
+    h5::writeMatrix(group, key.substr(slash + 1), col, rows.size(), 0);
+  }
+}
+
+// /runs: equal-length columns, one row per run, in the order given.
+void writeRuns(const h5::Handle& f, const SweepTable& t) {
+  const std::size_t n = t.rows.size();
+  h5::Handle runs = h5::createGroup(f, "runs");
+  std::vector<std::uint64_t> index, seed;
+  std::vector<std::string> status, message;
+  std::vector<double> wall;
+  for (const RunRow& r : t.rows) {
+    index.push_back(r.index);
+    seed.push_back(r.seed);
+    status.emplace_back(toString(r.status));
+    message.push_back(r.message);
+    wall.push_back(r.wall_time);
+  }
+  h5::writeU64(runs, "index", index);
+  h5::writeU64(runs, "seed", seed);
+  writeParamColumns(runs, t);
+  writeMetricColumns(runs, t.rows);
+  h5::writeStrings(runs, "status", status);
+  h5::writeStrings(runs, "message", message);
+  h5::writeMatrix(runs, "wall_time", wall, n, 0);
+}
+
+void copySeries(const h5::Handle& f, const std::map<std::uint64_t, SeriesRef>& series) {
+  if (series.empty()) return;
+  h5::Handle dest = h5::createGroup(f, "series");
+  std::map<std::string, h5::Handle> sources;  // each source file opened once
+  for (const auto& [i, ref] : series) {
+    h5::Handle& src = sources[ref.file];
+    if (!src.isOpen()) src = h5::openFile(ref.file, false);
+    h5::copy(src, ref.object, dest, std::to_string(i));
+  }
+}
+
+void checkColumn(const std::string& path, std::size_t size, std::size_t n,
+                 const std::string& name) {
+  if (size != n)
+    throw ConfigError(path, 0, "",
+                      "/runs/" + name + " has " + std::to_string(size) + " rows, /runs/index " +
+                          std::to_string(n));
+}
+
+void readBaseColumns(const std::string& path, const h5::Handle& runs, SweepTable& t) {
+  const std::vector<std::uint64_t> index = h5::readU64(runs, "index");
+  const std::vector<std::uint64_t> seed = h5::readU64(runs, "seed");
+  const std::vector<std::string> status = h5::readStrings(runs, "status");
+  const std::vector<std::string> message = h5::readStrings(runs, "message");
+  const std::vector<double> wall = h5::readDoubles(runs, "wall_time");
+  const std::size_t n = index.size();
+  const auto checkSize = [&](std::size_t size, const char* name) {
+    checkColumn(path, size, n, name);
+  };
+  checkSize(seed.size(), "seed");
+  checkSize(status.size(), "status");
+  checkSize(message.size(), "message");
+  checkSize(wall.size(), "wall_time");
+  t.rows.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::optional<RunStatus> s = parseRunStatus(status[i]);
+    if (!s) throw ConfigError(path, 0, "", "/runs/status has unknown status '" + status[i] + "'");
+    t.rows[i].index = index[i];
+    t.rows[i].seed = seed[i];
+    t.rows[i].status = *s;
+    t.rows[i].message = message[i];
+    t.rows[i].wall_time = wall[i];
+  }
+}
+
+void readParamColumns(const std::string& path, const h5::Handle& runs, SweepTable& t) {
+  if (!h5::exists(runs, "params")) return;
+  const std::size_t n = t.rows.size();
+  h5::Handle params = h5::openGroup(runs, "params");
+  for (const std::string& key : h5::children(params)) {
+    t.param_keys.push_back(key);
+    const bool text = h5::isStringDataset(params, key);
+    t.param_numeric.push_back(!text);
+    if (text) {
+      const std::vector<std::string> col = h5::readStrings(params, key);
+      checkColumn(path, col.size(), n, "params/" + key);
+      for (std::size_t i = 0; i < n; ++i) t.rows[i].params.push_back(SweepValue::fromText(col[i]));
+      // The column is a string column: its values are text even when they look numeric.
+      for (std::size_t i = 0; i < n; ++i) t.rows[i].params.back().numeric = false;
+    } else {
+      const std::vector<double> col = h5::readDoubles(params, key);
+      checkColumn(path, col.size(), n, "params/" + key);
+      for (std::size_t i = 0; i < n; ++i)
+        t.rows[i].params.push_back(SweepValue::fromNumber(col[i]));
+    }
+  }
+}
+
+void readMetricColumns(const std::string& path, const h5::Handle& runs, SweepTable& t) {
+  if (!h5::exists(runs, "metrics")) return;
+  h5::Handle metrics = h5::openGroup(runs, "metrics");
+  for (const std::string& robot : h5::children(metrics)) {
+    h5::Handle g = h5::openGroup(metrics, robot);
+    for (const std::string& m : h5::children(g)) {
+      const std::vector<double> col = h5::readDoubles(g, m);
+      checkColumn(path, col.size(), t.rows.size(), "metrics/" + robot + "/" + m);
+      for (std::size_t i = 0; i < t.rows.size(); ++i) t.rows[i].metrics[robot + "/" + m] = col[i];
+    }
+  }
+}
+
 }  // namespace
+
+SweepValue SweepValue::fromNumber(double v) {
+  SweepValue p;
+  p.text = exactText(v);
+  p.numeric = true;
+  p.number = v;
+  return p;
+}
+
+SweepValue SweepValue::fromText(const std::string& yaml_text) {
+  SweepValue p;
+  p.text = yaml_text;
+  const char* begin = yaml_text.c_str();
+  char* end = nullptr;
+  const double v = std::strtod(begin, &end);
+  if (!yaml_text.empty() && end == begin + yaml_text.size() && std::isfinite(v) &&
+      yaml_text.find_first_of("xXpP") == std::string::npos) {
+    p.numeric = true;
+    p.number = v;
+  }
+  return p;
+}
+
+bool SweepValue::operator==(const SweepValue& o) const {
+  if (numeric != o.numeric) return false;
+  return numeric ? number == o.number : text == o.text;
+}
+
+std::string exactText(double v) {
+  if (std::isnan(v)) return "nan";
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
 
 bool RunRow::sameResult(const RunRow& o) const {
   if (index != o.index || seed != o.seed || status != o.status || message != o.message ||
@@ -81,112 +246,14 @@ bool RunRow::sameResult(const RunRow& o) const {
   return covered(*this, o) && covered(o, *this);
 }
 
-std::string fileKind(const std::string& path) {
-  if (!fs::exists(path)) throw ConfigError(path, 0, "", "no such file");
-  if (H5Fis_hdf5(path.c_str()) <= 0) throw ConfigError(path, 0, "", "not an HDF5 file");
-  h5::Handle f = h5::openFile(path, false);
-  if (!h5::hasAttr(f.id(), "kind"))
-    throw ConfigError(path, 0, "", "not a formsim file (no root attribute 'kind')");
-  return h5::readStringAttr(f.id(), "kind");
-}
-
-void copyObject(const std::string& src_file, const std::string& src_path, hid_t dest_parent,
-                const std::string& dest_name) {
-  h5::Handle src = h5::openFile(src_file, false);
-  if (H5Ocopy(src.id(), src_path.c_str(), dest_parent, dest_name.c_str(), H5P_DEFAULT,
-              H5P_DEFAULT) < 0)
-    throw std::runtime_error("HDF5: cannot copy " + src_file + ":" + src_path);
-}
-
-void writeSweepFile(const std::string& path, const SweepTable& t, const SeriesCopier& copier) {
-  h5::Handle f = h5::createFile(path);
-  const SweepAttrs& a = t.attrs;
-  h5::writeAttr(f.id(), "formsim_version", a.formsim_version);
-  h5::writeAttr(f.id(), "git_revision", a.git_revision);
-  h5::writeAttr(f.id(), "kind", std::string("sweep"));
-  h5::writeAttr(f.id(), "experiment", a.experiment);
-  h5::writeAttr(f.id(), "experiment_hash", a.experiment_hash);
-  h5::writeAttr(f.id(), "experiment_file", a.experiment_file);
-  h5::writeAttr(f.id(), "base_scenario", a.base_scenario);
-  h5::writeAttr(f.id(), "run_count", a.run_count);
-  if (!a.shard.empty()) h5::writeAttr(f.id(), "shard", a.shard);
-
-  // /runs: equal-length columns, one row per run, in the order given.
-  const std::size_t n = t.rows.size();
-  h5::Handle runs = h5::createGroup(f.id(), "runs");
-  std::vector<std::uint64_t> index, seed;
-  std::vector<std::string> status, message;
-  std::vector<double> wall;
-  for (const RunRow& r : t.rows) {
-    index.push_back(r.index);
-    seed.push_back(r.seed);
-    status.push_back(r.status);
-    message.push_back(r.message);
-    wall.push_back(r.wall_time);
-  }
-  h5::writeU64(runs.id(), "index", index);
-  h5::writeU64(runs.id(), "seed", seed);
-  if (!t.param_keys.empty()) {
-    h5::Handle params = h5::createGroup(runs.id(), "params");
-    for (std::size_t k = 0; k < t.param_keys.size(); ++k) {
-      if (t.param_numeric[k]) {
-        std::vector<double> col;
-        for (const RunRow& r : t.rows) col.push_back(r.params[k].number);
-        h5::writeMatrix(params.id(), t.param_keys[k], col, n, 0);
-      } else {
-        std::vector<std::string> col;
-        for (const RunRow& r : t.rows) col.push_back(r.params[k].text);
-        h5::writeStrings(params.id(), t.param_keys[k], col);
-      }
-    }
-  }
-  // Metric columns: the union over rows, in name order; keys sharing a robot are contiguous.
-  const std::set<std::string> keys = metricKeys(t.rows);
-  h5::Handle metrics = h5::createGroup(runs.id(), "metrics");
-  std::string robot;
-  h5::Handle group;
-  for (const std::string& key : keys) {
-    const std::size_t slash = key.rfind('/');
-    const std::string r = key.substr(0, slash);
-    if (!group.id() || r != robot) {
-      robot = r;
-      group = h5::createGroup(metrics.id(), robot);
-    }
-    std::vector<double> col;
-    col.reserve(n);
-    for (const RunRow& row : t.rows) {
-      const auto it = row.metrics.find(key);
-      col.push_back(it == row.metrics.end() ? NAN : it->second);
-    }
-    h5::writeMatrix(group.id(), key.substr(slash + 1), col, n, 0);
-  }
-  group.reset();
-  h5::writeStrings(runs.id(), "status", status);
-  h5::writeStrings(runs.id(), "message", message);
-  h5::writeMatrix(runs.id(), "wall_time", wall, n, 0);
-
-  if (!t.series.empty()) {
-    h5::Handle series = h5::createGroup(f.id(), "series");
-    for (std::uint64_t i : t.series) copier(i, series.id());
-  }
-  if (H5Fflush(f.id(), H5F_SCOPE_GLOBAL) < 0) throw std::runtime_error("cannot flush " + path);
-}
-
-void writeSweepFileAtomic(const std::string& path, const SweepTable& table,
-                          const SeriesCopier& copier) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  try {
-    writeSweepFile(tmp, table, copier);
-    // The data must be on disk before the rename makes it the file's content.
-    fsyncPath(tmp);
-    fs::rename(tmp, path);
-    const fs::path dir = fs::path(path).parent_path();
-    fsyncPath(dir.empty() ? "." : dir.string());
-  } catch (...) {
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    throw;
-  }
+void writeSweepFile(const std::string& path, const SweepTable& t) {
+  writeAtomically(path, [&](const std::string& tmp) {
+    h5::Handle f = h5::createFile(tmp);
+    writeAttrs(f, t.attrs);
+    writeRuns(f, t);
+    copySeries(f, t.series);
+    h5::flush(f);
+  });
 }
 
 SweepAttrs readSweepAttrs(const std::string& path) {
@@ -194,76 +261,23 @@ SweepAttrs readSweepAttrs(const std::string& path) {
   if (kind != "sweep")
     throw ConfigError(path, 0, "", "formsim file of kind '" + kind + "', expected 'sweep'");
   h5::Handle f = h5::openFile(path, false);
-  return attrsOf(f.id());
+  return attrsOf(f);
 }
 
 SweepTable readSweepFile(const std::string& path) {
   SweepTable t;
   t.attrs = readSweepAttrs(path);
   h5::Handle f = h5::openFile(path, false);
-  if (!h5::exists(f.id(), "/runs/index"))
+  if (!h5::exists(f, "/runs/index"))
     throw ConfigError(path, 0, "", "sweep file without /runs/index");
-  h5::Handle runs = h5::openGroup(f.id(), "runs");
-  const std::vector<std::uint64_t> index = h5::readU64(runs.id(), "index");
-  const std::vector<std::uint64_t> seed = h5::readU64(runs.id(), "seed");
-  const std::vector<std::string> status = h5::readStrings(runs.id(), "status");
-  const std::vector<std::string> message = h5::readStrings(runs.id(), "message");
-  const std::vector<double> wall = h5::readDoubles(runs.id(), "wall_time");
-  const std::size_t n = index.size();
-  const auto checkSize = [&](std::size_t size, const std::string& name) {
-    if (size != n)
-      throw ConfigError(path, 0, "",
-                        "/runs/" + name + " has " + std::to_string(size) + " rows, /runs/index " +
-                            std::to_string(n));
-  };
-  checkSize(seed.size(), "seed");
-  checkSize(status.size(), "status");
-  checkSize(message.size(), "message");
-  checkSize(wall.size(), "wall_time");
-  t.rows.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    t.rows[i].index = index[i];
-    t.rows[i].seed = seed[i];
-    t.rows[i].status = status[i];
-    t.rows[i].message = message[i];
-    t.rows[i].wall_time = wall[i];
-  }
-  if (h5::exists(runs.id(), "params")) {
-    h5::Handle params = h5::openGroup(runs.id(), "params");
-    for (const std::string& key : h5::children(params.id())) {
-      t.param_keys.push_back(key);
-      const bool text = isStringDataset(params.id(), key);
-      t.param_numeric.push_back(!text);
-      if (text) {
-        const std::vector<std::string> col = h5::readStrings(params.id(), key);
-        checkSize(col.size(), "params/" + key);
-        for (std::size_t i = 0; i < n; ++i)
-          t.rows[i].params.push_back(SweepValue::fromText(col[i]));
-        // The column is a string column: its values are text even when they look numeric.
-        for (std::size_t i = 0; i < n; ++i) t.rows[i].params.back().numeric = false;
-      } else {
-        const std::vector<double> col = h5::readDoubles(params.id(), key);
-        checkSize(col.size(), "params/" + key);
-        for (std::size_t i = 0; i < n; ++i)
-          t.rows[i].params.push_back(SweepValue::fromNumber(col[i]));
-      }
-    }
-  }
-  if (h5::exists(runs.id(), "metrics")) {
-    h5::Handle metrics = h5::openGroup(runs.id(), "metrics");
-    for (const std::string& robot : h5::children(metrics.id())) {
-      h5::Handle g = h5::openGroup(metrics.id(), robot);
-      for (const std::string& m : h5::children(g.id())) {
-        const std::vector<double> col = h5::readDoubles(g.id(), m);
-        checkSize(col.size(), "metrics/" + robot + "/" + m);
-        for (std::size_t i = 0; i < n; ++i) t.rows[i].metrics[robot + "/" + m] = col[i];
-      }
-    }
-  }
-  if (h5::exists(f.id(), "series")) {
-    h5::Handle series = h5::openGroup(f.id(), "series");
-    for (const std::string& name : h5::children(series.id())) t.series.push_back(std::stoull(name));
-    std::sort(t.series.begin(), t.series.end());
+  h5::Handle runs = h5::openGroup(f, "runs");
+  readBaseColumns(path, runs, t);
+  readParamColumns(path, runs, t);
+  readMetricColumns(path, runs, t);
+  if (h5::exists(f, "series")) {
+    h5::Handle series = h5::openGroup(f, "series");
+    for (const std::string& name : h5::children(series))
+      t.series[std::stoull(name)] = {path, "/series/" + name};
   }
   return t;
 }
@@ -274,28 +288,6 @@ std::vector<std::string> columnNames(const SweepTable& t) {
   for (const std::string& k : metricKeys(t.rows)) names.push_back("metrics/" + k);
   names.insert(names.end(), {"status", "message", "wall_time"});
   return names;
-}
-
-std::string indexList(const std::vector<std::uint64_t>& indices, std::size_t max_items) {
-  std::string out;
-  std::size_t items = 0;
-  for (std::size_t i = 0; i < indices.size();) {
-    std::size_t j = i;
-    while (j + 1 < indices.size() && indices[j + 1] == indices[j] + 1) ++j;
-    if (items == max_items) {
-      out += ", ...";
-      break;
-    }
-    if (!out.empty()) out += ", ";
-    out += std::to_string(indices[i]);
-    if (j > i) {
-      out += '-';
-      out += std::to_string(indices[j]);
-    }
-    ++items;
-    i = j + 1;
-  }
-  return out;
 }
 
 }  // namespace formsim

@@ -1,19 +1,52 @@
-// The rows of a sweep: one per finished run, and the sweep file that holds them as /runs
-// columns (docs/hdf5_layout.md, "Sweep file"). Shared by sweep, merge, info and export.
+// The sweep file (docs/hdf5_layout.md, "Sweep file"): one row per finished run as /runs columns,
+// the experiment it came from as root attributes, and optionally each run's series under
+// /series/<index>. The row types are shared by sweep, merge, info, export and the journal.
 #pragma once
 
-#include <hdf5.h>
-
+#include <array>
 #include <cstdint>
-#include <functional>
 #include <map>
+#include <optional>
+#include <ostream>
 #include <string>
+#include <string_view>
 #include <vector>
 
-#include "batch/experiment.hpp"
-#include "batch/metric_values.hpp"
+#include "io/metric_values.hpp"
 
 namespace formsim {
+
+/// One value of a swept key: its YAML text (what goes into the scenario) and, when it is a
+/// number, the number (what goes into a double column).
+struct SweepValue {
+  std::string text;
+  bool numeric = false;
+  double number = 0.0;
+
+  static SweepValue fromNumber(double v);
+  static SweepValue fromText(const std::string& yaml_text);
+  bool operator==(const SweepValue& o) const;
+};
+
+/// Shortest text that reads back as exactly `v` ("0.35", "1e-05", "nan").
+std::string exactText(double v);
+
+/// How a run ended under the experiment's break criteria (docs/batch.md, "Statuses").
+enum class RunStatus { ok, broken, failed };
+
+/// The one spelling of each status, indexed by RunStatus; it is what files store.
+inline constexpr std::array<std::string_view, 3> kRunStatusNames = {"ok", "broken", "failed"};
+
+constexpr std::string_view toString(RunStatus s) {
+  return kRunStatusNames[static_cast<std::size_t>(s)];
+}
+/// The status spelled `text`, or nullopt when it is none.
+constexpr std::optional<RunStatus> parseRunStatus(std::string_view text) {
+  for (std::size_t i = 0; i < kRunStatusNames.size(); ++i)
+    if (kRunStatusNames[i] == text) return static_cast<RunStatus>(i);
+  return std::nullopt;
+}
+inline std::ostream& operator<<(std::ostream& os, RunStatus s) { return os << toString(s); }
 
 /// One finished run.
 struct RunRow {
@@ -21,9 +54,9 @@ struct RunRow {
   std::uint64_t seed = 0;
   std::vector<SweepValue> params;  ///< in the file's param key order
   MetricValues metrics;            ///< "robot/metric" -> value
-  std::string status;              ///< ok | broken | failed
-  std::string message;             ///< why it broke or failed, empty when ok
-  double wall_time = 0.0;          ///< s, not part of determinism
+  RunStatus status = RunStatus::ok;
+  std::string message;     ///< why it broke or failed, empty when ok
+  double wall_time = 0.0;  ///< s, not part of determinism
 
   /// Equal in everything but wall_time (NaN equals NaN).
   bool sameResult(const RunRow& o) const;
@@ -41,47 +74,37 @@ struct SweepAttrs {
   std::string shard;            ///< "K/N", empty when not a shard
 };
 
+/// Where a run's series are stored: the object `object` (a run group) in file `file`.
+struct SeriesRef {
+  std::string file;
+  std::string object;  ///< "/" for a series part file, "/series/<index>" in a sweep file
+  bool operator==(const SeriesRef& o) const { return file == o.file && object == o.object; }
+};
+
 struct SweepTable {
   SweepAttrs attrs;
   std::vector<std::string> param_keys;
   std::vector<bool> param_numeric;  ///< column type per key: double when true, else string
   std::vector<RunRow> rows;
-  std::vector<std::uint64_t> series;  ///< run indices that have /series/<index>
+  /// Run index -> its series. Read: the file's own /series/<index>; written: copied from there.
+  std::map<std::uint64_t, SeriesRef> series;
 };
 
-/// Copies run `index`'s series into `dest` (a fresh group /series/<index>).
-using SeriesCopier = std::function<void(std::uint64_t index, hid_t dest)>;
+/// Writes a complete sweep file at `path` with writeAtomically: root attributes, /runs with rows
+/// in the given order, and /series/<i> copied from each of `table.series` (which may name `path`
+/// itself: the old file stays readable until the rename). The metric columns are the union over
+/// rows, NaN where a row lacks one.
+void writeSweepFile(const std::string& path, const SweepTable& table);
 
-/// Writes a complete sweep file at `path` (truncating): root attributes, /runs with rows in the
-/// given order, and /series/<i> for each index in `table.series` via `copier`. The metric columns
-/// are the union over rows, NaN where a row lacks one.
-void writeSweepFile(const std::string& path, const SweepTable& table,
-                    const SeriesCopier& copier = {});
-
-/// Writes `table` to `path` atomically: a temporary file in the same folder, flushed, fsync'd and
-/// renamed over `path`.
-void writeSweepFileAtomic(const std::string& path, const SweepTable& table,
-                          const SeriesCopier& copier = {});
-
-/// Reads a sweep file's attributes and /runs rows (in stored order). Throws ConfigError when
-/// the file is not a formsim sweep file.
+/// Reads a sweep file's attributes and /runs rows (in stored order) and lists its series.
+/// Throws ConfigError when the file is not a formsim sweep file.
 SweepTable readSweepFile(const std::string& path);
 
 /// Reads only the root attributes of a sweep file.
 SweepAttrs readSweepAttrs(const std::string& path);
 
-/// Copies the object at `src_path` in file `src_file` to `dest_name` under `dest_parent`.
-void copyObject(const std::string& src_file, const std::string& src_path, hid_t dest_parent,
-                const std::string& dest_name);
-
-/// The kind root attribute of a formsim file ("run", "sweep"), or throws ConfigError.
-std::string fileKind(const std::string& path);
-
 /// Column names of /runs in export order: index, seed, params/..., metrics/..., status,
 /// message, wall_time.
 std::vector<std::string> columnNames(const SweepTable& table);
-
-/// "0, 3-7, 9": compact list of indices for messages.
-std::string indexList(const std::vector<std::uint64_t>& indices, std::size_t max_items = 20);
 
 }  // namespace formsim

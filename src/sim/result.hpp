@@ -1,9 +1,13 @@
 // What a run produces: recorded time series and scalar metrics, as plain data for the writers.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <map>
+#include <optional>
+#include <ostream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "metrics/tracking_metrics.hpp"
@@ -33,11 +37,31 @@ struct RobotResult {
   }
 };
 
+/// Why a run stopped.
+enum class EndReason {
+  duration,  ///< the scenario's duration ran out
+  finished,  ///< every controller reported finished
+};
+
+/// The one spelling of each end reason, indexed by EndReason; it is what run files store.
+inline constexpr std::array<std::string_view, 2> kEndReasonNames = {"duration", "finished"};
+
+constexpr std::string_view toString(EndReason r) {
+  return kEndReasonNames[static_cast<std::size_t>(r)];
+}
+/// The end reason spelled `text`, or nullopt when it is none.
+constexpr std::optional<EndReason> parseEndReason(std::string_view text) {
+  for (std::size_t i = 0; i < kEndReasonNames.size(); ++i)
+    if (kEndReasonNames[i] == text) return static_cast<EndReason>(i);
+  return std::nullopt;
+}
+inline std::ostream& operator<<(std::ostream& os, EndReason r) { return os << toString(r); }
+
 struct RunResult {
   std::vector<double> time;  ///< s
   std::vector<RobotResult> robots;
   std::uint64_t ticks = 0;
-  std::string end_reason;  ///< "duration" or "finished"
+  EndReason end_reason = EndReason::duration;
 
   /// FNV-1a over every recorded value and metric, in a fixed order: the determinism fingerprint.
   std::uint64_t hash() const;

@@ -321,7 +321,7 @@ RunResult Simulation::result() const {
   RunResult out;
   out.time = s.time;
   out.ticks = s.tick;
-  out.end_reason = s.all_finished ? "finished" : "duration";
+  out.end_reason = s.all_finished ? EndReason::finished : EndReason::duration;
   for (const RobotState& r : s.robots) {
     RobotResult rr;
     rr.name = r.spec->name;

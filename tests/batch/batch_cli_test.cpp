@@ -13,7 +13,7 @@
 #include <string>
 #include <thread>
 
-#include "batch/run_table.hpp"
+#include "io/sweep_file.hpp"
 
 namespace formsim {
 namespace {

@@ -7,10 +7,10 @@
 #include <filesystem>
 #include <fstream>
 
-#include "batch/journal.hpp"
 #include "batch/merge.hpp"
 #include "core/config_error.hpp"
 #include "io/h5.hpp"
+#include "io/journal.hpp"
 #include "scenario/loader.hpp"
 #include "sim/simulation.hpp"
 
@@ -59,14 +59,14 @@ TEST(Sweep, WritesTheLayoutAndStatuses) {
   EXPECT_TRUE(t.attrs.shard.empty());
   EXPECT_NE(t.attrs.base_scenario.find("eight_single"), std::string::npos);
   // speed 0.2 m/s for 4 s travels 0.8 m < 0.9: broken by the metric bound; the others are ok.
-  EXPECT_EQ(t.rows[0].status, "broken");
+  EXPECT_EQ(t.rows[0].status, RunStatus::broken);
   EXPECT_NE(t.rows[0].message.find("solo/distance_travelled"), std::string::npos);
-  EXPECT_EQ(t.rows[11].status, "ok");
+  EXPECT_EQ(t.rows[11].status, RunStatus::ok);
   EXPECT_EQ(t.rows[11].message, "");
   h5::Handle h = h5::openFile(f, false);
-  EXPECT_TRUE(h5::exists(h.id(), "/runs/params/robots.solo.controller.speed"));
-  EXPECT_EQ(h5::readDoubles(h.id(), "/runs/params/robots.solo.controller.speed")[4], 0.25);
-  EXPECT_EQ(h5::readStringAttr(h.id(), "kind"), "sweep");
+  EXPECT_TRUE(h5::exists(h, "/runs/params/robots.solo.controller.speed"));
+  EXPECT_EQ(h5::readDoubles(h, "/runs/params/robots.solo.controller.speed")[4], 0.25);
+  EXPECT_EQ(h5::readStringAttr(h, "kind"), "sweep");
 }
 
 TEST(Sweep, ARowEqualsTheSingleRunOfItsScenario) {
@@ -137,21 +137,21 @@ TEST(Sweep, AFailingRunIsRecordedAndTheSweepGoesOn) {
   EXPECT_EQ(s.failed, 1u);
   EXPECT_EQ(s.done, 12u);
   const SweepTable t = readSweepFile(f);
-  EXPECT_EQ(t.rows[5].status, "failed");
+  EXPECT_EQ(t.rows[5].status, RunStatus::failed);
   EXPECT_EQ(t.rows[5].message, "injected failure");
   EXPECT_TRUE(std::isnan(t.rows[5].metrics.at("solo/collisions")));
-  EXPECT_NE(t.rows[6].status, "failed");
+  EXPECT_NE(t.rows[6].status, RunStatus::failed);
 }
 
 TEST(Sweep, NanMetricsFailTheRun) {
   RunResult r;
-  r.end_reason = "finished";
+  r.end_reason = EndReason::finished;
   r.robots.push_back({});
   r.robots[0].name = "solo";
   r.robots[0].metrics["tracking_error_rms"] = NAN;
   RunRow row;
   classifyRun({}, r, false, row);
-  EXPECT_EQ(row.status, "failed");
+  EXPECT_EQ(row.status, RunStatus::failed);
   EXPECT_EQ(row.message, "NaN metric: solo/tracking_error_rms");
   r.robots[0].metrics["tracking_error_rms"] = 0.1;
   r.robots[0].metrics["collisions"] = 2;
@@ -159,7 +159,7 @@ TEST(Sweep, NanMetricsFailTheRun) {
   c.collision = true;
   c.never_finished = true;
   classifyRun(c, r, false, row);
-  EXPECT_EQ(row.status, "broken");
+  EXPECT_EQ(row.status, RunStatus::broken);
   EXPECT_EQ(row.message, "collision: solo (2)");
 }
 
@@ -209,8 +209,8 @@ TEST(Sweep, SeriesAreStoredPerRun) {
   o.series = true;
   runSweep(o);
   h5::Handle h = h5::openFile(f, false);
-  EXPECT_EQ(h5::readDoubles(h.id(), "/series/11/time").size(), 400u);
-  EXPECT_TRUE(h5::exists(h.id(), "/series/0/robots/solo/truth"));
+  EXPECT_EQ(h5::readDoubles(h, "/series/11/time").size(), 400u);
+  EXPECT_TRUE(h5::exists(h, "/series/0/robots/solo/truth"));
   EXPECT_FALSE(fs::exists(f + ".series.d"));
 }
 
@@ -221,7 +221,7 @@ TEST(Journal, ATornTailIsDroppedAndEverythingBeforeItKept) {
     RunRow r;
     r.index = 1;
     r.seed = 2;
-    r.status = "broken";
+    r.status = RunStatus::broken;
     r.message = "tab\there, 100%\nnewline";
     r.metrics["a/b"] = 0.1;
     r.metrics["a/c"] = NAN;

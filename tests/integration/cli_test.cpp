@@ -43,17 +43,17 @@ TEST(Cli, RunWritesAReadableRunFile) {
   const Result r = run("run " + kScenarios + "eight_single.yaml -o " + out + " --json");
   ASSERT_EQ(r.code, 0) << r.out;
   h5::Handle f = h5::openFile(out, false);
-  const std::vector<double> time = h5::readDoubles(f.id(), "/time");
-  const std::vector<double> truth = h5::readDoubles(f.id(), "/robots/solo/truth");
-  const std::vector<double> cmd = h5::readDoubles(f.id(), "/robots/solo/cmd");
+  const std::vector<double> time = h5::readDoubles(f, "/time");
+  const std::vector<double> truth = h5::readDoubles(f, "/robots/solo/truth");
+  const std::vector<double> cmd = h5::readDoubles(f, "/robots/solo/cmd");
   ASSERT_GT(time.size(), 6000u);
   EXPECT_EQ(truth.size(), 3 * time.size());
   EXPECT_EQ(cmd.size(), 2 * time.size());
   EXPECT_NEAR(time[1] - time[0], 0.01, 1e-12);
-  EXPECT_NE(h5::readStringAttr(f.id(), "scenario").find("type: giovanni"), std::string::npos);
-  EXPECT_FALSE(h5::readStringAttr(f.id(), "git_revision").empty());
+  EXPECT_NE(h5::readStringAttr(f, "scenario").find("type: giovanni"), std::string::npos);
+  EXPECT_FALSE(h5::readStringAttr(f, "git_revision").empty());
   // The printed JSON metric equals the stored one.
-  const double rms = h5::readDoubles(f.id(), "/metrics/solo/tracking_error_rms")[0];
+  const double rms = h5::readDoubles(f, "/metrics/solo/tracking_error_rms")[0];
   const std::size_t at = r.out.find("\"tracking_error_rms\":");
   ASSERT_NE(at, std::string::npos) << r.out;
   EXPECT_DOUBLE_EQ(std::stod(r.out.substr(at + 21)), rms);
@@ -69,8 +69,8 @@ TEST(Cli, SetAndSeedOverrideAndAreRecorded) {
                        " --seed 5 --set robots.solo.controller.speed=0.2 --set duration=5");
   ASSERT_EQ(r.code, 0) << r.out;
   h5::Handle f = h5::openFile(out, false);
-  EXPECT_NE(h5::readStringAttr(f.id(), "scenario").find("speed: 0.2"), std::string::npos);
-  EXPECT_EQ(h5::readDoubles(f.id(), "/time").size(), 500u);
+  EXPECT_NE(h5::readStringAttr(f, "scenario").find("speed: 0.2"), std::string::npos);
+  EXPECT_EQ(h5::readDoubles(f, "/time").size(), 500u);
 }
 
 TEST(Cli, BadInputExitsWithTwoAndWritesNothing) {

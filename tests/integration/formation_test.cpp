@@ -26,7 +26,7 @@ TEST(DistanceFollower, HoldsTheDistanceFromACommonStart) {
   for (const char* variant : {"constant", "hysteresis"}) {
     const RunResult r = runShipped(
         "eight_distance", {std::string("robots.follower.controller.speed_control=") + variant});
-    EXPECT_EQ(r.end_reason, "finished") << variant;
+    EXPECT_EQ(r.end_reason, EndReason::finished) << variant;
     EXPECT_LT(metric(r, "follower", "distance_error_rms_steady"), 0.1) << variant;
     EXPECT_LT(std::abs(metric(r, "follower", "distance_error_mean_steady")), 0.1) << variant;
     EXPECT_GT(metric(r, "follower", "time_in_formation"), 0.8) << variant;
@@ -74,7 +74,7 @@ TEST(OffsetFollower, SafetyRuleKeepsTheRobotsApart) {
 TEST(OffsetFollower, KeepsTheOffsetDistanceOnTheEight) {
   // The distance oscillates around sqrt(2) m; it cannot be held in the outer curves.
   const RunResult r = runShipped("eight_offset");
-  EXPECT_EQ(r.end_reason, "finished");
+  EXPECT_EQ(r.end_reason, EndReason::finished);
   EXPECT_LT(std::abs(metric(r, "follower", "distance_error_mean_steady")), 0.3);
   EXPECT_LT(metric(r, "follower", "distance_error_abs_mean_steady"), 0.3);
   const Series& target = series(r, "follower", "formation_target");

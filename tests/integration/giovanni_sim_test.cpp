@@ -56,7 +56,7 @@ TEST(GiovanniSim, ConvergesToALineFromManyStartsNeverDrivingBackwards) {
 TEST(GiovanniSim, FollowsTheEightClosely) {
   // With the true pose, the cross-track error on the Eight is millimetres.
   const RunResult truth = runShipped("eight_single", {"robots.solo.localization=truth"});
-  EXPECT_EQ(truth.end_reason, "finished");
+  EXPECT_EQ(truth.end_reason, EndReason::finished);
   EXPECT_LT(metric(truth, "solo", "path_error_rms"), 0.005);
   EXPECT_LT(metric(truth, "solo", "path_error_max"), 0.02);
   // On odometry the controller tracks its belief within 3 cm (the target).

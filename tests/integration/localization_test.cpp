@@ -20,7 +20,7 @@ double positionError(const Simulation& sim, std::size_t robot) {
 TEST(AmclSim, BothRobotsStayWithinTenCentimetresOnTheEight) {
   for (const char* scenario : {"eight_distance_amcl", "eight_offset_amcl"}) {
     const RunResult r = runShipped(scenario);
-    EXPECT_EQ(r.end_reason, "finished") << scenario;
+    EXPECT_EQ(r.end_reason, EndReason::finished) << scenario;
     for (const char* robot : {"leader", "follower"}) {
       EXPECT_LE(metric(r, robot, "localization_error_max"), 0.10) << scenario << " " << robot;
       EXPECT_LT(metric(r, robot, "heading_error_rms"), 0.05) << scenario << " " << robot;

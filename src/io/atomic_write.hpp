@@ -1,0 +1,20 @@
+// The one durability policy for every file formsim writes whole (run files, sweep files, series
+// parts, merged sweeps, CSV exports): a reader sees either the old file or the complete new one,
+// never a torn one, and after return the new one survives a power cut.
+#pragma once
+
+#include <functional>
+#include <string>
+
+namespace formsim {
+
+/// Calls `write(tmp)` to write the content to `tmp`, a fresh name in the folder of `path`; then
+/// fsyncs `tmp`, renames it over `path` and fsyncs the folder. When `write` or any step throws,
+/// `tmp` is removed, `path` is left as it was, and the exception propagates.
+void writeAtomically(const std::string& path, const std::function<void(const std::string&)>& write);
+
+/// fsyncs the folder that holds `path`, so that a create, rename or remove in it is durable.
+/// Throws std::runtime_error when the folder cannot be opened or synced.
+void syncFolderOf(const std::string& path);
+
+}  // namespace formsim

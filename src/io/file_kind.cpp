@@ -1,0 +1,19 @@
+#include "io/file_kind.hpp"
+
+#include <filesystem>
+
+#include "core/config_error.hpp"
+#include "io/h5.hpp"
+
+namespace formsim {
+
+std::string fileKind(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw ConfigError(path, 0, "", "no such file");
+  if (!h5::isHdf5File(path)) throw ConfigError(path, 0, "", "not an HDF5 file");
+  h5::Handle f = h5::openFile(path, false);
+  if (!h5::hasAttr(f, "kind"))
+    throw ConfigError(path, 0, "", "not a formsim file (no root attribute 'kind')");
+  return h5::readStringAttr(f, "kind");
+}
+
+}  // namespace formsim

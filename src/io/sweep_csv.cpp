@@ -1,0 +1,80 @@
+#include "io/sweep_csv.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+#include "core/config_error.hpp"
+#include "io/atomic_write.hpp"
+
+namespace formsim {
+
+namespace {
+
+std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos &&
+      (s.empty() || (s.front() != ' ' && s.back() != ' ')))
+    return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::string exactNumber(double v) {
+  if (std::isnan(v)) return "nan";
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+}  // namespace
+
+void writeSweepCsv(std::ostream& out, const SweepTable& t, const std::set<std::string>& omit) {
+  const std::vector<std::string> names = columnNames(t);
+  for (const std::string& o : omit)
+    if (std::find(names.begin(), names.end(), o) == names.end())
+      throw ConfigError("--omit", 0, "", "no column '" + o + "'");
+  std::string header;
+  for (const std::string& n : names) {
+    if (omit.count(n)) continue;
+    if (!header.empty()) header += ',';
+    header += csvField(n);
+  }
+  out << header << "\n";
+  for (const RunRow& r : t.rows) {
+    std::string line;
+    const auto add = [&](const std::string& name, const std::string& value) {
+      if (omit.count(name)) return;
+      if (!line.empty()) line += ',';
+      line += value;
+    };
+    add("index", std::to_string(r.index));
+    add("seed", std::to_string(r.seed));
+    for (std::size_t k = 0; k < t.param_keys.size(); ++k)
+      add("params/" + t.param_keys[k],
+          t.param_numeric[k] ? exactNumber(r.params[k].number) : csvField(r.params[k].text));
+    for (const std::string& n : names) {
+      if (n.rfind("metrics/", 0) != 0) continue;
+      const auto it = r.metrics.find(n.substr(8));
+      add(n, exactNumber(it == r.metrics.end() ? NAN : it->second));
+    }
+    add("status", csvField(std::string(toString(r.status))));
+    add("message", csvField(r.message));
+    add("wall_time", exactNumber(r.wall_time));
+    out << line << "\n";
+  }
+}
+
+void writeSweepCsvFile(const std::string& path, const SweepTable& table,
+                       const std::set<std::string>& omit) {
+  writeAtomically(path, [&](const std::string& tmp) {
+    std::ofstream out(tmp);
+    if (!out) throw std::runtime_error("cannot write " + path);
+    writeSweepCsv(out, table, omit);
+    if (!out.flush()) throw std::runtime_error("cannot write " + path);
+  });
+}
+
+}  // namespace formsim
