@@ -4,19 +4,16 @@
 
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <cstdio>
-#include <deque>
 #include <filesystem>
-#include <map>
-#include <mutex>
 #include <stdexcept>
-#include <thread>
 
+#include "batch/resume_plan.hpp"
+#include "batch/sweep_output.hpp"
+#include "batch/worker_pool.hpp"
 #include "core/config_error.hpp"
 #include "io/journal.hpp"
 #include "io/run_file.hpp"
-#include "io/version.hpp"
 #include "sim/simulation.hpp"
 
 namespace formsim {
@@ -127,6 +124,47 @@ class Progress {
   Clock::time_point last_ = Clock::time_point();
 };
 
+void count(const RunRow& r, SweepSummary& summary) {
+  if (r.status == RunStatus::ok) ++summary.ok;
+  if (r.status == RunStatus::broken) ++summary.broken;
+  if (r.status == RunStatus::failed) ++summary.failed;
+}
+
+// Takes the workers' results as they come until none is left: each run's series part, then its
+// journal line (once journaled, a run is done for good), then its row. Rewrites the output
+// every checkpoint. Returns the number of runs recorded.
+std::size_t collectRuns(WorkerPool<Outcome>& pool, const SweepPaths& paths, Journal& journal,
+                        SweepOutput& output, SweepSummary& summary, const SweepOptions& options) {
+  Progress progress(options.progress, summary.total, output.size());
+  Clock::time_point last_checkpoint = Clock::now();
+  std::size_t ran = 0;
+  bool finished = false;
+  while (!finished) {
+    for (Outcome& o : pool.collect(std::chrono::milliseconds(200), finished)) {
+      if (o.abandoned) continue;
+      std::optional<SeriesRef> series;
+      if (o.series) {
+        writeSeriesPart(paths.part(o.row.index), *o.series);
+        series = SeriesRef{paths.part(o.row.index), "/"};
+      }
+      journal.append(o.row);
+      count(o.row, summary);
+      ++ran;
+      output.add(std::move(o.row), std::move(series));
+    }
+    progress.update(output.size(), summary.failed, summary.broken, false);
+    if (finished) break;
+    if (options.checkpoint_seconds > 0.0 &&
+        secondsSince(last_checkpoint) > options.checkpoint_seconds) {
+      output.write();
+      last_checkpoint = Clock::now();
+    }
+  }
+  pool.join();
+  progress.update(output.size(), summary.failed, summary.broken, true);
+  return ran;
+}
+
 }  // namespace
 
 std::pair<std::size_t, std::size_t> parseShard(const std::string& text) {
@@ -187,216 +225,45 @@ SweepSummary runSweep(const SweepOptions& options) {
   ControllerRegistry registry = builtinControllers();
   const Experiment x = loadExperiment(options.experiment_file, options.experiment, registry);
   const std::vector<ScenarioSpec> combinations = loadCombinations(x, registry);
-  const std::string shard_attr =
-      options.shard_n > 1 ? std::to_string(options.shard_k) + "/" + std::to_string(options.shard_n)
-                          : "";
-  const std::string shard_id =
-      std::to_string(options.shard_k) + "/" + std::to_string(options.shard_n);
-  const std::string& output = options.output;
-  const std::string journal_path = output + ".journal";
-  const std::string parts_dir = output + ".series.d";
-  const fs::path out_dir = fs::path(output).parent_path();
+  const fs::path out_dir = fs::path(options.output).parent_path();
   if (!out_dir.empty() && !fs::is_directory(out_dir))
     throw std::runtime_error("output folder " + out_dir.string() + " does not exist");
 
   // What exists decides: refuse, start over, or take over the runs already done.
-  const bool have_output = fs::exists(output), have_journal = fs::exists(journal_path);
-  if (!options.resume && !options.force && (have_output || have_journal))
-    throw std::runtime_error((have_output ? output : journal_path) +
-                             " exists; pass --resume to continue that sweep or --force to start "
-                             "over");
-  std::map<std::uint64_t, RunRow> done;
-  std::optional<JournalContents> journal_contents;
-  std::map<std::uint64_t, SeriesRef> output_series;  // the previous output's series
-  bool use_output = false;
-  if (options.resume) {
-    const auto mismatch = [&](const std::string& file, const std::string& hash,
-                              const std::string& shard, const std::string& want_shard) {
-      if (hash == x.hashHex() && shard == want_shard) return false;
-      if (options.force) return true;
-      throw std::runtime_error(
-          file + " belongs to " +
-          (hash != x.hashHex()
-               ? "another experiment (hash " + hash + ", this one " + x.hashHex() + ")"
-               : "shard '" + shard + "', not '" + want_shard + "'") +
-          "; pass --force to start over");
-    };
-    if (have_output) {
-      const SweepAttrs a = readSweepAttrs(output);
-      use_output = !mismatch(output, a.experiment_hash, a.shard, shard_attr);
-    }
-    if (have_journal) {
-      JournalContents c = readJournal(journal_path);
-      if (!c.has_header && !options.force)
-        throw std::runtime_error(journal_path +
-                                 " is not a formsim journal; pass --force to "
-                                 "start over");
-      if (c.has_header &&
-          !mismatch(journal_path, c.header.experiment_hash, c.header.shard, shard_id))
-        journal_contents = std::move(c);
-    }
-    if (use_output) {
-      SweepTable previous = readSweepFile(output);
-      for (RunRow& r : previous.rows) done[r.index] = std::move(r);
-      output_series = std::move(previous.series);
-    }
-    if (journal_contents)
-      for (const RunRow& r : journal_contents->rows) done[r.index] = r;
-  }
-  if (!journal_contents) {
-    // Starting over (or resuming from the output alone): old partial state is discarded.
-    std::error_code ec;
-    fs::remove(journal_path, ec);
-    if (!use_output) fs::remove_all(parts_dir, ec);
-  }
-
-  // Only rows of this shard count; their params follow from the index.
-  const std::uint64_t run_count = x.runCount();
-  std::vector<std::size_t> todo;
-  std::size_t total = 0;
-  for (std::size_t i = options.shard_k - 1; i < run_count; i += options.shard_n) ++total;
-  for (auto it = done.begin(); it != done.end();) {
-    if (it->first >= run_count || it->first % options.shard_n != options.shard_k - 1) {
-      it = done.erase(it);
-      continue;
-    }
-    it->second.params = x.values(x.point(it->first).combination);
-    it->second.seed = x.point(it->first).seed;
-    ++it;
-  }
-  // Series come from a part file or the previous output; a run asked for with --series whose
-  // series is nowhere is run again (its row comes out the same).
-  const auto partOf = [&](std::uint64_t i) {
-    return (fs::path(parts_dir) / (std::to_string(i) + ".h5")).string();
-  };
-  std::map<std::uint64_t, SeriesRef> series_source;
-  for (auto it = done.begin(); it != done.end();) {
-    const std::uint64_t i = it->first;
-    if (fs::exists(partOf(i)))
-      series_source[i] = {partOf(i), "/"};
-    else if (output_series.count(i))
-      series_source[i] = output_series.at(i);
-    if (options.series && !series_source.count(i)) {
-      it = done.erase(it);
-      continue;
-    }
-    ++it;
-  }
-  for (std::size_t i = options.shard_k - 1; i < run_count; i += options.shard_n)
-    if (!done.count(i)) todo.push_back(i);
-  if (options.series && !todo.empty()) fs::create_directories(parts_dir);
-
-  Journal journal = journal_contents
-                        ? Journal::reopen(journal_path, journal_contents->valid_bytes)
-                        : Journal::create(journal_path, {x.hashHex(), shard_id, run_count});
+  const SweepPaths paths(options.output);
+  const ShardOf shard{options.shard_k, options.shard_n};
+  const ResumeMode mode{options.resume, options.force, options.series};
+  ResumePlan plan = planResume(x, shard, mode, paths);
+  prepareSideFiles(plan, mode, paths);
+  Journal journal = plan.journal
+                        ? Journal::reopen(paths.journal, plan.journal->valid_bytes)
+                        : Journal::create(paths.journal, {x.hashHex(), shard.id(), x.runCount()});
   SweepSummary summary;
-  summary.total = total;
-  summary.resumed = done.size();
+  summary.total = plan.total;
+  summary.resumed = plan.done.size();
+  for (const auto& [i, r] : plan.done) count(r, summary);
+  SweepOutput output(paths.output, sweepHeader(x, shard.attr()), std::move(plan.done),
+                     std::move(plan.series));
 
-  SweepTable table;
-  table.attrs = {kVersion, kGitRevision, x.resolved_yaml, x.hashHex(),
-                 x.file,   x.base_yaml,  run_count,       shard_attr};
-  table.param_keys = x.sweptKeys();
-  table.param_numeric = x.numericKeys();
-  // The output is replaced atomically, so the previous one stays readable as a series source
-  // until the rename.
-  const auto writeOutput = [&] {
-    table.rows.clear();
-    for (const auto& [i, r] : done) table.rows.push_back(r);
-    table.series = series_source;
-    writeSweepFile(output, table);
-    // Everything now lives in the output.
-    for (auto& [i, src] : series_source) src = {output, "/series/" + std::to_string(i)};
-  };
-
-  // Workers take the next index to run; the main thread alone writes files.
-  std::atomic<bool> halt{false};
-  const auto stopping = [&] { return halt.load() || (options.stop && options.stop->load()); };
-  std::mutex mutex;
-  std::condition_variable ready;
-  std::deque<Outcome> queue;
-  std::atomic<std::size_t> next{0};
-  std::size_t jobs =
-      options.jobs ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
-  jobs = std::min(jobs, std::max<std::size_t>(todo.size(), 1));
-  std::size_t running = jobs;
-  std::vector<std::thread> workers;
-  for (std::size_t w = 0; w < jobs && !todo.empty(); ++w)
-    workers.emplace_back([&] {
-      while (!stopping()) {
-        const std::size_t k = next.fetch_add(1);
-        if (k >= todo.size()) break;
-        const RunPoint p = x.point(todo[k]);
-        Outcome o = executeRun(x, combinations[p.combination], p, registry, stopping, options);
-        const std::lock_guard<std::mutex> lock(mutex);
-        queue.push_back(std::move(o));
-        ready.notify_one();
-      }
-      const std::lock_guard<std::mutex> lock(mutex);
-      --running;
-      ready.notify_one();
-    });
-  if (workers.empty()) running = 0;
-
-  const auto count = [&](const RunRow& r) {
-    if (r.status == RunStatus::ok) ++summary.ok;
-    if (r.status == RunStatus::broken) ++summary.broken;
-    if (r.status == RunStatus::failed) ++summary.failed;
-  };
-  for (const auto& [i, r] : done) count(r);
-  Progress progress(options.progress, total, done.size());
+  // Workers run the remaining runs; this thread alone writes files.
+  WorkerPool<Outcome> pool(options.jobs, plan.todo.size(), options.stop);
+  pool.start([&](std::size_t k) {
+    const RunPoint p = x.point(plan.todo[k]);
+    return executeRun(
+        x, combinations[p.combination], p, registry, [&pool] { return pool.stopping(); }, options);
+  });
   const Clock::time_point t0 = Clock::now();
-  Clock::time_point last_checkpoint = t0;
-  std::size_t ran = 0;
-  try {
-    while (true) {
-      std::deque<Outcome> batch;
-      bool finished = false;
-      {
-        std::unique_lock<std::mutex> lock(mutex);
-        ready.wait_for(lock, std::chrono::milliseconds(200),
-                       [&] { return !queue.empty() || running == 0; });
-        batch.swap(queue);
-        finished = running == 0 && queue.empty();
-      }
-      // Series part, then the journal line: once journaled, a run is done for good.
-      for (Outcome& o : batch) {
-        if (o.abandoned) continue;
-        if (o.series) {
-          writeSeriesPart(partOf(o.row.index), *o.series);
-          series_source[o.row.index] = {partOf(o.row.index), "/"};
-        }
-        journal.append(o.row);
-        count(o.row);
-        ++ran;
-        done[o.row.index] = std::move(o.row);
-      }
-      progress.update(done.size(), summary.failed, summary.broken, false);
-      if (finished) break;
-      if (options.checkpoint_seconds > 0.0 &&
-          secondsSince(last_checkpoint) > options.checkpoint_seconds) {
-        writeOutput();
-        last_checkpoint = Clock::now();
-      }
-    }
-  } catch (...) {
-    halt = true;
-    for (std::thread& t : workers) t.join();
-    throw;
-  }
-  for (std::thread& t : workers) t.join();
-  progress.update(done.size(), summary.failed, summary.broken, true);
-
-  writeOutput();
-  summary.done = done.size();
-  summary.interrupted = done.size() < total;
+  const std::size_t ran = collectRuns(pool, paths, journal, output, summary, options);
+  output.write();
+  summary.done = output.size();
+  summary.interrupted = output.size() < plan.total;
   const double elapsed = secondsSince(t0);
   summary.runs_per_second = elapsed > 0.0 ? static_cast<double>(ran) / elapsed : 0.0;
   if (!summary.interrupted) {
     // The output holds everything; the journal and the parts are no longer needed.
     std::error_code ec;
-    fs::remove(journal_path, ec);
-    fs::remove_all(parts_dir, ec);
+    fs::remove(paths.journal, ec);
+    fs::remove_all(paths.parts, ec);
   }
   return summary;
 }
