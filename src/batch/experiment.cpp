@@ -226,6 +226,93 @@ KeyLines keyLinesOf(const Experiment& x, const std::vector<int>& set_lines) {
   return k;
 }
 
+// set: fixed overrides, dotted keys as in --set. Returns the line of each.
+std::vector<int> readSet(const std::shared_ptr<const YamlSource>& source, const YAML::Node& root,
+                         MapReader& top, std::set<std::string>& seen, Experiment& x) {
+  std::vector<int> set_lines;
+  const YAML::Node set = root["set"];
+  top.consume("set");
+  if (!set.IsDefined() || set.IsNull()) return set_lines;
+  if (!set.IsMap()) throw source->error("set", set, "expected a map of dotted.key: value");
+  for (const auto& kv : set) {
+    const std::string key = kv.first.Scalar();
+    if (!seen.insert(key).second) throw source->error("set." + key, kv.second, "key is set twice");
+    x.set.push_back(key + "=" + yamlText(kv.second));
+    set_lines.push_back(lineOf(kv.second));
+  }
+  return set_lines;
+}
+
+// sweep: grid axes and zip lists, the zip lists of equal length.
+void readSweep(const std::shared_ptr<const YamlSource>& source, MapReader& top,
+               std::set<std::string>& seen, Experiment& x) {
+  MapReader sweep = top.map("sweep");
+  x.grid = readAxes(source, sweep, "grid", seen);
+  x.zip = readAxes(source, sweep, "zip", seen);
+  sweep.finish();
+  for (const SweepAxis& a : x.zip)
+    if (a.values.size() != x.zip.front().values.size())
+      throw ConfigError(x.file, a.line, "sweep.zip." + a.key,
+                        "zip lists must have equal lengths: " + std::to_string(a.values.size()) +
+                            " values here, " + std::to_string(x.zip.front().values.size()) +
+                            " for '" + x.zip.front().key + "'");
+}
+
+// Command-line changes: --seeds N and --set after the file's set: (line 0: the command line).
+void applyCommandLine(const ExperimentOptions& options, Experiment& x,
+                      std::vector<int>& set_lines) {
+  if (options.seeds) {
+    if (*options.seeds < 1) throw ConfigError("--seeds", 0, "", "must be >= 1");
+    x.seeds.clear();
+    for (std::uint64_t s = 1; s <= *options.seeds; ++s) x.seeds.push_back(s);
+  }
+  for (const std::string& s : options.sets) {
+    const std::size_t eq = s.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw ConfigError("--set", 0, s, "expected dotted.key=value");
+    const std::string key = s.substr(0, eq);
+    for (const std::string& k : x.sweptKeys())
+      if (k == key) throw ConfigError("--set", 0, key, "key is swept by the experiment");
+    // A later --set of a key in set: replaces it.
+    bool replaced = false;
+    for (std::size_t i = 0; i < x.set.size(); ++i)
+      if (x.set[i].substr(0, x.set[i].find('=')) == key) {
+        x.set[i] = s;
+        set_lines[i] = 0;
+        replaced = true;
+      }
+    if (!replaced) {
+      x.set.push_back(s);
+      set_lines.push_back(0);
+    }
+  }
+}
+
+// The base scenario with set: applied; errors point at the set: line. Every break bound must
+// name one of its robots.
+ScenarioSpec loadBase(const Experiment& x, const std::vector<int>& set_lines,
+                      ControllerRegistry& registry) {
+  const KeyLines lines = keyLinesOf(x, set_lines);
+  ScenarioSpec base;
+  try {
+    LoadOptions lo;
+    lo.overrides = x.set;
+    base = loadScenario(x.base_file, lo, registry);
+  } catch (const ConfigError& e) {
+    lines.rethrow(e, "");
+  }
+  for (const MetricBound& b : x.criteria.bounds)
+    if (base.robotIndex(b.robot) < 0) {
+      std::vector<std::string> names;
+      for (const RobotSpec& r : base.robots) names.push_back(r.name);
+      const std::string hint = didYouMean(b.robot, names);
+      throw ConfigError(x.file, b.line, "break.metrics",
+                        "no robot '" + b.robot + "' in the base scenario" +
+                            (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+    }
+  return base;
+}
+
 }  // namespace
 
 std::vector<double> rangeValues(double start, double stop, double step) {
@@ -330,84 +417,17 @@ Experiment loadExperiment(const std::string& file, const ExperimentOptions& opti
                     : (fs::path(file).parent_path() / x.base).lexically_normal().string();
   if (!fs::exists(x.base_file)) throw top.error("base", "base scenario not found: " + x.base_file);
 
-  // set: fixed overrides, dotted keys as in --set.
-  std::set<std::string> seen;
-  std::vector<int> set_lines;
-  const YAML::Node set = static_cast<const YAML::Node&>(root)["set"];
-  top.consume("set");
-  if (set.IsDefined() && !set.IsNull()) {
-    if (!set.IsMap()) throw source->error("set", set, "expected a map of dotted.key: value");
-    for (const auto& kv : set) {
-      const std::string key = kv.first.Scalar();
-      if (!seen.insert(key).second)
-        throw source->error("set." + key, kv.second, "key is set twice");
-      x.set.push_back(key + "=" + yamlText(kv.second));
-      set_lines.push_back(lineOf(kv.second));
-    }
-  }
-
-  MapReader sweep = top.map("sweep");
-  x.grid = readAxes(source, sweep, "grid", seen);
-  x.zip = readAxes(source, sweep, "zip", seen);
-  sweep.finish();
-  for (const SweepAxis& a : x.zip)
-    if (a.values.size() != x.zip.front().values.size())
-      throw ConfigError(file, a.line, "sweep.zip." + a.key,
-                        "zip lists must have equal lengths: " + std::to_string(a.values.size()) +
-                            " values here, " + std::to_string(x.zip.front().values.size()) +
-                            " for '" + x.zip.front().key + "'");
-
+  std::set<std::string> seen;  // set and swept keys: each once
+  std::vector<int> set_lines = readSet(source, root, top, seen, x);
+  readSweep(source, top, seen, x);
   x.seeds = readSeeds(source, static_cast<const YAML::Node&>(root)["seeds"]);
   top.consume("seeds");
   x.criteria = readBreak(source, top.map("break"));
   top.finish();
-
-  // Command-line changes: --seeds N and --set after the file's set:.
-  if (options.seeds) {
-    if (*options.seeds < 1) throw ConfigError("--seeds", 0, "", "must be >= 1");
-    x.seeds.clear();
-    for (std::uint64_t s = 1; s <= *options.seeds; ++s) x.seeds.push_back(s);
-  }
-  for (const std::string& s : options.sets) {
-    const std::size_t eq = s.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw ConfigError("--set", 0, s, "expected dotted.key=value");
-    const std::string key = s.substr(0, eq);
-    for (const std::string& k : x.sweptKeys())
-      if (k == key) throw ConfigError("--set", 0, key, "key is swept by the experiment");
-    // A later --set of a key in set: replaces it.
-    bool replaced = false;
-    for (std::size_t i = 0; i < x.set.size(); ++i)
-      if (x.set[i].substr(0, x.set[i].find('=')) == key) {
-        x.set[i] = s;
-        set_lines[i] = 0;
-        replaced = true;
-      }
-    if (!replaced) {
-      x.set.push_back(s);
-      set_lines.push_back(0);
-    }
-  }
+  applyCommandLine(options, x, set_lines);
 
   // The base scenario with set: applied must load; its resolved text is part of the hash.
-  const KeyLines lines = keyLinesOf(x, set_lines);
-  ScenarioSpec base;
-  try {
-    LoadOptions lo;
-    lo.overrides = x.set;
-    base = loadScenario(x.base_file, lo, registry);
-  } catch (const ConfigError& e) {
-    lines.rethrow(e, "");
-  }
-  for (const MetricBound& b : x.criteria.bounds)
-    if (base.robotIndex(b.robot) < 0) {
-      std::vector<std::string> names;
-      for (const RobotSpec& r : base.robots) names.push_back(r.name);
-      const std::string hint = didYouMean(b.robot, names);
-      throw ConfigError(file, b.line, "break.metrics",
-                        "no robot '" + b.robot + "' in the base scenario" +
-                            (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
-    }
+  const ScenarioSpec base = loadBase(x, set_lines, registry);
   x.base_yaml = base.resolved_yaml;
   x.resolved_yaml = canonicalYaml(x, description);
   x.hash = fnv1a(x.base_yaml, fnv1a(x.resolved_yaml + "\n---\n"));

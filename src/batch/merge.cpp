@@ -32,6 +32,43 @@ std::string indexList(const std::vector<std::uint64_t>& indices, std::size_t max
   return out;
 }
 
+namespace {
+
+// Every run of the experiment exactly once, else a ConfigError naming the missing, duplicated
+// and foreign runs.
+void checkCoverage(std::uint64_t run_count,
+                   std::map<std::uint64_t, std::vector<std::string>>& where) {
+  std::vector<std::uint64_t> missing, duplicated;
+  for (std::uint64_t i = 0; i < run_count; ++i) {
+    const auto it = where.find(i);
+    if (it == where.end())
+      missing.push_back(i);
+    else if (it->second.size() > 1)
+      duplicated.push_back(i);
+  }
+  std::vector<std::uint64_t> foreign;
+  for (const auto& [i, files] : where)
+    if (i >= run_count) foreign.push_back(i);
+  if (!missing.empty() || !duplicated.empty() || !foreign.empty()) {
+    std::string message =
+        "the parts do not cover the " + std::to_string(run_count) + " runs exactly once:";
+    if (!missing.empty())
+      message += " missing run" + std::string(missing.size() > 1 ? "s " : " ") +
+                 indexList(missing) + " (" + std::to_string(missing.size()) + ");";
+    if (!duplicated.empty()) {
+      message += " duplicated run" + std::string(duplicated.size() > 1 ? "s " : " ") +
+                 indexList(duplicated) + " (run " + std::to_string(duplicated.front()) + " in";
+      for (const std::string& f : where[duplicated.front()]) message += " " + f;
+      message += ");";
+    }
+    if (!foreign.empty()) message += " runs beyond run_count: " + indexList(foreign) + ";";
+    message.pop_back();
+    throw ConfigError("", 0, "", message);
+  }
+}
+
+}  // namespace
+
 MergeSummary mergeSweepFiles(const std::vector<std::string>& parts, const std::string& output,
                              bool force) {
   namespace fs = std::filesystem;
@@ -65,34 +102,7 @@ MergeSummary mergeSweepFiles(const std::vector<std::string>& parts, const std::s
     merged.series.merge(t.series);  // a run's series from the first part that has it
   }
 
-  // Every run of the experiment exactly once.
-  std::vector<std::uint64_t> missing, duplicated;
-  for (std::uint64_t i = 0; i < merged.attrs.run_count; ++i) {
-    const auto it = where.find(i);
-    if (it == where.end())
-      missing.push_back(i);
-    else if (it->second.size() > 1)
-      duplicated.push_back(i);
-  }
-  std::vector<std::uint64_t> foreign;
-  for (const auto& [i, files] : where)
-    if (i >= merged.attrs.run_count) foreign.push_back(i);
-  if (!missing.empty() || !duplicated.empty() || !foreign.empty()) {
-    std::string message = "the parts do not cover the " + std::to_string(merged.attrs.run_count) +
-                          " runs exactly once:";
-    if (!missing.empty())
-      message += " missing run" + std::string(missing.size() > 1 ? "s " : " ") +
-                 indexList(missing) + " (" + std::to_string(missing.size()) + ");";
-    if (!duplicated.empty()) {
-      message += " duplicated run" + std::string(duplicated.size() > 1 ? "s " : " ") +
-                 indexList(duplicated) + " (run " + std::to_string(duplicated.front()) + " in";
-      for (const std::string& f : where[duplicated.front()]) message += " " + f;
-      message += ");";
-    }
-    if (!foreign.empty()) message += " runs beyond run_count: " + indexList(foreign) + ";";
-    message.pop_back();
-    throw ConfigError("", 0, "", message);
-  }
+  checkCoverage(merged.attrs.run_count, where);
 
   std::sort(merged.rows.begin(), merged.rows.end(),
             [](const RunRow& a, const RunRow& b) { return a.index < b.index; });

@@ -169,9 +169,7 @@ struct SweepArgs {
   bool quiet = false;
 };
 
-}  // namespace
-
-void addBatchCommands(CLI::App& app) {
+void addSweepCommand(CLI::App& app) {
   auto sa = std::make_shared<SweepArgs>();
   CLI::App* sweep =
       app.add_subcommand("sweep", "Run every run of an experiment into one HDF5 file");
@@ -212,7 +210,9 @@ void addBatchCommands(CLI::App& app) {
     });
     setExitCode(code);
   });
+}
 
+void addMergeCommand(CLI::App& app) {
   auto parts = std::make_shared<std::vector<std::string>>();
   auto merge_out = std::make_shared<std::string>();
   auto merge_force = std::make_shared<bool>(false);
@@ -227,7 +227,9 @@ void addBatchCommands(CLI::App& app) {
       return 0;
     }));
   });
+}
 
+void addInfoCommand(CLI::App& app) {
   auto info_file = std::make_shared<std::string>();
   CLI::App* info = app.add_subcommand("info", "Summarise a run or sweep file");
   info->add_option("file", *info_file, "formsim HDF5 file")->required();
@@ -243,7 +245,9 @@ void addBatchCommands(CLI::App& app) {
       return 0;
     }));
   });
+}
 
+void addExportCommand(CLI::App& app) {
   auto ex_file = std::make_shared<std::string>();
   auto ex_out = std::make_shared<std::string>();
   auto ex_omit = std::make_shared<std::vector<std::string>>();
@@ -267,6 +271,15 @@ void addBatchCommands(CLI::App& app) {
       return 0;
     }));
   });
+}
+
+}  // namespace
+
+void addBatchCommands(CLI::App& app) {
+  addSweepCommand(app);
+  addMergeCommand(app);
+  addInfoCommand(app);
+  addExportCommand(app);
 }
 
 }  // namespace formsim::cli
