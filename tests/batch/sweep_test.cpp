@@ -214,6 +214,39 @@ TEST(Sweep, SeriesAreStoredPerRun) {
   EXPECT_FALSE(fs::exists(f + ".series.d"));
 }
 
+TEST(Sweep, StoppedAndResumedWithSeriesHasEverySeries) {
+  const std::string ref = out("series_ref"), f = out("series_stopped");
+  SweepOptions whole = options(ref);
+  whole.series = true;
+  runSweep(whole);
+  std::atomic<bool> stop{false};
+  SweepOptions o = options(f, 1);
+  o.series = true;
+  o.stop = &stop;
+  o.checkpoint_seconds = 1e-9;  // the output is rewritten (series copied from itself) each time
+  o.before_run = [&](const RunPoint& p) {
+    if (p.index == 6) stop = true;
+  };
+  const SweepSummary s = runSweep(o);
+  ASSERT_TRUE(s.interrupted);
+  EXPECT_TRUE(fs::is_directory(f + ".series.d"));  // kept for the resume
+  SweepOptions r = o;
+  r.resume = true;
+  r.stop = nullptr;
+  r.before_run = nullptr;
+  r.jobs = 2;
+  EXPECT_EQ(runSweep(r).done, 12u);
+  expectSameRuns(ref, f);
+  const SweepTable t = readSweepFile(f);
+  EXPECT_EQ(t.series.size(), 12u);
+  h5::Handle a = h5::openFile(ref, false), b = h5::openFile(f, false);
+  for (const auto& [i, where] : t.series)
+    EXPECT_EQ(h5::readDoubles(a, "/series/" + std::to_string(i) + "/robots/solo/truth"),
+              h5::readDoubles(b, where.object + "/robots/solo/truth"))
+        << i;
+  EXPECT_FALSE(fs::exists(f + ".series.d"));
+}
+
 TEST(Journal, ATornTailIsDroppedAndEverythingBeforeItKept) {
   const std::string path = testing::TempDir() + "/formsim_journal_test";
   {
