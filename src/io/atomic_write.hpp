@@ -9,8 +9,9 @@
 namespace formsim {
 
 /// Calls `write(tmp)` to write the content to `tmp`, a fresh name in the folder of `path`; then
-/// fsyncs `tmp`, renames it over `path` and fsyncs the folder. When `write` or any step throws,
-/// `tmp` is removed, `path` is left as it was, and the exception propagates.
+/// fsyncs `tmp`, renames it over `path` and fsyncs the folder. When `write`, the file's fsync or
+/// the rename throws, `tmp` is removed, `path` is left as it was, and the exception propagates
+/// (a failing folder fsync after the rename throws too, with `path` already replaced).
 void writeAtomically(const std::string& path, const std::function<void(const std::string&)>& write);
 
 /// fsyncs the folder that holds `path`, so that a create, rename or remove in it is durable.
