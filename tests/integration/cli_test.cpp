@@ -77,8 +77,8 @@ TEST(Cli, VersionPrintsTheVersionAndTheRevisionThatFilesRecord) {
   const std::string out = tempPath("version.h5");
   ASSERT_EQ(run("run " + kScenarios + "eight_single.yaml -o " + out + " --set duration=1").code, 0);
   h5::Handle f = h5::openFile(out, false);
-  EXPECT_EQ(h5::readStringAttr(f.id(), "git_revision"), kGitRevision);
-  EXPECT_EQ(h5::readStringAttr(f.id(), "formsim_version"), kVersion);
+  EXPECT_EQ(h5::readStringAttr(f, "git_revision"), kGitRevision);
+  EXPECT_EQ(h5::readStringAttr(f, "formsim_version"), kVersion);
 }
 
 TEST(Cli, SetAndSeedOverrideAndAreRecorded) {
