@@ -2,7 +2,10 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # formsim_test(name SOURCES a.cpp ... DEPS formsim::x ...): one GoogleTest binary, its tests
-# discovered into ctest. FORMSIM_SOURCE_DIR lets tests find scenarios and fixtures.
+# discovered into ctest. FORMSIM_SOURCE_DIR lets tests find scenarios and fixtures. Temporary
+# files go under the build tree (gtest's TempDir() reads TEST_TMPDIR), so two build trees or two
+# checkouts testing at once never share a file name in /tmp.
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/test_tmp)
 function(formsim_test name)
   cmake_parse_arguments(T "" "" "SOURCES;DEPS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
@@ -10,7 +13,8 @@ function(formsim_test name)
   target_compile_definitions(${name} PRIVATE
     FORMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FORMSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
-                       PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
+                       PROPERTIES ENVIRONMENT "TEST_TMPDIR=${PROJECT_BINARY_DIR}/test_tmp/"
+                                  LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
 foreach(dir unit unit/localization unit/sensors batch integration regression)
