@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "control/plugin.hpp"
+#include "core/schema.hpp"
 
 namespace {
 
@@ -12,16 +13,37 @@ using formsim::ControllerInfo;
 using formsim::ControlOutput;
 using formsim::Observation;
 using formsim::ParamSet;
-using formsim::ParamSpec;
 using formsim::Path;
 using formsim::Pose2;
+using formsim::Range;
+using formsim::Schema;
 using formsim::Vec2;
+
+// The plugin's parameters, described once: the defaults are the initialisers.
+struct PurePursuitParams {
+  double speed = 0.3;      ///< m/s
+  double lookahead = 0.5;  ///< m
+  static const Schema<PurePursuitParams>& schema() {
+    using P = PurePursuitParams;
+    static const Schema<P> s =
+        Schema<P>()
+            .number("speed", &P::speed, "m/s", Range::above(0.0, 10.0),
+                    "constant forward speed, at most the robot's max forward speed")
+            .number("lookahead", &P::lookahead, "m", Range::closed(0.05, 10.0),
+                    "distance to the goal point");
+    return s;
+  }
+};
 
 class PurePursuit : public formsim::Controller {
  public:
   void configure(const ParamSet& params, const ControllerContext& context) override {
-    speed_ = params.number("speed");
-    lookahead_ = params.number("lookahead");
+    const PurePursuitParams p = PurePursuitParams::schema().from(params);
+    if (p.speed > context.limits.max_speed)
+      throw params.error("speed", "must not exceed the robot's max forward speed " +
+                                      formsim::formatNumber(context.limits.max_speed) + " m/s");
+    speed_ = p.speed;
+    lookahead_ = p.lookahead;
     if (context.path == nullptr || context.path->size() < 2)
       throw params.error("type", "pure_pursuit needs a path of at least two points");
     path_ = *context.path;
@@ -48,7 +70,7 @@ class PurePursuit : public formsim::Controller {
   bool finished() const override { return done_; }
 
  private:
-  double speed_ = 0.3, lookahead_ = 0.5, s_ = 0.0;
+  double speed_ = 0.0, lookahead_ = 0.0, s_ = 0.0;
   bool done_ = false;
   Path path_;
 };
@@ -61,9 +83,7 @@ extern "C" void formsim_register_controllers(formsim::ControllerRegistry* regist
   ControllerInfo info;
   info.type = "pure_pursuit";
   info.description = "pure pursuit on the robot's known path (example plugin)";
-  info.params = {
-      ParamSpec::number("speed", 0.3, "m/s", "constant forward speed", 0.0, 0.8),
-      ParamSpec::number("lookahead", 0.5, "m", "distance to the goal point", 0.05, 10.0)};
+  info.params = PurePursuitParams::schema().specs();
   info.needs_path = true;
   info.create = [] { return std::make_unique<PurePursuit>(); };
   registry->add(std::move(info));

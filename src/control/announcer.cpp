@@ -5,6 +5,13 @@
 
 namespace formsim {
 
+const Schema<AnnouncerParams>& AnnouncerParams::schema() {
+  static const Schema<AnnouncerParams> s = Schema<AnnouncerParams>().number(
+      "position_period", &AnnouncerParams::position_period, "s", Range::closed(0.0, 60.0),
+      "time between position messages to this robot's followers");
+  return s;
+}
+
 void Announcer::configure(double position_period, double control_period) {
   position_every_ = std::max(1L, std::lround(position_period / control_period));
 }

@@ -8,9 +8,16 @@
 #include <vector>
 
 #include "control/path_tracker.hpp"
+#include "core/schema.hpp"
 #include "network/message.hpp"
 
 namespace formsim {
+
+/// What a leader (or a follower, to its own followers) announces how often.
+struct AnnouncerParams {
+  double position_period = 0.1;  ///< s between position messages (10 Hz)
+  static const Schema<AnnouncerParams>& schema();
+};
 
 class Announcer {
  public:

@@ -18,12 +18,20 @@
 
 namespace formsim {
 
+/// What the robot's body can do (from its VolksbotParams): commands beyond these are clipped by
+/// the drive, so a controller validates its speeds against them.
+struct BodyLimits {
+  double max_speed = 0.0;          ///< m/s forward: max_wheel_speed * wheel_radius
+  double max_angular_speed = 0.0;  ///< rad/s turning on the spot: 2 max_speed / wheel_separation
+};
+
 /// What a controller is told once, at configuration.
 struct ControllerContext {
   std::string robot;           ///< this robot's name
   std::string leader;          ///< the robot it follows, empty for none
   double period = 0.01;        ///< time between two compute() calls, s
   const Path* path = nullptr;  ///< the robot's known path, if the scenario gives one
+  BodyLimits limits;           ///< this robot's body limits
 };
 
 /// What a controller sees at each of its control steps.

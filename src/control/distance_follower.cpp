@@ -16,20 +16,49 @@ double HysteresisSpeed::update(double d) {
   return level == 2 ? huge_bonus : level == 1 ? bonus : 0.0;
 }
 
+const Schema<DistanceFollowerParams>& DistanceFollowerParams::schema() {
+  using D = DistanceFollowerParams;
+  using H = HysteresisSpeed;
+  static const Schema<D> s =
+      Schema<D>()
+          .include(&D::follower, FollowerParams::schema())
+          .number("d_target", {&D::hysteresis, &H::d_target}, "m", Range::closed(0.0, 100.0),
+                  "distance along the track (3.4)")
+          .choice("speed_control", &D::speed_control, {"constant", "hysteresis"},
+                  "constant base speed, or multi-step with hysteresis")
+          .number("leader_margin", {&D::hysteresis, &H::leader_margin}, "m",
+                  Range::closed(0.0, 10.0), "half-width of the band around d_target")
+          .number("far_margin", {&D::hysteresis, &H::far_margin}, "m", Range::closed(0.0, 100.0),
+                  "hysteresis: beyond d_target + this use huge_bonus")
+          .number("bonus", {&D::hysteresis, &H::bonus}, "m/s", Range::closed(0.0, 10.0),
+                  "hysteresis: level-1 speed bonus")
+          .number("huge_bonus", {&D::hysteresis, &H::huge_bonus}, "m/s", Range::closed(0.0, 10.0),
+                  "hysteresis: level-2 speed bonus");
+  return s;
+}
+
+void DistanceFollowerParams::validate(const ParamSet& at) const {
+  follower.validate(at);
+  if (hysteresis.far_margin < hysteresis.leader_margin)
+    throw at.error("far_margin", "must be >= leader_margin");
+}
+
+void DistanceFollowerParams::checkSpeeds(const ParamSet& at,
+                                         const ControllerContext& context) const {
+  const double base = follower.giovanni.speed, cap = context.limits.max_speed;
+  if (base + hysteresis.huge_bonus > cap || base + hysteresis.bonus > cap)
+    throw at.error("huge_bonus",
+                   "speed + bonus must stay within the robot's " + formatNumber(cap) + " m/s");
+}
+
 void DistanceFollower::configure(const ParamSet& params, const ControllerContext& context) {
-  configureCommon(params, context);
-  d_target_ = params.number("d_target");
-  leader_margin_ = params.number("leader_margin");
-  hysteresis_ = params.text("speed_control") == "hysteresis";
-  speed_control_.d_target = d_target_;
-  speed_control_.leader_margin = leader_margin_;
-  speed_control_.far_margin = params.number("far_margin");
-  speed_control_.bonus = params.number("bonus");
-  speed_control_.huge_bonus = params.number("huge_bonus");
-  if (speed_control_.far_margin < leader_margin_)
-    throw params.error("far_margin", "must be >= leader_margin");
-  if (base_speed_ + speed_control_.huge_bonus > 0.8 || base_speed_ + speed_control_.bonus > 0.8)
-    throw params.error("huge_bonus", "speed + bonus must stay within the robot's 0.8 m/s");
+  const DistanceFollowerParams p = DistanceFollowerParams::schema().from(params);
+  configureCommon(p.follower, params, context);
+  p.checkSpeeds(params, context);
+  d_target_ = p.hysteresis.d_target;
+  leader_margin_ = p.hysteresis.leader_margin;
+  hysteresis_ = p.speed_control == "hysteresis";
+  speed_control_ = p.hysteresis;
 }
 
 void DistanceFollower::reset(const Pose2& start) {
@@ -84,19 +113,7 @@ ControllerInfo DistanceFollower::info() {
   ControllerInfo i;
   i.type = "distance_follower";
   i.description = "keeps d_target behind its leader on the same track (thesis Algorithm 1)";
-  i.params = commonParamSpecs();
-  i.params.push_back(
-      ParamSpec::number("d_target", 2.0, "m", "distance along the track (3.4)", 0.0, 100.0));
-  i.params.push_back(ParamSpec::choice("speed_control", "constant", {"constant", "hysteresis"},
-                                       "constant base speed, or multi-step with hysteresis"));
-  i.params.push_back(ParamSpec::number("leader_margin", 0.1, "m",
-                                       "half-width of the band around d_target", 0.0, 10.0));
-  i.params.push_back(ParamSpec::number(
-      "far_margin", 0.5, "m", "hysteresis: beyond d_target + this use huge_bonus", 0.0, 100.0));
-  i.params.push_back(
-      ParamSpec::number("bonus", 0.1, "m/s", "hysteresis: level-1 speed bonus", 0.0, 0.8));
-  i.params.push_back(
-      ParamSpec::number("huge_bonus", 0.2, "m/s", "hysteresis: level-2 speed bonus", 0.0, 0.8));
+  i.params = DistanceFollowerParams::schema().specs();
   i.needs_leader = true;
   i.create = [] { return std::make_unique<DistanceFollower>(); };
   return i;

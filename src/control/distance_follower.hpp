@@ -3,6 +3,7 @@
 #pragma once
 
 #include <map>
+#include <string>
 
 #include "control/follower_base.hpp"
 
@@ -23,6 +24,17 @@ struct HysteresisSpeed {
   double update(double d);
 };
 
+struct DistanceFollowerParams {
+  FollowerParams follower;
+  std::string speed_control = "constant";  ///< constant | hysteresis
+  HysteresisSpeed hysteresis;              ///< d_target, the margins and the bonuses
+
+  void validate(const ParamSet& at) const;
+  /// speed + bonus and speed + huge_bonus within the robot's max forward speed.
+  void checkSpeeds(const ParamSet& at, const ControllerContext& context) const;
+  static const Schema<DistanceFollowerParams>& schema();
+};
+
 class DistanceFollower : public FollowerBase {
  public:
   void configure(const ParamSet& params, const ControllerContext& context) override;
@@ -40,8 +52,8 @@ class DistanceFollower : public FollowerBase {
   void step(const Observation& obs, ControlOutput& out) override;
 
  private:
-  double d_target_ = 2.0;
-  double leader_margin_ = 0.1;
+  double d_target_ = 0.0;
+  double leader_margin_ = 0.0;
   bool hysteresis_ = false;
   HysteresisSpeed speed_control_;
   std::map<std::size_t, std::size_t> track_index_;  // leader point index -> own track index

@@ -3,25 +3,26 @@
 #include <algorithm>
 #include <cmath>
 
-#include "control/giovanni_controller.hpp"
-
 namespace formsim {
 
-std::vector<ParamSpec> FollowerBase::commonParamSpecs() {
-  std::vector<ParamSpec> p = giovanniParamSpecs();
-  p.push_back(ParamSpec::number("max_segment", 0.0, "m",
-                                "split received segments longer than this; 0 = off", 0.0, 100.0));
-  p.push_back(ParamSpec::number("position_period", 0.1, "s",
-                                "time between position messages to this robot's followers", 0.0,
-                                60.0));
-  return p;
+const Schema<FollowerParams>& FollowerParams::schema() {
+  using F = FollowerParams;
+  static const Schema<F> s =
+      Schema<F>()
+          .include(&F::giovanni, GiovanniParams::schema())
+          .number("max_segment", &F::max_segment, "m", Range::closed(0.0, 100.0),
+                  "split received segments longer than this; 0 = off")
+          .include(&F::announce, AnnouncerParams::schema());
+  return s;
 }
 
-void FollowerBase::configureCommon(const ParamSet& params, const ControllerContext& context) {
-  gains_ = readGiovanniGains(params);
-  base_speed_ = params.number("speed");
-  max_segment_ = params.number("max_segment");
-  announcer_.configure(params.number("position_period"), context.period);
+void FollowerBase::configureCommon(const FollowerParams& p, const ParamSet& params,
+                                   const ControllerContext& context) {
+  p.giovanni.checkSpeed(params, context);
+  gains_ = p.giovanni.gains;
+  base_speed_ = p.giovanni.speed;
+  max_segment_ = p.max_segment;
+  announcer_.configure(p.announce.position_period, context.period);
   if (context.leader.empty()) throw params.error("type", "a follower needs a leader");
 }
 

@@ -9,9 +9,20 @@
 
 #include "control/announcer.hpp"
 #include "control/controller.hpp"
+#include "control/giovanni_controller.hpp"
 #include "control/path_tracker.hpp"
 
 namespace formsim {
+
+/// The parameters every follower has: the Giovanni ones, segment splitting, announcements.
+struct FollowerParams {
+  GiovanniParams giovanni;
+  double max_segment = 0.0;  ///< m, split received segments longer than this; 0 = off
+  AnnouncerParams announce;
+
+  void validate(const ParamSet& at) const { giovanni.validate(at); }
+  static const Schema<FollowerParams>& schema();
+};
 
 class FollowerBase : public Controller {
  public:
@@ -19,12 +30,11 @@ class FollowerBase : public Controller {
   bool finished() const override { return finished_; }
   void compute(const Observation& obs, ControlOutput& out) final;
 
-  /// The parameters every follower has on top of the Giovanni ones.
-  static std::vector<ParamSpec> commonParamSpecs();
-
  protected:
-  /// Reads the Giovanni and common parameters.
-  void configureCommon(const ParamSet& params, const ControllerContext& context);
+  /// Takes the Giovanni and common parameters (already validated) and checks the speed
+  /// against the robot's limits.
+  void configureCommon(const FollowerParams& p, const ParamSet& params,
+                       const ControllerContext& context);
   /// A "path" message from the leader: point `index` of the leader's track.
   virtual void onPathPoint(const Vec2& p, std::size_t index) = 0;
   /// One control step after the inbox was read: sets out.cmd (and out.waiting).
@@ -34,7 +44,7 @@ class FollowerBase : public Controller {
   void appendToTrack(const Vec2& p);
 
   GiovanniGains gains_;
-  double base_speed_ = 0.3;
+  double base_speed_ = 0.0;
   double max_segment_ = 0.0;
   PathTracker tracker_;
   std::optional<Pose2> leader_pose_;

@@ -2,38 +2,51 @@
 
 namespace formsim {
 
-std::vector<ParamSpec> giovanniParamSpecs() {
-  return {
-      // 0.3 m/s: a typical Volksbot formation speed; 0.8 m/s is the robots' navigation cap.
-      ParamSpec::number("speed", 0.3, "m/s", "constant forward speed u", 0.0, 0.8),
-      ParamSpec::number("h", 2.0, "", "Indiveri gain h, > 1 (2.6)", 1.0, 1e6),
-      ParamSpec::number("beta", 2.5, "", "Indiveri gain beta, 2 < beta < h + 1 (2.6)", 2.0, 1e6),
-      ParamSpec::number("e_min", 0.05, "m", "floor on e in (2.5), keeps c finite on the target",
-                        1e-4, 10.0),
-      ParamSpec::number("lookahead", 0.3, "m",
-                        "also advance targets nearer than this; 0 = pure perpendicular switching",
-                        0.0, 10.0),
-  };
+const Schema<GiovanniParams>& GiovanniParams::schema() {
+  using G = GiovanniParams;
+  static const Schema<G> s =
+      Schema<G>()
+          .number("speed", &G::speed, "m/s", Range::closed(0.0, 10.0),
+                  "constant forward speed u, at most the robot's max forward speed")
+          .number("h", {&G::gains, &GiovanniGains::h}, "", Range::closed(1.0, 1e6),
+                  "Indiveri gain h, > 1 (2.6)")
+          .number("beta", {&G::gains, &GiovanniGains::beta}, "", Range::closed(2.0, 1e6),
+                  "Indiveri gain beta, 2 < beta < h + 1 (2.6)")
+          .number("e_min", {&G::gains, &GiovanniGains::min_distance}, "m",
+                  Range::closed(1e-4, 10.0), "floor on e in (2.5), keeps c finite on the target")
+          .number("lookahead", {&G::gains, &GiovanniGains::lookahead}, "m",
+                  Range::closed(0.0, 10.0),
+                  "also advance targets nearer than this; 0 = pure perpendicular switching");
+  return s;
 }
 
+void GiovanniParams::validate(const ParamSet& at) const {
+  if (!(gains.h > 1.0))
+    throw at.error("h", "must be > 1 (thesis (2.6)), got " + std::to_string(gains.h));
+  if (!(gains.beta > 2.0 && gains.beta < gains.h + 1.0))
+    throw at.error("beta", "must satisfy 2 < beta < h + 1 = " + std::to_string(gains.h + 1.0) +
+                               " (thesis (2.6)), got " + std::to_string(gains.beta));
+  if (!(speed > 0.0)) throw at.error("speed", "must be > 0");
+}
+
+void GiovanniParams::checkSpeed(const ParamSet& at, const ControllerContext& context) const {
+  if (speed > context.limits.max_speed)
+    throw at.error("speed", "out of range: must be in [0, " +
+                                formatNumber(context.limits.max_speed) + "], got " +
+                                formatNumber(speed) + " (the robot's max forward speed)");
+}
+
+std::vector<ParamSpec> giovanniParamSpecs() { return GiovanniParams::schema().specs(); }
+
 GiovanniGains readGiovanniGains(const ParamSet& params) {
-  GiovanniGains g;
-  g.h = params.number("h");
-  g.beta = params.number("beta");
-  g.min_distance = params.number("e_min");
-  g.lookahead = params.number("lookahead");
-  if (!(g.h > 1.0))
-    throw params.error("h", "must be > 1 (thesis (2.6)), got " + std::to_string(g.h));
-  if (!(g.beta > 2.0 && g.beta < g.h + 1.0))
-    throw params.error("beta", "must satisfy 2 < beta < h + 1 = " + std::to_string(g.h + 1.0) +
-                                   " (thesis (2.6)), got " + std::to_string(g.beta));
-  if (!(params.number("speed") > 0.0)) throw params.error("speed", "must be > 0");
-  return g;
+  return GiovanniParams::schema().from(params).gains;
 }
 
 void GiovanniController::configure(const ParamSet& params, const ControllerContext& context) {
-  gains_ = readGiovanniGains(params);
-  speed_ = params.number("speed");
+  const GiovanniParams p = GiovanniParams::schema().from(params);
+  p.checkSpeed(params, context);
+  gains_ = p.gains;
+  speed_ = p.speed;
   if (context.path == nullptr || context.path->size() < 2)
     throw params.error("type", "controller needs a path of at least two points");
   path_ = *context.path;

@@ -3,10 +3,23 @@
 
 #include "control/controller.hpp"
 #include "control/path_tracker.hpp"
+#include "core/schema.hpp"
 
 namespace formsim {
 
-/// The parameters every Giovanni-based controller shares (speed, h, beta), with their checks.
+/// The parameters every Giovanni-based controller shares: the speed and the gains of (2.6).
+struct GiovanniParams {
+  double speed = 0.3;  ///< m/s, constant forward speed u (a typical Volksbot formation speed)
+  GiovanniGains gains;
+
+  /// (2.6): h > 1 and 2 < beta < h + 1, naming the key.
+  void validate(const ParamSet& at) const;
+  /// The speed must be positive and within the robot's forward limit.
+  void checkSpeed(const ParamSet& at, const ControllerContext& context) const;
+  static const Schema<GiovanniParams>& schema();
+};
+
+/// The shared parameters as ParamSpecs (GiovanniParams::schema().specs()).
 std::vector<ParamSpec> giovanniParamSpecs();
 /// Reads and checks (2.6) on the shared parameters.
 GiovanniGains readGiovanniGains(const ParamSet& params);
@@ -22,7 +35,7 @@ class GiovanniController : public Controller {
 
  protected:
   GiovanniGains gains_;
-  double speed_ = 0.3;
+  double speed_ = GiovanniParams{}.speed;
   Path path_;
   PathTracker tracker_;
 };

@@ -16,11 +16,11 @@ struct GiovanniGains {
   double h = 2.0;     ///< heading-to-line gain, > 1 (2.6)
   double beta = 2.5;  ///< alignment gain, 2 < beta < h + 1 (2.6)
   /// e below this (m) is clamped, so c stays finite when the robot sits on the target.
-  double min_distance = 1e-3;
+  double min_distance = 0.05;
   /// m: the target also advances while it is nearer than this. 0 is the thesis's pure
   /// perpendicular switching; with dense points (0.15 m in curves) the angle to so near a target
   /// is so sensitive to lateral offset that rate-limited wheels fall into loops.
-  double lookahead = 0.0;
+  double lookahead = 0.3;
 };
 
 struct PolarError {

@@ -4,9 +4,18 @@
 
 namespace formsim {
 
+const Schema<LeaderParams>& LeaderParams::schema() {
+  static const Schema<LeaderParams> s =
+      Schema<LeaderParams>()
+          .include(&LeaderParams::giovanni, GiovanniParams::schema())
+          .include(&LeaderParams::announce, AnnouncerParams::schema());
+  return s;
+}
+
 void LeaderController::configure(const ParamSet& params, const ControllerContext& context) {
   GiovanniController::configure(params, context);
-  announcer_.configure(params.number("position_period"), context.period);
+  announcer_.configure(LeaderParams::schema().from(params).announce.position_period,
+                       context.period);
 }
 
 void LeaderController::reset(const Pose2& start) {
@@ -23,9 +32,7 @@ ControllerInfo LeaderController::info() {
   ControllerInfo i;
   i.type = "leader";
   i.description = "Giovanni path follower that broadcasts path points, position and finish";
-  i.params = giovanniParamSpecs();
-  i.params.push_back(
-      ParamSpec::number("position_period", 0.1, "s", "time between position messages", 0.0, 60.0));
+  i.params = LeaderParams::schema().specs();
   i.needs_path = true;
   i.create = [] { return std::make_unique<LeaderController>(); };
   return i;

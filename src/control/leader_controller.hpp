@@ -8,6 +8,12 @@
 
 namespace formsim {
 
+struct LeaderParams {
+  GiovanniParams giovanni;
+  AnnouncerParams announce;
+  static const Schema<LeaderParams>& schema();
+};
+
 class LeaderController : public GiovanniController {
  public:
   void configure(const ParamSet& params, const ControllerContext& context) override;

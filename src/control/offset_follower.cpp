@@ -46,26 +46,58 @@ bool PointFilter::accept(const Vec2& p, std::size_t span) {
   return true;
 }
 
+const Schema<OffsetFollowerParams>& OffsetFollowerParams::schema() {
+  using O = OffsetFollowerParams;
+  using S = OffsetSpeedParams;
+  static const Schema<O> s =
+      Schema<O>()
+          .include(&O::follower, FollowerParams::schema())
+          .vec2("offset", &O::offset, "m", Range::closed(-1e3, 1e3),
+                "offset in the leader's path frame: [along, left]")
+          .boolean("safety", &O::safety, "wait while nearer than safety_margin")
+          .number("safety_margin", {&O::speed, &S::safety_margin}, "m", Range::closed(0.0, 100.0),
+                  "Algorithm 2 safetyMargin")
+          .number("head_margin", {&O::speed, &S::head_margin}, "m", Range::closed(0.0, 100.0),
+                  "Algorithm 2 headMargin")
+          .number("leader_margin", {&O::speed, &S::leader_margin}, "m", Range::closed(0.0, 100.0),
+                  "Algorithm 2 leaderMargin")
+          .number("bonus", {&O::speed, &S::bonus}, "m/s", Range::closed(0.0, 10.0),
+                  "Algorithm 2 bonus")
+          .number("huge_bonus", {&O::speed, &S::huge_bonus}, "m/s", Range::closed(0.0, 10.0),
+                  "Algorithm 2 hugeBonus")
+          .choice("point_filter", &O::point_filter, {"off", "last_step", "global_average"},
+                  "drop computed points whose step is implausible")
+          .number("filter_factor", &O::filter_factor, "", Range::closed(1.0, 1000.0),
+                  "point filter: allowed multiple");
+  return s;
+}
+
+void OffsetFollowerParams::validate(const ParamSet& at) const {
+  follower.validate(at);
+  if (offset.norm() <= 0.0) throw at.error("offset", "the offset must not be zero");
+  if (speed.bonus > follower.giovanni.speed) throw at.error("bonus", "must not exceed speed");
+}
+
+void OffsetFollowerParams::checkSpeeds(const ParamSet& at, const ControllerContext& context) const {
+  const double cap = context.limits.max_speed;
+  if (follower.giovanni.speed + speed.huge_bonus > cap)
+    throw at.error("huge_bonus",
+                   "speed + huge_bonus must stay within the robot's " + formatNumber(cap) + " m/s");
+}
+
 void OffsetFollower::configure(const ParamSet& params, const ControllerContext& context) {
-  configureCommon(params, context);
-  const std::vector<double>& o = params.vec("offset");
-  offset_ = {o[0], o[1]};
-  if (offset_.norm() <= 0.0) throw params.error("offset", "the offset must not be zero");
+  const OffsetFollowerParams p = OffsetFollowerParams::schema().from(params);
+  configureCommon(p.follower, params, context);
+  p.checkSpeeds(params, context);
+  offset_ = p.offset;
+  speed_ = p.speed;
   speed_.base = base_speed_;
-  speed_.safety_margin = params.flag("safety") ? params.number("safety_margin") : 0.0;
-  speed_.head_margin = params.number("head_margin");
-  speed_.leader_margin = params.number("leader_margin");
-  speed_.bonus = params.number("bonus");
-  speed_.huge_bonus = params.number("huge_bonus");
+  if (!p.safety) speed_.safety_margin = 0.0;
   speed_.d_target = offset_.norm();
-  if (speed_.bonus > speed_.base) throw params.error("bonus", "must not exceed speed");
-  if (speed_.base + speed_.huge_bonus > 0.8)
-    throw params.error("huge_bonus", "speed + huge_bonus must stay within the robot's 0.8 m/s");
-  const std::string& mode = params.text("point_filter");
-  filter_mode_ = mode == "last_step"        ? PointFilter::Mode::kLastStep
-                 : mode == "global_average" ? PointFilter::Mode::kGlobalAverage
-                                            : PointFilter::Mode::kOff;
-  filter_factor_ = params.number("filter_factor");
+  filter_mode_ = p.point_filter == "last_step"        ? PointFilter::Mode::kLastStep
+                 : p.point_filter == "global_average" ? PointFilter::Mode::kGlobalAverage
+                                                      : PointFilter::Mode::kOff;
+  filter_factor_ = p.filter_factor;
 }
 
 void OffsetFollower::reset(const Pose2& start) {
@@ -118,24 +150,7 @@ ControllerInfo OffsetFollower::info() {
   ControllerInfo i;
   i.type = "offset_follower";
   i.description = "keeps a constant offset vector to its leader (thesis 3.3, Algorithm 2)";
-  i.params = commonParamSpecs();
-  i.params.push_back(ParamSpec::vector("offset", {1.0, 1.0}, 2, "m",
-                                       "offset in the leader's path frame: [along, left]"));
-  i.params.push_back(ParamSpec::boolean("safety", true, "wait while nearer than safety_margin"));
-  i.params.push_back(
-      ParamSpec::number("safety_margin", 0.5, "m", "Algorithm 2 safetyMargin", 0.0, 100.0));
-  i.params.push_back(
-      ParamSpec::number("head_margin", 0.4, "m", "Algorithm 2 headMargin", 0.0, 100.0));
-  i.params.push_back(
-      ParamSpec::number("leader_margin", 0.1, "m", "Algorithm 2 leaderMargin", 0.0, 100.0));
-  i.params.push_back(ParamSpec::number("bonus", 0.1, "m/s", "Algorithm 2 bonus", 0.0, 0.8));
-  i.params.push_back(
-      ParamSpec::number("huge_bonus", 0.2, "m/s", "Algorithm 2 hugeBonus", 0.0, 0.8));
-  i.params.push_back(ParamSpec::choice("point_filter", "off",
-                                       {"off", "last_step", "global_average"},
-                                       "drop computed points whose step is implausible"));
-  i.params.push_back(
-      ParamSpec::number("filter_factor", 3.0, "", "point filter: allowed multiple", 1.0, 1000.0));
+  i.params = OffsetFollowerParams::schema().specs();
   i.needs_leader = true;
   i.create = [] { return std::make_unique<OffsetFollower>(); };
   return i;

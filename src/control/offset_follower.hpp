@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <string>
 
 #include "control/follower_base.hpp"
 
@@ -48,6 +49,20 @@ class PointFilter {
   std::size_t steps_ = 0, rejected_ = 0;
 };
 
+struct OffsetFollowerParams {
+  FollowerParams follower;
+  Vec2 offset = Vec2(1.0, 1.0);  ///< m, in the leader's path frame: [along, left]
+  bool safety = true;            ///< wait while nearer than safety_margin
+  OffsetSpeedParams speed;       ///< Algorithm 2's margins and bonuses (base and d_target derived)
+  std::string point_filter = "off";  ///< off | last_step | global_average
+  double filter_factor = 3.0;        ///< point filter: allowed multiple
+
+  void validate(const ParamSet& at) const;
+  /// speed + huge_bonus within the robot's max forward speed.
+  void checkSpeeds(const ParamSet& at, const ControllerContext& context) const;
+  static const Schema<OffsetFollowerParams>& schema();
+};
+
 class OffsetFollower : public FollowerBase {
  public:
   void configure(const ParamSet& params, const ControllerContext& context) override;
@@ -61,10 +76,10 @@ class OffsetFollower : public FollowerBase {
   void step(const Observation& obs, ControlOutput& out) override;
 
  private:
-  Vec2 offset_ = Vec2(1.0, 1.0);
+  Vec2 offset_ = Vec2::Zero();
   OffsetSpeedParams speed_;
   PointFilter::Mode filter_mode_ = PointFilter::Mode::kOff;
-  double filter_factor_ = 3.0;
+  double filter_factor_ = 1.0;
   PointFilter filter_;
   bool has_previous_ = false;
   Vec2 previous_ = Vec2::Zero();         // P_p: the previous received leader point

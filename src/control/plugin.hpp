@@ -10,8 +10,9 @@
 
 #include "control/controller.hpp"
 
-/// Bumped whenever Controller, ControllerInfo, Observation or ControlOutput change layout.
-#define FORMSIM_PLUGIN_API_VERSION 1
+/// Bumped whenever Controller, ControllerInfo, ControllerContext, Observation or ControlOutput
+/// change layout (2: ControllerContext carries the body limits).
+#define FORMSIM_PLUGIN_API_VERSION 2
 
 namespace formsim {
 

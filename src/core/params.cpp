@@ -62,6 +62,7 @@ ParamSpec ParamSpec::vector(std::string name, std::vector<double> def, std::size
 }
 
 std::string ParamSpec::defaultText() const {
+  if (required) return "required";
   std::ostringstream os;
   switch (def.type) {
     case ParamType::kNumber:
@@ -79,8 +80,43 @@ std::string ParamSpec::defaultText() const {
       for (std::size_t i = 0; i < def.vec.size(); ++i) os << (i ? ", " : "") << def.vec[i];
       os << ']';
       break;
+    case ParamType::kPoints:
+      os << '[';
+      for (std::size_t i = 0; i + 1 < def.vec.size(); i += 2)
+        os << (i ? ", " : "") << '[' << def.vec[i] << ", " << def.vec[i + 1] << ']';
+      os << ']';
+      break;
   }
   return os.str();
+}
+
+std::string formatNumber(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+std::string ParamSpec::rangeText() const {
+  switch (def.type) {
+    case ParamType::kBool:
+      return "true | false";
+    case ParamType::kString: {
+      std::string s;
+      for (const std::string& c : choices) s += (s.empty() ? "" : " | ") + c;
+      return s;
+    }
+    default: {
+      std::ostringstream os;
+      os << (min_exclusive ? '(' : '[') << min << ", " << max << (max_exclusive ? ')' : ']');
+      return os.str();
+    }
+  }
+}
+
+bool ParamSpec::inRange(double v) const {
+  const bool lo = min_exclusive ? v > min : v >= min;
+  const bool hi = max_exclusive ? v < max : v <= max;
+  return lo && hi;
 }
 
 const ParamValue& ParamSet::get(const std::string& name) const {

@@ -1,7 +1,8 @@
-// Typed parameters of a component (a controller, a plugin): each component declares its
-// parameters once as ParamSpecs (name, type, unit, default, range, one-line description); the
-// scenario loader validates a YAML map against them and hands the component a ParamSet that
-// holds a value for every declared parameter. Components never see YAML.
+// Typed parameters of a component (a controller, a plugin, a scenario section), type-erased:
+// ParamSpec describes one parameter (name, type, unit, default, range, one-line description)
+// and ParamSet holds a value for every declared parameter. Components declare their parameters
+// through a Schema<T> (core/schema.hpp), which produces the ParamSpecs from the struct's fields;
+// the scenario loader validates a YAML map against them. Components never see YAML.
 #pragma once
 
 #include <limits>
@@ -13,14 +14,15 @@
 
 namespace formsim {
 
-enum class ParamType { kNumber, kInteger, kBool, kString, kVector };
+/// kPoints: a list of [x, y] points, stored flat (x0, y0, x1, y1, ...) in ParamValue::vec.
+enum class ParamType { kNumber, kInteger, kBool, kString, kVector, kPoints };
 
 struct ParamValue {
   ParamType type = ParamType::kNumber;
   double number = 0.0;      ///< kNumber and kInteger
   bool flag = false;        ///< kBool
   std::string text;         ///< kString
-  std::vector<double> vec;  ///< kVector
+  std::vector<double> vec;  ///< kVector, kPoints (flat x, y pairs)
   int line = 0;             ///< source line, 0 for a default
 };
 
@@ -29,17 +31,19 @@ struct ParamSpec {
   ParamValue def;           ///< default; its type is the parameter's type
   std::string unit;         ///< "m", "m/s", "rad", "" for dimensionless
   std::string description;  ///< one line
-  double min = -std::numeric_limits<double>::infinity();  ///< inclusive bounds for numbers
-  double max = std::numeric_limits<double>::infinity();
+  /// Bounds of a number, and of every element of a vector or point list. Always finite: a
+  /// value that is huge or not finite is an input error, never a default.
+  double min = 0.0;
+  double max = 0.0;
   bool min_exclusive = false;
+  bool max_exclusive = false;
+  bool required = false;             ///< no default: the key must be given
   std::vector<std::string> choices;  ///< allowed strings, empty = any
-  std::size_t vec_size = 0;          ///< required vector length, 0 = any
+  std::size_t vec_size = 0;          ///< vector length (0 = any); kPoints: the minimum count
 
   static ParamSpec number(std::string name, double def, std::string unit, std::string desc,
-                          double min = -std::numeric_limits<double>::infinity(),
-                          double max = std::numeric_limits<double>::infinity());
-  static ParamSpec integer(std::string name, long def, std::string desc, double min = 0,
-                           double max = std::numeric_limits<double>::infinity());
+                          double min, double max);
+  static ParamSpec integer(std::string name, long def, std::string desc, double min, double max);
   static ParamSpec boolean(std::string name, bool def, std::string desc);
   static ParamSpec choice(std::string name, std::string def, std::vector<std::string> choices,
                           std::string desc);
@@ -47,6 +51,10 @@ struct ParamSpec {
                           std::string unit, std::string desc);
   /// Human-readable default, for `formsim list`.
   std::string defaultText() const;
+  /// The allowed values: "[0, 0.8]", "(0, 10]", "off | on", "" for booleans.
+  std::string rangeText() const;
+  /// True when `v` lies in the range (end points as min_exclusive / max_exclusive say).
+  bool inRange(double v) const;
 };
 
 /// Values for every declared parameter. Getters throw std::logic_error on an undeclared name
@@ -65,6 +73,7 @@ class ParamSet {
   bool flag(const std::string& name) const { return get(name).flag; }
   const std::string& text(const std::string& name) const { return get(name).text; }
   const std::vector<double>& vec(const std::string& name) const { return get(name).vec; }
+  const ParamValue& value(const std::string& name) const { return get(name); }
 
   /// The error a component raises for a bad combination of values (e.g. beta >= h + 1):
   /// it names the file, the line of `name` and its full dotted key.
@@ -79,6 +88,9 @@ class ParamSet {
   std::string prefix_;
   std::map<std::string, ParamValue> values_;
 };
+
+/// The shortest readable text of a number in messages ("0.8", "1e+06").
+std::string formatNumber(double v);
 
 /// Fills a ParamSet with the defaults of `specs` (for tests and programmatic use).
 ParamSet defaultParams(const std::vector<ParamSpec>& specs);

@@ -5,106 +5,96 @@
 namespace formsim {
 
 // Defaults: nav2's documented defaults (docs.nav2.org/configuration/packages/configuring-amcl)
-// which match the declare_parameter defaults in nav2_amcl/src/amcl_node.cpp.
-std::vector<ParamSpec> amclParamSpecs() {
-  using P = ParamSpec;
-  return {
-      P::number("alpha1", 0.2, "", "rotation noise from rotation (variance coefficient)", 0.0),
-      P::number("alpha2", 0.2, "rad^2/m^2", "rotation noise from translation", 0.0),
-      P::number("alpha3", 0.2, "", "translation noise from translation", 0.0),
-      P::number("alpha4", 0.2, "m^2/rad^2", "translation noise from rotation", 0.0),
-      P::number("alpha5", 0.2, "", "omni models only: strafe noise (unused)", 0.0),
-      P::number("beam_skip_distance", 0.5, "m", "beam skipping distance (unsupported)", 0.0),
-      P::number("beam_skip_error_threshold", 0.9, "", "beam skipping (unsupported)", 0.0, 1.0),
-      P::number("beam_skip_threshold", 0.3, "", "beam skipping (unsupported)", 0.0, 1.0),
-      P::boolean("do_beamskip", false, "beam skipping in the likelihood field (must be false)"),
-      P::number("lambda_short", 0.1, "1/m", "exponential rate of the z_short part", 0.0),
-      P::number("laser_likelihood_max_dist", 2.0, "m", "likelihood field distance cap", 1e-6),
-      P::number("laser_max_range", 100.0, "m", "max range used; <= 0: the scan's range_max"),
-      P::number("laser_min_range", -1.0, "m", "min range used; <= 0: the scan's range_min"),
-      P::choice("laser_model_type", "likelihood_field", {"likelihood_field", "beam"},
-                "laser measurement model"),
-      P::choice("laser_beam_combination", "product", {"product", "nav2_cube_sum"},
-                "formsim extension: product of beam likelihoods, or nav2's 1 + sum pz^3"),
-      P::integer("max_beams", 60, "beams used per scan", 1, 100000),
-      P::integer("max_particles", 2000, "maximum particle count", 1, 10000000),
-      P::integer("min_particles", 500, "minimum particle count", 1, 10000000),
-      P::number("pf_err", 0.05, "", "KLD error bound", 1e-9, 1.0),
-      P::number("pf_z", 0.99, "", "KLD confidence (upper normal quantile of it)", 0.5, 1.0),
-      P::number("recovery_alpha_fast", 0.0, "", "fast weight average rate; 0 = off", 0.0, 1.0),
-      P::number("recovery_alpha_slow", 0.0, "", "slow weight average rate; 0 = off", 0.0, 1.0),
-      P::integer("resample_interval", 1, "filter updates per resampling", 1, 1000000),
-      P::choice("robot_model_type", "nav2_amcl::DifferentialMotionModel",
-                {"nav2_amcl::DifferentialMotionModel"}, "odometry motion model"),
-      P::number("sigma_hit", 0.2, "m", "std of the hit part", 1e-9),
-      P::number("update_min_a", 0.2, "rad", "rotation before a filter update", 0.0),
-      P::number("update_min_d", 0.25, "m", "translation before a filter update", 0.0),
-      P::number("z_hit", 0.5, "", "weight of the hit part", 0.0, 1.0),
-      P::number("z_max", 0.05, "", "weight of the max-range part (beam model)", 0.0, 1.0),
-      P::number("z_rand", 0.5, "", "weight of the random part", 0.0, 1.0),
-      P::number("z_short", 0.05, "", "weight of the short part (beam model)", 0.0, 1.0),
-  };
+// which match the declare_parameter defaults in nav2_amcl/src/amcl_node.cpp; they are the
+// field initialisers of AmclParams.
+const Schema<AmclParams>& AmclParams::schema() {
+  using A = AmclParams;
+  const Range weight = Range::closed(0.0, 1.0), noise = Range::closed(0.0, 100.0);
+  const Range count = Range::closed(1, 10000000), range = Range::closed(-1e4, 1e4);
+  static const Schema<A> s =
+      Schema<A>()
+          .number("alpha1", &A::alpha1, "", noise,
+                  "rotation noise from rotation (variance coefficient)")
+          .number("alpha2", &A::alpha2, "rad^2/m^2", noise, "rotation noise from translation")
+          .number("alpha3", &A::alpha3, "", noise, "translation noise from translation")
+          .number("alpha4", &A::alpha4, "m^2/rad^2", noise, "translation noise from rotation")
+          .number("alpha5", &A::alpha5, "", noise, "omni models only: strafe noise (unused)")
+          .number("beam_skip_distance", &A::beam_skip_distance, "m", Range::closed(0.0, 1e4),
+                  "beam skipping distance (unsupported)")
+          .number("beam_skip_error_threshold", &A::beam_skip_error_threshold, "", weight,
+                  "beam skipping (unsupported)")
+          .number("beam_skip_threshold", &A::beam_skip_threshold, "", weight,
+                  "beam skipping (unsupported)")
+          .boolean("do_beamskip", &A::do_beamskip,
+                   "beam skipping in the likelihood field (must be false)")
+          .number("lambda_short", &A::lambda_short, "1/m", Range::closed(0.0, 1e4),
+                  "exponential rate of the z_short part")
+          .number("laser_likelihood_max_dist", &A::laser_likelihood_max_dist, "m",
+                  Range::closed(1e-6, 1e3), "likelihood field distance cap")
+          .number("laser_max_range", &A::laser_max_range, "m", range,
+                  "max range used; <= 0: the scan's range_max")
+          .number("laser_min_range", &A::laser_min_range, "m", range,
+                  "min range used; <= 0: the scan's range_min")
+          .choice("laser_model_type", &A::laser_model_type, {"likelihood_field", "beam"},
+                  "laser measurement model")
+          .choice("laser_beam_combination", &A::laser_beam_combination,
+                  {"product", "nav2_cube_sum"},
+                  "formsim extension: product of beam likelihoods, or nav2's 1 + sum pz^3")
+          .integer("max_beams", &A::max_beams, Range::closed(1, 100000), "beams used per scan")
+          .integer("max_particles", &A::max_particles, count, "maximum particle count")
+          .integer("min_particles", &A::min_particles, count, "minimum particle count")
+          .number("pf_err", &A::pf_err, "", Range::closed(1e-9, 1.0), "KLD error bound")
+          .number("pf_z", &A::pf_z, "", Range::closed(0.5, 1.0),
+                  "KLD confidence (upper normal quantile of it)")
+          .number("recovery_alpha_fast", &A::recovery_alpha_fast, "", weight,
+                  "fast weight average rate; 0 = off")
+          .number("recovery_alpha_slow", &A::recovery_alpha_slow, "", weight,
+                  "slow weight average rate; 0 = off")
+          .integer("resample_interval", &A::resample_interval, Range::closed(1, 1000000),
+                   "filter updates per resampling")
+          .choice("robot_model_type", &A::robot_model_type, {"nav2_amcl::DifferentialMotionModel"},
+                  "odometry motion model")
+          .number("sigma_hit", &A::sigma_hit, "m", Range::closed(1e-9, 100.0),
+                  "std of the hit part")
+          .number("update_min_a", &A::update_min_a, "rad", Range::closed(0.0, 1e3),
+                  "rotation before a filter update")
+          .number("update_min_d", &A::update_min_d, "m", Range::closed(0.0, 1e6),
+                  "translation before a filter update")
+          .number("z_hit", &A::z_hit, "", weight, "weight of the hit part")
+          .number("z_max", &A::z_max, "", weight, "weight of the max-range part (beam model)")
+          .number("z_rand", &A::z_rand, "", weight, "weight of the random part")
+          .number("z_short", &A::z_short, "", weight, "weight of the short part (beam model)");
+  return s;
 }
 
-AmclParams readAmclParams(const ParamSet& p) {
-  AmclParams a;
-  a.alpha1 = p.number("alpha1");
-  a.alpha2 = p.number("alpha2");
-  a.alpha3 = p.number("alpha3");
-  a.alpha4 = p.number("alpha4");
-  a.alpha5 = p.number("alpha5");
-  a.beam_skip_distance = p.number("beam_skip_distance");
-  a.beam_skip_error_threshold = p.number("beam_skip_error_threshold");
-  a.beam_skip_threshold = p.number("beam_skip_threshold");
-  a.do_beamskip = p.flag("do_beamskip");
-  a.lambda_short = p.number("lambda_short");
-  a.laser_likelihood_max_dist = p.number("laser_likelihood_max_dist");
-  a.laser_max_range = p.number("laser_max_range");
-  a.laser_min_range = p.number("laser_min_range");
-  a.laser_model_type = p.text("laser_model_type");
-  a.laser_beam_combination = p.text("laser_beam_combination");
-  a.max_beams = static_cast<int>(p.integer("max_beams"));
-  a.max_particles = static_cast<int>(p.integer("max_particles"));
-  a.min_particles = static_cast<int>(p.integer("min_particles"));
-  a.pf_err = p.number("pf_err");
-  a.pf_z = p.number("pf_z");
-  a.recovery_alpha_fast = p.number("recovery_alpha_fast");
-  a.recovery_alpha_slow = p.number("recovery_alpha_slow");
-  a.resample_interval = static_cast<int>(p.integer("resample_interval"));
-  a.robot_model_type = p.text("robot_model_type");
-  a.sigma_hit = p.number("sigma_hit");
-  a.update_min_a = p.number("update_min_a");
-  a.update_min_d = p.number("update_min_d");
-  a.z_hit = p.number("z_hit");
-  a.z_max = p.number("z_max");
-  a.z_rand = p.number("z_rand");
-  a.z_short = p.number("z_short");
+std::vector<ParamSpec> amclParamSpecs() { return AmclParams::schema().specs(); }
 
-  if (a.do_beamskip) throw p.error("do_beamskip", "beam skipping is not supported; use false");
-  if (a.min_particles > a.max_particles) {
+AmclParams readAmclParams(const ParamSet& p) { return AmclParams::schema().from(p); }
+
+void AmclParams::validate(const ParamSet& p) const {
+  if (do_beamskip) throw p.error("do_beamskip", "beam skipping is not supported; use false");
+  if (min_particles > max_particles) {
     throw p.error("min_particles", "must not exceed max_particles");
   }
-  if (!(a.pf_z > 0.5 && a.pf_z < 1.0)) throw p.error("pf_z", "must be in (0.5, 1)");
-  if (!(a.pf_err > 0.0 && a.pf_err < 1.0)) throw p.error("pf_err", "must be in (0, 1)");
-  if (!(a.sigma_hit > 0.0)) throw p.error("sigma_hit", "must be > 0 m");
-  if (a.laser_model_type == "likelihood_field" && !(a.z_hit + a.z_rand > 0.0)) {
+  if (!(pf_z > 0.5 && pf_z < 1.0)) throw p.error("pf_z", "must be in (0.5, 1)");
+  if (!(pf_err > 0.0 && pf_err < 1.0)) throw p.error("pf_err", "must be in (0, 1)");
+  if (!(sigma_hit > 0.0)) throw p.error("sigma_hit", "must be > 0 m");
+  if (laser_model_type == "likelihood_field" && !(z_hit + z_rand > 0.0)) {
     throw p.error("z_hit", "z_hit + z_rand must be > 0");
   }
-  if (a.laser_model_type == "beam" && !(a.z_hit + a.z_short + a.z_max + a.z_rand > 0.0)) {
+  if (laser_model_type == "beam" && !(z_hit + z_short + z_max + z_rand > 0.0)) {
     throw p.error("z_hit", "z_hit + z_short + z_max + z_rand must be > 0");
   }
-  if ((a.recovery_alpha_slow > 0.0) != (a.recovery_alpha_fast > 0.0)) {
+  if ((recovery_alpha_slow > 0.0) != (recovery_alpha_fast > 0.0)) {
     throw p.error("recovery_alpha_slow",
                   "recovery needs both recovery_alpha_slow and recovery_alpha_fast > 0");
   }
-  if (a.recovery_alpha_slow > 0.0 && a.recovery_alpha_slow >= a.recovery_alpha_fast) {
+  if (recovery_alpha_slow > 0.0 && recovery_alpha_slow >= recovery_alpha_fast) {
     throw p.error("recovery_alpha_slow", "must be smaller than recovery_alpha_fast");
   }
-  if (a.laser_min_range > 0.0 && a.laser_max_range > 0.0 &&
-      a.laser_min_range >= a.laser_max_range) {
+  if (laser_min_range > 0.0 && laser_max_range > 0.0 && laser_min_range >= laser_max_range) {
     throw p.error("laser_min_range", "must be below laser_max_range");
   }
-  return a;
 }
 
 Pose2 composePose(const Pose2& a, const Pose2& b) {

@@ -10,11 +10,12 @@
 #include "core/params.hpp"
 #include "core/pose.hpp"
 #include "core/random.hpp"
-#include "maps/map_fields.hpp"
+#include "core/schema.hpp"
 #include "localization/motion_model.hpp"
-#include "maps/occupancy_map.hpp"
 #include "localization/particle_filter.hpp"
 #include "localization/sensor_model.hpp"
+#include "maps/map_fields.hpp"
+#include "maps/occupancy_map.hpp"
 #include "sensors/laser_scan.hpp"
 
 namespace formsim {
@@ -55,11 +56,16 @@ struct AmclParams {
   double z_max = 0.05;
   double z_rand = 0.5;
   double z_short = 0.05;
+
+  /// Checks the combinations (min_particles <= max_particles, the z_* weights, do_beamskip
+  /// false ...); throws at.error(key, ...).
+  void validate(const ParamSet& at) const;
+  static const Schema<AmclParams>& schema();
 };
 
+/// AmclParams::schema().specs().
 std::vector<ParamSpec> amclParamSpecs();
-/// Reads the values and checks their combinations (min_particles <= max_particles, the z_*
-/// weights, do_beamskip false ...); throws params.error(key, ...).
+/// AmclParams::schema().from(params): the values, validated.
 AmclParams readAmclParams(const ParamSet& params);
 
 /// One robot's AMCL. Owns its random stream; a given seed, map, parameter set and call

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "core/pose.hpp"
-#include "maps/likelihood_field.hpp"
 #include "localization/motion_model.hpp"
+#include "maps/likelihood_field.hpp"
 #include "maps/occupancy_map.hpp"
 #include "maps/ray_cast.hpp"
 #include "sensors/laser_scan.hpp"

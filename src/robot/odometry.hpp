@@ -5,6 +5,7 @@
 
 #include "core/pose.hpp"
 #include "core/random.hpp"
+#include "core/schema.hpp"
 #include "robot/volksbot.hpp"
 
 namespace formsim {
@@ -18,6 +19,21 @@ struct EncoderParams {
   /// by `slip_fraction` of its increment (the encoder counts the full turn).
   double slip_probability = 0.0;
   double slip_fraction = 0.2;
+
+  static const Schema<EncoderParams>& schema() {
+    using E = EncoderParams;
+    static const Schema<E> s =
+        Schema<E>()
+            .number("ticks_per_rev", &E::ticks_per_rev, "", Range::closed(1.0, 1e9),
+                    "encoder ticks per wheel revolution")
+            .number("noise", &E::noise, "", Range::closed(0.0, 1.0),
+                    "per-wheel noise std as a fraction of each increment")
+            .number("slip_probability", &E::slip_probability, "", Range::closed(0.0, 1.0),
+                    "probability per tick that a wheel slips")
+            .number("slip_fraction", &E::slip_fraction, "", Range::closed(0.0, 1.0),
+                    "fraction of a slipping wheel's increment lost to the ground");
+    return s;
+  }
 };
 
 /// Quantised, noisy wheel encoders. Counts are integers, like the real counter registers.

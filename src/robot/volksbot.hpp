@@ -6,6 +6,7 @@
 #pragma once
 
 #include "core/pose.hpp"
+#include "core/schema.hpp"
 
 namespace formsim {
 
@@ -32,6 +33,33 @@ struct VolksbotParams {
   double trueLeftRadius() const { return wheel_radius * 2.0 / (e_d + 1.0); }
   double trueRightRadius() const { return wheel_radius * 2.0 / (1.0 / e_d + 1.0); }
   double trueSeparation() const { return wheel_separation * e_b; }
+  /// The forward speed the wheel limit allows, m/s (0.8 for the defaults).
+  double maxSpeed() const { return max_wheel_speed * wheel_radius; }
+  /// The turn rate on the spot the wheel limit allows, rad/s.
+  double maxAngularSpeed() const { return 2.0 * maxSpeed() / wheel_separation; }
+
+  static const Schema<VolksbotParams>& schema() {
+    using V = VolksbotParams;
+    static const Schema<V> s =
+        Schema<V>()
+            .number("wheel_radius", &V::wheel_radius, "m", Range::closed(0.01, 1.0),
+                    "nominal wheel radius")
+            .number("wheel_separation", &V::wheel_separation, "m", Range::closed(0.05, 5.0),
+                    "nominal wheel base b")
+            .number("max_wheel_speed", &V::max_wheel_speed, "rad/s", Range::closed(0.01, 100.0),
+                    "each wheel's speed limit (6.4 rad/s = 0.8 m/s forward)")
+            .number("max_wheel_accel", &V::max_wheel_accel, "rad/s^2", Range::closed(0.01, 1000.0),
+                    "each wheel's acceleration limit")
+            .number("length", &V::length, "m", Range::closed(0.01, 10.0),
+                    "collision box along the heading")
+            .number("width", &V::width, "m", Range::closed(0.01, 10.0), "collision box across")
+            .number("mass", &V::mass, "kg", Range::closed(0.1, 1000.0), "body mass")
+            .number("e_d", &V::e_d, "", Range::closed(0.5, 2.0),
+                    "UMBmark E_d: true D_R / D_L, 1 = none")
+            .number("e_b", &V::e_b, "", Range::closed(0.5, 2.0),
+                    "UMBmark E_b: true b / nominal b, 1 = none");
+    return s;
+  }
 };
 
 /// Wheel angular speeds, rad/s.

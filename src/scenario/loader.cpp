@@ -90,29 +90,13 @@ Path readPath(MapReader r, const std::string& scenario_file) {
   return path;
 }
 
-VolksbotParams readBody(MapReader r) {
-  VolksbotParams b;
-  b.wheel_radius = r.number("wheel_radius", b.wheel_radius, 0.01, 1.0);
-  b.wheel_separation = r.number("wheel_separation", b.wheel_separation, 0.05, 5.0);
-  b.max_wheel_speed = r.number("max_wheel_speed", b.max_wheel_speed, 0.01, 100.0);
-  b.max_wheel_accel = r.number("max_wheel_accel", b.max_wheel_accel, 0.01, 1000.0);
-  b.length = r.number("length", b.length, 0.01, 10.0);
-  b.width = r.number("width", b.width, 0.01, 10.0);
-  b.mass = r.number("mass", b.mass, 0.1, 1000.0);
-  b.e_d = r.number("e_d", b.e_d, 0.5, 2.0);
-  b.e_b = r.number("e_b", b.e_b, 0.5, 2.0);
+// A section read strictly through its struct's schema: every key checked, defaults from the
+// struct, cross-field rules by T::validate naming the key.
+template <class T>
+T readSection(MapReader r, const std::set<std::string>& reserved = {}) {
+  const T t = T::schema().from(r.params(T::schema().specs(), reserved));
   r.finish();
-  return b;
-}
-
-EncoderParams readEncoders(MapReader r) {
-  EncoderParams e;
-  e.ticks_per_rev = r.number("ticks_per_rev", e.ticks_per_rev, 1.0, 1e9);
-  e.noise = r.number("noise", e.noise, 0.0, 1.0);
-  e.slip_probability = r.number("slip_probability", e.slip_probability, 0.0, 1.0);
-  e.slip_fraction = r.number("slip_fraction", e.slip_fraction, 0.0, 1.0);
-  r.finish();
-  return e;
+  return t;
 }
 
 LinkParams readLink(MapReader& r, double dt, const LinkParams& def) {
@@ -315,8 +299,8 @@ ScenarioSpec loadScenario(const std::string& file, const LoadOptions& options,
     RobotSpec rs;
     rs.name = name;
     rs.start = r.pose("start");
-    rs.body = readBody(r.map("body"));
-    rs.encoders = readEncoders(r.map("encoders"));
+    rs.body = readSection<VolksbotParams>(r.map("body"));
+    rs.encoders = readSection<EncoderParams>(r.map("encoders"));
     const std::string loc = r.choice("localization", "odometry", {"truth", "odometry", "amcl"});
     rs.localization = loc == "truth"      ? LocalizationKind::kTruth
                       : loc == "odometry" ? LocalizationKind::kOdometry
@@ -324,7 +308,7 @@ ScenarioSpec loadScenario(const std::string& file, const LoadOptions& options,
     if (r.has("laser")) {
       MapReader lr = r.map("laser");
       rs.record_scans = lr.boolean("record", false);
-      rs.laser = readLaserParams(lr.params(laserParamSpecs(), {}));
+      rs.laser = LaserParams::schema().from(lr.params(LaserParams::schema().specs(), {}));
       lr.finish();
     } else {
       r.consume("laser");
@@ -350,7 +334,7 @@ ScenarioSpec loadScenario(const std::string& file, const LoadOptions& options,
                                               "first_map_only_",
                                               "bond_heartbeat_period",
                                               "introspection_mode"};
-      a.params = readAmclParams(ar.params(amclParamSpecs(), ros_only));
+      a.params = AmclParams::schema().from(ar.params(AmclParams::schema().specs(), ros_only));
       if (!ar.has("initial_pose")) {
         ar.consume("initial_pose");
         a.initial_pose = rs.start;
@@ -439,9 +423,7 @@ ScenarioSpec loadScenario(const std::string& file, const LoadOptions& options,
   // A dry run of every controller's configure() catches bad parameter combinations now.
   for (const RobotSpec& rs : spec.robots) {
     auto ctl = registry.find(rs.controller_type)->create();
-    ControllerContext ctx{rs.name, rs.leader, spec.dt * rs.control_every,
-                          rs.path ? &*rs.path : nullptr};
-    ctl->configure(rs.controller_params, ctx);
+    ctl->configure(rs.controller_params, controllerContext(spec, rs));
   }
 
   YAML::Emitter emitter;

@@ -297,46 +297,85 @@ std::vector<YAML::Node> MapReader::sequence(const std::string& name) {
 
 void MapReader::consume(const std::string& name) { known_.push_back(name); }
 
+void MapReader::checkSpecRange(const ParamSpec& s, const YAML::Node& at, double v) const {
+  if (s.inRange(v)) return;
+  if (s.min_exclusive || s.max_exclusive)
+    throw source_->error(keyOf(s.name), at,
+                         "out of range: must be in " + s.rangeText() + ", got " + fmt(v));
+  checkRange(s.name, at, v, s.min, s.max);
+}
+
+ParamValue MapReader::readValue(const ParamSpec& s) {
+  ParamValue v = s.def;
+  const YAML::Node c = child(s.name);
+  v.line = c.IsDefined() ? lineOf(c) : 0;
+  if (s.required && !has(s.name) && s.def.type != ParamType::kVector &&
+      s.def.type != ParamType::kPoints)
+    throw error(s.name, "missing required value");
+  switch (s.def.type) {
+    case ParamType::kNumber:
+      v.number = number(s.name, s.def.number, -kInf, kInf);
+      if (has(s.name)) checkSpecRange(s, c, v.number);
+      break;
+    case ParamType::kInteger:
+      v.number = static_cast<double>(integer(s.name, static_cast<long>(s.def.number),
+                                             static_cast<long>(std::max(s.min, -1e15)),
+                                             static_cast<long>(std::min(s.max, 1e15))));
+      break;
+    case ParamType::kBool:
+      v.flag = boolean(s.name, s.def.flag);
+      break;
+    case ParamType::kString:
+      v.text = s.choices.empty() ? text(s.name, s.def.text) : choice(s.name, s.def.text, s.choices);
+      break;
+    case ParamType::kVector:
+      v.vec = readVector(s);
+      break;
+    case ParamType::kPoints:
+      v.vec = readPoints(s);
+      break;
+  }
+  return v;
+}
+
+std::vector<double> MapReader::readVector(const ParamSpec& s) {
+  if (!has(s.name) && !s.required) {
+    known_.push_back(s.name);
+    YAML::Node seq(YAML::NodeType::Sequence);
+    for (double x : s.def.vec) seq.push_back(exactNode(x));
+    seq.SetStyle(YAML::EmitterStyle::Flow);
+    out_[s.name] = seq;
+    return s.def.vec;
+  }
+  const std::vector<double> v = numbers(s.name, s.vec_size);
+  const YAML::Node c = child(s.name);
+  for (std::size_t i = 0; i < v.size(); ++i) checkSpecRange(s, c[i], v[i]);
+  return v;
+}
+
+std::vector<double> MapReader::readPoints(const ParamSpec& s) {
+  std::vector<double> flat;
+  if (!has(s.name) && !s.required) {
+    known_.push_back(s.name);
+    YAML::Node seq(YAML::NodeType::Sequence);
+    out_[s.name] = seq;
+    return s.def.vec;
+  }
+  const std::vector<Vec2> pts = points(s.name, s.vec_size);
+  const YAML::Node c = child(s.name);
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    checkSpecRange(s, c[i][0], pts[i].x());
+    checkSpecRange(s, c[i][1], pts[i].y());
+    flat.push_back(pts[i].x());
+    flat.push_back(pts[i].y());
+  }
+  return flat;
+}
+
 ParamSet MapReader::params(const std::vector<ParamSpec>& specs,
                            const std::set<std::string>& reserved) {
   ParamSet set(source_->file, key_);
-  for (const ParamSpec& s : specs) {
-    ParamValue v = s.def;
-    const YAML::Node c = child(s.name);
-    v.line = c.IsDefined() ? lineOf(c) : 0;
-    switch (s.def.type) {
-      case ParamType::kNumber: {
-        v.number = number(s.name, s.def.number, s.min, s.max);
-        if (s.min_exclusive && v.number <= s.min)
-          throw error(s.name, "must be > " + fmt(s.min) + ", got " + fmt(v.number));
-        break;
-      }
-      case ParamType::kInteger:
-        v.number = static_cast<double>(integer(s.name, static_cast<long>(s.def.number),
-                                               static_cast<long>(std::max(s.min, -1e15)),
-                                               static_cast<long>(std::min(s.max, 1e15))));
-        break;
-      case ParamType::kBool:
-        v.flag = boolean(s.name, s.def.flag);
-        break;
-      case ParamType::kString:
-        v.text =
-            s.choices.empty() ? text(s.name, s.def.text) : choice(s.name, s.def.text, s.choices);
-        break;
-      case ParamType::kVector:
-        if (has(s.name)) {
-          v.vec = numbers(s.name, s.vec_size);
-        } else {
-          known_.push_back(s.name);
-          YAML::Node seq(YAML::NodeType::Sequence);
-          for (double x : s.def.vec) seq.push_back(exactNode(x));
-          seq.SetStyle(YAML::EmitterStyle::Flow);
-          out_[s.name] = seq;
-        }
-        break;
-    }
-    set.set(s.name, std::move(v));
-  }
+  for (const ParamSpec& s : specs) set.set(s.name, readValue(s));
   for (const std::string& r : reserved) known_.push_back(r);
   return set;
 }

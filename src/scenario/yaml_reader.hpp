@@ -82,6 +82,10 @@ class MapReader {
  private:
   YAML::Node child(const std::string& name) const;
   double toNumber(const std::string& name, const YAML::Node& n) const;
+  void checkSpecRange(const ParamSpec& s, const YAML::Node& at, double v) const;
+  ParamValue readValue(const ParamSpec& s);
+  std::vector<double> readVector(const ParamSpec& s);
+  std::vector<double> readPoints(const ParamSpec& s);
   void checkRange(const std::string& name, const YAML::Node& n, double v, double min,
                   double max) const;
 

@@ -6,56 +6,48 @@
 
 namespace formsim {
 
-std::vector<ParamSpec> laserParamSpecs() {
-  return {
-      ParamSpec::number("fov", 4.712389, "rad", "field of view (270 deg, SICK LMS1xx)", 1e-6,
-                        2.0 * std::numbers::pi),
-      ParamSpec::integer("beams", 271, "beams across the field of view", 2, 100000),
-      ParamSpec::number("range_min", 0.05, "m", "minimum range; closer returns read range_min",
-                        0.0),
-      ParamSpec::number("range_max", 20.0, "m", "maximum range; no return reads range_max", 1e-6),
-      ParamSpec::integer("every", 1, "scan every k physics ticks", 1, 1000000),
-      ParamSpec::vector("mount", {0.2, 0.0, 0.0}, 3, "m, m, rad",
-                        "sensor pose in the robot frame [x, y, yaw]"),
-      ParamSpec::number("noise_sigma", 0.0, "m", "Gaussian range noise standard deviation", 0.0),
-      ParamSpec::number("dropout_prob", 0.0, "", "probability of a max-range reading", 0.0, 1.0),
-      ParamSpec::number("short_prob", 0.0, "", "probability of a short U[range_min, r] reading",
-                        0.0, 1.0),
-  };
+const Schema<LaserParams>& LaserParams::schema() {
+  using L = LaserParams;
+  static const Schema<L> s =
+      Schema<L>()
+          .number("fov", &L::fov, "rad", Range::above(0.0, 2.0 * std::numbers::pi),
+                  "field of view (270 deg, SICK LMS1xx)")
+          .integer("beams", &L::beams, Range::closed(2, 100000), "beams across the field of view")
+          .number("range_min", &L::range_min, "m", Range::closed(0.0, 1e4),
+                  "minimum range; closer returns read range_min")
+          .number("range_max", &L::range_max, "m", Range::above(0.0, 1e4),
+                  "maximum range; no return reads range_max")
+          .integer("every", &L::every, Range::closed(1, 1000000), "scan every k physics ticks")
+          .pose("mount", &L::mount, "m, m, rad", Range::closed(-100.0, 100.0),
+                "sensor pose in the robot frame [x, y, yaw]")
+          .number("noise_sigma", &L::noise_sigma, "m", Range::closed(0.0, 100.0),
+                  "Gaussian range noise standard deviation")
+          .number("dropout_prob", &L::dropout_prob, "", Range::closed(0.0, 1.0),
+                  "probability of a max-range reading")
+          .number("short_prob", &L::short_prob, "", Range::closed(0.0, 1.0),
+                  "probability of a short U[range_min, r] reading");
+  return s;
 }
 
-LaserParams readLaserParams(const ParamSet& p) {
-  LaserParams l;
-  l.fov = p.number("fov");
-  l.beams = static_cast<int>(p.integer("beams"));
-  l.range_min = p.number("range_min");
-  l.range_max = p.number("range_max");
-  l.every = static_cast<int>(p.integer("every"));
-  const std::vector<double>& m = p.vec("mount");
-  if (m.size() != 3) throw p.error("mount", "expected [x, y, yaw]");
-  l.mount = Pose2{m[0], m[1], m[2]};
-  l.noise_sigma = p.number("noise_sigma");
-  l.dropout_prob = p.number("dropout_prob");
-  l.short_prob = p.number("short_prob");
-  if (!(l.fov > 0.0 && l.fov <= 2.0 * std::numbers::pi)) {
+void LaserParams::validate(const ParamSet& p) const {
+  if (!(fov > 0.0 && fov <= 2.0 * std::numbers::pi))
     throw p.error("fov", "must be in (0, 2 pi] rad");
-  }
-  if (l.beams < 2) throw p.error("beams", "must be at least 2");
-  if (!(l.range_min >= 0.0)) throw p.error("range_min", "must be >= 0 m");
-  if (!(l.range_max > l.range_min)) throw p.error("range_max", "must be > range_min");
-  if (l.every < 1) throw p.error("every", "must be >= 1 tick");
-  if (!(l.noise_sigma >= 0.0)) throw p.error("noise_sigma", "must be >= 0 m");
-  if (!(l.dropout_prob >= 0.0 && l.dropout_prob <= 1.0)) {
+  if (beams < 2) throw p.error("beams", "must be at least 2");
+  if (!(range_min >= 0.0)) throw p.error("range_min", "must be >= 0 m");
+  if (!(range_max > range_min)) throw p.error("range_max", "must be > range_min");
+  if (every < 1) throw p.error("every", "must be >= 1 tick");
+  if (!(noise_sigma >= 0.0)) throw p.error("noise_sigma", "must be >= 0 m");
+  if (!(dropout_prob >= 0.0 && dropout_prob <= 1.0))
     throw p.error("dropout_prob", "must be a probability in [0, 1]");
-  }
-  if (!(l.short_prob >= 0.0 && l.short_prob <= 1.0)) {
+  if (!(short_prob >= 0.0 && short_prob <= 1.0))
     throw p.error("short_prob", "must be a probability in [0, 1]");
-  }
-  if (l.dropout_prob + l.short_prob > 1.0) {
+  if (dropout_prob + short_prob > 1.0)
     throw p.error("short_prob", "dropout_prob + short_prob must not exceed 1");
-  }
-  return l;
 }
+
+std::vector<ParamSpec> laserParamSpecs() { return LaserParams::schema().specs(); }
+
+LaserParams readLaserParams(const ParamSet& p) { return LaserParams::schema().from(p); }
 
 namespace {
 // A footprint prepared for many rays from one origin: the origin in the box frame, the box's

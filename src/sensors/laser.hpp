@@ -10,6 +10,7 @@
 #include "core/params.hpp"
 #include "core/pose.hpp"
 #include "core/random.hpp"
+#include "core/schema.hpp"
 #include "maps/occupancy_map.hpp"
 #include "maps/ray_cast.hpp"
 #include "sensors/laser_scan.hpp"
@@ -26,13 +27,17 @@ struct LaserParams {
   double noise_sigma = 0.0;    ///< Gaussian range noise standard deviation, m (typical 0.01)
   double dropout_prob = 0.0;   ///< per-beam probability of a max-range reading (no return)
   double short_prob = 0.0;     ///< per-beam probability of a short reading U[range_min, true]
+
+  /// Cross-checks (range_min < range_max, dropout_prob + short_prob <= 1); throws
+  /// at.error(key, ...) naming the offending key.
+  void validate(const ParamSet& at) const;
+  /// Names as the fields; the mount is the vector `mount` [x, y, yaw].
+  static const Schema<LaserParams>& schema();
 };
 
-/// Parameters as declared to the scenario loader (names as the LaserParams fields; the mount is
-/// the vector `mount` [x, y, yaw]).
+/// LaserParams::schema().specs().
 std::vector<ParamSpec> laserParamSpecs();
-/// Reads and cross-checks the values (range_min < range_max, beams >= 2 ...); throws
-/// params.error(key, ...) naming the offending key.
+/// LaserParams::schema().from(params): the values, validated.
 LaserParams readLaserParams(const ParamSet& params);
 
 /// Another robot as the laser sees it: an oriented rectangle centred on `pose`.

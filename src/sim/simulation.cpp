@@ -125,12 +125,7 @@ struct Simulation::State {
         throw std::invalid_argument("unknown controller type '" + rs.controller_type +
                                     "'; valid types: " + registry.typeList());
       r.controller = info->create();
-      ControllerContext ctx;
-      ctx.robot = rs.name;
-      ctx.leader = rs.leader;
-      ctx.period = spec.dt * rs.control_every;
-      ctx.path = rs.path ? &*rs.path : nullptr;
-      r.controller->configure(rs.controller_params, ctx);
+      r.controller->configure(rs.controller_params, controllerContext(spec, rs));
       r.controller->reset(r.estimate);
     }
     // Formation links: each leader -> follower edge carries the leader's messages.

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "control/controller.hpp"
 #include "core/params.hpp"
 #include "core/pose.hpp"
 #include "localization/amcl.hpp"
@@ -94,5 +95,17 @@ struct ScenarioSpec {
     return -1;
   }
 };
+
+/// What robot `rs`'s controller is told at configuration (by the loader's dry run and the run).
+inline ControllerContext controllerContext(const ScenarioSpec& spec, const RobotSpec& rs) {
+  ControllerContext ctx;
+  ctx.robot = rs.name;
+  ctx.leader = rs.leader;
+  ctx.period = spec.dt * rs.control_every;
+  ctx.path = rs.path ? &*rs.path : nullptr;
+  ctx.limits.max_speed = rs.body.maxSpeed();
+  ctx.limits.max_angular_speed = rs.body.maxAngularSpeed();
+  return ctx;
+}
 
 }  // namespace formsim

@@ -6,8 +6,9 @@ namespace formsim {
 namespace {
 
 TEST(ParamSet, DefaultsAndErrorsNameTheKey) {
-  const std::vector<ParamSpec> specs = {ParamSpec::number("speed", 0.3, "m/s", "forward speed"),
-                                        ParamSpec::boolean("safety", true, "use the rule")};
+  const std::vector<ParamSpec> specs = {
+      ParamSpec::number("speed", 0.3, "m/s", "forward speed", 0.0, 1.0),
+      ParamSpec::boolean("safety", true, "use the rule")};
   ParamSet p = defaultParams(specs);
   EXPECT_DOUBLE_EQ(p.number("speed"), 0.3);
   EXPECT_TRUE(p.flag("safety"));
@@ -26,7 +27,7 @@ TEST(ParamSet, DefaultsAndErrorsNameTheKey) {
 }
 
 TEST(ParamSpec, DefaultText) {
-  EXPECT_EQ(ParamSpec::number("x", 0.25, "m", "").defaultText(), "0.25");
+  EXPECT_EQ(ParamSpec::number("x", 0.25, "m", "", 0.0, 1.0).defaultText(), "0.25");
   EXPECT_EQ(ParamSpec::vector("o", {1, 1}, 2, "m", "").defaultText(), "[1, 1]");
   EXPECT_EQ(ParamSpec::choice("c", "off", {"off", "on"}, "").defaultText(), "off");
 }
