@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "cli/batch_commands.hpp"
+#include "cli/list_command.hpp"
 #include "control/controller.hpp"
 #include "control/plugin.hpp"
 #include "core/config_error.hpp"
@@ -126,34 +127,7 @@ void addCommands(CLI::App& app) {
     });
   });
 
-  CLI::App* list = app.add_subcommand("list", "List controller types with their parameters");
-  auto what = std::make_shared<std::string>();
-  auto plugins = std::make_shared<std::vector<std::string>>();
-  list->add_option("what", *what, "what to list")
-      ->required()
-      ->check(CLI::IsMember({"controllers"}));
-  list->add_option("--plugin", *plugins, "also load this controller plugin (repeatable)");
-  list->callback([what, plugins] {
-    g_exit = guarded([&] {
-      ControllerRegistry registry = builtinControllers();
-      for (const std::string& p : *plugins) {
-        try {
-          loadControllerPlugin(p, registry);
-        } catch (const std::runtime_error& e) {
-          throw ConfigError("--plugin", 0, "", e.what());
-        }
-      }
-      for (const ControllerInfo& c : registry.entries()) {
-        std::printf("%s - %s\n", c.type.c_str(), c.description.c_str());
-        for (const ParamSpec& p : c.params)
-          std::printf("    %-18s %-6s default %-10s %s\n", p.name.c_str(),
-                      p.unit.empty() ? "-" : p.unit.c_str(), p.defaultText().c_str(),
-                      p.description.c_str());
-      }
-      return 0;
-    });
-  });
-
+  addListCommand(app);
   addBatchCommands(app);
 }
 

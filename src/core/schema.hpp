@@ -75,8 +75,7 @@ inline ParamValue toValue(double v) {
   return p;
 }
 template <class I>
-  requires std::is_integral_v<I>
-ParamValue toValue(I v) {
+requires std::is_integral_v<I> ParamValue toValue(I v) {
   ParamValue p;
   p.type = ParamType::kInteger;
   p.number = static_cast<double>(v);
@@ -101,7 +100,9 @@ inline ParamValue toValue(const std::vector<double>& v) {
   return p;
 }
 inline ParamValue toValue(const Vec2& v) { return toValue(std::vector<double>{v.x(), v.y()}); }
-inline ParamValue toValue(const Pose2& v) { return toValue(std::vector<double>{v.x, v.y, v.theta}); }
+inline ParamValue toValue(const Pose2& v) {
+  return toValue(std::vector<double>{v.x, v.y, v.theta});
+}
 inline ParamValue toValue(const std::vector<Vec2>& pts) {
   ParamValue p;
   p.type = ParamType::kPoints;
@@ -114,15 +115,15 @@ inline ParamValue toValue(const std::vector<Vec2>& pts) {
 
 inline void fromValue(const ParamValue& p, double& v) { v = p.number; }
 template <class I>
-  requires std::is_integral_v<I>
-void fromValue(const ParamValue& p, I& v) {
-  v = static_cast<I>(p.number);
-}
+requires std::is_integral_v<I>
+void fromValue(const ParamValue& p, I& v) { v = static_cast<I>(p.number); }
 inline void fromValue(const ParamValue& p, bool& v) { v = p.flag; }
 inline void fromValue(const ParamValue& p, std::string& v) { v = p.text; }
 inline void fromValue(const ParamValue& p, std::vector<double>& v) { v = p.vec; }
 inline void fromValue(const ParamValue& p, Vec2& v) { v = Vec2(p.vec.at(0), p.vec.at(1)); }
-inline void fromValue(const ParamValue& p, Pose2& v) { v = {p.vec.at(0), p.vec.at(1), p.vec.at(2)}; }
+inline void fromValue(const ParamValue& p, Pose2& v) {
+  v = {p.vec.at(0), p.vec.at(1), p.vec.at(2)};
+}
 inline void fromValue(const ParamValue& p, std::vector<Vec2>& v) {
   v.clear();
   for (std::size_t i = 0; i + 1 < p.vec.size(); i += 2) v.emplace_back(p.vec[i], p.vec[i + 1]);
@@ -201,6 +202,15 @@ class Schema {
   std::vector<ParamSpec> specs() const {
     std::vector<ParamSpec> s;
     for (const Field& f : fields_) s.push_back(f.spec);
+    return s;
+  }
+  /// The same with the defaults taken from `base` (e.g. a link inheriting `network`).
+  std::vector<ParamSpec> specs(const T& base) const {
+    std::vector<ParamSpec> s;
+    for (const Field& f : fields_) {
+      s.push_back(f.spec);
+      s.back().def = f.get(base);
+    }
     return s;
   }
   const ParamSpec* spec(const std::string& name) const {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/random.hpp"
+#include "core/schema.hpp"
 #include "network/message.hpp"
 
 namespace formsim {
@@ -22,6 +23,19 @@ struct LinkParams {
   std::uint64_t jitter = 0;     ///< extra ticks, uniform in [0, jitter]
   double loss = 0.0;            ///< probability that a message is lost
   std::vector<Outage> outages;  ///< messages sent inside an outage are lost (a blackout)
+
+  /// The per-message parameters; `outages` are given in seconds and read by the scenario loader.
+  static const Schema<LinkParams>& schema() {
+    using L = LinkParams;
+    static const Schema<L> s = Schema<L>()
+                                   .integer("latency", &L::latency, Range::closed(0, 1000000),
+                                            "ticks from send to delivery")
+                                   .integer("jitter", &L::jitter, Range::closed(0, 1000000),
+                                            "extra ticks, uniform in [0, jitter]")
+                                   .number("loss", &L::loss, "", Range::closed(0.0, 1.0),
+                                           "probability that a message is lost");
+    return s;
+  }
 };
 
 class Network {

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/schema.hpp"
 #include "path/path.hpp"
 
 namespace formsim {
@@ -19,12 +20,38 @@ struct EightParams {
   double spacing_straight = 0.5;   ///< point spacing on straights, m (coarse, as in Figure 3.1)
   double spacing_curve = 0.15;     ///< point spacing in curves, m (denser than on straights)
   int laps = 1;                    ///< times around the figure, >= 1
+
+  static const Schema<EightParams>& schema() {
+    using P = EightParams;
+    static const Schema<P> s =
+        Schema<P>()
+            .number("radius", &P::radius, "m", Range::closed(0.1, 100.0),
+                    "radius of the big and small curves")
+            .number("big_curve_angle", &P::big_curve_angle, "deg", Range::closed(270.000001, 330.0),
+                    "the big curve's angle (the thesis's 300 deg curve)")
+            .number("spacing_straight", &P::spacing_straight, "m", Range::closed(0.01, 100.0),
+                    "point spacing on straights")
+            .number("spacing_curve", &P::spacing_curve, "m", Range::closed(0.01, 100.0),
+                    "point spacing in curves")
+            .integer("laps", &P::laps, Range::closed(1, 1000), "times around the figure");
+    return s;
+  }
 };
 
 struct LineParams {
   Vec2 from = Vec2::Zero();
   Vec2 to = Vec2(5.0, 0.0);
   double spacing = 0.5;  ///< m
+
+  static const Schema<LineParams>& schema() {
+    using P = LineParams;
+    static const Schema<P> s =
+        Schema<P>()
+            .vec2("from", &P::from, "m", kWorldCoordinate, "first point [x, y]")
+            .vec2("to", &P::to, "m", kWorldCoordinate, "last point [x, y]")
+            .number("spacing", &P::spacing, "m", Range::closed(0.01, 100.0), "point spacing");
+    return s;
+  }
 };
 
 struct CircleParams {
@@ -34,6 +61,20 @@ struct CircleParams {
   double start_angle = -90;  ///< degrees, position of the first point around the centre
   bool clockwise = false;
   int laps = 1;
+
+  static const Schema<CircleParams>& schema() {
+    using P = CircleParams;
+    static const Schema<P> s =
+        Schema<P>()
+            .vec2("center", &P::center, "m", kWorldCoordinate, "centre [x, y]")
+            .number("radius", &P::radius, "m", Range::closed(0.1, 100.0), "radius")
+            .number("spacing", &P::spacing, "m", Range::closed(0.01, 100.0), "point spacing")
+            .number("start_angle", &P::start_angle, "deg", Range::closed(-36000.0, 36000.0),
+                    "position of the first point around the centre")
+            .boolean("clockwise", &P::clockwise, "run clockwise")
+            .integer("laps", &P::laps, Range::closed(1, 1000), "times around the circle");
+    return s;
+  }
 };
 
 struct RectangleParams {
@@ -42,6 +83,53 @@ struct RectangleParams {
   double height = 3.0;         ///< along y, m
   double spacing = 0.5;        ///< m
   int laps = 1;
+
+  static const Schema<RectangleParams>& schema() {
+    using P = RectangleParams;
+    static const Schema<P> s =
+        Schema<P>()
+            .vec2("corner", &P::corner, "m", kWorldCoordinate,
+                  "first corner; the rectangle runs counter-clockwise from it")
+            .number("width", &P::width, "m", Range::closed(0.01, 1000.0), "extent along x")
+            .number("height", &P::height, "m", Range::closed(0.01, 1000.0), "extent along y")
+            .number("spacing", &P::spacing, "m", Range::closed(0.01, 100.0), "point spacing")
+            .integer("laps", &P::laps, Range::closed(1, 1000), "times around the rectangle");
+    return s;
+  }
+};
+
+/// Inline points: a polyline of at least two [x, y] points.
+struct PointsParams {
+  std::vector<Vec2> points;
+  static const Schema<PointsParams>& schema() {
+    static const Schema<PointsParams> s =
+        Schema<PointsParams>()
+            .points("points", &PointsParams::points, 2, "m", kWorldCoordinate,
+                    "the path's points [[x, y], ...]")
+            .required();
+    return s;
+  }
+};
+
+/// A CSV file of "x,y" rows (relative to the scenario file).
+struct CsvPathParams {
+  std::string file;
+  static const Schema<CsvPathParams>& schema() {
+    static const Schema<CsvPathParams> s = Schema<CsvPathParams>().choice(
+        "file", &CsvPathParams::file, {}, "CSV file of x,y rows, relative to the scenario");
+    return s;
+  }
+};
+
+/// What every path may add: resampling to a maximum segment length.
+struct PathResampling {
+  double max_segment = 0.0;  ///< m; 0 = keep the generator's points
+  static const Schema<PathResampling>& schema() {
+    static const Schema<PathResampling> s = Schema<PathResampling>().number(
+        "max_segment", &PathResampling::max_segment, "m", Range::closed(0.0, 1000.0),
+        "split segments longer than this; 0 = off");
+    return s;
+  }
 };
 
 Path makeEight(const EightParams& p);

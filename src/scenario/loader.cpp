@@ -10,6 +10,7 @@
 #include "control/plugin.hpp"
 #include "maps/ros_map.hpp"
 #include "path/generators.hpp"
+#include "scenario/sections.hpp"
 #include "scenario/yaml_reader.hpp"
 
 namespace formsim {
@@ -17,11 +18,6 @@ namespace formsim {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string resolvePath(const std::string& scenario_file, const std::string& p) {
-  if (p.empty() || fs::path(p).is_absolute()) return p;
-  return (fs::path(scenario_file).parent_path() / p).lexically_normal().string();
-}
 
 std::vector<std::string> split(const std::string& s, char sep) {
   std::vector<std::string> parts;
@@ -35,88 +31,68 @@ std::vector<std::string> split(const std::string& s, char sep) {
   return parts;
 }
 
-// The path of a robot: a generator with its own parameters, then optional resampling.
-Path readPath(MapReader r, const std::string& scenario_file) {
-  const std::string type =
-      r.choice("type", "eight", {"eight", "line", "circle", "rectangle", "points", "csv"});
-  Path path;
-  try {
-    if (type == "eight") {
-      EightParams p;
-      p.radius = r.number("radius", p.radius, 0.1, 100.0);
-      p.big_curve_angle = r.number("big_curve_angle", p.big_curve_angle, 270.000001, 330.0);
-      p.spacing_straight = r.number("spacing_straight", p.spacing_straight, 0.01, 100.0);
-      p.spacing_curve = r.number("spacing_curve", p.spacing_curve, 0.01, 100.0);
-      p.laps = static_cast<int>(r.integer("laps", p.laps, 1, 1000));
-      path = makeEight(p);
-    } else if (type == "line") {
-      LineParams p;
-      p.from = r.vec2("from", p.from);
-      p.to = r.vec2("to", p.to);
-      p.spacing = r.number("spacing", p.spacing, 0.01, 100.0);
-      path = makeLine(p);
-    } else if (type == "circle") {
-      CircleParams p;
-      p.center = r.vec2("center", p.center);
-      p.radius = r.number("radius", p.radius, 0.1, 100.0);
-      p.spacing = r.number("spacing", p.spacing, 0.01, 100.0);
-      p.start_angle = r.number("start_angle", p.start_angle);
-      p.clockwise = r.boolean("clockwise", p.clockwise);
-      p.laps = static_cast<int>(r.integer("laps", p.laps, 1, 1000));
-      path = makeCircle(p);
-    } else if (type == "rectangle") {
-      RectangleParams p;
-      p.corner = r.vec2("corner", p.corner);
-      p.width = r.number("width", p.width, 0.01, 1000.0);
-      p.height = r.number("height", p.height, 0.01, 1000.0);
-      p.spacing = r.number("spacing", p.spacing, 0.01, 100.0);
-      p.laps = static_cast<int>(r.integer("laps", p.laps, 1, 1000));
-      path = makeRectangle(p);
-    } else if (type == "points") {
-      path = Path(r.points("points", 2));
-    } else {
-      const std::string file = r.text("file", "");
-      if (file.empty()) throw r.error("file", "missing required CSV file name");
-      const std::string resolved = resolvePath(scenario_file, file);
-      if (!fs::exists(resolved)) throw r.error("file", "path file not found: " + resolved);
-      path = loadPathCsv(resolved);
-    }
-  } catch (const std::invalid_argument& e) {
-    throw r.error("type", e.what());
-  }
-  const double max_segment = r.number("max_segment", 0.0, 0.0, 1000.0);
-  if (max_segment > 0.0) path = path.resampled(max_segment);
-  r.finish();
-  return path;
+// A struct read strictly through its schema: every key checked, defaults from the struct (or
+// from `base`), cross-field rules by T::validate naming the key. The caller calls finish().
+template <class T>
+T readFields(MapReader& r, const Schema<T>& schema, const T& base = T{},
+             const std::set<std::string>& reserved = {}) {
+  return schema.from(r.params(schema.specs(base), reserved));
 }
 
-// A section read strictly through its struct's schema: every key checked, defaults from the
-// struct, cross-field rules by T::validate naming the key.
 template <class T>
 T readSection(MapReader r, const std::set<std::string>& reserved = {}) {
-  const T t = T::schema().from(r.params(T::schema().specs(), reserved));
+  const T t = readFields(r, T::schema(), T{}, reserved);
   r.finish();
   return t;
 }
 
-LinkParams readLink(MapReader& r, double dt, const LinkParams& def) {
-  LinkParams l = def;
-  l.latency =
-      static_cast<std::uint64_t>(r.integer("latency", static_cast<long>(def.latency), 0, 1000000));
-  l.jitter =
-      static_cast<std::uint64_t>(r.integer("jitter", static_cast<long>(def.jitter), 0, 1000000));
-  l.loss = r.number("loss", def.loss, 0.0, 1.0);
-  if (r.has("outages")) {
-    l.outages.clear();
-    for (const YAML::Node& o : r.sequence("outages")) {
-      if (!o.IsSequence() || o.size() != 2)
-        throw r.source().error(r.keyOf("outages"), o, "expected [begin, end] in seconds");
-      const double b = o[0].as<double>(), e = o[1].as<double>();
-      if (!(b >= 0.0 && e > b))
-        throw r.source().error(r.keyOf("outages"), o, "an outage needs 0 <= begin < end");
-      l.outages.push_back({static_cast<std::uint64_t>(std::llround(b / dt)),
-                           static_cast<std::uint64_t>(std::llround(e / dt))});
+// The path of a robot: a generator with its own parameters, then optional resampling.
+Path readPath(MapReader r, const std::string& scenario_file) {
+  const std::vector<PathKindInfo> kinds = pathKinds();
+  std::vector<std::string> types;
+  for (const PathKindInfo& k : kinds) types.push_back(k.type);
+  const std::string type = r.choice("type", types.front(), types);
+  const PathKindInfo& kind = *std::find_if(kinds.begin(), kinds.end(),
+                                           [&](const PathKindInfo& k) { return k.type == type; });
+  Path path;
+  try {
+    path = kind.make(r.params(kind.params, {}), scenario_file);
+  } catch (const std::invalid_argument& e) {
+    throw r.error("type", e.what());
+  }
+  const PathResampling resampling = readFields(r, PathResampling::schema());
+  if (resampling.max_segment > 0.0) path = path.resampled(resampling.max_segment);
+  r.finish();
+  return path;
+}
+
+// `outages: [[begin_s, end_s], ...]` in seconds, as ticks.
+std::vector<Outage> readOutages(MapReader& r, double dt) {
+  std::vector<Outage> outages;
+  const std::string key = r.keyOf("outages");
+  for (const YAML::Node& o : r.sequence("outages")) {
+    if (!o.IsSequence() || o.size() != 2)
+      throw r.source().error(key, o, "expected [begin, end] in seconds");
+    double b = 0.0, e = 0.0;
+    try {
+      b = o[0].as<double>();
+      e = o[1].as<double>();
+    } catch (const YAML::Exception&) {
+      throw r.source().error(key, o, "expected [begin, end] in seconds");
     }
+    if (!(b >= 0.0 && e > b)) throw r.source().error(key, o, "an outage needs 0 <= begin < end");
+    if (!(e <= 1e7)) throw r.source().error(key, o, "an outage must end within 1e7 s");
+    outages.push_back({static_cast<std::uint64_t>(std::llround(b / dt)),
+                       static_cast<std::uint64_t>(std::llround(e / dt))});
+  }
+  return outages;
+}
+
+LinkParams readLink(MapReader& r, double dt, const LinkParams& def) {
+  LinkParams l = readFields(r, LinkParams::schema(), def);
+  l.outages = def.outages;
+  if (r.has("outages")) {
+    l.outages = readOutages(r, dt);
   } else {
     r.consume("outages");
   }
@@ -206,6 +182,240 @@ void applyOverrides(YAML::Node& root, const std::vector<std::string>& overrides,
   }
 }
 
+namespace {
+
+// name, seed, physics, duration, metrics, record: the run's clock and what is recorded.
+void readRunSettings(MapReader& top, const LoadOptions& options, YAML::Node& resolved,
+                     ScenarioSpec& spec) {
+  spec.name = top.text("name", fs::path(spec.source_file).stem().string());
+  if (options.seed) {
+    top.consume("seed");
+    resolved["seed"] = *options.seed;
+    spec.seed = *options.seed;
+  } else {
+    spec.seed = static_cast<std::uint64_t>(top.integer("seed", 1, 0, 9007199254740991L));
+  }
+  const PhysicsSection physics = readSection<PhysicsSection>(top.map("physics"));
+  spec.dt = 1.0 / physics.rate;
+  spec.world.robot_collisions = physics.robot_collisions;
+  const double duration = top.number("duration", 120.0, 0.0, 1e7);
+  spec.max_ticks = static_cast<std::uint64_t>(std::llround(duration * physics.rate));
+  spec.steady_after = readSection<MetricsSection>(top.map("metrics")).steady_after;
+  spec.record_every = readSection<RecordSection>(top.map("record")).every;
+}
+
+// Plugins first: they add controller types the robots may use.
+void loadPlugins(MapReader& top, ScenarioSpec& spec, ControllerRegistry& registry) {
+  const YamlSource& source = top.source();
+  for (const YAML::Node& p : top.sequence("plugins")) {
+    if (!p.IsScalar()) throw source.error("plugins", p, "expected a library path");
+    spec.plugins.push_back(resolveRelative(spec.source_file, p.Scalar()));
+    if (!fs::exists(spec.plugins.back()))
+      throw source.error("plugins", p, "plugin not found: " + spec.plugins.back());
+    try {
+      loadControllerPlugin(spec.plugins.back(), registry);
+    } catch (const std::runtime_error& e) {
+      throw source.error("plugins", p, e.what());
+    }
+  }
+}
+
+// Each element of a list section (boxes, walls) read through `schema`; errors name the list.
+template <class T>
+std::vector<T> readList(MapReader& parent, const std::string& name, const Schema<T>& schema) {
+  std::vector<T> items;
+  const std::string key = parent.keyOf(name);
+  for (const YAML::Node& n : parent.sequence(name)) {
+    MapReader r(parent.sourcePtr(), n, key, YAML::Node(YAML::NodeType::Map));
+    items.push_back(readFields(r, schema));
+    r.finish();
+  }
+  return items;
+}
+
+void readWorld(MapReader world, ScenarioSpec& spec) {
+  spec.world.boxes = readList(world, "boxes", boxSchema());
+  spec.world.walls = readList(world, "walls", wallSchema());
+  const ParamSpec map_key = WorldMapSection::schema().specs().front();
+  if (world.has(map_key.name)) {
+    const std::string map_file =
+        resolveRelative(spec.source_file, readFields(world, WorldMapSection::schema()).map);
+    if (!fs::exists(map_file)) throw world.error(map_key.name, "map file not found: " + map_file);
+    try {
+      spec.world.map = std::make_shared<const OccupancyMap>(loadRosMap(map_file));
+    } catch (const ConfigError& e) {
+      throw world.error(map_key.name, std::string("bad map: ") + e.what());
+    }
+    spec.world.map_file = map_file;
+  } else {
+    world.consume(map_key.name);
+  }
+  world.finish();
+}
+
+// nav2_amcl's ROS plumbing keys are accepted so a nav2 parameter block pastes unchanged; they
+// mean nothing in a simulation without ROS.
+const std::set<std::string>& rosOnlyAmclKeys() {
+  static const std::set<std::string> keys = {"base_frame_id",
+                                             "global_frame_id",
+                                             "odom_frame_id",
+                                             "scan_topic",
+                                             "map_topic",
+                                             "tf_broadcast",
+                                             "transform_tolerance",
+                                             "save_pose_rate",
+                                             "use_sim_time",
+                                             "set_initial_pose",
+                                             "always_reset_initial_pose",
+                                             "first_map_only_",
+                                             "bond_heartbeat_period",
+                                             "introspection_mode"};
+  return keys;
+}
+
+Pose2 readInitialPose(MapReader& ar, const Pose2& start) {
+  const double xy = kWorldCoordinate.max, angle = kAngleRange.max;
+  if (!ar.has("initial_pose")) {
+    ar.consume("initial_pose");
+    return start;
+  }
+  if (!ar.node()["initial_pose"].IsMap()) return ar.pose("initial_pose", xy, angle);
+  MapReader ip = ar.map("initial_pose");  // nav2's form: {x, y, z, yaw}
+  const Pose2 p{ip.number("x", start.x, -xy, xy), ip.number("y", start.y, -xy, xy),
+                ip.number("yaw", start.theta, -angle, angle)};
+  ip.number("z", 0.0, -xy, xy);
+  ip.finish();
+  return p;
+}
+
+AmclSpec readAmcl(MapReader ar, const Pose2& start) {
+  AmclSpec a;
+  a.params = readFields(ar, AmclParams::schema(), AmclParams{}, rosOnlyAmclKeys());
+  a.initial_pose = readInitialPose(ar, start);
+  // nav2_amcl's defaults: 0.5 m and pi/12 rad standard deviations.
+  const std::vector<double> cov = ar.has("initial_cov") ? ar.numbers("initial_cov", 3)
+                                                        : std::vector<double>{0.25, 0.25, 0.0685};
+  if (!ar.has("initial_cov")) ar.consume("initial_cov");
+  for (double c : cov) {
+    if (c < 0.0) throw ar.error("initial_cov", "variances must be >= 0");
+    if (c > 1e12) throw ar.error("initial_cov", "variances must be <= 1e12");
+  }
+  a.initial_cov = Eigen::Vector3d(cov[0], cov[1], cov[2]).asDiagonal();
+  a.global_localization = ar.boolean("global_localization", false);
+  ar.finish();
+  return a;
+}
+
+// localization, laser and amcl: what the robot senses and how it localises.
+void readSensing(MapReader& r, RobotSpec& rs) {
+  const std::string loc = r.choice("localization", "odometry", {"truth", "odometry", "amcl"});
+  rs.localization = loc == "truth"      ? LocalizationKind::kTruth
+                    : loc == "odometry" ? LocalizationKind::kOdometry
+                                        : LocalizationKind::kAmcl;
+  if (r.has("laser")) {
+    MapReader lr = r.map("laser");
+    rs.record_scans = lr.boolean("record", false);
+    rs.laser = readFields(lr, LaserParams::schema());
+    lr.finish();
+  } else {
+    r.consume("laser");
+  }
+  if (rs.localization == LocalizationKind::kAmcl) {
+    if (!rs.laser)
+      throw r.error("localization", "amcl needs a laser: add robots." + rs.name + ".laser");
+    rs.amcl = readAmcl(r.map("amcl"), rs.start);
+  } else if (r.has("amcl")) {
+    throw r.error("amcl", "amcl parameters need localization: amcl");
+  } else {
+    r.consume("amcl");
+  }
+}
+
+const ControllerInfo& readController(MapReader c, const ControllerRegistry& registry,
+                                     RobotSpec& rs) {
+  const std::string type = c.text("type", "");
+  if (type.empty())
+    throw c.error("type", "missing controller type; valid types: " + registry.typeList());
+  const ControllerInfo* info = registry.find(type);
+  if (info == nullptr) {
+    std::vector<std::string> types;
+    for (const ControllerInfo& e : registry.entries()) types.push_back(e.type);
+    const std::string hint = didYouMean(type, types);
+    throw c.error("type", "unknown controller type '" + type + "'" +
+                              (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
+                              "; valid types: " + registry.typeList());
+  }
+  rs.controller_type = type;
+  rs.control_every = static_cast<int>(c.integer("every", 1, 1, 1000000));
+  rs.controller_params = c.params(info->params, {});
+  c.finish();
+  return *info;
+}
+
+RobotSpec readRobot(MapReader r, const std::string& name, const std::string& scenario_file,
+                    const ControllerRegistry& registry) {
+  RobotSpec rs;
+  rs.name = name;
+  rs.start = r.pose("start", kWorldCoordinate.max, kAngleRange.max);
+  rs.body = readSection<VolksbotParams>(r.map("body"));
+  rs.encoders = readSection<EncoderParams>(r.map("encoders"));
+  readSensing(r, rs);
+  rs.leader = r.text("leader", "");
+  if (r.has("path")) {
+    rs.path = readPath(r.map("path"), scenario_file);
+  } else {
+    r.consume("path");
+  }
+  const ControllerInfo& info = readController(r.map("controller"), registry, rs);
+  if (info.needs_path && !rs.path)
+    throw r.error("path", "controller '" + rs.controller_type + "' needs a path");
+  if (info.needs_leader && rs.leader.empty())
+    throw r.error("leader", "controller '" + rs.controller_type + "' needs a leader");
+  r.finish();
+  return rs;
+}
+
+void readRobots(MapReader& top, ScenarioSpec& spec, const ControllerRegistry& registry) {
+  MapReader robots = top.map("robots");
+  const std::vector<std::string> names = top.keysOf("robots");
+  if (names.empty()) throw top.error("robots", "a scenario needs at least one robot");
+  for (const std::string& name : names)
+    spec.robots.push_back(readRobot(robots.map(name), name, spec.source_file, registry));
+  robots.finish();
+  checkFormationGraph(spec, robots);
+}
+
+// What lasers see and AMCL localises in, with the likelihood fields every filter needs.
+void buildSensorFields(ScenarioSpec& spec) {
+  const bool any_laser = std::any_of(spec.robots.begin(), spec.robots.end(),
+                                     [](const RobotSpec& r) { return r.laser.has_value(); });
+  if (!any_laser) return;
+  std::vector<double> caps;
+  for (const RobotSpec& r : spec.robots)
+    if (r.amcl) caps.push_back(r.amcl->params.laser_likelihood_max_dist);
+  spec.world.sensor_fields = MapFields::build(
+      spec.world.map ? spec.world.map
+                     : std::make_shared<const OccupancyMap>(rasterizeWorld(spec.world)),
+      caps);
+}
+
+void readLinks(MapReader& top, ScenarioSpec& spec) {
+  for (const YAML::Node& l : top.sequence("links")) {
+    MapReader lr(top.sourcePtr(), l, "links", YAML::Node(YAML::NodeType::Map));
+    ScenarioSpec::LinkOverride o;
+    o.from = lr.text("from", "");
+    o.to = lr.text("to", "");
+    const int to = spec.robotIndex(o.to);
+    if (to < 0 || spec.robots[static_cast<std::size_t>(to)].leader != o.from)
+      throw lr.error("to", "no formation link " + o.from + " -> " + o.to);
+    o.params = readLink(lr, spec.dt, spec.network);
+    lr.finish();
+    spec.links.push_back(o);
+  }
+}
+
+}  // namespace
+
 ScenarioSpec loadScenario(const std::string& file, const LoadOptions& options,
                           ControllerRegistry& registry) {
   auto source = std::make_shared<YamlSource>();
@@ -217,214 +427,22 @@ ScenarioSpec loadScenario(const std::string& file, const LoadOptions& options,
   MapReader top(source, root, "", resolved);
   ScenarioSpec spec;
   spec.source_file = file;
-  spec.name = top.text("name", fs::path(file).stem().string());
-  if (options.seed) {
-    top.consume("seed");
-    resolved["seed"] = *options.seed;
-    spec.seed = *options.seed;
-  } else {
-    spec.seed = static_cast<std::uint64_t>(top.integer("seed", 1, 0, 9007199254740991L));
-  }
-
-  MapReader physics = top.map("physics");
-  const double rate = physics.number("rate", 100.0, 1.0, 100000.0);
-  spec.dt = 1.0 / rate;
-  spec.world.robot_collisions = physics.boolean("robot_collisions", true);
-  physics.finish();
-  const double duration = top.number("duration", 120.0, 0.0, 1e7);
-  spec.max_ticks = static_cast<std::uint64_t>(std::llround(duration * rate));
-  MapReader metrics = top.map("metrics");
-  spec.steady_after = metrics.number("steady_after", -1.0, -1.0, 1e7);
-  metrics.finish();
-  MapReader record = top.map("record");
-  spec.record_every = static_cast<int>(record.integer("every", 1, 1, 1000000));
-  record.finish();
-
-  // Plugins first: they add controller types the robots may use.
-  for (const YAML::Node& p : top.sequence("plugins")) {
-    if (!p.IsScalar()) throw source->error("plugins", p, "expected a library path");
-    spec.plugins.push_back(resolvePath(file, p.Scalar()));
-    if (!fs::exists(spec.plugins.back()))
-      throw source->error("plugins", p, "plugin not found: " + spec.plugins.back());
-    try {
-      loadControllerPlugin(spec.plugins.back(), registry);
-    } catch (const std::runtime_error& e) {
-      throw source->error("plugins", p, e.what());
-    }
-  }
-
-  MapReader world = top.map("world");
-  for (const YAML::Node& b : world.sequence("boxes")) {
-    MapReader br(source, b, world.keyOf("boxes"), YAML::Node(YAML::NodeType::Map));
-    WorldSpec::Box box;
-    box.center = br.vec2("center", box.center);
-    const std::vector<double> size = br.numbers("size", 2);
-    if (size[0] <= 0.0 || size[1] <= 0.0) throw br.error("size", "sides must be > 0");
-    box.size = {size[0], size[1]};
-    box.angle = br.number("angle", 0.0);
-    br.finish();
-    spec.world.boxes.push_back(box);
-  }
-  for (const YAML::Node& w : world.sequence("walls")) {
-    MapReader wr(source, w, world.keyOf("walls"), YAML::Node(YAML::NodeType::Map));
-    WorldSpec::Wall wall;
-    wall.points = wr.points("points", 2);
-    wall.closed = wr.boolean("closed", false);
-    wr.finish();
-    spec.world.walls.push_back(wall);
-  }
-  if (world.has("map")) {
-    const std::string map_file = resolvePath(file, world.text("map", ""));
-    if (!fs::exists(map_file)) throw world.error("map", "map file not found: " + map_file);
-    try {
-      spec.world.map = std::make_shared<const OccupancyMap>(loadRosMap(map_file));
-    } catch (const ConfigError& e) {
-      throw world.error("map", std::string("bad map: ") + e.what());
-    }
-    spec.world.map_file = map_file;
-  } else {
-    world.consume("map");
-  }
-  world.finish();
-
+  readRunSettings(top, options, resolved, spec);
+  loadPlugins(top, spec, registry);
+  readWorld(top.map("world"), spec);
   MapReader net = top.map("network");
   spec.network = readLink(net, spec.dt, LinkParams{});
   net.finish();
-
-  MapReader robots = top.map("robots");
-  const std::vector<std::string> names = top.keysOf("robots");
-  if (names.empty()) throw top.error("robots", "a scenario needs at least one robot");
-  for (const std::string& name : names) {
-    MapReader r = robots.map(name);
-    RobotSpec rs;
-    rs.name = name;
-    rs.start = r.pose("start");
-    rs.body = readSection<VolksbotParams>(r.map("body"));
-    rs.encoders = readSection<EncoderParams>(r.map("encoders"));
-    const std::string loc = r.choice("localization", "odometry", {"truth", "odometry", "amcl"});
-    rs.localization = loc == "truth"      ? LocalizationKind::kTruth
-                      : loc == "odometry" ? LocalizationKind::kOdometry
-                                          : LocalizationKind::kAmcl;
-    if (r.has("laser")) {
-      MapReader lr = r.map("laser");
-      rs.record_scans = lr.boolean("record", false);
-      rs.laser = LaserParams::schema().from(lr.params(LaserParams::schema().specs(), {}));
-      lr.finish();
-    } else {
-      r.consume("laser");
-    }
-    if (rs.localization == LocalizationKind::kAmcl) {
-      if (!rs.laser)
-        throw r.error("localization", "amcl needs a laser: add robots." + name + ".laser");
-      MapReader ar = r.map("amcl");
-      AmclSpec a;
-      // nav2_amcl's ROS plumbing keys are accepted so a nav2 parameter block pastes unchanged;
-      // they mean nothing in a simulation without ROS.
-      const std::set<std::string> ros_only = {"base_frame_id",
-                                              "global_frame_id",
-                                              "odom_frame_id",
-                                              "scan_topic",
-                                              "map_topic",
-                                              "tf_broadcast",
-                                              "transform_tolerance",
-                                              "save_pose_rate",
-                                              "use_sim_time",
-                                              "set_initial_pose",
-                                              "always_reset_initial_pose",
-                                              "first_map_only_",
-                                              "bond_heartbeat_period",
-                                              "introspection_mode"};
-      a.params = AmclParams::schema().from(ar.params(AmclParams::schema().specs(), ros_only));
-      if (!ar.has("initial_pose")) {
-        ar.consume("initial_pose");
-        a.initial_pose = rs.start;
-      } else if (ar.node()["initial_pose"].IsMap()) {
-        MapReader ip = ar.map("initial_pose");  // nav2's form: {x, y, z, yaw}
-        a.initial_pose = {ip.number("x", rs.start.x), ip.number("y", rs.start.y),
-                          ip.number("yaw", rs.start.theta)};
-        ip.number("z", 0.0);
-        ip.finish();
-      } else {
-        a.initial_pose = ar.pose("initial_pose");
-      }
-      // nav2_amcl's defaults: 0.5 m and pi/12 rad standard deviations.
-      const std::vector<double> cov = ar.has("initial_cov")
-                                          ? ar.numbers("initial_cov", 3)
-                                          : std::vector<double>{0.25, 0.25, 0.0685};
-      if (!ar.has("initial_cov")) ar.consume("initial_cov");
-      for (double c : cov)
-        if (c < 0.0) throw ar.error("initial_cov", "variances must be >= 0");
-      a.initial_cov = Eigen::Vector3d(cov[0], cov[1], cov[2]).asDiagonal();
-      a.global_localization = ar.boolean("global_localization", false);
-      ar.finish();
-      rs.amcl = a;
-    } else if (r.has("amcl")) {
-      throw r.error("amcl", "amcl parameters need localization: amcl");
-    } else {
-      r.consume("amcl");
-    }
-    rs.leader = r.text("leader", "");
-    if (r.has("path")) {
-      rs.path = readPath(r.map("path"), file);
-    } else {
-      r.consume("path");
-    }
-    MapReader c = r.map("controller");
-    const std::string type = c.text("type", "");
-    if (type.empty())
-      throw c.error("type", "missing controller type; valid types: " + registry.typeList());
-    const ControllerInfo* info = registry.find(type);
-    if (info == nullptr) {
-      std::vector<std::string> types;
-      for (const ControllerInfo& e : registry.entries()) types.push_back(e.type);
-      const std::string hint = didYouMean(type, types);
-      throw c.error("type", "unknown controller type '" + type + "'" +
-                                (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
-                                "; valid types: " + registry.typeList());
-    }
-    rs.controller_type = type;
-    rs.control_every = static_cast<int>(c.integer("every", 1, 1, 1000000));
-    rs.controller_params = c.params(info->params, {});
-    c.finish();
-    if (info->needs_path && !rs.path)
-      throw r.error("path", "controller '" + type + "' needs a path");
-    if (info->needs_leader && rs.leader.empty())
-      throw r.error("leader", "controller '" + type + "' needs a leader");
-    r.finish();
-    spec.robots.push_back(std::move(rs));
-  }
-  robots.finish();
-  checkFormationGraph(spec, robots);
-  const bool any_laser = std::any_of(spec.robots.begin(), spec.robots.end(),
-                                     [](const RobotSpec& r) { return r.laser.has_value(); });
-  if (any_laser) {
-    std::vector<double> caps;
-    for (const RobotSpec& r : spec.robots)
-      if (r.amcl) caps.push_back(r.amcl->params.laser_likelihood_max_dist);
-    spec.world.sensor_fields = MapFields::build(
-        spec.world.map ? spec.world.map
-                       : std::make_shared<const OccupancyMap>(rasterizeWorld(spec.world)),
-        caps);
-  }
-  for (const YAML::Node& l : top.sequence("links")) {
-    MapReader lr(source, l, "links", YAML::Node(YAML::NodeType::Map));
-    ScenarioSpec::LinkOverride o;
-    o.from = lr.text("from", "");
-    o.to = lr.text("to", "");
-    const int to = spec.robotIndex(o.to);
-    if (to < 0 || spec.robots[static_cast<std::size_t>(to)].leader != o.from)
-      throw lr.error("to", "no formation link " + o.from + " -> " + o.to);
-    o.params = readLink(lr, spec.dt, spec.network);
-    lr.finish();
-    spec.links.push_back(o);
-  }
+  readRobots(top, spec, registry);
+  buildSensorFields(spec);
+  readLinks(top, spec);
   top.finish();
 
   // A dry run of every controller's configure() catches bad parameter combinations now.
-  for (const RobotSpec& rs : spec.robots) {
-    auto ctl = registry.find(rs.controller_type)->create();
-    ctl->configure(rs.controller_params, controllerContext(spec, rs));
-  }
+  for (const RobotSpec& rs : spec.robots)
+    registry.find(rs.controller_type)
+        ->create()
+        ->configure(rs.controller_params, controllerContext(spec, rs));
 
   YAML::Emitter emitter;
   emitter << resolved;

@@ -240,8 +240,13 @@ Vec2 MapReader::vec2(const std::string& name, const Vec2& def) {
   return {v[0], v[1]};
 }
 
-Pose2 MapReader::pose(const std::string& name) {
+Pose2 MapReader::pose(const std::string& name, double xy_bound, double angle_bound) {
   const std::vector<double> v = numbers(name, 3);
+  const YAML::Node c = child(name);
+  for (std::size_t i = 0; i < 3; ++i) {
+    const double bound = i < 2 ? xy_bound : angle_bound;
+    checkRange(name, c[i], v[i], -bound, bound);
+  }
   return {v[0], v[1], v[2]};
 }
 

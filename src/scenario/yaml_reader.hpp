@@ -49,6 +49,7 @@ class MapReader {
   bool has(const std::string& name) const;
   YAML::Node node() const { return node_; }
   const YamlSource& source() const { return *source_; }
+  const std::shared_ptr<const YamlSource>& sourcePtr() const { return source_; }
   /// Error at this map (or at `name` inside it when present).
   ConfigError error(const std::string& name, const std::string& message) const;
 
@@ -61,7 +62,8 @@ class MapReader {
                      const std::vector<std::string>& choices);
   std::vector<double> numbers(const std::string& name, std::size_t size);  ///< required
   Vec2 vec2(const std::string& name, const Vec2& def);
-  Pose2 pose(const std::string& name);  ///< required [x, y, theta]
+  /// Required [x, y, theta] with |x|, |y| <= xy_bound (m) and |theta| <= angle_bound (rad).
+  Pose2 pose(const std::string& name, double xy_bound, double angle_bound);
   /// A list of [x, y] points, at least `min_points`.
   std::vector<Vec2> points(const std::string& name, std::size_t min_points);
 
