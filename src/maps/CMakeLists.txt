@@ -3,5 +3,5 @@
 # formsim::localization (AMCL weighs scans in the fields).
 formsim_module(maps
   SOURCES occupancy_map.cpp ros_map.cpp likelihood_field.cpp ray_cast.cpp
-  DEPS formsim::core)
+  DEPS formsim::core formsim::config)
 target_link_libraries(formsim_maps PRIVATE yaml-cpp)

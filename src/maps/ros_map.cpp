@@ -8,11 +8,14 @@
 #include <fstream>
 #include <iterator>
 
+#include "config/yaml_reader.hpp"
 #include "core/config_error.hpp"
 
 namespace formsim {
 
 namespace {
+
+using yaml::lineOf;
 
 // A cursor over the PGM bytes that tracks the line number for error messages.
 struct PgmCursor {
@@ -53,8 +56,6 @@ struct PgmCursor {
 std::string yamlDir(const std::string& yaml_path) {
   return std::filesystem::path(yaml_path).parent_path().string();
 }
-
-int lineOf(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
 
 // Fetches a required key of the root map, or throws naming the file and the root's line.
 YAML::Node require(const YAML::Node& root, const std::string& file, const std::string& key) {
@@ -154,6 +155,10 @@ OccupancyMap loadRosMap(const std::string& yaml_path) {
   origin.x = scalar<double>(origin_node[0], yaml_path, "origin", "a number");
   origin.y = scalar<double>(origin_node[1], yaml_path, "origin", "a number");
   origin.theta = scalar<double>(origin_node[2], yaml_path, "origin", "a number");
+  // Finite and bounded like every scenario coordinate: a huge origin overflows cell indices.
+  if (!(std::abs(origin.x) <= 1e6 && std::abs(origin.y) <= 1e6 && std::abs(origin.theta) <= 1e3))
+    throw ConfigError(yaml_path, lineOf(origin_node), "origin",
+                      "out of range: x and y must be in [-1e6, 1e6] m and yaw in [-1e3, 1e3] rad");
 
   // negate is written as 0/1 by map_saver, sometimes as true/false by hand.
   const YAML::Node negate_node = require(root, yaml_path, "negate");

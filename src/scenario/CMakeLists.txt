@@ -1,2 +1,2 @@
-formsim_module(scenario SOURCES yaml_reader.cpp sections.cpp loader.cpp
-  DEPS formsim::core formsim::path formsim::control formsim::sim yaml-cpp)
+formsim_module(scenario SOURCES sections.cpp loader.cpp
+  DEPS formsim::core formsim::config formsim::path formsim::control formsim::sim yaml-cpp)

@@ -7,11 +7,11 @@
 #include <functional>
 #include <map>
 
+#include "config/yaml_reader.hpp"
 #include "control/plugin.hpp"
 #include "maps/ros_map.hpp"
 #include "path/generators.hpp"
 #include "scenario/sections.hpp"
-#include "scenario/yaml_reader.hpp"
 
 namespace formsim {
 

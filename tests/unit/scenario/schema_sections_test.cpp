@@ -79,6 +79,33 @@ TEST(Ranges, NanInfAndHugeAreRejectedWithFileLineAndKey) {
   EXPECT_NE(std::string(e.what()).find("out of range"), std::string::npos) << e.what();
 }
 
+TEST(Ranges, PosesExtentsAndMapOriginsAreBounded) {
+  ConfigError e = loadError(writeScenario("start", ""), {"robots.solo.start=[1e300, 0, 0]"});
+  EXPECT_EQ(e.key(), "robots.solo.start");
+  EXPECT_NE(std::string(e.what()).find("out of range"), std::string::npos) << e.what();
+  e = loadError(writeScenario("theta", ""), {"robots.solo.start=[0, 0, 1e9]"});
+  EXPECT_EQ(e.key(), "robots.solo.start");
+
+  const std::string boxes = writeScenario("box", "", "world:\n  boxes:\n    - {size: [1, 1e30]}\n");
+  e = loadError(boxes);
+  EXPECT_EQ(e.key(), "world.boxes.size");
+  EXPECT_EQ(e.line(), 3);
+  e = loadError(
+      writeScenario("box_nan", "", "world:\n  boxes:\n    - {size: [1, 1], angle: .nan}\n"));
+  EXPECT_EQ(e.key(), "world.boxes.angle");
+  e = loadError(
+      writeScenario("wall", "", "world:\n  walls:\n    - {points: [[0, 0], [1e12, 0]]}\n"));
+  EXPECT_EQ(e.key(), "world.walls.points");
+
+  const std::string map = testing::TempDir() + "/huge_origin.yaml";
+  std::ofstream(map) << "image: " << kSource << "/tests/data/maps/depot.pgm\nmode: trinary\n"
+                     << "resolution: 0.05\norigin: [1e200, 0.0, 0]\nnegate: 0\n"
+                     << "occupied_thresh: 0.65\nfree_thresh: 0.25\n";
+  e = loadError(writeScenario("map_origin", "", "world: {map: " + map + "}\n"));
+  EXPECT_EQ(e.key(), "world.map");
+  EXPECT_NE(std::string(e.what()).find("origin"), std::string::npos) << e.what();
+}
+
 TEST(Ranges, SetOverridesAreReportedAsSet) {
   const ConfigError e = loadError(writeScenario("set_range", ""), {"robots.solo.body.mass=1e9"});
   EXPECT_EQ(e.file(), "--set");

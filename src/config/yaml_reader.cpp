@@ -1,4 +1,4 @@
-#include "scenario/yaml_reader.hpp"
+#include "config/yaml_reader.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -9,12 +9,6 @@
 namespace formsim {
 
 namespace {
-
-int lineOf(const YAML::Node& n) {
-  if (!n.IsDefined()) return 0;
-  const YAML::Mark m = n.Mark();
-  return m.line >= 0 ? m.line + 1 : 0;
-}
 
 std::size_t editDistance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
@@ -51,6 +45,12 @@ std::string fmt(double v) {
 
 }  // namespace
 
+int yaml::lineOf(const YAML::Node& n) {
+  if (!n.IsDefined()) return 0;
+  const YAML::Mark m = n.Mark();
+  return m.line >= 0 ? m.line + 1 : 0;
+}
+
 ConfigError YamlSource::error(const std::string& key, const YAML::Node& node,
                               const std::string& message) const {
   // A key set (or one of its parents set) on the command line is reported as such.
@@ -58,7 +58,7 @@ ConfigError YamlSource::error(const std::string& key, const YAML::Node& node,
     if (overridden.count(k)) return ConfigError("--set", 0, key, message);
     if (k.find('.') == std::string::npos) break;
   }
-  return ConfigError(file, lineOf(node), key, message);
+  return ConfigError(file, yaml::lineOf(node), key, message);
 }
 
 YAML::Node loadYamlMap(const std::string& file, const std::string& what) {
@@ -313,7 +313,7 @@ void MapReader::checkSpecRange(const ParamSpec& s, const YAML::Node& at, double 
 ParamValue MapReader::readValue(const ParamSpec& s) {
   ParamValue v = s.def;
   const YAML::Node c = child(s.name);
-  v.line = c.IsDefined() ? lineOf(c) : 0;
+  v.line = c.IsDefined() ? yaml::lineOf(c) : 0;
   if (s.required && !has(s.name) && s.def.type != ParamType::kVector &&
       s.def.type != ParamType::kPoints)
     throw error(s.name, "missing required value");
