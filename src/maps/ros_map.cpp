@@ -129,24 +129,21 @@ GrayImage readPgm(const std::string& path, const std::string& key) {
   return img;
 }
 
-OccupancyMap loadRosMap(const std::string& yaml_path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(yaml_path);
-  } catch (const YAML::BadFile&) {
-    throw ConfigError(yaml_path, 0, "", "cannot open map file");
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(yaml_path, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", e.msg);
-  }
-  if (!root.IsMap()) throw ConfigError(yaml_path, 1, "", "a map file must be a YAML mapping");
+namespace {
 
-  const YAML::Node image_node = require(root, yaml_path, "image");
-  const auto image = scalar<std::string>(image_node, yaml_path, "image", "a file name");
-  const YAML::Node res_node = require(root, yaml_path, "resolution");
-  const double resolution = scalar<double>(res_node, yaml_path, "resolution", "a number");
-  if (!(resolution > 0.0) || !std::isfinite(resolution)) {
-    throw ConfigError(yaml_path, lineOf(res_node), "resolution", "must be > 0 (m per cell)");
-  }
+enum class MapMode { kTrinary, kScale, kRaw };
+
+// What a ROS map YAML says about its image.
+struct MapMeta {
+  std::string image;  // resolved against the YAML's folder
+  double resolution = 0.0;
+  Pose2 origin;
+  bool negate = false;
+  double occ_th = 0.0, free_th = 0.0;
+  MapMode mode = MapMode::kTrinary;
+};
+
+Pose2 readOrigin(const YAML::Node& root, const std::string& yaml_path) {
   const YAML::Node origin_node = require(root, yaml_path, "origin");
   if (!origin_node.IsSequence() || origin_node.size() != 3) {
     throw ConfigError(yaml_path, lineOf(origin_node), "origin", "expected [x, y, yaw]");
@@ -159,40 +156,65 @@ OccupancyMap loadRosMap(const std::string& yaml_path) {
   if (!(std::abs(origin.x) <= 1e6 && std::abs(origin.y) <= 1e6 && std::abs(origin.theta) <= 1e3))
     throw ConfigError(yaml_path, lineOf(origin_node), "origin",
                       "out of range: x and y must be in [-1e6, 1e6] m and yaw in [-1e3, 1e3] rad");
+  return origin;
+}
 
+// negate, occupied_thresh, free_thresh and mode: how shades become cells.
+void readShading(const YAML::Node& root, const std::string& yaml_path, MapMeta& m) {
   // negate is written as 0/1 by map_saver, sometimes as true/false by hand.
   const YAML::Node negate_node = require(root, yaml_path, "negate");
-  bool negate = false;
   try {
-    negate = negate_node.as<int>() != 0;
+    m.negate = negate_node.as<int>() != 0;
   } catch (const YAML::Exception&) {
-    negate = scalar<bool>(negate_node, yaml_path, "negate", "0, 1, true or false");
+    m.negate = scalar<bool>(negate_node, yaml_path, "negate", "0, 1, true or false");
   }
   const YAML::Node occ_node = require(root, yaml_path, "occupied_thresh");
-  const double occ_th = scalar<double>(occ_node, yaml_path, "occupied_thresh", "a number");
+  m.occ_th = scalar<double>(occ_node, yaml_path, "occupied_thresh", "a number");
   const YAML::Node free_node = require(root, yaml_path, "free_thresh");
-  const double free_th = scalar<double>(free_node, yaml_path, "free_thresh", "a number");
-  if (!(occ_th >= 0.0 && occ_th <= 1.0)) {
+  m.free_th = scalar<double>(free_node, yaml_path, "free_thresh", "a number");
+  if (!(m.occ_th >= 0.0 && m.occ_th <= 1.0)) {
     throw ConfigError(yaml_path, lineOf(occ_node), "occupied_thresh", "must be in [0, 1]");
   }
-  if (!(free_th >= 0.0 && free_th <= occ_th)) {
+  if (!(m.free_th >= 0.0 && m.free_th <= m.occ_th)) {
     throw ConfigError(yaml_path, lineOf(free_node), "free_thresh",
                       "must be in [0, occupied_thresh]");
   }
-  enum class Mode { kTrinary, kScale, kRaw } mode = Mode::kTrinary;
   if (const YAML::Node mode_node = root["mode"]) {
-    const auto m = scalar<std::string>(mode_node, yaml_path, "mode", "a string");
-    if (m == "trinary") {
-      mode = Mode::kTrinary;
-    } else if (m == "scale") {
-      mode = Mode::kScale;
-    } else if (m == "raw") {
-      mode = Mode::kRaw;
+    const auto mode = scalar<std::string>(mode_node, yaml_path, "mode", "a string");
+    if (mode == "trinary") {
+      m.mode = MapMode::kTrinary;
+    } else if (mode == "scale") {
+      m.mode = MapMode::kScale;
+    } else if (mode == "raw") {
+      m.mode = MapMode::kRaw;
     } else {
       throw ConfigError(yaml_path, lineOf(mode_node), "mode",
-                        "must be trinary, scale or raw, got '" + m + "'");
+                        "must be trinary, scale or raw, got '" + mode + "'");
     }
   }
+}
+
+MapMeta readMapMeta(const std::string& yaml_path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(yaml_path);
+  } catch (const YAML::BadFile&) {
+    throw ConfigError(yaml_path, 0, "", "cannot open map file");
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(yaml_path, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", e.msg);
+  }
+  if (!root.IsMap()) throw ConfigError(yaml_path, 1, "", "a map file must be a YAML mapping");
+
+  MapMeta m;
+  const YAML::Node image_node = require(root, yaml_path, "image");
+  const auto image = scalar<std::string>(image_node, yaml_path, "image", "a file name");
+  const YAML::Node res_node = require(root, yaml_path, "resolution");
+  m.resolution = scalar<double>(res_node, yaml_path, "resolution", "a number");
+  if (!(m.resolution > 0.0) || !std::isfinite(m.resolution)) {
+    throw ConfigError(yaml_path, lineOf(res_node), "resolution", "must be > 0 (m per cell)");
+  }
+  m.origin = readOrigin(root, yaml_path);
+  readShading(root, yaml_path, m);
 
   std::filesystem::path image_path(image);
   if (image_path.is_relative()) image_path = std::filesystem::path(yamlDir(yaml_path)) / image;
@@ -200,11 +222,46 @@ OccupancyMap loadRosMap(const std::string& yaml_path) {
     throw ConfigError(yaml_path, lineOf(image_node), "image",
                       "image file '" + image_path.string() + "' does not exist");
   }
-  const GrayImage img = readPgm(image_path.string(), "image");
+  m.image = image_path.string();
+  return m;
+}
+
+// One pixel's cell: v is the raw pixel, shade = v / maxval.
+std::int8_t cellOf(const MapMeta& m, std::uint16_t v, double shade) {
+  const double occ = m.negate ? shade : 1.0 - shade;
+  const double occ_th = m.occ_th, free_th = m.free_th;
+  std::int8_t cell = OccupancyMap::kUnknown;
+  switch (m.mode) {
+    case MapMode::kTrinary:
+      cell = occ > occ_th    ? OccupancyMap::kOccupied
+             : occ < free_th ? OccupancyMap::kFree
+                             : OccupancyMap::kUnknown;
+      break;
+    case MapMode::kScale:
+      if (occ > occ_th) {
+        cell = OccupancyMap::kOccupied;
+      } else if (occ < free_th) {
+        cell = OccupancyMap::kFree;
+      } else if (occ_th > free_th) {
+        cell = static_cast<std::int8_t>(std::rint((occ - free_th) / (occ_th - free_th) * 100.0));
+      }
+      break;
+    case MapMode::kRaw:
+      cell = v <= 100 ? static_cast<std::int8_t>(v) : OccupancyMap::kUnknown;
+      break;
+  }
+  return cell;
+}
+
+}  // namespace
+
+OccupancyMap loadRosMap(const std::string& yaml_path) {
+  const MapMeta meta = readMapMeta(yaml_path);
+  const GrayImage img = readPgm(meta.image, "image");
 
   OccupancyMap map;
-  map.resolution = resolution;
-  map.origin = origin;
+  map.resolution = meta.resolution;
+  map.origin = meta.origin;
   map.width = img.width;
   map.height = img.height;
   map.cells.resize(img.pixels.size());
@@ -213,30 +270,7 @@ OccupancyMap loadRosMap(const std::string& yaml_path) {
     const int y = img.height - 1 - row;  // the image's top row is the grid's top row
     for (int x = 0; x < img.width; ++x) {
       const std::uint16_t v = img.pixels[static_cast<std::size_t>(row) * img.width + x];
-      const double shade = v * inv_max;
-      const double occ = negate ? shade : 1.0 - shade;
-      std::int8_t cell = OccupancyMap::kUnknown;
-      switch (mode) {
-        case Mode::kTrinary:
-          cell = occ > occ_th    ? OccupancyMap::kOccupied
-                 : occ < free_th ? OccupancyMap::kFree
-                                 : OccupancyMap::kUnknown;
-          break;
-        case Mode::kScale:
-          if (occ > occ_th) {
-            cell = OccupancyMap::kOccupied;
-          } else if (occ < free_th) {
-            cell = OccupancyMap::kFree;
-          } else if (occ_th > free_th) {
-            cell =
-                static_cast<std::int8_t>(std::rint((occ - free_th) / (occ_th - free_th) * 100.0));
-          }
-          break;
-        case Mode::kRaw:
-          cell = v <= 100 ? static_cast<std::int8_t>(v) : OccupancyMap::kUnknown;
-          break;
-      }
-      map.cells[map.index(x, y)] = cell;
+      map.cells[map.index(x, y)] = cellOf(meta, v, v * inv_max);
     }
   }
   return map;
