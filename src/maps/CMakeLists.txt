@@ -2,6 +2,7 @@
 # fields and ray casting. Below formsim::sensors (the laser casts on the grid) and
 # formsim::localization (AMCL weighs scans in the fields).
 formsim_module(maps
-  SOURCES occupancy_map.cpp ros_map.cpp likelihood_field.cpp ray_cast.cpp
+  SOURCES occupancy_map.cpp ros_map.cpp likelihood_field.cpp ray_cast.cpp map_fields.cpp
+          world.cpp
   DEPS formsim::core)
 target_link_libraries(formsim_maps PRIVATE yaml-cpp)

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "maps/likelihood_field.hpp"
@@ -13,26 +14,33 @@
 namespace formsim {
 
 struct MapFields {
+  /// No map: caster and fields are null (a world without lasers).
+  MapFields() = default;
+  /// The caster is built now; fields are built on first request, one per distinct cap, so the
+  /// world's builder need not know which caps the filters will use.
+  explicit MapFields(std::shared_ptr<const OccupancyMap> grid);
+  /// As above, with the fields for `max_dists` (m) built now.
+  static MapFields build(std::shared_ptr<const OccupancyMap> grid,
+                         const std::vector<double>& max_dists);
+
   std::shared_ptr<const OccupancyMap> map;
   std::shared_ptr<const GridRayCaster> caster;
-  std::vector<std::shared_ptr<const LikelihoodField>> fields;
 
-  /// The field with cap `max_dist` (m), or null when none was precomputed.
-  std::shared_ptr<const LikelihoodField> field(double max_dist) const {
-    for (const auto& f : fields)
-      if (f->maxDistance() == max_dist) return f;
-    return nullptr;
-  }
-  /// Builds the caster and a field per distinct cap.
-  static MapFields build(std::shared_ptr<const OccupancyMap> map,
-                         const std::vector<double>& max_dists) {
-    MapFields m;
-    m.caster = std::make_shared<const GridRayCaster>(*map);
-    for (double d : max_dists)
-      if (!m.field(d)) m.fields.push_back(std::make_shared<const LikelihoodField>(*map, d));
-    m.map = std::move(map);
-    return m;
-  }
+  /// The field with cap `max_dist` (m), built on first use; null when there is no map. Safe to
+  /// call from several threads: a field depends only on the map and the cap, so which thread
+  /// builds it cannot change a result.
+  std::shared_ptr<const LikelihoodField> field(double max_dist) const;
+  /// Caps of the fields built so far, in the order they were built.
+  std::vector<double> builtCaps() const;
+
+ private:
+  // Shared by copies of this object (a ScenarioSpec is copied per sweep point), so a field is
+  // built once per map however many copies ask for it.
+  struct Cache {
+    std::mutex mutex;
+    std::vector<std::shared_ptr<const LikelihoodField>> fields;
+  };
+  std::shared_ptr<Cache> cache_;
 };
 
 }  // namespace formsim

@@ -139,24 +139,6 @@ LinkParams readLink(MapReader& r, double dt, const LinkParams& def) {
   return l;
 }
 
-// Walls and box outlines rasterised at 5 cm, with a 1 m margin, for lasers and AMCL in worlds
-// given as geometry rather than as a ROS map.
-OccupancyMap rasterizeWorld(const WorldSpec& w) {
-  std::vector<std::pair<Vec2, Vec2>> segments;
-  for (const WorldSpec::Wall& wall : w.walls)
-    for (std::size_t i = 0; i + 1 < wall.points.size() + (wall.closed ? 1 : 0); ++i)
-      segments.emplace_back(wall.points[i], wall.points[(i + 1) % wall.points.size()]);
-  for (const WorldSpec::Box& b : w.boxes) {
-    const Vec2 h = 0.5 * b.size;
-    const Vec2 c[4] = {{-h.x(), -h.y()}, {h.x(), -h.y()}, {h.x(), h.y()}, {-h.x(), h.y()}};
-    for (int k = 0; k < 4; ++k)
-      segments.emplace_back(b.center + rotate(c[k], b.angle),
-                            b.center + rotate(c[(k + 1) % 4], b.angle));
-  }
-  if (segments.empty()) segments.emplace_back(Vec2(-0.05, 0.0), Vec2(0.05, 0.0));
-  return makeMapFromSegments(segments, 0.05, 1.0);
-}
-
 void checkFormationGraph(const ScenarioSpec& spec, MapReader& robots) {
   for (const RobotSpec& r : spec.robots) {
     if (r.leader.empty()) continue;
@@ -413,15 +395,7 @@ ScenarioSpec loadScenario(const std::string& file, const LoadOptions& options,
   checkFormationGraph(spec, robots);
   const bool any_laser = std::any_of(spec.robots.begin(), spec.robots.end(),
                                      [](const RobotSpec& r) { return r.laser.has_value(); });
-  if (any_laser) {
-    std::vector<double> caps;
-    for (const RobotSpec& r : spec.robots)
-      if (r.amcl) caps.push_back(r.amcl->params.laser_likelihood_max_dist);
-    spec.world.sensor_fields = MapFields::build(
-        spec.world.map ? spec.world.map
-                       : std::make_shared<const OccupancyMap>(rasterizeWorld(spec.world)),
-        caps);
-  }
+  spec.built_world = buildWorld(spec.world, any_laser);
   for (const YAML::Node& l : top.sequence("links")) {
     MapReader lr(source, l, "links", YAML::Node(YAML::NodeType::Map));
     ScenarioSpec::LinkOverride o;

@@ -61,6 +61,13 @@ double percentile(std::vector<double> v, double q) {
 void push(Series& s, const Pose2& p) { s.data.insert(s.data.end(), {p.x, p.y, p.theta}); }
 void push(Series& s, const Twist& t) { s.data.insert(s.data.end(), {t.v, t.omega}); }
 
+// Static bodies before any robot, in the geometry's order.
+void addStaticGeometry(PhysicsWorld& physics, const StaticGeometry& g) {
+  for (const WorldSpec::Box& b : g.boxes) physics.addBox(b.center, b.size, b.angle);
+  for (const WorldSpec::Wall& w : g.walls) physics.addWall(w.points, w.closed);
+  for (const MapRectangle& m : g.map_rectangles) physics.addBox(m.center, m.size, m.angle);
+}
+
 const char* localizationName(LocalizationKind k) {
   switch (k) {
     case LocalizationKind::kTruth:
@@ -89,11 +96,7 @@ struct Simulation::State {
 
   State(const ScenarioSpec& s, const ControllerRegistry& registry)
       : spec(s), physics(s.dt), network(s.seed) {
-    for (const WorldSpec::Box& b : spec.world.boxes) physics.addBox(b.center, b.size, b.angle);
-    for (const WorldSpec::Wall& w : spec.world.walls) physics.addWall(w.points, w.closed);
-    if (spec.world.map)
-      for (const MapRectangle& m : mergeOccupiedRectangles(*spec.world.map))
-        physics.addBox(m.center, m.size, m.angle);
+    addStaticGeometry(physics, spec.built_world.geometry);
     physics.setRobotCollisions(spec.world.robot_collisions);
 
     robots.resize(spec.robots.size());
@@ -108,10 +111,10 @@ struct Simulation::State {
       r.truth = r.estimate = rs.start;
       r.metrics = TrackingMetrics(rs.path ? &*rs.path : nullptr);
       if (rs.laser)
-        r.laser = std::make_unique<LaserScanner>(*rs.laser, spec.world.sensor_fields.caster,
+        r.laser = std::make_unique<LaserScanner>(*rs.laser, spec.built_world.sensing.caster,
                                                  streamSeed(spec.seed, rs.name, "laser"));
       if (rs.amcl) {
-        r.amcl = std::make_unique<AmclLocalizer>(rs.amcl->params, spec.world.sensor_fields,
+        r.amcl = std::make_unique<AmclLocalizer>(rs.amcl->params, spec.built_world.sensing,
                                                  streamSeed(spec.seed, rs.name, "amcl"));
         if (rs.amcl->global_localization)
           r.amcl->initializeGlobal();

@@ -12,8 +12,7 @@
 #include "core/params.hpp"
 #include "core/pose.hpp"
 #include "localization/amcl.hpp"
-#include "maps/map_fields.hpp"
-#include "maps/occupancy_map.hpp"
+#include "maps/world.hpp"
 #include "network/network.hpp"
 #include "path/path.hpp"
 #include "robot/odometry.hpp"
@@ -21,27 +20,6 @@
 #include "sensors/laser.hpp"
 
 namespace formsim {
-
-struct WorldSpec {
-  struct Box {
-    Vec2 center = Vec2::Zero();
-    Vec2 size = Vec2(1.0, 1.0);  ///< m
-    double angle = 0.0;          ///< rad
-  };
-  struct Wall {
-    std::vector<Vec2> points;
-    bool closed = false;
-  };
-  std::vector<Box> boxes;
-  std::vector<Wall> walls;  ///< polylines; a closed one is a polygon's outline
-  bool robot_collisions = true;
-  /// A ROS map (occupied cells become static geometry), when the scenario names one.
-  std::shared_ptr<const OccupancyMap> map;
-  std::string map_file;
-  /// What lasers see and AMCL localises in (the ROS map, or the walls and boxes rasterised),
-  /// with its ray caster and likelihood fields computed once when the scenario is loaded.
-  MapFields sensor_fields;
-};
 
 enum class LocalizationKind { kTruth, kOdometry, kAmcl };
 
@@ -78,6 +56,7 @@ struct ScenarioSpec {
   /// s after which formation errors count as steady; < 0: from the first entry into the band.
   double steady_after = -1.0;
   WorldSpec world;
+  World built_world;  ///< buildWorld(world): static geometry and sensing grid, made at load
   std::vector<RobotSpec> robots;  ///< creation order = file order
   std::vector<std::string> plugins;
   LinkParams network;  ///< every leader -> follower link
