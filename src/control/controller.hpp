@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/formation_goal.hpp"
 #include "core/params.hpp"
 #include "core/pose.hpp"
 #include "network/message.hpp"
@@ -32,16 +33,6 @@ struct Observation {
   double time = 0.0;               ///< tick * dt, s
   Pose2 pose;                      ///< the pose from this robot's localization
   std::span<const Message> inbox;  ///< messages delivered since the previous control step
-};
-
-/// The formation a follower tries to hold, declared so that metrics can judge it from true
-/// poses. Controllers that are not followers declare none.
-struct FormationGoal {
-  enum class Kind { kAlongTrack, kOffset };
-  Kind kind = Kind::kAlongTrack;
-  double d_target = 0.0;       ///< m: along-track distance, or |offset|
-  double band = 0.1;           ///< m: half-width of the band counted as "in formation"
-  Vec2 offset = Vec2::Zero();  ///< kOffset: offset in the leader's path frame, m
 };
 
 /// What a controller produces at a control step.

@@ -1,2 +1,2 @@
 formsim_module(metrics SOURCES tracking_metrics.cpp formation_metrics.cpp
-  DEPS formsim::core formsim::path formsim::control)
+  DEPS formsim::core formsim::path)

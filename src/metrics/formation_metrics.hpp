@@ -5,7 +5,7 @@
 // rotated into the leader's path direction - and (2.12)/(2.13) sum the distance to it.
 #pragma once
 
-#include "control/controller.hpp"
+#include "core/formation_goal.hpp"
 #include "metrics/running_stats.hpp"
 #include "metrics/tracking_metrics.hpp"
 #include "path/path.hpp"
