@@ -89,4 +89,8 @@ void FormationMetrics::write(MetricMap& out) const {
       entered_band_at_ >= 0.0 ? entered_band_at_ : std::numeric_limits<double>::quiet_NaN();
 }
 
+double errorAmplification(const FormationMetrics& follower, const FormationMetrics& leader) {
+  return follower.steadyErrorRms() / leader.steadyErrorRms();
+}
+
 }  // namespace formsim

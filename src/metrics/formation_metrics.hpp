@@ -54,4 +54,8 @@ class FormationMetrics {
   double in_band_ticks_ = 0.0, ticks_ = 0.0, wait_time_ = 0.0, integral_ = 0.0;
 };
 
+/// String stability along a chain: how much a follower's steady distance error amplifies its
+/// leader's (the ratio of their steady rms errors; > 1 grows down the chain).
+double errorAmplification(const FormationMetrics& follower, const FormationMetrics& leader);
+
 }  // namespace formsim

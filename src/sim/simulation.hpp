@@ -1,12 +1,13 @@
 // spec + seed -> run state -> tick loop -> result. Simulation::step() is the one function that
-// owns the tick order:
-//   1 sense       encoders are read (the wheel turns of the previous physics step)
+// owns the tick order, one function per phase:
+//   1 sense       encoders are read (the wheel turns of the previous physics step), lasers scan
 //   2 localize    odometry integrates the counts; the estimate each controller sees is formed
 //   3 communicate messages due this tick are delivered to inboxes
 //   4 control     controllers whose rate divides the tick compute a command; outboxes are sent
 //   5 actuate     commands become wheel speeds (limits), encoders count, bodies get velocities
 //   6 physics     Box2D steps by dt; contact events are buffered and counted
-//   7 record      metrics accumulate; every record_every ticks the state is recorded
+//   7 record      RunMetrics and the Recorder get a const TickView of the finished tick;
+//                 every record_every ticks the state is recorded
 // Time is the integer tick; time in seconds is tick * dt, never accumulated.
 #pragma once
 

@@ -1,0 +1,23 @@
+#include "metrics/localization_metrics.hpp"
+
+#include "metrics/percentile.hpp"
+
+namespace formsim {
+
+void LocalizationMetrics::add(const Pose2& estimate, const Pose2& truth) {
+  const double err = (estimate.position() - truth.position()).norm();
+  if (!converged_ && err <= kConvergedWithin) converged_ = true;
+  if (!converged_) return;
+  error_.add(err);
+  heading_error_.add(wrapAngle(estimate.theta - truth.theta));
+  errors_.push_back(err);
+}
+
+void LocalizationMetrics::write(MetricMap& out) const {
+  out["localization_error_rms"] = error_.rms();
+  out["localization_error_max"] = error_.max();
+  out["heading_error_rms"] = heading_error_.rms();
+  out["localization_error_p95"] = nearestRankPercentile(errors_, 0.95);
+}
+
+}  // namespace formsim

@@ -1,0 +1,30 @@
+// Localisation error of one robot: the pose its controller used each tick against the true
+// pose that pose was formed from (both taken before the physics step).
+#pragma once
+
+#include <vector>
+
+#include "core/pose.hpp"
+#include "metrics/running_stats.hpp"
+#include "metrics/tracking_metrics.hpp"
+
+namespace formsim {
+
+class LocalizationMetrics {
+ public:
+  /// m: the error counts from the first tick at or under it (the thesis's e_max), so a filter's
+  /// initial convergence does not dominate the statistics.
+  static constexpr double kConvergedWithin = 0.1;
+
+  void add(const Pose2& estimate, const Pose2& truth);
+  bool converged() const { return converged_; }
+  /// localization_error_rms / _max / _p95 (m), heading_error_rms (rad); NaN if never converged.
+  void write(MetricMap& out) const;
+
+ private:
+  bool converged_ = false;
+  RunningStats error_, heading_error_;
+  std::vector<double> errors_;  // position error per converged tick, for the p95
+};
+
+}  // namespace formsim

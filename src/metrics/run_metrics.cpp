@@ -1,0 +1,51 @@
+#include "metrics/run_metrics.hpp"
+
+namespace formsim {
+
+RunMetrics::RunMetrics(const std::vector<RobotMetricsSetup>& robots, double steady_after) {
+  robots_.reserve(robots.size());
+  for (const RobotMetricsSetup& s : robots) {
+    Robot r{s.leader, TrackingMetrics(s.path), std::nullopt, std::nullopt,
+            SeparationMetrics(robots.size())};
+    if (s.formation) r.formation.emplace(*s.formation, s.formation_reference, steady_after);
+    if (s.localized) r.localization.emplace();
+    robots_.push_back(std::move(r));
+  }
+  positions_.resize(robots.size());
+}
+
+void RunMetrics::add(const TickView& tick) {
+  for (std::size_t i = 0; i < robots_.size(); ++i) positions_[i] = tick.robots[i].truth.position();
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    Robot& r = robots_[i];
+    const RobotTick& t = tick.robots[i];
+    r.separation.add(i, positions_);
+    if (r.formation)
+      r.formation->add(tick.time, t.truth, tick.robots[static_cast<std::size_t>(r.leader)].truth,
+                       t.waiting, tick.dt);
+    r.distance_travelled += (t.truth.position() - t.truth_before.position()).norm();
+    r.tracking.add(t.estimate, t.truth, t.odom);
+    // Against the truth the estimate was formed from, not the truth after the step.
+    if (r.localization) r.localization->add(t.estimate, t.truth_before);
+    r.tracking.addContacts(t.contacts_begun, t.touching, tick.dt);
+  }
+}
+
+const FormationMetrics* RunMetrics::formation(std::size_t robot) const {
+  const Robot& r = robots_[robot];
+  return r.formation ? &*r.formation : nullptr;
+}
+
+void RunMetrics::write(std::size_t robot, MetricMap& out) const {
+  const Robot& r = robots_[robot];
+  r.separation.write(out);
+  if (r.localization) r.localization->write(out);
+  if (r.formation) {
+    r.formation->write(out);
+    const Robot& l = robots_[static_cast<std::size_t>(r.leader)];
+    if (l.formation) out["error_amplification"] = errorAmplification(*r.formation, *l.formation);
+  }
+  r.tracking.write(out, r.distance_travelled);
+}
+
+}  // namespace formsim

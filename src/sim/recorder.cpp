@@ -1,0 +1,68 @@
+#include "sim/recorder.hpp"
+
+#include <cstring>
+#include <string>
+
+namespace formsim {
+
+namespace {
+void push(Series& s, const Pose2& p) { s.data.insert(s.data.end(), {p.x, p.y, p.theta}); }
+void push(Series& s, const Twist& t) { s.data.insert(s.data.end(), {t.v, t.omega}); }
+}  // namespace
+
+Recorder::Recorder(const std::vector<RobotRecordSetup>& robots, int record_every)
+    : record_every_(static_cast<std::uint64_t>(record_every)) {
+  for (const RobotRecordSetup& s : robots) {
+    Robot& r = robots_.emplace_back();
+    r.setup = s;
+    for (const char* name : s.readings) {
+      r.readings.push_back({name, 1, {}});
+      r.readings.push_back({std::string(name) + "_time", 1, {}});
+    }
+  }
+}
+
+void Recorder::add(const TickView& tick, const RunMetrics& metrics) {
+  const bool sample = (tick.tick + 1) % record_every_ == 0;
+  if (sample) time_.push_back(static_cast<double>(tick.tick + 1) * tick.dt);
+  for (std::size_t i = 0; i < robots_.size(); ++i)
+    addRobot(robots_[i], tick.robots[i], tick, sample, metrics.formation(i));
+}
+
+void Recorder::addRobot(Robot& r, const RobotTick& t, const TickView& tick, bool sample,
+                        const FormationMetrics* formation) {
+  if (formation && sample) {
+    r.formation_distance.data.push_back(formation->distance());
+    r.formation_target.data.insert(r.formation_target.data.end(),
+                                   {formation->target().x(), formation->target().y()});
+  }
+  if (r.setup.particles && sample) r.particles.data.push_back(static_cast<double>(t.particles));
+  // Every reading, not every record_every-th: a reading's time is its own series.
+  for (const Reading& reading : t.readings)
+    for (std::size_t k = 0; k < r.setup.readings.size(); ++k)
+      if (std::strcmp(r.setup.readings[k], reading.name) == 0) {
+        Series& rows = r.readings[2 * k];
+        rows.cols = reading.values.size();
+        rows.data.insert(rows.data.end(), reading.values.begin(), reading.values.end());
+        r.readings[2 * k + 1].data.push_back(static_cast<double>(tick.tick) * tick.dt);
+      }
+  if (sample) {
+    push(r.truth, t.truth);
+    push(r.odom, t.odom);
+    push(r.estimate, t.estimate);
+    push(r.cmd, t.cmd);
+  }
+}
+
+void Recorder::write(std::size_t robot, RobotResult& out) const {
+  const Robot& r = robots_[robot];
+  out.series.insert(out.series.end(), {r.truth, r.odom, r.estimate, r.cmd});
+  if (r.setup.particles) out.series.push_back(r.particles);
+  out.series.insert(out.series.end(), r.readings.begin(), r.readings.end());
+  if (r.setup.formation) {
+    out.series.push_back(r.formation_distance);
+    out.series.push_back(r.formation_target);
+  }
+}
+
+}  // namespace formsim

@@ -1,0 +1,52 @@
+// The recorded time series of a run: every record_every ticks the state of each robot, and
+// every scan a robot is asked to keep. Fed by the record phase with the same const view of the
+// tick the metrics get.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "metrics/run_metrics.hpp"
+#include "metrics/tick_view.hpp"
+#include "sim/result.hpp"
+
+namespace formsim {
+
+/// Which optional series a robot has.
+struct RobotRecordSetup {
+  bool particles = false;             ///< AMCL's particle count
+  std::vector<const char*> readings;  ///< sensor readings kept (e.g. "scan"), in series order
+  bool formation = false;             ///< formation distance and optimal position
+};
+
+class Recorder {
+ public:
+  Recorder(const std::vector<RobotRecordSetup>& robots, int record_every);
+
+  /// One finished tick; the formation series read `metrics`, which must already hold it.
+  void add(const TickView& tick, const RunMetrics& metrics);
+  /// s, one per recorded sample.
+  const std::vector<double>& time() const { return time_; }
+  /// Appends the robot's series to `out.series`, in the order the run file and hash expect.
+  void write(std::size_t robot, RobotResult& out) const;
+
+ private:
+  struct Robot {
+    RobotRecordSetup setup;
+    Series truth{"truth", 3, {}}, odom{"odom", 3, {}}, estimate{"estimate", 3, {}},
+        cmd{"cmd", 2, {}};
+    Series particles{"particles", 1, {}};
+    std::vector<Series> readings;  // per kept reading: its rows, then their times
+    Series formation_distance{"formation_distance", 1, {}},
+        formation_target{"formation_target", 2, {}};
+  };
+  void addRobot(Robot& r, const RobotTick& t, const TickView& tick, bool sample,
+                const FormationMetrics* formation);
+
+  std::vector<Robot> robots_;
+  std::uint64_t record_every_;
+  std::vector<double> time_;
+};
+
+}  // namespace formsim
