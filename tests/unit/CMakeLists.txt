@@ -4,3 +4,6 @@ formsim_test(control_test SOURCES giovanni_law_test.cpp announcer_test.cpp DEPS 
 formsim_test(robot_test SOURCES kinematics_test.cpp DEPS formsim::robot)
 formsim_test(network_test SOURCES network_test.cpp DEPS formsim::network)
 formsim_test(scenario_test SOURCES scenario_test.cpp DEPS formsim::scenario)
+add_subdirectory(maps)
+add_subdirectory(metrics)
+add_subdirectory(sim)

@@ -1,0 +1,74 @@
+// Localisation error: counted from the first tick within 10 cm, rms / max / nearest-rank p95.
+#include "metrics/localization_metrics.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "metrics/percentile.hpp"
+
+namespace formsim {
+namespace {
+
+TEST(LocalizationMetrics, CountsFromTheFirstTickWithinTenCentimetres) {
+  LocalizationMetrics m;
+  const Pose2 truth{0.0, 0.0, 0.0};
+  m.add({0.5, 0.0, 0.0}, truth);  // 0.5 m: still converging, not counted
+  m.add({0.0, 0.2, 0.0}, truth);
+  EXPECT_FALSE(m.converged());
+  MetricMap out;
+  m.write(out);
+  EXPECT_TRUE(std::isnan(out.at("localization_error_rms")));
+  EXPECT_TRUE(std::isnan(out.at("localization_error_p95")));
+
+  m.add({0.1, 0.0, 0.0}, truth);  // exactly 10 cm converges
+  EXPECT_TRUE(m.converged());
+  m.add({0.3, 0.0, 0.0}, truth);  // once converged, large errors count too
+  out.clear();
+  m.write(out);
+  EXPECT_DOUBLE_EQ(out.at("localization_error_max"), 0.3);
+  EXPECT_DOUBLE_EQ(out.at("localization_error_rms"), std::sqrt((0.01 + 0.09) / 2.0));
+}
+
+TEST(LocalizationMetrics, JustOverTenCentimetresDoesNotConverge) {
+  LocalizationMetrics m;
+  m.add({0.1000001, 0.0, 0.0}, {});
+  EXPECT_FALSE(m.converged());
+}
+
+TEST(LocalizationMetrics, RmsMaxP95AndHeading) {
+  LocalizationMetrics m;
+  // Errors 0.01 .. 0.20 m, heading error 0.1 rad each, against the truth at (1, 2).
+  for (int k = 1; k <= 20; ++k) m.add({1.0 + 0.01 * k, 2.0, 0.1}, {1.0, 2.0, 0.0});
+  MetricMap out;
+  m.write(out);
+  double sq = 0.0;
+  for (int k = 1; k <= 20; ++k) {
+    const double e = (Vec2(1.0 + 0.01 * k, 2.0) - Vec2(1.0, 2.0)).norm();
+    sq += e * e;
+  }
+  EXPECT_DOUBLE_EQ(out.at("localization_error_rms"), std::sqrt(sq / 20.0));
+  EXPECT_NEAR(out.at("localization_error_max"), 0.20, 1e-12);
+  // Nearest rank: ceil(0.95 * 20) = 19th smallest.
+  EXPECT_NEAR(out.at("localization_error_p95"), 0.19, 1e-12);
+  EXPECT_NEAR(out.at("heading_error_rms"), 0.1, 1e-12);
+}
+
+TEST(LocalizationMetrics, HeadingErrorIsWrapped) {
+  LocalizationMetrics m;
+  m.add({0.0, 0.0, 3.1}, {0.0, 0.0, -3.1});  // 6.2 rad apart is -0.083 rad
+  MetricMap out;
+  m.write(out);
+  EXPECT_NEAR(out.at("heading_error_rms"), 2.0 * M_PI - 6.2, 1e-12);
+}
+
+TEST(Percentile, NearestRank) {
+  EXPECT_TRUE(std::isnan(nearestRankPercentile({}, 0.95)));
+  EXPECT_EQ(nearestRankPercentile({3.0}, 0.95), 3.0);
+  EXPECT_EQ(nearestRankPercentile({5.0, 1.0, 4.0, 2.0, 3.0}, 0.5), 3.0);  // ceil(2.5) = 3rd
+  EXPECT_EQ(nearestRankPercentile({5.0, 1.0, 4.0, 2.0, 3.0}, 0.95), 5.0);
+  EXPECT_EQ(nearestRankPercentile({5.0, 1.0, 4.0, 2.0, 3.0}, 0.2), 1.0);
+}
+
+}  // namespace
+}  // namespace formsim

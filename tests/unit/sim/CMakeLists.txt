@@ -1,0 +1,1 @@
+formsim_test(sim_unit_test SOURCES record_test.cpp DEPS formsim::sim)
