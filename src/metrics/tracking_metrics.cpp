@@ -1,5 +1,7 @@
 #include "metrics/tracking_metrics.hpp"
 
+#include "metrics/percentile.hpp"
+
 namespace formsim {
 
 void TrackingMetrics::add(const Pose2& seen, const Pose2& truth, const Pose2& odom) {
@@ -12,6 +14,7 @@ void TrackingMetrics::add(const Pose2& seen, const Pose2& truth, const Pose2& od
     truth_hint_ = b.segment;
     tracking_.add(a.distance);
     path_error_.add(b.distance);
+    path_errors_.push_back(b.distance);
   }
   last_truth_ = truth;
   last_odom_ = odom;
@@ -29,6 +32,7 @@ void TrackingMetrics::write(MetricMap& out, double distance_travelled) const {
     out["tracking_error_max"] = tracking_.max();
     out["path_error_rms"] = path_error_.rms();
     out["path_error_max"] = path_error_.max();
+    out["path_error_p95"] = nearestRankPercentile(path_errors_, 0.95);
   }
   if (has_sample_)
     out["odometry_error_final"] = (last_odom_.position() - last_truth_.position()).norm();

@@ -4,6 +4,7 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 #include "core/pose.hpp"
 #include "metrics/running_stats.hpp"
@@ -30,6 +31,7 @@ class TrackingMetrics {
   const Path* path_;
   std::size_t seen_hint_ = 0, truth_hint_ = 0;  // last nearest segments, to speed the search
   RunningStats tracking_, path_error_;
+  std::vector<double> path_errors_;  // m, per tick, for the p95
   Pose2 last_truth_, last_odom_;
   bool has_sample_ = false;
   double collisions_ = 0.0, contact_time_ = 0.0;

@@ -1,0 +1,40 @@
+// path_error_p95: the nearest-rank 95th percentile of the same per-tick true-pose path errors
+// that path_error_rms and path_error_max summarise.
+#include "metrics/tracking_metrics.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace formsim {
+namespace {
+
+TEST(TrackingMetrics, PathErrorP95IsTheNearestRankOfTheTrueErrors) {
+  const Path line({Vec2(0.0, 0.0), Vec2(100.0, 0.0)});
+  TrackingMetrics m(&line);
+  // True poses 1..40 cm off the line, in a shuffled order; the seen pose is on the line.
+  for (int k = 0; k < 40; ++k) {
+    const double off = 0.01 * static_cast<double>((k * 17) % 40 + 1);
+    m.add({static_cast<double>(k), 0.0, 0.0}, {static_cast<double>(k), off, 0.0}, {});
+  }
+  MetricMap out;
+  m.write(out, 0.0);
+  // ceil(0.95 * 40) = 38th smallest of 0.01 .. 0.40.
+  EXPECT_NEAR(out.at("path_error_p95"), 0.38, 1e-12);
+  EXPECT_NEAR(out.at("path_error_max"), 0.40, 1e-12);
+  EXPECT_LT(out.at("path_error_p95"), out.at("path_error_max"));
+  EXPECT_LT(out.at("tracking_error_max"), 1e-12);  // the seen pose: the p95 is of the truth
+}
+
+TEST(TrackingMetrics, PathErrorP95IsNaNWithoutSamplesAndAbsentWithoutAPath) {
+  const Path line({Vec2(0.0, 0.0), Vec2(1.0, 0.0)});
+  MetricMap out;
+  TrackingMetrics(&line).write(out, 0.0);
+  EXPECT_TRUE(std::isnan(out.at("path_error_p95")));
+  out.clear();
+  TrackingMetrics(nullptr).write(out, 0.0);
+  EXPECT_EQ(out.count("path_error_p95"), 0u);
+}
+
+}  // namespace
+}  // namespace formsim
