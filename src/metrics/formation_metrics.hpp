@@ -5,7 +5,7 @@
 // rotated into the leader's path direction - and (2.12)/(2.13) sum the distance to it.
 #pragma once
 
-#include "control/controller.hpp"
+#include "core/formation_goal.hpp"
 #include "metrics/running_stats.hpp"
 #include "metrics/tracking_metrics.hpp"
 #include "path/path.hpp"
@@ -53,5 +53,9 @@ class FormationMetrics {
   double entered_band_at_ = -1.0;  // s, time of the first tick in the band
   double in_band_ticks_ = 0.0, ticks_ = 0.0, wait_time_ = 0.0, integral_ = 0.0;
 };
+
+/// String stability along a chain: how much a follower's steady distance error amplifies its
+/// leader's (the ratio of their steady rms errors; > 1 grows down the chain).
+double errorAmplification(const FormationMetrics& follower, const FormationMetrics& leader);
 
 }  // namespace formsim
