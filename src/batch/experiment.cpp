@@ -7,9 +7,9 @@
 #include <set>
 #include <stdexcept>
 
+#include "config/yaml_reader.hpp"
 #include "core/hash.hpp"
 #include "scenario/loader.hpp"
-#include "scenario/yaml_reader.hpp"
 
 namespace formsim {
 
@@ -17,11 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-int lineOf(const YAML::Node& n) {
-  if (!n.IsDefined()) return 0;
-  const YAML::Mark m = n.Mark();
-  return m.line >= 0 ? m.line + 1 : 0;
-}
+using yaml::lineOf;
 
 // The YAML text of a value: scalars as written, lists and maps in flow style.
 std::string yamlText(const YAML::Node& n) {

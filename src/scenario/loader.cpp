@@ -290,10 +290,9 @@ AmclSpec readAmcl(MapReader ar, const Pose2& start) {
 
 // localization, laser and amcl: what the robot senses and how it localises.
 void readSensing(MapReader& r, RobotSpec& rs) {
-  const std::string loc = r.choice("localization", "odometry", {"truth", "odometry", "amcl"});
-  rs.localization = loc == "truth"      ? LocalizationKind::kTruth
-                    : loc == "odometry" ? LocalizationKind::kOdometry
-                                        : LocalizationKind::kAmcl;
+  const std::vector<std::string> kinds(kLocalizationNames.begin(), kLocalizationNames.end());
+  rs.localization = *parseLocalizationKind(
+      r.choice("localization", std::string(toString(rs.localization)), kinds));
   if (r.has("laser")) {
     MapReader lr = r.map("laser");
     rs.record_scans = lr.boolean("record", false);

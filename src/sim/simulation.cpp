@@ -56,18 +56,6 @@ void writeFormationAttrs(const FormationGoal& g, RobotResult& rr) {
   }
 }
 
-const char* localizationName(LocalizationKind k) {
-  switch (k) {
-    case LocalizationKind::kTruth:
-      return "truth";
-    case LocalizationKind::kOdometry:
-      return "odometry";
-    case LocalizationKind::kAmcl:
-      return "amcl";
-  }
-  return "?";
-}
-
 }  // namespace
 
 struct Simulation::State {
@@ -335,7 +323,7 @@ RunResult Simulation::result() const {
     RobotResult rr;
     rr.name = r.spec->name;
     rr.attrs["controller"] = r.spec->controller_type;
-    rr.attrs["localization"] = localizationName(r.spec->localization);
+    rr.attrs["localization"] = std::string(toString(r.spec->localization));
     if (!r.spec->leader.empty()) rr.attrs["leader"] = r.spec->leader;
     s.recorder->write(i, rr);
     if (const FormationMetrics* f = s.metrics->formation(i)) writeFormationAttrs(f->goal(), rr);

@@ -3,10 +3,12 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "control/controller.hpp"
@@ -23,6 +25,21 @@
 namespace formsim {
 
 enum class LocalizationKind { kTruth, kOdometry, kAmcl };
+
+/// The one spelling of each localization kind, indexed by LocalizationKind: what scenario files
+/// say and run files record. A new kind adds its enumerator, its name here and its case in
+/// `Simulation`'s localize phase.
+inline constexpr std::array<std::string_view, 3> kLocalizationNames = {"truth", "odometry", "amcl"};
+
+constexpr std::string_view toString(LocalizationKind k) {
+  return kLocalizationNames[static_cast<std::size_t>(k)];
+}
+/// The kind spelled `text`, or nullopt when it is none.
+constexpr std::optional<LocalizationKind> parseLocalizationKind(std::string_view text) {
+  for (std::size_t i = 0; i < kLocalizationNames.size(); ++i)
+    if (kLocalizationNames[i] == text) return static_cast<LocalizationKind>(i);
+  return std::nullopt;
+}
 
 struct AmclSpec {
   AmclParams params;
