@@ -16,4 +16,11 @@ std::string fileKind(const std::string& path) {
   return h5::readStringAttr(f, "kind");
 }
 
+void requireFileKind(const std::string& path, const std::string& expected) {
+  const std::string kind = fileKind(path);
+  if (kind != expected)
+    throw ConfigError(path, 0, "",
+                      "formsim file of kind '" + kind + "', expected '" + expected + "'");
+}
+
 }  // namespace formsim

@@ -9,4 +9,7 @@ namespace formsim {
 /// has no `kind`.
 std::string fileKind(const std::string& path);
 
+/// Throws ConfigError naming the file unless it is a formsim file of kind `expected`.
+void requireFileKind(const std::string& path, const std::string& expected);
+
 }  // namespace formsim

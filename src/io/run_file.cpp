@@ -69,9 +69,7 @@ void writeSeriesPart(const std::string& path, const RunResult& result) {
 }
 
 RunFileInfo readRunFile(const std::string& path) {
-  const std::string kind = fileKind(path);
-  if (kind != "run")
-    throw ConfigError(path, 0, "", "formsim file of kind '" + kind + "', expected 'run'");
+  requireFileKind(path, "run");
   h5::Handle f = h5::openFile(path, false);
   const auto text = [&](const char* name) {
     return h5::hasAttr(f, name) ? h5::readStringAttr(f, name) : std::string();

@@ -257,9 +257,7 @@ void writeSweepFile(const std::string& path, const SweepTable& t) {
 }
 
 SweepAttrs readSweepAttrs(const std::string& path) {
-  const std::string kind = fileKind(path);
-  if (kind != "sweep")
-    throw ConfigError(path, 0, "", "formsim file of kind '" + kind + "', expected 'sweep'");
+  requireFileKind(path, "sweep");
   h5::Handle f = h5::openFile(path, false);
   return attrsOf(f);
 }

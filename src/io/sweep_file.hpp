@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/enum_names.hpp"
 #include "io/metric_values.hpp"
 
 namespace formsim {
@@ -37,14 +38,10 @@ enum class RunStatus { ok, broken, failed };
 /// The one spelling of each status, indexed by RunStatus; it is what files store.
 inline constexpr std::array<std::string_view, 3> kRunStatusNames = {"ok", "broken", "failed"};
 
-constexpr std::string_view toString(RunStatus s) {
-  return kRunStatusNames[static_cast<std::size_t>(s)];
-}
+constexpr std::string_view toString(RunStatus s) { return enumName(kRunStatusNames, s); }
 /// The status spelled `text`, or nullopt when it is none.
 constexpr std::optional<RunStatus> parseRunStatus(std::string_view text) {
-  for (std::size_t i = 0; i < kRunStatusNames.size(); ++i)
-    if (kRunStatusNames[i] == text) return static_cast<RunStatus>(i);
-  return std::nullopt;
+  return parseEnum<RunStatus>(kRunStatusNames, text);
 }
 inline std::ostream& operator<<(std::ostream& os, RunStatus s) { return os << toString(s); }
 

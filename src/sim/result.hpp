@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/enum_names.hpp"
 #include "metrics/tracking_metrics.hpp"
 
 namespace formsim {
@@ -46,14 +47,10 @@ enum class EndReason {
 /// The one spelling of each end reason, indexed by EndReason; it is what run files store.
 inline constexpr std::array<std::string_view, 2> kEndReasonNames = {"duration", "finished"};
 
-constexpr std::string_view toString(EndReason r) {
-  return kEndReasonNames[static_cast<std::size_t>(r)];
-}
+constexpr std::string_view toString(EndReason r) { return enumName(kEndReasonNames, r); }
 /// The end reason spelled `text`, or nullopt when it is none.
 constexpr std::optional<EndReason> parseEndReason(std::string_view text) {
-  for (std::size_t i = 0; i < kEndReasonNames.size(); ++i)
-    if (kEndReasonNames[i] == text) return static_cast<EndReason>(i);
-  return std::nullopt;
+  return parseEnum<EndReason>(kEndReasonNames, text);
 }
 inline std::ostream& operator<<(std::ostream& os, EndReason r) { return os << toString(r); }
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "control/controller.hpp"
+#include "core/enum_names.hpp"
 #include "core/params.hpp"
 #include "core/pose.hpp"
 #include "localization/amcl.hpp"
@@ -31,14 +32,10 @@ enum class LocalizationKind { kTruth, kOdometry, kAmcl };
 /// `Simulation`'s localize phase.
 inline constexpr std::array<std::string_view, 3> kLocalizationNames = {"truth", "odometry", "amcl"};
 
-constexpr std::string_view toString(LocalizationKind k) {
-  return kLocalizationNames[static_cast<std::size_t>(k)];
-}
+constexpr std::string_view toString(LocalizationKind k) { return enumName(kLocalizationNames, k); }
 /// The kind spelled `text`, or nullopt when it is none.
 constexpr std::optional<LocalizationKind> parseLocalizationKind(std::string_view text) {
-  for (std::size_t i = 0; i < kLocalizationNames.size(); ++i)
-    if (kLocalizationNames[i] == text) return static_cast<LocalizationKind>(i);
-  return std::nullopt;
+  return parseEnum<LocalizationKind>(kLocalizationNames, text);
 }
 
 struct AmclSpec {
