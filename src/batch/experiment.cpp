@@ -1,11 +1,15 @@
 #include "batch/experiment.hpp"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <set>
 #include <stdexcept>
+#include <system_error>
 
 #include "config/yaml_reader.hpp"
 #include "core/hash.hpp"
@@ -18,6 +22,91 @@ namespace {
 namespace fs = std::filesystem;
 
 using yaml::lineOf;
+
+// A number as written, exactly: value = mantissa * 10^exponent, trailing zeros moved into the
+// exponent (0.40 -> 4e-1). Ranges are expanded in these, so that 0.40 - 0.05 is 0.35 and not the
+// double 0.35000000000000003 that binary floating point gives.
+struct Decimal {
+  std::int64_t mantissa = 0;
+  int exponent = 0;
+  bool operator==(const Decimal&) const = default;
+};
+
+// 18 digits hold every double's distinct decimal (17 significant digits) with one to spare and
+// leave int64 room for the sums below.
+constexpr std::int64_t kMaxMantissa = 1'000'000'000'000'000'000;
+
+// Reads [+-]digits[.digits][(e|E)[+-]digits] with at most 18 significant digits; nullopt for
+// any other spelling (hex, .inf, 20 digits), which the caller replaces by the double's shortest
+// text.
+std::optional<Decimal> parseDecimal(const std::string& text) {
+  std::size_t i = 0;
+  const auto digit = [&] { return i < text.size() && text[i] >= '0' && text[i] <= '9'; };
+  bool negative = false;
+  if (i < text.size() && (text[i] == '+' || text[i] == '-')) negative = text[i++] == '-';
+  std::int64_t m = 0;
+  int exponent = 0, significant = 0;
+  bool any = false, dot = false;
+  for (; i < text.size(); ++i) {
+    if (text[i] == '.' && !dot) {
+      dot = true;
+      continue;
+    }
+    if (!digit()) break;
+    any = true;
+    if (dot) --exponent;
+    if (m == 0 && text[i] == '0') continue;  // a leading zero
+    if (++significant > 18) return std::nullopt;
+    m = m * 10 + (text[i] - '0');
+  }
+  if (!any) return std::nullopt;
+  if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
+    ++i;
+    bool below = false;
+    if (i < text.size() && (text[i] == '+' || text[i] == '-')) below = text[i++] == '-';
+    if (!digit()) return std::nullopt;
+    int e = 0;
+    for (; digit(); ++i) {
+      if (e > 99999) return std::nullopt;
+      e = e * 10 + (text[i] - '0');
+    }
+    exponent += below ? -e : e;
+  }
+  if (i != text.size()) return std::nullopt;
+  while (m != 0 && m % 10 == 0) {
+    m /= 10;
+    ++exponent;
+  }
+  if (m == 0) exponent = 0;
+  return Decimal{negative ? -m : m, exponent};
+}
+
+// The double nearest to m * 10^e (from_chars rounds correctly); NaN when out of range.
+double nearestDouble(std::int64_t m, int e) {
+  const std::string text = std::to_string(m) + "e" + std::to_string(e);
+  double v = NAN;
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+  return r.ec == std::errc() && std::isfinite(v) ? v : NAN;
+}
+double nearestDouble(const Decimal& d) { return nearestDouble(d.mantissa, d.exponent); }
+
+// m * 10^(d.exponent - e) for e <= d.exponent, or nullopt beyond 18 digits.
+std::optional<std::int64_t> scaledTo(const Decimal& d, int e) {
+  std::int64_t m = d.mantissa;
+  for (int k = e; k < d.exponent && m != 0; ++k) {
+    if (m >= kMaxMantissa / 10 || m <= -kMaxMantissa / 10) return std::nullopt;
+    m *= 10;
+  }
+  return m;
+}
+
+// The text of a range bound to expand in decimal: the YAML scalar as written when it is a plain
+// decimal that reads as `value`, else the shortest text of `value` (the same number).
+std::string decimalSpelling(const YAML::Node& n, double value) {
+  const std::string text = n.IsScalar() ? n.Scalar() : "";
+  const std::optional<Decimal> d = parseDecimal(text);
+  return d && nearestDouble(*d) == value ? text : exactText(value);
+}
 
 // The YAML text of a value: scalars as written, lists and maps in flow style.
 std::string yamlText(const YAML::Node& n) {
@@ -52,8 +141,11 @@ SweepAxis readAxis(const std::shared_ptr<const YamlSource>& source, const std::s
     const double step = r.requiredNumber("step");
     r.finish();
     try {
-      for (double v : rangeValues(start, stop, step))
-        axis.values.push_back(SweepValue::fromNumber(v));
+      // Expanded from the text, not the doubles: 0.40 by -0.05 must give 0.35, the number meant.
+      const std::vector<double> values =
+          rangeValues(decimalSpelling(node["start"], start), decimalSpelling(node["stop"], stop),
+                      decimalSpelling(node["step"], step));
+      for (double v : values) axis.values.push_back(SweepValue::fromNumber(v));
     } catch (const std::invalid_argument& e) {
       throw r.error("step", e.what());
     }
@@ -311,22 +403,57 @@ ScenarioSpec loadBase(const Experiment& x, const std::vector<int>& set_lines,
 
 }  // namespace
 
-std::vector<double> rangeValues(double start, double stop, double step) {
-  if (!(step != 0.0) || !std::isfinite(step)) throw std::invalid_argument("step must not be 0");
-  const double q = (stop - start) / step;
+std::vector<double> rangeValues(const std::string& start_text, const std::string& stop_text,
+                                const std::string& step_text) {
+  const auto read = [](const std::string& text) {
+    const std::optional<Decimal> d = parseDecimal(text);
+    if (!d || std::isnan(nearestDouble(*d)))
+      throw std::invalid_argument("'" + text + "' is not a finite decimal number");
+    return *d;
+  };
+  const Decimal start = read(start_text), stop = read(stop_text), step = read(step_text);
+  if (step.mantissa == 0) throw std::invalid_argument("step must not be 0");
+  // The count in doubles first, so that a huge range is rejected before the exact arithmetic
+  // below could overflow.
+  const double q = (nearestDouble(stop) - nearestDouble(start)) / nearestDouble(step);
   if (q < -1e-9)
-    throw std::invalid_argument("step " + exactText(step) + " points away from stop " +
-                                exactText(stop));
-  const double n = std::round(q);
-  // The tolerance is relative to one step: 0.40 -> 0.10 by -0.05 gives q = 5.999999999999999.
-  if (std::fabs(q - n) > 1e-9)
-    throw std::invalid_argument("step " + exactText(step) + " does not land on stop " +
-                                exactText(stop) + " from start " + exactText(start));
-  if (n > 1e7) throw std::invalid_argument("range has more than 10^7 values");
+    throw std::invalid_argument("step " + step_text + " points away from stop " + stop_text);
+  if (q > 1e7 + 1) throw std::invalid_argument("range has more than 10^7 values");
+  if (start == stop) return {nearestDouble(start)};
+
+  // Integers in units of the finest decimal place of the three: 0.40, 0.10, -0.05 -> 40, 10, -5.
+  int e = step.exponent;
+  for (const Decimal* d : {&start, &stop})
+    if (d->mantissa != 0) e = std::min(e, d->exponent);
+  const std::optional<std::int64_t> s = scaledTo(start, e), p = scaledTo(stop, e),
+                                    t = scaledTo(step, e);
+  if (!s || !p || !t)
+    throw std::invalid_argument("start " + start_text + ", stop " + stop_text + " and step " +
+                                step_text +
+                                " need more than 18 significant digits at the step's precision "
+                                "(the values would not be distinct doubles); list the values");
+  // Distance and step made positive: d = n steps of size a, up to a remainder within 1e-9 of a
+  // step (the tolerance lets a rounded step such as 0.333333333333 reach stop 1).
+  const std::int64_t sign = *t < 0 ? -1 : 1;
+  const std::int64_t a = sign * *t, d = sign * (*p - *s);
+  if (d < 0 && static_cast<double>(-d) > 1e-9 * static_cast<double>(a))
+    throw std::invalid_argument("step " + step_text + " points away from stop " + stop_text);
+  const std::int64_t n = d <= 0 ? 0 : (2 * d + a) / (2 * a);  // round(d / a), halves up
+  const std::int64_t rest = d - n * a;
+  if (std::fabs(static_cast<double>(rest)) > 1e-9 * static_cast<double>(a))
+    throw std::invalid_argument("step " + step_text + " does not land on stop " + stop_text +
+                                " from start " + start_text);
+  if (n > 10'000'000) throw std::invalid_argument("range has more than 10^7 values");
   std::vector<double> v;
-  for (long i = 0; i <= static_cast<long>(n); ++i)
-    v.push_back(start + static_cast<double>(i) * step);
+  v.reserve(static_cast<std::size_t>(n) + 1);
+  for (std::int64_t i = 0; i < n; ++i) v.push_back(nearestDouble(*s + i * *t, e));
+  // The last value is stop as written, also when a rounded step reached it only within 1e-9.
+  v.push_back(n == 0 ? nearestDouble(start) : nearestDouble(stop));
   return v;
+}
+
+std::vector<double> rangeValues(double start, double stop, double step) {
+  return rangeValues(exactText(start), exactText(stop), exactText(step));
 }
 
 std::string Experiment::hashHex() const {

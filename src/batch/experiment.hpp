@@ -93,9 +93,17 @@ Experiment loadExperiment(const std::string& file, const ExperimentOptions& opti
 std::vector<ScenarioSpec> loadCombinations(const Experiment& experiment,
                                            ControllerRegistry& registry);
 
-/// Values of an inclusive range: count = round((stop - start) / step) + 1, value i =
-/// start + i * step. Throws std::invalid_argument when step is 0, points away from stop, or does
-/// not land on stop (within 1e-9 of a step).
+/// Values of an inclusive range, computed in decimal from the numbers as written (e.g. "0.40",
+/// "-0.05", "1e-3"): count = round((stop - start) / step) + 1, value i = the double nearest to
+/// the decimal start + i * step, and the last value is stop itself when the range reaches it
+/// within 1e-9 of a step. So 0.40 -> 0.10 by -0.05 gives the doubles 0.4, 0.35, ..., 0.1 that
+/// the literals denote. Throws std::invalid_argument when step is 0, points away from stop, does
+/// not land on stop (within 1e-9 of a step), gives more than 10^7 values, or needs more than 18
+/// significant digits at the step's precision (its values would not be distinct doubles).
+std::vector<double> rangeValues(const std::string& start, const std::string& stop,
+                                const std::string& step);
+
+/// The same for numbers given as doubles: each stands for its shortest decimal (exactText).
 std::vector<double> rangeValues(double start, double stop, double step);
 
 }  // namespace formsim

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
@@ -188,6 +189,28 @@ TEST(BatchCli, InfoAndExport) {
   EXPECT_NE(ri.out.find("tracking_error_rms"), std::string::npos) << ri.out;
   EXPECT_NE(ri.out.find("giovanni"), std::string::npos) << ri.out;
   EXPECT_EQ(run("export " + run_file + " --csv").code, 2);
+}
+
+// A user selects the rows of a swept value by the number written in the experiment file: the
+// range 0.40 by -0.05 stores 0.35, not 0.35000000000000003.
+TEST(BatchCli, ARangeValueIsSelectableAsWritten) {
+  const std::string f = out("decimal.h5");
+  const std::string experiment =
+      std::string(FORMSIM_SOURCE_DIR) + "/tests/data/experiments/decimal_range.yaml";
+  ASSERT_EQ(run("sweep " + experiment + " -o " + f + " -q").code, 0);
+  const SweepTable t = readSweepFile(f);
+  const std::string key = "robots.follower.controller.head_margin";
+  const auto column = std::find(t.param_keys.begin(), t.param_keys.end(), key);
+  ASSERT_NE(column, t.param_keys.end());
+  const auto k = static_cast<std::size_t>(column - t.param_keys.begin());
+  ASSERT_TRUE(t.param_numeric[k]);
+  std::vector<std::uint64_t> seeds;
+  for (const RunRow& r : t.rows)
+    if (r.params[k].number == 0.35) seeds.push_back(r.seed);
+  EXPECT_EQ(seeds, (std::vector<std::uint64_t>{1, 2}));
+  const Result info = run("info " + f);
+  EXPECT_NE(info.out.find(key + ": [0.4, 0.35, 0.3]"), std::string::npos) << info.out;
+  EXPECT_EQ(info.out.find("0.35000000000000003"), std::string::npos) << info.out;
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -36,15 +37,81 @@ std::string errorOf(const std::string& path) {
 }
 
 TEST(Range, FloatSafeCountsAndValues) {
-  const std::vector<double> v = rangeValues(0.40, 0.20, -0.05);
-  ASSERT_EQ(v.size(), 5u);
-  for (std::size_t i = 0; i < v.size(); ++i) EXPECT_EQ(v[i], 0.40 + static_cast<double>(i) * -0.05);
+  EXPECT_EQ(rangeValues(0.40, 0.20, -0.05).size(), 5u);
   EXPECT_EQ(rangeValues(0.40, 0.10, -0.05).size(), 7u);
   EXPECT_EQ(rangeValues(0.0, 1.0, 0.1).size(), 11u);
   EXPECT_EQ(rangeValues(1.0, 1.0, 0.5).size(), 1u);
   EXPECT_THROW(rangeValues(0.0, 1.0, 0.3), std::invalid_argument);   // does not land on stop
   EXPECT_THROW(rangeValues(0.0, 1.0, 0.0), std::invalid_argument);   // zero step
   EXPECT_THROW(rangeValues(0.0, 1.0, -0.1), std::invalid_argument);  // points away
+  EXPECT_THROW(rangeValues(0.0, 1.0, 1e-8), std::invalid_argument);  // 10^8 values
+  EXPECT_THROW(rangeValues("0", "1e300", "1"), std::invalid_argument);
+  EXPECT_THROW(rangeValues("0", "1", "0x1p-3"), std::invalid_argument);  // not a decimal
+}
+
+// Every value is the double of the decimal literal it stands for, not start + i * step in
+// binary floating point (0.40 - 0.05 = 0.35000000000000003).
+TEST(Range, ValuesAreTheDoublesOfTheDecimalsWritten) {
+  using V = std::vector<double>;
+  EXPECT_EQ(rangeValues("0.40", "0.10", "-0.05"), (V{0.40, 0.35, 0.30, 0.25, 0.20, 0.15, 0.10}));
+  EXPECT_NE(0.40 - 0.05, 0.35);  // what the test guards against
+  EXPECT_EQ(rangeValues("0.4", "0.1", "-0.05"), rangeValues("0.40", "0.10", "-0.050"));
+  EXPECT_EQ(rangeValues("0", "1", "0.1"),
+            (V{0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0}));
+  EXPECT_EQ(rangeValues("0.2", "0.3", "0.05"), (V{0.2, 0.25, 0.3}));
+  EXPECT_EQ(rangeValues("1e-3", "5e-3", "1e-3"), (V{0.001, 0.002, 0.003, 0.004, 0.005}));
+  EXPECT_EQ(rangeValues("2.5E-1", "1", "0.25"), (V{0.25, 0.5, 0.75, 1.0}));
+  EXPECT_EQ(rangeValues("1e6", "1000000.3", "0.1"), (V{1e6, 1000000.1, 1000000.2, 1000000.3}));
+  EXPECT_EQ(rangeValues("1", "10", "3"), (V{1, 4, 7, 10}));  // integer axes stay integers
+  EXPECT_EQ(rangeValues("-1.5", "1.5", "+1.5"), (V{-1.5, 0.0, 1.5}));
+  // Through zero by a negative step: 0.3 - 3 * 0.1 is +0, not a tiny remainder or -0.
+  const V down = rangeValues("0.3", "-0.3", "-0.1");
+  EXPECT_EQ(down, (V{0.3, 0.2, 0.1, 0.0, -0.1, -0.2, -0.3}));
+  EXPECT_FALSE(std::signbit(down[3]));
+  // A rounded step reaches stop within rounding: stop is included as written.
+  EXPECT_EQ(rangeValues("0", "1", "0.333333333333"), (V{0.0, 0.333333333333, 0.666666666666, 1.0}));
+  // The double overload reads each number as its shortest decimal.
+  EXPECT_EQ(rangeValues(0.40, 0.10, -0.05), rangeValues("0.4", "0.1", "-0.05"));
+  EXPECT_EQ(rangeValues("5", "5", "1e-300"), V{5.0});
+}
+
+TEST(Range, AnAxisInAnExperimentRunsAndStoresTheDecimalsWritten) {
+  const Experiment x = load(writeExperiment(
+      "decimal",
+      "sweep:\n  grid:\n    robots.solo.controller.speed: {start: 0.40, stop: 0.20, "
+      "step: -0.05}\n"));
+  ASSERT_EQ(x.combinationCount(), 5u);
+  const std::vector<double> expected = {0.40, 0.35, 0.30, 0.25, 0.20};
+  ControllerRegistry registry = builtinControllers();
+  const std::vector<ScenarioSpec> specs = loadCombinations(x, registry);
+  for (std::size_t c = 0; c < expected.size(); ++c) {
+    const SweepValue v = x.values(c)[0];
+    EXPECT_EQ(v.number, expected[c]) << c;
+    EXPECT_EQ(v.text, exactText(expected[c])) << c;
+    EXPECT_EQ(x.overrides(c).back(), "robots.solo.controller.speed=" + exactText(expected[c]));
+    // The value the run uses, and the one its resolved scenario records.
+    EXPECT_EQ(specs[c].robots[0].controller_params.number("speed"), expected[c]) << c;
+  }
+  EXPECT_EQ(x.values(1)[0].text, "0.35");
+  EXPECT_NE(specs[1].resolved_yaml.find("speed: 0.35\n"), std::string::npos)
+      << specs[1].resolved_yaml;
+  EXPECT_EQ(specs[1].resolved_yaml.find("0.35000000000000003"), std::string::npos);
+  EXPECT_NE(x.resolved_yaml.find("[0.4, 0.35, 0.3, 0.25, 0.2]"), std::string::npos)
+      << x.resolved_yaml;
+}
+
+TEST(Range, ErrorsNameTheStepLine) {
+  const std::string away =
+      writeExperiment("away",
+                      "sweep:\n  grid:\n    robots.solo.controller.speed: {start: 0.2, stop: 0.4, "
+                      "step: -0.05}\n");
+  EXPECT_NE(errorOf(away).find("points away from stop 0.4"), std::string::npos) << errorOf(away);
+  const std::string huge =
+      writeExperiment("huge",
+                      "sweep:\n  grid:\n    robots.solo.controller.speed: {start: 0.1, stop: 0.5, "
+                      "step: 1e-9}\n");
+  EXPECT_NE(errorOf(huge).find("more than 10^7 values"), std::string::npos) << errorOf(huge);
+  EXPECT_NE(errorOf(huge).find(huge + ":4:"), std::string::npos) << errorOf(huge);
 }
 
 TEST(Expansion, GridLastAxisFastestSeedsInnermost) {
@@ -133,10 +200,11 @@ TEST(Hash, CoversTheResolvedExperimentNotItsSpelling) {
   const Experiment a = load(writeExperiment(
       "h1",
       "sweep:\n  grid:\n    robots.solo.controller.speed: {start: 0.2, stop: 0.3, step: 0.1}\n"));
-  const Experiment b = load(writeExperiment(
-      "h2", "sweep:\n  grid:\n    robots.solo.controller.speed: [0.2, 0.30000000000000004]\n"));
-  const Experiment c = load(
-      writeExperiment("h3", "sweep:\n  grid:\n    robots.solo.controller.speed: [0.2, 0.3]\n"));
+  const Experiment b = load(
+      writeExperiment("h2", "sweep:\n  grid:\n    robots.solo.controller.speed: [0.2, 0.3]\n"));
+  // The range's 0.2 + 0.1 is the decimal 0.3, not the double 0.30000000000000004.
+  const Experiment c = load(writeExperiment(
+      "h3", "sweep:\n  grid:\n    robots.solo.controller.speed: [0.2, 0.30000000000000004]\n"));
   // The names differ (file stems), so compare the same file with and without a change.
   EXPECT_NE(a.resolved_yaml, c.resolved_yaml);
   EXPECT_EQ(a.resolved_yaml.substr(a.resolved_yaml.find("base:")),
