@@ -123,7 +123,7 @@ def markdown_table(key, metric, rows):
              f"| {key} | runs | n | mean | std | min | max | broken | failed |",
              "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
     def fmt_x(x):
-        # Swept ranges are start + i*step: print 0.35, not 0.35000000000000003.
+        # Sweeps store the decimals written (0.35); values from older files may be start + i*step.
         return f"{x:.12g}" if isinstance(x, (float, np.floating)) else str(x)
 
     for r in rows:
