@@ -17,12 +17,14 @@ struct Reading {
   std::span<const double> values;
 };
 
-/// One robot at the end of a tick.
+/// One robot at the end of a tick. Everything but `truth_before` and `estimate` describes the
+/// instant after the physics step, `time`: the record's rows and final metrics compare those.
 struct RobotTick {
   Pose2 truth_before;                 ///< true pose at the start of the tick (what sensing used)
   Pose2 truth;                        ///< true pose after the physics step
-  Pose2 estimate;                     ///< the pose the controller saw this tick
-  Pose2 odom;                         ///< the odometry pose
+  Pose2 estimate;                     ///< the pose the controller saw this tick (at its start)
+  Pose2 estimate_now;                 ///< the estimate after the step (same instant as truth)
+  Pose2 odom;                         ///< the odometry pose after the step
   Twist cmd;                          ///< the command being driven
   bool waiting = false;               ///< held by a safety rule
   int contacts_begun = 0;             ///< contacts that began in this tick's physics step

@@ -54,6 +54,13 @@ struct PhysicsWorld::Impl {
   double dt;
   b2Body* ground = nullptr;
   std::vector<b2Body*> robots;
+  // Per robot the double-precision pose (theta unwrapped, like Box2D's angle) and the arc's end
+  // the next step aims at. Box2D keeps float positions: at a few metres one float step rounds
+  // by ~1e-7 m, which over 50,000 ticks (800 Hz, 60 s) could add up to millimetres. So the
+  // velocity is aimed from Box2D's float pose at the double target, and a step without
+  // contacts adopts the target; a step with contacts takes Box2D's pose, the collision's truth.
+  std::vector<Pose2> exact, target;
+  std::vector<bool> driven;
   ContactBuffer contacts;
   bool robot_collisions = true;
 
@@ -124,6 +131,9 @@ int PhysicsWorld::addRobot(const Pose2& start, double length, double width, doub
     body->CreateFixture(&sensor);
   }
   impl_->robots.push_back(body);
+  impl_->exact.push_back(start);
+  impl_->target.push_back(start);
+  impl_->driven.push_back(false);
   impl_->contacts.touching.push_back(0);
   return static_cast<int>(impl_->robots.size()) - 1;
 }
@@ -134,32 +144,66 @@ void PhysicsWorld::setRobotCollisions(bool enabled) {
   impl_->robot_collisions = enabled;
 }
 
+namespace {
+// sin(x)/x, with its series near 0 where the quotient loses digits.
+double sinc(double x) {
+  if (std::abs(x) < 1e-4) return 1.0 - x * x / 6.0;
+  return std::sin(x) / x;
+}
+}  // namespace
+
 void PhysicsWorld::drive(int robot, const Twist& body) {
-  b2Body* b = impl_->robots[robot];
-  const double a = b->GetAngle();
+  Impl& m = *impl_;
+  b2Body* b = m.robots[robot];
+  const Pose2& p = m.exact[robot];
+  const double half = 0.5 * body.omega * m.dt;
+  const double chord = body.v * m.dt * sinc(half);
+  const double mid = p.theta + half;
+  Pose2& t = m.target[robot];
+  t = {p.x + chord * std::cos(mid), p.y + chord * std::sin(mid), p.theta + 2.0 * half};
+  m.driven[robot] = true;
+  // The velocity that carries Box2D's float pose to the target in one step: the chord velocity
+  // at the midpoint heading, corrected by the float rounding of the last step.
+  const b2Vec2 at = b->GetPosition();
   b->SetLinearVelocity(
-      b2Vec2(static_cast<float>(body.v * std::cos(a)), static_cast<float>(body.v * std::sin(a))));
-  b->SetAngularVelocity(static_cast<float>(body.omega));
+      b2Vec2(static_cast<float>((t.x - at.x) / m.dt), static_cast<float>((t.y - at.y) / m.dt)));
+  b->SetAngularVelocity(static_cast<float>((t.theta - b->GetAngle()) / m.dt));
 }
 
 void PhysicsWorld::step() {
-  impl_->contacts.begun.clear();
-  impl_->world.Step(static_cast<float>(impl_->dt), kVelocityIterations, kPositionIterations);
+  Impl& m = *impl_;
+  m.contacts.begun.clear();
+  m.world.Step(static_cast<float>(m.dt), kVelocityIterations, kPositionIterations);
   begun_.clear();
-  for (const auto& p : impl_->contacts.begun) {
+  std::vector<bool> hit(m.robots.size(), false);
+  for (const auto& p : m.contacts.begun) {
     if (p.a >= 0) begun_.push_back({p.a, p.b});
     if (p.b >= 0) begun_.push_back({p.b, p.a});
+    if (p.a >= 0) hit[static_cast<std::size_t>(p.a)] = true;
+    if (p.b >= 0) hit[static_cast<std::size_t>(p.b)] = true;
+  }
+  for (std::size_t i = 0; i < m.robots.size(); ++i) {
+    // Without a contact nothing but the set velocity moved the body, so it is on the arc.
+    const bool free = m.driven[i] && !hit[i] && m.contacts.touching[i] == 0;
+    if (free) {
+      m.exact[i] = m.target[i];
+    } else {
+      const b2Body* b = m.robots[i];
+      m.exact[i] = {b->GetPosition().x, b->GetPosition().y, b->GetAngle()};
+    }
+    m.driven[i] = false;
   }
 }
 
 Pose2 PhysicsWorld::pose(int robot) const {
-  const b2Body* b = impl_->robots[robot];
-  return {b->GetPosition().x, b->GetPosition().y, wrapAngle(b->GetAngle())};
+  const Pose2& p = impl_->exact[robot];
+  return {p.x, p.y, wrapAngle(p.theta)};
 }
 
 void PhysicsWorld::setPose(int robot, const Pose2& p) {
   impl_->robots[robot]->SetTransform(b2Vec2(static_cast<float>(p.x), static_cast<float>(p.y)),
                                      static_cast<float>(p.theta));
+  impl_->exact[robot] = p;
 }
 
 int PhysicsWorld::touching(int robot) const { return impl_->contacts.touching[robot]; }

@@ -38,11 +38,17 @@ class PhysicsWorld {
   /// overlaps are still reported as contacts. Call before adding robots.
   void setRobotCollisions(bool enabled);
 
-  /// Sets the robot's velocity for the next step from a body-frame twist.
+  /// Sets the robot's motion for the next step from a body-frame twist held over it. A
+  /// differential drive with constant wheel speeds moves on an exact arc, so the step aims at
+  /// the arc's end: the chord velocity v sinc(w dt/2) along the midpoint heading theta + w dt/2,
+  /// and w. Box2D's explicit Euler step (x += v dt, theta += w dt) then lands on the arc, where
+  /// holding the heading over the tick would be first order in dt. Contacts still act.
   void drive(int robot, const Twist& body);
   /// Advances the world by dt and collects contact events.
   void step();
 
+  /// The true pose, in double precision: Box2D's float state plus where the arc put it (see
+  /// step()), so the truth does not gather float rounding over thousands of ticks.
   Pose2 pose(int robot) const;
   /// Moves a robot instantly (a kidnapping); its velocity is kept.
   void setPose(int robot, const Pose2& pose);

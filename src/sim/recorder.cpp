@@ -49,7 +49,7 @@ void Recorder::addRobot(Robot& r, const RobotTick& t, const TickView& tick, bool
   if (sample) {
     push(r.truth, t.truth);
     push(r.odom, t.odom);
-    push(r.estimate, t.estimate);
+    push(r.estimate, t.estimate_now);
     push(r.cmd, t.cmd);
   }
 }

@@ -169,17 +169,17 @@ struct Simulation::State {
     control();
     actuate();
     physics.step();  // 6 physics
+    countWheels();
     record();
     ++tick;
   }
 
-  // 1 sense: true poses for the lasers, which see the map and the other robots; encoder counts
-  // of the previous physics step.
+  // 1 sense: true poses for the lasers, which see the map and the other robots; the odometry
+  // integrated the encoder counts of the previous physics step at its end.
   void sense() {
     for (RobotState& r : robots) r.truth = physics.pose(r.body);
     for (std::size_t i = 0; i < robots.size(); ++i) {
       RobotState& r = robots[i];
-      r.odom.update(r.encoders.leftCount(), r.encoders.rightCount());
       const bool due = r.laser && tick % static_cast<std::uint64_t>(r.spec->laser->every) == 0;
       // A due scan that nobody reads is skipped, not cast (it would not change any result).
       r.scanned = due && (r.spec->record_scans || (r.amcl && r.amcl->wantsScan(r.odom.pose())));
@@ -258,6 +258,29 @@ struct Simulation::State {
     }
   }
 
+  // 6 physics, continued: the odometry integrates the counts of the step just taken, so at the
+  // record phase it describes the same instant as the truth after the step. The controllers
+  // see the same odometry as before (next tick's sense), only the record is no longer a tick
+  // behind.
+  void countWheels() {
+    for (RobotState& r : robots) r.odom.update(r.encoders.leftCount(), r.encoders.rightCount());
+  }
+
+  // The estimate at the end of the tick, the instant the record describes: the localiser's
+  // belief carried to the new odometry (for AMCL its correction composed with the odometry,
+  // what ROS's map -> odom -> base transform chain gives between filter updates).
+  Pose2 estimateNow(const RobotState& r) const {
+    switch (r.spec->localization) {
+      case LocalizationKind::kTruth:
+        return physics.pose(r.body);
+      case LocalizationKind::kOdometry:
+        return r.odom.pose();
+      case LocalizationKind::kAmcl:
+        return r.amcl->pose(r.odom.pose());
+    }
+    return r.estimate;
+  }
+
   // 7 record: metrics and series see the tick only through a const view.
   void record() {
     const TickView view = tickView();
@@ -276,6 +299,7 @@ struct Simulation::State {
       t.truth_before = r.truth;
       t.truth = physics.pose(r.body);
       t.estimate = r.estimate;
+      t.estimate_now = estimateNow(r);
       t.odom = r.odom.pose();
       t.cmd = r.cmd;
       t.waiting = r.waiting;

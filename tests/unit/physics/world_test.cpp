@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numbers>
 #include <stdexcept>
 #include <vector>
@@ -108,6 +109,56 @@ TEST(PhysicsWorld, CollisionsCanOnlyBeSwitchedBeforeRobotsExist) {
   PhysicsWorld w(kDt);
   w.addRobot({0.0, 0.0, 0.0}, kLength, kWidth, kMass);
   EXPECT_THROW(w.setRobotCollisions(false), std::logic_error);
+}
+
+}  // namespace
+}  // namespace formsim
+
+namespace formsim {
+namespace {
+
+// The exact end of a constant twist held for time t from p: an arc (a line when omega = 0).
+Pose2 arcEnd(const Pose2& p, const Twist& tw, double t) {
+  if (tw.omega == 0.0)
+    return {p.x + tw.v * t * std::cos(p.theta), p.y + tw.v * t * std::sin(p.theta), p.theta};
+  const double r = tw.v / tw.omega, th = p.theta + tw.omega * t;
+  return {p.x + r * (std::sin(th) - std::sin(p.theta)),
+          p.y - r * (std::cos(th) - std::cos(p.theta)), wrapAngle(th)};
+}
+
+TEST(PhysicsWorld, AConstantTwistTracesTheExactArcAtEveryRate) {
+  // 0.8 m/s for 20 s of 4.5 turns (radius 0.57 m), away from any wall, ending a diameter
+  // d = 1.13 m from the start. Holding the heading over the step (explicit Euler) turns every
+  // step by -w dt/2, so it ends d w dt/2 = 0.8 m/s * dt off: 32 mm at 25 Hz, 1 mm at 800 Hz.
+  // The arc per step lands on the circle up to float rounding.
+  const Twist tw{0.8, 9.0 * std::numbers::pi / 20.0};
+  for (const double rate : {25.0, 50.0, 100.0, 200.0, 400.0, 800.0}) {
+    PhysicsWorld w(1.0 / rate);
+    const Pose2 start{3.0, -2.0, 0.3};
+    w.addRobot(start, kLength, kWidth, kMass);
+    const int steps = static_cast<int>(20.0 * rate);
+    for (int i = 0; i < steps; ++i) {
+      w.drive(0, tw);
+      w.step();
+    }
+    const Pose2 want = arcEnd(start, tw, steps / rate);
+    const Pose2 got = w.pose(0);
+    EXPECT_LT((got.position() - want.position()).norm(), 1e-6) << rate << " Hz";
+    EXPECT_LT(std::abs(wrapAngle(got.theta - want.theta)), 1e-6) << rate << " Hz";
+  }
+}
+
+TEST(PhysicsWorld, AContactStillStopsTheArc) {
+  // The arc aims the velocity; Box2D's solver still has the last word in a collision.
+  PhysicsWorld w(kDt);
+  w.addBox({2.0, 0.0}, {0.2, 4.0}, 0.0);
+  w.addRobot({0.0, 0.0, 0.0}, kLength, kWidth, kMass);
+  for (int i = 0; i < 500; ++i) {
+    w.drive(0, {0.5, 0.0});
+    w.step();
+  }
+  EXPECT_LT(w.pose(0).x, 2.0 - 0.1 - 0.5 * kLength + 0.03);
+  EXPECT_GT(w.touching(0), 0);
 }
 
 }  // namespace
