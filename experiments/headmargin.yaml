@@ -12,8 +12,8 @@ base: ../scenarios/eight_offset.yaml
 set:
   robots.leader.localization: odometry
   robots.follower.localization: odometry
-  robots.leader.encoders.noise: 0.01
-  robots.follower.encoders.noise: 0.01
+  robots.leader.encoders.noise_density: 0.00055
+  robots.follower.encoders.noise_density: 0.00055
   network.jitter: 2
   network.loss: 0.02
 sweep:

@@ -18,7 +18,7 @@ robots:
     start: [0.0, 0.0, 0.7853981633974483]
     localization: amcl
     body: {e_d: 1.002, e_b: 1.01}
-    encoders: {noise: 0.01, slip_probability: 0.001}
+    encoders: {noise_density: 0.00055, slip_rate: 0.33}  # 1 % and 0.001 per tick at 100 Hz, 0.3 m/s
     laser: &laser
       every: 4              # 25 Hz
       beams: 271
@@ -52,7 +52,7 @@ robots:
     localization: amcl
     leader: leader
     body: {e_d: 0.998, e_b: 0.99}
-    encoders: {noise: 0.01, slip_probability: 0.001}
+    encoders: {noise_density: 0.00055, slip_rate: 0.33}  # 1 % and 0.001 per tick at 100 Hz, 0.3 m/s
     laser: *laser
     amcl: *amcl
     controller:

@@ -20,8 +20,10 @@ robots:
       e_d: 1.002       # UMBmark: right wheel 0.2 % larger than the left
       e_b: 1.01        # true wheel base 1 % wider than nominal
     encoders:
-      noise: 0.01      # 1 % of each increment, per wheel
-      slip_probability: 0.001
+      # Per distance of wheel travel, so physics.rate does not change the drift: the former
+      # 1 % of each increment and 0.001 slips per tick at 100 Hz and 0.3 m/s (3 mm a tick).
+      noise_density: 0.00055   # m/sqrt(m): 0.01 * sqrt(0.003 m)
+      slip_rate: 0.33          # 1/m: 0.001 / 0.003 m, each slip 3 mm (slip_length) long
       slip_fraction: 0.2
     localization: odometry
     path:

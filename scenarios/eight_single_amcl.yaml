@@ -13,7 +13,7 @@ robots:
   solo:
     start: [0.0, 0.0, 0.7853981633974483]
     body: {e_d: 1.002, e_b: 1.01}
-    encoders: {noise: 0.01, slip_probability: 0.001, slip_fraction: 0.2}
+    encoders: {noise_density: 0.00055, slip_rate: 0.33, slip_fraction: 0.2}  # 1 % and 0.001 per tick at 100 Hz, 0.3 m/s
     localization: amcl
     laser:
       every: 4              # 25 Hz

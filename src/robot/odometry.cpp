@@ -1,27 +1,65 @@
 #include "robot/odometry.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace formsim {
 
-double WheelEncoders::feed(double rad, double& angle, std::int64_t& count) {
-  // Noise scales with the increment: a still wheel reads still.
+WheelEncoders::WheelEncoders(const EncoderParams& p, double left_radius, double right_radius,
+                             std::uint64_t seed)
+    : params_(p), rng_(seed) {
+  left_.radius = left_radius;
+  right_.radius = right_radius;
+  // The first slip of each wheel is drawn now, left before right: the stream's use depends on
+  // the slips met, never on how the travel is cut into ticks.
+  left_.to_next_slip = exponentialTravel();
+  right_.to_next_slip = exponentialTravel();
+}
+
+double WheelEncoders::exponentialTravel() {
+  if (params_.slip_rate <= 0.0) return std::numeric_limits<double>::infinity();
+  return -std::log1p(-rng_.uniform()) / params_.slip_rate;
+}
+
+double WheelEncoders::feed(double rad, Wheel& w) {
+  const double travel = std::abs(rad) * w.radius;  // m
+  // Noise as a random walk in distance: variance noise_density^2 per metre, so a tick's share
+  // shrinks with its travel and the sum over a path does not depend on the tick rate. A still
+  // wheel reads still.
   double measured = rad;
-  if (params_.noise > 0.0) measured += params_.noise * std::abs(rad) * rng_.normal();
-  double ground = 1.0;
-  if (params_.slip_probability > 0.0 && rng_.bernoulli(params_.slip_probability))
-    ground = 1.0 - params_.slip_fraction;
-  angle += measured;
-  count = static_cast<std::int64_t>(
-      std::floor(angle * params_.ticks_per_rev / (2.0 * std::numbers::pi)));
-  return ground;
+  if (params_.noise_density > 0.0 && travel > 0.0)
+    measured += params_.noise_density * std::sqrt(travel) / w.radius * rng_.normal();
+  // Walk the tick's travel through the slip process exactly: the part of it inside slips loses
+  // slip_fraction to the ground, wherever the tick boundaries fall.
+  double lost = 0.0;
+  for (double left = travel; left > 0.0;) {
+    if (w.slipping > 0.0) {
+      const double take = std::min(left, w.slipping);
+      lost += take;
+      w.slipping -= take;
+      left -= take;
+    } else {
+      const double take = std::min(left, w.to_next_slip);
+      w.to_next_slip -= take;
+      left -= take;
+      if (w.to_next_slip <= 0.0) {
+        w.slipping = params_.slip_length;
+        w.to_next_slip = exponentialTravel();
+      }
+    }
+  }
+  w.angle += measured;
+  w.count = static_cast<std::int64_t>(
+      std::floor(w.angle * params_.ticks_per_rev / (2.0 * std::numbers::pi)));
+  return travel > 0.0 ? 1.0 - params_.slip_fraction * lost / travel : 1.0;
 }
 
 WheelEncoders::Slip WheelEncoders::turn(double left_rad, double right_rad) {
   Slip s;
-  s.left = feed(left_rad, left_angle_, left_count_);
-  s.right = feed(right_rad, right_angle_, right_count_);
+  s.left = feed(left_rad, left_);
+  s.right = feed(right_rad, right_);
   return s;
 }
 

@@ -46,6 +46,15 @@ T readSection(MapReader r, const std::set<std::string>& reserved = {}) {
   return t;
 }
 
+// The encoders, refusing the per-tick keys issue 10 replaced by per-distance ones.
+EncoderParams readEncoders(MapReader r) {
+  for (const EncoderParams::Retired& old : EncoderParams::kRetired)
+    if (r.has(old.key))
+      throw r.error(old.key, std::string("'") + old.key +
+                                 "' (per tick) was replaced by per-distance keys; use " + old.use);
+  return readSection<EncoderParams>(r);
+}
+
 // The path of a robot: a generator with its own parameters, then optional resampling.
 Path readPath(MapReader r, const std::string& scenario_file) {
   const std::vector<PathKindInfo> kinds = pathKinds();
@@ -339,7 +348,7 @@ RobotSpec readRobot(MapReader r, const std::string& name, const std::string& sce
   rs.name = name;
   rs.start = r.pose("start", kWorldCoordinate.max, kAngleRange.max);
   rs.body = readSection<VolksbotParams>(r.map("body"));
-  rs.encoders = readSection<EncoderParams>(r.map("encoders"));
+  rs.encoders = readEncoders(r.map("encoders"));
   readSensing(r, rs);
   rs.leader = r.text("leader", "");
   if (r.has("path")) {

@@ -86,7 +86,8 @@ struct Simulation::State {
       RobotState& r = robots[i];
       r.spec = &rs;
       r.body = physics.addRobot(rs.start, rs.body.length, rs.body.width, rs.body.mass);
-      r.encoders = WheelEncoders(rs.encoders, streamSeed(spec.seed, rs.name, "encoders"));
+      r.encoders = WheelEncoders(rs.encoders, rs.body.trueLeftRadius(), rs.body.trueRightRadius(),
+                                 streamSeed(spec.seed, rs.name, "encoders"));
       r.odom = Odometry(rs.body, rs.encoders.ticks_per_rev, rs.start);
       r.truth = r.estimate = rs.start;
       if (rs.laser)

@@ -69,8 +69,8 @@ TEST(GiovanniSim, SystematicWheelErrorsMakeOdometryDriftWithDistance) {
   // UMBmark E_b and E_d: odometry error grows lap after lap.
   const ScenarioSpec spec =
       loadShipped("eight_single", {"robots.solo.localization=truth", "robots.solo.path.laps=3",
-                                   "robots.solo.encoders.noise=0",
-                                   "robots.solo.encoders.slip_probability=0", "duration=400"});
+                                   "robots.solo.encoders.noise_density=0",
+                                   "robots.solo.encoders.slip_rate=0", "duration=400"});
   Simulation sim(spec, builtinControllers());
   std::vector<double> err_at_lap;
   const double lap_time = 19.45 / 0.3;
@@ -88,7 +88,7 @@ TEST(GiovanniSim, SystematicWheelErrorsMakeOdometryDriftWithDistance) {
   // Without systematic errors and noise the same drive keeps odometry within a few mm.
   const RunResult clean = runShipped(
       "eight_single", {"robots.solo.body.e_d=1", "robots.solo.body.e_b=1",
-                       "robots.solo.encoders.noise=0", "robots.solo.encoders.slip_probability=0"});
+                       "robots.solo.encoders.noise_density=0", "robots.solo.encoders.slip_rate=0"});
   EXPECT_LT(metric(clean, "solo", "odometry_error_final"), 0.01);
 }
 

@@ -1,13 +1,16 @@
-// Issue 10: the truth moves on the exact arc a constant wheel speed traces, and records and
-// final metrics compare poses of one instant.
+// Issue 10, items 2-4: the truth moves on the exact arc a constant wheel speed traces, records
+// and final metrics compare poses of one instant, and encoder noise and slip are per distance,
+// so physics.rate does not change the odometry's drift.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <numbers>
 #include <string>
 #include <vector>
 
+#include "core/config_error.hpp"
 #include "scenario_runs.hpp"
 
 namespace formsim {
@@ -36,8 +39,8 @@ double maxRowGap(const RobotResult& r) {
 
 // eight_single with every encoder noise, slip and systematic wheel error off.
 const std::vector<std::string> kClean = {"robots.solo.body.e_d=1", "robots.solo.body.e_b=1",
-                                         "robots.solo.encoders.noise=0",
-                                         "robots.solo.encoders.slip_probability=0"};
+                                         "robots.solo.encoders.noise_density=0",
+                                         "robots.solo.encoders.slip_rate=0"};
 
 std::vector<std::string> with(std::vector<std::string> base, const std::vector<std::string>& more) {
   base.insert(base.end(), more.begin(), more.end());
@@ -97,6 +100,71 @@ TEST(ExactArc, NoiseFreeOdometryStaysWithinTheQuantisationBoundAtEveryRate) {
     EXPECT_GT(d, 19.0) << rate << " Hz";
     EXPECT_LT(metric(r, "solo", "odometry_error_final"), bound) << rate << " Hz";
     EXPECT_LT(maxRowGap(r.robots.at(0)), bound) << rate << " Hz";
+  }
+}
+
+struct Spread {
+  double mean = 0, std = 0;
+  int n = 0;
+};
+
+Spread finalOdometryError(const std::string& rate, int seeds) {
+  // The controller steers on the truth, so every seed drives the same path; no systematic
+  // errors, only the shipped encoder noise and slip. 15 s: 4.5 m of the Eight.
+  std::vector<double> e;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    const RunResult r =
+        runShipped("eight_single", {"robots.solo.localization=truth", "robots.solo.body.e_d=1",
+                                    "robots.solo.body.e_b=1", "duration=15", "physics.rate=" + rate,
+                                    "seed=" + std::to_string(seed)});
+    e.push_back(metric(r, "solo", "odometry_error_final"));
+  }
+  Spread s;
+  s.n = seeds;
+  for (double x : e) s.mean += x / seeds;
+  for (double x : e) s.std += (x - s.mean) * (x - s.mean) / (seeds - 1);
+  s.std = std::sqrt(s.std);
+  return s;
+}
+
+TEST(RateIndependentNoise, OdometryDriftAgreesAcrossRates) {
+  // Per-tick noise made the drift shrink like dt^0.46 (a factor 2.6 from 50 to 400 Hz). With
+  // noise and slip per distance, the mean and spread over 48 seeds agree with 100 Hz's within
+  // 3 standard errors (std's standard error taken as s / sqrt(2 (n - 1))).
+  constexpr int kSeeds = 48;
+  const Spread ref = finalOdometryError("100", kSeeds);
+  EXPECT_GT(ref.mean, 1e-3);  // the noise is on: far above the quantisation
+  for (const char* rate : {"50", "200", "400"}) {
+    const Spread s = finalOdometryError(rate, kSeeds);
+    const double se_mean = std::sqrt((s.std * s.std + ref.std * ref.std) / kSeeds);
+    const double se_std = std::sqrt((s.std * s.std + ref.std * ref.std) / (2.0 * (kSeeds - 1)));
+    EXPECT_NEAR(s.mean, ref.mean, 3 * se_mean) << rate << " Hz vs 100 Hz";
+    EXPECT_NEAR(s.std, ref.std, 3 * se_std) << rate << " Hz vs 100 Hz";
+    std::printf("%s Hz: %.2f +- %.2f mm (100 Hz: %.2f +- %.2f mm)\n", rate, 1e3 * s.mean,
+                1e3 * s.std, 1e3 * ref.mean, 1e3 * ref.std);
+  }
+}
+
+TEST(RateIndependentNoise, PerTickKeysAreRefusedNamingTheNewOnes) {
+  const std::string file = ::testing::TempDir() + "/old_encoder_keys.yaml";
+  std::ofstream(file) << "robots:\n  solo:\n    start: [0, 0, 0]\n    path: {type: line}\n"
+                      << "    controller: {type: giovanni}\n"
+                      << "    encoders:\n      noise: 0.01\n";
+  ControllerRegistry registry = builtinControllers();
+  try {
+    loadScenario(file, {}, registry);
+    FAIL() << "the per-tick key 'noise' was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "robots.solo.encoders.noise");
+    EXPECT_EQ(e.line(), 7);
+    EXPECT_NE(std::string(e.what()).find("noise_density"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("old_encoder_keys.yaml"), std::string::npos) << e.what();
+  }
+  try {
+    loadShipped("eight_single", {"robots.solo.encoders.slip_probability=0.001"});
+    FAIL() << "the per-tick key 'slip_probability' was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("slip_rate"), std::string::npos) << e.what();
   }
 }
 

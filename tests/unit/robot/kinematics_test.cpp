@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 #include "robot/odometry.hpp"
@@ -87,7 +88,7 @@ TEST(Odometry, WheelRadiusErrorBendsAStraightCommandIntoTheClosedFormArc) {
   EXPECT_NEAR(truth.x, R * std::sin(phi), 1e-6);
   EXPECT_NEAR(truth.y, R * (1 - std::cos(phi)), 1e-6);
 
-  WheelEncoders enc(EncoderParams{}, 1);
+  WheelEncoders enc(EncoderParams{}, p.trueLeftRadius(), p.trueRightRadius(), 1);
   Odometry odo(p, 36271.0, {0, 0, 0});
   for (int k = 0; k < 100; ++k) {
     enc.turn(w.left * 0.1, w.right * 0.1);
@@ -98,47 +99,72 @@ TEST(Odometry, WheelRadiusErrorBendsAStraightCommandIntoTheClosedFormArc) {
 }
 
 TEST(Encoders, QuantiseToTicks) {
-  WheelEncoders enc(EncoderParams{}, 1);
+  WheelEncoders enc(EncoderParams{}, 0.125, 0.125, 1);
   const double per_tick = 2 * kPi / 36271.0;
   enc.turn(2.5 * per_tick, -0.5 * per_tick);
   EXPECT_EQ(enc.leftCount(), 2);
   EXPECT_EQ(enc.rightCount(), -1);  // floor, like a counter passing a tick edge backwards
 }
 
-TEST(Encoders, NoiseIsUnbiasedWithTheConfiguredSpread) {
-  EncoderParams ep;
-  ep.noise = 0.05;
-  ep.ticks_per_rev = 1e9;  // make quantisation negligible
-  const int n = 20000;
-  double sum = 0, sum2 = 0;
-  WheelEncoders enc(ep, 9);
-  std::int64_t last = 0;
-  for (int k = 0; k < n; ++k) {
-    enc.turn(1.0, 1.0);
-    const double measured = static_cast<double>(enc.leftCount() - last) * 2 * kPi / 1e9;
-    last = enc.leftCount();
-    sum += measured - 1.0;
-    sum2 += (measured - 1.0) * (measured - 1.0);
-  }
-  EXPECT_NEAR(sum / n, 0.0, 5 * 0.05 / std::sqrt(n));
-  EXPECT_NEAR(std::sqrt(sum2 / n), 0.05, 0.002);
+// The measured travel error of one wheel over `travel` m of rolling, fed in `steps` increments.
+double travelError(const EncoderParams& ep, std::uint64_t seed, double travel, int steps) {
+  constexpr double kR = 0.125;
+  WheelEncoders enc(ep, kR, kR, seed);
+  for (int k = 0; k < steps; ++k) enc.turn(travel / steps / kR, travel / steps / kR);
+  return static_cast<double>(enc.leftCount()) * 2 * kPi / ep.ticks_per_rev * kR - travel;
 }
 
-TEST(Encoders, SlipIsDrawnWithItsProbability) {
+TEST(Encoders, NoiseIsARandomWalkInDistanceWhateverTheTickSize) {
+  // Over 4 m of travel the error's std is noise_density * sqrt(4 m), cut into 40 or 4000
+  // increments alike: a per-tick fraction would shrink it tenfold.
   EncoderParams ep;
-  ep.slip_probability = 0.1;
-  ep.slip_fraction = 0.3;
-  WheelEncoders enc(ep, 4);
-  int slips = 0;
-  const int n = 20000;
-  for (int k = 0; k < n; ++k) {
-    const auto s = enc.turn(0.01, 0.01);
-    if (s.left < 1.0) {
-      ++slips;
-      EXPECT_DOUBLE_EQ(s.left, 0.7);
+  ep.noise_density = 0.001;
+  ep.ticks_per_rev = 1e9;  // make quantisation negligible
+  const int n = 2000;
+  for (const int steps : {40, 4000}) {
+    double sum = 0, sum2 = 0;
+    for (int s = 0; s < n; ++s) {
+      const double e = travelError(ep, 100 + static_cast<std::uint64_t>(s), 4.0, steps);
+      sum += e;
+      sum2 += e * e;
     }
+    const double want = 0.001 * 2.0;
+    EXPECT_NEAR(sum / n, 0.0, 5 * want / std::sqrt(n)) << steps;
+    EXPECT_NEAR(std::sqrt(sum2 / n), want, 4 * want / std::sqrt(2.0 * n)) << steps;
   }
-  EXPECT_NEAR(slips, 0.1 * n, 5 * std::sqrt(n * 0.1 * 0.9));
+}
+
+TEST(Encoders, SlipsArePerDistanceWhateverTheTickSize) {
+  // slip_rate 2 /m, each slip 5 mm losing 30 %: the ground loses 2 * 0.005 * 0.3 = 0.3 % of
+  // the travel on average, counted in big or small ticks.
+  EncoderParams ep;
+  ep.slip_rate = 2.0;
+  ep.slip_length = 0.005;
+  ep.slip_fraction = 0.3;
+  constexpr double kR = 0.125, kTravel = 200.0;
+  for (const int steps : {2000, 200000}) {
+    WheelEncoders enc(ep, kR, kR, 4);
+    double ground = 0.0;
+    for (int k = 0; k < steps; ++k) {
+      const double rad = kTravel / steps / kR;
+      const auto s = enc.turn(rad, rad);
+      ASSERT_GE(s.left, 0.7 - 1e-12);
+      ASSERT_LE(s.left, 1.0);
+      ground += s.left * rad * kR;
+    }
+    const double lost = kTravel - ground;
+    // 400 slips expected: the loss is 0.6 m +- 0.03 m (Poisson count).
+    EXPECT_NEAR(lost, 0.6, 5 * 0.0015 * std::sqrt(400.0)) << steps;
+  }
+}
+
+TEST(Encoders, WithoutNoiseOrSlipTheGroundFollowsTheWheels) {
+  WheelEncoders enc(EncoderParams{}, 0.125, 0.125, 3);
+  for (int k = 0; k < 100; ++k) {
+    const auto s = enc.turn(0.02, -0.01);
+    EXPECT_EQ(s.left, 1.0);
+    EXPECT_EQ(s.right, 1.0);
+  }
 }
 
 }  // namespace

@@ -70,8 +70,8 @@ TEST(Ranges, NanInfAndHugeAreRejectedWithFileLineAndKey) {
   EXPECT_EQ(e.line(), 6);
   EXPECT_NE(std::string(e.what()).find("must be finite"), std::string::npos) << e.what();
 
-  e = loadError(writeScenario("inf", "    encoders: {noise: .inf}\n"));
-  EXPECT_EQ(e.key(), "robots.solo.encoders.noise");
+  e = loadError(writeScenario("inf", "    encoders: {noise_density: .inf}\n"));
+  EXPECT_EQ(e.key(), "robots.solo.encoders.noise_density");
   EXPECT_NE(std::string(e.what()).find("must be finite"), std::string::npos) << e.what();
 
   e = loadError(writeScenario("huge", "    body: {wheel_radius: 1e300}\n"));
