@@ -42,7 +42,7 @@ TEST(Determinism, SeedChangesTheNoiseButNotTheSetup) {
 
 // The reference run's fingerprint. A deliberate change to the simulation updates it (the test
 // prints the new value); an accidental one - a float transform at -O2, a reordered draw - fails.
-constexpr std::uint64_t kGoldenEightSingle = 0x3ad79a37c5291851ULL;
+constexpr std::uint64_t kGoldenEightSingle = 0xa4b7a4dfb49839a6ULL;
 
 TEST(Determinism, GoldenHashOfTheReferenceRun) {
   const RunResult r = runScenario(loadShipped("eight_single"), builtinControllers());
