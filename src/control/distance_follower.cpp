@@ -71,10 +71,15 @@ void DistanceFollower::reset(const Pose2& start) {
 }
 
 void DistanceFollower::onPathPoint(const Vec2& p, std::size_t index) {
-  if (track_index_.count(index)) return;  // a repeat
   appendToTrack(p);
   track_index_[index] = tracker_.path().size() - 1;
   received_ = std::max(received_, index + 1);
+}
+
+void DistanceFollower::rewind(std::optional<std::size_t> after) {
+  // The points after `after` are folded in again; received_ (the newest index + 1) stays.
+  track_index_.erase(after ? track_index_.upper_bound(*after) : track_index_.begin(),
+                     track_index_.end());
 }
 
 void DistanceFollower::step(const Observation& obs, ControlOutput& out) {

@@ -49,6 +49,7 @@ class DistanceFollower : public FollowerBase {
 
  protected:
   void onPathPoint(const Vec2& p, std::size_t index) override;
+  void rewind(std::optional<std::size_t> after) override;
   void step(const Observation& obs, ControlOutput& out) override;
 
  private:

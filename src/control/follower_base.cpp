@@ -34,6 +34,37 @@ void FollowerBase::reset(const Pose2& start) {
   finish_received_ = false;
   finished_ = false;
   announcer_.reset();
+  received_.clear();
+  stale_ = duplicates_ = 0;
+}
+
+void FollowerBase::receivePathPoint(const Vec2& p, std::size_t index) {
+  // The track holds only the start until the first leader point is folded in.
+  constexpr std::size_t kInitialTrack = 1;
+  const Placement pl = placePathPoint(received_, index, kInitialTrack, tracker_.passed());
+  switch (pl.place) {
+    case PointPlace::kDuplicate:
+      ++duplicates_;
+      return;
+    case PointPlace::kStale:
+      ++stale_;
+      return;
+    case PointPlace::kAppend:
+      onPathPoint(p, index);
+      received_[index] = {p, tracker_.path().size()};
+      return;
+    case PointPlace::kInsert:
+      break;
+  }
+  // A late point: cut the track back to its predecessor and fold in again, in leader order,
+  // everything from the late point on, so the track is the one in-order delivery would build.
+  tracker_.truncate(pl.keep);
+  rewind(pl.after);
+  received_[index] = {p, 0};
+  for (auto it = received_.find(index); it != received_.end(); ++it) {
+    onPathPoint(it->second.p, it->first);
+    it->second.track_size = tracker_.path().size();
+  }
 }
 
 void FollowerBase::appendToTrack(const Vec2& p) {
@@ -50,7 +81,7 @@ void FollowerBase::appendToTrack(const Vec2& p) {
 void FollowerBase::compute(const Observation& obs, ControlOutput& out) {
   for (const Message& m : obs.inbox) {
     if (m.topic == kTopicPath && m.data.size() >= 3) {
-      onPathPoint({m.data[0], m.data[1]}, static_cast<std::size_t>(m.data[2]));
+      receivePathPoint({m.data[0], m.data[1]}, static_cast<std::size_t>(m.data[2]));
     } else if (m.topic == kTopicPosition && m.data.size() >= 3) {
       leader_pose_ = Pose2{m.data[0], m.data[1], m.data[2]};
     } else if (m.topic == kTopicFinish) {

@@ -11,6 +11,7 @@
 #include "control/controller.hpp"
 #include "control/giovanni_controller.hpp"
 #include "control/path_tracker.hpp"
+#include "control/point_order.hpp"
 
 namespace formsim {
 
@@ -30,13 +31,25 @@ class FollowerBase : public Controller {
   bool finished() const override { return finished_; }
   void compute(const Observation& obs, ControlOutput& out) final;
 
+  /// The track built so far (the start, then points derived from the leader's, in leader order).
+  const Path& track() const { return tracker_.path(); }
+  /// The leader points received, by leader index.
+  const ReceivedPoints& received() const { return received_; }
+  /// Late points dropped because the follower had passed their place; repeats ignored.
+  std::size_t stalePoints() const { return stale_; }
+  std::size_t duplicatePoints() const { return duplicates_; }
+
  protected:
   /// Takes the Giovanni and common parameters (already validated) and checks the speed
   /// against the robot's limits.
   void configureCommon(const FollowerParams& p, const ParamSet& params,
                        const ControllerContext& context);
-  /// A "path" message from the leader: point `index` of the leader's track.
+  /// Folds point `index` of the leader's track into the follower's track. Called in leader
+  /// order: each index is larger than every index folded in since the last rewind().
   virtual void onPathPoint(const Vec2& p, std::size_t index) = 0;
+  /// Restores the fold's memory to what it was right after leader point `after` was folded in
+  /// (empty: before the first); the track has already been cut back to that moment.
+  virtual void rewind(std::optional<std::size_t> after) = 0;
   /// One control step after the inbox was read: sets out.cmd (and out.waiting).
   virtual void step(const Observation& obs, ControlOutput& out) = 0;
 
@@ -52,7 +65,12 @@ class FollowerBase : public Controller {
   bool finished_ = false;  ///< set by step(): the follower's task is done
 
  private:
+  /// Places a received "path" message by the leader's index (control/point_order.hpp).
+  void receivePathPoint(const Vec2& p, std::size_t index);
+
   Announcer announcer_;
+  ReceivedPoints received_;
+  std::size_t stale_ = 0, duplicates_ = 0;
 };
 
 }  // namespace formsim

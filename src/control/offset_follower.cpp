@@ -102,27 +102,38 @@ void OffsetFollower::configure(const ParamSet& params, const ControllerContext& 
 
 void OffsetFollower::reset(const Pose2& start) {
   FollowerBase::reset(start);
-  filter_ = PointFilter(filter_mode_, filter_factor_);
-  has_previous_ = false;
-  last_accepted_index_ = 0;
+  fold_ = Fold{PointFilter(filter_mode_, filter_factor_), false, Vec2::Zero(), 0};
+  folds_.clear();
 }
 
 void OffsetFollower::onPathPoint(const Vec2& p, std::size_t index) {
+  fold(p, index);
+  folds_[index] = fold_;
+}
+
+void OffsetFollower::fold(const Vec2& p, std::size_t index) {
   // Step 1: save P_c; for every point after the first, steps 2-6 give the follower's point.
-  if (!has_previous_) {
-    has_previous_ = true;
-    previous_ = p;
-    last_accepted_index_ = index;
+  if (!fold_.has_previous) {
+    fold_.has_previous = true;
+    fold_.previous = p;
+    fold_.last_accepted_index = index;
     return;
   }
   Vec2 q;
-  const bool valid = offsetPoint(previous_, p, offset_, &q);
-  previous_ = p;
+  const bool valid = offsetPoint(fold_.previous, p, offset_, &q);
+  fold_.previous = p;
   if (!valid) return;
-  if (filter_.accept(q, index > last_accepted_index_ ? index - last_accepted_index_ : 1)) {
+  const std::size_t last = fold_.last_accepted_index;
+  if (fold_.filter.accept(q, index > last ? index - last : 1)) {
     appendToTrack(q);
-    last_accepted_index_ = index;
+    fold_.last_accepted_index = index;
   }
+}
+
+void OffsetFollower::rewind(std::optional<std::size_t> after) {
+  fold_ = after ? folds_.at(*after)
+                : Fold{PointFilter(filter_mode_, filter_factor_), false, Vec2::Zero(), 0};
+  folds_.erase(after ? folds_.upper_bound(*after) : folds_.begin(), folds_.end());
 }
 
 void OffsetFollower::step(const Observation& obs, ControlOutput& out) {

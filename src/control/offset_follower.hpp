@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <map>
 #include <string>
 
 #include "control/follower_base.hpp"
@@ -73,17 +74,27 @@ class OffsetFollower : public FollowerBase {
 
  protected:
   void onPathPoint(const Vec2& p, std::size_t index) override;
+  void rewind(std::optional<std::size_t> after) override;
   void step(const Observation& obs, ControlOutput& out) override;
 
  private:
+  /// Steps 1-6 of 3.3.1 for one leader point, then the point filter.
+  void fold(const Vec2& p, std::size_t index);
+
   Vec2 offset_ = Vec2::Zero();
   OffsetSpeedParams speed_;
   PointFilter::Mode filter_mode_ = PointFilter::Mode::kOff;
   double filter_factor_ = 1.0;
-  PointFilter filter_;
-  bool has_previous_ = false;
-  Vec2 previous_ = Vec2::Zero();         // P_p: the previous received leader point
-  std::size_t last_accepted_index_ = 0;  // leader index of the last accepted point
+  // What folding the leader's points in leaves behind; kept per leader point, so a late point
+  // can be folded in from its predecessor on.
+  struct Fold {
+    PointFilter filter;
+    bool has_previous = false;
+    Vec2 previous = Vec2::Zero();         // P_p: the previous leader point, in leader order
+    std::size_t last_accepted_index = 0;  // leader index of the last accepted point
+  };
+  Fold fold_;
+  std::map<std::size_t, Fold> folds_;  // leader index -> fold_ right after it was folded in
 };
 
 }  // namespace formsim

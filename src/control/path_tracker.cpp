@@ -18,6 +18,13 @@ std::size_t PathTracker::advance(const Vec2& position, double lookahead) {
   return n;
 }
 
+void PathTracker::truncate(std::size_t n) {
+  if (n >= path_.size()) return;
+  const std::vector<Vec2>& pts = path_.points();
+  path_ = Path(std::vector<Vec2>(pts.begin(), pts.begin() + static_cast<std::ptrdiff_t>(n)));
+  target_ = passed_ + 1;
+}
+
 Twist PathTracker::command(const Pose2& pose, double speed, const GiovanniGains& gains) const {
   if (!hasSegment() || target_ >= path_.size()) return {};
   const PolarError err = polarError(pose, path_[target_], path_.segmentHeading(target_ - 1));

@@ -23,6 +23,10 @@ class PathTracker {
     target_ = 1;
   }
   void appendPoint(const Vec2& p) { path_.append(p); }
+  /// Keeps the first `n` points (n > passed(): a passed point is never removed), so a follower
+  /// can rebuild the part of its track still ahead when a late point arrives. The steering target
+  /// falls back to the next unpassed point; advance() moves it on again.
+  void truncate(std::size_t n);
   const Path& path() const { return path_; }
 
   /// Marks every point whose perpendicular the robot has crossed as passed, then moves the

@@ -19,3 +19,7 @@ target_compile_definitions(cli_test PRIVATE
 add_test(NAME PluginInstall.BuildsAndRunsTheExample
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plugin_install_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(PluginInstall.BuildsAndRunsTheExample PROPERTIES TIMEOUT 300)
+
+# Issue 10: followers order the leader's points by index under jitter and loss (30 seeds each).
+formsim_test(message_order_test SOURCES message_order_test.cpp scenario_runs.cpp
+             DEPS formsim::scenario formsim::sim)
