@@ -20,6 +20,24 @@ double offsetFollowerSpeed(const OffsetSpeedParams& p, double to_leader, double 
   return 0.0;                                                              // 6
 }
 
+double alongTrackError(const Pose2& leader, const Vec2& offset, const Vec2& follower) {
+  const Vec2 target = leader.position() + rotate(offset, leader.theta);
+  return (target - follower).dot(Vec2(std::cos(leader.theta), std::sin(leader.theta)));
+}
+
+double offsetFollowerSpeedAlongTrack(const OffsetSpeedParams& p, double to_leader,
+                                     double to_path_end, double along_error, bool* waiting) {
+  *waiting = false;
+  if (p.safety_margin > 0.0 && to_leader < p.safety_margin) {  // 1: wait for the leader
+    *waiting = true;
+    return 0.0;
+  }
+  if (to_path_end > p.head_margin) return p.base + p.huge_bonus;  // 2: far behind
+  if (along_error > p.leader_margin) return p.base + p.bonus;     // behind the point: catch up
+  if (along_error < -p.leader_margin) return p.base - p.bonus;    // ahead of it: fall back
+  return p.base;                                                  // in the band
+}
+
 bool PointFilter::accept(const Vec2& p, std::size_t span) {
   if (mode_ == Mode::kOff || !has_last_) {
     if (has_last_) {
@@ -55,6 +73,9 @@ const Schema<OffsetFollowerParams>& OffsetFollowerParams::schema() {
           .vec2("offset", &O::offset, "m", Range::closed(-1e3, 1e3),
                 "offset in the leader's path frame: [along, left]")
           .boolean("safety", &O::safety, "wait while nearer than safety_margin")
+          .choice("speed_rule", &O::speed_rule, {"thesis", "along_track"},
+                  "Algorithm 2 rules 3-5 on the distance to the leader (thesis: right only "
+                  "ahead of it), or on the signed along-track error to the formation point")
           .number("safety_margin", {&O::speed, &S::safety_margin}, "m", Range::closed(0.0, 100.0),
                   "Algorithm 2 safetyMargin")
           .number("head_margin", {&O::speed, &S::head_margin}, "m", Range::closed(0.0, 100.0),
@@ -91,6 +112,7 @@ void OffsetFollower::configure(const ParamSet& params, const ControllerContext& 
   p.checkSpeeds(params, context);
   offset_ = p.offset;
   speed_ = p.speed;
+  along_track_ = p.speed_rule == "along_track";
   speed_.base = base_speed_;
   if (!p.safety) speed_.safety_margin = 0.0;
   speed_.d_target = offset_.norm();
@@ -147,7 +169,10 @@ void OffsetFollower::step(const Observation& obs, ControlOutput& out) {
   const double to_leader = (leader_pose_->position() - me).norm();
   const double to_end = distanceToTrackEnd(
       tracker_.path(), me, std::min(tracker_.passed() + 1, tracker_.path().size() - 1));
-  const double speed = offsetFollowerSpeed(speed_, to_leader, to_end, &out.waiting);
+  const double speed = along_track_ ? offsetFollowerSpeedAlongTrack(
+                                          speed_, to_leader, to_end,
+                                          alongTrackError(*leader_pose_, offset_, me), &out.waiting)
+                                    : offsetFollowerSpeed(speed_, to_leader, to_end, &out.waiting);
   if (speed > 0.0) out.cmd = tracker_.command(obs.pose, speed, gains_);
   // Done once the leader has finished and the follower reached its last formation point.
   if (finish_received_ && to_end <= speed_.head_margin) finished_ = true;

@@ -26,6 +26,19 @@ struct OffsetSpeedParams {
 double offsetFollowerSpeed(const OffsetSpeedParams& p, double distance_to_leader,
                            double distance_to_path_end, bool* waiting);
 
+/// The signed along-track error to the formation point (m): how far the point leader + R(theta)
+/// offset lies ahead of `follower` along the leader's heading. > 0: the follower is behind it.
+double alongTrackError(const Pose2& leader, const Vec2& offset, const Vec2& follower);
+
+/// Algorithm 2 with rules 3-5 on the signed along-track error instead of the distance to the
+/// leader (speed_rule: along_track). The thesis's rule 3 ("too far => slower") holds only for a
+/// follower ahead of its leader; this one is right in all four quadrants of the offset: behind
+/// the formation point (along_error > leader_margin) => faster, ahead of it => slower. Rules 1
+/// (safety) and 2 (far from the path end) are the thesis's.
+double offsetFollowerSpeedAlongTrack(const OffsetSpeedParams& p, double distance_to_leader,
+                                     double distance_to_path_end, double along_error,
+                                     bool* waiting);
+
 /// The point filter of 3.3.2. kLastStep compares a new point's step to the last accepted step
 /// (the thesis's filter: after a communication gap every later point is rejected). kGlobalAverage
 /// compares it to the average accepted step times the number of leader points it spans, so a gap
@@ -52,9 +65,10 @@ class PointFilter {
 
 struct OffsetFollowerParams {
   FollowerParams follower;
-  Vec2 offset = Vec2(1.0, 1.0);  ///< m, in the leader's path frame: [along, left]
-  bool safety = true;            ///< wait while nearer than safety_margin
-  OffsetSpeedParams speed;       ///< Algorithm 2's margins and bonuses (base and d_target derived)
+  Vec2 offset = Vec2(1.0, 1.0);       ///< m, in the leader's path frame: [along, left]
+  bool safety = true;                 ///< wait while nearer than safety_margin
+  std::string speed_rule = "thesis";  ///< thesis | along_track (rules 3-5 of Algorithm 2)
+  OffsetSpeedParams speed;  ///< Algorithm 2's margins and bonuses (base and d_target derived)
   std::string point_filter = "off";  ///< off | last_step | global_average
   double filter_factor = 3.0;        ///< point filter: allowed multiple
 
@@ -83,6 +97,7 @@ class OffsetFollower : public FollowerBase {
 
   Vec2 offset_ = Vec2::Zero();
   OffsetSpeedParams speed_;
+  bool along_track_ = false;  // speed_rule: along_track
   PointFilter::Mode filter_mode_ = PointFilter::Mode::kOff;
   double filter_factor_ = 1.0;
   // What folding the leader's points in leaves behind; kept per leader point, so a late point

@@ -23,3 +23,6 @@ set_tests_properties(PluginInstall.BuildsAndRunsTheExample PROPERTIES TIMEOUT 30
 # Issue 10: followers order the leader's points by index under jitter and loss (30 seeds each).
 formsim_test(message_order_test SOURCES message_order_test.cpp scenario_runs.cpp
              DEPS formsim::scenario formsim::sim)
+# Issue 10: Algorithm 2's speed_rule: along_track in all four quadrants of the offset.
+formsim_test(speed_rule_test SOURCES speed_rule_test.cpp scenario_runs.cpp
+             DEPS formsim::scenario formsim::sim)

@@ -73,6 +73,33 @@ TEST(OffsetFollowerSpeed, ASafetyMarginOfZeroSwitchesTheRuleOff) {
   EXPECT_FALSE(waiting);
 }
 
+TEST(AlongTrackError, SignedAlongTheLeadersHeadingInEveryQuadrant) {
+  // Leader at (1, 2) heading +y: O = [along, left] = (1, 1) puts the point at (0, 3).
+  const Pose2 leader{1.0, 2.0, M_PI / 2};
+  EXPECT_NEAR(alongTrackError(leader, {1.0, 1.0}, {0.0, 3.0}), 0.0, 1e-12);
+  EXPECT_NEAR(alongTrackError(leader, {1.0, 1.0}, {0.0, 2.5}), 0.5, 1e-12);    // behind it
+  EXPECT_NEAR(alongTrackError(leader, {-1.0, 1.0}, {0.0, 1.5}), -0.5, 1e-12);  // ahead of it
+  EXPECT_NEAR(alongTrackError(leader, {-1.0, -1.0}, {5.0, 0.5}), 0.5, 1e-12);  // lateral ignored
+}
+
+TEST(OffsetFollowerSpeedAlongTrack, BehindIsFasterAheadSlowerWhicheverSideTheLeaderIs) {
+  const OffsetSpeedParams p = params();
+  bool waiting = true;
+  // 1 and 2 as in the thesis.
+  EXPECT_EQ(offsetFollowerSpeedAlongTrack(p, 0.4, 5.0, 1.0, &waiting), 0.0);
+  EXPECT_TRUE(waiting);
+  EXPECT_EQ(offsetFollowerSpeedAlongTrack(p, 1.5, 0.5, -1.0, &waiting), 0.5);
+  EXPECT_FALSE(waiting);
+  // Behind the formation point by more than leaderMargin: base + bonus, even though the leader
+  // is far (the thesis's rule 3 would slow it: the follower behind its leader never catches up).
+  EXPECT_EQ(offsetFollowerSpeedAlongTrack(p, 2.0, 0.25, 0.25, &waiting), 0.375);
+  EXPECT_EQ(offsetFollowerSpeed(p, 2.0, 0.25, &waiting), 0.125);
+  // Ahead of it: base - bonus; within the band: base.
+  EXPECT_EQ(offsetFollowerSpeedAlongTrack(p, 2.0, 0.25, -0.25, &waiting), 0.125);
+  EXPECT_EQ(offsetFollowerSpeedAlongTrack(p, 2.0, 0.25, 0.125, &waiting), 0.25);
+  EXPECT_EQ(offsetFollowerSpeedAlongTrack(p, 2.0, 0.25, -0.125, &waiting), 0.25);
+}
+
 TEST(PointFilter, LastStepRejectsAJumpAndBreaksAfterAGap) {
   PointFilter f(PointFilter::Mode::kLastStep, 3.0);
   EXPECT_TRUE(f.accept({0, 0}, 1));
