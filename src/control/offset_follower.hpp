@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <map>
 #include <string>
 
 #include "control/follower_base.hpp"
@@ -24,6 +25,19 @@ struct OffsetSpeedParams {
 /// sets *waiting when the safety rule stopped the robot.
 double offsetFollowerSpeed(const OffsetSpeedParams& p, double distance_to_leader,
                            double distance_to_path_end, bool* waiting);
+
+/// The signed along-track error to the formation point (m): how far the point leader + R(theta)
+/// offset lies ahead of `follower` along the leader's heading. > 0: the follower is behind it.
+double alongTrackError(const Pose2& leader, const Vec2& offset, const Vec2& follower);
+
+/// Algorithm 2 with rules 3-5 on the signed along-track error instead of the distance to the
+/// leader (speed_rule: along_track). The thesis's rule 3 ("too far => slower") holds only for a
+/// follower ahead of its leader; this one is right in all four quadrants of the offset: behind
+/// the formation point (along_error > leader_margin) => faster, ahead of it => slower. Rules 1
+/// (safety) and 2 (far from the path end) are the thesis's.
+double offsetFollowerSpeedAlongTrack(const OffsetSpeedParams& p, double distance_to_leader,
+                                     double distance_to_path_end, double along_error,
+                                     bool* waiting);
 
 /// The point filter of 3.3.2. kLastStep compares a new point's step to the last accepted step
 /// (the thesis's filter: after a communication gap every later point is rejected). kGlobalAverage
@@ -51,9 +65,10 @@ class PointFilter {
 
 struct OffsetFollowerParams {
   FollowerParams follower;
-  Vec2 offset = Vec2(1.0, 1.0);  ///< m, in the leader's path frame: [along, left]
-  bool safety = true;            ///< wait while nearer than safety_margin
-  OffsetSpeedParams speed;       ///< Algorithm 2's margins and bonuses (base and d_target derived)
+  Vec2 offset = Vec2(1.0, 1.0);       ///< m, in the leader's path frame: [along, left]
+  bool safety = true;                 ///< wait while nearer than safety_margin
+  std::string speed_rule = "thesis";  ///< thesis | along_track (rules 3-5 of Algorithm 2)
+  OffsetSpeedParams speed;  ///< Algorithm 2's margins and bonuses (base and d_target derived)
   std::string point_filter = "off";  ///< off | last_step | global_average
   double filter_factor = 3.0;        ///< point filter: allowed multiple
 
@@ -73,17 +88,28 @@ class OffsetFollower : public FollowerBase {
 
  protected:
   void onPathPoint(const Vec2& p, std::size_t index) override;
+  void rewind(std::optional<std::size_t> after) override;
   void step(const Observation& obs, ControlOutput& out) override;
 
  private:
+  /// Steps 1-6 of 3.3.1 for one leader point, then the point filter.
+  void fold(const Vec2& p, std::size_t index);
+
   Vec2 offset_ = Vec2::Zero();
   OffsetSpeedParams speed_;
+  bool along_track_ = false;  // speed_rule: along_track
   PointFilter::Mode filter_mode_ = PointFilter::Mode::kOff;
   double filter_factor_ = 1.0;
-  PointFilter filter_;
-  bool has_previous_ = false;
-  Vec2 previous_ = Vec2::Zero();         // P_p: the previous received leader point
-  std::size_t last_accepted_index_ = 0;  // leader index of the last accepted point
+  // What folding the leader's points in leaves behind; kept per leader point, so a late point
+  // can be folded in from its predecessor on.
+  struct Fold {
+    PointFilter filter;
+    bool has_previous = false;
+    Vec2 previous = Vec2::Zero();         // P_p: the previous leader point, in leader order
+    std::size_t last_accepted_index = 0;  // leader index of the last accepted point
+  };
+  Fold fold_;
+  std::map<std::size_t, Fold> folds_;  // leader index -> fold_ right after it was folded in
 };
 
 }  // namespace formsim
