@@ -8,6 +8,7 @@
 
 #include "cli/batch_commands.hpp"
 #include "cli/list_command.hpp"
+#include "cli/regress_command.hpp"
 #include "control/controller.hpp"
 #include "control/plugin.hpp"
 #include "core/config_error.hpp"
@@ -129,6 +130,7 @@ void addCommands(CLI::App& app) {
 
   addListCommand(app);
   addBatchCommands(app);
+  addRegressCommand(app);
 }
 
 }  // namespace formsim::cli
