@@ -16,16 +16,17 @@ ENTRIES = thesis_runs.load()
 
 def test_the_checked_in_file_is_valid_and_complete():
     runs = [e for e in ENTRIES.values() if e["kind"] == "run"]
-    assert len(runs) == 13
+    assert len(runs) == 14
     # Every canonical scenario is a regression case at least once.
     scenarios = {e["scenario"] for e in runs if e.get("regression")}
     shipped = {f"scenarios/{n}" for n in os.listdir(os.path.join(thesis_runs.TOP, "scenarios"))
                if n.endswith(".yaml")}
     assert scenarios == shipped
-    # The AMCL tolerance family is chosen by the id (tolerances.yaml's *amcl* glob).
+    # Chaotic cases (the offset follower, every AMCL run) are ensembles (docs/regression.md).
     for entry in ENTRIES.values():
         if entry.get("regression"):
-            assert (entry["regression"] == "amcl") == ("amcl" in entry["id"]), entry["id"]
+            chaotic = "amcl" in entry["scenario"] or "offset" in entry["scenario"]
+            assert (entry["regression"] == "ensemble") == chaotic, entry["id"]
 
 
 def test_formsim_arguments():
@@ -34,15 +35,15 @@ def test_formsim_arguments():
         "run", "scenarios/eight_distance_far.yaml",
         "--set", "robots.follower.controller.speed_control=hysteresis",
         "--set", "metrics.steady_after=20"]
-    assert thesis_runs.formsim_args(ENTRIES["headmargin.seeds2"]) == [
-        "sweep", "experiments/headmargin.yaml", "--seeds", "2"]
+    assert thesis_runs.formsim_args(ENTRIES["headmargin"]) == [
+        "sweep", "experiments/headmargin.yaml"]
     assert thesis_runs.formsim_args(dict(ENTRIES["eight_single"], seed=7))[-2:] == ["--seed", "7"]
 
 
 def test_reproduce_lines_skip_regression_only_entries():
     lines = thesis_runs.reproduce_lines(ENTRIES)
     ids = [line[1] for line in lines if line[0] in ("run", "sweep")]
-    assert "eight_offset.no_safety" not in ids and "headmargin.seeds2" not in ids
+    assert "eight_offset.no_safety" not in ids and "eight_offset.head_margin_0.25" not in ids
     assert ids[0] == "eight_distance.constant" and ids[-1] == "headmargin"
     blocked = next(line for line in lines if line[1] == "eight_offset.blocked")
     assert blocked[2:] == ["run", "scenarios/eight_offset.yaml",
@@ -64,10 +65,8 @@ def write(tmp_path, text):
     ("runs:\n  - {id: a, scenario: scenarios/eight_single.yaml, what: w}\n", "'thesis'"),
     ("runs:\n  - {id: a, scenario: scenarios/eight_single.yaml, what: w, thesis: t}\n"
      "  - {id: a, scenario: scenarios/eight_single.yaml, what: w, thesis: t}\n", "duplicate id"),
-    ("runs:\n  - {id: a, scenario: scenarios/eight_single.yaml, what: w, thesis: t,"
-     " regression: amcl}\n", "must contain 'amcl'"),
-    ("runs:\n  - {id: a_amcl, scenario: scenarios/eight_single.yaml, what: w, thesis: t,"
-     " regression: closed_loop}\n", "must not contain 'amcl'"),
+    ("sweeps:\n  - {id: a, experiment: experiments/headmargin.yaml, what: w, thesis: t,"
+     " regression: ensemble}\n", "a sweep cannot be a regression case"),
     ("runs:\n  - {id: a, scenario: scenarios/eight_single.yaml, what: w, thesis: t,"
      " regression: loose}\n", "regression must be one of"),
     ("runs:\n  - {id: a, scenario: scenarios/eight_single.yaml, what: w, thesis: t,"

@@ -1,12 +1,14 @@
-# Regression on error metrics: every regression case of experiments/thesis.yaml (the one list of
-# the thesis's runs) is run fresh and compared with its checked-in baseline (docs/regression.md).
-# One ctest per case, so a failure names its case.
+# Regression on error metrics through `formsim regress` (docs/regression.md): the cases of
+# tests/regression/cases.yaml, generated from experiments/thesis.yaml (the one list of the
+# thesis's runs) by scripts/thesis_runs.py, each compared with its checked-in baseline. One ctest
+# per case, so a failure names its case; the ensemble cases run 20 members each.
 set(FORMSIM_REGRESSION_PYTHON /usr/bin/python3 CACHE FILEPATH
-    "Python with PyYAML for the regression driver (Debian's /usr/bin/python3)")
+    "Python with PyYAML and h5py for the regression tests (Debian's /usr/bin/python3)")
 set(_regression ${CMAKE_CURRENT_SOURCE_DIR})
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
              ${PROJECT_SOURCE_DIR}/experiments/thesis.yaml ${PROJECT_SOURCE_DIR}/scripts/thesis_runs.py)
-execute_process(COMMAND ${FORMSIM_REGRESSION_PYTHON} ${_regression}/compare.py --list
+execute_process(COMMAND ${FORMSIM_REGRESSION_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/thesis_runs.py
+                        ids --regression
                 OUTPUT_VARIABLE _cases RESULT_VARIABLE _rc OUTPUT_STRIP_TRAILING_WHITESPACE)
 if(NOT _rc EQUAL 0)
   message(WARNING "tests/regression: cannot list the cases (${FORMSIM_REGRESSION_PYTHON}); skipped")
@@ -15,12 +17,16 @@ endif()
 string(REPLACE "\n" ";" _cases "${_cases}")
 foreach(case IN LISTS _cases)
   add_test(NAME regression.${case}
-           COMMAND ${FORMSIM_REGRESSION_PYTHON} ${_regression}/compare.py
-                   --formsim $<TARGET_FILE:formsim> --case ${case} -j 2)
+           COMMAND formsim regress ${_regression}/cases.yaml --case ${case} -j 2)
   set_tests_properties(regression.${case} PROPERTIES LABELS regression TIMEOUT 300)
 endforeach()
 
-# The regression bites: deliberately worse controller settings must fail the comparison.
-add_test(NAME regression.bites
-         COMMAND ${FORMSIM_REGRESSION_PYTHON} ${_regression}/bite_test.py $<TARGET_FILE:formsim>)
-set_tests_properties(regression.bites PROPERTIES LABELS regression TIMEOUT 300)
+# formsim regress itself: both ways (a moved or rotated eight_offset passes, a worse controller
+# fails), its JUnit report, exit codes, -j independence and the generated cases.yaml.
+foreach(check translated rotated worse junit bad_input jobs generated)
+  add_test(NAME regression.regress.${check}
+           COMMAND ${FORMSIM_REGRESSION_PYTHON} ${_regression}/regress_test.py
+                   $<TARGET_FILE:formsim> ${check})
+  set_tests_properties(regression.regress.${check} PROPERTIES LABELS regression TIMEOUT 300
+                       ENVIRONMENT TEST_TMPDIR=${CMAKE_CURRENT_BINARY_DIR})
+endforeach()
