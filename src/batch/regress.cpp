@@ -293,21 +293,29 @@ std::string caseSignature(const RegressCase& c) {
 
 RegressSamples runRegressCase(const RegressCase& c, const std::vector<std::string>& extra_set,
                               std::size_t jobs) {
-  ControllerRegistry registry = builtinControllers();
+  // One registry per loaded spec: a scenario's plugins register into the registry it is loaded
+  // with, and registering the same plugin twice into one is an error.
+  std::vector<std::unique_ptr<ControllerRegistry>> registries;
+  auto fresh = [&registries]() -> ControllerRegistry& {
+    registries.push_back(std::make_unique<ControllerRegistry>(builtinControllers()));
+    return *registries.back();
+  };
   LoadOptions base;
   base.overrides = c.set;
   base.overrides.insert(base.overrides.end(), extra_set.begin(), extra_set.end());
   if (c.seed) base.seed = *c.seed;
-  const ScenarioSpec base_spec = loadScenario(c.scenario_path, base, registry);
+  const ScenarioSpec base_spec = loadScenario(c.scenario_path, base, fresh());
 
   // Member i: seed first + i, every robot's start moved by a uniform draw in [-a, a] on x and y
   // (its own stream, so the run's streams are untouched). The chaotic cases' spread comes from
   // these 0.1 mm nudges when the scenario has no noise of its own.
   std::vector<ScenarioSpec> specs;
+  std::vector<std::size_t> spec_registry;  // index into registries of each spec's registry
   const std::size_t members = c.mode == RegressMode::kEnsemble ? c.ensemble.members : 1;
   for (std::size_t i = 0; i < members; ++i) {
     if (c.mode == RegressMode::kDeterministic) {
       specs.push_back(base_spec);
+      spec_registry.push_back(0);
       break;
     }
     LoadOptions o = base;
@@ -322,14 +330,15 @@ RegressSamples runRegressCase(const RegressCase& c, const std::vector<std::strin
                               num(rs.start.y + dy, 17) + ", " + num(rs.start.theta, 17) + "]");
       }
     }
-    specs.push_back(loadScenario(c.scenario_path, o, registry));
+    specs.push_back(loadScenario(c.scenario_path, o, fresh()));
+    spec_registry.push_back(registries.size() - 1);
   }
 
   WorkerPool<MemberMetrics> pool(jobs, specs.size());
   pool.start([&](std::size_t k) {
     MemberMetrics m;
     m.first = k;
-    const RunResult result = runScenario(specs[k], registry);
+    const RunResult result = runScenario(specs[k], *registries[spec_registry[k]]);
     for (const RobotResult& r : result.robots)
       for (const auto& [name, v] : r.metrics) m.second[{r.name, name}] = v;
     return m;
@@ -494,7 +503,9 @@ Baseline readBaseline(const std::string& path) {
 void writeBaseline(const std::string& path, const RegressSuite& suite, const RegressCase& c,
                    const std::vector<BaselineRow>& rows) {
   std::ostringstream out;
-  out << "# formsim regress baseline of case " << c.id << " (" << suite.file << ").\n"
+  // The CASES file by name only: the same baseline whatever folder --update ran from.
+  out << "# formsim regress baseline of case " << c.id << " ("
+      << fs::path(suite.file).filename().string() << ").\n"
       << "# Written by `formsim regress CASES.yaml --update`; review the diff, do not edit.\n"
       << "# signature: " << caseSignature(c) << "\n"
       << kHeader << "\n";

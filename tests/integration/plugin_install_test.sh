@@ -31,4 +31,9 @@ assert m["path_error_rms"] < 0.05, m
 assert abs(m["distance_travelled"] - 19.4) < 0.5, m
 print("pure_pursuit path_error_rms", m["path_error_rms"])
 PY
+# The example's regression cases (examples/pure_pursuit/CASES.yaml) pass with the installed
+# formsim, and its JUnit report is written.
+"$formsim" regress "$src/examples/pure_pursuit/CASES.yaml" --set "plugins=[$plugin]" -j 2 \
+  --junit "$work/regress.xml" >>"$log" 2>&1
+grep -q '<testsuites name="formsim regress" tests="2" failures="0"' "$work/regress.xml"
 echo "plugin install test passed"
