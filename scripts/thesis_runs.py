@@ -108,7 +108,7 @@ def cases_text(entries):
            "# Paths are relative to this file.",
            "baselines: baselines",
            "tolerances: tolerances.yaml",
-           "ensemble: {members: 20, k: 4, quantiles: [0.1, 0.5, 0.9], start_jitter: 1.0e-4}",
+           "ensemble: {members: 20, k: 4, quantiles: [0.1, 0.5, 0.9], start_jitter: 0.01}",
            "cases:"]
     for entry in regression_cases(entries).values():
         out.append(f"  - id: {_quote(entry['id'])}")

@@ -4,7 +4,7 @@
 # Paths are relative to this file.
 baselines: baselines
 tolerances: tolerances.yaml
-ensemble: {members: 20, k: 4, quantiles: [0.1, 0.5, 0.9], start_jitter: 1.0e-4}
+ensemble: {members: 20, k: 4, quantiles: [0.1, 0.5, 0.9], start_jitter: 0.01}
 cases:
   - id: "eight_distance.constant"
     what: "distance follower from P(0,0), constant speed"

@@ -10,6 +10,9 @@ rules:
   - {name: ensemble_final, mode: ensemble, metric: odometry_error_final, kind: abs, tol: 0.001,
      why: "end value of a random walk, 0.1 mm for a robot steered on truth; members differ by
      their end tick, so its median jumps between clusters: 1 mm"}
+  - {name: ensemble_time, mode: ensemble, metric: "time_to_*", kind: abs, tol: 0.03,
+     why: "a time on the tick grid (0.01 s): members that enter the band one or two ticks apart
+     make a quantile jump by a tick while its order-statistic SE is a fraction of one: 3 ticks"}
   # Deterministic cases are steered on truth or odometry: a stable closed loop; a 1e-9 relative input change
   # moves averaged metrics by <= 5e-6, a 1e-3 change of a gain or speed by >= 1e-3.
   - {name: count, case: "*", metric: collisions, kind: abs, tol: 0,
