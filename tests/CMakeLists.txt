@@ -17,7 +17,7 @@ function(formsim_test name)
                                   LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(dir unit unit/localization unit/sensors batch integration regression)
+foreach(dir unit unit/localization unit/sensors batch integration invalid regression)
   get_filename_component(leaf ${dir} NAME)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt AND NOT leaf IN_LIST FORMSIM_EXCLUDE)
     add_subdirectory(${dir})

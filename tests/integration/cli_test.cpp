@@ -94,7 +94,7 @@ TEST(Cli, SetAndSeedOverrideAndAreRecorded) {
 TEST(Cli, BadInputExitsWithTwoAndWritesNothing) {
   const std::string out = tempPath("bad.h5");
   const Result r = run("run " + std::string(FORMSIM_SOURCE_DIR) +
-                       "/tests/data/invalid/unknown_key.yaml -o " + out);
+                       "/tests/data/invalid/scenario/unknown_key.yaml -o " + out);
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("unknown_key.yaml:9: key 'robots.solo.controller.spede'"), std::string::npos)
       << r.out;

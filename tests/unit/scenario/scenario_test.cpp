@@ -28,10 +28,10 @@ Expectation readExpectation(const fs::path& file) {
   return e;
 }
 
-// Every file in tests/data/invalid must fail with the message (and line) it states.
+// Every file in tests/data/invalid/scenario must fail with the message (and line) it states.
 TEST(InvalidScenarios, EachGivesItsMessageFileAndLine) {
   int checked = 0;
-  for (const auto& entry : fs::directory_iterator(kSource + "/tests/data/invalid")) {
+  for (const auto& entry : fs::directory_iterator(kSource + "/tests/data/invalid/scenario")) {
     if (entry.path().extension() != ".yaml") continue;
     const Expectation want = readExpectation(entry.path());
     ASSERT_FALSE(want.message.empty()) << entry.path() << " lacks '# expect:'";
