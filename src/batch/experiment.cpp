@@ -224,6 +224,8 @@ BreakCriteria readBreak(const std::shared_ptr<const YamlSource>& source, MapRead
     bound.metric = name.substr(slash + 1);
     if (r.has("below")) bound.below = r.number("below", 0.0);
     if (r.has("above")) bound.above = r.number("above", 0.0);
+    bound.cause = *parseBreakCause(
+        r.choice("cause", "metric_bound", {"collision", "lost_formation", "metric_bound"}));
     r.finish({"below", "above"});
     if (!bound.below && !bound.above) throw r.error("metric", "a bound needs below: or above:");
     c.bounds.push_back(bound);
@@ -275,6 +277,8 @@ std::string canonicalYaml(const Experiment& x, const std::string& description) {
     m["metric"] = b.name();
     if (b.below) m["below"] = YAML::Load(exactText(*b.below));
     if (b.above) m["above"] = YAML::Load(exactText(*b.above));
+    // Only when named, so experiments written before causes existed keep their hash.
+    if (b.cause != BreakCause::metric_bound) m["cause"] = std::string(toString(b.cause));
     m.SetStyle(YAML::EmitterStyle::Flow);
     bounds.push_back(m);
   }

@@ -27,6 +27,8 @@ struct MetricBound {
   std::string metric;
   std::optional<double> below;
   std::optional<double> above;
+  /// What a hit is reported as (`cause:`): collision, lost_formation or metric_bound.
+  BreakCause cause = BreakCause::metric_bound;
   int line = 0;  ///< where the bound is written, for errors
   std::string name() const { return robot + "/" + metric; }
 };

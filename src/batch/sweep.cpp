@@ -175,6 +175,27 @@ std::pair<std::size_t, std::size_t> parseShard(const std::string& text) {
   return {k, n};
 }
 
+namespace {
+
+// A run the duration ended: stalled when some robot finished and another did not (a follower
+// left standing short of its track's end, or circling its last point), else never finished.
+std::string unfinishedReason(const RunResult& result) {
+  std::string done, stuck;
+  for (const RobotResult& r : result.robots) {
+    const auto t = r.number_attrs.find("finish_time");
+    if (t != r.number_attrs.end())
+      done += (done.empty() ? "" : ", ") + r.name + " at " + fmt("%.2f", t->second) + " s";
+    else
+      stuck += (stuck.empty() ? "" : ", ") + r.name;
+  }
+  if (done.empty())
+    return std::string(toString(BreakCause::never_finished)) + ": ended by the duration";
+  return std::string(toString(BreakCause::stalled_at_track_end)) + ": " + stuck +
+         " did not finish (" + done + ")";
+}
+
+}  // namespace
+
 void classifyRun(const BreakCriteria& criteria, const RunResult& result, bool timed_out,
                  RunRow& row) {
   row.status = RunStatus::ok;
@@ -201,7 +222,7 @@ void classifyRun(const BreakCriteria& criteria, const RunResult& result, bool ti
     }
   }
   if (criteria.never_finished && result.end_reason != EndReason::finished && !timed_out)
-    reasons.push_back("never finished: ended by the duration");
+    reasons.push_back(unfinishedReason(result));
   for (const MetricBound& b : criteria.bounds) {
     const auto m = row.metrics.find(b.name());
     if (m == row.metrics.end()) {
@@ -209,10 +230,13 @@ void classifyRun(const BreakCriteria& criteria, const RunResult& result, bool ti
       row.message = "break metric " + b.name() + " is not produced by this run";
       return;
     }
+    const std::string cause(toString(b.cause));
     if (b.below && m->second < *b.below)
-      reasons.push_back(b.name() + " " + fmt("%.6g", m->second) + " below " + exactText(*b.below));
+      reasons.push_back(cause + ": " + b.name() + " " + fmt("%.6g", m->second) + " below " +
+                        exactText(*b.below));
     if (b.above && m->second > *b.above)
-      reasons.push_back(b.name() + " " + fmt("%.6g", m->second) + " above " + exactText(*b.above));
+      reasons.push_back(cause + ": " + b.name() + " " + fmt("%.6g", m->second) + " above " +
+                        exactText(*b.above));
   }
   if (reasons.empty()) return;
   row.status = RunStatus::broken;

@@ -104,10 +104,11 @@ void DistanceFollower::step(const Observation& obs, ControlOutput& out) {
     out.cmd = tracker_.command(obs.pose, speed, gains_);
   } else {
     out.cmd = {};
-    // After the finish notice the follower holds d_target: stopped is done.
-    if (finish_received_) finished_ = true;
+    // After the finish notice the follower holds d_target: stopped is done (unless a goal
+    // reached early stopped it short, see FollowerBase::stoppedShort).
+    if (finish_received_ && !stoppedShort()) finished_ = true;
   }
-  if (finish_received_ && tracker_.passedEnd()) finished_ = true;
+  if (finish_received_ && tracker_.reachedFinalEnd()) finished_ = true;
 }
 
 std::optional<FormationGoal> DistanceFollower::formationGoal() const {

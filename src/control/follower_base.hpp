@@ -53,6 +53,10 @@ class FollowerBase : public Controller {
   /// One control step after the inbox was read: sets out.cmd (and out.waiting).
   virtual void step(const Observation& obs, ControlOutput& out) = 0;
 
+  /// A goal reached while points were still coming (the end-of-path model) left the follower
+  /// standing short of its last track point: it has stalled, its task is not done.
+  bool stoppedShort() const { return tracker_.goalReached() && !tracker_.reachedFinalEnd(); }
+
   /// Appends a point to the track, splitting segments longer than max_segment.
   void appendToTrack(const Vec2& p);
 

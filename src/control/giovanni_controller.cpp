@@ -16,7 +16,10 @@ const Schema<GiovanniParams>& GiovanniParams::schema() {
                   Range::closed(1e-4, 10.0), "floor on e in (2.5), keeps c finite on the target")
           .number("lookahead", {&G::gains, &GiovanniGains::lookahead}, "m",
                   Range::closed(0.0, 10.0),
-                  "also advance targets nearer than this; 0 = pure perpendicular switching");
+                  "also advance targets nearer than this; 0 = pure perpendicular switching")
+          .number("goal_tolerance", &G::goal_tolerance, "m", Range::closed(0.0, 10.0),
+                  "the path ends once within this of its last point, for good (ROS goal "
+                  "checkers); 0 = off: only by passing the last point");
   return s;
 }
 
@@ -47,6 +50,7 @@ void GiovanniController::configure(const ParamSet& params, const ControllerConte
   p.checkSpeed(params, context);
   gains_ = p.gains;
   speed_ = p.speed;
+  tracker_.setGoalTolerance(p.goal_tolerance);
   if (context.path == nullptr || context.path->size() < 2)
     throw params.error("type", "controller needs a path of at least two points");
   path_ = *context.path;

@@ -11,6 +11,8 @@ namespace formsim {
 struct GiovanniParams {
   double speed = 0.3;  ///< m/s, constant forward speed u (a typical Volksbot formation speed)
   GiovanniGains gains;
+  /// m: the end-of-path model (control/path_tracker.hpp); 0 = off, the thesis's own rule.
+  double goal_tolerance = 0.0;
 
   /// (2.6): h > 1 and 2 < beta < h + 1, naming the key.
   void validate(const ParamSet& at) const;

@@ -163,7 +163,7 @@ void OffsetFollower::step(const Observation& obs, ControlOutput& out) {
   tracker_.advance(me, gains_.lookahead);
   out.cmd = {};
   if (!leader_pose_ || !tracker_.hasSegment()) {
-    if (finish_received_) finished_ = true;
+    if (finish_received_ && !stoppedShort()) finished_ = true;
     return;
   }
   const double to_leader = (leader_pose_->position() - me).norm();

@@ -3,6 +3,11 @@
 // segment k (thesis Figure 2.2). The steering target is the next unpassed point, or a point
 // further on while that one is nearer than a lookahead distance. Points may be appended while
 // driving, which is how followers build their track from received messages.
+//
+// Optional end-of-path model (docs/controllers.md, "End of path"): with a goal tolerance the
+// last point also counts as reached once the robot is within that distance of it, as ROS path
+// followers' goal checkers decide (nav2's xy_goal_tolerance, 0.25 m by default). The goal is then
+// reached for good, as a finished navigation action is: points appended later are not driven.
 #pragma once
 
 #include <cstddef>
@@ -21,7 +26,10 @@ class PathTracker {
     path_ = std::move(path);
     passed_ = 0;
     target_ = 1;
+    goal_reached_ = false;
   }
+  /// m; 0 (the default) = off: the end is reached only by passing the last point.
+  void setGoalTolerance(double m) { goal_tolerance_ = m; }
   void appendPoint(const Vec2& p) { path_.append(p); }
   /// Keeps the first `n` points (n > passed(): a passed point is never removed), so a follower
   /// can rebuild the part of its track still ahead when a late point arrives. The steering target
@@ -30,17 +38,29 @@ class PathTracker {
   const Path& path() const { return path_; }
 
   /// Marks every point whose perpendicular the robot has crossed as passed, then moves the
-  /// steering target past points nearer than `lookahead` m (never past the last point).
+  /// steering target past points nearer than `lookahead` m (never past the last point), then
+  /// checks the goal tolerance against the last point.
   /// Returns how many points were newly passed (> 0 means a new segment began).
   std::size_t advance(const Vec2& position, double lookahead = 0.0);
   /// Index of the last point passed (0 at the start: the first point counts as passed).
   std::size_t passed() const { return passed_; }
   /// Index of the steering target (> passed() while a segment exists).
   std::size_t target() const { return target_; }
-  /// A segment to drive exists (the last point is not yet passed).
-  bool hasSegment() const { return passed_ + 1 < path_.size(); }
-  /// The robot has passed the last point of a path of at least two points.
-  bool passedEnd() const { return path_.size() >= 2 && passed_ + 1 >= path_.size(); }
+  /// A segment to drive exists (the last point is not yet passed, no goal was reached).
+  bool hasSegment() const { return !goal_reached_ && passed_ + 1 < path_.size(); }
+  /// The robot has passed the last point of a path of at least two points, or came within the
+  /// goal tolerance of the last point it had then.
+  bool passedEnd() const {
+    return goal_reached_ || (path_.size() >= 2 && passed_ + 1 >= path_.size());
+  }
+  /// The goal tolerance ended the path (and when it did, the path had goalSize() points).
+  bool goalReached() const { return goal_reached_; }
+  std::size_t goalSize() const { return goal_size_; }
+  /// The end reached is the end of the path as it is now: not a goal reached while points
+  /// were still to come.
+  bool reachedFinalEnd() const {
+    return passedEnd() && (!goal_reached_ || goal_size_ == path_.size());
+  }
 
   /// Forward speed `speed` (m/s, >= 0) and turn rate u*c toward the steering target; zero
   /// when no segment is left.
@@ -50,6 +70,9 @@ class PathTracker {
   Path path_;
   std::size_t passed_ = 0;
   std::size_t target_ = 1;
+  double goal_tolerance_ = 0.0;
+  bool goal_reached_ = false;
+  std::size_t goal_size_ = 0;
 };
 
 }  // namespace formsim

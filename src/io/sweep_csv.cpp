@@ -62,6 +62,7 @@ void writeSweepCsv(std::ostream& out, const SweepTable& t, const std::set<std::s
     }
     add("status", csvField(std::string(toString(r.status))));
     add("message", csvField(r.message));
+    add("cause", csvField(std::string(toString(r.cause()))));
     add("wall_time", exactNumber(r.wall_time));
     out << line << "\n";
   }

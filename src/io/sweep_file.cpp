@@ -90,18 +90,39 @@ void writeMetricColumns(const h5::Handle& runs, const std::vector<RunRow>& rows)
   }
 }
 
+}  // namespace
+
+BreakCause breakCause(std::string_view message) {
+  BreakCause best = BreakCause::none;
+  while (!message.empty()) {
+    const std::size_t end = message.find("; ");
+    const std::string_view piece = message.substr(0, end);
+    const std::size_t colon = piece.find(':');
+    if (colon != std::string_view::npos)
+      if (const std::optional<BreakCause> c = parseBreakCause(piece.substr(0, colon));
+          c && *c != BreakCause::none && (best == BreakCause::none || *c < best))
+        best = *c;
+    if (end == std::string_view::npos) break;
+    message.remove_prefix(end + 2);
+  }
+  return best;
+}
+
+namespace {
+
 // /runs: equal-length columns, one row per run, in the order given.
 void writeRuns(const h5::Handle& f, const SweepTable& t) {
   const std::size_t n = t.rows.size();
   h5::Handle runs = h5::createGroup(f, "runs");
   std::vector<std::uint64_t> index, seed;
-  std::vector<std::string> status, message;
+  std::vector<std::string> status, message, cause;
   std::vector<double> wall;
   for (const RunRow& r : t.rows) {
     index.push_back(r.index);
     seed.push_back(r.seed);
     status.emplace_back(toString(r.status));
     message.push_back(r.message);
+    cause.emplace_back(toString(r.cause()));
     wall.push_back(r.wall_time);
   }
   h5::writeU64(runs, "index", index);
@@ -110,6 +131,8 @@ void writeRuns(const h5::Handle& f, const SweepTable& t) {
   writeMetricColumns(runs, t.rows);
   h5::writeStrings(runs, "status", status);
   h5::writeStrings(runs, "message", message);
+  // Derived from message (BreakCause), for readers that select broken runs by cause.
+  h5::writeStrings(runs, "cause", cause);
   h5::writeMatrix(runs, "wall_time", wall, n, 0);
 }
 
@@ -284,7 +307,7 @@ std::vector<std::string> columnNames(const SweepTable& t) {
   std::vector<std::string> names = {"index", "seed"};
   for (const std::string& k : t.param_keys) names.push_back("params/" + k);
   for (const std::string& k : metricKeys(t.rows)) names.push_back("metrics/" + k);
-  names.insert(names.end(), {"status", "message", "wall_time"});
+  names.insert(names.end(), {"status", "message", "cause", "wall_time"});
   return names;
 }
 

@@ -45,6 +45,33 @@ constexpr std::optional<RunStatus> parseRunStatus(std::string_view text) {
 }
 inline std::ostream& operator<<(std::ostream& os, RunStatus s) { return os << toString(s); }
 
+/// Why a broken run broke, most specific first: when several criteria hit, the earliest in
+/// this order is the run's cause (a stalled follower also loses the formation; a collision can
+/// make it fall back). Messages are `cause: detail` pieces joined by "; "; the cause column is
+/// derived from them, so it needs no field of its own in the journal.
+enum class BreakCause {
+  none,                  ///< not broken
+  timeout,               ///< the per-run wall-time limit
+  collision,             ///< `collision:` or a bound with `cause: collision`
+  stalled_at_track_end,  ///< ended by the duration; some robot finished, another did not
+  never_finished,        ///< ended by the duration; no robot finished
+  lost_formation,        ///< a bound with `cause: lost_formation`
+  metric_bound,          ///< any other metric bound
+};
+inline constexpr std::array<std::string_view, 7> kBreakCauseNames = {"",
+                                                                     "timeout",
+                                                                     "collision",
+                                                                     "stalled_at_track_end",
+                                                                     "never_finished",
+                                                                     "lost_formation",
+                                                                     "metric_bound"};
+constexpr std::string_view toString(BreakCause c) { return enumName(kBreakCauseNames, c); }
+constexpr std::optional<BreakCause> parseBreakCause(std::string_view text) {
+  return parseEnum<BreakCause>(kBreakCauseNames, text);
+}
+/// The cause of a broken run from its message (BreakCause::none when no piece names one).
+BreakCause breakCause(std::string_view message);
+
 /// One finished run.
 struct RunRow {
   std::uint64_t index = 0;
@@ -54,6 +81,11 @@ struct RunRow {
   RunStatus status = RunStatus::ok;
   std::string message;     ///< why it broke or failed, empty when ok
   double wall_time = 0.0;  ///< s, not part of determinism
+
+  /// Why it broke (none unless broken), from the message.
+  BreakCause cause() const {
+    return status == RunStatus::broken ? breakCause(message) : BreakCause::none;
+  }
 
   /// Equal in everything but wall_time (NaN equals NaN).
   bool sameResult(const RunRow& o) const;

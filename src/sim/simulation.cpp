@@ -28,6 +28,7 @@ struct RobotState {
   WheelSpeeds wheels;  // true wheel speeds, rad/s
   Twist cmd;
   bool waiting = false;
+  std::optional<std::uint64_t> finish_tick;  // when the controller first reported finished
   Pose2 truth, estimate;  // truth: at the start of the tick, what sensing and metrics use
   int leader = -1;
   // Sensing and localisation beyond odometry.
@@ -221,7 +222,9 @@ struct Simulation::State {
     bool finished = true;
     for (std::size_t i = 0; i < robots.size(); ++i) {
       if (tick % static_cast<std::uint64_t>(robots[i].spec->control_every) == 0) controlStep(i);
-      finished = finished && robots[i].controller->finished();
+      const bool done = robots[i].controller->finished();
+      if (done && !robots[i].finish_tick) robots[i].finish_tick = tick;
+      finished = finished && done;
     }
     all_finished = finished;
   }
@@ -350,6 +353,9 @@ RunResult Simulation::result() const {
     rr.attrs["controller"] = r.spec->controller_type;
     rr.attrs["localization"] = std::string(toString(r.spec->localization));
     if (!r.spec->leader.empty()) rr.attrs["leader"] = r.spec->leader;
+    // Which robots finished tells a stalled follower from a run that was simply too short.
+    if (r.finish_tick)
+      rr.number_attrs["finish_time"] = static_cast<double>(*r.finish_tick) * s.spec.dt;
     s.recorder->write(i, rr);
     if (const FormationMetrics* f = s.metrics->formation(i)) writeFormationAttrs(f->goal(), rr);
     if (r.spec->path)

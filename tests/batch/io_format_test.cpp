@@ -114,6 +114,9 @@ TEST(StringTables, StatusesSurviveTheJournalAndTheSweepFile) {
     RunRow r;
     r.index = t.rows.size();
     r.status = s;
+    // The cause is the most specific one named, not the first (io/sweep_file.hpp).
+    if (s == RunStatus::broken) r.message = "lost_formation: f/x 2 above 1; collision: f (1)";
+    if (s == RunStatus::failed) r.message = "collision: not a cause, the run failed";
     j.append(r);
     t.rows.push_back(r);
   }
@@ -129,9 +132,24 @@ TEST(StringTables, StatusesSurviveTheJournalAndTheSweepFile) {
   h5::Handle f = h5::openFile(dir + "/s.h5", false);
   EXPECT_EQ(h5::readStrings(f, "/runs/status"),
             (std::vector<std::string>{"ok", "broken", "failed"}));
+  EXPECT_EQ(h5::readStrings(f, "/runs/cause"), (std::vector<std::string>{"", "collision", ""}));
+  EXPECT_EQ(c.rows[1].cause(), BreakCause::collision);  // the journal keeps it, via the message
   // The CSV export spells them the same way, and is written atomically.
   writeSweepCsvFile(dir + "/s.csv", back, {"wall_time", "message"});
-  EXPECT_EQ(slurp(dir + "/s.csv"), "index,seed,status\n0,0,ok\n1,0,broken\n2,0,failed\n");
+  EXPECT_EQ(slurp(dir + "/s.csv"),
+            "index,seed,status,cause\n0,0,ok,\n1,0,broken,collision\n2,0,failed,\n");
+}
+
+TEST(BreakCauses, TheMostSpecificNamedCauseWins) {
+  EXPECT_EQ(breakCause(""), BreakCause::none);
+  EXPECT_EQ(breakCause("something: unnamed"), BreakCause::none);
+  EXPECT_EQ(breakCause("metric_bound: a/b 1 above 0"), BreakCause::metric_bound);
+  EXPECT_EQ(breakCause("lost_formation: f/e 2 above 1.5; stalled_at_track_end: f did not finish"),
+            BreakCause::stalled_at_track_end);
+  EXPECT_EQ(breakCause("never_finished: ended by the duration; timeout: over 600 s"),
+            BreakCause::timeout);
+  // Only a piece's leading word counts, not a cause's name inside a detail.
+  EXPECT_EQ(breakCause("metric_bound: collision: odd"), BreakCause::metric_bound);
 }
 
 TEST(StringTables, AnUnknownStatusInASweepFileIsAnError) {

@@ -163,6 +163,39 @@ TEST(Sweep, NanMetricsFailTheRun) {
   EXPECT_EQ(row.message, "collision: solo (2)");
 }
 
+// Each broken run names its cause: a run the duration ended is "stalled" when its leader
+// finished and its follower did not, "never finished" when nobody did; a bound names its own.
+TEST(Sweep, BrokenRunsNameTheirCause) {
+  RunResult r;
+  r.end_reason = EndReason::duration;
+  r.robots.resize(2);
+  r.robots[0].name = "leader";
+  r.robots[1].name = "follower";
+  BreakCriteria c;
+  c.never_finished = true;
+  MetricBound lost;
+  lost.robot = "follower";
+  lost.metric = "formation_error_mean";
+  lost.above = 1.5;
+  lost.cause = BreakCause::lost_formation;
+  c.bounds.push_back(lost);
+  RunRow row;
+  row.metrics["follower/formation_error_mean"] = 2.0;
+  classifyRun(c, r, false, row);
+  EXPECT_EQ(row.cause(), BreakCause::never_finished) << row.message;
+  EXPECT_NE(row.message.find("lost_formation: follower/formation_error_mean 2 above 1.5"),
+            std::string::npos)
+      << row.message;
+  r.robots[0].number_attrs["finish_time"] = 61.25;
+  classifyRun(c, r, false, row);
+  EXPECT_EQ(row.cause(), BreakCause::stalled_at_track_end) << row.message;
+  EXPECT_NE(row.message.find("follower did not finish (leader at 61.25 s)"), std::string::npos)
+      << row.message;
+  r.end_reason = EndReason::finished;
+  classifyRun(c, r, false, row);
+  EXPECT_EQ(row.cause(), BreakCause::lost_formation) << row.message;
+}
+
 TEST(Sweep, StopWritesAValidFileAndResumeCompletesIt) {
   const std::string ref = out("ref"), f = out("stopped");
   runSweep(options(ref));

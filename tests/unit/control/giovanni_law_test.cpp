@@ -105,6 +105,33 @@ TEST(PathTracker, LookaheadSkipsNearTargetsButNotTheLast) {
   EXPECT_EQ(end.target(), 1u);
 }
 
+// The end-of-path model: within the tolerance of the last point the goal is reached for good, so
+// a point appended afterwards (a follower's next formation point) is not driven.
+TEST(PathTracker, GoalToleranceEndsThePathForGood) {
+  PathTracker off(Path({{0, 0}, {1, 0}}));
+  off.advance({0.9, 0.0});
+  EXPECT_FALSE(off.passedEnd());  // 0.1 m short, no tolerance: still driving
+  EXPECT_TRUE(off.hasSegment());
+
+  PathTracker t(Path({{0, 0}, {1, 0}}));
+  t.setGoalTolerance(0.25);
+  t.advance({0.74, 0.0});
+  EXPECT_FALSE(t.goalReached());  // 0.26 m away
+  t.advance({0.8, 0.0});
+  EXPECT_TRUE(t.goalReached());
+  EXPECT_TRUE(t.passedEnd());
+  EXPECT_TRUE(t.reachedFinalEnd());
+  EXPECT_EQ(t.command({0.8, 0, 0}, 0.3, {}).v, 0.0);
+  t.appendPoint({2, 0});
+  t.advance({0.8, 0.0});
+  EXPECT_FALSE(t.hasSegment());       // the action has ended: the new point is not driven
+  EXPECT_FALSE(t.reachedFinalEnd());  // and the robot stands short of the path's end
+  EXPECT_EQ(t.command({0.8, 0, 0}, 0.3, {}).v, 0.0);
+  t.setPath(Path({{0, 0}, {1, 0}}));  // a new path is a new goal
+  EXPECT_FALSE(t.goalReached());
+  EXPECT_TRUE(t.hasSegment());
+}
+
 TEST(GiovanniParams, ValidatesTheGainConditions) {
   ParamSet p = defaultParams(giovanniParamSpecs());
   EXPECT_NO_THROW(readGiovanniGains(p));
