@@ -14,6 +14,7 @@
 #include "core/config_error.hpp"
 #include "io/journal.hpp"
 #include "io/run_file.hpp"
+#include "metrics/formation_metrics.hpp"
 #include "sim/simulation.hpp"
 
 namespace formsim {
@@ -206,7 +207,8 @@ void classifyRun(const BreakCriteria& criteria, const RunResult& result, bool ti
     std::string nan;
     for (const RobotResult& r : result.robots)
       for (const auto& [k, v] : r.metrics)
-        if (std::isnan(v)) nan += (nan.empty() ? "" : ", ") + r.name + "/" + k;
+        if (std::isnan(v) && !undefinedUntilFormed(k))
+          nan += (nan.empty() ? "" : ", ") + r.name + "/" + k;
     if (!nan.empty()) {
       row.status = RunStatus::failed;
       row.message = "NaN metric: " + nan;

@@ -70,6 +70,11 @@ void FormationMetrics::add(double time, const Pose2& self, const Pose2& leader, 
   ticks_ += 1.0;
   in_band_ticks_ += in_band ? 1.0 : 0.0;
   if (waiting) wait_time_ += dt;
+  if (steady_started_) {
+    if (waiting) wait_time_steady_ += dt;
+    const double apart = (leader.position() - self.position()).norm();
+    if (!(apart >= min_separation_steady_)) min_separation_steady_ = apart;  // NaN: first tick
+  }
 }
 
 void FormationMetrics::write(MetricMap& out) const {
@@ -84,9 +89,15 @@ void FormationMetrics::write(MetricMap& out) const {
   out["formation_error_integral"] = integral_;
   out["time_in_formation"] = ticks_ > 0.0 ? in_band_ticks_ / ticks_ : 0.0;
   out["wait_time"] = wait_time_;
+  out["wait_time_steady"] = wait_time_steady_;
+  out["min_separation_steady"] = min_separation_steady_;  // to the leader; NaN: never steady
   // How fast the formation is first reached (the thesis: smaller headMargin converges faster).
   out["time_to_formation"] =
       entered_band_at_ >= 0.0 ? entered_band_at_ : std::numeric_limits<double>::quiet_NaN();
+}
+
+bool undefinedUntilFormed(std::string_view metric) {
+  return metric == "time_to_formation" || metric == "min_separation_steady";
 }
 
 double errorAmplification(const FormationMetrics& follower, const FormationMetrics& leader) {

@@ -5,6 +5,9 @@
 // rotated into the leader's path direction - and (2.12)/(2.13) sum the distance to it.
 #pragma once
 
+#include <limits>
+#include <string_view>
+
 #include "core/formation_goal.hpp"
 #include "metrics/running_stats.hpp"
 #include "metrics/tracking_metrics.hpp"
@@ -25,6 +28,10 @@ class PathProgress {
   double s_ = 0.0;
   bool started_ = false;
 };
+
+/// Metrics that are NaN by definition when the follower never formed (never entered the band):
+/// not the sign of a broken computation that any other NaN metric is.
+bool undefinedUntilFormed(std::string_view metric);
 
 class FormationMetrics {
  public:
@@ -52,6 +59,11 @@ class FormationMetrics {
   RunningStats error_, steady_, formation_error_;
   double entered_band_at_ = -1.0;  // s, time of the first tick in the band
   double in_band_ticks_ = 0.0, ticks_ = 0.0, wait_time_ = 0.0, integral_ = 0.0;
+  // The steady part alone: a start beside the leader (the thesis's P(0,0)) makes the whole-run
+  // closest approach 0 and adds a wait before the formation forms; these show what happens
+  // once it has (the wait at the 300 deg curve, the near-approach without the safety check).
+  double wait_time_steady_ = 0.0;
+  double min_separation_steady_ = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// String stability along a chain: how much a follower's steady distance error amplifies its
