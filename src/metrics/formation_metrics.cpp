@@ -44,7 +44,7 @@ FormationMetrics::FormationMetrics(const FormationGoal& goal, const Path* refere
       leader_progress_(reference) {}
 
 void FormationMetrics::add(double time, const Pose2& self, const Pose2& leader, bool waiting,
-                           double dt) {
+                           double dt, bool leader_finished) {
   const bool along = goal_.kind == FormationGoal::Kind::kAlongTrack && reference_ != nullptr;
   if (along) {
     const double s_leader = leader_progress_.update(leader.position());
@@ -70,7 +70,7 @@ void FormationMetrics::add(double time, const Pose2& self, const Pose2& leader, 
   ticks_ += 1.0;
   in_band_ticks_ += in_band ? 1.0 : 0.0;
   if (waiting) wait_time_ += dt;
-  if (steady_started_) {
+  if (steady_started_ && !leader_finished) {
     if (waiting) wait_time_steady_ += dt;
     const double apart = (leader.position() - self.position()).norm();
     if (!(apart >= min_separation_steady_)) min_separation_steady_ = apart;  // NaN: first tick
@@ -90,7 +90,7 @@ void FormationMetrics::write(MetricMap& out) const {
   out["time_in_formation"] = ticks_ > 0.0 ? in_band_ticks_ / ticks_ : 0.0;
   out["wait_time"] = wait_time_;
   out["wait_time_steady"] = wait_time_steady_;
-  out["min_separation_steady"] = min_separation_steady_;  // to the leader; NaN: never steady
+  out["min_separation_steady"] = min_separation_steady_;  // to the leader; NaN: never
   // How fast the formation is first reached (the thesis: smaller headMargin converges faster).
   out["time_to_formation"] =
       entered_band_at_ >= 0.0 ? entered_band_at_ : std::numeric_limits<double>::quiet_NaN();

@@ -39,8 +39,9 @@ class FormationMetrics {
   /// `steady_after` < 0: the steady part starts when the follower first enters the band.
   FormationMetrics(const FormationGoal& goal, const Path* reference, double steady_after);
 
-  /// One tick: true poses of the follower and its leader.
-  void add(double time, const Pose2& self, const Pose2& leader, bool waiting, double dt);
+  /// One tick: true poses of the follower and its leader, and whether the leader had finished.
+  void add(double time, const Pose2& self, const Pose2& leader, bool waiting, double dt,
+           bool leader_finished = false);
 
   double distance() const { return distance_; }
   const Vec2& target() const { return target_; }
@@ -59,9 +60,11 @@ class FormationMetrics {
   RunningStats error_, steady_, formation_error_;
   double entered_band_at_ = -1.0;  // s, time of the first tick in the band
   double in_band_ticks_ = 0.0, ticks_ = 0.0, wait_time_ = 0.0, integral_ = 0.0;
-  // The steady part alone: a start beside the leader (the thesis's P(0,0)) makes the whole-run
-  // closest approach 0 and adds a wait before the formation forms; these show what happens
-  // once it has (the wait at the 300 deg curve, the near-approach without the safety check).
+  // The formation on the move: after the start transient and until the leader finished. A start
+  // beside the leader (the thesis's P(0,0)) makes the whole-run closest approach 0 and adds a
+  // wait before the formation forms, and a follower may stop for good beside a leader that has
+  // finished; these show what happens in between (the wait at the 300 deg curve, the
+  // near-approach without the safety check).
   double wait_time_steady_ = 0.0;
   double min_separation_steady_ = std::numeric_limits<double>::quiet_NaN();
 };

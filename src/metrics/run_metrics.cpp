@@ -20,9 +20,10 @@ void RunMetrics::add(const TickView& tick) {
     Robot& r = robots_[i];
     const RobotTick& t = tick.robots[i];
     r.separation.add(i, positions_);
-    if (r.formation)
-      r.formation->add(tick.time, t.truth, tick.robots[static_cast<std::size_t>(r.leader)].truth,
-                       t.waiting, tick.dt);
+    if (r.formation) {
+      const RobotTick& leader = tick.robots[static_cast<std::size_t>(r.leader)];
+      r.formation->add(tick.time, t.truth, leader.truth, t.waiting, tick.dt, leader.finished);
+    }
     r.distance_travelled += (t.truth.position() - t.truth_before.position()).norm();
     r.tracking.add(t.estimate, t.truth, t.odom);
     // Against the truth the estimate was formed from, not the truth after the step.

@@ -27,6 +27,7 @@ struct RobotTick {
   Pose2 odom;                         ///< the odometry pose after the step
   Twist cmd;                          ///< the command being driven
   bool waiting = false;               ///< held by a safety rule
+  bool finished = false;              ///< its controller has reported its task done
   int contacts_begun = 0;             ///< contacts that began in this tick's physics step
   bool touching = false;              ///< in contact after the step
   std::size_t particles = 0;          ///< AMCL's particle count (0 without AMCL)

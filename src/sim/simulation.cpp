@@ -307,6 +307,7 @@ struct Simulation::State {
       t.odom = r.odom.pose();
       t.cmd = r.cmd;
       t.waiting = r.waiting;
+      t.finished = r.finish_tick.has_value();
       t.touching = physics.touching(r.body) > 0;
       t.particles = r.amcl ? r.amcl->particleCount() : 0;
       readings[i].clear();
