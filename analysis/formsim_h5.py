@@ -174,6 +174,7 @@ class Sweep:
     params: dict         # dotted key -> column (float or str), rows sorted by index
     metrics: dict        # "robot/metric" -> float column
     wall_time: np.ndarray = None
+    cause: np.ndarray = None  # str: why a broken run broke ("" otherwise); None in older files
 
 
 @_layout_errors
@@ -218,6 +219,7 @@ def read_sweep(path):
             params=params,
             metrics=metrics,
             wall_time=column(runs["wall_time"]) if "wall_time" in runs else None,
+            cause=column(runs["cause"]) if "cause" in runs else None,
         )
 
 

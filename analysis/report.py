@@ -17,6 +17,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import formsim_h5  # noqa: E402
 import plot_sweep  # noqa: E402
+import variants  # noqa: E402
 
 # The thesis's runs (experiments/thesis.yaml, read by scripts/thesis_runs.py): reproduce.sh
 # writes each entry with `reproduce: true` to OUTDIR/<id>.h5. The table below names the ids.
@@ -24,6 +25,8 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 import thesis_runs  # noqa: E402
 
 SWEEP = "headmargin"
+# The thesis-variant sweeps (analysis/variants.py summarises them).
+RADIUS_SWEEP, GOAL_SWEEP = "radius", "headmargin_goal"
 HEAD_MARGIN = "robots.follower.controller.head_margin"
 FOLLOWER = "follower"
 
@@ -44,6 +47,15 @@ def load(outdir):
     path = os.path.join(outdir, f"{SWEEP}.h5")
     sweep = formsim_h5.read_sweep(path) if os.path.exists(path) else None
     return runs, sweep
+
+
+def load_variants(outdir):
+    """{id: Sweep or None} for the radius and end-of-path sweeps."""
+    out = {}
+    for sweep_id in (RADIUS_SWEEP, GOAL_SWEEP):
+        path = os.path.join(outdir, f"{sweep_id}.h5")
+        out[sweep_id] = formsim_h5.read_sweep(path) if os.path.exists(path) else None
+    return out
 
 
 def m(run, robot, metric):
@@ -90,8 +102,49 @@ def smallest_working(rows):
     return last, clean
 
 
-def table_rows(runs, sweep):
+def variant_rows(runs, swept):
+    """The 300 deg wait and the 0.1 m approach, from the P(0,0) and R = 1.0 m variants."""
+    origin, r1, r1ns = (runs.get(k) for k in
+                        ("eight_offset_origin", "eight_offset_r1", "eight_offset_r1.no_safety"))
+    off = runs.get("eight_offset")
+    radius = swept.get(RADIUS_SWEEP)
+    wait_text = (f"waited on the move (after forming, before the leader finished) "
+                 f"{num(m(off, FOLLOWER, 'wait_time_steady'), 2)} s at R = 1.5 m (shipped "
+                 f"start), {num(m(origin, FOLLOWER, 'wait_time_steady'), 2)} s from P(0,0), "
+                 f"{num(m(r1, FOLLOWER, 'wait_time_steady'), 2)} s at R = 1.0 m")
+    near_text = (f"nearest approach on the move {num(m(r1ns, FOLLOWER, 'min_separation_steady'))}"
+                 f" m at R = 1.0 m without safety, "
+                 f"{num(m(r1, FOLLOWER, 'min_separation_steady'))} m with it")
+    if radius is not None:
+        rr = variants.radius_rows(radius)
+        for start in variants.in_order([r["start"] for r in rr]):
+            top = variants.wait_radius(rr, start)
+            wait_text += (f"; radius sweep from {start}: most seeds wait at R ≤ "
+                          f"{top:.1f} m" if top is not None else
+                          f"; radius sweep from {start}: no radius with waits")
+            near = variants.near_radii(rr, start)
+            near_text += (f"; radius sweep from {start}: median below 0.1 m at R = "
+                          f"{', '.join(f'{x:.1f}' for x in near)} m" if near else
+                          f"; radius sweep from {start}: never below 0.1 m (median)")
+    return [
+        ("offset follower: wait for the leader at the 300° curve", "waits at the 300° curve",
+         wait_text, "follower/wait_time_steady; radius sweep: seeds with waits > 0.05 s"),
+        ("offset follower without the safety check: nearest approach on the move",
+         "within 0.1 m", near_text, "follower/min_separation_steady (centre distance)")]
+
+
+def goal_row(swept):
+    goal = swept.get(GOAL_SWEEP)
+    text = "n/a (not run)" if goal is None else "; ".join(
+        variants.goal_summary(variants.goal_rows(goal)))
+    return ("headMargin sweep with formsim's end-of-path model (goal_mode, goal_tolerance)",
+            "limit blamed on the path library", text,
+            "/runs/status, /runs/cause; follower/formation_error_mean of ok runs")
+
+
+def table_rows(runs, sweep, swept=None):
     """The comparison table: (claim, thesis, formsim, formsim metric shown)."""
+    swept = swept or {}
     rows = []
     dc, dh = runs["eight_distance.constant"], runs["eight_distance.hysteresis"]
     for label, run, thesis in [("constant", dc, "0.137 m"), ("hysteresis", dh, "0.133 m")]:
@@ -187,6 +240,8 @@ def table_rows(runs, sweep):
             f"{', '.join(f'{x:.2f}' for x in clean) or 'none'}; broken/runs: {breaks}; "
             f"mean formation error of ok runs (m): {errors}",
             "/runs/status; follower/formation_error_mean of ok runs"))
+    rows += variant_rows(runs, swept)
+    rows.append(goal_row(swept))
     return rows
 
 
@@ -209,12 +264,13 @@ def headmargin_table(sweep):
 
     sep, conv = column("min_separation"), column("time_to_formation")
     lines = ["| head_margin [m] | runs | ok | broken | failed | formation error mean [m] "
-             "| std [m] | min separation mean [m] | time to formation mean [s] |",
-             "|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+             "| std [m] | min separation mean [m] | time to formation mean [s] | causes |",
+             "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|"]
     for r, s, c in zip(hm, sep, conv):
+        why = variants.causes(sweep, sweep.params[HEAD_MARGIN] == r["x"]) or "-"
         lines.append(f"| {r['x']:.2f} | {r['runs']} | {r['n']} | {r['broken']} | {r['failed']} "
                      f"| {num(r['mean'], 4)} | {num(r['std'], 4)} | {num(s['mean'], 3)} "
-                     f"| {num(c['mean'], 2)} |")
+                     f"| {num(c['mean'], 2)} | {why} |")
     return "\n".join(lines)
 
 
@@ -231,9 +287,9 @@ def provenance(runs, sweep):
     return f"formsim {', '.join(versions)}, git {', '.join(revs)}"
 
 
-def runs_section(runs, sweep):
+def runs_section(runs, sweeps):
     """One row per experiments/thesis.yaml entry: what it is, what of the thesis it reproduces."""
-    files = dict(runs, **{SWEEP: sweep})
+    files = dict(runs, **sweeps)
     lines = ["## Runs (experiments/thesis.yaml)", "", "| id | run | thesis | file |",
              "|---|---|---|---|"]
     for entry_id, entry in thesis_entries().items():
@@ -250,8 +306,30 @@ def figures_section(figdir):
         f"- `{n}`" for n in names]
 
 
+def variant_sections(swept):
+    parts = []
+    radius = swept.get(RADIUS_SWEEP)
+    if radius is not None:
+        parts += ["## Radius sweep: where the 300° wait and the near-approach appear", "",
+                  f"`{radius.attrs.get('experiment_file', RADIUS_SWEEP)}`, {len(radius.index)} "
+                  "runs. A seed \"waited\" when follower/wait_time_steady > 0.05 s (the waits "
+                  "after forming and before the leader finished, with the safety check); the "
+                  "nearest approach is follower/min_separation_steady without it.", "",
+                  variants.radius_table(variants.radius_rows(radius)), ""]
+    goal = swept.get(GOAL_SWEEP)
+    if goal is not None:
+        parts += ["## headMargin with the end-of-path model", "",
+                  f"`{goal.attrs.get('experiment_file', GOAL_SWEEP)}`, {len(goal.index)} runs: "
+                  "`goal_mode: end` ends the follower's path for good within the tolerance of "
+                  "its last point (it stops short: stalled_at_track_end); `wait` stops it there "
+                  "until the path grows (docs/controllers.md, \"End of path\").", "",
+                  variants.goal_table(variants.goal_rows(goal)), ""]
+    return parts
+
+
 def report(outdir, figdir=None, elapsed=None):
     runs, sweep = load(outdir)
+    swept = load_variants(outdir)
     parts = ["# formsim vs the thesis", "",
              f"Generated by `analysis/report.py` from the files in `{outdir}` "
              f"({provenance(runs, sweep)}).", ""]
@@ -268,7 +346,7 @@ def report(outdir, figdir=None, elapsed=None):
         "Euclidean for the offset follower. `min_separation` is the centre-to-centre distance.",
         "- The thesis's runs are single real-robot runs; formsim's are seed 1 of its scenarios, "
         "so agreement is expected in shape, not to the digit.", "",
-        "## Thesis claims", "", markdown(table_rows(runs, sweep)), ""]
+        "## Thesis claims", "", markdown(table_rows(runs, sweep, swept)), ""]
     if sweep is not None:
         messages, n_bad = broken_messages(sweep)
         parts += ["## headMargin sweep", "",
@@ -277,7 +355,8 @@ def report(outdir, figdir=None, elapsed=None):
                   "not averaged.", "", headmargin_table(sweep), ""]
         if n_bad:
             parts += [f"Not-ok runs ({n_bad}; first {len(messages)}):", ""] + messages + [""]
-    parts += runs_section(runs, sweep)
+    parts += variant_sections(swept)
+    parts += runs_section(runs, dict(swept, **{SWEEP: sweep}))
     missing = [f"`{run_id}.h5` ({thesis_entries()[run_id]['what']})"
                for run_id, run in runs.items() if run is None]
     if missing:

@@ -24,5 +24,5 @@ break:
   timeout: 600          # s of wall time per run
   never_finished: true
   metrics:
-    - {metric: follower/min_separation, below: 0.3}        # m
-    - {metric: follower/formation_error_mean, above: 1.5}  # m
+    - {metric: follower/min_separation, below: 0.3, cause: collision}             # m
+    - {metric: follower/formation_error_mean, above: 1.5, cause: lost_formation}  # m

@@ -67,6 +67,25 @@ runs:
     set: ["robots.follower.start=[0.0, -0.4, 0.785]", robots.follower.controller.safety=false]
     what: offset follower starting in the leader's way, safety=false
     thesis: "3.3.1: without the safety check the robots come within 0.1 m"
+  # 3.3.2 from the thesis's own start P(0,0), and on an Eight of R = 1.0 m: where the thesis's two
+  # offset-follower observations (the wait at the 300 deg curve, within 0.1 m without the safety
+  # check) appear (experiments/radius.yaml sweeps the radius between).
+  - id: eight_offset_origin
+    scenario: scenarios/eight_offset_origin.yaml
+    what: offset follower from the thesis's start P(0,0), R = 1.5 m
+    thesis: "3.3.2: the follower waits for the leader at the 300 deg curve"
+    regression: ensemble
+  - id: eight_offset_r1
+    scenario: scenarios/eight_offset_r1.yaml
+    what: offset follower on an Eight of R = 1.0 m
+    thesis: "3.3.2: the follower waits for the leader at the 300 deg curve"
+    regression: ensemble
+  - id: eight_offset_r1.no_safety
+    scenario: scenarios/eight_offset_r1.yaml
+    set: [robots.follower.controller.safety=false]
+    what: offset follower on an Eight of R = 1.0 m, safety=false
+    thesis: "3.3.2: without the safety check the robots come within 0.1 m"
+    regression: ensemble
   # 3.2.2 / 3.3.2 with AMCL.
   - id: eight_distance_amcl.constant
     scenario: scenarios/eight_distance_amcl.yaml
@@ -115,3 +134,19 @@ sweeps:
       x: robots.follower.controller.head_margin
       y: [follower/formation_error_mean, follower/distance_error_rms, follower/time_in_formation,
           follower/min_separation, follower/wait_time]
+  # The radius at which the thesis's offset-follower effects appear (issue 10, item 7).
+  - id: radius
+    experiment: experiments/radius.yaml
+    what: Eight radius 0.9 -> 1.6 m x safety on/off x two starts, 10 seeds
+    thesis: "3.3.2: the wait at the 300 deg curve and the 0.1 m approach; the thesis gives no radius"
+    plots:
+      x: robots.leader.path.radius
+      y: [follower/wait_time_steady, follower/min_separation_steady, follower/formation_error_mean]
+  # The thesis's explanation of its 25 cm limit under formsim's end-of-path model.
+  - id: headmargin_goal
+    experiment: experiments/headmargin_goal.yaml
+    what: headMargin sweep with a ROS-like goal tolerance (end / wait, 0.05 / 0.25 m)
+    thesis: "3.3.2 variable optimisation: the limit blamed on the path library"
+    plots:
+      x: robots.follower.controller.head_margin
+      y: [follower/formation_error_mean, follower/time_to_formation]

@@ -22,7 +22,7 @@ void FollowerBase::configureCommon(const FollowerParams& p, const ParamSet& para
   gains_ = p.giovanni.gains;
   base_speed_ = p.giovanni.speed;
   max_segment_ = p.max_segment;
-  tracker_.setGoalTolerance(p.giovanni.goal_tolerance);
+  tracker_.setGoalTolerance(p.giovanni.goal_tolerance, p.giovanni.goal_mode == "wait");
   announcer_.configure(p.announce.position_period, context.period);
   if (context.leader.empty()) throw params.error("type", "a follower needs a leader");
 }

@@ -19,7 +19,11 @@ const Schema<GiovanniParams>& GiovanniParams::schema() {
                   "also advance targets nearer than this; 0 = pure perpendicular switching")
           .number("goal_tolerance", &G::goal_tolerance, "m", Range::closed(0.0, 10.0),
                   "the path ends once within this of its last point, for good (ROS goal "
-                  "checkers); 0 = off: only by passing the last point");
+                  "checkers); 0 = off: only by passing the last point")
+          .choice("goal_mode", &G::goal_mode, {"end", "wait"},
+                  "end: a reached goal ends the path for good (a finished navigation action); "
+                  "wait: the robot stops there and drives on once the path has grown beyond "
+                  "the tolerance (a new goal per received point)");
   return s;
 }
 
@@ -50,7 +54,7 @@ void GiovanniController::configure(const ParamSet& params, const ControllerConte
   p.checkSpeed(params, context);
   gains_ = p.gains;
   speed_ = p.speed;
-  tracker_.setGoalTolerance(p.goal_tolerance);
+  tracker_.setGoalTolerance(p.goal_tolerance, p.goal_mode == "wait");
   if (context.path == nullptr || context.path->size() < 2)
     throw params.error("type", "controller needs a path of at least two points");
   path_ = *context.path;

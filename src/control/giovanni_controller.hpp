@@ -1,6 +1,8 @@
 // `giovanni`: follows the robot's known path at a constant speed with Indiveri's law.
 #pragma once
 
+#include <string>
+
 #include "control/controller.hpp"
 #include "control/path_tracker.hpp"
 #include "core/schema.hpp"
@@ -13,6 +15,8 @@ struct GiovanniParams {
   GiovanniGains gains;
   /// m: the end-of-path model (control/path_tracker.hpp); 0 = off, the thesis's own rule.
   double goal_tolerance = 0.0;
+  /// What reaching it means: "end" (the path is over for good) or "wait" (stop until it grows).
+  std::string goal_mode = "end";
 
   /// (2.6): h > 1 and 2 < beta < h + 1, naming the key.
   void validate(const ParamSet& at) const;

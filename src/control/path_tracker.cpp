@@ -15,9 +15,8 @@ std::size_t PathTracker::advance(const Vec2& position, double lookahead) {
   }
   target_ = std::max(target_, passed_ + 1);
   while (target_ + 1 < path_.size() && (path_[target_] - position).norm() < lookahead) ++target_;
-  if (!goal_reached_ && goal_tolerance_ > 0.0 && path_.size() >= 2 &&
-      (position - path_[path_.size() - 1]).norm() < goal_tolerance_) {
-    goal_reached_ = true;
+  if (goal_tolerance_ > 0.0 && path_.size() >= 2 && (!goal_reached_ || goal_wait_)) {
+    goal_reached_ = (position - path_[path_.size() - 1]).norm() < goal_tolerance_;
     goal_size_ = path_.size();
   }
   return n;

@@ -6,8 +6,10 @@
 //
 // Optional end-of-path model (docs/controllers.md, "End of path"): with a goal tolerance the
 // last point also counts as reached once the robot is within that distance of it, as ROS path
-// followers' goal checkers decide (nav2's xy_goal_tolerance, 0.25 m by default). The goal is then
-// reached for good, as a finished navigation action is: points appended later are not driven.
+// followers' goal checkers decide (nav2's xy_goal_tolerance, 0.25 m by default). Either the goal
+// is then reached for good, as a finished navigation action is (points appended later are not
+// driven), or, in wait mode, the robot only stops there until appended points move the last
+// point beyond the tolerance (as when each received point is sent as a new goal).
 #pragma once
 
 #include <cstddef>
@@ -28,8 +30,12 @@ class PathTracker {
     target_ = 1;
     goal_reached_ = false;
   }
-  /// m; 0 (the default) = off: the end is reached only by passing the last point.
-  void setGoalTolerance(double m) { goal_tolerance_ = m; }
+  /// m; 0 (the default) = off: the end is reached only by passing the last point. `wait`: a
+  /// reached goal holds only while the last point stays within the tolerance.
+  void setGoalTolerance(double m, bool wait = false) {
+    goal_tolerance_ = m;
+    goal_wait_ = wait;
+  }
   void appendPoint(const Vec2& p) { path_.append(p); }
   /// Keeps the first `n` points (n > passed(): a passed point is never removed), so a follower
   /// can rebuild the part of its track still ahead when a late point arrives. The steering target
@@ -71,6 +77,7 @@ class PathTracker {
   std::size_t passed_ = 0;
   std::size_t target_ = 1;
   double goal_tolerance_ = 0.0;
+  bool goal_wait_ = false;
   bool goal_reached_ = false;
   std::size_t goal_size_ = 0;
 };

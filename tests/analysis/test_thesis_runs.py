@@ -16,7 +16,7 @@ ENTRIES = thesis_runs.load()
 
 def test_the_checked_in_file_is_valid_and_complete():
     runs = [e for e in ENTRIES.values() if e["kind"] == "run"]
-    assert len(runs) == 14
+    assert len(runs) == 17
     # Every canonical scenario is a regression case at least once.
     scenarios = {e["scenario"] for e in runs if e.get("regression")}
     shipped = {f"scenarios/{n}" for n in os.listdir(os.path.join(thesis_runs.TOP, "scenarios"))
@@ -44,11 +44,11 @@ def test_reproduce_lines_skip_regression_only_entries():
     lines = thesis_runs.reproduce_lines(ENTRIES)
     ids = [line[1] for line in lines if line[0] in ("run", "sweep")]
     assert "eight_offset.no_safety" not in ids and "eight_offset.head_margin_0.25" not in ids
-    assert ids[0] == "eight_distance.constant" and ids[-1] == "headmargin"
+    assert ids[0] == "eight_distance.constant" and ids[-1] == "headmargin_goal"
     blocked = next(line for line in lines if line[1] == "eight_offset.blocked")
     assert blocked[2:] == ["run", "scenarios/eight_offset.yaml",
                            "--set", "robots.follower.start=[0.0, -0.4, 0.785]"]
-    plots = [line[3] for line in lines if line[0] == "plot"]
+    plots = [line[3] for line in lines if line[0] == "plot" and line[1] == "headmargin"]
     assert plots[0] == "follower/formation_error_mean" and len(plots) == 5
 
 

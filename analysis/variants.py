@@ -1,0 +1,152 @@
+"""Summaries of the thesis-variant sweeps for report.md (issue 10): where the offset follower's
+wait at the 300 deg curve and its near-approach without the safety check appear over the Eight's
+radius (experiments/radius.yaml), and what the end-of-path model makes of the headMargin sweep
+(experiments/headmargin_goal.yaml). Every number is a /runs column; nothing is recomputed from
+time series.
+"""
+
+import math
+from collections import Counter
+
+import numpy as np
+
+FOLLOWER = "follower"
+RADIUS = "robots.leader.path.radius"
+SAFETY = "robots.follower.controller.safety"
+START = "robots.follower.start"
+HEAD_MARGIN = "robots.follower.controller.head_margin"
+GOAL_MODE = "robots.follower.controller.goal_mode"
+GOAL_TOLERANCE = "robots.follower.controller.goal_tolerance"
+# A follower "waits on the move" in a run when its steady wait exceeds a few ticks.
+WAIT_S = 0.05
+# The thesis: "without the safety check the robots come within 0.1 m".
+NEAR_M = 0.1
+
+
+def in_order(values):
+    """The distinct values of a column in the order they first appear (the sweep's order)."""
+    seen = []
+    for v in values:
+        if not any(v == s for s in seen):
+            seen.append(v)
+    return seen
+
+
+def groups(sweep, keys):
+    """[(values, mask)] for every combination of the parameters KEYS, in sweep order."""
+    columns = [sweep.params[k] for k in keys]
+    out = []
+    for combo in in_order(list(zip(*columns))):
+        mask = np.ones(len(sweep.index), dtype=bool)
+        for column, value in zip(columns, combo):
+            mask &= column == value
+        out.append((combo, mask))
+    return out
+
+
+def causes(sweep, mask):
+    """'cause n, ...' of the broken runs in MASK ('' when none broke)."""
+    if sweep.cause is None:
+        return ""
+    c = Counter(str(x) for x in sweep.cause[mask] if str(x))
+    return ", ".join(f"{k} {v}" for k, v in sorted(c.items()))
+
+
+def metric(sweep, name):
+    return sweep.metrics.get(f"{FOLLOWER}/{name}", np.full(len(sweep.index), math.nan))
+
+
+def start_label(text):
+    return "P(0,0)" if str(text).replace(" ", "").startswith("[0.0,0.0") else str(text)
+
+
+def truthy(value):
+    return str(value).lower() in ("true", "1")
+
+
+def radius_rows(sweep):
+    """Per start and radius: the waits with the safety check on, the nearest approach without."""
+    wait, near = metric(sweep, "wait_time_steady"), metric(sweep, "min_separation_steady")
+    rows = []
+    for (start, radius), at in groups(sweep, [START, RADIUS]):
+        on = at & np.array([truthy(v) for v in sweep.params[SAFETY]])
+        off = at & ~on
+        n_on = int(on.sum())
+        waited = int((wait[on] > WAIT_S).sum())
+        near_off = near[off][np.isfinite(near[off])]
+        rows.append(dict(
+            start=start_label(start), radius=float(radius), seeds=n_on, waited=waited,
+            wait_mean=float(wait[on].mean()) if n_on else math.nan,
+            near_median=float(np.median(near_off)) if len(near_off) else math.nan,
+            near_min=float(near_off.min()) if len(near_off) else math.nan,
+            causes_on=causes(sweep, on), causes_off=causes(sweep, off)))
+    return rows
+
+
+def wait_radius(rows, start):
+    """The largest radius at which at least half the seeds wait on the move, from START."""
+    waits = [r["radius"] for r in rows if r["start"] == start and r["seeds"]
+             and r["waited"] * 2 >= r["seeds"]]
+    return max(waits) if waits else None
+
+
+def near_radii(rows, start):
+    """The radii at which, without the safety check, the median nearest approach is < 0.1 m."""
+    return [r["radius"] for r in rows if r["start"] == start and r["near_median"] < NEAR_M]
+
+
+def num(value, digits=3):
+    return "n/a" if value is None or (isinstance(value, float) and math.isnan(value)) else \
+        f"{value:.{digits}f}"
+
+
+def radius_table(rows):
+    lines = ["| start | R [m] | waited on the move (safety on) | mean wait [s] "
+             "| nearest approach without safety, median / min [m] | broken (safety on) "
+             "| broken (safety off) |",
+             "|---|---:|---:|---:|---:|---|---|"]
+    for r in rows:
+        lines.append(f"| {r['start']} | {r['radius']:.1f} | {r['waited']}/{r['seeds']} "
+                     f"| {num(r['wait_mean'], 2)} | {num(r['near_median'])} / "
+                     f"{num(r['near_min'])} | {r['causes_on'] or '-'} "
+                     f"| {r['causes_off'] or '-'} |")
+    return "\n".join(lines)
+
+
+def goal_rows(sweep):
+    """Per goal mode, tolerance and headMargin: broken runs by cause and the ok runs' error."""
+    error, ttf = metric(sweep, "formation_error_mean"), metric(sweep, "time_to_formation")
+    ok_status = np.array([str(s) == "ok" for s in sweep.status])
+    rows = []
+    for (mode, tol, h), at in groups(sweep, [GOAL_MODE, GOAL_TOLERANCE, HEAD_MARGIN]):
+        ok = at & ok_status
+        rows.append(dict(
+            mode=str(mode), tolerance=float(tol), head_margin=float(h), runs=int(at.sum()),
+            broken=int((at & ~ok_status).sum()), causes=causes(sweep, at),
+            error=float(error[ok].mean()) if ok.any() else math.nan,
+            ttf=float(np.nanmean(ttf[ok])) if ok.any() else math.nan))
+    return rows
+
+
+def goal_table(rows):
+    lines = ["| goal_mode | goal_tolerance [m] | head_margin [m] | broken/runs | causes "
+             "| formation error mean of ok runs [m] | time to formation [s] |",
+             "|---|---:|---:|---:|---|---:|---:|"]
+    for r in rows:
+        lines.append(f"| {r['mode']} | {r['tolerance']:.2f} | {r['head_margin']:.2f} "
+                     f"| {r['broken']}/{r['runs']} | {r['causes'] or '-'} "
+                     f"| {num(r['error'])} | {num(r['ttf'], 2)} |")
+    return "\n".join(lines)
+
+
+def goal_summary(rows):
+    """One line per mode and tolerance: which headMargins broke, and how the error moved."""
+    out = []
+    for mode, tol in in_order([(r["mode"], r["tolerance"]) for r in rows]):
+        part = [r for r in rows if r["mode"] == mode and r["tolerance"] == tol]
+        broke = sum(r["broken"] for r in part)
+        runs = sum(r["runs"] for r in part)
+        errors = ", ".join(f"{r['head_margin']:.2f} {num(r['error'])}" for r in part)
+        out.append(f"{mode} {tol:.2f} m: {broke}/{runs} broken; ok-run error by headMargin: "
+                   f"{errors}")
+    return out
