@@ -35,6 +35,19 @@ cases:
     scenario: "../../scenarios/eight_offset.yaml"
     set: ["robots.follower.controller.safety=false"]
     mode: ensemble
+  - id: "eight_offset_origin"
+    what: "offset follower from the thesis's start P(0,0), R = 1.5 m"
+    scenario: "../../scenarios/eight_offset_origin.yaml"
+    mode: ensemble
+  - id: "eight_offset_r1"
+    what: "offset follower on an Eight of R = 1.0 m"
+    scenario: "../../scenarios/eight_offset_r1.yaml"
+    mode: ensemble
+  - id: "eight_offset_r1.no_safety"
+    what: "offset follower on an Eight of R = 1.0 m, safety=false"
+    scenario: "../../scenarios/eight_offset_r1.yaml"
+    set: ["robots.follower.controller.safety=false"]
+    mode: ensemble
   - id: "eight_distance_amcl.constant"
     what: "distance follower on AMCL, constant speed"
     scenario: "../../scenarios/eight_distance_amcl.yaml"
