@@ -12,6 +12,10 @@ const Schema<FollowerParams>& FollowerParams::schema() {
           .include(&F::giovanni, GiovanniParams::schema())
           .number("max_segment", &F::max_segment, "m", Range::closed(0.0, 100.0),
                   "split received segments longer than this; 0 = off")
+          .choice("point_order", &F::point_order, {"leader_index", "arrival"},
+                  "leader_index: received points go in the leader's order (late ones in place, "
+                  "repeats ignored); arrival: as they arrive (the thesis's followers, to study "
+                  "what link jitter does to them)")
           .include(&F::announce, AnnouncerParams::schema());
   return s;
 }
@@ -22,6 +26,7 @@ void FollowerBase::configureCommon(const FollowerParams& p, const ParamSet& para
   gains_ = p.giovanni.gains;
   base_speed_ = p.giovanni.speed;
   max_segment_ = p.max_segment;
+  arrival_order_ = p.point_order == "arrival";
   tracker_.setGoalTolerance(p.giovanni.goal_tolerance, p.giovanni.goal_mode == "wait");
   announcer_.configure(p.announce.position_period, context.period);
   if (context.leader.empty()) throw params.error("type", "a follower needs a leader");
@@ -37,9 +42,14 @@ void FollowerBase::reset(const Pose2& start) {
   announcer_.reset();
   received_.clear();
   stale_ = duplicates_ = 0;
+  arrivals_ = 0;
 }
 
 void FollowerBase::receivePathPoint(const Vec2& p, std::size_t index) {
+  if (arrival_order_) {
+    onPathPoint(p, arrivals_++);
+    return;
+  }
   // The track holds only the start until the first leader point is folded in.
   constexpr std::size_t kInitialTrack = 1;
   const Placement pl = placePathPoint(received_, index, kInitialTrack, tracker_.passed());

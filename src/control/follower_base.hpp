@@ -6,6 +6,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 
 #include "control/announcer.hpp"
 #include "control/controller.hpp"
@@ -19,6 +20,9 @@ namespace formsim {
 struct FollowerParams {
   GiovanniParams giovanni;
   double max_segment = 0.0;  ///< m, split received segments longer than this; 0 = off
+  /// "leader_index" (control/point_order.hpp) or "arrival": fold points in as they arrive, as
+  /// the thesis's followers (and formsim before it ordered them) did, to study that defect.
+  std::string point_order = "leader_index";
   AnnouncerParams announce;
 
   void validate(const ParamSet& at) const { giovanni.validate(at); }
@@ -75,6 +79,8 @@ class FollowerBase : public Controller {
   Announcer announcer_;
   ReceivedPoints received_;
   std::size_t stale_ = 0, duplicates_ = 0;
+  bool arrival_order_ = false;
+  std::size_t arrivals_ = 0;  ///< points folded in arrival order, their stand-in index
 };
 
 }  // namespace formsim

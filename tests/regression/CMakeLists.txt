@@ -23,7 +23,7 @@ endforeach()
 
 # formsim regress itself: both ways (a moved or rotated eight_offset passes, a worse controller
 # fails), its JUnit report, exit codes, -j independence and the generated cases.yaml.
-foreach(check translated rotated worse junit bad_input jobs generated)
+foreach(check translated rotated worse arrival_order junit bad_input jobs generated)
   add_test(NAME regression.regress.${check}
            COMMAND ${FORMSIM_REGRESSION_PYTHON} ${_regression}/regress_test.py
                    $<TARGET_FILE:formsim> ${check})

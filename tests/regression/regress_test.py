@@ -6,6 +6,7 @@ usage: regress_test.py FORMSIM TEST_NAME
   translated    eight_offset moved 0.5 m (path, starts and walls) passes the ensemble case
   rotated       eight_offset rotated 90 degrees about the origin passes the ensemble case
   worse         bonus: 0 and a 2 m head_margin fail it (exit 1, the moved metrics named)
+  arrival_order folding the leader's points in arrival order fails a jittered eight_offset
   junit         the --junit report parses and names each case, failures with their table
   bad_input     a malformed CASES.yaml exits 2 naming file:line:key; a missing baseline exits 2
   jobs          --update with -j1 and -j2 writes identical baselines
@@ -118,6 +119,35 @@ def test_worse(formsim, tmp):
                       "robots.solo.controller.beta=2.02")
     check(rc == 1 and " tracking_error_rms " in out,
           "beta=2.02 fails eight_single and names tracking_error_rms", out)
+
+
+def test_arrival_order(formsim, tmp):
+    # The defect issue 10 fixed, put back: under link jitter the leader's first two points can
+    # arrive swapped, and a follower folding them in arrival order builds its track backwards.
+    # An ensemble baseline of eight_offset with 2 ticks of jitter (followers in leader order)
+    # must fail when the follower folds points in arrival order.
+    with open(CASES) as f:
+        doc = yaml.safe_load(f)
+    (entry,) = [c for c in doc["cases"] if c["id"] == "eight_offset"]
+    entry["id"] = "eight_offset.jitter"
+    entry["scenario"] = os.path.join(TOP, "scenarios", "eight_offset.yaml")
+    entry["set"] = ["network.jitter=2"]
+    doc["cases"] = [entry]
+    doc["tolerances"] = os.path.join(HERE, "tolerances.yaml")
+    doc["baselines"] = os.path.join(tmp, "baselines")
+    os.makedirs(doc["baselines"])
+    cases = os.path.join(tmp, "cases.yaml")
+    with open(cases, "w") as f:
+        yaml.safe_dump(doc, f)
+    rc, out = regress(formsim, cases, "--update", "-j", "2")
+    check(rc == 0, "a jittered eight_offset baseline is written", out)
+    rc, out = regress(formsim, cases, "--set", "robots.follower.controller.point_order=arrival",
+                      "-j", "2")
+    named = [line for line in out.splitlines() if " formation_error_mean " in line]
+    check(rc == 1 and named and "FAIL eight_offset.jitter" in out,
+          "point_order=arrival fails the jittered eight_offset and names formation_error_mean",
+          out)
+    print("\n".join(named))
 
 
 def test_junit(formsim, tmp):

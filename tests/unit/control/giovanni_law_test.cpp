@@ -132,6 +132,24 @@ TEST(PathTracker, GoalToleranceEndsThePathForGood) {
   EXPECT_TRUE(t.hasSegment());
 }
 
+// Wait mode: the robot stops within the tolerance and drives on once the path has grown.
+TEST(PathTracker, GoalToleranceInWaitModeHoldsOnlyWhileTheEndIsNear) {
+  PathTracker t(Path({{0, 0}, {1, 0}}));
+  t.setGoalTolerance(0.25, true);
+  t.advance({0.8, 0.0});
+  EXPECT_TRUE(t.goalReached());
+  EXPECT_FALSE(t.hasSegment());
+  EXPECT_TRUE(t.reachedFinalEnd());
+  t.appendPoint({2, 0});
+  t.advance({0.8, 0.0});
+  EXPECT_FALSE(t.goalReached());
+  EXPECT_TRUE(t.hasSegment());
+  EXPECT_GT(t.command({0.8, 0, 0}, 0.3, {}).v, 0.0);
+  t.appendPoint({2.1, 0});  // still not within 0.25 m: driving on
+  t.advance({1.9, 0.0});
+  EXPECT_TRUE(t.goalReached());
+}
+
 TEST(GiovanniParams, ValidatesTheGainConditions) {
   ParamSet p = defaultParams(giovanniParamSpecs());
   EXPECT_NO_THROW(readGiovanniGains(p));
