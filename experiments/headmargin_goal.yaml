@@ -5,7 +5,7 @@
 # whenever it catches up. formsim's end-of-path model (`goal_tolerance`, docs/controllers.md)
 # does that: the path ends for good, the follower stops short and the run breaks as
 # stalled_at_track_end. This is experiments/headmargin.yaml (same noise, jitter, loss, seeds and
-# criteria) with the model on the follower, for three tolerances. 3 x 7 x 10 = 210 runs.
+# criteria) with the model on the follower: two modes x two tolerances. 2 x 2 x 7 x 10 = 280 runs.
 name: headmargin_goal
 base: ../scenarios/eight_offset.yaml
 set:

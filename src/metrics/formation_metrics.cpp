@@ -97,7 +97,9 @@ void FormationMetrics::write(MetricMap& out) const {
 }
 
 bool undefinedUntilFormed(std::string_view metric) {
-  return metric == "time_to_formation" || metric == "min_separation_steady";
+  // Every steady metric (and the chain ratio of two) covers the part after the formation formed.
+  return metric == "time_to_formation" || metric == "error_amplification" ||
+         metric.ends_with("_steady");
 }
 
 double errorAmplification(const FormationMetrics& follower, const FormationMetrics& leader) {

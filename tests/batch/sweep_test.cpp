@@ -179,9 +179,13 @@ TEST(Sweep, BrokenRunsNameTheirCause) {
   lost.above = 1.5;
   lost.cause = BreakCause::lost_formation;
   c.bounds.push_back(lost);
+  // A follower that never formed has NaN steady metrics by definition: broken, not failed.
+  for (const char* k : {"distance_error_rms_steady", "min_separation_steady", "time_to_formation"})
+    r.robots[1].metrics[k] = NAN;
   RunRow row;
   row.metrics["follower/formation_error_mean"] = 2.0;
   classifyRun(c, r, false, row);
+  EXPECT_EQ(row.status, RunStatus::broken) << row.message;
   EXPECT_EQ(row.cause(), BreakCause::never_finished) << row.message;
   EXPECT_NE(row.message.find("lost_formation: follower/formation_error_mean 2 above 1.5"),
             std::string::npos)
