@@ -57,7 +57,12 @@ def metric(sweep, name):
 
 
 def start_label(text):
-    return "P(0,0)" if str(text).replace(" ", "").startswith("[0.0,0.0") else str(text)
+    """P(0,0), or the start's position, e.g. (-0.4, 1.2)."""
+    try:
+        x, y = (float(v) for v in str(text).strip("[]").split(",")[:2])
+    except ValueError:
+        return str(text)
+    return "P(0,0)" if x == 0.0 and y == 0.0 else f"({x:g}, {y:g})"
 
 
 def truthy(value):
@@ -146,7 +151,8 @@ def goal_summary(rows):
         part = [r for r in rows if r["mode"] == mode and r["tolerance"] == tol]
         broke = sum(r["broken"] for r in part)
         runs = sum(r["runs"] for r in part)
-        errors = ", ".join(f"{r['head_margin']:.2f} {num(r['error'])}" for r in part)
-        out.append(f"{mode} {tol:.2f} m: {broke}/{runs} broken; ok-run error by headMargin: "
-                   f"{errors}")
+        errors = ", ".join(f"{r['head_margin']:.2f} {num(r['error'])}" for r in part
+                           if not math.isnan(r["error"]))
+        out.append(f"{mode} {tol:.2f} m: {broke}/{runs} broken" +
+                   (f"; ok-run error by headMargin: {errors}" if errors else ""))
     return out

@@ -44,6 +44,11 @@ def test_radius_rows_count_waits_and_the_nearest_approach():
     assert "| P(0,0) | 1.0 | 1/2 | 0.60 | 0.070 / 0.060 |" in variants.radius_table(rows)
 
 
+def test_start_labels():
+    assert variants.start_label("[0.0, 0.0, 0.785]") == "P(0,0)"
+    assert variants.start_label("[-0.4, 1.2, 0.7853981633974483]") == "(-0.4, 1.2)"
+
+
 def test_goal_rows_group_by_mode_tolerance_and_head_margin():
     s = sweep({variants.GOAL_MODE: ["end", "end", "wait", "wait"],
                variants.GOAL_TOLERANCE: [0.25] * 4,
@@ -57,5 +62,5 @@ def test_goal_rows_group_by_mode_tolerance_and_head_margin():
         ("end", 0.4, 1), ("end", 0.1, 1), ("wait", 0.4, 0), ("wait", 0.1, 0)]
     assert rows[2]["error"] == pytest.approx(0.55) and np.isnan(rows[0]["error"])
     summary = variants.goal_summary(rows)
-    assert summary[0].startswith("end 0.25 m: 2/2 broken")
+    assert summary[0] == "end 0.25 m: 2/2 broken"
     assert summary[1] == "wait 0.25 m: 0/2 broken; ok-run error by headMargin: 0.40 0.550, 0.10 0.580"
