@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -385,6 +386,7 @@ ScenarioSpec loadBase(const Experiment& x, const std::vector<int>& set_lines,
   try {
     LoadOptions lo;
     lo.overrides = x.set;
+    lo.strict = x.strict;
     base = loadScenario(x.base_file, lo, registry);
   } catch (const ConfigError& e) {
     lines.rethrow(e, "");
@@ -530,6 +532,7 @@ Experiment loadExperiment(const std::string& file, const ExperimentOptions& opti
 
   Experiment x;
   x.file = file;
+  x.strict = options.strict;
   MapReader top(source, root, "", YAML::Node(YAML::NodeType::Map));
   x.name = top.text("name", fs::path(file).stem().string());
   const std::string description = top.text("description", "");
@@ -538,7 +541,9 @@ Experiment loadExperiment(const std::string& file, const ExperimentOptions& opti
   x.base_file = fs::path(x.base).is_absolute()
                     ? x.base
                     : (fs::path(file).parent_path() / x.base).lexically_normal().string();
-  if (!fs::exists(x.base_file)) throw top.error("base", "base scenario not found: " + x.base_file);
+  if (const std::string problem = inputFileProblem(x.base_file); !problem.empty())
+    throw top.error("base",
+                    std::string("base scenario ").append(x.base_file).append(" ").append(problem));
 
   std::set<std::string> seen;  // set and swept keys: each once
   std::vector<int> set_lines = readSet(source, root, top, seen, x);
@@ -552,6 +557,8 @@ Experiment loadExperiment(const std::string& file, const ExperimentOptions& opti
   // The base scenario with set: applied must load; its resolved text is part of the hash.
   const ScenarioSpec base = loadBase(x, set_lines, registry);
   x.base_yaml = base.resolved_yaml;
+  // Once per experiment, not once per combination.
+  for (const std::string& w : base.warnings) std::cerr << "formsim: " << w << "\n";
   x.resolved_yaml = canonicalYaml(x, description);
   x.hash = fnv1a(x.base_yaml, fnv1a(x.resolved_yaml + "\n---\n"));
   return x;
@@ -570,6 +577,7 @@ std::vector<ScenarioSpec> loadCombinations(const Experiment& x, ControllerRegist
   for (std::size_t c = 0; c < x.combinationCount(); ++c) {
     LoadOptions lo;
     lo.overrides = x.overrides(c);
+    lo.strict = x.strict;
     try {
       specs.push_back(loadScenario(x.base_file, lo, registry));
     } catch (const ConfigError& e) {

@@ -44,6 +44,7 @@ struct BreakCriteria {
 struct ExperimentOptions {
   std::optional<std::size_t> seeds;  ///< replaces `seeds:` by 1..N
   std::vector<std::string> sets;     ///< "dotted.key=value", appended to `set:`
+  bool strict = false;               ///< LoadOptions::strict for every scenario loaded
 };
 
 /// Where run `index` sits in the expansion.
@@ -67,6 +68,7 @@ struct Experiment {
   std::string resolved_yaml;  ///< canonical text: ranges expanded, defaults filled
   std::string base_yaml;      ///< the base scenario (with `set:`) resolved by the loader
   std::uint64_t hash = 0;     ///< FNV-1a 64 of resolved_yaml + base_yaml
+  bool strict = false;        ///< ExperimentOptions::strict (not part of the hash)
 
   std::string hashHex() const;
   std::size_t combinationCount() const;
@@ -82,7 +84,8 @@ struct Experiment {
   std::vector<std::string> overrides(std::size_t combination) const;
 };
 
-/// Reads and validates an experiment file, including its base scenario with `set:` applied.
+/// Reads and validates an experiment file, including its base scenario with `set:` applied;
+/// the base scenario's warnings go to stderr.
 /// Throws ConfigError (file:line: key '...': message).
 Experiment loadExperiment(const std::string& file, const ExperimentOptions& options,
                           ControllerRegistry& registry);

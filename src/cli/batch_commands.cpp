@@ -185,6 +185,8 @@ void addSweepCommand(CLI::App& app) {
   sweep->add_option("--seeds", sa->seeds, "replace the experiment's seeds by 1..N");
   sweep->add_option("--set", sa->options.experiment.sets,
                     "add a fixed override dotted.key=value to the experiment (repeatable)");
+  sweep->add_flag("--strict", sa->options.experiment.strict,
+                  "unknown keys in a ROS map YAML are errors, not warnings");
   sweep->add_option("--checkpoint", sa->options.checkpoint_seconds,
                     "seconds between rewrites of the output while running (0: only at the end)");
   sweep->add_flag("-q,--quiet", sa->quiet, "no progress output");

@@ -59,14 +59,23 @@ struct RunArgs {
   std::int64_t seed = -1;
   bool force = false;
   bool json = false;
+  bool strict = false;
 };
 
-LoadOptions loadOptions(const std::vector<std::string>& sets, std::int64_t seed) {
+LoadOptions loadOptions(const std::vector<std::string>& sets, std::int64_t seed,
+                        bool strict = false) {
   LoadOptions o;
   o.overrides = sets;
   if (seed >= 0) o.seed = static_cast<std::uint64_t>(seed);
+  o.strict = strict;
   return o;
 }
+
+void printWarnings(const ScenarioSpec& spec) {
+  for (const std::string& w : spec.warnings) std::cerr << "formsim: " << w << "\n";
+}
+
+constexpr const char* kStrictHelp = "unknown keys in a ROS map YAML are errors, not warnings";
 
 }  // namespace
 
@@ -94,11 +103,14 @@ void addCommands(CLI::App& app) {
   run->add_option("--seed", run_args->seed, "override the scenario's seed");
   run->add_flag("--force", run_args->force, "overwrite an existing output file");
   run->add_flag("--json", run_args->json, "print metrics as JSON");
+  run->add_flag("--strict", run_args->strict, kStrictHelp);
   run->callback([run_args] {
     g_exit = guarded([&] {
       ControllerRegistry registry = builtinControllers();
       const ScenarioSpec spec =
-          loadScenario(run_args->scenario, loadOptions(run_args->sets, run_args->seed), registry);
+          loadScenario(run_args->scenario,
+                       loadOptions(run_args->sets, run_args->seed, run_args->strict), registry);
+      printWarnings(spec);
       checkWritable(run_args->output, run_args->force);
       const RunResult result = runScenario(spec, registry);
       writeRunFile(run_args->output, spec, result, run_args->force);
@@ -117,11 +129,14 @@ void addCommands(CLI::App& app) {
   CLI::App* validate = app.add_subcommand("validate", "Check a scenario file without running it");
   validate->add_option("scenario", validate_args->scenario, "scenario YAML file")->required();
   validate->add_option("--set", validate_args->sets, "override a value: dotted.key=value");
+  validate->add_flag("--strict", validate_args->strict, kStrictHelp);
   validate->callback([validate_args] {
     g_exit = guarded([&] {
       ControllerRegistry registry = builtinControllers();
       const ScenarioSpec spec =
-          loadScenario(validate_args->scenario, loadOptions(validate_args->sets, -1), registry);
+          loadScenario(validate_args->scenario,
+                       loadOptions(validate_args->sets, -1, validate_args->strict), registry);
+      printWarnings(spec);
       std::printf("%s: ok (%zu robot(s), %.1f s at %.0f Hz)\n", validate_args->scenario.c_str(),
                   spec.robots.size(), static_cast<double>(spec.max_ticks) * spec.dt, 1.0 / spec.dt);
       return 0;

@@ -51,18 +51,76 @@ int yaml::lineOf(const YAML::Node& n) {
   return m.line >= 0 ? m.line + 1 : 0;
 }
 
+std::string YamlSource::overrideOf(const std::string& key) const {
+  for (std::string k = key; !k.empty(); k = k.substr(0, k.rfind('.'))) {
+    if (overridden.count(k)) return k;
+    if (k.find('.') == std::string::npos) break;
+  }
+  return "";
+}
+
+ConfigError YamlSource::setError(const std::string& set_key, const std::string& key,
+                                 const std::string& message) const {
+  const auto line = overridden_lines.find(set_key);
+  const std::string where =
+      line == overridden_lines.end()
+          ? ""
+          : " (--set " + set_key + " replaced " + file + ":" + std::to_string(line->second) + ")";
+  return ConfigError("--set", 0, key, message + where);
+}
+
 ConfigError YamlSource::error(const std::string& key, const YAML::Node& node,
                               const std::string& message) const {
   // A key set (or one of its parents set) on the command line is reported as such.
-  for (std::string k = key;; k = k.substr(0, k.rfind('.'))) {
-    if (overridden.count(k)) return ConfigError("--set", 0, key, message);
-    if (k.find('.') == std::string::npos) break;
-  }
+  if (const std::string set_key = overrideOf(key); !set_key.empty())
+    return setError(set_key, key, message);
   return ConfigError(file, yaml::lineOf(node), key, message);
 }
 
+std::string inputFileProblem(const std::string& path) {
+  std::error_code ec;
+  const std::filesystem::file_status st = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(st)) return "not found";
+  if (std::filesystem::is_directory(st)) return "is a directory, not a file";
+  if (!std::filesystem::is_regular_file(st) && !std::filesystem::is_fifo(st) &&
+      !std::filesystem::is_character_file(st))
+    return "is not a regular file";
+  return "";
+}
+
+void yaml::checkDuplicateKeys(const YAML::Node& node, const std::string& file,
+                              const std::string& key) {
+  // yaml-cpp keeps every pair of a map but lookups find the first, so a repeated key would
+  // silently lose its later value. Sorting the keys once keeps this O(n log n) for a map with
+  // thousands of robots.
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i)
+      checkDuplicateKeys(node[i], file, key + "[" + std::to_string(i) + "]");
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::vector<std::pair<std::string, int>> keys;
+  for (const auto& kv : node) {
+    const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : "";
+    keys.emplace_back(k, lineOf(kv.first));
+    checkDuplicateKeys(kv.second, file, key.empty() ? k : key + "." + k);
+  }
+  std::stable_sort(keys.begin(), keys.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (std::size_t i = 1; i < keys.size(); ++i)
+    if (keys[i].first == keys[i - 1].first) {
+      const auto& [first, second] = std::minmax(keys[i - 1].second, keys[i].second);
+      std::ostringstream message;
+      message << "duplicate key: also given at line " << first
+              << " (YAML would silently keep only the first)";
+      throw ConfigError(file, second, key.empty() ? keys[i].first : key + "." + keys[i].first,
+                        message.str());
+    }
+}
+
 YAML::Node loadYamlMap(const std::string& file, const std::string& what) {
-  if (!std::filesystem::exists(file)) throw ConfigError(file, 0, "", what + " file not found");
+  if (const std::string problem = inputFileProblem(file); !problem.empty())
+    throw ConfigError(file, 0, "", std::string(what).append(" file ").append(problem));
   YAML::Node root;
   try {
     root = YAML::LoadFile(file);
@@ -73,6 +131,7 @@ YAML::Node loadYamlMap(const std::string& file, const std::string& what) {
   }
   if (!root.IsMap())
     throw ConfigError(file, 1, "", "the top level of a " + what + " file must be a YAML map");
+  yaml::checkDuplicateKeys(root, file, "");
   return root;
 }
 
@@ -281,6 +340,24 @@ MapReader MapReader::map(const std::string& name) {
   return MapReader(source_, child(name), keyOf(name), out_[name]);
 }
 
+std::vector<std::pair<std::string, MapReader>> MapReader::entries(const std::string& name) {
+  known_.push_back(name);
+  YAML::Node sub(YAML::NodeType::Map);
+  out_[name] = sub;
+  YAML::Node out = out_[name];
+  std::vector<std::pair<std::string, MapReader>> items;
+  const YAML::Node c = child(name);
+  if (!c.IsDefined() || c.IsNull()) return items;
+  if (!c.IsMap()) throw source_->error(keyOf(name), c, "expected a map, got " + show(c));
+  for (const auto& kv : c) {
+    const std::string k = kv.first.Scalar();
+    YAML::Node entry(YAML::NodeType::Map);
+    out.force_insert(k, entry);  // no lookup: the keys are distinct (checkDuplicateKeys)
+    items.emplace_back(k, MapReader(source_, kv.second, keyOf(name) + "." + k, entry));
+  }
+  return items;
+}
+
 std::vector<std::string> MapReader::keysOf(const std::string& name) const {
   std::vector<std::string> keys;
   const YAML::Node c = child(name);
@@ -390,9 +467,10 @@ void MapReader::finish(const std::vector<std::string>& extra_known) const {
   if (!n.IsDefined() || !n.IsMap()) return;
   std::vector<std::string> known = known_;
   known.insert(known.end(), extra_known.begin(), extra_known.end());
+  const std::set<std::string> lookup(known.begin(), known.end());
   for (const auto& kv : n) {
     const std::string k = kv.first.Scalar();
-    if (std::find(known.begin(), known.end(), k) != known.end()) continue;
+    if (lookup.count(k)) continue;
     const std::string hint = didYouMean(k, known);
     std::vector<std::string> sorted = known;
     std::sort(sorted.begin(), sorted.end());

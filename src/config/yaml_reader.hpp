@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <limits>
+#include <map>
 #include <memory>
 #include <optional>
 #include <set>
@@ -23,6 +24,16 @@ namespace formsim {
 struct YamlSource {
   std::string file;
   std::set<std::string> overridden;
+  /// The file's line of each overridden key the file itself gives (so errors can say what the
+  /// --set replaced).
+  std::map<std::string, int> overridden_lines;
+
+  /// The --set key that `key` comes from (itself or a parent), "" when it comes from the file.
+  std::string overrideOf(const std::string& key) const;
+  /// The error for a value given by --set KEY: "--set: key 'a.b': message (replacing
+  /// FILE:LINE)".
+  ConfigError setError(const std::string& set_key, const std::string& key,
+                       const std::string& message) const;
 
   /// The error for `key` at `node`: --set keys are reported as coming from "--set".
   ConfigError error(const std::string& key, const YAML::Node& node,
@@ -32,10 +43,18 @@ struct YamlSource {
 namespace yaml {
 /// The 1-based line of a node in its file, 0 when unknown (the one lineOf for every YAML reader).
 int lineOf(const YAML::Node& n);
+/// Throws ConfigError naming both lines when a map anywhere below `node` repeats a key
+/// (`key` is the dotted key of `node`, "" at the top).
+void checkDuplicateKeys(const YAML::Node& node, const std::string& file, const std::string& key);
 }  // namespace yaml
 
+/// Why `path` cannot be read as an input file ("not found", "is a directory, not a file"), or
+/// "" when it can be opened.
+std::string inputFileProblem(const std::string& path);
+
 /// Reads a YAML file whose top level must be a map; `what` names it in errors ("scenario").
-/// Throws ConfigError with the file and, for syntax errors, the line.
+/// Throws ConfigError with the file and, for syntax errors, the line; a directory, or a key
+/// repeated in any map, is an error too.
 YAML::Node loadYamlMap(const std::string& file, const std::string& what);
 
 /// The closest candidate by edit distance, or "" when none is close.
@@ -74,6 +93,9 @@ class MapReader {
 
   /// A nested map (empty when absent).
   MapReader map(const std::string& name);
+  /// The entries of a nested map in file order, each read by its own MapReader, in one pass
+  /// (a lookup by name is linear in yaml-cpp, so reading N robots by name would be O(N^2)).
+  std::vector<std::pair<std::string, MapReader>> entries(const std::string& name);
   /// The keys of a nested map in file order.
   std::vector<std::string> keysOf(const std::string& name) const;
   /// A nested sequence's nodes (empty when absent); marks it read.

@@ -48,8 +48,10 @@ struct Range {
   static constexpr Range below(double lo, double hi) { return {lo, hi, false, true}; }
 };
 
-/// The conventional bounds for coordinates in the world (m) and for angles (rad).
-inline constexpr Range kWorldCoordinate = Range::closed(-1e6, 1e6);
+/// The conventional bounds for coordinates in the world (m) and for angles (rad). 10 km: Box2D
+/// works in metres in floats, whose spacing at 1e4 is about 1 mm, so a world much larger would
+/// lose the physics' precision (and its sensing grid would pass kMaxGridCells long before).
+inline constexpr Range kWorldCoordinate = Range::closed(-1e4, 1e4);
 inline constexpr Range kAngleRange = Range::closed(-1e3, 1e3);
 
 /// A field of T, directly (`&T::x`) or one struct down (`{&T::gains, &Gains::h}`).

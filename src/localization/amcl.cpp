@@ -148,13 +148,13 @@ AmclLocalizer::AmclLocalizer(const AmclParams& params, const MapFields& fields, 
     : params_(params),
       rng_(seed),
       motion_{params.alpha1, params.alpha2, params.alpha3, params.alpha4},
-      sensor_(*fields.map, laserModelParams(params),
+      sensor_(*fields.map(), laserModelParams(params),
               fields.field(params.laser_likelihood_max_dist)
                   ? fields.field(params.laser_likelihood_max_dist)
-                  : std::make_shared<const LikelihoodField>(*fields.map,
+                  : std::make_shared<const LikelihoodField>(*fields.map(),
                                                             params.laser_likelihood_max_dist),
-              fields.caster),
-      free_(*fields.map),
+              fields.caster()),
+      free_(*fields.map()),
       filter_(filterParams(params)) {}
 
 void AmclLocalizer::initialize(const Pose2& mean, const Eigen::Matrix3d& cov) {

@@ -44,15 +44,36 @@ std::vector<MapRectangle> mergeOccupiedRectangles(const OccupancyMap& map) {
   return out;
 }
 
-OccupancyMap makeMapFromSegments(const std::vector<std::pair<Vec2, Vec2>>& segments,
-                                 double resolution, double margin) {
-  if (!(resolution > 0.0)) throw std::invalid_argument("makeMapFromSegments: resolution <= 0");
-  if (segments.empty()) throw std::invalid_argument("makeMapFromSegments: no segments");
+namespace {
+
+std::pair<Vec2, Vec2> boundsOf(const std::vector<std::pair<Vec2, Vec2>>& segments) {
   Vec2 lo = segments.front().first, hi = lo;
   for (const auto& [a, b] : segments) {
     lo = lo.cwiseMin(a).cwiseMin(b);
     hi = hi.cwiseMax(a).cwiseMax(b);
   }
+  return {lo, hi};
+}
+
+}  // namespace
+
+double segmentGridCells(const std::vector<std::pair<Vec2, Vec2>>& segments, double resolution,
+                        double margin) {
+  if (segments.empty() || !(resolution > 0.0)) return 0.0;
+  const auto [lo, hi] = boundsOf(segments);
+  margin = std::max(margin, 0.0);
+  const double w = std::ceil((hi.x() - lo.x() + 2.0 * margin) / resolution) + 1.0;
+  const double h = std::ceil((hi.y() - lo.y() + 2.0 * margin) / resolution) + 1.0;
+  return w * h;  // NaN for non-finite points: callers compare with !(cells <= cap)
+}
+
+OccupancyMap makeMapFromSegments(const std::vector<std::pair<Vec2, Vec2>>& segments,
+                                 double resolution, double margin) {
+  if (!(resolution > 0.0)) throw std::invalid_argument("makeMapFromSegments: resolution <= 0");
+  if (segments.empty()) throw std::invalid_argument("makeMapFromSegments: no segments");
+  if (!(segmentGridCells(segments, resolution, margin) <= kMaxGridCells))
+    throw std::invalid_argument("makeMapFromSegments: more than kMaxGridCells cells");
+  const auto [lo, hi] = boundsOf(segments);
   OccupancyMap map;
   map.resolution = resolution;
   margin = std::max(margin, 0.0);

@@ -11,6 +11,13 @@
 
 namespace formsim {
 
+/// The most cells a grid may have, for a ROS map or a rasterised world: 4e7 cells is a 316 m
+/// square at 5 cm. Once lasers and AMCL use a grid it costs about 9 bytes a cell (the grid, the
+/// ray caster's float per cell, a likelihood field's float per cell) plus 9 more while a field's
+/// distance transform runs, so the cap keeps one map under about 0.7 GB; without it a typo in a
+/// PGM header or a wall 1 km away would take many gigabytes or never finish.
+inline constexpr double kMaxGridCells = 4e7;
+
 /// A planar occupancy grid. A value type: copy it freely, it holds no references.
 struct OccupancyMap {
   static constexpr std::int8_t kFree = 0;
@@ -62,10 +69,14 @@ struct MapRectangle {
 /// rectangle. The result is a disjoint cover; O(cells).
 std::vector<MapRectangle> mergeOccupiedRectangles(const OccupancyMap& map);
 
+/// The number of cells makeMapFromSegments would allocate (a double, so it cannot overflow).
+double segmentGridCells(const std::vector<std::pair<Vec2, Vec2>>& segments, double resolution,
+                        double margin);
+
 /// Rasterises wall segments (world coordinates, m) into a grid: every cell a segment passes
 /// through is occupied, every other cell free. The grid spans the segments' bounding box plus
 /// `margin` (m) on each side, with yaw 0. Throws std::invalid_argument on resolution <= 0 or no
-/// segments.
+/// segments, or on a grid of more than kMaxGridCells.
 OccupancyMap makeMapFromSegments(const std::vector<std::pair<Vec2, Vec2>>& segments,
                                  double resolution, double margin);
 

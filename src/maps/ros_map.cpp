@@ -2,20 +2,32 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 
 #include "config/yaml_reader.hpp"
 #include "core/config_error.hpp"
+#include "core/params.hpp"
+#include "core/schema.hpp"
 
 namespace formsim {
 
 namespace {
 
 using yaml::lineOf;
+
+// Messages built with a stream: GCC 12's -Wrestrict misfires on chained std::string operator+.
+template <typename... T>
+std::string cat(const T&... parts) {
+  std::ostringstream out;
+  (out << ... << parts);
+  return out.str();
+}
 
 // A cursor over the PGM bytes that tracks the line number for error messages.
 struct PgmCursor {
@@ -74,9 +86,23 @@ T scalar(const YAML::Node& n, const std::string& file, const std::string& key, c
   }
 }
 
+// Every number of a map YAML: finite (yaml-cpp reads .nan and .inf) and within [min, max].
+double number(const YAML::Node& n, const std::string& file, const std::string& key, double min,
+              double max, const std::string& range) {
+  const auto v = scalar<double>(n, file, key, "a number");
+  if (!std::isfinite(v))
+    throw ConfigError(file, lineOf(n), key, cat("must be finite, got '", n.Scalar(), "'"));
+  if (!(v >= min && v <= max))
+    throw ConfigError(file, lineOf(n), key,
+                      cat("out of range: must be in ", range, ", got ", n.Scalar()));
+  return v;
+}
+
 }  // namespace
 
 GrayImage readPgm(const std::string& path, const std::string& key) {
+  if (const std::string problem = inputFileProblem(path); !problem.empty())
+    throw ConfigError(path, 0, key, "image file " + problem);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path, 0, key, "cannot open image file");
   const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
@@ -91,11 +117,26 @@ GrayImage readPgm(const std::string& path, const std::string& key) {
       maxval <= 0 || maxval > 65535) {
     throw ConfigError(path, cur.line, key, "bad PGM header (width, height, maxval 1..65535)");
   }
+  const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+  if (static_cast<double>(n) > kMaxGridCells)
+    throw ConfigError(
+        path, cur.line, key,
+        cat("PGM of ", w, " x ", h, " pixels: more than the ", std::llround(kMaxGridCells),
+            " cells a map may have (memory for its ray caster and likelihood "
+            "fields); use a coarser resolution"));
+  // What the file can hold is checked before anything is allocated: P5 has one or two bytes a
+  // sample, P2 at least a digit and a separator.
+  const std::size_t room = bytes.size() - std::min(bytes.size(), cur.pos + 1);
+  const std::size_t need = binary ? n * (maxval > 255 ? 2 : 1) : 2 * n - 1;
+  if (room < need)
+    throw ConfigError(
+        path, cur.line, key,
+        cat("truncated PGM data: the header says ", w, " x ", h, " pixels, which need at least ",
+            need, " bytes; the file has ", room, " after the header"));
   GrayImage img;
   img.width = static_cast<int>(w);
   img.height = static_cast<int>(h);
   img.maxval = static_cast<int>(maxval);
-  const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
   img.pixels.resize(n);
   if (binary) {
     // Exactly one whitespace byte separates maxval from the raster.
@@ -141,6 +182,7 @@ struct MapMeta {
   bool negate = false;
   double occ_th = 0.0, free_th = 0.0;
   MapMode mode = MapMode::kTrinary;
+  int image_line = 0;
 };
 
 Pose2 readOrigin(const YAML::Node& root, const std::string& yaml_path) {
@@ -148,14 +190,15 @@ Pose2 readOrigin(const YAML::Node& root, const std::string& yaml_path) {
   if (!origin_node.IsSequence() || origin_node.size() != 3) {
     throw ConfigError(yaml_path, lineOf(origin_node), "origin", "expected [x, y, yaw]");
   }
+  // Bounded like every scenario coordinate (core/schema.hpp): Box2D and the cell indices need
+  // finite positions near the origin.
+  const double xy = kWorldCoordinate.max, yaw = kAngleRange.max;
+  const std::string xy_range = cat("[", formatNumber(-xy), ", ", formatNumber(xy), "] m");
+  const std::string yaw_range = cat("[", formatNumber(-yaw), ", ", formatNumber(yaw), "] rad");
   Pose2 origin;
-  origin.x = scalar<double>(origin_node[0], yaml_path, "origin", "a number");
-  origin.y = scalar<double>(origin_node[1], yaml_path, "origin", "a number");
-  origin.theta = scalar<double>(origin_node[2], yaml_path, "origin", "a number");
-  // Finite and bounded like every scenario coordinate: a huge origin overflows cell indices.
-  if (!(std::abs(origin.x) <= 1e6 && std::abs(origin.y) <= 1e6 && std::abs(origin.theta) <= 1e3))
-    throw ConfigError(yaml_path, lineOf(origin_node), "origin",
-                      "out of range: x and y must be in [-1e6, 1e6] m and yaw in [-1e3, 1e3] rad");
+  origin.x = number(origin_node[0], yaml_path, "origin[0]", -xy, xy, xy_range);
+  origin.y = number(origin_node[1], yaml_path, "origin[1]", -xy, xy, xy_range);
+  origin.theta = number(origin_node[2], yaml_path, "origin[2]", -yaw, yaw, yaw_range);
   return origin;
 }
 
@@ -163,19 +206,17 @@ Pose2 readOrigin(const YAML::Node& root, const std::string& yaml_path) {
 void readShading(const YAML::Node& root, const std::string& yaml_path, MapMeta& m) {
   // negate is written as 0/1 by map_saver, sometimes as true/false by hand.
   const YAML::Node negate_node = require(root, yaml_path, "negate");
-  try {
-    m.negate = negate_node.as<int>() != 0;
-  } catch (const YAML::Exception&) {
+  const std::string negate = negate_node.IsScalar() ? negate_node.Scalar() : "";
+  if (negate == "0" || negate == "1") {
+    m.negate = negate == "1";
+  } else {
     m.negate = scalar<bool>(negate_node, yaml_path, "negate", "0, 1, true or false");
   }
   const YAML::Node occ_node = require(root, yaml_path, "occupied_thresh");
-  m.occ_th = scalar<double>(occ_node, yaml_path, "occupied_thresh", "a number");
+  m.occ_th = number(occ_node, yaml_path, "occupied_thresh", 0.0, 1.0, "[0, 1]");
   const YAML::Node free_node = require(root, yaml_path, "free_thresh");
-  m.free_th = scalar<double>(free_node, yaml_path, "free_thresh", "a number");
-  if (!(m.occ_th >= 0.0 && m.occ_th <= 1.0)) {
-    throw ConfigError(yaml_path, lineOf(occ_node), "occupied_thresh", "must be in [0, 1]");
-  }
-  if (!(m.free_th >= 0.0 && m.free_th <= m.occ_th)) {
+  m.free_th = number(free_node, yaml_path, "free_thresh", 0.0, 1.0, "[0, 1]");
+  if (!(m.free_th <= m.occ_th)) {
     throw ConfigError(yaml_path, lineOf(free_node), "free_thresh",
                       "must be in [0, occupied_thresh]");
   }
@@ -194,35 +235,45 @@ void readShading(const YAML::Node& root, const std::string& yaml_path, MapMeta& 
   }
 }
 
-MapMeta readMapMeta(const std::string& yaml_path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(yaml_path);
-  } catch (const YAML::BadFile&) {
-    throw ConfigError(yaml_path, 0, "", "cannot open map file");
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(yaml_path, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", e.msg);
+// Keys map_server does not know are ignored there with a warning; here too, or an error when
+// `strict`.
+void checkKeys(const YAML::Node& root, const std::string& yaml_path, const MapLoadOptions& o) {
+  static const std::vector<std::string> known = {
+      "image", "resolution", "origin", "negate", "occupied_thresh", "free_thresh", "mode"};
+  for (const auto& kv : root) {
+    const std::string k = kv.first.Scalar();
+    if (std::find(known.begin(), known.end(), k) != known.end()) continue;
+    const std::string hint = didYouMean(k, known);
+    const ConfigError e(yaml_path, lineOf(kv.first), k,
+                        hint.empty() ? std::string("unknown map key")
+                                     : cat("unknown map key (did you mean '", hint, "'?)"));
+    if (o.strict) throw e;
+    if (o.warnings)
+      o.warnings->push_back(cat("warning: ", e.what(), " (ignored; --strict: error)"));
   }
-  if (!root.IsMap()) throw ConfigError(yaml_path, 1, "", "a map file must be a YAML mapping");
+}
+
+MapMeta readMapMeta(const std::string& yaml_path, const MapLoadOptions& options) {
+  const YAML::Node root = loadYamlMap(yaml_path, "map");
+  checkKeys(root, yaml_path, options);
 
   MapMeta m;
   const YAML::Node image_node = require(root, yaml_path, "image");
   const auto image = scalar<std::string>(image_node, yaml_path, "image", "a file name");
   const YAML::Node res_node = require(root, yaml_path, "resolution");
-  m.resolution = scalar<double>(res_node, yaml_path, "resolution", "a number");
-  if (!(m.resolution > 0.0) || !std::isfinite(m.resolution)) {
-    throw ConfigError(yaml_path, lineOf(res_node), "resolution", "must be > 0 (m per cell)");
-  }
+  // Cell indices of any point within kWorldCoordinate must fit an int.
+  m.resolution = number(res_node, yaml_path, "resolution", 1e-3, 1e3, "[0.001, 1000] m per cell");
   m.origin = readOrigin(root, yaml_path);
   readShading(root, yaml_path, m);
 
   std::filesystem::path image_path(image);
   if (image_path.is_relative()) image_path = std::filesystem::path(yamlDir(yaml_path)) / image;
-  if (!std::filesystem::exists(image_path)) {
+  if (const std::string problem = inputFileProblem(image_path.string()); !problem.empty()) {
     throw ConfigError(yaml_path, lineOf(image_node), "image",
-                      "image file '" + image_path.string() + "' does not exist");
+                      cat("image file '", image_path.string(), "' ", problem));
   }
   m.image = image_path.string();
+  m.image_line = lineOf(image_node);
   return m;
 }
 
@@ -255,9 +306,20 @@ std::int8_t cellOf(const MapMeta& m, std::uint16_t v, double shade) {
 
 }  // namespace
 
-OccupancyMap loadRosMap(const std::string& yaml_path) {
-  const MapMeta meta = readMapMeta(yaml_path);
+OccupancyMap loadRosMap(const std::string& yaml_path, const MapLoadOptions& options) {
+  const MapMeta meta = readMapMeta(yaml_path, options);
   const GrayImage img = readPgm(meta.image, "image");
+  // The far corners too must lie within the world's coordinates.
+  const double xy = kWorldCoordinate.max;
+  for (const Vec2& corner :
+       {Vec2(img.width, 0.0), Vec2(0.0, img.height), Vec2(img.width, img.height)}) {
+    const Vec2 p = meta.origin.position() + rotate(corner * meta.resolution, meta.origin.theta);
+    if (!(std::abs(p.x()) <= xy && std::abs(p.y()) <= xy))
+      throw ConfigError(yaml_path, meta.image_line, "image",
+                        cat("the map reaches (", formatNumber(p.x()), ", ", formatNumber(p.y()),
+                            ") m, beyond the world's coordinates [", formatNumber(-xy), ", ",
+                            formatNumber(xy), "] m"));
+  }
 
   OccupancyMap map;
   map.resolution = meta.resolution;

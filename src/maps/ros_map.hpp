@@ -31,7 +31,15 @@ GrayImage readPgm(const std::string& path, const std::string& key = "image");
 ///   scale:   as trinary at the ends, in between round(100 (occ - free) / (occupied - free));
 ///   raw:     the pixel value itself if <= 100, else -1.
 /// The image's top row becomes the grid's top row (the grid's row 0 is the image's last row).
-/// Bad input throws ConfigError naming the file, the 1-based line and the key.
-OccupancyMap loadRosMap(const std::string& yaml_path);
+/// Bad input throws ConfigError naming the file, the 1-based line and the key: numbers must be
+/// finite, the origin within the world's coordinates (core/schema.hpp), the resolution in
+/// [0.001, 1000] m, the image at most kMaxGridCells pixels and as long as its header says.
+/// Keys map_server does not know: a warning each (appended to `warnings` when given), or an
+/// error when `strict`.
+struct MapLoadOptions {
+  bool strict = false;
+  std::vector<std::string>* warnings = nullptr;
+};
+OccupancyMap loadRosMap(const std::string& yaml_path, const MapLoadOptions& options = {});
 
 }  // namespace formsim

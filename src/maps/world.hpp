@@ -50,12 +50,18 @@ struct World {
   MapFields sensing;
 };
 
-/// Walls and box outlines rasterised at 5 cm with a 1 m margin: the sensing grid of a world
-/// given as geometry rather than as a ROS map.
-OccupancyMap rasterizeWorld(const WorldSpec& spec);
+/// The sensing grid of a world given as geometry: 5 cm cells, 1 m beyond the walls and boxes.
+inline constexpr double kRasterResolution = 0.05;  ///< m
+inline constexpr double kRasterMargin = 1.0;       ///< m
 
-/// The static geometry, and with `sensing` the sensing grid with its ray caster (likelihood
-/// fields are built when a filter first asks for its cap).
+/// Walls and box outlines rasterised at kRasterResolution with kRasterMargin: the sensing grid
+/// of a world given as geometry rather than as a ROS map.
+OccupancyMap rasterizeWorld(const WorldSpec& spec);
+/// How many cells rasterizeWorld(spec) would allocate (a double: it may be far above any cap).
+double rasterCells(const WorldSpec& spec);
+
+/// The static geometry, and with `sensing` the sensing grid, its ray caster and its likelihood
+/// fields, each built on first request (a raster of the walls included).
 World buildWorld(const WorldSpec& spec, bool sensing);
 
 }  // namespace formsim

@@ -6,18 +6,29 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <sstream>
+#include <unordered_map>
 
 #include "config/yaml_reader.hpp"
 #include "control/plugin.hpp"
 #include "maps/ros_map.hpp"
 #include "path/generators.hpp"
 #include "scenario/sections.hpp"
+#include "scenario/start_check.hpp"
 
 namespace formsim {
 
 namespace {
 
 namespace fs = std::filesystem;
+
+// Messages built with a stream: GCC 12's -Wrestrict misfires on chained std::string operator+.
+template <typename... T>
+std::string cat(const T&... parts) {
+  std::ostringstream out;
+  (out << ... << parts);
+  return out.str();
+}
 
 std::vector<std::string> split(const std::string& s, char sep) {
   std::vector<std::string> parts;
@@ -70,7 +81,20 @@ Path readPath(MapReader r, const std::string& scenario_file) {
     throw r.error("type", e.what());
   }
   const PathResampling resampling = readFields(r, PathResampling::schema());
-  if (resampling.max_segment > 0.0) path = path.resampled(resampling.max_segment);
+  // Generated and CSV paths too must stay within the world's coordinates (core/schema.hpp).
+  for (const Vec2& p : path.points())
+    if (!(std::abs(p.x()) <= kWorldCoordinate.max && std::abs(p.y()) <= kWorldCoordinate.max))
+      throw r.error(type == "csv" ? "file" : "type",
+                    cat("the path reaches (", formatNumber(p.x()), ", ", formatNumber(p.y()),
+                        ") m, beyond the world's coordinates [", formatNumber(kWorldCoordinate.min),
+                        ", ", formatNumber(kWorldCoordinate.max), "] m"));
+  if (resampling.max_segment > 0.0) {
+    // Resampling allocates length / max_segment points: bounded before it runs.
+    if (path.length() / resampling.max_segment > 1e7)
+      throw r.error("max_segment", cat("resampling would make more than 1e7 points (path length ",
+                                       formatNumber(path.length()), " m)"));
+    path = path.resampled(resampling.max_segment);
+  }
   r.finish();
   return path;
 }
@@ -108,12 +132,23 @@ LinkParams readLink(MapReader& r, double dt, const LinkParams& def) {
   return l;
 }
 
+// Robot name -> index, built once: lookups by name would make validation O(N^2).
+std::unordered_map<std::string, std::size_t> robotIndices(const ScenarioSpec& spec) {
+  std::unordered_map<std::string, std::size_t> index;
+  for (std::size_t i = 0; i < spec.robots.size(); ++i) index.emplace(spec.robots[i].name, i);
+  return index;
+}
+
 void checkFormationGraph(const ScenarioSpec& spec, MapReader& robots) {
-  for (const RobotSpec& r : spec.robots) {
+  const auto index = robotIndices(spec);
+  std::vector<std::size_t> leader(spec.robots.size(), spec.robots.size());  // size(): none
+  for (std::size_t i = 0; i < spec.robots.size(); ++i) {
+    const RobotSpec& r = spec.robots[i];
     if (r.leader.empty()) continue;
     if (r.leader == r.name)
       throw robots.map(r.name).error("leader", "a robot cannot follow itself");
-    if (spec.robotIndex(r.leader) < 0) {
+    const auto it = index.find(r.leader);
+    if (it == index.end()) {
       std::vector<std::string> names;
       for (const RobotSpec& o : spec.robots) names.push_back(o.name);
       const std::string hint = didYouMean(r.leader, names);
@@ -121,23 +156,29 @@ void checkFormationGraph(const ScenarioSpec& spec, MapReader& robots) {
                                      "unknown leader '" + r.leader + "'" +
                                          (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
     }
+    leader[i] = it->second;
   }
-  // Acyclic: walking up the leaders from any robot must end within N steps.
-  for (const RobotSpec& r : spec.robots) {
-    std::string at = r.name;
-    for (std::size_t steps = 0; !at.empty(); ++steps) {
-      if (steps > spec.robots.size())
-        throw robots.map(r.name).error("leader",
-                                       "the formation graph has a cycle through '" + r.name + "'");
-      at = spec.robots[static_cast<std::size_t>(spec.robotIndex(at))].leader;
+  // Acyclic: walking up the leaders from any robot must end. Each robot is walked once (state
+  // 1 while on the current walk, 2 when known to reach a root), so this is O(N).
+  std::vector<int> state(spec.robots.size(), 0);
+  for (std::size_t i = 0; i < spec.robots.size(); ++i) {
+    std::size_t at = i;
+    while (at < spec.robots.size() && state[at] == 0) {
+      state[at] = 1;
+      at = leader[at];
     }
+    if (at < spec.robots.size() && state[at] == 1)
+      throw robots.map(spec.robots[at].name)
+          .error("leader",
+                 "the formation graph has a cycle through '" + spec.robots[at].name + "'");
+    for (at = i; at < spec.robots.size() && state[at] == 1; at = leader[at]) state[at] = 2;
   }
 }
 
 }  // namespace
 
 void applyOverrides(YAML::Node& root, const std::vector<std::string>& overrides,
-                    std::set<std::string>& overridden) {
+                    std::set<std::string>& overridden, std::map<std::string, int>* file_lines) {
   for (const std::string& o : overrides) {
     const std::size_t eq = o.find('=');
     if (eq == std::string::npos || eq == 0)
@@ -155,6 +196,9 @@ void applyOverrides(YAML::Node& root, const std::vector<std::string>& overrides,
       const std::string& p = parts[i];
       if (p.empty()) throw ConfigError("--set", 0, key, "empty key component");
       if (i + 1 == parts.size()) {
+        const YAML::Node old = node[p];
+        if (file_lines && old.IsDefined() && !overridden.count(key) && yaml::lineOf(old) > 0)
+          file_lines->emplace(key, yaml::lineOf(old));
         node[p] = value;
         return;
       }
@@ -224,19 +268,29 @@ std::vector<T> readList(MapReader& parent, const std::string& name, const Schema
   return items;
 }
 
-void readWorld(MapReader world, ScenarioSpec& spec) {
+void readWorld(MapReader world, ScenarioSpec& spec, const LoadOptions& options) {
   spec.world.boxes = readList(world, "boxes", boxSchema());
   spec.world.walls = readList(world, "walls", wallSchema());
   const ParamSpec map_key = WorldMapSection::schema().specs().front();
   if (world.has(map_key.name)) {
     const std::string map_file =
         resolveRelative(spec.source_file, readFields(world, WorldMapSection::schema()).map);
-    if (!fs::exists(map_file)) throw world.error(map_key.name, "map file not found: " + map_file);
+    if (const std::string problem = inputFileProblem(map_file); !problem.empty())
+      throw world.error(map_key.name, problem == "not found"
+                                          ? cat("map file not found: ", map_file)
+                                          : cat("map file ", map_file, " ", problem));
+    std::vector<std::string> map_warnings;
     try {
-      spec.world.map = std::make_shared<const OccupancyMap>(loadRosMap(map_file));
+      spec.world.map = std::make_shared<const OccupancyMap>(
+          loadRosMap(map_file, {options.strict, &map_warnings}));
     } catch (const ConfigError& e) {
       throw world.error(map_key.name, std::string("bad map: ") + e.what());
     }
+    for (const std::string& w : map_warnings) spec.warnings.push_back(w);
+    const auto& cells = spec.world.map->cells;
+    if (std::find(cells.begin(), cells.end(), OccupancyMap::kFree) == cells.end())
+      throw world.error(map_key.name,
+                        cat("the map ", map_file, " has no free cell: no robot could drive in it"));
     spec.world.map_file = map_file;
   } else {
     world.consume(map_key.name);
@@ -342,12 +396,15 @@ const ControllerInfo& readController(MapReader c, const ControllerRegistry& regi
   return *info;
 }
 
-RobotSpec readRobot(MapReader r, const std::string& name, const std::string& scenario_file,
+RobotSpec readRobot(MapReader r, const std::string& name, const ScenarioSpec& spec,
                     const ControllerRegistry& registry) {
+  const std::string& scenario_file = spec.source_file;
   RobotSpec rs;
   rs.name = name;
   rs.start = r.pose("start", kWorldCoordinate.max, kAngleRange.max);
   rs.body = readSection<VolksbotParams>(r.map("body"));
+  if (const std::string problem = startProblem(spec.world, rs); !problem.empty())
+    throw r.error("start", problem);
   rs.encoders = readEncoders(r.map("encoders"));
   readSensing(r, rs);
   rs.leader = r.text("leader", "");
@@ -367,29 +424,42 @@ RobotSpec readRobot(MapReader r, const std::string& name, const std::string& sce
 
 void readRobots(MapReader& top, ScenarioSpec& spec, const ControllerRegistry& registry) {
   MapReader robots = top.map("robots");
-  const std::vector<std::string> names = top.keysOf("robots");
-  if (names.empty()) throw top.error("robots", "a scenario needs at least one robot");
-  for (const std::string& name : names)
-    spec.robots.push_back(readRobot(robots.map(name), name, spec.source_file, registry));
-  robots.finish();
+  auto entries = top.entries("robots");
+  if (entries.empty()) throw top.error("robots", "a scenario needs at least one robot");
+  spec.robots.reserve(entries.size());
+  for (auto& [name, r] : entries)
+    spec.robots.push_back(readRobot(std::move(r), name, spec, registry));
   checkFormationGraph(spec, robots);
 }
 
 // What lasers see and AMCL localises in is built only when some robot has a laser.
-void buildSensing(ScenarioSpec& spec) {
+// The raster itself is made on first use (validate never makes it); its size is checked now.
+void buildSensing(ScenarioSpec& spec, MapReader& world) {
   const bool any_laser = std::any_of(spec.robots.begin(), spec.robots.end(),
                                      [](const RobotSpec& r) { return r.laser.has_value(); });
+  if (any_laser && !spec.world.map) {
+    const double cells = rasterCells(spec.world);
+    if (!(cells <= kMaxGridCells))
+      throw world.error(
+          spec.world.walls.empty() ? "boxes" : "walls",
+          cat("a laser needs these walls and boxes as a grid of 5 cm cells, and it "
+              "would have ",
+              formatNumber(cells), " cells, more than the ", formatNumber(kMaxGridCells),
+              " a grid may have (about 9 bytes a cell); make the world smaller or "
+              "give it as a ROS map with coarser cells"));
+  }
   spec.built_world = buildWorld(spec.world, any_laser);
 }
 
 void readLinks(MapReader& top, ScenarioSpec& spec) {
+  const auto index = robotIndices(spec);
   for (const YAML::Node& l : top.sequence("links")) {
     MapReader lr(top.sourcePtr(), l, "links", YAML::Node(YAML::NodeType::Map));
     ScenarioSpec::LinkOverride o;
     o.from = lr.text("from", "");
     o.to = lr.text("to", "");
-    const int to = spec.robotIndex(o.to);
-    if (to < 0 || spec.robots[static_cast<std::size_t>(to)].leader != o.from)
+    const auto to = index.find(o.to);
+    if (to == index.end() || spec.robots[to->second].leader != o.from)
       throw lr.error("to", "no formation link " + o.from + " -> " + o.to);
     o.params = readLink(lr, spec.dt, spec.network);
     lr.finish();
@@ -399,25 +469,23 @@ void readLinks(MapReader& top, ScenarioSpec& spec) {
 
 }  // namespace
 
-ScenarioSpec loadScenario(const std::string& file, const LoadOptions& options,
-                          ControllerRegistry& registry) {
-  auto source = std::make_shared<YamlSource>();
-  source->file = file;
-  YAML::Node root = loadYamlMap(file, "scenario");
-  applyOverrides(root, options.overrides, source->overridden);
+namespace {
 
+ScenarioSpec readScenario(const std::shared_ptr<YamlSource>& source, YAML::Node& root,
+                          const LoadOptions& options, ControllerRegistry& registry) {
   YAML::Node resolved(YAML::NodeType::Map);
   MapReader top(source, root, "", resolved);
   ScenarioSpec spec;
-  spec.source_file = file;
+  spec.source_file = source->file;
   readRunSettings(top, options, resolved, spec);
   loadPlugins(top, spec, registry);
-  readWorld(top.map("world"), spec);
+  MapReader world = top.map("world");
+  readWorld(world, spec, options);
   MapReader net = top.map("network");
   spec.network = readLink(net, spec.dt, LinkParams{});
   net.finish();
   readRobots(top, spec, registry);
-  buildSensing(spec);
+  buildSensing(spec, world);
   readLinks(top, spec);
   top.finish();
 
@@ -431,6 +499,32 @@ ScenarioSpec loadScenario(const std::string& file, const LoadOptions& options,
   emitter << resolved;
   spec.resolved_yaml = emitter.c_str();
   return spec;
+}
+
+}  // namespace
+
+ScenarioSpec loadScenario(const std::string& file, const LoadOptions& options,
+                          ControllerRegistry& registry) {
+  auto source = std::make_shared<YamlSource>();
+  source->file = file;
+  YAML::Node root = loadYamlMap(file, "scenario");
+  applyOverrides(root, options.overrides, source->overridden, &source->overridden_lines);
+  try {
+    return readScenario(source, root, options, registry);
+  } catch (const ConfigError& e) {
+    // Components (controllers, path generators, schemas' cross-field rules) report a value at
+    // its node's line; one given by --set has no line in the file, so it is named as --set.
+    if (e.file() != file) throw;
+    if (const std::string set_key = source->overrideOf(e.key()); !set_key.empty())
+      throw source->setError(set_key, e.key(), e.message());
+    // A default that a --set of a sibling made invalid (beta against an overridden h).
+    const std::string parent = e.key().substr(0, e.key().rfind('.') + 1);
+    if (e.line() == 0 && !parent.empty())
+      for (const std::string& k : source->overridden)
+        if (k.rfind(parent, 0) == 0)
+          throw ConfigError(file, 0, e.key(), cat(e.message(), " (with --set ", k, ")"));
+    throw;
+  }
 }
 
 }  // namespace formsim

@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -17,6 +18,8 @@ namespace formsim {
 struct LoadOptions {
   std::vector<std::string> overrides;  ///< "dotted.key=value", applied in order
   std::optional<std::uint64_t> seed;   ///< replaces `seed:`
+  /// Unknown keys in a ROS map YAML are errors, not warnings (ScenarioSpec::warnings).
+  bool strict = false;
 };
 
 /// Loads, overrides and validates a scenario. Plugins named in the file are loaded into
@@ -25,8 +28,10 @@ ScenarioSpec loadScenario(const std::string& file, const LoadOptions& options,
                           ControllerRegistry& registry);
 
 /// Applies "dotted.key=value" overrides to a YAML tree (values parsed as YAML, so numbers,
-/// booleans and [lists] work). Records the overridden keys. Throws ConfigError("--set", ...).
+/// booleans and [lists] work). Records the overridden keys and, in `file_lines`, the line of
+/// each one the tree already had. Throws ConfigError("--set", ...).
 void applyOverrides(YAML::Node& root, const std::vector<std::string>& overrides,
-                    std::set<std::string>& overridden);
+                    std::set<std::string>& overridden,
+                    std::map<std::string, int>* file_lines = nullptr);
 
 }  // namespace formsim

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "config/yaml_reader.hpp"
 #include "path/generators.hpp"
 
 namespace formsim {
@@ -44,7 +45,7 @@ const Schema<WorldSpec::Box>& boxSchema() {
   static const Schema<B> s =
       Schema<B>()
           .vec2("center", &B::center, "m", kWorldCoordinate, "centre [x, y]")
-          .vec2("size", &B::size, "m", Range::above(0.0, 1e6), "side lengths [w, h]")
+          .vec2("size", &B::size, "m", Range::above(0.0, 2e4), "side lengths [w, h]")
           .required()
           .number("angle", &B::angle, "rad", kAngleRange, "rotation about the centre");
   return s;
@@ -77,7 +78,11 @@ Path pathFromCsv(const ParamSet& p, const std::string& scenario_file) {
   const std::string file = CsvPathParams::schema().from(p).file;
   if (file.empty()) throw p.error("file", "missing required CSV file name");
   const std::string resolved = resolveRelative(scenario_file, file);
-  if (!fs::exists(resolved)) throw p.error("file", "path file not found: " + resolved);
+  if (const std::string problem = inputFileProblem(resolved); !problem.empty())
+    throw p.error("file",
+                  problem == "not found"
+                      ? "path file not found: " + resolved
+                      : std::string("path file ").append(resolved).append(" ").append(problem));
   return loadPathCsv(resolved);
 }
 

@@ -91,7 +91,7 @@ struct Simulation::State {
       r.odom = Odometry(rs.body, rs.encoders.ticks_per_rev, rs.start);
       r.truth = r.estimate = rs.start;
       if (rs.laser)
-        r.laser = std::make_unique<LaserScanner>(*rs.laser, spec.built_world.sensing.caster,
+        r.laser = std::make_unique<LaserScanner>(*rs.laser, spec.built_world.sensing.caster(),
                                                  streamSeed(spec.seed, rs.name, "laser"));
       if (rs.amcl) {
         r.amcl = std::make_unique<AmclLocalizer>(rs.amcl->params, spec.built_world.sensing,

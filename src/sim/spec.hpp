@@ -81,7 +81,10 @@ struct ScenarioSpec {
   };
   std::vector<LinkOverride> links;  ///< per-link settings replacing `network`
   std::string resolved_yaml;        ///< the scenario with overrides applied and defaults filled
+  /// What was accepted but looks wrong (unknown keys of a ROS map YAML), for the user to see.
+  std::vector<std::string> warnings;
 
+  /// Linear: for a lookup or two. The loader validates N robots with a hash map instead.
   int robotIndex(const std::string& robot) const {
     for (std::size_t i = 0; i < robots.size(); ++i)
       if (robots[i].name == robot) return static_cast<int>(i);

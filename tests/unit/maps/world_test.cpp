@@ -57,8 +57,8 @@ TEST(BuildWorld, GeometryIsBoxesWallsThenMergedMapCells) {
   EXPECT_NEAR(g.map_rectangles[1].size.x(), 0.1, 1e-12);
   EXPECT_NEAR(g.map_rectangles[1].size.y(), 0.3, 1e-12);
   // Without sensing nothing else is built.
-  EXPECT_EQ(world.sensing.map, nullptr);
-  EXPECT_EQ(world.sensing.caster, nullptr);
+  EXPECT_EQ(world.sensing.map(), nullptr);
+  EXPECT_EQ(world.sensing.caster(), nullptr);
   EXPECT_EQ(world.sensing.field(2.0), nullptr);
 }
 
@@ -72,15 +72,15 @@ TEST(BuildWorld, SensesTheRosMapItself) {
   WorldSpec w = boxAndWall();
   w.map = twoBlocks();
   const World world = buildWorld(w, true);
-  EXPECT_EQ(world.sensing.map, w.map);  // the same grid, not a copy or a raster of the boxes
-  ASSERT_NE(world.sensing.caster, nullptr);
+  EXPECT_EQ(world.sensing.map(), w.map);  // the same grid, not a copy or a raster of the boxes
+  ASSERT_NE(world.sensing.caster(), nullptr);
   // A ray from the map's free corner along +x hits the first block's left face at x = -0.8.
-  EXPECT_NEAR(world.sensing.caster->cast({-0.95, 0.65}, 0.0, 5.0), 0.15, 1e-9);
+  EXPECT_NEAR(world.sensing.caster()->cast({-0.95, 0.65}, 0.0, 5.0), 0.15, 1e-9);
 }
 
 TEST(BuildWorld, RasterisesWallsAndBoxOutlinesAtFiveCentimetres) {
   const World world = buildWorld(boxAndWall(), true);
-  const OccupancyMap& m = *world.sensing.map;
+  const OccupancyMap& m = *world.sensing.map();
   EXPECT_EQ(m.resolution, 0.05);
   auto at = [&](const Vec2& p) {
     const auto [cx, cy] = m.worldToCell(p);
@@ -96,10 +96,22 @@ TEST(BuildWorld, RasterisesWallsAndBoxOutlinesAtFiveCentimetres) {
   EXPECT_GT(far.x(), 3.0 + 0.2 + 0.9);
 }
 
+TEST(BuildWorld, TheRasterIsMadeOnFirstRequest) {
+  WorldSpec w;
+  w.walls.push_back({{Vec2(-2.0, -1.0), Vec2(2.0, -1.0), Vec2(2.0, 1.0)}, true});
+  const World world = buildWorld(w, true);
+  const MapFields copy = world.sensing;  // copies share what is built
+  EXPECT_FALSE(world.sensing.gridBuilt());
+  ASSERT_NE(copy.caster(), nullptr);
+  EXPECT_TRUE(world.sensing.gridBuilt());
+  EXPECT_EQ(world.sensing.map(), copy.map());
+  EXPECT_DOUBLE_EQ(rasterCells(w), static_cast<double>(world.sensing.map()->cells.size()));
+}
+
 TEST(BuildWorld, AnEmptyWorldStillGetsASensingGrid) {
   const World world = buildWorld(WorldSpec{}, true);
-  ASSERT_NE(world.sensing.map, nullptr);
-  EXPECT_GT(world.sensing.map->width, 0);
+  ASSERT_NE(world.sensing.map(), nullptr);
+  EXPECT_GT(world.sensing.map()->width, 0);
 }
 
 TEST(MapFields, LazyFieldsEqualEagerOnes) {

@@ -2,7 +2,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "scenario/loader.hpp"
 
@@ -15,6 +17,7 @@ const std::string kSource = FORMSIM_SOURCE_DIR;
 struct Expectation {
   std::string message;
   int line = 0;
+  std::vector<std::string> sets;  // the --set values of an `# args:` line
 };
 
 Expectation readExpectation(const fs::path& file) {
@@ -24,6 +27,11 @@ Expectation readExpectation(const fs::path& file) {
   while (std::getline(in, l) && l.rfind("#", 0) == 0) {
     if (l.rfind("# expect: ", 0) == 0) e.message = l.substr(10);
     if (l.rfind("# line: ", 0) == 0) e.line = std::stoi(l.substr(8));
+    if (l.rfind("# args: ", 0) == 0) {
+      std::istringstream words(l.substr(8));
+      for (std::string w, prev; words >> w; prev = w)
+        if (prev == "--set") e.sets.push_back(w);
+    }
   }
   return e;
 }
@@ -36,14 +44,18 @@ TEST(InvalidScenarios, EachGivesItsMessageFileAndLine) {
     const Expectation want = readExpectation(entry.path());
     ASSERT_FALSE(want.message.empty()) << entry.path() << " lacks '# expect:'";
     ControllerRegistry registry = builtinControllers();
+    LoadOptions options;
+    options.overrides = want.sets;
     try {
-      loadScenario(entry.path().string(), {}, registry);
+      loadScenario(entry.path().string(), options, registry);
       ADD_FAILURE() << entry.path() << " loaded without error";
     } catch (const ConfigError& e) {
       const std::string what = e.what();
       EXPECT_NE(what.find(want.message), std::string::npos)
           << entry.path().filename() << "\n  got:  " << what << "\n  want: " << want.message;
-      EXPECT_EQ(e.file(), entry.path().string()) << what;
+      if (want.sets.empty()) {
+        EXPECT_EQ(e.file(), entry.path().string()) << what;
+      }
       if (want.line > 0) {
         EXPECT_EQ(e.line(), want.line) << what;
       }
@@ -162,6 +174,27 @@ TEST(AmclScenario, BadMapIsReportedWithTheScenarioKey) {
     EXPECT_EQ(e.key(), "world.map");
     EXPECT_NE(std::string(e.what()).find("map file not found"), std::string::npos);
   }
+}
+
+TEST(Validation, BuildsNoSensingGrid) {
+  ControllerRegistry registry = builtinControllers();
+  LoadOptions o;
+  o.overrides = {"robots.solo.laser={}"};
+  const ScenarioSpec s = loadScenario(kSource + "/scenarios/eight_single.yaml", o, registry);
+  EXPECT_FALSE(s.built_world.sensing.gridBuilt());
+  EXPECT_NE(s.built_world.sensing.caster(), nullptr);
+}
+
+TEST(Validation, RobotsNamedByKeysInFileOrderWithTheirResolvedYaml) {
+  ControllerRegistry registry = builtinControllers();
+  const ScenarioSpec s =
+      loadScenario(kSource + "/scenarios/eight_distance.yaml", LoadOptions{}, registry);
+  ASSERT_EQ(s.robots.size(), 2u);
+  EXPECT_EQ(s.robots[0].name, "leader");
+  EXPECT_EQ(s.robots[1].name, "follower");
+  const YAML::Node resolved = YAML::Load(s.resolved_yaml);
+  EXPECT_EQ(resolved["robots"]["follower"]["leader"].as<std::string>(), "leader");
+  EXPECT_TRUE(resolved["robots"]["leader"]["body"]["length"].IsDefined());
 }
 
 }  // namespace
