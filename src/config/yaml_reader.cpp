@@ -110,11 +110,14 @@ void yaml::checkDuplicateKeys(const YAML::Node& node, const std::string& file,
   for (std::size_t i = 1; i < keys.size(); ++i)
     if (keys[i].first == keys[i - 1].first) {
       const auto& [first, second] = std::minmax(keys[i - 1].second, keys[i].second);
+      // A --set value has no lines of its own.
+      const bool has_lines = file != "--set";
       std::ostringstream message;
-      message << "duplicate key: also given at line " << first
-              << " (YAML would silently keep only the first)";
-      throw ConfigError(file, second, key.empty() ? keys[i].first : key + "." + keys[i].first,
-                        message.str());
+      message << "duplicate key: ";
+      if (has_lines) message << "also given at line " << first << " ";
+      message << "(YAML would silently keep only the first)";
+      throw ConfigError(file, has_lines ? second : 0,
+                        key.empty() ? keys[i].first : key + "." + keys[i].first, message.str());
     }
 }
 

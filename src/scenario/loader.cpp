@@ -190,6 +190,7 @@ void applyOverrides(YAML::Node& root, const std::vector<std::string>& overrides,
     } catch (const YAML::Exception& e) {
       throw ConfigError("--set", 0, key, std::string("cannot parse value: ") + e.msg);
     }
+    yaml::checkDuplicateKeys(value, "--set", key);
     const std::vector<std::string> parts = split(key, '.');
     // Walk down, creating maps where needed; the last part receives the value.
     std::function<void(YAML::Node, std::size_t)> set = [&](YAML::Node node, std::size_t i) {

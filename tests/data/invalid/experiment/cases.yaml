@@ -635,3 +635,46 @@
   - is a directory
   absent:
   - '{tmp}/out.h5'
+- name: set_value_with_duplicate_key
+  files:
+    x.yaml: |
+      base: s.yaml
+    s.yaml: |
+      duration: 1
+      robots:
+        solo:
+          start: [0, 0, 0]
+          path: {type: line}
+          controller: {type: giovanni}
+  args:
+  - validate
+  - '{tmp}/s.yaml'
+  - --set
+  - 'robots.solo.start={"x": 1, "x": 2}'
+  expect:
+  - '--set: key ''robots.solo.start.x'': duplicate key'
+  absent:
+  - '{tmp}/out.h5'
+- name: sweep_set_with_duplicate_key
+  files:
+    x.yaml: |
+      base: s.yaml
+    s.yaml: |
+      duration: 1
+      robots:
+        solo:
+          start: [0, 0, 0]
+          path: {type: line}
+          controller: {type: giovanni}
+  args:
+  - sweep
+  - '{tmp}/x.yaml'
+  - -q
+  - -o
+  - '{tmp}/out.h5'
+  - --set
+  - 'robots.solo.start={"x": 1, "x": 2}'
+  expect:
+  - duplicate key
+  absent:
+  - '{tmp}/out.h5'
