@@ -23,6 +23,33 @@ namespace fs = std::filesystem;
 
 using yaml::lineOf;
 
+// The documented maximum of `seeds: N` and --seeds N.
+constexpr std::uint64_t kMaxSeedCount = 10'000'000;
+// Every combination is loaded and kept as a scenario before the first run (loadCombinations),
+// and every run has a row in the output: bounds that keep both within a machine's memory.
+constexpr std::uint64_t kMaxCombinations = 100'000;
+constexpr std::uint64_t kMaxRuns = 1'000'000'000;
+
+// Refuses an expansion beyond the bounds above, at the line of the axis or of seeds that
+// crosses them, before anything is expanded further.
+void checkExpansionSize(const Experiment& x, int seeds_line) {
+  std::uint64_t combinations = 1;
+  const auto check = [&](const SweepAxis& a, std::uint64_t n, const std::string& group) {
+    combinations = combinations > kMaxCombinations ? combinations : combinations * n;
+    if (combinations > kMaxCombinations)
+      throw ConfigError(x.file, a.line, "sweep." + group + "." + a.key,
+                        "the sweep has more than 10^5 parameter combinations (each is loaded "
+                        "before the first run); split it into several experiments");
+  };
+  for (const SweepAxis& a : x.grid) check(a, a.values.size(), "grid");
+  if (!x.zip.empty()) check(x.zip.front(), x.zip.front().values.size(), "zip");
+  if (combinations * x.seeds.size() > kMaxRuns)
+    throw ConfigError(x.file, seeds_line, "seeds",
+                      std::to_string(combinations) + " combinations x " +
+                          std::to_string(x.seeds.size()) +
+                          " seeds is more than 10^9 runs; split the experiment or use --shard");
+}
+
 // A number as written, exactly: value = mantissa * 10^exponent, trailing zeros moved into the
 // exponent (0.40 -> 4e-1). Ranges are expanded in these, so that 0.40 - 0.05 is 0.35 and not the
 // double 0.35000000000000003 that binary floating point gives.
@@ -173,8 +200,7 @@ std::vector<SweepAxis> readAxes(const std::shared_ptr<const YamlSource>& source,
   return axes;
 }
 
-std::vector<std::uint64_t> readSeeds(const std::shared_ptr<const YamlSource>& source,
-                                     const YAML::Node& n) {
+Seeds readSeeds(const std::shared_ptr<const YamlSource>& source, const YAML::Node& n) {
   const auto integerOf = [&](const YAML::Node& s, double min) {
     double v = 0.0;
     try {
@@ -188,8 +214,8 @@ std::vector<std::uint64_t> readSeeds(const std::shared_ptr<const YamlSource>& so
                                   : "expected a non-negative integer seed");
     return static_cast<std::uint64_t>(v);
   };
-  std::vector<std::uint64_t> seeds;
-  if (!n.IsDefined() || n.IsNull()) return {1};
+  Seeds seeds;
+  if (!n.IsDefined() || n.IsNull()) return seeds;
   if (n.IsSequence()) {
     if (n.size() == 0) throw source->error("seeds", n, "the list of seeds is empty");
     std::set<std::uint64_t> seen;
@@ -197,13 +223,12 @@ std::vector<std::uint64_t> readSeeds(const std::shared_ptr<const YamlSource>& so
       const std::uint64_t v = integerOf(s, 0.0);
       if (!seen.insert(v).second)
         throw source->error("seeds", s, "seed " + std::to_string(v) + " is listed twice");
-      seeds.push_back(v);
+      seeds.list.push_back(v);
     }
     return seeds;
   }
-  const std::uint64_t count = integerOf(n, 1.0);
-  if (count > 10000000) throw source->error("seeds", n, "more than 10^7 seeds");
-  for (std::uint64_t s = 1; s <= count; ++s) seeds.push_back(s);
+  seeds.count = integerOf(n, 1.0);
+  if (seeds.count > kMaxSeedCount) throw source->error("seeds", n, "more than 10^7 seeds");
   return seeds;
 }
 
@@ -261,10 +286,15 @@ std::string canonicalYaml(const Experiment& x, const std::string& description) {
   sweep["grid"] = grid;
   sweep["zip"] = zip;
   root["sweep"] = sweep;
-  YAML::Node seeds(YAML::NodeType::Sequence);
-  for (std::uint64_t s : x.seeds) seeds.push_back(s);
-  seeds.SetStyle(YAML::EmitterStyle::Flow);
-  root["seeds"] = seeds;
+  // A count stays a count: 10^7 seeds as YAML nodes took gigabytes before the first run.
+  if (x.seeds.list.empty()) {
+    root["seeds"] = x.seeds.count;
+  } else {
+    YAML::Node seeds(YAML::NodeType::Sequence);
+    for (std::uint64_t s : x.seeds.list) seeds.push_back(s);
+    seeds.SetStyle(YAML::EmitterStyle::Flow);
+    root["seeds"] = seeds;
+  }
   YAML::Node br(YAML::NodeType::Map);
   br["timeout"] = x.criteria.timeout;
   br["never_finished"] = x.criteria.never_finished;
@@ -350,9 +380,9 @@ void readSweep(const std::shared_ptr<const YamlSource>& source, MapReader& top,
 void applyCommandLine(const ExperimentOptions& options, Experiment& x,
                       std::vector<int>& set_lines) {
   if (options.seeds) {
-    if (*options.seeds < 1) throw ConfigError("--seeds", 0, "", "must be >= 1");
-    x.seeds.clear();
-    for (std::uint64_t s = 1; s <= *options.seeds; ++s) x.seeds.push_back(s);
+    if (*options.seeds < 1 || *options.seeds > kMaxSeedCount)
+      throw ConfigError("--seeds", 0, "", "must be from 1 to 10^7");
+    x.seeds = Seeds{*options.seeds, {}};
   }
   for (const std::string& s : options.sets) {
     const std::size_t eq = s.find('=');
@@ -456,6 +486,13 @@ std::vector<double> rangeValues(double start, double stop, double step) {
   return rangeValues(exactText(start), exactText(stop), exactText(step));
 }
 
+bool Seeds::operator==(const std::vector<std::uint64_t>& seeds) const {
+  if (seeds.size() != size()) return false;
+  for (std::size_t i = 0; i < seeds.size(); ++i)
+    if (seeds[i] != (*this)[i]) return false;
+  return true;
+}
+
 std::string Experiment::hashHex() const {
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(hash));
@@ -548,6 +585,8 @@ Experiment loadExperiment(const std::string& file, const ExperimentOptions& opti
   x.criteria = readBreak(source, top.map("break"));
   top.finish();
   applyCommandLine(options, x, set_lines);
+  const YAML::Node seeds_node = static_cast<const YAML::Node&>(root)["seeds"];
+  checkExpansionSize(x, seeds_node ? lineOf(seeds_node) : 0);
 
   // The base scenario with set: applied must load; its resolved text is part of the hash.
   const ScenarioSpec base = loadBase(x, set_lines, registry);

@@ -46,6 +46,19 @@ struct ExperimentOptions {
   std::vector<std::string> sets;     ///< "dotted.key=value", appended to `set:`
 };
 
+/// The seeds of an experiment: 1..N (`seeds: N` or --seeds N), kept as the count alone so that
+/// the documented maximum of 10^7 seeds costs nothing until a run needs one, or a list as
+/// written (which the file itself already holds).
+struct Seeds {
+  std::uint64_t count = 1;          ///< seeds 1..count, when `list` is empty
+  std::vector<std::uint64_t> list;  ///< explicit seeds in file order; empty for 1..count
+
+  std::size_t size() const { return list.empty() ? static_cast<std::size_t>(count) : list.size(); }
+  /// Seed number i (0-based) of the expansion.
+  std::uint64_t operator[](std::size_t i) const { return list.empty() ? i + 1 : list[i]; }
+  bool operator==(const std::vector<std::uint64_t>& seeds) const;
+};
+
 /// Where run `index` sits in the expansion.
 struct RunPoint {
   std::size_t index = 0;
@@ -62,7 +75,7 @@ struct Experiment {
   std::vector<std::string> set;  ///< fixed overrides "key=value", file order then --set
   std::vector<SweepAxis> grid;   ///< cartesian product, file order, last axis fastest
   std::vector<SweepAxis> zip;    ///< paired lists of equal length
-  std::vector<std::uint64_t> seeds;
+  Seeds seeds;
   BreakCriteria criteria;
   std::string resolved_yaml;  ///< canonical text: ranges expanded, defaults filled
   std::string base_yaml;      ///< the base scenario (with `set:`) resolved by the loader

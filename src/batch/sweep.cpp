@@ -6,7 +6,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
+#include <string_view>
 
 #include "batch/resume_plan.hpp"
 #include "batch/sweep_output.hpp"
@@ -168,11 +170,25 @@ std::size_t collectRuns(WorkerPool<Outcome>& pool, const SweepPaths& paths, Jour
 }  // namespace
 
 std::pair<std::size_t, std::size_t> parseShard(const std::string& text) {
-  std::size_t k = 0, n = 0;
-  char extra = 0;
-  if (std::sscanf(text.c_str(), "%zu/%zu%c", &k, &n, &extra) != 2 || n < 1 || k < 1 || k > n)
-    throw ConfigError("--shard", 0, "", "expected K/N with 1 <= K <= N, got '" + text + "'");
-  return {k, n};
+  // Digits only: sscanf's %zu would read "-1" as 2^64 - 1 and skip leading spaces.
+  const auto number = [](std::string_view t) -> std::optional<std::size_t> {
+    std::size_t v = 0;
+    if (t.empty() || t.size() > 7) return std::nullopt;
+    for (char c : t) {
+      if (c < '0' || c > '9') return std::nullopt;
+      v = v * 10 + static_cast<std::size_t>(c - '0');
+    }
+    return v;
+  };
+  const std::size_t slash = text.find('/');
+  const std::optional<std::size_t> k =
+      slash == std::string::npos ? std::nullopt : number(std::string_view(text).substr(0, slash));
+  const std::optional<std::size_t> n =
+      slash == std::string::npos ? std::nullopt : number(std::string_view(text).substr(slash + 1));
+  if (!k || !n || *n < 1 || *n > 1'000'000 || *k < 1 || *k > *n)
+    throw ConfigError("--shard", 0, "",
+                      "expected K/N with 1 <= K <= N <= 10^6, got '" + text + "'");
+  return {*k, *n};
 }
 
 void classifyRun(const BreakCriteria& criteria, const RunResult& result, bool timed_out,
@@ -234,6 +250,7 @@ SweepSummary runSweep(const SweepOptions& options) {
   const ShardOf shard{options.shard_k, options.shard_n};
   const ResumeMode mode{options.resume, options.force, options.series};
   ResumePlan plan = planResume(x, shard, mode, paths);
+  if (options.files_next) options.files_next();
   prepareSideFiles(plan, mode, paths);
   Journal journal = plan.journal
                         ? Journal::reopen(paths.journal, plan.journal->valid_bytes)

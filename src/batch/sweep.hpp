@@ -31,6 +31,9 @@ struct SweepOptions {
   const std::atomic<bool>* stop = nullptr;
   /// Called in the worker before each run; an exception fails that run (tests use it).
   std::function<void(const RunPoint&)> before_run;
+  /// Called once the experiment is loaded and the plan made, before the first file is touched
+  /// (the CLI defers SIGINT/SIGTERM from here on, so that a signal stops the sweep cleanly).
+  std::function<void()> files_next;
 };
 
 struct SweepSummary {
@@ -51,7 +54,7 @@ SweepSummary runSweep(const SweepOptions& options);
 void classifyRun(const BreakCriteria& criteria, const RunResult& result, bool timed_out,
                  RunRow& row);
 
-/// Parses "K/N" (1 <= K <= N). Throws ConfigError("--shard", ...).
+/// Parses "K/N" (1 <= K <= N <= 10^6, decimal digits only). Throws ConfigError("--shard", ...).
 std::pair<std::size_t, std::size_t> parseShard(const std::string& text);
 
 }  // namespace formsim

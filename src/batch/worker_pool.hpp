@@ -54,12 +54,14 @@ class WorkerPool {
                             std::make_move_iterator(queue_.end()));
     queue_.clear();
     finished = running_ == 0;
+    space_.notify_all();
     return out;
   }
 
   /// Stops the pool and waits for the workers (a job in flight runs to its end or gives up).
   void halt() {
     halt_ = true;
+    space_.notify_all();
     join();
   }
 
@@ -75,7 +77,12 @@ class WorkerPool {
       const std::size_t k = next_.fetch_add(1);
       if (k >= count_) break;
       Result r = job_(k);
-      const std::lock_guard<std::mutex> lock(mutex_);
+      std::unique_lock<std::mutex> lock(mutex_);
+      // Backpressure: workers finishing short runs faster than the collector journals them
+      // (one fdatasync each) would otherwise queue without bound, and a stop would wait for
+      // the whole backlog. The timeout notices a stop from outside, which notifies nobody.
+      while (queue_.size() >= maxQueued() && !stopping())
+        space_.wait_for(lock, std::chrono::milliseconds(100));
       queue_.push_back(std::move(r));
       ready_.notify_one();
     }
@@ -83,6 +90,9 @@ class WorkerPool {
     --running_;
     ready_.notify_one();
   }
+
+  // Finished results waiting for the collector, at most: a few per worker.
+  std::size_t maxQueued() const { return 4 * std::max<std::size_t>(threads_, 1); }
 
   std::size_t count_ = 0;
   std::size_t threads_ = 0;
@@ -92,6 +102,7 @@ class WorkerPool {
   std::function<Result(std::size_t)> job_;
   std::mutex mutex_;
   std::condition_variable ready_;
+  std::condition_variable space_;
   std::deque<Result> queue_;
   std::size_t running_ = 0;
   std::vector<std::thread> workers_;

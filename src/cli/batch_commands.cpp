@@ -14,6 +14,8 @@
 #include "batch/merge.hpp"
 #include "batch/sweep.hpp"
 #include "cli/commands.hpp"
+#include "cli/interrupt.hpp"
+#include "cli/numeric_option.hpp"
 #include "core/config_error.hpp"
 #include "io/file_kind.hpp"
 #include "io/run_file.hpp"
@@ -23,33 +25,6 @@
 namespace formsim::cli {
 
 namespace {
-
-// Set by SIGINT/SIGTERM while a sweep runs.
-std::atomic<bool> g_stop{false};
-
-extern "C" void onInterrupt(int) { g_stop = true; }
-
-// SIGINT/SIGTERM stop a sweep cleanly for as long as it runs; the old handlers come back after.
-class InterruptGuard {
- public:
-  InterruptGuard() {
-    struct sigaction sa {};
-    sa.sa_handler = onInterrupt;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, &old_int_);
-    sigaction(SIGTERM, &sa, &old_term_);
-  }
-  ~InterruptGuard() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-  InterruptGuard(const InterruptGuard&) = delete;
-  InterruptGuard& operator=(const InterruptGuard&) = delete;
-
- private:
-  struct sigaction old_int_ {};
-  struct sigaction old_term_ {};
-};
 
 std::string shortNumber(double v) {
   char buf[40];
@@ -123,7 +98,11 @@ void printSweepInfo(const std::string& path) {
       std::printf("  %-4s %s: %s\n", kind, kv.first.Scalar().c_str(), e.c_str());
     }
   }
-  if (expr["seeds"]) std::printf("  seeds         %zu\n", expr["seeds"].size());
+  // Seeds 1..N are stored as the count N, a list as the list.
+  if (expr["seeds"])
+    std::printf("  seeds         %s\n", expr["seeds"].IsScalar()
+                                            ? expr["seeds"].Scalar().c_str()
+                                            : std::to_string(expr["seeds"].size()).c_str());
   std::map<RunStatus, std::size_t> counts;
   for (const RunRow& r : t.rows) ++counts[r.status];
   std::printf("  status        %zu ok, %zu broken, %zu failed\n", counts[RunStatus::ok],
@@ -165,7 +144,7 @@ void printSweepInfo(const std::string& path) {
 struct SweepArgs {
   SweepOptions options;
   std::string shard;
-  std::size_t seeds = 0;
+  std::optional<std::uint64_t> seeds;
   bool quiet = false;
 };
 
@@ -175,38 +154,42 @@ void addSweepCommand(CLI::App& app) {
       app.add_subcommand("sweep", "Run every run of an experiment into one HDF5 file");
   sweep->add_option("experiment", sa->options.experiment_file, "experiment YAML file")->required();
   sweep->add_option("-o,--output", sa->options.output, "output HDF5 sweep file")->required();
-  sweep->add_option("-j,--jobs", sa->options.jobs, "worker threads (default: every core)");
+  addIntegerOption(*sweep, "-j,--jobs", sa->options.jobs, kJobs, "worker threads");
   sweep->add_option("--shard", sa->shard, "run only shard K of N: runs with index % N == K-1");
   sweep->add_flag("--resume", sa->options.resume,
                   "continue an interrupted sweep of the same experiment");
   sweep->add_flag("--force", sa->options.force, "start over, whatever exists");
   sweep->add_flag("--series", sa->options.series,
                   "store each run's time series under /series/<index>");
-  sweep->add_option("--seeds", sa->seeds, "replace the experiment's seeds by 1..N");
+  addIntegerOption(*sweep, "--seeds", sa->seeds, {1, 10'000'000, "1 to 10^7"},
+                   "replace the experiment's seeds by 1..N");
   sweep->add_option("--set", sa->options.experiment.sets,
                     "add a fixed override dotted.key=value to the experiment (repeatable)");
-  sweep->add_option("--checkpoint", sa->options.checkpoint_seconds,
-                    "seconds between rewrites of the output while running (0: only at the end)");
+  addSecondsOption(*sweep, "--checkpoint", sa->options.checkpoint_seconds,
+                   {0.0, 1e9, "0 (only at the end) to 1e9"},
+                   "seconds between rewrites of the output while running");
   sweep->add_flag("-q,--quiet", sa->quiet, "no progress output");
   sweep->callback([sa] {
     const int code = guarded([&] {
       SweepOptions o = sa->options;
       if (!sa->shard.empty()) std::tie(o.shard_k, o.shard_n) = parseShard(sa->shard);
-      if (sa->seeds > 0) o.experiment.seeds = sa->seeds;
+      if (sa->seeds) o.experiment.seeds = static_cast<std::size_t>(*sa->seeds);
       o.progress = !sa->quiet;
-      g_stop = false;
-      o.stop = &g_stop;
-      InterruptGuard guard;
+      // Loading and planning write nothing and end at once on a signal; once files are
+      // touched the sweep stops cooperatively and writes what is done.
+      o.stop = &interruptFlag();
+      std::optional<DeferInterrupts> writing;
+      o.files_next = [&writing] { writing.emplace(); };
       const SweepSummary s = runSweep(o);
       std::printf(
           "%s: %zu/%zu runs (%zu resumed), %zu ok, %zu broken, %zu failed, %.3g runs/s -> %s\n",
           o.experiment_file.c_str(), s.done, s.total, s.resumed, s.ok, s.broken, s.failed,
           s.runs_per_second, o.output.c_str());
-      if (g_stop && s.interrupted) {
+      if (interruptSignal() != 0 && s.interrupted) {
         std::fprintf(stderr, "formsim: interrupted; continue with --resume\n");
-        return 130;
+        return exitCodeAfterInterrupt(0);
       }
-      return 0;
+      return exitCodeAfterInterrupt(0);
     });
     setExitCode(code);
   });

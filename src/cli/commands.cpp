@@ -7,7 +7,9 @@
 #include <sstream>
 
 #include "cli/batch_commands.hpp"
+#include "cli/interrupt.hpp"
 #include "cli/list_command.hpp"
+#include "cli/numeric_option.hpp"
 #include "cli/regress_command.hpp"
 #include "control/controller.hpp"
 #include "control/plugin.hpp"
@@ -56,15 +58,15 @@ struct RunArgs {
   std::string scenario;
   std::string output;
   std::vector<std::string> sets;
-  std::int64_t seed = -1;
+  std::optional<std::uint64_t> seed;
   bool force = false;
   bool json = false;
 };
 
-LoadOptions loadOptions(const std::vector<std::string>& sets, std::int64_t seed) {
+LoadOptions loadOptions(const std::vector<std::string>& sets, std::optional<std::uint64_t> seed) {
   LoadOptions o;
   o.overrides = sets;
-  if (seed >= 0) o.seed = static_cast<std::uint64_t>(seed);
+  o.seed = seed;
   return o;
 }
 
@@ -91,7 +93,9 @@ void addCommands(CLI::App& app) {
   run->add_option("scenario", run_args->scenario, "scenario YAML file")->required();
   run->add_option("-o,--output", run_args->output, "output HDF5 file")->required();
   run->add_option("--set", run_args->sets, "override a value: dotted.key=value (repeatable)");
-  run->add_option("--seed", run_args->seed, "override the scenario's seed");
+  addIntegerOption(*run, "--seed", run_args->seed,
+                   {0, kMaxSeed, "0 to 2^53 - 1 = 9007199254740991"},
+                   "override the scenario's seed");
   run->add_flag("--force", run_args->force, "overwrite an existing output file");
   run->add_flag("--json", run_args->json, "print metrics as JSON");
   run->callback([run_args] {
@@ -101,7 +105,12 @@ void addCommands(CLI::App& app) {
           loadScenario(run_args->scenario, loadOptions(run_args->sets, run_args->seed), registry);
       checkWritable(run_args->output, run_args->force);
       const RunResult result = runScenario(spec, registry);
-      writeRunFile(run_args->output, spec, result, run_args->force);
+      {
+        // A signal from here on lets the file be written whole first.
+        const DeferInterrupts writing;
+        writeRunFile(run_args->output, spec, result, run_args->force);
+      }
+      if (interruptSignal() != 0) return exitCodeAfterInterrupt(0);
       if (!run_args->json)
         std::printf("%s: seed %llu, %llu ticks (%.2f s simulated, end: %s) -> %s\n",
                     spec.name.c_str(), static_cast<unsigned long long>(spec.seed),
@@ -120,8 +129,8 @@ void addCommands(CLI::App& app) {
   validate->callback([validate_args] {
     g_exit = guarded([&] {
       ControllerRegistry registry = builtinControllers();
-      const ScenarioSpec spec =
-          loadScenario(validate_args->scenario, loadOptions(validate_args->sets, -1), registry);
+      const ScenarioSpec spec = loadScenario(
+          validate_args->scenario, loadOptions(validate_args->sets, std::nullopt), registry);
       std::printf("%s: ok (%zu robot(s), %.1f s at %.0f Hz)\n", validate_args->scenario.c_str(),
                   spec.robots.size(), static_cast<double>(spec.max_ticks) * spec.dt, 1.0 / spec.dt);
       return 0;

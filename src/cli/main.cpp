@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/interrupt.hpp"
 #include "io/version.hpp"
 
 int main(int argc, char** argv) {
@@ -14,6 +15,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("formsim ") + formsim::kVersion + " (git " +
                                         formsim::kGitRevision + ")");
   formsim::cli::addCommands(app);
+  // Before anything is read: Ctrl-C or SIGTERM stops formsim in every phase (cli/interrupt.hpp).
+  formsim::cli::installInterruptHandlers();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

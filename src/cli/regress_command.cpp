@@ -9,6 +9,8 @@
 
 #include "batch/regress.hpp"
 #include "cli/commands.hpp"
+#include "cli/interrupt.hpp"
+#include "cli/numeric_option.hpp"
 #include "core/config_error.hpp"
 #include "io/atomic_write.hpp"
 
@@ -67,6 +69,7 @@ int runRegress(const RegressArgs& a) {
     const char* mode = c.mode == RegressMode::kEnsemble ? "ensemble" : "deterministic";
     if (a.update) {
       const std::string path = baselinePath(suite, c);
+      const DeferInterrupts writing;  // a signal lets the baseline be written whole first
       writeBaseline(path, suite, c, rows);
       std::printf("%s (%s): wrote %s (%zu values)\n", c.id.c_str(), mode, path.c_str(),
                   rows.size());
@@ -88,6 +91,7 @@ int runRegress(const RegressArgs& a) {
   }
   if (!a.junit.empty() && !a.update) {
     const std::string xml = junitXml(a.cases, outcomes);
+    const DeferInterrupts writing;
     writeAtomically(a.junit, [&](const std::string& tmp) {
       std::ofstream f(tmp, std::ios::binary);
       f << xml;
@@ -114,8 +118,8 @@ void addRegressCommand(CLI::App& app) {
   cmd->add_option("--case", args->only, "only this case id (repeatable)");
   cmd->add_option("--set", args->sets, "extra override for every case: dotted.key=value");
   cmd->add_option("--junit", args->junit, "write a JUnit XML report to FILE");
-  cmd->add_option("-j,--jobs", args->jobs,
-                  "worker threads, 0 = every core (results do not depend on it)");
+  addIntegerOption(*cmd, "-j,--jobs", args->jobs, kJobs,
+                   "worker threads (results do not depend on it)");
   cmd->callback([args] {
     // A run that cannot be made (not a regression verdict) is reported as 2 like bad input, so
     // that 1 always means "a value moved".
