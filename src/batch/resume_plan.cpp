@@ -79,6 +79,12 @@ ResumePlan planResume(const Experiment& x, const ShardOf& shard, const ResumeMod
       it = plan.done.erase(it);
       continue;
     }
+    // A failed run is done like any other (resuming does not loop on a run that aborts)
+    // unless asked to try it again.
+    if (mode.retry_failed && it->second.status == RunStatus::failed) {
+      it = plan.done.erase(it);
+      continue;
+    }
     const RunPoint p = x.point(it->first);
     it->second.params = x.values(p.combination);
     it->second.seed = p.seed;

@@ -38,6 +38,7 @@ struct ResumeMode {
   bool resume = false;  ///< take over the runs an earlier attempt finished
   bool force = false;   ///< start over whatever exists (with resume: over files that mismatch)
   bool series = false;  ///< runs must have their series; a done run without them is run again
+  bool retry_failed = false;  ///< a run recorded `failed` is run again instead of kept
 };
 
 struct ResumePlan {

@@ -1,15 +1,19 @@
 #include "batch/sweep.hpp"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
 #include <string_view>
 
+#include "batch/process_pool.hpp"
 #include "batch/resume_plan.hpp"
 #include "batch/sweep_output.hpp"
 #include "batch/worker_pool.hpp"
@@ -39,7 +43,8 @@ std::string fmt(const char* format, double v) {
 struct Outcome {
   RunRow row;
   std::optional<RunResult> series;
-  bool abandoned = false;  // stopped mid-run: not recorded, rerun on --resume
+  bool series_written = false;  // an isolated run wrote its series part itself
+  bool abandoned = false;       // stopped mid-run: not recorded, rerun on --resume
 };
 
 Outcome executeRun(const Experiment& x, const ScenarioSpec& combination, const RunPoint& p,
@@ -66,6 +71,11 @@ Outcome executeRun(const Experiment& x, const ScenarioSpec& combination, const R
         out.abandoned = true;
         return out;
       }
+      // The sweep's own limit (not the experiment's break criterion): the run is failed.
+      if (options.time_limit > 0.0 && secondsSince(t0) > options.time_limit)
+        throw std::runtime_error("time limit: over " + exactText(options.time_limit) +
+                                 " s of wall time at t = " +
+                                 fmt("%.2f", static_cast<double>(sim.tick()) * spec.dt) + " s");
       if (x.criteria.timeout > 0.0 && secondsSince(t0) > x.criteria.timeout) {
         timed_out = true;
         break;
@@ -135,8 +145,9 @@ void count(const RunRow& r, SweepSummary& summary) {
 // Takes the workers' results as they come until none is left: each run's series part, then its
 // journal line (once journaled, a run is done for good), then its row. Rewrites the output
 // every checkpoint. Returns the number of runs recorded.
-std::size_t collectRuns(WorkerPool<Outcome>& pool, const SweepPaths& paths, Journal& journal,
-                        SweepOutput& output, SweepSummary& summary, const SweepOptions& options) {
+template <typename Pool>
+std::size_t collectRuns(Pool& pool, const SweepPaths& paths, Journal& journal, SweepOutput& output,
+                        SweepSummary& summary, const SweepOptions& options) {
   Progress progress(options.progress, summary.total, output.size());
   Clock::time_point last_checkpoint = Clock::now();
   std::size_t ran = 0;
@@ -147,6 +158,8 @@ std::size_t collectRuns(WorkerPool<Outcome>& pool, const SweepPaths& paths, Jour
       std::optional<SeriesRef> series;
       if (o.series) {
         writeSeriesPart(paths.part(o.row.index), *o.series);
+        series = SeriesRef{paths.part(o.row.index), "/"};
+      } else if (o.series_written) {
         series = SeriesRef{paths.part(o.row.index), "/"};
       }
       journal.append(o.row);
@@ -162,10 +175,101 @@ std::size_t collectRuns(WorkerPool<Outcome>& pool, const SweepPaths& paths, Jour
       last_checkpoint = Clock::now();
     }
   }
-  pool.join();
+  if constexpr (requires { pool.join(); }) pool.join();
   progress.update(output.size(), summary.failed, summary.broken, true);
   return ran;
 }
+
+// An isolated run's row travels from the child as text: status, message, wall time, then one
+// metric a line with its exact value (%a). Newlines and '%' in the message are escaped.
+std::string encodeOutcome(const Outcome& o) {
+  std::string message;
+  for (char c : o.row.message)
+    message += c == '\n' ? std::string("%0A") : c == '%' ? "%25" : std::string(1, c);
+  char buf[64];
+  std::string text = std::string(toString(o.row.status)) + "\n" + message + "\n";
+  std::snprintf(buf, sizeof buf, "%a\n", o.row.wall_time);
+  text += buf;
+  text += o.abandoned ? "abandoned\n" : o.series_written ? "series\n" : "-\n";
+  for (const auto& [k, v] : o.row.metrics) {
+    std::snprintf(buf, sizeof buf, "\t%a\n", v);
+    text += k + buf;
+  }
+  return text;
+}
+
+// The outcome of run p from the end of its child: the row it sent, or `failed` with how the
+// child ended (signal, time limit, exit code) and the last line it wrote to stderr.
+Outcome decodeOutcome(const Experiment& x, const RunPoint& p, const ChildEnd& end,
+                      const SweepOptions& options) {
+  Outcome o;
+  RunRow& row = o.row;
+  row.index = p.index;
+  row.seed = p.seed;
+  row.params = x.values(p.combination);
+  row.wall_time = end.seconds;
+  std::vector<std::string> lines;
+  for (std::size_t a = 0, b; a < end.payload.size(); a = b + 1) {
+    b = end.payload.find('\n', a);
+    if (b == std::string::npos) break;
+    lines.push_back(end.payload.substr(a, b - a));
+  }
+  const std::optional<RunStatus> status =
+      lines.size() >= 4 ? parseRunStatus(lines[0]) : std::nullopt;
+  if (end.exit_code == 0 && status) {
+    row.status = *status;
+    for (std::size_t i = 0; i < lines[1].size(); ++i) {
+      if (lines[1][i] == '%' && i + 2 < lines[1].size()) {
+        row.message += lines[1].substr(i + 1, 2) == "0A" ? '\n' : '%';
+        i += 2;
+      } else {
+        row.message += lines[1][i];
+      }
+    }
+    row.wall_time = std::strtod(lines[2].c_str(), nullptr);
+    o.abandoned = lines[3] == "abandoned";
+    o.series_written = lines[3] == "series";
+    for (std::size_t i = 4; i < lines.size(); ++i) {
+      const std::size_t tab = lines[i].find('\t');
+      if (tab != std::string::npos)
+        row.metrics[lines[i].substr(0, tab)] = std::strtod(lines[i].c_str() + tab + 1, nullptr);
+    }
+    return o;
+  }
+  row.status = RunStatus::failed;
+  if (end.timed_out)
+    row.message = "time limit: over " + exactText(options.time_limit) +
+                  " s of wall time (child process killed)";
+  else if (end.signal != 0)
+    row.message = "run process killed by signal " + std::to_string(end.signal) + " (" +
+                  strsignal(end.signal) + ")";
+  else
+    row.message = "run process exited with " + std::to_string(end.exit_code);
+  if (options.memory_limit_mb > 0 && end.signal == SIGKILL && !end.timed_out)
+    row.message += "; over the memory limit of " + std::to_string(options.memory_limit_mb) + " MB?";
+  if (!end.stderr_tail.empty()) row.message += ": " + end.stderr_tail;
+  return o;
+}
+
+// Adapts the process pool to the collector: each end becomes an Outcome.
+class IsolatedRuns {
+ public:
+  IsolatedRuns(ProcessPool& pool, const Experiment& x, const std::vector<std::uint64_t>& todo,
+               const SweepOptions& options)
+      : pool_(pool), x_(x), todo_(todo), options_(options) {}
+  std::vector<Outcome> collect(std::chrono::milliseconds timeout, bool& finished) {
+    std::vector<Outcome> out;
+    for (auto& [k, end] : pool_.collect(timeout, finished))
+      out.push_back(decodeOutcome(x_, x_.point(todo_[k]), end, options_));
+    return out;
+  }
+
+ private:
+  ProcessPool& pool_;
+  const Experiment& x_;
+  const std::vector<std::uint64_t>& todo_;
+  const SweepOptions& options_;
+};
 
 }  // namespace
 
@@ -248,7 +352,9 @@ SweepSummary runSweep(const SweepOptions& options) {
   // What exists decides: refuse, start over, or take over the runs already done.
   const SweepPaths paths(options.output);
   const ShardOf shard{options.shard_k, options.shard_n};
-  const ResumeMode mode{options.resume, options.force, options.series};
+  if (options.memory_limit_mb > 0 && !options.isolate)
+    throw ConfigError("--memory-limit", 0, "", "needs --isolate (the limit is a child's)");
+  const ResumeMode mode{options.resume, options.force, options.series, options.retry_failed};
   ResumePlan plan = planResume(x, shard, mode, paths);
   if (options.files_next) options.files_next();
   prepareSideFiles(plan, mode, paths);
@@ -263,14 +369,38 @@ SweepSummary runSweep(const SweepOptions& options) {
                      std::move(plan.series));
 
   // Workers run the remaining runs; this thread alone writes files.
-  WorkerPool<Outcome> pool(options.jobs, plan.todo.size(), options.stop);
-  pool.start([&](std::size_t k) {
-    const RunPoint p = x.point(plan.todo[k]);
-    return executeRun(
-        x, combinations[p.combination], p, registry, [&pool] { return pool.stopping(); }, options);
-  });
   const Clock::time_point t0 = Clock::now();
-  const std::size_t ran = collectRuns(pool, paths, journal, output, summary, options);
+  std::size_t ran = 0;
+  if (options.isolate) {
+    // One child process per run, started from this thread (no worker thread exists).
+    ProcessPool processes(options.jobs, plan.todo.size(),
+                          {options.time_limit, options.memory_limit_mb}, options.stop);
+    processes.start([&](std::size_t k) {
+      const RunPoint p = x.point(plan.todo[k]);
+      Outcome o = executeRun(
+          x, combinations[p.combination], p, registry, [] { return false; }, options);
+      if (o.series) {
+        writeSeriesPart(paths.part(p.index), *o.series);
+        o.series.reset();
+        o.series_written = true;
+      }
+      if (options.memory_limit_mb > 0 && o.row.message.find("bad_alloc") != std::string::npos)
+        o.row.message = "over the memory limit of " + std::to_string(options.memory_limit_mb) +
+                        " MB (" + o.row.message + ")";
+      return encodeOutcome(o);
+    });
+    IsolatedRuns runs(processes, x, plan.todo, options);
+    ran = collectRuns(runs, paths, journal, output, summary, options);
+  } else {
+    WorkerPool<Outcome> pool(options.jobs, plan.todo.size(), options.stop);
+    pool.start([&](std::size_t k) {
+      const RunPoint p = x.point(plan.todo[k]);
+      return executeRun(
+          x, combinations[p.combination], p, registry, [&pool] { return pool.stopping(); },
+          options);
+    });
+    ran = collectRuns(pool, paths, journal, output, summary, options);
+  }
   output.write();
   summary.done = output.size();
   summary.interrupted = output.size() < plan.total;

@@ -27,6 +27,12 @@ struct SweepOptions {
   bool series = false;               ///< keep each run's time series under /series/<index>
   double checkpoint_seconds = 60.0;  ///< rewrite the output this often while running
   bool progress = true;              ///< report progress on stderr
+  bool retry_failed = false;         ///< with resume: run the runs recorded `failed` again
+  /// Each run in its own child process (docs/batch.md, "One bad run fails that run only"): an
+  /// abort (a Box2D assertion), a crash or a limit ends that run alone, recorded `failed`.
+  bool isolate = false;
+  double time_limit = 0.0;  ///< wall seconds per run, 0 = none; over it the run is `failed`
+  std::uint64_t memory_limit_mb = 0;  ///< address space per run (needs isolate), 0 = none
   /// Set (e.g. by SIGINT) to stop: runs in flight are abandoned, done ones are written.
   const std::atomic<bool>* stop = nullptr;
   /// Called in the worker before each run; an exception fails that run (tests use it).

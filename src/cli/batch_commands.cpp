@@ -168,6 +168,15 @@ void addSweepCommand(CLI::App& app) {
   addSecondsOption(*sweep, "--checkpoint", sa->options.checkpoint_seconds,
                    {0.0, 1e9, "0 (only at the end) to 1e9"},
                    "seconds between rewrites of the output while running");
+  sweep->add_flag("--retry-failed", sa->options.retry_failed,
+                  "with --resume: run the runs recorded failed again");
+  sweep->add_flag("--isolate", sa->options.isolate,
+                  "run each run in its own process: an abort or crash fails that run only");
+  addSecondsOption(*sweep, "--time-limit", sa->options.time_limit, {0.0, 1e9, "0 (none) to 1e9"},
+                   "wall seconds per run; a run over it is recorded failed");
+  addIntegerOption(*sweep, "--memory-limit", sa->options.memory_limit_mb,
+                   {0, 1'000'000, "0 (none) to 10^6"},
+                   "MB of address space per run, with --isolate; over it the run is failed");
   sweep->add_flag("-q,--quiet", sa->quiet, "no progress output");
   sweep->callback([sa] {
     const int code = guarded([&] {

@@ -130,6 +130,47 @@ TEST(BatchCli, SigintWritesAValidFileAndExits130) {
   EXPECT_NE(info.out.find("incomplete"), std::string::npos) << info.out;
 }
 
+// SIGTERM while an experiment of 90,000 combinations is still being loaded (about a minute of
+// validation): formsim stops at once with 143 and has written nothing.
+TEST(BatchCli, SigtermWhileLoadingStopsAtOnceAndWritesNothing) {
+  const std::string f = out("loading.h5");
+  const std::string x =
+      testing::TempDir() + "/formsim_bcli_loading_" + std::to_string(::getpid()) + ".yaml";
+  std::ofstream(x) << "base: " << FORMSIM_SOURCE_DIR << "/scenarios/eight_single.yaml\n"
+                   << "sweep:\n  grid:\n"
+                   << "    robots.solo.controller.speed: {start: 0.001, stop: 0.3, step: 0.001}\n"
+                   << "    robots.solo.controller.h: {start: 2, stop: 301, step: 1}\n";
+  const pid_t pid = spawn({"sweep", x, "-o", f, "-q"});
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  const auto t0 = std::chrono::steady_clock::now();
+  kill(pid, SIGTERM);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 143);
+  EXPECT_LT(seconds, 2.0);
+  EXPECT_FALSE(fs::exists(f));
+  EXPECT_FALSE(fs::exists(f + ".journal"));
+  fs::remove(x);
+}
+
+// SIGTERM in the middle of the runs: like SIGINT, a valid file of the done runs, but 143.
+TEST(BatchCli, SigtermWritesAValidFileAndExits143) {
+  const std::string f = out("term.h5");
+  std::vector<std::string> args = {"sweep", kSmoke, "-o", f, "-q"};
+  args.insert(args.end(), kLong.begin(), kLong.end());
+  const pid_t pid = spawn(args);
+  ASSERT_TRUE(waitForRecords(f + ".journal", 3));
+  kill(pid, SIGTERM);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 143);
+  EXPECT_GE(readSweepFile(f).rows.size(), 3u);
+}
+
 TEST(BatchCli, RefusesToClobberAndReportsBadInput) {
   const std::string f = out("exists.h5");
   ASSERT_EQ(run("sweep " + kSmoke + " -o " + f + " -q").code, 0);
