@@ -185,3 +185,24 @@
   args: [regress, '{src}/tests/regression/cases.yaml', --case, no.such.case, --junit, '{tmp}/junit.xml']
   expect: [--case, no case 'no.such.case']
   absent: ['{tmp}/junit.xml']
+# Numbers given through --set take the scenario's own strict reading (no nan, hex or overflow).
+- name: run_set_seed_negative
+  args: [run, '{src}/scenarios/eight_single.yaml', --set, seed=-5, -o, '{tmp}/out.h5']
+  expect: ["--set", "key 'seed'", "out of range"]
+  absent: ['{tmp}/out.h5']
+- name: run_set_duration_nan
+  args: [run, '{src}/scenarios/eight_single.yaml', --set, duration=nan, -o, '{tmp}/out.h5']
+  expect: ["--set", "key 'duration'", "'nan'"]
+  absent: ['{tmp}/out.h5']
+- name: run_set_duration_overflow
+  args: [run, '{src}/scenarios/eight_single.yaml', --set, duration=1e400, -o, '{tmp}/out.h5']
+  expect: ["--set", "key 'duration'", "'1e400'"]
+  absent: ['{tmp}/out.h5']
+- name: sweep_set_duration_nan
+  args: [sweep, '{src}/experiments/smoke.yaml', --set, duration=nan, -o, '{tmp}/out.h5']
+  expect: ["--set", "key 'duration'", "'nan'"]
+  absent: ['{tmp}/out.h5', '{tmp}/out.h5.journal']
+- name: sweep_set_seed_hex
+  args: [sweep, '{src}/experiments/smoke.yaml', --set, seed=0x10, -o, '{tmp}/out.h5']
+  expect: ["--set", "key 'seed'", "'0x10'"]
+  absent: ['{tmp}/out.h5', '{tmp}/out.h5.journal']
