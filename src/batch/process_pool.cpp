@@ -187,6 +187,9 @@ std::vector<std::pair<std::size_t, ChildEnd>> ProcessPool::collect(
     delete *it;
     it = running_.erase(it);
   }
+  // Refill the freed slots now: the caller journals the ended runs (an fdatasync each) before
+  // it calls again, and the children need not wait for that.
+  while (running_.size() < processes_ && next_ < count_ && !stopping()) spawn(next_++);
   finished = running_.empty() && next_ >= count_;
   return ended;
 }
