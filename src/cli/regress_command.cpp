@@ -69,10 +69,14 @@ int runRegress(const RegressArgs& a) {
     const char* mode = c.mode == RegressMode::kEnsemble ? "ensemble" : "deterministic";
     if (a.update) {
       const std::string path = baselinePath(suite, c);
-      const DeferInterrupts writing;  // a signal lets the baseline be written whole first
-      writeBaseline(path, suite, c, rows);
+      {
+        const DeferInterrupts writing;  // a signal lets the baseline be written whole first
+        writeBaseline(path, suite, c, rows);
+      }
       std::printf("%s (%s): wrote %s (%zu values)\n", c.id.c_str(), mode, path.c_str(),
                   rows.size());
+      // A signal received while writing: stop after that baseline, not at the end.
+      if (interruptSignal() != 0) return exitCodeAfterInterrupt(0);
       continue;
     }
     CaseOutcome o = compareWithBaseline(c.id, baselines[i], rows);
@@ -99,6 +103,7 @@ int runRegress(const RegressArgs& a) {
       if (!f) throw std::runtime_error("cannot write " + tmp);
     });
   }
+  if (interruptSignal() != 0) return exitCodeAfterInterrupt(0);
   if (failed)
     std::printf(
         "regress: %zu of %zu case(s) failed; after a deliberate change rewrite the "
