@@ -27,10 +27,19 @@ struct SweepOptions {
   bool series = false;               ///< keep each run's time series under /series/<index>
   double checkpoint_seconds = 60.0;  ///< rewrite the output this often while running
   bool progress = true;              ///< report progress on stderr
+  bool retry_failed = false;         ///< with resume: run the runs recorded `failed` again
+  /// Each run in its own child process (docs/batch.md, "One bad run fails that run only"): an
+  /// abort (a Box2D assertion), a crash or a limit ends that run alone, recorded `failed`.
+  bool isolate = false;
+  double time_limit = 0.0;  ///< wall seconds per run, 0 = none; over it the run is `failed`
+  std::uint64_t memory_limit_mb = 0;  ///< address space per run (needs isolate), 0 = none
   /// Set (e.g. by SIGINT) to stop: runs in flight are abandoned, done ones are written.
   const std::atomic<bool>* stop = nullptr;
   /// Called in the worker before each run; an exception fails that run (tests use it).
   std::function<void(const RunPoint&)> before_run;
+  /// Called once the experiment is loaded and the plan made, before the first file is touched
+  /// (the CLI defers SIGINT/SIGTERM from here on, so that a signal stops the sweep cleanly).
+  std::function<void()> files_next;
 };
 
 struct SweepSummary {
@@ -51,7 +60,7 @@ SweepSummary runSweep(const SweepOptions& options);
 void classifyRun(const BreakCriteria& criteria, const RunResult& result, bool timed_out,
                  RunRow& row);
 
-/// Parses "K/N" (1 <= K <= N). Throws ConfigError("--shard", ...).
+/// Parses "K/N" (1 <= K <= N <= 10^6, decimal digits only). Throws ConfigError("--shard", ...).
 std::pair<std::size_t, std::size_t> parseShard(const std::string& text);
 
 }  // namespace formsim
