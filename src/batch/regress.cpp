@@ -398,12 +398,14 @@ std::vector<BaselineRow> baselineRows(const RegressSuite& suite, const RegressCa
     }
     // Two ensembles of the same behaviour differ by N(0, 2 SE^2): k SE sqrt(2) allows k of their
     // standard deviations; never tighter than the deterministic rule.
-    auto add = [&](const std::string& stat, double value, double stat_se, const char* how) {
+    // `of` names the binding: clang 14 (the fuzz build) cannot capture a structured binding.
+    auto add = [&, &of = key](const std::string& stat, double value, double stat_se,
+                              const char* how) {
       const double from_se = c.ensemble.k * stat_se * std::sqrt(2.0);
       const double floor = floorOf(value);
       std::string why = std::string(how) + " " + num(stat_se, 3) + "; k " + num(c.ensemble.k);
       if (floor > from_se) why = "floor: rule " + rule_text + "; " + why;
-      rows.push_back({key.first, key.second, stat, value, std::max(from_se, floor), why});
+      rows.push_back({of.first, of.second, stat, value, std::max(from_se, floor), why});
     };
     add("mean", mean, se, "SE");
     for (double q : c.ensemble.quantiles)
