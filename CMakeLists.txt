@@ -13,18 +13,13 @@ endif()
 option(FORMSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FORMSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 set(FORMSIM_EXCLUDE "" CACHE STRING "Subsystems to leave out of the build (developer use)")
-option(FORMSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 # Floating-point results must not depend on the optimisation level: no FMA contraction, no
 # fast-math, no host-specific instruction sets. The golden hashes hold in Debug and Release.
 add_library(formsim_warnings INTERFACE)
 target_compile_options(formsim_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Werror -ffp-contract=off)
-if(FORMSIM_SANITIZE)
-  target_compile_options(formsim_warnings INTERFACE
-    -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-  target_link_options(formsim_warnings INTERFACE -fsanitize=address,undefined)
-endif()
+include(cmake/sanitizers.cmake)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(box2d REQUIRED)
@@ -49,6 +44,9 @@ if(FORMSIM_BUILD_TESTS)
 endif()
 if(FORMSIM_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(FORMSIM_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # `cmake --install` puts formsim, the headers a controller plugin needs and a CMake package

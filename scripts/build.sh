@@ -1,23 +1,36 @@
 #!/usr/bin/env bash
-# Configures and builds formsim. Usage: scripts/build.sh [release|debug|asan] (default release).
-# Build trees live in build/<variant>/ at the top of the checkout. The release build is then
-# installed with `cmake --install` into FORMSIM_PREFIX (default /usr/local; with sudo when not
-# root and the prefix is not writable), so `formsim` is on the PATH as the README and
-# docs/guide.md write it; FORMSIM_PREFIX= (empty) skips the install. The debug and asan builds
-# are for tests and are never installed.
+# Configures and builds formsim. Usage: scripts/build.sh [release|debug|asan|fuzz|tsan] (default
+# release). Build trees live in build/<variant>/ at the top of the checkout. The release build is
+# then installed with `cmake --install` into FORMSIM_PREFIX (default /usr/local; with sudo when
+# not root and the prefix is not writable), so `formsim` is on the PATH as the README and
+# docs/guide.md write it; FORMSIM_PREFIX= (empty) skips the install. The other builds are for
+# tests and are never installed: fuzz builds only the libFuzzer harnesses of tests/fuzz (clang-14,
+# ASan + UBSan; run them with scripts/fuzz.sh), tsan only the batch tests under ThreadSanitizer
+# (docs/testing.md). Both are optimised (-O1) with assertions on, so that they run fast enough.
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 variant=${1:-release}
+targets=()
 case "$variant" in
   release) args=(-DCMAKE_BUILD_TYPE=Release) ;;
   debug) args=(-DCMAKE_BUILD_TYPE=Debug) ;;
   asan) args=(-DCMAKE_BUILD_TYPE=Debug -DFORMSIM_SANITIZE=ON -DFORMSIM_BUILD_BENCH=OFF) ;;
-  *) echo "usage: $0 [release|debug|asan]" >&2; exit 2 ;;
+  fuzz)
+    args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g"
+          "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g" -DCMAKE_C_COMPILER=clang-14
+          -DCMAKE_CXX_COMPILER=clang++-14 -DFORMSIM_FUZZ=ON -DFORMSIM_BUILD_TESTS=OFF
+          -DFORMSIM_BUILD_BENCH=OFF)
+    targets=(--target formsim_fuzzers) ;;
+  tsan)
+    args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g"
+          "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g" -DFORMSIM_TSAN=ON -DFORMSIM_BUILD_BENCH=OFF)
+    targets=(--target batch_test) ;;
+  *) echo "usage: $0 [release|debug|asan|fuzz|tsan]" >&2; exit 2 ;;
 esac
 generator=()
 command -v ninja >/dev/null && generator=(-G Ninja)
 cmake -S "$top" -B "$top/build/$variant" "${generator[@]}" "${args[@]}" >/dev/null
-cmake --build "$top/build/$variant" -j "$(nproc)"
+cmake --build "$top/build/$variant" -j "$(nproc)" "${targets[@]}"
 
 prefix=${FORMSIM_PREFIX-/usr/local}
 if [ "$variant" = release ] && [ -n "$prefix" ]; then

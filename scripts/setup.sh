@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake ninja-build git pkg-config clang-format
+  build-essential cmake ninja-build git pkg-config clang-format clang-14 libfuzzer-14-dev
   libbox2d-dev libeigen3-dev libhdf5-dev hdf5-tools libcli11-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-h5py python3-numpy python3-matplotlib python3-pytest python3-yaml

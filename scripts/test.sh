@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Sets up, builds and runs every test: the GoogleTest suite in Release and again under
-# AddressSanitizer + UndefinedBehaviorSanitizer (Debug), then the analysis tests.
+# AddressSanitizer + UndefinedBehaviorSanitizer (Debug), each libFuzzer harness for a bounded
+# time (FORMSIM_CI_FUZZ_SECONDS, default 45 s each), the batch tests under ThreadSanitizer, then
+# the analysis tests (docs/testing.md).
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 jobs=$(nproc)
@@ -17,6 +19,16 @@ ctest --test-dir "$top/build/release" --output-on-failure -j "$jobs"
 "$top/scripts/build.sh" asan
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir "$top/build/asan" --output-on-failure -j "$jobs" -LE slow
+
+# The fuzzers, each for a bounded time from its seeds and its kept corpus; a crash fails.
+"$top/scripts/fuzz.sh" --ci "${FORMSIM_CI_FUZZ_SECONDS:-45}"
+
+# The sweep's worker pool and everything it runs, under ThreadSanitizer (only the batch tests:
+# the libraries they need and one test binary keep this build small).
+"$top/scripts/build.sh" tsan
+TSAN_OPTIONS="suppressions=$top/tests/tsan.supp halt_on_error=1 second_deadlock_stack=1" \
+  ctest --test-dir "$top/build/tsan" --output-on-failure -j "$jobs" --no-tests=error \
+  -R '^(Sweep|ResumePlan|WorkerPool|SweepOutput|Journal|Regress)\.'
 
 cd "$top"
 /usr/bin/python3 -m pytest -q tests/analysis
