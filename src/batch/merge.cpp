@@ -1,11 +1,11 @@
 #include "batch/merge.hpp"
 
 #include <algorithm>
-#include <filesystem>
 #include <map>
 #include <stdexcept>
 
 #include "core/config_error.hpp"
+#include "io/output_path.hpp"
 #include "io/sweep_file.hpp"
 
 namespace formsim {
@@ -71,11 +71,11 @@ void checkCoverage(std::uint64_t run_count,
 
 MergeSummary mergeSweepFiles(const std::vector<std::string>& parts, const std::string& output,
                              bool force) {
-  namespace fs = std::filesystem;
   if (parts.empty()) throw ConfigError("", 0, "", "merge needs at least one part");
-  if (!force && fs::exists(output))
-    throw std::runtime_error(output + " exists; pass --force to overwrite it");
+  checkOutputPath(output, force);
 
+  // Parts come from other machines and crashed jobs: a damaged one must not crash formsim.
+  checkSweepFilesInChild(parts);
   SweepTable merged;
   std::map<std::uint64_t, std::vector<std::string>> where;  // run index -> parts holding it
   for (const std::string& part : parts) {
@@ -106,7 +106,7 @@ MergeSummary mergeSweepFiles(const std::vector<std::string>& parts, const std::s
 
   std::sort(merged.rows.begin(), merged.rows.end(),
             [](const RunRow& a, const RunRow& b) { return a.index < b.index; });
-  writeSweepFile(output, merged);
+  writeSweepFile(output, merged, force ? Replace::allowed : Replace::never);
   return {parts.size(), merged.rows.size()};
 }
 

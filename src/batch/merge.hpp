@@ -17,7 +17,8 @@ std::string indexList(const std::vector<std::uint64_t>& indices, std::size_t max
 
 /// Merges sweep (shard) files into `output`, rows sorted by index. Throws ConfigError when the
 /// parts come from different experiments or do not cover every run exactly once (naming the
-/// missing and duplicated indices), std::runtime_error when `output` exists and !force.
+/// missing and duplicated indices), when a part cannot be read (each is read first in a child
+/// process: io/sandboxed_read.hpp) and when `output` is a bad output path (checkOutputPath).
 MergeSummary mergeSweepFiles(const std::vector<std::string>& parts, const std::string& output,
                              bool force);
 

@@ -3,6 +3,10 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "core/config_error.hpp"
+#include "io/run_file.hpp"
+#include "io/sandboxed_read.hpp"
+
 namespace formsim {
 
 namespace {
@@ -14,11 +18,12 @@ bool mismatches(const std::string& file, const std::string& hash, const std::str
                 const std::string& want_hash, const std::string& want_shard, bool force) {
   if (hash == want_hash && shard == want_shard) return false;
   if (force) return true;
-  throw std::runtime_error(
+  throw ConfigError(
+      "", 0, "",
       file + " belongs to " +
-      (hash != want_hash ? "another experiment (hash " + hash + ", this one " + want_hash + ")"
-                         : "shard '" + shard + "', not '" + want_shard + "'") +
-      "; pass --force to start over");
+          (hash != want_hash ? "another experiment (hash " + hash + ", this one " + want_hash + ")"
+                             : "shard '" + shard + "', not '" + want_shard + "'") +
+          "; pass --force to start over");
 }
 
 // The rows and series an earlier attempt left in the output and the journal; the journal wins
@@ -28,6 +33,8 @@ bool readEarlierAttempt(const Experiment& x, const ShardOf& shard, const ResumeM
                         std::map<std::uint64_t, SeriesRef>& output_series) {
   bool use_output = false;
   if (fs::exists(paths.output)) {
+    // An earlier attempt's output may be damaged: read it in a child first.
+    checkSweepFilesInChild({paths.output});
     const SweepAttrs a = readSweepAttrs(paths.output);
     use_output = !mismatches(paths.output, a.experiment_hash, a.shard, x.hashHex(), shard.attr(),
                              mode.force);
@@ -61,9 +68,8 @@ ResumePlan planResume(const Experiment& x, const ShardOf& shard, const ResumeMod
                       const SweepPaths& paths) {
   const bool have_output = fs::exists(paths.output), have_journal = fs::exists(paths.journal);
   if (!mode.resume && !mode.force && (have_output || have_journal))
-    throw std::runtime_error((have_output ? paths.output : paths.journal) +
-                             " exists; pass --resume to continue that sweep or --force to start "
-                             "over");
+    throw ConfigError(have_output ? paths.output : paths.journal, 0, "",
+                      "exists; pass --resume to continue that sweep or --force to start over");
   ResumePlan plan;
   std::map<std::uint64_t, SeriesRef> output_series;
   const bool use_output =
@@ -85,7 +91,14 @@ ResumePlan planResume(const Experiment& x, const ShardOf& shard, const ResumeMod
     ++it;
   }
   // Series come from a part file or the previous output; a run asked for with series whose
-  // series is nowhere is run again (its row comes out the same).
+  // series is nowhere is run again (its row comes out the same). The parts a crashed attempt
+  // left are read in a child first (io/sandboxed_read.hpp).
+  if (!plan.discard_parts) {
+    std::vector<std::string> parts;
+    for (const auto& [i, row] : plan.done)
+      if (fs::exists(paths.part(i))) parts.push_back(paths.part(i));
+    readInChild(parts, "series part", checkSeriesPart);
+  }
   for (auto it = plan.done.begin(); it != plan.done.end();) {
     const std::uint64_t i = it->first;
     if (!plan.discard_parts && fs::exists(paths.part(i)))

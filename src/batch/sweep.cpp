@@ -13,6 +13,7 @@
 #include "batch/worker_pool.hpp"
 #include "core/config_error.hpp"
 #include "io/journal.hpp"
+#include "io/output_path.hpp"
 #include "io/run_file.hpp"
 #include "sim/simulation.hpp"
 
@@ -225,9 +226,8 @@ SweepSummary runSweep(const SweepOptions& options) {
   ControllerRegistry registry = builtinControllers();
   const Experiment x = loadExperiment(options.experiment_file, options.experiment, registry);
   const std::vector<ScenarioSpec> combinations = loadCombinations(x, registry);
-  const fs::path out_dir = fs::path(options.output).parent_path();
-  if (!out_dir.empty() && !fs::is_directory(out_dir))
-    throw std::runtime_error("output folder " + out_dir.string() + " does not exist");
+  // A bad output path is bad input, found before any run; an existing output is planResume's.
+  checkOutputPath(options.output, true);
 
   // What exists decides: refuse, start over, or take over the runs already done.
   const SweepPaths paths(options.output);

@@ -16,7 +16,10 @@
 #include "cli/commands.hpp"
 #include "core/config_error.hpp"
 #include "io/file_kind.hpp"
+#include "io/h5.hpp"
+#include "io/output_path.hpp"
 #include "io/run_file.hpp"
+#include "io/sandboxed_read.hpp"
 #include "io/sweep_csv.hpp"
 #include "io/sweep_file.hpp"
 
@@ -162,6 +165,24 @@ void printSweepInfo(const std::string& path) {
   }
 }
 
+// info's whole work: the kind, then what it shows of a run or a sweep file.
+void printInfo(const std::string& path) {
+  const std::string kind = fileKind(path);
+  if (kind == "run")
+    printRunInfo(path);
+  else if (kind == "sweep")
+    printSweepInfo(path);
+  else
+    throw ConfigError(path, 0, "", "unknown formsim file kind '" + kind + "'");
+}
+
+// The child does all that info does, printing to /dev/null, and then reads every object: if
+// the file crashes or hangs libhdf5 or yaml-cpp, it does so there (io/sandboxed_read.hpp).
+void checkInfoFile(const std::string& path) {
+  printInfo(path);
+  h5::readEveryObject(path);
+}
+
 struct SweepArgs {
   SweepOptions options;
   std::string shard;
@@ -235,13 +256,8 @@ void addInfoCommand(CLI::App& app) {
   info->add_option("file", *info_file, "formsim HDF5 file")->required();
   info->callback([info_file] {
     setExitCode(guarded([&] {
-      const std::string kind = fileKind(*info_file);
-      if (kind == "run")
-        printRunInfo(*info_file);
-      else if (kind == "sweep")
-        printSweepInfo(*info_file);
-      else
-        throw ConfigError(*info_file, 0, "", "unknown formsim file kind '" + kind + "'");
+      readInChild({*info_file}, "run or sweep", checkInfoFile);
+      printInfo(*info_file);
       return 0;
     }));
   });
@@ -252,21 +268,29 @@ void addExportCommand(CLI::App& app) {
   auto ex_out = std::make_shared<std::string>();
   auto ex_omit = std::make_shared<std::vector<std::string>>();
   auto ex_csv = std::make_shared<bool>(false);
+  auto ex_force = std::make_shared<bool>(false);
   CLI::App* exp = app.add_subcommand("export", "Write a sweep file's /runs as CSV");
   exp->add_option("file", *ex_file, "formsim sweep file")->required();
   exp->add_flag("--csv", *ex_csv, "CSV output (the only format)")->required();
-  exp->add_option("-o,--output", *ex_out, "output CSV file (default: stdout)");
+  // The option itself tells `-o ''` (a bad path) from no -o at all (stdout).
+  CLI::Option* out_option =
+      exp->add_option("-o,--output", *ex_out, "output CSV file (default: stdout)");
   exp->add_option("--omit", *ex_omit, "leave out a column, e.g. wall_time (repeatable)");
+  exp->add_flag("--force", *ex_force, "overwrite an existing output file");
   // Every option target is captured: CLI11 writes through the reference after this returns.
-  exp->callback([ex_file, ex_out, ex_omit, ex_csv] {
+  exp->callback([ex_file, ex_out, ex_omit, ex_csv, ex_force, out_option] {
     setExitCode(guarded([&] {
+      const bool to_file = out_option->count() > 0;
+      if (to_file) checkOutputPath(*ex_out, *ex_force);
+      checkSweepFilesInChild({*ex_file});
       const SweepTable t = readSweepFile(*ex_file);
       const std::set<std::string> omit(ex_omit->begin(), ex_omit->end());
-      if (ex_out->empty()) {
+      checkOmitted(t, omit);
+      if (!to_file) {
         writeSweepCsv(std::cout, t, omit);
         std::cout.flush();
       } else {
-        writeSweepCsvFile(*ex_out, t, omit);
+        writeSweepCsvFile(*ex_out, t, omit, *ex_force);
       }
       return 0;
     }));

@@ -1,6 +1,7 @@
 #include "io/atomic_write.hpp"
 
 #include <fcntl.h>
+#include <stdio.h>  // renameat2
 #include <unistd.h>
 
 #include <atomic>
@@ -8,6 +9,8 @@
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
+
+#include "core/config_error.hpp"
 
 namespace formsim {
 
@@ -33,6 +36,24 @@ std::string temporaryName(const std::string& path) {
   return path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
 }
 
+// Moves tmp to path unless path exists: in one step where the file system can, else by a
+// hard link (which fails on an existing name) and the removal of tmp.
+void renameExclusively(const std::string& tmp, const std::string& path) {
+  if (::renameat2(AT_FDCWD, tmp.c_str(), AT_FDCWD, path.c_str(), RENAME_NOREPLACE) == 0) return;
+  if (errno == EINVAL || errno == ENOSYS) {
+    if (::link(tmp.c_str(), path.c_str()) == 0) {
+      ::unlink(tmp.c_str());
+      return;
+    }
+  }
+  if (errno == EEXIST)
+    throw ConfigError(path, 0, "",
+                      "appeared while formsim was writing it (another formsim?); it was left as "
+                      "it is and this result was not kept anywhere: run again with another -o, "
+                      "or with --force to replace it");
+  fail("move the finished file to", path);
+}
+
 }  // namespace
 
 void syncFolderOf(const std::string& path) {
@@ -40,15 +61,18 @@ void syncFolderOf(const std::string& path) {
   syncPath(dir.empty() ? "." : dir.string(), "folder");
 }
 
-void writeAtomically(const std::string& path,
-                     const std::function<void(const std::string&)>& write) {
+void writeAtomically(const std::string& path, const std::function<void(const std::string&)>& write,
+                     Replace replace) {
   const std::string tmp = temporaryName(path);
   try {
     write(tmp);
     // The data must be on disk before the rename makes it the file's content, and the rename
     // must be on disk before the caller counts the file as written.
     syncPath(tmp, "file");
-    fs::rename(tmp, path);
+    if (replace == Replace::allowed)
+      fs::rename(tmp, path);
+    else
+      renameExclusively(tmp, path);
     syncFolderOf(path);
   } catch (...) {
     std::error_code ec;

@@ -9,6 +9,8 @@ namespace formsim {
 
 std::string fileKind(const std::string& path) {
   if (!std::filesystem::exists(path)) throw ConfigError(path, 0, "", "no such file");
+  if (std::filesystem::is_directory(path))
+    throw ConfigError(path, 0, "", "is a directory, not a formsim file");
   if (!h5::isHdf5File(path)) throw ConfigError(path, 0, "", "not an HDF5 file");
   h5::Handle f = h5::openFile(path, false);
   if (!h5::hasAttr(f, "kind"))

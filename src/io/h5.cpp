@@ -38,11 +38,55 @@ void check(herr_t status, const std::string& what) {
   if (status < 0) throw std::runtime_error("HDF5: cannot " + what);
 }
 
-Handle stringType() {
+// Variable-length strings: only to read files written before formsim 0.x wrote fixed-length
+// ones. libhdf5 1.10 reads them through the global heap without bounds checks, so a damaged
+// file can crash the reader (docs/hdf5_layout.md); they are never written any more.
+Handle variableStringType() {
   Handle t = make(H5Tcopy(H5T_C_S1), H5Tclose, "string type");
   check(H5Tset_size(id(t), H5T_VARIABLE), "set string size");
   check(H5Tset_cset(id(t), H5T_CSET_UTF8), "set string charset");
   return t;
+}
+
+// Fixed-length strings of `size` bytes, padded with NULs: the bytes live in the object itself,
+// so reading them needs no heap lookup.
+Handle fixedStringType(std::size_t size) {
+  Handle t = make(H5Tcopy(H5T_C_S1), H5Tclose, "string type");
+  check(H5Tset_size(id(t), std::max<std::size_t>(size, 1)), "set string size");
+  check(H5Tset_strpad(id(t), H5T_STR_NULLPAD), "set string padding");
+  check(H5Tset_cset(id(t), H5T_CSET_UTF8), "set string charset");
+  return t;
+}
+
+// The bytes of a fixed-length string up to its first NUL.
+std::string unpad(const char* p, std::size_t size) {
+  std::size_t n = 0;
+  while (n < size && p[n] != '\0') ++n;
+  return std::string(p, n);
+}
+
+// The size of the file holding `obj`: an upper bound for what a sane object can claim.
+std::uint64_t fileSizeOf(hid_t obj) {
+  const hid_t f = H5Iget_file_id(obj);
+  if (f < 0) return 0;
+  hsize_t size = 0;
+  const herr_t rc = H5Fget_filesize(f, &size);
+  H5Fclose(f);
+  return rc < 0 ? 0 : size;
+}
+
+// Refuses an object whose header claims more bytes than the file could hold even compressed
+// (deflate packs at most ~1032:1), so that a flipped size field cannot exhaust memory.
+void checkClaim(hid_t obj, std::uint64_t elements, std::uint64_t element_size,
+                const std::string& what) {
+  const std::uint64_t limit = 1100 * fileSizeOf(obj) + (1u << 20);
+  if (element_size != 0 && elements > limit / element_size)
+    throw std::runtime_error("HDF5: " + what + " claims " + std::to_string(elements) + " x " +
+                             std::to_string(element_size) + " bytes, more than the file holds");
+}
+
+Handle typeOf(hid_t type_id, const std::string& what) {
+  return make(type_id, H5Tclose, "type of " + what);
 }
 
 Handle scalarSpace() { return make(H5Screate(H5S_SCALAR), H5Sclose, "scalar space"); }
@@ -78,7 +122,9 @@ T readNumberAttr(const Handle& obj, const std::string& name, hid_t mem_type) {
 template <typename T>
 std::vector<T> readNumbers(const Handle& parent, const std::string& name, hid_t mem_type) {
   Handle ds = openDataset(parent, name);
-  std::vector<T> v(elementCount(ds));
+  const std::size_t n = elementCount(ds);
+  checkClaim(id(ds), n, sizeof(T), "dataset " + name);
+  std::vector<T> v(n);
   if (!v.empty())
     check(H5Dread(id(ds), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), "read " + name);
   return v;
@@ -144,13 +190,14 @@ void copy(const Handle& src, const std::string& src_path, const Handle& dest,
 }
 
 void writeAttr(const Handle& obj, const std::string& name, const std::string& value) {
-  Handle type = stringType();
+  Handle type = fixedStringType(value.size());
   Handle space = scalarSpace();
   Handle attr =
       make(H5Acreate2(id(obj), name.c_str(), id(type), id(space), H5P_DEFAULT, H5P_DEFAULT),
            H5Aclose, "attribute " + name);
-  const char* p = value.c_str();
-  check(H5Awrite(id(attr), id(type), &p), "write attribute " + name);
+  std::string padded = value;
+  if (padded.empty()) padded.push_back('\0');
+  check(H5Awrite(id(attr), id(type), padded.data()), "write attribute " + name);
 }
 
 void writeAttr(const Handle& obj, const std::string& name, std::uint64_t value) {
@@ -167,13 +214,26 @@ bool hasAttr(const Handle& obj, const std::string& name) {
 
 std::string readStringAttr(const Handle& obj, const std::string& name) {
   Handle attr = make(H5Aopen(id(obj), name.c_str(), H5P_DEFAULT), H5Aclose, "attribute " + name);
-  Handle type = stringType();
-  char* p = nullptr;
-  check(H5Aread(id(attr), id(type), &p), "read attribute " + name);
-  std::string s = p ? p : "";
+  Handle file_type = typeOf(H5Aget_type(id(attr)), "attribute " + name);
+  if (H5Tget_class(id(file_type)) != H5T_STRING)
+    throw std::runtime_error("HDF5: attribute " + name + " is not a string");
   Handle space = make(H5Aget_space(id(attr)), H5Sclose, "attribute space");
-  H5Dvlen_reclaim(id(type), id(space), H5P_DEFAULT, &p);
-  return s;
+  if (H5Sget_simple_extent_npoints(id(space)) != 1)
+    throw std::runtime_error("HDF5: attribute " + name + " is not a single string");
+  if (H5Tis_variable_str(id(file_type)) > 0) {
+    Handle type = variableStringType();
+    char* p = nullptr;
+    check(H5Aread(id(attr), id(type), &p), "read attribute " + name);
+    std::string s = p ? p : "";
+    H5Dvlen_reclaim(id(type), id(space), H5P_DEFAULT, &p);
+    return s;
+  }
+  const std::size_t size = H5Tget_size(id(file_type));
+  checkClaim(id(attr), 1, size, "attribute " + name);
+  if (size == 0) throw std::runtime_error("HDF5: attribute " + name + " has size 0");
+  std::vector<char> buf(size);
+  check(H5Aread(id(attr), id(file_type), buf.data()), "read attribute " + name);
+  return unpad(buf.data(), size);
 }
 
 std::uint64_t readU64Attr(const Handle& obj, const std::string& name) {
@@ -213,16 +273,26 @@ void writeScalar(const Handle& parent, const std::string& name, double value) {
 
 void writeStrings(const Handle& parent, const std::string& name,
                   const std::vector<std::string>& v) {
-  Handle type = stringType();
+  std::size_t width = 1;
+  for (const std::string& s : v) width = std::max(width, s.size());
+  Handle type = fixedStringType(width);
+  std::vector<char> buf(v.size() * width, '\0');
+  for (std::size_t i = 0; i < v.size(); ++i) std::copy(v[i].begin(), v[i].end(), &buf[i * width]);
   const hsize_t dims[1] = {v.size()};
   Handle space = make(H5Screate_simple(1, dims, nullptr), H5Sclose, "space of " + name);
-  Handle ds = make(H5Dcreate2(id(parent), name.c_str(), id(type), id(space), H5P_DEFAULT,
-                              H5P_DEFAULT, H5P_DEFAULT),
-                   H5Dclose, "dataset " + name);
-  std::vector<const char*> ptrs;
-  for (const std::string& s : v) ptrs.push_back(s.c_str());
+  Handle dcpl = make(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset properties");
+  // Every string is padded to the longest: compress a column where that adds up.
+  if (buf.size() > (64u << 10)) {
+    const hsize_t chunk[1] = {
+        std::max<hsize_t>(1, std::min<hsize_t>(v.size(), (1u << 20) / width))};
+    check(H5Pset_chunk(id(dcpl), 1, chunk), "chunk " + name);
+    check(H5Pset_deflate(id(dcpl), 4), "compress " + name);
+  }
+  Handle ds = make(
+      H5Dcreate2(id(parent), name.c_str(), id(type), id(space), H5P_DEFAULT, id(dcpl), H5P_DEFAULT),
+      H5Dclose, "dataset " + name);
   if (!v.empty())
-    check(H5Dwrite(id(ds), id(type), H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()), "write " + name);
+    check(H5Dwrite(id(ds), id(type), H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()), "write " + name);
 }
 
 void writeU64(const Handle& parent, const std::string& name, const std::vector<std::uint64_t>& v) {
@@ -247,14 +317,28 @@ std::vector<std::uint64_t> readU64(const Handle& parent, const std::string& name
 std::vector<std::string> readStrings(const Handle& parent, const std::string& name) {
   Handle ds = openDataset(parent, name);
   const std::size_t n = elementCount(ds);
-  std::vector<char*> ptrs(n, nullptr);
-  Handle type = stringType();
+  Handle file_type = typeOf(H5Dget_type(id(ds)), name);
+  if (H5Tget_class(id(file_type)) != H5T_STRING)
+    throw std::runtime_error("HDF5: dataset " + name + " does not hold strings");
   std::vector<std::string> v;
   if (n == 0) return v;
-  check(H5Dread(id(ds), id(type), H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()), "read " + name);
-  for (char* p : ptrs) v.emplace_back(p ? p : "");
-  Handle space = make(H5Dget_space(id(ds)), H5Sclose, "dataset space");
-  H5Dvlen_reclaim(id(type), id(space), H5P_DEFAULT, ptrs.data());
+  if (H5Tis_variable_str(id(file_type)) > 0) {
+    checkClaim(id(ds), n, sizeof(char*), "dataset " + name);
+    std::vector<char*> ptrs(n, nullptr);
+    Handle type = variableStringType();
+    check(H5Dread(id(ds), id(type), H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()), "read " + name);
+    for (char* p : ptrs) v.emplace_back(p ? p : "");
+    Handle space = make(H5Dget_space(id(ds)), H5Sclose, "dataset space");
+    H5Dvlen_reclaim(id(type), id(space), H5P_DEFAULT, ptrs.data());
+    return v;
+  }
+  const std::size_t width = H5Tget_size(id(file_type));
+  if (width == 0) throw std::runtime_error("HDF5: dataset " + name + " has strings of size 0");
+  checkClaim(id(ds), n, width, "dataset " + name);
+  std::vector<char> buf(n * width);
+  check(H5Dread(id(ds), id(file_type), H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()), "read " + name);
+  v.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) v.push_back(unpad(&buf[i * width], width));
   return v;
 }
 
@@ -274,6 +358,100 @@ std::vector<std::string> children(const Handle& group) {
       },
       &names);
   return names;
+}
+
+namespace {
+
+// Reads the attribute `name` of `obj` whole, in its own type (no conversion).
+void readAnyAttr(hid_t obj, const char* name) {
+  Handle attr = make(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose, std::string("attribute ") + name);
+  Handle type = typeOf(H5Aget_type(id(attr)), std::string("attribute ") + name);
+  if (H5Tget_class(id(type)) == H5T_STRING) {
+    // readStringAttr takes a Handle: open the object once more under a handle of its own.
+    Handle self = make(H5Oopen(obj, ".", H5P_DEFAULT), H5Oclose, "object");
+    readStringAttr(self, name);
+    return;
+  }
+  Handle space = make(H5Aget_space(id(attr)), H5Sclose, "attribute space");
+  const hssize_t n = H5Sget_simple_extent_npoints(id(space));
+  const std::size_t size = H5Tget_size(id(type));
+  if (n < 0 || size == 0) throw std::runtime_error(std::string("HDF5: bad attribute ") + name);
+  if (H5Tdetect_class(id(type), H5T_VLEN) > 0)
+    throw std::runtime_error(std::string("HDF5: attribute ") + name + " has a variable length");
+  checkClaim(id(attr), static_cast<std::uint64_t>(n), size, std::string("attribute ") + name);
+  std::vector<char> buf(static_cast<std::size_t>(n) * size);
+  if (n > 0) check(H5Aread(id(attr), id(type), buf.data()), std::string("read attribute ") + name);
+}
+
+void readAllAttrs(hid_t obj, const std::string& where) {
+  std::vector<std::string> names;
+  const herr_t rc = H5Aiterate2(
+      obj, H5_INDEX_NAME, H5_ITER_INC, nullptr,
+      [](hid_t, const char* name, const H5A_info_t*, void* op) -> herr_t {
+        static_cast<std::vector<std::string>*>(op)->push_back(name);
+        return 0;
+      },
+      &names);
+  check(rc, "list the attributes of " + where);
+  for (const std::string& n : names) readAnyAttr(obj, n.c_str());
+}
+
+void readAnyDataset(const Handle& parent, const std::string& name, const std::string& where) {
+  Handle ds = openDataset(parent, name);
+  Handle type = typeOf(H5Dget_type(id(ds)), where);
+  if (H5Tget_class(id(type)) == H5T_STRING) {
+    readStrings(parent, name);
+    return;
+  }
+  if (H5Tdetect_class(id(type), H5T_VLEN) > 0)
+    throw std::runtime_error("HDF5: dataset " + where + " has a variable length");
+  const std::size_t n = elementCount(ds);
+  const std::size_t size = H5Tget_size(id(type));
+  if (size == 0) throw std::runtime_error("HDF5: dataset " + where + " has elements of size 0");
+  checkClaim(id(ds), n, size, "dataset " + where);
+  std::vector<char> buf(n * size);
+  if (n > 0)
+    check(H5Dread(id(ds), id(type), H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()), "read " + where);
+}
+
+// A damaged file may link a group below itself: the depth bound ends the walk.
+constexpr int kMaxDepth = 16;
+
+void readGroup(const Handle& group, const std::string& where, int depth) {
+  if (depth > kMaxDepth)
+    throw std::runtime_error("HDF5: groups nested deeper than " + std::to_string(kMaxDepth) +
+                             " at " + where);
+  readAllAttrs(id(group), where);
+  std::vector<std::string> names;
+  const herr_t rc = H5Literate(
+      id(group), H5_INDEX_NAME, H5_ITER_INC, nullptr,
+      [](hid_t, const char* name, const H5L_info_t*, void* op) -> herr_t {
+        static_cast<std::vector<std::string>*>(op)->push_back(name);
+        return 0;
+      },
+      &names);
+  check(rc, "list the links of " + where);
+  for (const std::string& name : names) {
+    const std::string path = where == "/" ? "/" + name : where + "/" + name;
+    Handle obj = make(H5Oopen(id(group), name.c_str(), H5P_DEFAULT), H5Oclose, "object " + path);
+    const H5I_type_t t = H5Iget_type(id(obj));
+    if (t == H5I_GROUP) {
+      readGroup(obj, path, depth + 1);
+    } else if (t == H5I_DATASET) {
+      readAllAttrs(id(obj), path);
+      readAnyDataset(group, name, path);
+    } else {
+      throw std::runtime_error("HDF5: " + path + " is neither a group nor a dataset");
+    }
+  }
+}
+
+}  // namespace
+
+void readEveryObject(const std::string& path) {
+  Handle f = openFile(path, false);
+  Handle root = openGroup(f, "/");
+  readGroup(root, "/", 0);
 }
 
 }  // namespace formsim::h5

@@ -66,4 +66,10 @@ bool isStringDataset(const Handle& parent, const std::string& name);
 /// Names of the links in a group, in name order.
 std::vector<std::string> children(const Handle& group);
 
+/// Opens `path` read-only and reads every attribute and every dataset below its root, each
+/// whole, as the readers would. Throws std::runtime_error naming the first object that cannot
+/// be read. Meant for a child process (io/sandboxed_read.hpp): on a damaged file libhdf5 may
+/// crash or hang instead of failing.
+void readEveryObject(const std::string& path);
+
 }  // namespace formsim::h5

@@ -7,6 +7,7 @@
 #include "io/atomic_write.hpp"
 #include "io/file_kind.hpp"
 #include "io/h5.hpp"
+#include "io/output_path.hpp"
 #include "io/version.hpp"
 
 namespace formsim {
@@ -32,32 +33,29 @@ void writeRunGroup(const h5::Handle& group, const RunResult& result, bool compre
 
 }  // namespace
 
-void checkWritable(const std::string& path, bool force) {
-  if (!force && fs::exists(path))
-    throw std::runtime_error(path + " exists; pass --force to overwrite it");
-  const fs::path dir = fs::path(path).parent_path();
-  if (!dir.empty() && !fs::is_directory(dir))
-    throw std::runtime_error("output folder " + dir.string() + " does not exist");
-}
+void checkWritable(const std::string& path, bool force) { checkOutputPath(path, force); }
 
 void writeRunFile(const std::string& path, const ScenarioSpec& spec, const RunResult& result,
                   bool force) {
-  checkWritable(path, force);
-  writeAtomically(path, [&](const std::string& tmp) {
-    h5::Handle f = h5::createFile(tmp);
-    h5::writeAttr(f, "formsim_version", std::string(kVersion));
-    h5::writeAttr(f, "git_revision", std::string(kGitRevision));
-    h5::writeAttr(f, "kind", std::string("run"));
-    h5::writeAttr(f, "scenario_name", spec.name);
-    h5::writeAttr(f, "scenario_file", spec.source_file);
-    h5::writeAttr(f, "scenario", spec.resolved_yaml);
-    h5::writeAttr(f, "seed", spec.seed);
-    h5::writeAttr(f, "dt", spec.dt);
-    h5::writeAttr(f, "ticks", result.ticks);
-    h5::writeAttr(f, "end_reason", std::string(toString(result.end_reason)));
-    writeRunGroup(f, result, false);
-    h5::flush(f);
-  });
+  // No second check of `path` here: the exclusive rename is the check that cannot race.
+  writeAtomically(
+      path,
+      [&](const std::string& tmp) {
+        h5::Handle f = h5::createFile(tmp);
+        h5::writeAttr(f, "formsim_version", std::string(kVersion));
+        h5::writeAttr(f, "git_revision", std::string(kGitRevision));
+        h5::writeAttr(f, "kind", std::string("run"));
+        h5::writeAttr(f, "scenario_name", spec.name);
+        h5::writeAttr(f, "scenario_file", spec.source_file);
+        h5::writeAttr(f, "scenario", spec.resolved_yaml);
+        h5::writeAttr(f, "seed", spec.seed);
+        h5::writeAttr(f, "dt", spec.dt);
+        h5::writeAttr(f, "ticks", result.ticks);
+        h5::writeAttr(f, "end_reason", std::string(toString(result.end_reason)));
+        writeRunGroup(f, result, false);
+        h5::flush(f);
+      },
+      force ? Replace::allowed : Replace::never);
 }
 
 void writeSeriesPart(const std::string& path, const RunResult& result) {
@@ -90,6 +88,17 @@ RunFileInfo readRunFile(const std::string& path) {
     for (const std::string& m : h5::children(g)) info.metrics[robot][m] = h5::readDoubles(g, m)[0];
   }
   return info;
+}
+
+void checkRunFile(const std::string& path) {
+  readRunFile(path);
+  h5::readEveryObject(path);
+}
+
+void checkSeriesPart(const std::string& path) {
+  if (fs::is_directory(path)) throw ConfigError(path, 0, "", "is a directory, not a series part");
+  if (!h5::isHdf5File(path)) throw ConfigError(path, 0, "", "not an HDF5 file");
+  h5::readEveryObject(path);
 }
 
 }  // namespace formsim

@@ -12,12 +12,12 @@
 
 namespace formsim {
 
-/// Writes `path` with writeAtomically. Throws std::runtime_error if `path` exists and `force`
-/// is false.
+/// Writes `path` with writeAtomically. Throws ConfigError if `path` exists and `force` is false,
+/// also when it appeared while the run was simulated (the result is then kept nowhere).
 void writeRunFile(const std::string& path, const ScenarioSpec& spec, const RunResult& result,
                   bool force);
 
-/// Refuses early (before simulating) when `path` exists and `force` is false.
+/// Refuses early (before simulating) a bad output path: checkOutputPath (io/output_path.hpp).
 void checkWritable(const std::string& path, bool force);
 
 /// Writes a run's datasets and metrics (compressed) as the root of `path`, with
@@ -41,5 +41,12 @@ struct RunFileInfo {
 /// Reads a run file's root attributes (absent ones empty) and /metrics. Throws ConfigError when
 /// `path` is not a formsim run file.
 RunFileInfo readRunFile(const std::string& path);
+
+/// Reads `path` as readRunFile does and then every object in it: what a child process does
+/// with an untrusted run file (io/sandboxed_read.hpp) before formsim reads it for real.
+void checkRunFile(const std::string& path);
+
+/// The same for a sweep's series part (a run group at the root of a file of its own).
+void checkSeriesPart(const std::string& path);
 
 }  // namespace formsim

@@ -31,11 +31,16 @@ std::string exactNumber(double v) {
 
 }  // namespace
 
-void writeSweepCsv(std::ostream& out, const SweepTable& t, const std::set<std::string>& omit) {
+void checkOmitted(const SweepTable& t, const std::set<std::string>& omit) {
   const std::vector<std::string> names = columnNames(t);
   for (const std::string& o : omit)
     if (std::find(names.begin(), names.end(), o) == names.end())
       throw ConfigError("--omit", 0, "", "no column '" + o + "'");
+}
+
+void writeSweepCsv(std::ostream& out, const SweepTable& t, const std::set<std::string>& omit) {
+  checkOmitted(t, omit);
+  const std::vector<std::string> names = columnNames(t);
   std::string header;
   for (const std::string& n : names) {
     if (omit.count(n)) continue;
@@ -68,13 +73,17 @@ void writeSweepCsv(std::ostream& out, const SweepTable& t, const std::set<std::s
 }
 
 void writeSweepCsvFile(const std::string& path, const SweepTable& table,
-                       const std::set<std::string>& omit) {
-  writeAtomically(path, [&](const std::string& tmp) {
-    std::ofstream out(tmp);
-    if (!out) throw std::runtime_error("cannot write " + path);
-    writeSweepCsv(out, table, omit);
-    if (!out.flush()) throw std::runtime_error("cannot write " + path);
-  });
+                       const std::set<std::string>& omit, bool force) {
+  checkOmitted(table, omit);
+  writeAtomically(
+      path,
+      [&](const std::string& tmp) {
+        std::ofstream out(tmp);
+        if (!out) throw std::runtime_error("cannot write " + path);
+        writeSweepCsv(out, table, omit);
+        if (!out.flush()) throw std::runtime_error("cannot write " + path);
+      },
+      force ? Replace::allowed : Replace::never);
 }
 
 }  // namespace formsim

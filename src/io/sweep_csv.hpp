@@ -14,8 +14,11 @@ namespace formsim {
 /// ("--omit") for a name that is no column.
 void writeSweepCsv(std::ostream& out, const SweepTable& table, const std::set<std::string>& omit);
 
-/// The same into the file `path`, with writeAtomically.
+/// Throws ConfigError ("--omit") for a name in `omit` that is no column of `table`.
+void checkOmitted(const SweepTable& table, const std::set<std::string>& omit);
+
+/// The same into the file `path`, with writeAtomically (Replace::never unless `force`).
 void writeSweepCsvFile(const std::string& path, const SweepTable& table,
-                       const std::set<std::string>& omit);
+                       const std::set<std::string>& omit, bool force);
 
 }  // namespace formsim

@@ -12,6 +12,7 @@
 #include "io/atomic_write.hpp"
 #include "io/file_kind.hpp"
 #include "io/h5.hpp"
+#include "io/sandboxed_read.hpp"
 
 namespace formsim {
 
@@ -246,14 +247,17 @@ bool RunRow::sameResult(const RunRow& o) const {
   return covered(*this, o) && covered(o, *this);
 }
 
-void writeSweepFile(const std::string& path, const SweepTable& t) {
-  writeAtomically(path, [&](const std::string& tmp) {
-    h5::Handle f = h5::createFile(tmp);
-    writeAttrs(f, t.attrs);
-    writeRuns(f, t);
-    copySeries(f, t.series);
-    h5::flush(f);
-  });
+void writeSweepFile(const std::string& path, const SweepTable& t, Replace replace) {
+  writeAtomically(
+      path,
+      [&](const std::string& tmp) {
+        h5::Handle f = h5::createFile(tmp);
+        writeAttrs(f, t.attrs);
+        writeRuns(f, t);
+        copySeries(f, t.series);
+        h5::flush(f);
+      },
+      replace);
 }
 
 SweepAttrs readSweepAttrs(const std::string& path) {
@@ -278,6 +282,15 @@ SweepTable readSweepFile(const std::string& path) {
       t.series[std::stoull(name)] = {path, "/series/" + name};
   }
   return t;
+}
+
+void checkSweepFile(const std::string& path) {
+  readSweepFile(path);
+  h5::readEveryObject(path);
+}
+
+void checkSweepFilesInChild(const std::vector<std::string>& paths) {
+  readInChild(paths, "sweep", checkSweepFile);
 }
 
 std::vector<std::string> columnNames(const SweepTable& t) {

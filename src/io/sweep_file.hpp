@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/enum_names.hpp"
+#include "io/atomic_write.hpp"
 #include "io/metric_values.hpp"
 
 namespace formsim {
@@ -91,7 +92,9 @@ struct SweepTable {
 /// in the given order, and /series/<i> copied from each of `table.series` (which may name `path`
 /// itself: the old file stays readable until the rename). The metric columns are the union over
 /// rows, NaN where a row lacks one.
-void writeSweepFile(const std::string& path, const SweepTable& table);
+/// Replace::never: see writeAtomically.
+void writeSweepFile(const std::string& path, const SweepTable& table,
+                    Replace replace = Replace::allowed);
 
 /// Reads a sweep file's attributes and /runs rows (in stored order) and lists its series.
 /// Throws ConfigError when the file is not a formsim sweep file.
@@ -99,6 +102,13 @@ SweepTable readSweepFile(const std::string& path);
 
 /// Reads only the root attributes of a sweep file.
 SweepAttrs readSweepAttrs(const std::string& path);
+
+/// Reads `path` as readSweepFile does and then every object in it: what a child process does
+/// with an untrusted sweep file (io/sandboxed_read.hpp) before formsim reads it for real.
+void checkSweepFile(const std::string& path);
+
+/// readInChild(paths, "sweep", checkSweepFile): each of `paths` checked in one child process.
+void checkSweepFilesInChild(const std::vector<std::string>& paths);
 
 /// Column names of /runs in export order: index, seed, params/..., metrics/..., status,
 /// message, wall_time.

@@ -134,10 +134,10 @@ TEST(BatchCli, RefusesToClobberAndReportsBadInput) {
   const std::string f = out("exists.h5");
   ASSERT_EQ(run("sweep " + kSmoke + " -o " + f + " -q").code, 0);
   const Result again = run("sweep " + kSmoke + " -o " + f + " -q");
-  EXPECT_EQ(again.code, 1);
+  EXPECT_EQ(again.code, 2);  // an existing output is a usage error
   EXPECT_NE(again.out.find("--resume"), std::string::npos) << again.out;
   const Result other = run("sweep " + kSmoke + " -o " + f + " -q --resume --seeds 1");
-  EXPECT_EQ(other.code, 1);
+  EXPECT_EQ(other.code, 2);
   EXPECT_NE(other.out.find("another experiment"), std::string::npos) << other.out;
   EXPECT_EQ(run("sweep " + kSmoke + " -o " + f + " -q --shard 4/3").code, 2);
   EXPECT_EQ(

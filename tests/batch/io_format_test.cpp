@@ -130,7 +130,7 @@ TEST(StringTables, StatusesSurviveTheJournalAndTheSweepFile) {
   EXPECT_EQ(h5::readStrings(f, "/runs/status"),
             (std::vector<std::string>{"ok", "broken", "failed"}));
   // The CSV export spells them the same way, and is written atomically.
-  writeSweepCsvFile(dir + "/s.csv", back, {"wall_time", "message"});
+  writeSweepCsvFile(dir + "/s.csv", back, {"wall_time", "message"}, false);
   EXPECT_EQ(slurp(dir + "/s.csv"), "index,seed,status\n0,0,ok\n1,0,broken\n2,0,failed\n");
 }
 

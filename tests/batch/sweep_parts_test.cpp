@@ -15,6 +15,7 @@
 #include "batch/worker_pool.hpp"
 #include "core/hash.hpp"
 #include "io/h5.hpp"
+#include "io/run_file.hpp"
 
 namespace formsim {
 namespace {
@@ -130,7 +131,8 @@ TEST(ResumePlan, WithSeriesADoneRunWithoutItsSeriesIsRunAgain) {
     j.append(row(2));
   }
   fs::create_directories(p.parts);
-  std::ofstream(p.part(2)) << "stands for a series part";
+  // A real (empty) part: a resume reads each part in a child process before it trusts it.
+  writeSeriesPart(p.part(2), RunResult{});
   const ResumePlan plan = planResume(smoke(), {1, 1}, {true, false, true}, p);
   EXPECT_EQ(keys(plan.done), (std::vector<std::uint64_t>{2}));
   ASSERT_EQ(plan.series.size(), 1u);

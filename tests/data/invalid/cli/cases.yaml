@@ -8,6 +8,5 @@
 - name: existing_output_kept_without_force
   files: {out.h5: "precious"}
   args: [run, "{src}/scenarios/eight_single.yaml", -o, "{tmp}/out.h5"]
-  exit: 1
   expect: ["--force"]
   intact: ["{tmp}/out.h5"]
