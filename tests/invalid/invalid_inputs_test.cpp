@@ -51,6 +51,7 @@ struct Case {
   fs::path here;
   std::vector<std::string> args;
   std::map<std::string, std::string> files;  // written into {tmp} first
+  std::map<std::string, std::string> copy;   // source path -> name in {tmp}, copied first
   std::vector<std::vector<std::string>> setup;
   std::vector<Corruption> corrupt;
   int exit = 2;
@@ -122,6 +123,9 @@ std::vector<Case> readManifest(const fs::path& file, const std::string& group) {
     if (n["files"])
       for (const auto& f : n["files"])
         c.files[f.first.as<std::string>()] = f.second.as<std::string>();
+    if (n["copy"])
+      for (const auto& f : n["copy"])
+        c.copy[f.first.as<std::string>()] = f.second.as<std::string>();
     if (n["setup"])
       for (const auto& s : n["setup"]) c.setup.push_back(strings(s));
     if (n["corrupt"])
@@ -268,6 +272,8 @@ TEST_P(InvalidInput, FailsCleanly) {
   fs::create_directories(tmp);
   for (const auto& [name, text] : c.files)
     std::ofstream(tmp / name, std::ios::binary) << expand(text, c, tmp);
+  // Binary fixtures (an HDF5 file of an older formsim) are damaged in a copy, never in place.
+  for (const auto& [from, name] : c.copy) fs::copy_file(expand(from, c, tmp), tmp / name);
   for (const auto& s : c.setup) {
     const Outcome o = runCli(expand(s, c, tmp), tmp, 300);
     ASSERT_EQ(o.code, 0) << c.origin << ": set-up command failed:\n" << o.out;
