@@ -10,3 +10,17 @@ add_test(NAME batch.slurm_array
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh $<TARGET_FILE:formsim>)
 set_tests_properties(batch.slurm_array PROPERTIES LABELS "slurm;slow" SKIP_RETURN_CODE 77
                      TIMEOUT 900)
+
+# Single-byte flips of a run and a sweep file (a sparse sample of scripts/corrupt_files.py): no
+# crash, hang or exit 1 from info, export or merge. It also damages the formsim 0.1.0 files with
+# variable-length strings, where libhdf5 itself crashes and the child process must hold.
+add_test(NAME batch.corrupt_files
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/corrupt_files.py
+                 --formsim $<TARGET_FILE:formsim> --step 173 --check)
+add_test(NAME batch.corrupt_old_files
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/corrupt_files.py
+                 --formsim $<TARGET_FILE:formsim> --step 173 --start 49 --check --files
+                 ${PROJECT_SOURCE_DIR}/tests/data/invalid/h5/old_run.h5
+                 ${PROJECT_SOURCE_DIR}/tests/data/invalid/h5/old_sweep.h5)
+set_tests_properties(batch.corrupt_files batch.corrupt_old_files PROPERTIES LABELS slow
+                     TIMEOUT 900)

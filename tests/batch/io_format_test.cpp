@@ -2,10 +2,13 @@
 // tables, and the one FNV-1a whose values the files and the golden hash depend on.
 #include <gtest/gtest.h>
 
+#include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include "core/config_error.hpp"
 #include "core/hash.hpp"
@@ -13,6 +16,8 @@
 #include "io/atomic_write.hpp"
 #include "io/h5.hpp"
 #include "io/journal.hpp"
+#include "io/output_path.hpp"
+#include "io/sandboxed_read.hpp"
 #include "io/sweep_csv.hpp"
 #include "io/sweep_file.hpp"
 #include "sim/result.hpp"
@@ -163,6 +168,135 @@ TEST(Fnv1a, KnownValuesTheFilesDependOn) {
   EXPECT_EQ(fnv1a("bar", fnv1a("foo")), fnv1a("foobar"));
   EXPECT_EQ(fnv1a("foobar", 6, kFnv1aOffset), fnv1a("foobar"));
   static_assert(hashName("a") == 0xaf63dc4c8601ec8cULL, "stream seeds hash names with FNV-1a");
+}
+
+// Two formsim runs to one new output: the second to finish must not replace the first's file.
+TEST(WriteAtomically, NeverReplacesAFileThatAppearedMeanwhile) {
+  const std::string dir = folder("noreplace");
+  const std::string path = dir + "/out.txt";
+  try {
+    writeAtomically(
+        path,
+        [&](const std::string& tmp) {
+          std::ofstream(tmp) << "mine";
+          std::ofstream(path) << "theirs";  // the other run finished first
+        },
+        Replace::never);
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.file(), path);
+    EXPECT_NE(e.message().find("not kept anywhere"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(slurp(path), "theirs");
+  EXPECT_EQ(entries(dir), 1u);  // and no temporary is left
+  writeAtomically(
+      path, [](const std::string& tmp) { std::ofstream(tmp) << "new"; }, Replace::allowed);
+  EXPECT_EQ(slurp(path), "new");
+  const std::string fresh = dir + "/fresh.txt";
+  writeAtomically(
+      fresh, [](const std::string& tmp) { std::ofstream(tmp) << "x"; }, Replace::never);
+  EXPECT_EQ(slurp(fresh), "x");
+}
+
+TEST(OutputPath, RefusesBadPathsNamingThem) {
+  const std::string dir = folder("outpath");
+  const auto message = [](const std::string& path, bool force) {
+    try {
+      checkOutputPath(path, force);
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(message("", false).find("empty"), std::string::npos);
+  EXPECT_NE(message(dir, true).find("is a directory"), std::string::npos);
+  EXPECT_NE(message(dir + "/no/out.h5", false).find(dir + "/no/out.h5: cannot write output"),
+            std::string::npos);
+  std::ofstream(dir + "/plain") << "x";
+  EXPECT_NE(message(dir + "/plain/out.h5", false).find("is not a folder"), std::string::npos);
+  EXPECT_NE(message(dir + "/plain", false).find("--force"), std::string::npos);
+  EXPECT_EQ(message(dir + "/plain", true), "accepted");
+  EXPECT_EQ(message(dir + "/new.h5", false), "accepted");
+  EXPECT_EQ(entries(dir), 1u);  // the probe file is gone again
+}
+
+// The child's failure, whatever it is, becomes a ConfigError naming the file it was reading.
+std::string childError(const std::vector<std::string>& paths,
+                       const std::function<void(const std::string&)>& read) {
+  try {
+    readInChild(paths, "test", read);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(ReadInChild, TurnsCrashesHangsAndErrorsIntoConfigErrors) {
+  EXPECT_EQ(childError({"a", "b"}, [](const std::string&) {}), "no error");
+  EXPECT_EQ(childError({}, [](const std::string&) { std::abort(); }), "no error");
+  const std::string crash = childError({"good", "bad"}, [](const std::string& p) {
+    if (p == "bad") std::raise(SIGSEGV);
+  });
+  EXPECT_EQ(crash.find("bad: not a readable formsim test file (the reader crashed"), 0u) << crash;
+  const std::string abort = childError({"x"}, [](const std::string&) { std::abort(); });
+  EXPECT_NE(abort.find("x: not a readable formsim test file (the reader crashed: Abort"),
+            std::string::npos)
+      << abort;
+  const std::string error =
+      childError({"y"}, [](const std::string&) { throw std::runtime_error("HDF5: cannot x"); });
+  EXPECT_EQ(error, "y: not a readable formsim test file (HDF5: cannot x)");
+  const std::string config =
+      childError({"z"}, [](const std::string& p) { throw ConfigError(p, 3, "a.b", "bad value"); });
+  EXPECT_EQ(config, "z:3: key 'a.b': bad value");
+  ::setenv("FORMSIM_READ_TIMEOUT", "0.3", 1);
+  const std::string hang = childError({"ok", "slow"}, [](const std::string& p) {
+    if (p == "slow") std::this_thread::sleep_for(std::chrono::seconds(30));
+  });
+  ::unsetenv("FORMSIM_READ_TIMEOUT");
+  EXPECT_NE(hang.find("slow: not a readable formsim test file (no answer within 0.3 s"),
+            std::string::npos)
+      << hang;
+}
+
+// Files of formsim 0.1.0 hold variable-length strings; they are still read.
+TEST(SweepFile, ReadsOldVariableLengthStringFiles) {
+  const std::string old = std::string(FORMSIM_SOURCE_DIR) + "/tests/data/invalid/h5/old_sweep.h5";
+  const SweepTable t = readSweepFile(old);
+  ASSERT_EQ(t.rows.size(), 12u);
+  EXPECT_EQ(t.rows[0].status, RunStatus::broken);
+  EXPECT_FALSE(t.rows[0].message.empty());
+  EXPECT_FALSE(t.attrs.experiment_hash.empty());
+  EXPECT_NO_THROW(checkSweepFile(old));
+}
+
+// New files hold fixed-length strings only: nothing in them goes through the global heap.
+TEST(SweepFile, WritesFixedLengthStringsThatReadBack) {
+  const std::string dir = folder("fixed");
+  SweepTable t;
+  t.attrs.experiment = "name: x\n";
+  t.attrs.experiment_hash = "abc";
+  t.attrs.run_count = 2;
+  t.param_keys = {"k"};
+  t.param_numeric = {false};
+  for (std::uint64_t i = 0; i < 2; ++i) {
+    RunRow r;
+    r.index = i;
+    r.status = RunStatus::ok;
+    r.message = i == 0 ? "" : std::string(300, 'm');
+    r.params.push_back(SweepValue::fromText(i == 0 ? "a" : ""));
+    r.params.back().numeric = false;
+    t.rows.push_back(r);
+  }
+  writeSweepFile(dir + "/s.h5", t);
+  const SweepTable back = readSweepFile(dir + "/s.h5");
+  ASSERT_EQ(back.rows.size(), 2u);
+  EXPECT_EQ(back.rows[0].message, "");
+  EXPECT_EQ(back.rows[1].message, std::string(300, 'm'));
+  EXPECT_EQ(back.rows[0].params[0].text, "a");
+  EXPECT_EQ(back.rows[1].params[0].text, "");
+  EXPECT_EQ(back.attrs.experiment_file, "");
+  EXPECT_EQ(back.attrs.experiment, "name: x\n");
+  EXPECT_NO_THROW(checkSweepFile(dir + "/s.h5"));
 }
 
 }  // namespace

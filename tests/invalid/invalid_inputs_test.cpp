@@ -201,8 +201,7 @@ Outcome runCli(const std::vector<std::string>& args, const fs::path& cwd, double
   }
   close(pipe_fd[1]);
   Outcome o;
-  const auto deadline =
-      std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout);
   char buf[4096];
   for (;;) {
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
@@ -227,9 +226,10 @@ Outcome runCli(const std::vector<std::string>& args, const fs::path& cwd, double
 }
 
 std::string expand(std::string s, const Case& c, const fs::path& tmp) {
-  const std::pair<std::string, std::string> subs[] = {
-      {"{here}", c.here.string()}, {"{tmp}", tmp.string()}, {"{src}", kSource},
-      {"{file}", c.origin}};
+  const std::pair<std::string, std::string> subs[] = {{"{here}", c.here.string()},
+                                                      {"{tmp}", tmp.string()},
+                                                      {"{src}", kSource},
+                                                      {"{file}", c.origin}};
   for (const auto& [key, value] : subs)
     for (std::size_t at; (at = s.find(key)) != std::string::npos;) s.replace(at, key.size(), value);
   return s;
@@ -288,8 +288,7 @@ TEST_P(InvalidInput, FailsCleanly) {
                          << o.out;
   EXPECT_EQ(o.code, c.exit) << c.origin << "\n" << o.out;
   for (const std::string& e : expand(c.expect, c, tmp))
-    EXPECT_NE(o.out.find(e), std::string::npos) << c.origin << ": want '" << e << "' in\n"
-                                                 << o.out;
+    EXPECT_NE(o.out.find(e), std::string::npos) << c.origin << ": want '" << e << "' in\n" << o.out;
   for (const std::string& p : expand(c.absent, c, tmp))
     EXPECT_FALSE(fs::exists(p)) << c.origin << ": " << p << " was written";
   for (const auto& [p, bytes] : before)
