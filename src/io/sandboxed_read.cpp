@@ -174,7 +174,7 @@ double readTimeLimit(const std::string& path) {
   }
   std::error_code ec;
   const auto size = std::filesystem::file_size(path, ec);
-  return 30.0 + (ec ? 0.0 : static_cast<double>(size) / 20e6);
+  return 10.0 + (ec ? 0.0 : static_cast<double>(size) / 20e6);
 }
 
 void readInChild(const std::vector<std::string>& paths, const std::string& what,

@@ -22,7 +22,7 @@ void readInChild(const std::vector<std::string>& paths, const std::string& what,
                  const std::function<void(const std::string&)>& read);
 
 /// Seconds the child may spend on `path`: the environment variable FORMSIM_READ_TIMEOUT when
-/// set (a positive number), else 30 s plus 1 s per 20 MB of the file.
+/// set (a positive number), else 10 s plus 1 s per 20 MB of the file.
 double readTimeLimit(const std::string& path);
 
 }  // namespace formsim

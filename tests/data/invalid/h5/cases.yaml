@@ -265,3 +265,81 @@
   args: [sweep, x.yaml, --set, duration=1, -o, sweep.h5, -q, --resume]
   expect: ["sweep.h5"]
   intact: ["{tmp}/sweep.h5"]
+# Files of formsim 0.1.0 (variable-length strings): at these offsets that version crashed
+# (SIGSEGV or abort in libhdf5's global heap) or never answered; now the child reader holds.
+- name: old_run_still_reads
+  copy: {"{here}/old_run.h5": run.h5}
+  args: [info, run.h5]
+  exit: 0
+  expect: ["formsim run file", "eight_single"]
+- name: old_sweep_still_exports
+  copy: {"{here}/old_sweep.h5": sweep.h5}
+  args: [export, sweep.h5, --csv]
+  exit: 0
+  expect: ["index,seed", "broken"]
+- name: old_run_info_crash_2233
+  copy: {"{here}/old_run.h5": run.h5}
+  corrupt:
+    - {file: "{tmp}/run.h5", offset: 2233, xor: 0xff}
+  args: [info, run.h5]
+  expect: ["run.h5", "not a readable formsim run or sweep file"]
+- name: old_sweep_info_crash_3625
+  copy: {"{here}/old_sweep.h5": sweep.h5}
+  corrupt:
+    - {file: "{tmp}/sweep.h5", offset: 3625, xor: 0xff}
+  args: [info, sweep.h5]
+  expect: ["sweep.h5", "not a readable formsim"]
+- name: old_sweep_info_crash_4060
+  copy: {"{here}/old_sweep.h5": sweep.h5}
+  corrupt:
+    - {file: "{tmp}/sweep.h5", offset: 4060, xor: 0xff}
+  args: [info, sweep.h5]
+  expect: ["sweep.h5", "not a readable formsim"]
+- name: old_sweep_info_crash_9918
+  copy: {"{here}/old_sweep.h5": sweep.h5}
+  corrupt:
+    - {file: "{tmp}/sweep.h5", offset: 9918, xor: 0xff}
+  args: [info, sweep.h5]
+  expect: ["sweep.h5", "not a readable formsim"]
+- name: old_sweep_export_crash_3625
+  copy: {"{here}/old_sweep.h5": sweep.h5}
+  corrupt:
+    - {file: "{tmp}/sweep.h5", offset: 3625, xor: 0xff}
+  args: [export, sweep.h5, --csv, -o, out.csv]
+  expect: ["sweep.h5", "not a readable formsim"]
+  absent: ["{tmp}/out.csv"]
+- name: old_sweep_export_crash_9918
+  copy: {"{here}/old_sweep.h5": sweep.h5}
+  corrupt:
+    - {file: "{tmp}/sweep.h5", offset: 9918, xor: 0xff}
+  args: [export, sweep.h5, --csv, -o, out.csv]
+  expect: ["sweep.h5", "not a readable formsim"]
+  absent: ["{tmp}/out.csv"]
+- name: old_sweep_merge_crash_3625
+  copy: {"{here}/old_sweep.h5": sweep.h5}
+  corrupt:
+    - {file: "{tmp}/sweep.h5", offset: 3625, xor: 0xff}
+  args: [merge, sweep.h5, -o, merged.h5]
+  expect: ["sweep.h5", "not a readable formsim"]
+  absent: ["{tmp}/merged.h5"]
+- name: old_sweep_merge_crash_9918
+  copy: {"{here}/old_sweep.h5": sweep.h5}
+  corrupt:
+    - {file: "{tmp}/sweep.h5", offset: 9918, xor: 0xff}
+  args: [merge, sweep.h5, -o, merged.h5]
+  expect: ["sweep.h5", "not a readable formsim"]
+  absent: ["{tmp}/merged.h5"]
+- name: old_sweep_resume_crash_4060
+  copy: {"{here}/old_sweep.h5": sweep.h5}
+  corrupt:
+    - {file: "{tmp}/sweep.h5", offset: 4060, xor: 0xff}
+  args: [sweep, "{src}/experiments/smoke.yaml", --set, duration=1, -o, sweep.h5, -q, --resume]
+  expect: ["sweep.h5", "not a readable formsim sweep file"]
+  intact: ["{tmp}/sweep.h5"]
+- name: old_sweep_info_hang_1102
+  copy: {"{here}/old_sweep.h5": sweep.h5}
+  corrupt:
+    - {file: "{tmp}/sweep.h5", offset: 1102, xor: 0xff}
+  args: [info, sweep.h5]
+  expect: ["sweep.h5", "not a readable formsim"]
+  timeout: 60
