@@ -89,6 +89,13 @@ Handle typeOf(hid_t type_id, const std::string& what) {
   return make(type_id, H5Tclose, "type of " + what);
 }
 
+// A Fletcher-32 checksum per chunk, checked by every reader (h5py too): a flipped byte in the
+// data is an error, not a silently different number. Last in the pipeline, so it covers the
+// bytes as stored.
+void checksummed(const Handle& dcpl, const std::string& name) {
+  check(H5Pset_fletcher32(id(dcpl)), "checksum " + name);
+}
+
 Handle scalarSpace() { return make(H5Screate(H5S_SCALAR), H5Sclose, "scalar space"); }
 
 Handle openDataset(const Handle& parent, const std::string& name) {
@@ -249,10 +256,11 @@ void writeMatrix(const Handle& parent, const std::string& name, const std::vecto
   const hsize_t dims[2] = {rows, cols};
   Handle space = make(H5Screate_simple(cols ? 2 : 1, dims, nullptr), H5Sclose, "space of " + name);
   Handle dcpl = make(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset properties");
-  if (compress && rows > 0) {
+  if (rows > 0) {
     const hsize_t chunk[2] = {std::min<hsize_t>(rows, 4096), cols ? cols : 1};
     check(H5Pset_chunk(id(dcpl), cols ? 2 : 1, chunk), "chunk " + name);
-    check(H5Pset_deflate(id(dcpl), 4), "compress " + name);
+    if (compress) check(H5Pset_deflate(id(dcpl), 4), "compress " + name);
+    checksummed(dcpl, name);
   }
   Handle ds = make(H5Dcreate2(id(parent), name.c_str(), H5T_IEEE_F64LE, id(space), H5P_DEFAULT,
                               id(dcpl), H5P_DEFAULT),
@@ -281,12 +289,13 @@ void writeStrings(const Handle& parent, const std::string& name,
   const hsize_t dims[1] = {v.size()};
   Handle space = make(H5Screate_simple(1, dims, nullptr), H5Sclose, "space of " + name);
   Handle dcpl = make(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset properties");
-  // Every string is padded to the longest: compress a column where that adds up.
-  if (buf.size() > (64u << 10)) {
+  if (!v.empty()) {
     const hsize_t chunk[1] = {
         std::max<hsize_t>(1, std::min<hsize_t>(v.size(), (1u << 20) / width))};
     check(H5Pset_chunk(id(dcpl), 1, chunk), "chunk " + name);
-    check(H5Pset_deflate(id(dcpl), 4), "compress " + name);
+    // Every string is padded to the longest: compress a column where that adds up.
+    if (buf.size() > (64u << 10)) check(H5Pset_deflate(id(dcpl), 4), "compress " + name);
+    checksummed(dcpl, name);
   }
   Handle ds = make(
       H5Dcreate2(id(parent), name.c_str(), id(type), id(space), H5P_DEFAULT, id(dcpl), H5P_DEFAULT),
@@ -298,8 +307,14 @@ void writeStrings(const Handle& parent, const std::string& name,
 void writeU64(const Handle& parent, const std::string& name, const std::vector<std::uint64_t>& v) {
   const hsize_t dims[1] = {v.size()};
   Handle space = make(H5Screate_simple(1, dims, nullptr), H5Sclose, "space of " + name);
+  Handle dcpl = make(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset properties");
+  if (!v.empty()) {
+    const hsize_t chunk[1] = {std::min<hsize_t>(v.size(), 1u << 16)};
+    check(H5Pset_chunk(id(dcpl), 1, chunk), "chunk " + name);
+    checksummed(dcpl, name);
+  }
   Handle ds = make(H5Dcreate2(id(parent), name.c_str(), H5T_STD_U64LE, id(space), H5P_DEFAULT,
-                              H5P_DEFAULT, H5P_DEFAULT),
+                              id(dcpl), H5P_DEFAULT),
                    H5Dclose, "dataset " + name);
   if (!v.empty())
     check(H5Dwrite(id(ds), H5T_NATIVE_UINT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()),
