@@ -13,6 +13,7 @@
 #include "batch/sweep.hpp"
 #include "batch/sweep_output.hpp"
 #include "batch/worker_pool.hpp"
+#include "core/config_error.hpp"
 #include "core/hash.hpp"
 #include "io/h5.hpp"
 #include "io/run_file.hpp"
@@ -141,6 +142,26 @@ TEST(ResumePlan, WithSeriesADoneRunWithoutItsSeriesIsRunAgain) {
   EXPECT_EQ(plan.todo[1], 1u);
   // Without series both journaled runs count.
   EXPECT_EQ(planResume(smoke(), {1, 1}, {true, false, false}, p).done.size(), 2u);
+}
+
+// A part a crashed attempt (or a damaged disk) left is read in a child before it is trusted.
+TEST(ResumePlan, ADamagedSeriesPartIsBadInputNamingIt) {
+  const SweepPaths p = freshPaths("damaged");
+  {
+    Journal j = Journal::create(p.journal, {smoke().hashHex(), "1/1", 12});
+    j.append(row(2));
+  }
+  fs::create_directories(p.parts);
+  writeSeriesPart(p.part(2), RunResult{});
+  fs::resize_file(p.part(2), 1000);
+  try {
+    planResume(smoke(), {1, 1}, {true, false, true}, p);
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.file(), p.part(2));
+    EXPECT_NE(e.message().find("not a readable formsim series part file"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(ResumePlan, PrepareSideFilesRemovesWhatThePlanDoesNotKeep) {
