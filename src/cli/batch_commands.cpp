@@ -176,11 +176,12 @@ void printInfo(const std::string& path) {
     throw ConfigError(path, 0, "", "unknown formsim file kind '" + kind + "'");
 }
 
-// The child does all that info does, printing to /dev/null, and then reads every object: if
-// the file crashes or hangs libhdf5 or yaml-cpp, it does so there (io/sandboxed_read.hpp).
+// The child does all that info does, printing to /dev/null, and then reads every object but a
+// sweep's series (which info never opens): if the file crashes or hangs libhdf5 or yaml-cpp,
+// it does so there (io/sandboxed_read.hpp).
 void checkInfoFile(const std::string& path) {
   printInfo(path);
-  h5::readEveryObject(path);
+  h5::readEveryObject(path, {"/series"});
 }
 
 struct SweepArgs {
@@ -282,7 +283,7 @@ void addExportCommand(CLI::App& app) {
     setExitCode(guarded([&] {
       const bool to_file = out_option->count() > 0;
       if (to_file) checkOutputPath(*ex_out, *ex_force);
-      checkSweepFilesInChild({*ex_file});
+      checkSweepFilesInChild({*ex_file}, false);
       const SweepTable t = readSweepFile(*ex_file);
       const std::set<std::string> omit(ex_omit->begin(), ex_omit->end());
       checkOmitted(t, omit);

@@ -432,7 +432,8 @@ void readAnyDataset(const Handle& parent, const std::string& name, const std::st
 // A damaged file may link a group below itself: the depth bound ends the walk.
 constexpr int kMaxDepth = 16;
 
-void readGroup(const Handle& group, const std::string& where, int depth) {
+void readGroup(const Handle& group, const std::string& where, int depth,
+               const std::vector<std::string>& skip) {
   if (depth > kMaxDepth)
     throw std::runtime_error("HDF5: groups nested deeper than " + std::to_string(kMaxDepth) +
                              " at " + where);
@@ -448,10 +449,11 @@ void readGroup(const Handle& group, const std::string& where, int depth) {
   check(rc, "list the links of " + where);
   for (const std::string& name : names) {
     const std::string path = where == "/" ? "/" + name : where + "/" + name;
+    if (std::find(skip.begin(), skip.end(), path) != skip.end()) continue;
     Handle obj = make(H5Oopen(id(group), name.c_str(), H5P_DEFAULT), H5Oclose, "object " + path);
     const H5I_type_t t = H5Iget_type(id(obj));
     if (t == H5I_GROUP) {
-      readGroup(obj, path, depth + 1);
+      readGroup(obj, path, depth + 1, skip);
     } else if (t == H5I_DATASET) {
       readAllAttrs(id(obj), path);
       readAnyDataset(group, name, path);
@@ -463,10 +465,10 @@ void readGroup(const Handle& group, const std::string& where, int depth) {
 
 }  // namespace
 
-void readEveryObject(const std::string& path) {
+void readEveryObject(const std::string& path, const std::vector<std::string>& skip) {
   Handle f = openFile(path, false);
   Handle root = openGroup(f, "/");
-  readGroup(root, "/", 0);
+  readGroup(root, "/", 0, skip);
 }
 
 }  // namespace formsim::h5

@@ -69,7 +69,8 @@ std::vector<std::string> children(const Handle& group);
 /// Opens `path` read-only and reads every attribute and every dataset below its root, each
 /// whole, as the readers would. Throws std::runtime_error naming the first object that cannot
 /// be read. Meant for a child process (io/sandboxed_read.hpp): on a damaged file libhdf5 may
-/// crash or hang instead of failing.
-void readEveryObject(const std::string& path);
+/// crash or hang instead of failing. Objects whose path is in `skip` (e.g. "/series", which
+/// info and export never read) are left out with everything below them.
+void readEveryObject(const std::string& path, const std::vector<std::string>& skip = {});
 
 }  // namespace formsim::h5

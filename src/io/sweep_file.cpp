@@ -284,13 +284,15 @@ SweepTable readSweepFile(const std::string& path) {
   return t;
 }
 
-void checkSweepFile(const std::string& path) {
+void checkSweepFile(const std::string& path, bool with_series) {
   readSweepFile(path);
-  h5::readEveryObject(path);
+  h5::readEveryObject(
+      path, with_series ? std::vector<std::string>{} : std::vector<std::string>{"/series"});
 }
 
-void checkSweepFilesInChild(const std::vector<std::string>& paths) {
-  readInChild(paths, "sweep", checkSweepFile);
+void checkSweepFilesInChild(const std::vector<std::string>& paths, bool with_series) {
+  readInChild(paths, "sweep",
+              [with_series](const std::string& p) { checkSweepFile(p, with_series); });
 }
 
 std::vector<std::string> columnNames(const SweepTable& t) {

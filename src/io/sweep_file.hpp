@@ -103,12 +103,14 @@ SweepTable readSweepFile(const std::string& path);
 /// Reads only the root attributes of a sweep file.
 SweepAttrs readSweepAttrs(const std::string& path);
 
-/// Reads `path` as readSweepFile does and then every object in it: what a child process does
-/// with an untrusted sweep file (io/sandboxed_read.hpp) before formsim reads it for real.
-void checkSweepFile(const std::string& path);
+/// Reads `path` as readSweepFile does and then every object in it (but /series unless
+/// `with_series`): what a child process does with an untrusted sweep file
+/// (io/sandboxed_read.hpp) before formsim reads it for real.
+void checkSweepFile(const std::string& path, bool with_series = true);
 
-/// readInChild(paths, "sweep", checkSweepFile): each of `paths` checked in one child process.
-void checkSweepFilesInChild(const std::vector<std::string>& paths);
+/// checkSweepFile of each of `paths` in one child process (readInChild). `with_series` for a
+/// caller that copies the series (merge, resume), not for one that reads /runs only (export).
+void checkSweepFilesInChild(const std::vector<std::string>& paths, bool with_series = true);
 
 /// Column names of /runs in export order: index, seed, params/..., metrics/..., status,
 /// message, wall_time.
