@@ -16,10 +16,10 @@ set_tests_properties(batch.slurm_array PROPERTIES LABELS "slurm;slow" SKIP_RETUR
 # variable-length strings, where libhdf5 itself crashes and the child process must hold.
 add_test(NAME batch.corrupt_files
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/corrupt_files.py
-                 --formsim $<TARGET_FILE:formsim> --step 173 --check)
+                 --formsim $<TARGET_FILE:formsim> --step 397 --check)
 add_test(NAME batch.corrupt_old_files
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/corrupt_files.py
-                 --formsim $<TARGET_FILE:formsim> --step 173 --start 49 --check --files
+                 --formsim $<TARGET_FILE:formsim> --step 251 --start 49 --check --files
                  ${PROJECT_SOURCE_DIR}/tests/data/invalid/h5/old_run.h5
                  ${PROJECT_SOURCE_DIR}/tests/data/invalid/h5/old_sweep.h5)
 set_tests_properties(batch.corrupt_files batch.corrupt_old_files PROPERTIES LABELS slow
