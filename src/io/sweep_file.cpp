@@ -12,6 +12,7 @@
 #include "io/atomic_write.hpp"
 #include "io/file_kind.hpp"
 #include "io/h5.hpp"
+#include "io/sandboxed_read.hpp"
 
 namespace formsim {
 
@@ -269,14 +270,17 @@ bool RunRow::sameResult(const RunRow& o) const {
   return covered(*this, o) && covered(o, *this);
 }
 
-void writeSweepFile(const std::string& path, const SweepTable& t) {
-  writeAtomically(path, [&](const std::string& tmp) {
-    h5::Handle f = h5::createFile(tmp);
-    writeAttrs(f, t.attrs);
-    writeRuns(f, t);
-    copySeries(f, t.series);
-    h5::flush(f);
-  });
+void writeSweepFile(const std::string& path, const SweepTable& t, Replace replace) {
+  writeAtomically(
+      path,
+      [&](const std::string& tmp) {
+        h5::Handle f = h5::createFile(tmp);
+        writeAttrs(f, t.attrs);
+        writeRuns(f, t);
+        copySeries(f, t.series);
+        h5::flush(f);
+      },
+      replace);
 }
 
 SweepAttrs readSweepAttrs(const std::string& path) {
@@ -301,6 +305,17 @@ SweepTable readSweepFile(const std::string& path) {
       t.series[std::stoull(name)] = {path, "/series/" + name};
   }
   return t;
+}
+
+void checkSweepFile(const std::string& path, bool with_series) {
+  readSweepFile(path);
+  h5::readEveryObject(
+      path, with_series ? std::vector<std::string>{} : std::vector<std::string>{"/series"});
+}
+
+void checkSweepFilesInChild(const std::vector<std::string>& paths, bool with_series) {
+  readInChild(paths, "sweep",
+              [with_series](const std::string& p) { checkSweepFile(p, with_series); });
 }
 
 std::vector<std::string> columnNames(const SweepTable& t) {

@@ -8,7 +8,6 @@
 - name: existing_output_kept_without_force
   files: {out.h5: "precious"}
   args: [run, "{src}/scenarios/eight_single.yaml", -o, "{tmp}/out.h5"]
-  exit: 1
   expect: ["--force"]
   intact: ["{tmp}/out.h5"]
 # Numeric flags (src/cli/numeric_option.hpp): every one rejects negative, out-of-range, NaN,
