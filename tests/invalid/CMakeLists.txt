@@ -3,7 +3,7 @@
 file(GLOB_RECURSE invalid_inputs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/data/invalid/*)
 formsim_test(invalid_inputs_test SOURCES invalid_inputs_test.cpp DEPS yaml-cpp)
 target_compile_definitions(invalid_inputs_test PRIVATE FORMSIM_CLI="$<TARGET_FILE:formsim>"
-                                                       FORMSIM_MIN_INVALID_CASES=16)
+                                                       FORMSIM_MIN_INVALID_CASES=280)
 add_dependencies(invalid_inputs_test formsim)
 # Cases are discovered when the binary is built: a changed, added or removed case file rebuilds
 # it (the list file changes when a file is added or removed).
