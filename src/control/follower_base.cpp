@@ -27,7 +27,7 @@ void FollowerBase::configureCommon(const FollowerParams& p, const ParamSet& para
   base_speed_ = p.giovanni.speed;
   max_segment_ = p.max_segment;
   arrival_order_ = p.point_order == "arrival";
-  tracker_.setGoalTolerance(p.giovanni.goal_tolerance, p.giovanni.goal_mode == "wait");
+  p.giovanni.applyGoal(tracker_);
   announcer_.configure(p.announce.position_period, context.period);
   if (context.leader.empty()) throw params.error("type", "a follower needs a leader");
 }

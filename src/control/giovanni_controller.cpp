@@ -54,7 +54,7 @@ void GiovanniController::configure(const ParamSet& params, const ControllerConte
   p.checkSpeed(params, context);
   gains_ = p.gains;
   speed_ = p.speed;
-  tracker_.setGoalTolerance(p.goal_tolerance, p.goal_mode == "wait");
+  p.applyGoal(tracker_);
   if (context.path == nullptr || context.path->size() < 2)
     throw params.error("type", "controller needs a path of at least two points");
   path_ = *context.path;

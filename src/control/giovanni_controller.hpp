@@ -22,6 +22,10 @@ struct GiovanniParams {
   void validate(const ParamSet& at) const;
   /// The speed must be positive and within the robot's forward limit.
   void checkSpeed(const ParamSet& at, const ControllerContext& context) const;
+  /// Gives `tracker` the end-of-path model these parameters choose.
+  void applyGoal(PathTracker& tracker) const {
+    tracker.setGoalTolerance(goal_tolerance, goal_mode == "wait");
+  }
   static const Schema<GiovanniParams>& schema();
 };
 
