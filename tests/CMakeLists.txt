@@ -8,7 +8,7 @@ include(GoogleTest)
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/test_tmp)
 function(formsim_test name)
   cmake_parse_arguments(T "" "" "SOURCES;DEPS;LABELS" ${ARGN})
-  add_executable(${name} ${T_SOURCES})
+  add_executable(${name} ${T_SOURCES} ${PROJECT_SOURCE_DIR}/tests/support/test_tmpdir.cpp)
   target_link_libraries(${name} PRIVATE ${T_DEPS} GTest::gtest_main formsim_warnings)
   target_compile_definitions(${name} PRIVATE
     FORMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FORMSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
