@@ -3,8 +3,8 @@ include(GoogleTest)
 
 # formsim_test(name SOURCES a.cpp ... DEPS formsim::x ...): one GoogleTest binary, its tests
 # discovered into ctest. FORMSIM_SOURCE_DIR lets tests find scenarios and fixtures. Temporary
-# files go under the build tree (gtest's TempDir() reads TEST_TMPDIR), so two build trees or two
-# checkouts testing at once never share a file name in /tmp.
+# files go under the build tree's test_tmp/, one folder per test and process, removed when the
+# test passes (tests/support/test_tmpdir.cpp), so two runs at once never share a file.
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/test_tmp)
 function(formsim_test name)
   cmake_parse_arguments(T "" "" "SOURCES;DEPS;LABELS" ${ARGN})
@@ -17,7 +17,7 @@ function(formsim_test name)
                                   LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(dir unit unit/localization unit/sensors batch integration invalid regression)
+foreach(dir support unit unit/localization unit/sensors batch integration invalid regression)
   get_filename_component(leaf ${dir} NAME)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt AND NOT leaf IN_LIST FORMSIM_EXCLUDE)
     add_subdirectory(${dir})

@@ -1,0 +1,1 @@
+formsim_test(support_test SOURCES tmpdir_test.cpp)
