@@ -430,6 +430,13 @@ void readRobots(MapReader& top, ScenarioSpec& spec, const ControllerRegistry& re
   spec.robots.reserve(entries.size());
   for (auto& [name, r] : entries)
     spec.robots.push_back(readRobot(std::move(r), name, spec, registry));
+  // Robots that do not collide with each other may share a start (the thesis's P(0,0)).
+  if (const auto pair = spec.world.robot_collisions ? overlappingStarts(spec.robots) : std::nullopt)
+    throw robots.map(spec.robots[pair->second].name)
+        .error("start", "the robot's body overlaps robot '" + spec.robots[pair->first].name +
+                            "' at the start (" + spec.robots[pair->first].name + " starts at " +
+                            formatNumber(spec.robots[pair->first].start.x) + ", " +
+                            formatNumber(spec.robots[pair->first].start.y) + ")");
   checkFormationGraph(spec, robots);
 }
 

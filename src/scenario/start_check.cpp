@@ -1,7 +1,9 @@
 #include "scenario/start_check.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 
 #include "core/params.hpp"
@@ -44,7 +46,76 @@ std::string mapProblem(const OccupancyMap& map, const std::string& file, const V
   return "";
 }
 
+// The corners of a robot's body at its start pose.
+std::array<Vec2, 4> corners(const RobotSpec& r) {
+  const Vec2 half(0.5 * r.body.length, 0.5 * r.body.width);
+  const Vec2 c = r.start.position();
+  return {c + rotate(Vec2(half.x(), half.y()), r.start.theta),
+          c + rotate(Vec2(-half.x(), half.y()), r.start.theta),
+          c + rotate(Vec2(-half.x(), -half.y()), r.start.theta),
+          c + rotate(Vec2(half.x(), -half.y()), r.start.theta)};
+}
+
+// Separating axes: two convex boxes are apart iff their projections on one of the four edge
+// normals are. A gap or a contact of under 1 nm counts as apart (robots placed side by side).
+bool bodiesOverlap(const std::array<Vec2, 4>& a, const std::array<Vec2, 4>& b) {
+  constexpr double kTouch = 1e-9;
+  for (const auto* box : {&a, &b}) {
+    for (int e = 0; e < 2; ++e) {
+      const Vec2 edge = (*box)[e + 1] - (*box)[e];
+      const Vec2 axis = Vec2(-edge.y(), edge.x()).normalized();
+      double amin = INFINITY, amax = -INFINITY, bmin = INFINITY, bmax = -INFINITY;
+      for (const Vec2& p : a)
+        amin = std::min(amin, p.dot(axis)), amax = std::max(amax, p.dot(axis));
+      for (const Vec2& p : b)
+        bmin = std::min(bmin, p.dot(axis)), bmax = std::max(bmax, p.dot(axis));
+      if (amax <= bmin + kTouch || bmax <= amin + kTouch) return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
+
+std::optional<std::pair<std::size_t, std::size_t>> overlappingStarts(
+    const std::vector<RobotSpec>& robots) {
+  // Cells as wide as the largest body's diagonal: overlapping bodies are in the same or in
+  // neighbouring cells. Coordinates are bounded (kWorldCoordinate), so cell indices fit.
+  double cell = 0.0;
+  for (const RobotSpec& r : robots) cell = std::max(cell, std::hypot(r.body.length, r.body.width));
+  if (robots.size() < 2 || !(cell > 0.0)) return std::nullopt;
+  const auto key = [cell](const Vec2& p) {
+    return std::pair<std::int64_t, std::int64_t>{
+        static_cast<std::int64_t>(std::floor(p.x() / cell)),
+        static_cast<std::int64_t>(std::floor(p.y() / cell))};
+  };
+  std::vector<std::size_t> order(robots.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return std::pair(key(robots[a].start.position()), a) <
+           std::pair(key(robots[b].start.position()), b);
+  });
+  std::vector<std::array<Vec2, 4>> box(robots.size());
+  for (std::size_t i = 0; i < robots.size(); ++i) box[i] = corners(robots[i]);
+  std::optional<std::pair<std::size_t, std::size_t>> found;
+  const auto consider = [&](std::size_t i, std::size_t j) {
+    const std::pair<std::size_t, std::size_t> pair{std::min(i, j), std::max(i, j)};
+    if (i != j && (!found || pair < *found) && bodiesOverlap(box[i], box[j])) found = pair;
+  };
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    const auto [kx, ky] = key(robots[i].start.position());
+    for (std::int64_t dx = -1; dx <= 1; ++dx) {
+      for (std::int64_t dy = -1; dy <= 1; ++dy) {
+        const std::pair<std::int64_t, std::int64_t> k{kx + dx, ky + dy};
+        auto it = std::lower_bound(
+            order.begin(), order.end(), k,
+            [&](std::size_t a, const auto& v) { return key(robots[a].start.position()) < v; });
+        for (; it != order.end() && key(robots[*it].start.position()) == k; ++it) consider(i, *it);
+      }
+    }
+  }
+  return found;
+}
 
 std::string startProblem(const WorldSpec& world, const RobotSpec& robot) {
   const Vec2 p = robot.start.position();
