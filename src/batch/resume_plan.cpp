@@ -76,6 +76,7 @@ ResumePlan planResume(const Experiment& x, const ShardOf& shard, const ResumeMod
       mode.resume && readEarlierAttempt(x, shard, mode, paths, plan, output_series);
   // Starting over (or resuming from the output alone): old partial state is discarded.
   plan.discard_parts = !plan.journal && !use_output;
+  plan.discard_journal = have_journal && !plan.journal;
 
   // Only rows of this shard count; their params follow from the index.
   const std::uint64_t run_count = x.runCount();
@@ -124,7 +125,9 @@ ResumePlan planResume(const Experiment& x, const ShardOf& shard, const ResumeMod
 
 void prepareSideFiles(const ResumePlan& plan, const ResumeMode& mode, const SweepPaths& paths) {
   std::error_code ec;
-  if (!plan.journal) fs::remove(paths.journal, ec);
+  // Only the journal the plan saw: one that appeared since is another sweep's claim on the
+  // output, which Journal::create then refuses to take over.
+  if (plan.discard_journal) fs::remove(paths.journal, ec);
   if (plan.discard_parts) fs::remove_all(paths.parts, ec);
   if (mode.series && !plan.todo.empty()) fs::create_directories(paths.parts);
 }

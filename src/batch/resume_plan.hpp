@@ -48,6 +48,7 @@ struct ResumePlan {
   std::vector<std::uint64_t> todo;            ///< this shard's runs still to run, ascending
   std::optional<JournalContents> journal;     ///< continue it; nullopt: create a new one
   bool discard_parts = false;                 ///< the series parts belong to no kept state
+  bool discard_journal = false;               ///< a journal existed that is not continued
 };
 
 /// Reads what exists at `paths` and plans the sweep of `shard` of `experiment`. Throws

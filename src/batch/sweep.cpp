@@ -381,12 +381,22 @@ SweepSummary runSweep(const SweepOptions& options) {
   if (options.memory_limit_mb > 0 && !options.isolate)
     throw ConfigError("--memory-limit", 0, "", "needs --isolate (the limit is a child's)");
   const ResumeMode mode{options.resume, options.force, options.series, options.retry_failed};
+  const bool output_existed = fs::exists(paths.output);
   ResumePlan plan = planResume(x, shard, mode, paths);
   if (options.files_next) options.files_next();
   prepareSideFiles(plan, mode, paths);
   Journal journal = plan.journal
                         ? Journal::reopen(paths.journal, plan.journal->valid_bytes)
                         : Journal::create(paths.journal, {x.hashHex(), shard.id(), x.runCount()});
+  // The journal is this sweep's claim on the output from here on. A sweep on the same output
+  // that ended between the plan and the claim left an output the plan did not see: keep it.
+  if (!output_existed && fs::exists(paths.output)) {
+    std::error_code ec;
+    fs::remove(paths.journal, ec);
+    throw ConfigError(paths.output, 0, "",
+                      "appeared while this sweep was starting (another formsim sweep on the same "
+                      "output?); it was left as it is: use another -o, or --force to replace it");
+  }
   SweepSummary summary;
   summary.total = plan.total;
   summary.resumed = plan.done.size();

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/config_error.hpp"
 #include "core/hash.hpp"
 #include "io/atomic_write.hpp"
 
@@ -172,7 +173,14 @@ JournalContents readJournal(const std::string& path) {
 }
 
 Journal Journal::create(const std::string& path, const JournalHeader& header) {
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644);
+  // Exclusive: the caller removed any journal it meant to replace, so one that exists now was
+  // made by another sweep started on the same output meanwhile; truncating it would interleave
+  // two sweeps' runs in one file.
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_APPEND | O_CLOEXEC, 0644);
+  if (fd < 0 && errno == EEXIST)
+    throw ConfigError(path, 0, "",
+                      "appeared while this sweep was starting (another formsim sweep on the same "
+                      "output?); it was left as it is: wait for that sweep, or use another -o");
   if (fd < 0)
     throw std::runtime_error("cannot create journal " + path + ": " + std::strerror(errno));
   Journal j(fd, path);

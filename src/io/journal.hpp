@@ -31,7 +31,8 @@ JournalContents readJournal(const std::string& path);
 
 class Journal {
  public:
-  /// Creates (truncating) a journal with its header, fsync'd together with its folder.
+  /// Creates a journal with its header, fsync'd together with its folder. The file must not exist
+  /// (ConfigError if it does: another sweep made it).
   static Journal create(const std::string& path, const JournalHeader& header);
   /// Opens an existing journal for appending after cutting it to `valid_bytes` (dropping a torn
   /// tail so that new lines start on a line boundary).

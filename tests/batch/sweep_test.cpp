@@ -106,13 +106,20 @@ TEST(Sweep, ShardsMergeIntoTheUnshardedSweep) {
     for (const RunRow& r : t.rows) EXPECT_EQ(r.index % 3, k - 1);
   }
   const std::string merged = out("merged");
-  mergeSweepFiles({parts[2], parts[0], parts[1]}, merged, false);
+  // The write is announced once, after every part was read and checked, before the output
+  // exists (the CLI defers signals from there).
+  int announced = 0;
+  mergeSweepFiles({parts[2], parts[0], parts[1]}, merged, false, [&] {
+    ++announced;
+    EXPECT_FALSE(fs::exists(merged));
+  });
+  EXPECT_EQ(announced, 1);
   expectSameRuns(whole, merged);
   EXPECT_TRUE(readSweepFile(merged).attrs.shard.empty());
 
   // Missing and duplicated runs are named.
   try {
-    mergeSweepFiles({parts[0], parts[1]}, out("missing"), false);
+    mergeSweepFiles({parts[0], parts[1]}, out("missing"), false, [] { ADD_FAILURE(); });
     ADD_FAILURE() << "no error";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("missing runs 2, 5, 8, 11"), std::string::npos)
@@ -238,6 +245,38 @@ TEST(Sweep, AnotherExperimentIsRefusedWithoutForce) {
   }
   o.force = true;
   EXPECT_EQ(runSweep(o).done, 12u);
+}
+
+// Two sweeps started on the same new output: the one that claims it second (its journal, or
+// the finished output, appeared after its plan) stops at once and leaves the other's files alone.
+TEST(Sweep, ASecondSweepOnTheSameNewOutputLeavesTheFirstAlone) {
+  const std::string f = out("race_journal");
+  SweepOptions o = options(f);
+  const std::string other = "FSJOURNAL\t1\tfirst sweep's header\n";
+  o.files_next = [&] { std::ofstream(f + ".journal") << other; };
+  try {
+    runSweep(o);
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("another formsim sweep"), std::string::npos) << e.what();
+  }
+  std::ifstream in(f + ".journal");
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), other);
+  EXPECT_FALSE(fs::exists(f));
+
+  const std::string g = out("race_output");
+  const std::string finished = out("race_finished");
+  runSweep(options(finished));
+  SweepOptions p = options(g);
+  p.files_next = [&] { fs::copy_file(finished, g); };
+  try {
+    runSweep(p);
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("another formsim sweep"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(g + ".journal"));
+  expectSameRuns(g, finished);
 }
 
 TEST(Sweep, SeriesAreStoredPerRun) {
