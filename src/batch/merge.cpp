@@ -70,7 +70,7 @@ void checkCoverage(std::uint64_t run_count,
 }  // namespace
 
 MergeSummary mergeSweepFiles(const std::vector<std::string>& parts, const std::string& output,
-                             bool force) {
+                             bool force, const std::function<void()>& writing_next) {
   if (parts.empty()) throw ConfigError("", 0, "", "merge needs at least one part");
   checkOutputPath(output, force);
 
@@ -106,6 +106,7 @@ MergeSummary mergeSweepFiles(const std::vector<std::string>& parts, const std::s
 
   std::sort(merged.rows.begin(), merged.rows.end(),
             [](const RunRow& a, const RunRow& b) { return a.index < b.index; });
+  if (writing_next) writing_next();
   writeSweepFile(output, merged, force ? Replace::allowed : Replace::never);
   return {parts.size(), merged.rows.size()};
 }

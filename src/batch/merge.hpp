@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,9 @@ std::string indexList(const std::vector<std::uint64_t>& indices, std::size_t max
 /// parts come from different experiments or do not cover every run exactly once (naming the
 /// missing and duplicated indices), when a part cannot be read (each is read first in a child
 /// process: io/sandboxed_read.hpp) and when `output` is a bad output path (checkOutputPath).
+/// `writing_next`, when given, is called once everything is read and checked, just before the
+/// output is written (the CLI defers SIGINT/SIGTERM from there, so the file is written whole).
 MergeSummary mergeSweepFiles(const std::vector<std::string>& parts, const std::string& output,
-                             bool force);
+                             bool force, const std::function<void()>& writing_next = {});
 
 }  // namespace formsim

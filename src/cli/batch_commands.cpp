@@ -238,9 +238,11 @@ void addMergeCommand(CLI::App& app) {
   merge->add_flag("--force", *merge_force, "overwrite an existing output file");
   merge->callback([parts, merge_out, merge_force] {
     setExitCode(guarded([&] {
-      const MergeSummary s = mergeSweepFiles(*parts, *merge_out, *merge_force);
+      std::optional<DeferInterrupts> writing;  // from the write on, a signal waits for it
+      const MergeSummary s =
+          mergeSweepFiles(*parts, *merge_out, *merge_force, [&writing] { writing.emplace(); });
       std::printf("merged %zu parts, %zu runs -> %s\n", s.parts, s.rows, merge_out->c_str());
-      return 0;
+      return exitCodeAfterInterrupt(0);
     }));
   });
 }
@@ -281,13 +283,14 @@ void addExportCommand(CLI::App& app) {
       const SweepTable t = readSweepFile(*ex_file);
       const std::set<std::string> omit(ex_omit->begin(), ex_omit->end());
       checkOmitted(t, omit);
+      const DeferInterrupts writing;  // the CSV is written whole, or (before this) not at all
       if (!to_file) {
         writeSweepCsv(std::cout, t, omit);
         std::cout.flush();
       } else {
         writeSweepCsvFile(*ex_out, t, omit, *ex_force);
       }
-      return 0;
+      return exitCodeAfterInterrupt(0);
     }));
   });
 }
