@@ -156,7 +156,12 @@ void Handle::reset() {
 bool isHdf5File(const std::string& path) { return H5Fis_hdf5(path.c_str()) > 0; }
 
 Handle createFile(const std::string& path) {
-  return make(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
+  // The 1.8 object format at the least: with the 1.0 format an attribute must fit in its
+  // object's 64 KiB header, and the resolved scenario of a swarm (about 300 bytes a robot) does
+  // not. Every reader since HDF5 1.8 (2008; h5py included) reads it.
+  Handle fapl = make(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "file access property list");
+  check(H5Pset_libver_bounds(id(fapl), H5F_LIBVER_V18, H5F_LIBVER_LATEST), "set format bounds");
+  return make(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, id(fapl)), H5Fclose,
               "file " + path + " for writing");
 }
 
@@ -184,8 +189,12 @@ bool exists(const Handle& parent, const std::string& path) {
   while (true) {
     pos = path.find('/', pos + 1);
     const std::string prefix = path.substr(0, pos);
-    if (!prefix.empty() && prefix != "/" && H5Lexists(id(parent), prefix.c_str(), H5P_DEFAULT) <= 0)
-      return false;
+    if (!prefix.empty() && prefix != "/") {
+      // Each prefix's parent exists, so an error here is damage, not an absent link.
+      const htri_t r = H5Lexists(id(parent), prefix.c_str(), H5P_DEFAULT);
+      check(r < 0 ? -1 : 0, "look for " + prefix);
+      if (r == 0) return false;
+    }
     if (pos == std::string::npos) return true;
   }
 }
@@ -216,7 +225,11 @@ void writeAttr(const Handle& obj, const std::string& name, double value) {
 }
 
 bool hasAttr(const Handle& obj, const std::string& name) {
-  return H5Aexists(id(obj), name.c_str()) > 0;
+  // An error (a damaged object header fails its checksum) is not an absent attribute: a damaged
+  // formsim file must not read as "not a formsim file".
+  const htri_t r = H5Aexists(id(obj), name.c_str());
+  check(r < 0 ? -1 : 0, "look for attribute " + name);
+  return r > 0;
 }
 
 std::string readStringAttr(const Handle& obj, const std::string& name) {

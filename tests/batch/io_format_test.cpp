@@ -17,10 +17,13 @@
 #include "io/h5.hpp"
 #include "io/journal.hpp"
 #include "io/output_path.hpp"
+#include "io/run_file.hpp"
 #include "io/sandboxed_read.hpp"
 #include "io/sweep_csv.hpp"
 #include "io/sweep_file.hpp"
+#include "scenario/loader.hpp"
 #include "sim/result.hpp"
+#include "sim/simulation.hpp"
 
 namespace formsim {
 namespace {
@@ -315,6 +318,33 @@ TEST(SweepFile, WritesFixedLengthStringsThatReadBack) {
   EXPECT_EQ(back.attrs.experiment_file, "");
   EXPECT_EQ(back.attrs.experiment, "name: x\n");
   EXPECT_NO_THROW(checkSweepFile(dir + "/s.h5"));
+}
+
+// Swarms: the resolved scenario of 300 robots (about 100 KB) and an experiment text of the same
+// size are attributes beyond the 64 KiB a version-1.0 object header holds.
+TEST(RunFile, AScenarioOfHundredsOfRobotsIsWrittenWhole) {
+  const std::string dir = folder("swarm");
+  std::string text = "name: swarm\nduration: 0.05\nrobots:\n";
+  for (int i = 0; i < 300; ++i)
+    text += "  robot_" + std::to_string(i) + ":\n    start: [" + std::to_string(2 * i) +
+            ", 0, 0]\n    path: {type: line, from: [" + std::to_string(2 * i) + ", 0], to: [" +
+            std::to_string(2 * i) + ", 5]}\n    controller: {type: giovanni}\n";
+  std::ofstream(dir + "/swarm.yaml") << text;
+  ControllerRegistry registry = builtinControllers();
+  const ScenarioSpec spec = loadScenario(dir + "/swarm.yaml", {}, registry);
+  const RunResult result = runScenario(spec, registry);
+  writeRunFile(dir + "/swarm.h5", spec, result, false);
+  const RunFileInfo info = readRunFile(dir + "/swarm.h5");
+  EXPECT_GT(info.scenario_yaml.size(), 65536u);
+  EXPECT_EQ(info.metrics.size(), 300u);
+  EXPECT_NO_THROW(checkRunFile(dir + "/swarm.h5"));
+
+  SweepTable t;
+  t.attrs.experiment = std::string(100000, 'e');
+  t.attrs.experiment_hash = "abc";
+  t.attrs.run_count = 0;
+  writeSweepFile(dir + "/s.h5", t);
+  EXPECT_EQ(readSweepFile(dir + "/s.h5").attrs.experiment, t.attrs.experiment);
 }
 
 }  // namespace

@@ -153,7 +153,7 @@ TEST(ResumePlan, ADamagedSeriesPartIsBadInputNamingIt) {
   }
   fs::create_directories(p.parts);
   writeSeriesPart(p.part(2), RunResult{});
-  fs::resize_file(p.part(2), 1000);
+  fs::resize_file(p.part(2), fs::file_size(p.part(2)) / 2);  // a torn write
   try {
     planResume(smoke(), {1, 1}, {true, false, true}, p);
     FAIL() << "no error";

@@ -21,7 +21,8 @@
 - name: h5_3_dataset_claims_2e55_elements
   copy: {"{here}/h5_3.h5": f.h5}
   args: [export, f.h5, --csv]
-  expect: ["f.h5", "more than the file holds"]
+  # Its root header is damaged too: the attribute lookup fails before the claim is checked.
+  expect: ["f.h5", "not a readable formsim sweep file"]
 - name: h5_4_allocation_inside_libhdf5
   copy: {"{here}/h5_4.h5": f.h5}
   args: [info, f.h5]
@@ -39,7 +40,8 @@
 - name: h5_7_no_kind
   copy: {"{here}/h5_7.h5": f.h5}
   args: [info, f.h5]
-  expect: ["f.h5", "not a formsim file"]
+  # Looking for 'kind' fails (a damaged header), which is not the same as a file without it.
+  expect: ["f.h5", "not a readable formsim run or sweep file"]
 # fuzz_map's map-1: a P2 header (after a comment line) of 254 x 2540254 pixels in a 294-byte
 # file made readPgm reserve 1.29 GB before reading a value.
 - name: map_1_p2_header_larger_than_the_file

@@ -51,7 +51,7 @@
   corrupt:
     - {file: "{tmp}/run.h5", offset: 112, xor: 0xff}
   args: [info, run.h5]
-  expect: ["run.h5", "no root attribute 'kind'"]
+  expect: ["run.h5", "not a readable formsim run or sweep file"]
 - name: info_run_flip_140
   copy: {"{src}/scenarios/eight_single.yaml": s.yaml}
   setup:
@@ -343,3 +343,13 @@
   args: [info, sweep.h5]
   expect: ["sweep.h5", "not a readable formsim"]
   timeout: 60
+# /runs/index replaced (with h5py) by a chunked dataset that declares 2^40 rows and stores none:
+# the readers refuse the 8 TiB claim before allocating it.
+- name: export_claims_2e40_rows
+  copy: {"{here}/claims_2e40_rows.h5": f.h5}
+  args: [export, f.h5, --csv]
+  expect: ["f.h5", "claims 1099511627776 x 8 bytes, more than the file holds"]
+- name: info_claims_2e40_rows
+  copy: {"{here}/claims_2e40_rows.h5": f.h5}
+  args: [info, f.h5]
+  expect: ["f.h5", "more than the file holds"]
