@@ -80,7 +80,11 @@ int main(int argc, char** argv) {
   const fs::path h5 = out / "seeds" / "h5";
   const fs::path journal = out / "seeds" / "journal";
   const fs::path dict = out / "dict";
-  for (const fs::path& d : {h5, journal, dict}) fs::create_directories(d);
+  // Remade from scratch: the writers refuse to replace files a previous run left.
+  for (const fs::path& d : {h5, journal, dict}) {
+    fs::remove_all(d);
+    fs::create_directories(d);
+  }
   try {
     // Dictionaries: scenario and experiment keys (also the --set harness's dotted keys' parts).
     ControllerRegistry registry = builtinControllers();
