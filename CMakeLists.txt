@@ -55,6 +55,8 @@ include(CMakePackageConfigHelpers)
 foreach(dir core path network control)
   install(DIRECTORY src/${dir}/ DESTINATION include/formsim/${dir} FILES_MATCHING PATTERN "*.hpp")
 endforeach()
+# The scan a controller is given (Observation::scan), a value type without the laser behind it.
+install(FILES src/sensors/laser_scan.hpp DESTINATION include/formsim/sensors)
 configure_file(cmake/formsimConfig.cmake.in ${PROJECT_BINARY_DIR}/formsimConfig.cmake @ONLY)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/formsimConfigVersion.cmake
                                  COMPATIBILITY SameMinorVersion)

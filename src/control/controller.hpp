@@ -16,6 +16,7 @@
 #include "core/pose.hpp"
 #include "network/message.hpp"
 #include "path/path.hpp"
+#include "sensors/laser_scan.hpp"
 
 namespace formsim {
 
@@ -41,6 +42,10 @@ struct Observation {
   double time = 0.0;               ///< tick * dt, s
   Pose2 pose;                      ///< the pose from this robot's localization
   std::span<const Message> inbox;  ///< messages delivered since the previous control step
+  /// The laser scan taken this tick, in the laser's frame (robots.<name>.laser.mount); null
+  /// when the robot has no laser or none was due this tick (laser.every). Only controllers
+  /// whose ControllerInfo says reads_laser get one: a scan nobody reads is not cast.
+  const LaserScan* scan = nullptr;
 };
 
 /// What a controller produces at a control step.
@@ -72,6 +77,7 @@ struct ControllerInfo {
   std::vector<ParamSpec> params;
   bool needs_path = false;    ///< requires robots.<name>.path
   bool needs_leader = false;  ///< requires robots.<name>.leader
+  bool reads_laser = false;   ///< reads Observation::scan (requires robots.<name>.laser)
   std::function<std::unique_ptr<Controller>()> create;
 };
 

@@ -11,8 +11,9 @@
 #include "control/controller.hpp"
 
 /// Bumped whenever Controller, ControllerInfo, ControllerContext, Observation or ControlOutput
-/// change layout (2: ControllerContext carries the body limits).
-#define FORMSIM_PLUGIN_API_VERSION 2
+/// change layout (2: ControllerContext carries the body limits; 3: Observation carries the
+/// laser scan, ControllerInfo says reads_laser).
+#define FORMSIM_PLUGIN_API_VERSION 3
 
 namespace formsim {
 

@@ -36,6 +36,7 @@ struct RobotState {
   LaserScan scan;
   bool scanned = false;  // a scan was taken this tick
   std::unique_ptr<AmclLocalizer> amcl;
+  bool controller_reads_laser = false;  // ControllerInfo::reads_laser
 };
 
 constexpr const char* kScanSeries = "scan";  // the laser's ranges in the run file
@@ -109,6 +110,7 @@ struct Simulation::State {
         throw std::invalid_argument("unknown controller type '" + rs.controller_type +
                                     "'; valid types: " + registry.typeList());
       r.controller = info->create();
+      r.controller_reads_laser = info->reads_laser;
       r.controller->configure(rs.controller_params, controllerContext(spec, rs));
       r.controller->reset(r.estimate);
     }
@@ -184,7 +186,8 @@ struct Simulation::State {
       RobotState& r = robots[i];
       const bool due = r.laser && tick % static_cast<std::uint64_t>(r.spec->laser->every) == 0;
       // A due scan that nobody reads is skipped, not cast (it would not change any result).
-      r.scanned = due && (r.spec->record_scans || (r.amcl && r.amcl->wantsScan(r.odom.pose())));
+      r.scanned = due && (r.spec->record_scans || r.controller_reads_laser ||
+                          (r.amcl && r.amcl->wantsScan(r.odom.pose())));
       if (due && !r.scanned) r.laser->skipScan();
       if (r.scanned) scan(i);
     }
@@ -236,6 +239,7 @@ struct Simulation::State {
     obs.time = static_cast<double>(tick) * spec.dt;
     obs.pose = r.estimate;
     obs.inbox = inboxes[i];
+    obs.scan = r.scanned && r.controller_reads_laser ? &r.scan : nullptr;
     ControlOutput out;
     r.controller->compute(obs, out);
     r.cmd = out.cmd;
