@@ -34,6 +34,9 @@ struct ControllerContext {
   double period = 0.01;        ///< time between two compute() calls, s
   const Path* path = nullptr;  ///< the robot's known path, if the scenario gives one
   BodyLimits limits;           ///< this robot's body limits
+  /// Seed of this controller's own random stream (streamSeed(run seed, robot, "controller")):
+  /// a controller that draws random numbers seeds one RandomStream with it, so that runs repeat.
+  std::uint64_t seed = 0;
 };
 
 /// What a controller sees at each of its control steps.
@@ -77,7 +80,7 @@ struct ControllerInfo {
   std::vector<ParamSpec> params;
   bool needs_path = false;    ///< requires robots.<name>.path
   bool needs_leader = false;  ///< requires robots.<name>.leader
-  bool reads_laser = false;   ///< reads Observation::scan (requires robots.<name>.laser)
+  bool reads_laser = false;   ///< gets Observation::scan when the robot has a laser
   std::function<std::unique_ptr<Controller>()> create;
 };
 

@@ -12,7 +12,7 @@
 
 /// Bumped whenever Controller, ControllerInfo, ControllerContext, Observation or ControlOutput
 /// change layout (2: ControllerContext carries the body limits; 3: Observation carries the
-/// laser scan, ControllerInfo says reads_laser).
+/// laser scan, ControllerInfo says reads_laser, ControllerContext carries a seed).
 #define FORMSIM_PLUGIN_API_VERSION 3
 
 namespace formsim {

@@ -419,9 +419,6 @@ RobotSpec readRobot(MapReader r, const std::string& name, const ScenarioSpec& sp
     throw r.error("path", "controller '" + rs.controller_type + "' needs a path");
   if (info.needs_leader && rs.leader.empty())
     throw r.error("leader", "controller '" + rs.controller_type + "' needs a leader");
-  if (info.reads_laser && !rs.laser)
-    throw r.error("laser", "controller '" + rs.controller_type +
-                               "' reads a laser scan; give the robot a laser");
   r.finish();
   return rs;
 }

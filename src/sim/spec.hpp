@@ -15,6 +15,7 @@
 #include "core/enum_names.hpp"
 #include "core/params.hpp"
 #include "core/pose.hpp"
+#include "core/random.hpp"
 #include "localization/amcl.hpp"
 #include "maps/world.hpp"
 #include "network/network.hpp"
@@ -101,6 +102,7 @@ inline ControllerContext controllerContext(const ScenarioSpec& spec, const Robot
   ctx.path = rs.path ? &*rs.path : nullptr;
   ctx.limits.max_speed = rs.body.maxSpeed();
   ctx.limits.max_angular_speed = rs.body.maxAngularSpeed();
+  ctx.seed = streamSeed(spec.seed, rs.name, "controller");
   return ctx;
 }
 
