@@ -4,14 +4,16 @@
 
 namespace formsim {
 
+TrackingMetrics::TrackingMetrics(const Path* path) : path_(path) {
+  if (path_ != nullptr && !path_->empty()) grid_.emplace(*path_);
+}
+
 void TrackingMetrics::add(const Pose2& seen, const Pose2& truth, const Pose2& odom) {
   // Cross-track error: distance to the nearest point of the whole path (on the Eight's crossing
   // either branch is "on the path").
   if (path_ != nullptr && !path_->empty()) {
-    const Path::Projection a = path_->project(seen.position(), seen_hint_);
-    const Path::Projection b = path_->project(truth.position(), truth_hint_);
-    seen_hint_ = a.segment;
-    truth_hint_ = b.segment;
+    const Path::Projection a = grid_->project(seen.position());
+    const Path::Projection b = grid_->project(truth.position());
     tracking_.add(a.distance);
     path_error_.add(b.distance);
     path_errors_.push_back(b.distance);

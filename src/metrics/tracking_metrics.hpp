@@ -3,12 +3,14 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/pose.hpp"
 #include "metrics/running_stats.hpp"
 #include "path/path.hpp"
+#include "path/segment_grid.hpp"
 
 namespace formsim {
 
@@ -18,7 +20,7 @@ using MetricMap = std::map<std::string, double>;
 class TrackingMetrics {
  public:
   /// `path` may be null (a robot without a known path gets no path metrics).
-  explicit TrackingMetrics(const Path* path) : path_(path) {}
+  explicit TrackingMetrics(const Path* path);
 
   /// One sample: the pose the controller saw, the true pose, the odometry pose.
   void add(const Pose2& seen, const Pose2& truth, const Pose2& odom);
@@ -29,7 +31,8 @@ class TrackingMetrics {
 
  private:
   const Path* path_;
-  std::size_t seen_hint_ = 0, truth_hint_ = 0;  // last nearest segments, to speed the search
+  // The whole path's closest point at a cost that does not grow with its length.
+  std::optional<SegmentGrid> grid_;
   RunningStats tracking_, path_error_;
   std::vector<double> path_errors_;  // m, per tick, for the p95
   Pose2 last_truth_, last_odom_;

@@ -52,6 +52,20 @@ class Turtle {
   std::vector<Vec2> points_;
 };
 
+// `laps` times round a closed lap (its first point repeated, up to rounding, as its last): the
+// later laps are the first one's points exactly, so that every lap is the same polyline, not a
+// copy that drifted by the rounding of continued integration (and SegmentGrid indexes a point
+// of the track once, however many laps pass it).
+std::vector<Vec2> repeatLaps(std::vector<Vec2> lap, int laps) {
+  if (laps <= 1 || lap.size() < 2) return lap;
+  if ((lap.back() - lap.front()).norm() < 1e-9) lap.back() = lap.front();
+  std::vector<Vec2> out;
+  out.reserve(lap.size() + static_cast<std::size_t>(laps - 1) * (lap.size() - 1));
+  out = lap;
+  for (int k = 1; k < laps; ++k) out.insert(out.end(), lap.begin() + 1, lap.end());
+  return out;
+}
+
 // Displacement of an arc starting at the origin with heading h0.
 Vec2 arcDisplacement(double h0, double turn, double radius) {
   const double side = turn > 0 ? 1.0 : -1.0;
@@ -85,20 +99,19 @@ Path makeEight(const EightParams& p) {
   if (s0 <= 0.0) throw std::invalid_argument("big_curve_angle gives no closed Eight");
 
   Turtle t(Vec2::Zero(), h0);
-  for (int lap = 0; lap < p.laps; ++lap) {
-    for (double mirror : {1.0, -1.0}) {
-      // The left lobe mirrors the right one about the y axis: turns change sign.
-      t.straight(s0, p.spacing_straight);
-      t.arc(-mirror * big, p.radius, p.spacing_curve);
-      t.arc(mirror * small, p.radius, p.spacing_curve);
-      if (s2 > 1e-9) t.straight(s2, p.spacing_straight);
-    }
+  for (double mirror : {1.0, -1.0}) {
+    // The left lobe mirrors the right one about the y axis: turns change sign.
+    t.straight(s0, p.spacing_straight);
+    t.arc(-mirror * big, p.radius, p.spacing_curve);
+    t.arc(mirror * small, p.radius, p.spacing_curve);
+    if (s2 > 1e-9) t.straight(s2, p.spacing_straight);
   }
   std::vector<Vec2> pts = t.take();
-  // Closure is exact up to rounding; snap the returns to the origin so laps coincide.
+  // Closure is exact up to rounding; snap the returns to the origin (the middle of the lap and
+  // its end) so that the lobes and the laps meet there.
   for (Vec2& q : pts)
     if (q.norm() < 1e-9) q = Vec2::Zero();
-  return Path(std::move(pts));
+  return Path(repeatLaps(std::move(pts), p.laps));
 }
 
 Path makeLine(const LineParams& p) {
@@ -115,8 +128,8 @@ Path makeCircle(const CircleParams& p) {
   const Vec2 start = p.center + p.radius * Vec2(std::cos(a0), std::sin(a0));
   const double sign = p.clockwise ? -1.0 : 1.0;
   Turtle t(start, a0 + sign * std::numbers::pi / 2);
-  for (int lap = 0; lap < p.laps; ++lap) t.arc(sign * 2.0 * std::numbers::pi, p.radius, p.spacing);
-  return Path(t.take());
+  t.arc(sign * 2.0 * std::numbers::pi, p.radius, p.spacing);
+  return Path(repeatLaps(t.take(), p.laps));
 }
 
 Path makeRectangle(const RectangleParams& p) {

@@ -56,11 +56,14 @@ double Path::segmentHeading(std::size_t i) const {
 }
 
 void Path::consider(const Vec2& p, std::size_t i, Projection& best) const {
-  // A segment whose bounding box is no nearer than the best so far cannot win.
+  // A segment whose bounding box is clearly farther than the best so far cannot win. "Clearly":
+  // the box distance and the segment distance are rounded differently (a shared vertex is
+  // a + 1 * (b - a) for one segment and b for the next), so a box within rounding of the best
+  // is looked at; otherwise which of two such segments wins would depend on the search order.
   const Box& b = boxes_[i];
   const double dx = std::max({b.x0 - p.x(), 0.0, p.x() - b.x1});
   const double dy = std::max({b.y0 - p.y(), 0.0, p.y() - b.y1});
-  if (dx * dx + dy * dy > best.distance * best.distance) return;
+  if (dx * dx + dy * dy > best.distance * best.distance * (1.0 + 1e-9) + 1e-300) return;
   double t = 0.0;
   const double d = pointSegmentDistance(p, points_[i], points_[i + 1], &t);
   // Ties go to the lower index, so the answer does not depend on the search order.

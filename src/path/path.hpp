@@ -40,11 +40,17 @@ class Path {
   /// Closest point over the whole path. A path of one point projects onto that point.
   /// `hint`, the segment closest at the previous call, only speeds the search up: segments
   /// whose bounding box is farther than the best so far are skipped, and a good first guess
-  /// makes that prune most of them. The result does not depend on it.
+  /// makes that prune most of them. The result does not depend on it, nor on the order in
+  /// which segments are looked at (ties go to the lower index).
   Projection project(const Vec2& p, std::size_t hint = 0) const;
   /// Closest point among segments overlapping [s_lo, s_hi]; for tracking progress along a path
   /// that crosses itself (the Eight), where the global closest point may lie on the other branch.
   Projection projectWithin(const Vec2& p, double s_lo, double s_hi) const;
+
+  /// One step of the exhaustive search: segment i replaces `best` if it is nearer to p, or as
+  /// near with a lower index. Indexes over the segments (SegmentGrid) call it on candidates, so
+  /// that they give exactly project()'s answer.
+  void refine(const Vec2& p, std::size_t i, Projection& best) const { consider(p, i, best); }
 
   /// A copy in which no segment is longer than `max_segment` metres (> 0): long segments are
   /// split into equal parts; existing points are kept.

@@ -1,1 +1,1 @@
-formsim_test(path_test SOURCES path_test.cpp track_test.cpp DEPS formsim::path)
+formsim_test(path_test SOURCES path_test.cpp track_test.cpp segment_grid_test.cpp DEPS formsim::path)

@@ -1,0 +1,39 @@
+// A uniform grid over a path's segments, so that the closest point of the whole path is found
+// by looking at the segments near the query instead of at all of them: the per-tick cost of the
+// tracking metrics no longer grows with the path's length (a 500-lap path costs what one lap
+// does). The answer is exactly Path::project's: the same segments win with the same ties, so
+// no result moves (tests/unit/path/segment_grid_test.cpp compares the two on random queries).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "path/path.hpp"
+
+namespace formsim {
+
+class SegmentGrid {
+ public:
+  /// Indexes `path`, which must outlive the grid and not change while it is used.
+  explicit SegmentGrid(const Path& path);
+
+  /// Path::project(p): the closest point over the whole path, ties to the lower segment.
+  Path::Projection project(const Vec2& p) const;
+
+  /// Cells and segment entries, for tests and benchmarks.
+  std::size_t cellCount() const { return static_cast<std::size_t>(nx_) * ny_; }
+  std::size_t entryCount() const { return entries_.size(); }
+
+ private:
+  void build(double cell, const std::vector<std::uint32_t>& kept);
+  std::int64_t cellX(double x) const;  // clamped to the grid
+  std::int64_t cellY(double y) const;
+  const Path* path_;
+  double x0_ = 0.0, y0_ = 0.0, cell_ = 1.0;
+  std::int64_t nx_ = 1, ny_ = 1;
+  std::vector<std::uint32_t> first_;    // cell k's segments are entries_[first_[k], first_[k+1])
+  std::vector<std::uint32_t> entries_;  // segment indices, ascending within a cell
+};
+
+}  // namespace formsim

@@ -1,0 +1,125 @@
+// SegmentGrid answers exactly what Path::project's exhaustive search answers (same segment,
+// same bits), on the shipped path shapes, long and multi-lap paths, random polylines and queries
+// near, on and far from the path; and it indexes each segment once, laps that coincide once.
+#include "path/segment_grid.hpp"
+
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <random>
+
+#include "path/generators.hpp"
+
+namespace formsim {
+namespace {
+
+void expectSame(const Path& path, const Vec2& q) {
+  const SegmentGrid grid(path);
+  const Path::Projection a = path.project(q), b = grid.project(q);
+  ASSERT_EQ(a.segment, b.segment) << q.transpose();
+  ASSERT_EQ(std::bit_cast<std::uint64_t>(a.distance), std::bit_cast<std::uint64_t>(b.distance));
+  ASSERT_EQ(std::bit_cast<std::uint64_t>(a.s), std::bit_cast<std::uint64_t>(b.s));
+  ASSERT_EQ(a.point, b.point);
+}
+
+// Queries: around the path's points (where robots are), uniformly over and beyond its bounding
+// box, and very far away.
+void expectSameEverywhere(const Path& path, std::uint64_t seed, int queries = 3000) {
+  const SegmentGrid grid(path);
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> near(0.0, 0.3);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Vec2 lo = path[0], hi = path[0];
+  for (const Vec2& p : path.points()) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const Vec2 size = (hi - lo).cwiseMax(1.0);
+  for (int k = 0; k < queries; ++k) {
+    Vec2 q;
+    switch (k % 4) {
+      case 0:
+      case 1:
+        q = path[static_cast<std::size_t>(unit(rng) * (path.size() - 1))] +
+            Vec2(near(rng), near(rng));
+        break;
+      case 2:
+        q = lo - 0.5 * size + Vec2(unit(rng) * 2 * size.x(), unit(rng) * 2 * size.y());
+        break;
+      default:
+        q = Vec2(unit(rng) - 0.5, unit(rng) - 0.5) * 2e4;
+    }
+    const Path::Projection a = path.project(q), b = grid.project(q);
+    ASSERT_EQ(a.segment, b.segment) << "query " << k << " at " << q.transpose();
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(a.distance), std::bit_cast<std::uint64_t>(b.distance));
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(a.s), std::bit_cast<std::uint64_t>(b.s));
+    ASSERT_EQ(a.point, b.point);
+  }
+}
+
+TEST(SegmentGrid, SameAsTheExhaustiveSearchOnShippedShapes) {
+  expectSameEverywhere(makeEight({}), 1);
+  expectSameEverywhere(makeCircle({}), 2);
+  expectSameEverywhere(makeRectangle({}), 3);
+  expectSameEverywhere(makeLine({}), 4);
+  // The Eight's crossing: both branches at the same distance, the lower segment wins.
+  expectSame(makeEight({}), Vec2::Zero());
+  expectSame(makeEight({}), Vec2(0.0, 1e-3));
+}
+
+TEST(SegmentGrid, SameOnLongAndMultiLapPaths) {
+  EightParams eight;
+  eight.laps = 40;
+  expectSameEverywhere(makeEight(eight), 5);
+  CircleParams circle;
+  circle.laps = 100;
+  expectSameEverywhere(makeCircle(circle), 6);
+  LineParams line;
+  line.to = {5000.0, 30.0};
+  line.spacing = 0.05;  // 10^5 points
+  expectSameEverywhere(Path(makeLine(line)), 7, 2000);
+}
+
+TEST(SegmentGrid, SameOnRandomPolylines) {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> step(0.0, 0.4);
+  std::uniform_real_distribution<double> jump(-20.0, 20.0);
+  for (int trial = 0; trial < 40; ++trial) {
+    std::vector<Vec2> pts{Vec2::Zero()};
+    const int n = 2 + trial * 25;
+    for (int i = 1; i < n; ++i) {
+      // Mostly short steps, sometimes a long jump: cells must hold long segments too.
+      const Vec2 d = i % 17 == 0 ? Vec2(jump(rng), jump(rng)) : Vec2(step(rng), step(rng));
+      pts.push_back(pts.back() + d);
+    }
+    if (trial % 5 == 0)
+      for (int i = 0; i < n; ++i) pts.push_back(pts[static_cast<std::size_t>(i)]);  // a 2nd lap
+    expectSameEverywhere(Path(pts), 100 + trial, 400);
+  }
+}
+
+TEST(SegmentGrid, DegeneratePaths) {
+  expectSame(Path({Vec2(1, 2)}), Vec2(3, 4));  // one point
+  expectSame(Path({Vec2(0, 0), Vec2(0, 5)}), Vec2(3, 4));  // a vertical segment: a column
+  expectSame(Path({Vec2(0, 0), Vec2(5, 0), Vec2(10, 0)}), Vec2(7, -1));  // along a line
+}
+
+TEST(SegmentGrid, CoincidentLapsAreIndexedOnceAndCellsStayBounded) {
+  CircleParams one, many;
+  many.laps = 200;
+  const Path a = makeCircle(one), b = makeCircle(many);
+  ASSERT_GT(b.size(), 150 * a.size());
+  const SegmentGrid ga(a), gb(b);
+  // Every lap after the first repeats the first one's points exactly: nothing more to index.
+  EXPECT_EQ(ga.entryCount(), gb.entryCount());
+  LineParams line;
+  line.to = {5000.0, 30.0};
+  line.spacing = 0.05;
+  const Path long_line = makeLine(line);
+  const SegmentGrid g(long_line);
+  EXPECT_LE(g.cellCount(), 3 * long_line.size() + 1);
+  EXPECT_LE(g.entryCount(), 8 * long_line.size() + 64);
+}
+
+}  // namespace
+}  // namespace formsim
