@@ -9,26 +9,24 @@
 // never beside it.
 #pragma once
 
-#include <sys/types.h>
-
 #include <atomic>
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "io/child_process.hpp"
+
 namespace formsim {
 
-/// How a child ended, as the parent saw it.
-struct ChildEnd {
+/// How a child ended (exit code, signal, time limit, wall time from fork to end) and what it
+/// left behind.
+struct ChildEnd : ChildExit {
   std::string payload;      ///< what the job wrote (complete only when exited with 0)
   std::string stderr_tail;  ///< the last line the child wrote to stderr (e.g. an assertion)
-  int exit_code = -1;       ///< exit status, -1 when killed by a signal
-  int signal = 0;           ///< the signal that ended it, 0 when it exited
-  bool timed_out = false;   ///< killed by the parent after the time limit
-  double seconds = 0.0;     ///< wall time from fork to end
 };
 
 struct ProcessLimits {
@@ -60,7 +58,6 @@ class ProcessPool {
  private:
   struct Child;
   void spawn(std::size_t k);
-  void killAll();
 
   std::size_t processes_ = 1;
   std::size_t count_ = 0;
@@ -68,7 +65,7 @@ class ProcessPool {
   ProcessLimits limits_;
   const std::atomic<bool>* stop_ = nullptr;
   Job job_;
-  std::vector<Child*> running_;
+  std::vector<std::unique_ptr<Child>> running_;  // each kills and reaps its child when dropped
 };
 
 }  // namespace formsim
