@@ -1,43 +1,34 @@
 #include "io/sandboxed_read.hpp"
 
-#include <fcntl.h>
-#include <poll.h>
-#include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cerrno>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <new>
+#include <optional>
 #include <stdexcept>
 
 #include "core/config_error.hpp"
+#include "io/child_process.hpp"
 
 namespace formsim {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-// The child reports through a pipe, one record per event:
+// The child reports through its payload pipe, one record per event:
 //   'B' u64            begins the file with this index
 //   'C' s s s s        the read threw ConfigError(file, line, key, message)
 //   'E' s              the read threw another exception with this text
 //   'D'                every file was read
 // where s is a u32 length followed by that many bytes.
-void writeAll(int fd, const std::string& bytes) {
-  std::size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t w = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (w < 0 && errno == EINTR) continue;
-    if (w <= 0) ::_exit(4);  // the parent went away: nobody listens
-    done += static_cast<std::size_t>(w);
-  }
+void send(PayloadWriter& out, const std::string& bytes) {
+  if (!out.write(bytes)) ::_exit(4);  // the parent went away: nobody listens
 }
 
 void putU64(std::string& out, std::uint64_t v) {
@@ -50,52 +41,33 @@ void putString(std::string& out, const std::string& s) {
   out += s;
 }
 
-// The child: never returns. _exit skips atexit handlers and stdio buffers that belong to the
-// parent (HDF5's own shutdown among them).
-[[noreturn]] void runChild(int fd, const std::vector<std::string>& paths,
-                           const std::function<void(const std::string&)>& read) {
-  // Ctrl-C reaches the whole process group; the child just dies with it.
-  ::signal(SIGINT, SIG_DFL);
-  ::signal(SIGTERM, SIG_DFL);
-  // glibc's heap-corruption reports and libhdf5's own messages would reach the user's terminal.
-  const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
-  if (null >= 0 && std::getenv("FORMSIM_READ_CHILD_STDERR") == nullptr) {
-    ::dup2(null, STDOUT_FILENO);
-    ::dup2(null, STDERR_FILENO);
-  }
+// The child's body: its exit code is 0 when every file was read, 3 after the first failure.
+int readEach(PayloadWriter& out, const std::vector<std::string>& paths,
+             const std::function<void(const std::string&)>& read) {
+  const auto fail = [&](char type, const std::vector<std::string>& fields) {
+    std::string rec(1, type);
+    for (const std::string& f : fields) putString(rec, f);
+    send(out, rec);
+    return 3;
+  };
   for (std::size_t i = 0; i < paths.size(); ++i) {
     std::string rec = "B";
     putU64(rec, i);
-    writeAll(fd, rec);
+    send(out, rec);
     try {
       read(paths[i]);
     } catch (const ConfigError& e) {
-      std::string out = "C";
-      putString(out, e.file());
-      putString(out, std::to_string(e.line()));
-      putString(out, e.key());
-      putString(out, e.message());
-      writeAll(fd, out);
-      ::_exit(3);
+      return fail('C', {e.file(), std::to_string(e.line()), e.key(), e.message()});
     } catch (const std::bad_alloc&) {
-      std::string out = "E";
-      putString(out, "out of memory while reading it");
-      writeAll(fd, out);
-      ::_exit(3);
+      return fail('E', {"out of memory while reading it"});
     } catch (const std::exception& e) {
-      std::string out = "E";
-      putString(out, e.what());
-      writeAll(fd, out);
-      ::_exit(3);
+      return fail('E', {e.what()});
     } catch (...) {
-      std::string out = "E";
-      putString(out, "unknown exception");
-      writeAll(fd, out);
-      ::_exit(3);
+      return fail('E', {"unknown exception"});
     }
   }
-  writeAll(fd, "D");
-  ::_exit(0);
+  send(out, "D");
+  return 0;
 }
 
 // What the parent has parsed of the child's records so far.
@@ -180,72 +152,55 @@ double readTimeLimit(const std::string& path) {
 void readInChild(const std::vector<std::string>& paths, const std::string& what,
                  const std::function<void(const std::string&)>& read) {
   if (paths.empty()) return;
-  int fds[2];
-  if (::pipe2(fds, O_CLOEXEC) != 0)
-    throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    const int err = errno;
-    ::close(fds[0]);
-    ::close(fds[1]);
-    throw std::runtime_error(std::string("cannot fork a reader: ") + std::strerror(err));
+  ChildOptions options;
+  // glibc's heap-corruption reports and libhdf5's own messages would reach the user's terminal.
+  options.stdout_to = options.stderr_to = std::getenv("FORMSIM_READ_CHILD_STDERR") == nullptr
+                                              ? ChildStream::null
+                                              : ChildStream::inherit;
+  // Ctrl-C reaches the whole process group; the child just dies with it.
+  options.ignore_sigint = false;
+  double limit = readTimeLimit(paths.front());
+  options.time_limit = limit;
+  std::optional<ChildProcess> child;
+  try {
+    child.emplace(options, [&](PayloadWriter& out) { return readEach(out, paths, read); });
+  } catch (const SpawnError& e) {
+    throw std::runtime_error(std::string(e.step() == SpawnError::Step::pipe
+                                             ? "cannot create a pipe: "
+                                             : "cannot fork a reader: ") +
+                             std::strerror(e.error()));
   }
-  if (pid == 0) {
-    ::close(fds[0]);
-    runChild(fds[1], paths, read);
-  }
-  ::close(fds[1]);
 
   Report report;
-  std::string buf;
   std::size_t pos = 0;
-  double limit = readTimeLimit(paths.front());
-  Clock::time_point deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                                  std::chrono::duration<double>(limit));
-  bool timed_out = false;
-  while (true) {
-    const auto left =
-        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
-    if (left.count() <= 0) {
-      timed_out = true;
-      break;
-    }
-    pollfd p{fds[0], POLLIN, 0};
-    const int rc = ::poll(&p, 1, static_cast<int>(std::min<long long>(left.count(), 1000)));
-    if (rc < 0 && errno == EINTR) continue;
-    if (rc <= 0) continue;
-    char chunk[4096];
-    const ssize_t n = ::read(fds[0], chunk, sizeof chunk);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;  // the child closed its end: it exited or died
-    buf.append(chunk, static_cast<std::size_t>(n));
-    if (parse(buf, pos, report) && report.current < paths.size()) {
+  // Each file has its own time limit, from the moment the child begins it.
+  const auto follow = [&] {
+    if (parse(child->payload(), pos, report) && report.current < paths.size()) {
       limit = readTimeLimit(paths[report.current]);
-      deadline = Clock::now() +
-                 std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limit));
+      child->restartTimeLimit(limit);
     }
+  };
+  while (!child->update()) {
+    follow();
+    ChildProcess::waitForOutput({&*child}, std::chrono::seconds(1));
   }
-  ::close(fds[0]);
-  if (timed_out) ::kill(pid, SIGKILL);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
+  follow();  // the records that came with the end
+  const ChildExit& end = child->result();
 
   const std::string& file = paths[std::min(report.current, paths.size() - 1)];
   const auto unreadable = [&](const std::string& why) {
     return ConfigError(file, 0, "", "not a readable formsim " + what + " file (" + why + ")");
   };
-  if (timed_out)
+  if (end.timed_out)
     throw unreadable("no answer within " + seconds(limit) + " s; the reader was stopped");
   if (report.fields.size() == 4 && report.config_error)
     throw ConfigError(report.fields[0], std::atoi(report.fields[1].c_str()), report.fields[2],
                       report.fields[3]);
   if (report.fields.size() == 1) throw unreadable(report.fields[0]);
-  if (WIFSIGNALED(status))
-    throw unreadable(std::string("the reader crashed: ") + ::strsignal(WTERMSIG(status)));
-  if (!report.done || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw unreadable("the reader failed with exit code " +
-                     std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1));
+  if (end.signal != 0)
+    throw unreadable(std::string("the reader crashed: ") + ::strsignal(end.signal));
+  if (!report.done || end.exit_code != 0)
+    throw unreadable("the reader failed with exit code " + std::to_string(end.exit_code));
 }
 
 }  // namespace formsim
