@@ -5,6 +5,7 @@
 #include "control/giovanni_controller.hpp"
 #include "control/leader_controller.hpp"
 #include "control/offset_follower.hpp"
+#include "control/wander_controller.hpp"
 
 namespace formsim {
 
@@ -33,6 +34,7 @@ ControllerRegistry builtinControllers() {
   r.add(LeaderController::info());
   r.add(DistanceFollower::info());
   r.add(OffsetFollower::info());
+  r.add(WanderController::info());
   return r;
 }
 
