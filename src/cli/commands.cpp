@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "cli/batch_commands.hpp"
+#include "cli/generate_command.hpp"
 #include "cli/interrupt.hpp"
 #include "cli/list_command.hpp"
 #include "cli/numeric_option.hpp"
@@ -154,6 +155,7 @@ void addCommands(CLI::App& app) {
 
   addListCommand(app);
   addBatchCommands(app);
+  addGenerateCommand(app);
   addRegressCommand(app);
 }
 

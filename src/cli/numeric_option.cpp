@@ -35,6 +35,11 @@ std::uint64_t parseInteger(const std::string& flag, const std::string& text,
 }
 
 double parseSeconds(const std::string& flag, const std::string& text, const SecondsRange& range) {
+  return parseDecimal(flag, text, range, "a number of seconds");
+}
+
+double parseDecimal(const std::string& flag, const std::string& text, const SecondsRange& range,
+                    const std::string& what) {
   // Decimal only: from_chars in general format also reads "nan" and "inf", which the range
   // check below refuses; a leading '+' or space is not read at all.
   double v = NAN;
@@ -42,7 +47,7 @@ double parseSeconds(const std::string& flag, const std::string& text, const Seco
   const auto r = std::from_chars(text.data(), end, v, std::chars_format::general);
   if (text.empty() || r.ec != std::errc() || r.ptr != end || !std::isfinite(v) || v < range.min ||
       v > range.max)
-    reject(flag, text, "a number of seconds", range.text);
+    reject(flag, text, what, range.text);
   return v;
 }
 
@@ -84,6 +89,20 @@ CLI::Option* addSecondsOption(CLI::App& cmd, const std::string& name, double& ta
           },
           description + " (" + range.text + ")")
       ->type_name("SECONDS");
+}
+
+CLI::Option* addDecimalOption(CLI::App& cmd, const std::string& name, double& target,
+                              SecondsRange range, const std::string& what,
+                              const std::string& description) {
+  const std::string flag = flagOf(name);
+  return cmd
+      .add_option_function<std::string>(
+          name,
+          [&target, flag, range, what](const std::string& text) {
+            target = parseDecimal(flag, text, range, what);
+          },
+          description + " (" + range.text + ")")
+      ->type_name("NUMBER");
 }
 
 }  // namespace formsim::cli

@@ -43,6 +43,11 @@ std::uint64_t parseInteger(const std::string& flag, const std::string& text,
 /// CLI::ValidationError naming the flag and the range.
 double parseSeconds(const std::string& flag, const std::string& text, const SecondsRange& range);
 
+/// `text` as a finite decimal number in `range`, any unit; `what` names it in the message
+/// ("a number of metres"). parseSeconds is this with "a number of seconds".
+double parseDecimal(const std::string& flag, const std::string& text, const SecondsRange& range,
+                    const std::string& what);
+
 /// Adds an option whose value goes through parseInteger into `target` (set only when given).
 CLI::Option* addIntegerOption(CLI::App& cmd, const std::string& name,
                               std::optional<std::uint64_t>& target, IntegerRange range,
@@ -55,5 +60,10 @@ CLI::Option* addIntegerOption(CLI::App& cmd, const std::string& name, std::size_
 /// Adds an option whose value goes through parseSeconds into `target`.
 CLI::Option* addSecondsOption(CLI::App& cmd, const std::string& name, double& target,
                               SecondsRange range, const std::string& description);
+
+/// Adds an option whose value goes through parseDecimal into `target`.
+CLI::Option* addDecimalOption(CLI::App& cmd, const std::string& name, double& target,
+                              SecondsRange range, const std::string& what,
+                              const std::string& description);
 
 }  // namespace formsim::cli

@@ -28,3 +28,7 @@ formsim_test(message_order_test SOURCES message_order_test.cpp scenario_runs.cpp
 # Issue 10: Algorithm 2's speed_rule: along_track in all four quadrants of the offset.
 formsim_test(speed_rule_test SOURCES speed_rule_test.cpp scenario_runs.cpp
              DEPS formsim::scenario formsim::sim)
+# Issue 12: the wander controller by simulation; `formsim generate` and its shipped scenarios.
+formsim_test(swarm_test SOURCES wander_test.cpp generate_test.cpp DEPS formsim_cli)
+target_compile_definitions(swarm_test PRIVATE FORMSIM_CLI="$<TARGET_FILE:formsim>")
+add_dependencies(swarm_test formsim)

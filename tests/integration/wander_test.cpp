@@ -1,0 +1,114 @@
+// The wander controller by simulation (issue 12): its walk repeats with the seed, its laser
+// avoidance keeps a crowded box nearly free of contacts, and without a laser it still walks.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include "cli/generate_command.hpp"
+#include "control/wander_controller.hpp"
+#include "scenario/loader.hpp"
+#include "sim/simulation.hpp"
+
+namespace formsim {
+namespace {
+
+std::string writeSwarm(const std::string& stem, std::size_t robots, std::size_t beams,
+                       double duration) {
+  cli::GenerateOptions o;
+  o.kind = "swarm";
+  o.robots = robots;
+  o.laser_beams = beams;
+  o.duration = duration;
+  const std::string path = ::testing::TempDir() + stem + ".yaml";
+  std::ofstream(path) << cli::generateScenario(o);
+  return path;
+}
+
+ScenarioSpec load(const std::string& file, ControllerRegistry& registry,
+                  std::vector<std::string> sets = {}) {
+  LoadOptions o;
+  o.overrides = std::move(sets);
+  return loadScenario(file, o, registry);
+}
+
+double total(const RunResult& r, const std::string& metric) {
+  double sum = 0.0;
+  for (const RobotResult& rr : r.robots) sum += rr.metrics.at(metric);
+  return sum;
+}
+
+TEST(Wander, TheSameSeedRepeatsTheTrajectoryBitForBit) {
+  ControllerRegistry registry = builtinControllers();
+  const std::string file = writeSwarm("det", 4, 24, 20.0);
+  const ScenarioSpec spec = load(file, registry);
+  Simulation a(spec, registry), b(spec, registry);
+  while (!a.done()) {
+    a.step();
+    b.step();
+    for (std::size_t i = 0; i < spec.robots.size(); ++i)
+      ASSERT_EQ(a.truePose(i), b.truePose(i)) << "robot " << i << " tick " << a.tick();
+  }
+  // Another run seed draws another walk: the robots end elsewhere.
+  const ScenarioSpec other = load(file, registry, {"seed=2"});
+  Simulation c(other, registry);
+  while (!c.done()) c.step();
+  for (std::size_t i = 0; i < spec.robots.size(); ++i)
+    EXPECT_GT((a.truePose(i).position() - c.truePose(i).position()).norm(), 0.1) << i;
+}
+
+TEST(Wander, TheLaserKeepsACrowdedBoxNearlyFreeOfContacts) {
+  // 20 robots 1.5 m apart in a 9.5 m walled square for 60 s, five seeds each: blind, the walk
+  // runs into walls and neighbours and pushes against them; with a 24-beam ring read every tick
+  // it turns away first.
+  ControllerRegistry registry = builtinControllers();
+  const std::string with_laser = writeSwarm("laser", 20, 24, 60.0);
+  const std::string blind = writeSwarm("blind", 20, 0, 60.0);
+  double contacts_laser = 0.0, contacts_blind = 0.0, travelled_laser = 0.0;
+  for (int seed = 1; seed <= 5; ++seed) {
+    const std::vector<std::string> set = {"seed=" + std::to_string(seed)};
+    const RunResult l = runScenario(load(with_laser, registry, set), registry);
+    const RunResult b = runScenario(load(blind, registry, set), registry);
+    contacts_laser += total(l, "collisions");
+    contacts_blind += total(b, "collisions");
+    travelled_laser += total(l, "distance_travelled");
+  }
+  std::printf("contacts over 5 seeds: %.0f with laser, %.0f without\n", contacts_laser,
+              contacts_blind);
+  EXPECT_GT(contacts_blind, 200.0);  // the box is crowded enough to tell
+  EXPECT_LT(contacts_laser, 0.05 * contacts_blind);
+  // Avoiding is not standing still: 100 robot-runs of 60 s at 0.3 m/s could cover 1,800 m.
+  EXPECT_GT(travelled_laser, 0.8 * 100 * 60 * 0.3);
+}
+
+// Counts the scans a wander controller is handed.
+class ScanCountingWander : public WanderController {
+ public:
+  explicit ScanCountingWander(std::shared_ptr<int> scans) : scans_(std::move(scans)) {}
+  void compute(const Observation& obs, ControlOutput& out) override {
+    if (obs.scan != nullptr) ++*scans_;
+    WanderController::compute(obs, out);
+  }
+
+ private:
+  std::shared_ptr<int> scans_;
+};
+
+TEST(Wander, WithoutALaserItWalksAndIsNeverHandedAScan) {
+  auto scans = std::make_shared<int>(0);
+  ControllerRegistry registry;
+  ControllerInfo info = WanderController::info();
+  info.create = [scans] { return std::make_unique<ScanCountingWander>(scans); };
+  registry.add(info);
+  const RunResult blind = runScenario(load(writeSwarm("one", 1, 0, 10.0), registry), registry);
+  EXPECT_EQ(*scans, 0);
+  EXPECT_GT(blind.robots[0].metrics.at("distance_travelled"), 2.0);  // 10 s at 0.3 m/s
+  // The same robot with a laser read every tick gets one scan per control step.
+  const RunResult seeing = runScenario(load(writeSwarm("one_l", 1, 24, 10.0), registry), registry);
+  EXPECT_EQ(*scans, 1000);
+  EXPECT_GT(seeing.robots[0].metrics.at("distance_travelled"), 2.0);
+}
+
+}  // namespace
+}  // namespace formsim
