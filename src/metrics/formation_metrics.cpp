@@ -99,11 +99,15 @@ void FormationMetrics::write(MetricMap& out) const {
 bool undefinedUntilFormed(std::string_view metric) {
   // Every steady metric (and the chain ratio of two) covers the part after the formation formed.
   return metric == "time_to_formation" || metric == "error_amplification" ||
-         metric.ends_with("_steady");
+         metric == "error_peak_amplification" || metric.ends_with("_steady");
 }
 
 double errorAmplification(const FormationMetrics& follower, const FormationMetrics& leader) {
   return follower.steadyErrorRms() / leader.steadyErrorRms();
+}
+
+double errorPeakAmplification(const FormationMetrics& follower, const FormationMetrics& leader) {
+  return follower.steadyErrorPeak() / leader.steadyErrorPeak();
 }
 
 }  // namespace formsim

@@ -5,6 +5,8 @@
 // rotated into the leader's path direction - and (2.12)/(2.13) sum the distance to it.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <string_view>
 
@@ -47,6 +49,10 @@ class FormationMetrics {
   const Vec2& target() const { return target_; }
   const FormationGoal& goal() const { return goal_; }
   double steadyErrorRms() const { return steady_.rms(); }
+  /// m, the largest |d - d_target| over the steady part; NaN before it began.
+  double steadyErrorPeak() const {
+    return std::max(std::abs(steady_.max()), std::abs(steady_.min()));
+  }
   void write(MetricMap& out) const;
 
  private:
@@ -72,5 +78,9 @@ class FormationMetrics {
 /// String stability along a chain: how much a follower's steady distance error amplifies its
 /// leader's (the ratio of their steady rms errors; > 1 grows down the chain).
 double errorAmplification(const FormationMetrics& follower, const FormationMetrics& leader);
+
+/// L-infinity string stability (Swaroop & Hedrick 1996): the ratio of the follower's steady peak
+/// |distance error| to its leader's; a chain is string stable when it stays <= 1 down the chain.
+double errorPeakAmplification(const FormationMetrics& follower, const FormationMetrics& leader);
 
 }  // namespace formsim

@@ -45,6 +45,8 @@ void RunMetrics::write(std::size_t robot, MetricMap& out) const {
     r.formation->write(out);
     const Robot& l = robots_[static_cast<std::size_t>(r.leader)];
     if (l.formation) out["error_amplification"] = errorAmplification(*r.formation, *l.formation);
+    if (l.formation)
+      out["error_peak_amplification"] = errorPeakAmplification(*r.formation, *l.formation);
   }
   r.tracking.write(out, r.distance_travelled);
 }
