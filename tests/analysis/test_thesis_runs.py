@@ -17,10 +17,12 @@ ENTRIES = thesis_runs.load()
 def test_the_checked_in_file_is_valid_and_complete():
     runs = [e for e in ENTRIES.values() if e["kind"] == "run"]
     assert len(runs) == 17
-    # Every canonical scenario is a regression case at least once.
+    # Every canonical scenario is a regression case at least once. The ones `formsim generate`
+    # wrote (their first line is the command) are no thesis runs; a test checks them against it.
     scenarios = {e["scenario"] for e in runs if e.get("regression")}
-    shipped = {f"scenarios/{n}" for n in os.listdir(os.path.join(thesis_runs.TOP, "scenarios"))
-               if n.endswith(".yaml")}
+    folder = os.path.join(thesis_runs.TOP, "scenarios")
+    shipped = {f"scenarios/{n}" for n in os.listdir(folder) if n.endswith(".yaml")
+               and not open(os.path.join(folder, n)).readline().startswith("# formsim generate ")}
     assert scenarios == shipped
     # Chaotic cases (the offset follower, every AMCL run) are ensembles (docs/regression.md).
     for entry in ENTRIES.values():
