@@ -205,3 +205,29 @@
   args: [sweep, '{src}/experiments/smoke.yaml', --set, seed=0x10, -o, '{tmp}/out.h5']
   expect: ["--set", "key 'seed'", "'0x10'"]
   absent: ['{tmp}/out.h5', '{tmp}/out.h5.journal']
+# formsim generate (src/cli/generate_command.hpp): strict numbers, layouts that cannot be built.
+- name: generate_robots_zero
+  args: [generate, swarm, --robots, '0', -o, '{tmp}/s.yaml']
+  expect: [--robots, '''0''', 1 to 100000]
+  absent: ['{tmp}/s.yaml']
+- name: generate_robots_exponent
+  args: [generate, platoon, --robots, 1e3, -o, '{tmp}/s.yaml']
+  expect: [--robots, '''1e3''']
+  absent: ['{tmp}/s.yaml']
+- name: generate_spacing_too_small_for_circles
+  args: [generate, swarm, --robots, '10', --controller, giovanni, --spacing, '1.5', -o, '{tmp}/s.yaml']
+  expect: [--spacing, at least 2 m]
+  absent: ['{tmp}/s.yaml']
+- name: generate_duration_nan
+  args: [generate, v, --robots, '5', --duration, nan, -o, '{tmp}/s.yaml']
+  expect: [--duration, '''nan''']
+  absent: ['{tmp}/s.yaml']
+- name: generate_laser_world_too_big
+  args: [generate, swarm, --robots, '50000', --laser, '24', -o, '{tmp}/s.yaml']
+  expect: [--robots, 316 m grid]
+  absent: ['{tmp}/s.yaml']
+- name: generate_existing_output_kept_without_force
+  files: {s.yaml: "precious"}
+  args: [generate, swarm, --robots, '2', -o, '{tmp}/s.yaml']
+  expect: ["--force"]
+  intact: ['{tmp}/s.yaml']
