@@ -12,14 +12,16 @@ RunMetrics::RunMetrics(const std::vector<RobotMetricsSetup>& robots, double stea
     robots_.push_back(std::move(r));
   }
   positions_.resize(robots.size());
+  grid_.reserve(robots.size());
 }
 
 void RunMetrics::add(const TickView& tick) {
   for (std::size_t i = 0; i < robots_.size(); ++i) positions_[i] = tick.robots[i].truth.position();
+  grid_.build(positions_);
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     Robot& r = robots_[i];
     const RobotTick& t = tick.robots[i];
-    r.separation.add(i, positions_);
+    r.separation.add(i, grid_);
     if (r.formation) {
       const RobotTick& leader = tick.robots[static_cast<std::size_t>(r.leader)];
       r.formation->add(tick.time, t.truth, leader.truth, t.waiting, tick.dt, leader.finished);

@@ -15,6 +15,7 @@
 #include "metrics/tick_view.hpp"
 #include "metrics/tracking_metrics.hpp"
 #include "path/path.hpp"
+#include "spatial/point_grid.hpp"
 
 namespace formsim {
 
@@ -50,6 +51,7 @@ class RunMetrics {
   };
   std::vector<Robot> robots_;
   std::vector<Vec2> positions_;  // scratch: true positions after the tick
+  PointGrid grid_;               // over positions_, for the separations
 };
 
 }  // namespace formsim

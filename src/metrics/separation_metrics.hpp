@@ -3,10 +3,10 @@
 
 #include <cstddef>
 #include <limits>
-#include <span>
 
 #include "core/pose.hpp"
 #include "metrics/tracking_metrics.hpp"
+#include "spatial/point_grid.hpp"
 
 namespace formsim {
 
@@ -14,8 +14,11 @@ class SeparationMetrics {
  public:
   /// `robots`: how many robots the run has; with one there is no separation to report.
   explicit SeparationMetrics(std::size_t robots) : others_(robots > 1) {}
-  /// One tick: the true positions of every robot, `self` being this robot's index.
-  void add(std::size_t self, std::span<const Vec2> positions);
+  /// One tick: `grid` holds the true positions of every robot, `self` being this robot's
+  /// index. Only the robots nearer than the closest so far are looked at.
+  void add(std::size_t self, const PointGrid& grid) {
+    min_separation_ = grid.nearestOther(self, min_separation_);
+  }
   /// m; infinity before any other robot was seen.
   double minSeparation() const { return min_separation_; }
   /// min_separation (m), only in runs with more than one robot.

@@ -57,7 +57,8 @@ SegmentGrid::SegmentGrid(const Path& path) : path_(&path) {
   std::unordered_set<SegmentKey, SegmentKeyHash> seen;
   std::vector<std::uint32_t> kept;
   for (std::size_t i = 0; i + 1 < path.size(); ++i)
-    if (seen.insert(keyOf(path[i], path[i + 1])).second) kept.push_back(static_cast<std::uint32_t>(i));
+    if (seen.insert(keyOf(path[i], path[i + 1])).second)
+      kept.push_back(static_cast<std::uint32_t>(i));
   const double w = maxx - minx, h = maxy - miny;
   const double segments = static_cast<double>(kept.size());
   // About one cell per segment over the bounding box; a path along a line gets a row of cells.

@@ -99,7 +99,7 @@ TEST(SegmentGrid, SameOnRandomPolylines) {
 }
 
 TEST(SegmentGrid, DegeneratePaths) {
-  expectSame(Path({Vec2(1, 2)}), Vec2(3, 4));  // one point
+  expectSame(Path({Vec2(1, 2)}), Vec2(3, 4));              // one point
   expectSame(Path({Vec2(0, 0), Vec2(0, 5)}), Vec2(3, 4));  // a vertical segment: a column
   expectSame(Path({Vec2(0, 0), Vec2(5, 0), Vec2(10, 0)}), Vec2(7, -1));  // along a line
 }

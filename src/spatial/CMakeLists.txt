@@ -1,0 +1,1 @@
+formsim_module(spatial SOURCES point_grid.cpp DEPS formsim::core)
