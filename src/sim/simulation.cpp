@@ -12,6 +12,7 @@
 #include "robot/odometry.hpp"
 #include "sensors/laser.hpp"
 #include "sim/recorder.hpp"
+#include "spatial/point_grid.hpp"
 
 namespace formsim {
 
@@ -72,7 +73,11 @@ struct Simulation::State {
   // Built after the controllers, which declare the formations the metrics judge.
   std::optional<RunMetrics> metrics;
   std::optional<Recorder> recorder;
-  std::vector<Footprint> footprints;           // scratch
+  std::vector<Footprint> footprints;  // scratch: the robots one scan can see
+  std::vector<Vec2> sense_positions;  // scratch: true positions at the sense phase
+  PointGrid robot_grid;               // over sense_positions, built at a tick's 1st scan
+  bool robots_indexed = false;
+  double max_body_reach = 0.0;                 // the largest half diagonal of a robot body
   std::vector<RobotTick> robot_ticks;          // scratch for the record phase's view
   std::vector<std::vector<Reading>> readings;  // scratch: each robot's kept readings
 
@@ -126,6 +131,11 @@ struct Simulation::State {
       network.addLink(l, static_cast<int>(i), rs.leader, rs.name, params);
     }
     buildObservers();
+    sense_positions.resize(robots.size());
+    robot_grid.reserve(robots.size());
+    footprints.reserve(robots.size());
+    for (const RobotSpec& rs : spec.robots)
+      max_body_reach = std::max(max_body_reach, bodyReach(rs));
   }
 
   // The metrics and the recorder: what each robot is measured on and which series it keeps.
@@ -182,6 +192,7 @@ struct Simulation::State {
   // integrated the encoder counts of the previous physics step at its end.
   void sense() {
     for (RobotState& r : robots) r.truth = physics.pose(r.body);
+    robots_indexed = false;
     for (std::size_t i = 0; i < robots.size(); ++i) {
       RobotState& r = robots[i];
       const bool due = r.laser && tick % static_cast<std::uint64_t>(r.spec->laser->every) == 0;
@@ -193,13 +204,30 @@ struct Simulation::State {
     }
   }
 
+  // The other robots a scan can see: only those whose body reaches into the laser's range
+  // (a farther one cannot shorten any beam), found in a grid of the robots' positions built
+  // once per tick, at the first scan.
   void scan(std::size_t i) {
+    if (!robots_indexed) {
+      for (std::size_t j = 0; j < robots.size(); ++j)
+        sense_positions[j] = robots[j].truth.position();
+      robot_grid.build(sense_positions);
+      robots_indexed = true;
+    }
+    const RobotState& r = robots[i];
+    const LaserParams& lp = *r.spec->laser;
+    const Vec2 sensor = r.truth.position() + rotate(lp.mount.position(), r.truth.theta);
     footprints.clear();
-    for (std::size_t j = 0; j < robots.size(); ++j)
-      if (j != i)
-        footprints.push_back(
-            {robots[j].truth, robots[j].spec->body.length, robots[j].spec->body.width});
-    robots[i].laser->scan(robots[i].truth, footprints, robots[i].scan);
+    robot_grid.forEachWithin(sensor, lp.range_max + max_body_reach, [&](std::size_t j) {
+      const RobotState& o = robots[j];
+      if (j != i && (sense_positions[j] - sensor).norm() <= lp.range_max + bodyReach(*o.spec))
+        footprints.push_back({o.truth, o.spec->body.length, o.spec->body.width});
+    });
+    robots[i].laser->scan(r.truth, footprints, robots[i].scan);
+  }
+
+  static double bodyReach(const RobotSpec& rs) {
+    return 0.5 * std::hypot(rs.body.length, rs.body.width);
   }
 
   // 2 localize: the estimate each controller sees this tick.

@@ -9,6 +9,7 @@
 #include "cli/generate_command.hpp"
 #include "control/wander_controller.hpp"
 #include "scenario/loader.hpp"
+#include "sensors/laser.hpp"
 #include "sim/simulation.hpp"
 
 namespace formsim {
@@ -108,6 +109,53 @@ TEST(Wander, WithoutALaserItWalksAndIsNeverHandedAScan) {
   const RunResult seeing = runScenario(load(writeSwarm("one_l", 1, 24, 10.0), registry), registry);
   EXPECT_EQ(*scans, 1000);
   EXPECT_GT(seeing.robots[0].metrics.at("distance_travelled"), 2.0);
+}
+
+// The laser sees only the robots within its reach (found through a grid of the robots'
+// positions): every recorded scan of a crowd equals the scan cast against every other robot.
+TEST(LaserCulling, ScansEqualScansAgainstEveryRobot) {
+  ControllerRegistry registry = builtinControllers();
+  const std::string file = writeSwarm("cull", 80, 24, 3.0);
+  std::vector<std::string> sets = {"record.every=1"};
+  const std::vector<std::size_t> watched = {0, 17, 41, 79};
+  for (std::size_t k : watched) {
+    sets.push_back("robots.r" + std::to_string(k) + ".laser.record=true");
+    sets.push_back("robots.r" + std::to_string(k) + ".laser.range_max=2.5");
+  }
+  const ScenarioSpec spec = load(file, registry, sets);
+  Simulation sim(spec, registry);
+  std::vector<std::vector<Pose2>> poses;  // at each tick's sense phase
+  while (!sim.done()) {
+    std::vector<Pose2> now;
+    for (std::size_t i = 0; i < spec.robots.size(); ++i) now.push_back(sim.truePose(i));
+    poses.push_back(std::move(now));
+    sim.step();
+  }
+  const RunResult result = sim.result();
+  std::size_t compared = 0, saw_robots = 0;
+  for (std::size_t k : watched) {
+    const RobotSpec& rs = spec.robots[k];
+    const Series* scans = result.robots[k].find("scan");
+    ASSERT_NE(scans, nullptr);
+    ASSERT_EQ(scans->rows(), poses.size());
+    LaserScanner reference(*rs.laser, spec.built_world.sensing.caster(), 0);
+    for (std::size_t t = 0; t < poses.size(); ++t) {
+      std::vector<Footprint> everyone;
+      for (std::size_t j = 0; j < spec.robots.size(); ++j)
+        if (j != k)
+          everyone.push_back({poses[t][j], spec.robots[j].body.length, spec.robots[j].body.width});
+      const LaserScan walls_only = reference.scan(poses[t][k]);
+      const LaserScan want = reference.scan(poses[t][k], everyone);
+      for (std::size_t b = 0; b < want.ranges.size(); ++b) {
+        ASSERT_EQ(scans->data[t * scans->cols + b], want.ranges[b])
+            << "robot " << k << " tick " << t << " beam " << b;
+        saw_robots += want.ranges[b] < walls_only.ranges[b];
+        ++compared;
+      }
+    }
+  }
+  EXPECT_EQ(compared, watched.size() * poses.size() * 24);
+  EXPECT_GT(saw_robots, compared / 10) << "the scans must see other robots to test anything";
 }
 
 }  // namespace
