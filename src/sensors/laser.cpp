@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace formsim {
 
@@ -97,9 +98,6 @@ double rayBoxDistance(const BoxFrame& f, const Vec2& dir) {
   return t0;
 }
 
-// At most this many other robots are prepared on the stack per scan; more are handled in
-// chunks.
-constexpr std::size_t kBoxChunk = 16;
 }  // namespace
 
 double rayFootprintDistance(const Vec2& origin, const Vec2& dir, const Footprint& box) {
@@ -158,27 +156,39 @@ void LaserScanner::scan(const Pose2& robot, std::span<const Footprint> others, L
     const double dmx = cm * cos_[i] - smn * sin_[i], dmy = smn * cos_[i] + cm * sin_[i];
     out.ranges[i] = caster_->castMap(sm.x(), sm.y(), dmx, dmy, p.range_max);
   }
-  // Other robots: the nearer hit wins. Each box is prepared once per scan; a beam is tested
-  // only if it passes within the box's bounding circle.
-  for (std::size_t first = 0; first < others.size(); first += kBoxChunk) {
-    BoxFrame boxes[kBoxChunk];
-    const std::size_t nb = std::min(kBoxChunk, others.size() - first);
-    for (std::size_t b = 0; b < nb; ++b) boxes[b] = boxFrame(s, others[first + b]);
-    for (int i = 0; i < n; ++i) {
-      const Vec2 dw{cw * cos_[i] - sw * sin_[i], sw * cos_[i] + cw * sin_[i]};
-      double r = out.ranges[i];
-      for (std::size_t b = 0; b < nb; ++b) {
-        const BoxFrame& f = boxes[b];
-        // Cheap reject: the ray passes farther from the box centre than its half diagonal, or
-        // the box is behind the sensor beyond that radius.
-        const double along = f.rel.dot(dw);
-        if (along * along < f.rel2 - f.radius2 &&
-            (along < 0.0 || f.rel2 - along * along > f.radius2))
-          continue;
-        r = std::min(r, rayBoxDistance(f, dw));
-      }
-      out.ranges[i] = r;
+  // Other robots: the nearer hit wins. Each box is tested only with the beams that can pass
+  // within its bounding circle: those in the angular interval the circle spans from the sensor
+  // (widened by a beam each side, for rounding). A beam outside it misses the box, so which
+  // beams are tried does not change any range, only the cost: O(boxes x beams they span)
+  // instead of O(boxes x beams).
+  const double inc = out.angle_increment, two_pi = 2.0 * std::numbers::pi;
+  const auto test = [&](const BoxFrame& f, int i) {
+    const Vec2 dw{cw * cos_[i] - sw * sin_[i], sw * cos_[i] + cw * sin_[i]};
+    const double along = f.rel.dot(dw);
+    // Cheap reject: the ray passes farther from the box centre than its half diagonal, or the
+    // box is behind the sensor beyond that radius.
+    if (along * along < f.rel2 - f.radius2 && (along < 0.0 || f.rel2 - along * along > f.radius2))
+      return;
+    out.ranges[i] = std::min(out.ranges[i], rayBoxDistance(f, dw));
+  };
+  for (const Footprint& other : others) {
+    const BoxFrame f = boxFrame(s, other);
+    if (f.rel2 <= f.radius2) {  // the sensor is within the circle: any beam may hit
+      for (int i = 0; i < n; ++i) test(f, i);
+      continue;
     }
+    const double half = std::asin(std::sqrt(f.radius2 / f.rel2));
+    // The interval's start, as an offset from the first beam in [0, 2 pi).
+    double start = std::atan2(f.rel.y(), f.rel.x()) - heading - half - out.angle_min;
+    start -= two_pi * std::floor(start / two_pi);
+    const auto span = [&](double from, double to) {
+      const int lo = std::max(0, static_cast<int>(std::floor(from / inc)) - 1);
+      const int hi = std::min(n - 1, static_cast<int>(std::ceil(to / inc)) + 1);
+      for (int i = lo; i <= hi; ++i) test(f, i);
+    };
+    const double end = start + 2.0 * half;
+    if (start <= p.fov + inc) span(start, std::min(end, p.fov));
+    if (end > two_pi - inc) span(0.0, end - two_pi);  // wraps past the first beam
   }
   for (int i = 0; i < n; ++i) {
     double r = out.ranges[i];

@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
+#include <random>
 
 namespace formsim {
 namespace {
@@ -170,6 +172,40 @@ TEST(Laser, ParamsValidateAndNameTheKey) {
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.key(), "range_max");
   }
+}
+
+// Each box is tested only with the beams its bounding circle spans: on random crowds, fields of
+// view up to a full ring and sensors inside a circle, every beam still sees what testing it
+// against every box sees (trueRange, which aims each beam with its own sin/cos, so within
+// rounding).
+TEST(Laser, EveryBeamSeesWhatTestingEveryBoxSees) {
+  const OccupancyMap room = squareRoom();
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> pos(-1.9, 1.9), ang(-3.2, 3.2), size(0.05, 0.8);
+  int hits = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    LaserParams p;
+    const double fovs[] = {0.5, 4.712389, 6.0, 2 * std::numbers::pi * 23 / 24};
+    p.fov = fovs[trial % 4];
+    p.beams = 2 + trial % 90;
+    p.mount = {0.0, 0.0, 0.0};
+    LaserScanner laser(p, room, 1);
+    const Pose2 sensor{pos(rng), pos(rng), ang(rng)};
+    std::vector<Footprint> boxes;
+    for (int b = 0; b < 1 + trial % 12; ++b)
+      boxes.push_back({{pos(rng), pos(rng), ang(rng)}, size(rng), size(rng)});
+    if (trial % 7 == 0)  // the sensor within a box's bounding circle, outside the box
+      boxes.push_back({{sensor.x + 0.3, sensor.y, 0.7}, 0.2, 0.5});
+    const LaserScan scan = laser.scan(sensor, boxes);
+    for (int i = 0; i < p.beams; ++i) {
+      double want = laser.trueRange(sensor, scan.angle(static_cast<std::size_t>(i)), boxes);
+      if (want < p.range_max) want = std::max(want, p.range_min);  // what the scan reports
+      ASSERT_NEAR(scan.ranges[static_cast<std::size_t>(i)], want, 1e-9)
+          << "trial " << trial << " beam " << i;
+      hits += want < laser.trueRange(sensor, scan.angle(static_cast<std::size_t>(i)), {});
+    }
+  }
+  EXPECT_GT(hits, 1000);  // the boxes are seen, so a skipped one would show
 }
 
 }  // namespace

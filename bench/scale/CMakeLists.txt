@@ -1,0 +1,1 @@
+formsim_bench(scale_bench SOURCES scale_bench.cpp DEPS formsim_cli)

@@ -1,0 +1,129 @@
+// How formsim's cost grows with the robot count and the path length (issue 12), one thread:
+//   N robots each on its own circle (giovanni, truth localization, no sensing), and N wandering
+//   robots each reading a 24-beam laser every tick (the ARGoS foot-bot random-walk workload),
+//   N = 2 ... 10,000; two robots on paths of 10^2 ... 10^5 points (laps of the Eight, which
+//   coincide, and one long line, which does not); start-up (load, validate, build) of N robots.
+// Counters: us_per_robot_tick, realtime_factor (simulated s / wall s), ticks_per_s. Report
+// medians: scale_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// (scripts/bench_scale.sh runs this and writes the table in docs/performance.md's layout).
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "cli/generate_command.hpp"
+#include "scenario/loader.hpp"
+#include "sim/simulation.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using formsim::ControllerRegistry;
+using formsim::ScenarioSpec;
+
+std::string scratch(const std::string& name, const std::string& text) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("formsim_scale_bench_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path p = dir / name;
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+std::string swarmText(std::size_t robots, bool laser) {
+  formsim::cli::GenerateOptions o;
+  o.kind = "swarm";
+  o.robots = robots;
+  o.controller = laser ? "wander" : "giovanni";
+  o.laser_beams = laser ? 24 : 0;
+  o.laser_every = 1;
+  o.duration = 3600.0;  // the benchmark decides how many ticks run
+  return formsim::cli::generateScenario(o);
+}
+
+ScenarioSpec load(const std::string& file, ControllerRegistry& registry,
+                  std::vector<std::string> sets = {}) {
+  formsim::LoadOptions o;
+  o.overrides = std::move(sets);
+  return formsim::loadScenario(file, o, registry);
+}
+
+// Steps an already built simulation: the tick loop alone, start-up excluded.
+void stepTicks(benchmark::State& state, const ScenarioSpec& spec, ControllerRegistry& registry,
+               std::size_t ticks_per_iteration) {
+  formsim::Simulation sim(spec, registry);
+  for (int i = 0; i < 100; ++i) sim.step();  // past the start transient
+  std::uint64_t ticks = 0;
+  for (auto _ : state) {
+    for (std::size_t k = 0; k < ticks_per_iteration; ++k) sim.step();
+    ticks += ticks_per_iteration;
+  }
+  const double robots = static_cast<double>(spec.robots.size());
+  state.counters["ticks_per_s"] =
+      benchmark::Counter(static_cast<double>(ticks), benchmark::Counter::kIsRate);
+  state.counters["realtime_factor"] =
+      benchmark::Counter(static_cast<double>(ticks) * spec.dt, benchmark::Counter::kIsRate);
+  state.counters["us_per_robot_tick"] =
+      benchmark::Counter(static_cast<double>(ticks) * robots / 1e6,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void BM_Swarm(benchmark::State& state) {
+  const auto robots = static_cast<std::size_t>(state.range(0));
+  const bool laser = state.range(1) != 0;
+  ControllerRegistry registry = formsim::builtinControllers();
+  const std::string file = scratch("swarm.yaml", swarmText(robots, laser));
+  const ScenarioSpec spec = load(file, registry);
+  stepTicks(state, spec, registry, std::max<std::size_t>(1, 20000 / robots));
+}
+BENCHMARK(BM_Swarm)
+    ->ArgNames({"robots", "laser"})
+    ->ArgsProduct({{2, 10, 100, 1000, 10000}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
+
+// Two robots, the leader on the Eight with `laps` laps (about 130 points a lap) or a line of
+// that many points, the follower holding the offset formation: the tracking metrics project
+// both onto the whole path every tick.
+void BM_PathLength(benchmark::State& state) {
+  const auto points = static_cast<std::size_t>(state.range(0));
+  const bool line = state.range(1) != 0;
+  ControllerRegistry registry = formsim::builtinControllers();
+  std::vector<std::string> sets;
+  if (line) {
+    sets = {"robots.leader.path.type=line",
+            "robots.leader.path.from=[0, 0]",
+            "robots.leader.path.to=[" + std::to_string(0.05 * static_cast<double>(points)) + ", 0]",
+            "robots.leader.path.spacing=0.05",
+            "robots.leader.start=[0, 0, 0]",
+            "robots.follower.start=[-1, 0.5, 0]",
+            "world.walls=[]"};
+  } else {
+    sets = {"robots.leader.path.laps=" + std::to_string(std::max<std::size_t>(1, points / 130))};
+  }
+  const ScenarioSpec spec =
+      load(std::string(FORMSIM_SOURCE_DIR) + "/scenarios/eight_offset.yaml", registry, sets);
+  state.counters["path_points"] = static_cast<double>(spec.robots[0].path->size());
+  stepTicks(state, spec, registry, 1000);
+}
+BENCHMARK(BM_PathLength)
+    ->ArgNames({"points", "line"})
+    ->ArgsProduct({{100, 1000, 10000, 100000}, {0, 1}})
+    ->Unit(benchmark::kMillisecond);
+
+// Start-up as `formsim run` does it before the first tick: load and validate the file, build
+// the world and the robots.
+void BM_Startup(benchmark::State& state) {
+  const auto robots = static_cast<std::size_t>(state.range(0));
+  const std::string file = scratch("startup.yaml", swarmText(robots, true));
+  for (auto _ : state) {
+    ControllerRegistry registry = formsim::builtinControllers();
+    const ScenarioSpec spec = load(file, registry);
+    formsim::Simulation sim(spec, registry);
+    benchmark::DoNotOptimize(sim.tick());
+  }
+}
+BENCHMARK(BM_Startup)->Arg(1000)->Arg(8000)->Unit(benchmark::kMillisecond);
+
+}  // namespace
