@@ -64,6 +64,7 @@ void DistanceFollower::configure(const ParamSet& params, const ControllerContext
 void DistanceFollower::reset(const Pose2& start) {
   FollowerBase::reset(start);
   track_index_.clear();
+  track_index_.reserve(kReservedTrackPoints);
   received_ = 0;
   release_ = false;
   d_ = std::numeric_limits<double>::quiet_NaN();

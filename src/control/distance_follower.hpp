@@ -2,7 +2,6 @@
 // (thesis 3.2.1, Algorithm 1), with a constant or a multi-step hysteresis speed.
 #pragma once
 
-#include <map>
 #include <string>
 
 #include "control/follower_base.hpp"
@@ -57,7 +56,7 @@ class DistanceFollower : public FollowerBase {
   double leader_margin_ = 0.0;
   bool hysteresis_ = false;
   HysteresisSpeed speed_control_;
-  std::map<std::size_t, std::size_t> track_index_;  // leader point index -> own track index
+  FlatMap<std::size_t, std::size_t> track_index_;  // leader point index -> own track index
   std::size_t received_ = 0;
   bool release_ = false;
   double d_ = 0.0;

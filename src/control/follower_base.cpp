@@ -41,6 +41,8 @@ void FollowerBase::reset(const Pose2& start) {
   finished_ = false;
   announcer_.reset();
   received_.clear();
+  received_.reserve(kReservedTrackPoints);
+  tracker_.reserve(kReservedTrackPoints);
   stale_ = duplicates_ = 0;
   arrivals_ = 0;
 }

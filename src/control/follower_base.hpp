@@ -44,6 +44,9 @@ class FollowerBase : public Controller {
   std::size_t duplicatePoints() const { return duplicates_; }
 
  protected:
+  /// Track points reserved at reset: no allocation while receiving up to this many (an hour of
+  /// the thesis's Eight), and one per doubling after that.
+  static constexpr std::size_t kReservedTrackPoints = 8192;
   /// Takes the Giovanni and common parameters (already validated) and checks the speed
   /// against the robot's limits.
   void configureCommon(const FollowerParams& p, const ParamSet& params,

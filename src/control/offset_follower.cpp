@@ -126,6 +126,7 @@ void OffsetFollower::reset(const Pose2& start) {
   FollowerBase::reset(start);
   fold_ = Fold{PointFilter(filter_mode_, filter_factor_), false, Vec2::Zero(), 0};
   folds_.clear();
+  folds_.reserve(kReservedTrackPoints);
 }
 
 void OffsetFollower::onPathPoint(const Vec2& p, std::size_t index) {

@@ -4,10 +4,10 @@
 #pragma once
 
 #include <cmath>
-#include <map>
 #include <string>
 
 #include "control/follower_base.hpp"
+#include "core/flat_map.hpp"
 
 namespace formsim {
 
@@ -109,7 +109,7 @@ class OffsetFollower : public FollowerBase {
     std::size_t last_accepted_index = 0;  // leader index of the last accepted point
   };
   Fold fold_;
-  std::map<std::size_t, Fold> folds_;  // leader index -> fold_ right after it was folded in
+  FlatMap<std::size_t, Fold> folds_;  // leader index -> fold_ right after it was folded in
 };
 
 }  // namespace formsim

@@ -37,6 +37,8 @@ class PathTracker {
     goal_wait_ = wait;
   }
   void appendPoint(const Vec2& p) { path_.append(p); }
+  /// Room for n track points, so that appending them does not allocate.
+  void reserve(std::size_t n) { path_.reserve(n); }
   /// Keeps the first `n` points (n > passed(): a passed point is never removed), so a follower
   /// can rebuild the part of its track still ahead when a late point arrives. The steering target
   /// falls back to the next unpassed point; advance() moves it on again.

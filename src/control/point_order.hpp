@@ -8,9 +8,9 @@
 #pragma once
 
 #include <cstddef>
-#include <map>
 #include <optional>
 
+#include "core/flat_map.hpp"
 #include "core/pose.hpp"
 
 namespace formsim {
@@ -23,7 +23,7 @@ struct ReceivedPoint {
 };
 
 /// Leader point index -> the point, in leader order.
-using ReceivedPoints = std::map<std::size_t, ReceivedPoint>;
+using ReceivedPoints = FlatMap<std::size_t, ReceivedPoint>;
 
 enum class PointPlace {
   kAppend,     ///< newer than every received point: fold it in at the end

@@ -23,6 +23,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -183,11 +184,12 @@ class Schema {
   /// Every field of `sub`, bound to the member `outer` (shared parameter groups).
   template <class S>
   Schema& include(S T::*outer, const Schema<S>& sub) {
-    const T defaults{};
+    // On the heap: GCC 12 misreads a local T's string members as maybe uninitialised here.
+    const auto defaults = std::make_unique<const T>();
     for (const auto& f : sub.fields_) {
       Field g;
       g.spec = f.spec;
-      g.spec.def = f.get(defaults.*outer);
+      g.spec.def = f.get((*defaults).*outer);
       g.get = [outer, get = f.get](const T& t) { return get(t.*outer); };
       g.set = [outer, set = f.set](T& t, const ParamValue& v) { set(t.*outer, v); };
       fields_.push_back(std::move(g));

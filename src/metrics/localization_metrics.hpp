@@ -20,6 +20,8 @@ class LocalizationMetrics {
   bool converged() const { return converged_; }
   /// localization_error_rms / _max / _p95 (m), heading_error_rms (rad); NaN if never converged.
   void write(MetricMap& out) const;
+  /// Makes room for `ticks` samples, so that add() does not allocate during the run.
+  void reserve(std::size_t ticks) { errors_.reserve(ticks); }
 
  private:
   bool converged_ = false;

@@ -15,6 +15,13 @@ RunMetrics::RunMetrics(const std::vector<RobotMetricsSetup>& robots, double stea
   grid_.reserve(robots.size());
 }
 
+void RunMetrics::reserve(std::size_t ticks) {
+  for (Robot& r : robots_) {
+    r.tracking.reserve(ticks);
+    if (r.localization) r.localization->reserve(ticks);
+  }
+}
+
 void RunMetrics::add(const TickView& tick) {
   for (std::size_t i = 0; i < robots_.size(); ++i) positions_[i] = tick.robots[i].truth.position();
   grid_.build(positions_);

@@ -33,6 +33,8 @@ class RunMetrics {
   /// `steady_after` (s): when formation errors count as steady; < 0: from entering the band.
   RunMetrics(const std::vector<RobotMetricsSetup>& robots, double steady_after);
 
+  /// Makes room for a run of `ticks` ticks: add() then allocates nothing.
+  void reserve(std::size_t ticks);
   /// One finished tick; `tick.robots` in the order of the setups.
   void add(const TickView& tick);
   /// The robot's formation metrics, null if it holds no formation.

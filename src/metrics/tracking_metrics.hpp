@@ -28,6 +28,10 @@ class TrackingMetrics {
   void addContacts(int begun, bool touching, double dt);
 
   void write(MetricMap& out, double distance_travelled) const;
+  /// Makes room for `ticks` samples, so that add() does not allocate during the run.
+  void reserve(std::size_t ticks) {
+    if (path_ != nullptr) path_errors_.reserve(ticks);
+  }
 
  private:
   const Path* path_;

@@ -57,6 +57,12 @@ class Path {
   Path resampled(double max_segment) const;
 
   void append(const Vec2& p);
+  /// Room for n points without reallocating (a track that grows during a run).
+  void reserve(std::size_t n) {
+    points_.reserve(n);
+    cumulative_.reserve(n);
+    boxes_.reserve(n);
+  }
 
  private:
   Projection projectSegments(const Vec2& p, std::size_t first, std::size_t last) const;

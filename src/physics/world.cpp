@@ -61,6 +61,7 @@ struct PhysicsWorld::Impl {
   // contacts adopts the target; a step with contacts takes Box2D's pose, the collision's truth.
   std::vector<Pose2> exact, target;
   std::vector<bool> driven;
+  std::vector<bool> hit;  // scratch of step(): a contact began this step (sized with robots)
   ContactBuffer contacts;
   bool robot_collisions = true;
 
@@ -175,7 +176,8 @@ void PhysicsWorld::step() {
   m.contacts.begun.clear();
   m.world.Step(static_cast<float>(m.dt), kVelocityIterations, kPositionIterations);
   begun_.clear();
-  std::vector<bool> hit(m.robots.size(), false);
+  std::vector<bool>& hit = m.hit;
+  hit.assign(m.robots.size(), false);  // no allocation: as many robots as at the last step
   for (const auto& p : m.contacts.begun) {
     if (p.a >= 0) begun_.push_back({p.a, p.b});
     if (p.b >= 0) begun_.push_back({p.b, p.a});

@@ -1,5 +1,6 @@
 #include "sim/recorder.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <string>
 
@@ -18,6 +19,28 @@ Recorder::Recorder(const std::vector<RobotRecordSetup>& robots, int record_every
     for (const char* name : s.readings) {
       r.readings.push_back({name, 1, {}});
       r.readings.push_back({std::string(name) + "_time", 1, {}});
+    }
+  }
+}
+
+void Recorder::reserve(std::uint64_t ticks, const std::vector<std::size_t>& values) {
+  const std::size_t samples = static_cast<std::size_t>(ticks / record_every_ + 1);
+  time_.reserve(samples);
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    Robot& r = robots_[i];
+    for (Series* s : {&r.truth, &r.odom, &r.estimate, &r.cmd}) s->data.reserve(samples * s->cols);
+    if (r.setup.particles) r.particles.data.reserve(samples);
+    if (r.setup.formation) {
+      r.formation_distance.data.reserve(samples);
+      r.formation_target.data.reserve(2 * samples);
+    }
+    for (std::size_t k = 0; k < r.setup.readings.size(); ++k) {
+      const std::uint64_t every = k < r.setup.reading_every.size()
+                                      ? std::max<std::uint64_t>(1, r.setup.reading_every[k])
+                                      : 1;
+      const std::size_t n = static_cast<std::size_t>(ticks / every + 1);
+      r.readings[2 * k].data.reserve(n * (i < values.size() ? values[i] : 1));
+      r.readings[2 * k + 1].data.reserve(n);
     }
   }
 }

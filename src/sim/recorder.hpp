@@ -18,12 +18,17 @@ struct RobotRecordSetup {
   bool particles = false;             ///< AMCL's particle count
   std::vector<const char*> readings;  ///< sensor readings kept (e.g. "scan"), in series order
   bool formation = false;             ///< formation distance and optimal position
+  /// Ticks between two of each reading, for reserve(); a reading without one: every tick.
+  std::vector<std::uint64_t> reading_every;
 };
 
 class Recorder {
  public:
   Recorder(const std::vector<RobotRecordSetup>& robots, int record_every);
 
+  /// Makes room for a run of `ticks` ticks (readings of `values` values each, e.g. beams), so
+  /// that add() allocates nothing during the run.
+  void reserve(std::uint64_t ticks, const std::vector<std::size_t>& values);
   /// One finished tick; the formation series read `metrics`, which must already hold it.
   void add(const TickView& tick, const RunMetrics& metrics);
   /// s, one per recorded sample.

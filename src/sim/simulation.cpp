@@ -38,6 +38,7 @@ struct RobotState {
   bool scanned = false;  // a scan was taken this tick
   std::unique_ptr<AmclLocalizer> amcl;
   bool controller_reads_laser = false;  // ControllerInfo::reads_laser
+  ControlOutput output;                 // scratch of the control step
 };
 
 constexpr const char* kScanSeries = "scan";  // the laser's ranges in the run file
@@ -153,11 +154,20 @@ struct Simulation::State {
         m.formation_reference = referencePath(static_cast<int>(i), m.formation->kind);
       RobotRecordSetup& rec = recorded[i];
       rec.particles = r.amcl != nullptr;
-      if (r.spec->record_scans) rec.readings.push_back(kScanSeries);
+      if (r.spec->record_scans) {
+        rec.readings.push_back(kScanSeries);
+        rec.reading_every.push_back(static_cast<std::uint64_t>(r.spec->laser->every));
+      }
       rec.formation = m.formation.has_value();
     }
     metrics.emplace(measured, spec.steady_after);
     recorder.emplace(recorded, spec.record_every);
+    // Everything a run records is known now: no allocation in the tick loop from here on.
+    metrics->reserve(static_cast<std::size_t>(spec.max_ticks));
+    std::vector<std::size_t> beams;
+    for (const RobotState& r : robots)
+      beams.push_back(r.spec->laser ? static_cast<std::size_t>(r.spec->laser->beams) : 0);
+    recorder->reserve(spec.max_ticks, beams);
     robot_ticks.resize(robots.size());
     readings.resize(robots.size());
   }
@@ -268,7 +278,11 @@ struct Simulation::State {
     obs.pose = r.estimate;
     obs.inbox = inboxes[i];
     obs.scan = r.scanned && r.controller_reads_laser ? &r.scan : nullptr;
-    ControlOutput out;
+    // Reused: the outbox keeps its capacity from step to step.
+    ControlOutput& out = r.output;
+    out.cmd = {};
+    out.waiting = false;
+    out.outbox.clear();
     r.controller->compute(obs, out);
     r.cmd = out.cmd;
     r.waiting = out.waiting;

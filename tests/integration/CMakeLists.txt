@@ -32,3 +32,6 @@ formsim_test(speed_rule_test SOURCES speed_rule_test.cpp scenario_runs.cpp
 formsim_test(swarm_test SOURCES wander_test.cpp generate_test.cpp DEPS formsim_cli)
 target_compile_definitions(swarm_test PRIVATE FORMSIM_CLI="$<TARGET_FILE:formsim>")
 add_dependencies(swarm_test formsim)
+# Issue 12: no heap allocation in the tick loop (a counting operator new of its own binary).
+formsim_test(tick_allocation_test SOURCES tick_allocation_test.cpp scenario_runs.cpp
+             DEPS formsim::scenario formsim::sim)

@@ -20,7 +20,7 @@ TEST(Announcer, PointsAsSegmentsBeginPositionsAtTheirRateFinishRepeated) {
   a.announce(tracker, {0, 0, 0}, false, out);
   // Points 0 and 1 (the current segment's ends), then the first position.
   ASSERT_EQ(count(out, kTopicPath), 2);
-  EXPECT_EQ(out[1].data, (std::vector<double>{1, 0, 1}));
+  EXPECT_EQ(out[1].data, (MessageData{1, 0, 1}));
   EXPECT_EQ(count(out, kTopicPosition), 1);
   out.clear();
   for (int k = 1; k < 10; ++k) a.announce(tracker, {0.5, 0, 0}, false, out);

@@ -53,7 +53,7 @@ struct Fixture {
 
 TEST(Recorder, SamplesEveryRecordEveryTicksButKeepsEveryScan) {
   Fixture f;
-  Recorder rec({RobotRecordSetup{false, {"scan"}, false}}, 2);
+  Recorder rec({RobotRecordSetup{false, {"scan"}, false, {1}}}, 2);
   for (std::uint64_t k = 0; k < 6; ++k) {
     const TickView v = f.tick(k);
     f.metrics.add(v);
@@ -78,7 +78,7 @@ TEST(Recorder, SamplesEveryRecordEveryTicksButKeepsEveryScan) {
 TEST(Recorder, AKeptReadingNeverTakenStillHasItsSeries) {
   Fixture f;
   f.readings.clear();
-  Recorder rec({RobotRecordSetup{true, {"scan"}, false}}, 1);
+  Recorder rec({RobotRecordSetup{true, {"scan"}, false, {1}}}, 1);
   const TickView v = f.tick(0);
   f.metrics.add(v);
   rec.add(v, f.metrics);
