@@ -88,37 +88,73 @@ std::string inputFileProblem(const std::string& path) {
   return "";
 }
 
+namespace {
+
+// The walk of checkDuplicateKeys. Aliases make a YAML document a graph, not a tree: an alias
+// inside the anchor it names (`a: &x {b: *x}`) is a cycle, and aliases of aliases can expand a
+// few lines into billions of values. Both are bad input, found here before anything else walks
+// the document (the readers, the resolved-scenario writer) and would recurse forever.
+struct KeyWalk {
+  const std::string& file;
+  std::vector<YAML::Node> ancestors;
+  std::size_t visited = 0;
+  static constexpr std::size_t kMaxDepth = 64;
+  static constexpr std::size_t kMaxValues = 4'000'000;
+
+  void walk(const YAML::Node& node, const std::string& key) {
+    const int line = file == "--set" ? 0 : yaml::lineOf(node);
+    for (const YAML::Node& a : ancestors)
+      if (a.is(node))
+        throw ConfigError(file, line, key,
+                          "the value contains itself (an alias inside the anchor it names)");
+    if (ancestors.size() >= kMaxDepth)
+      throw ConfigError(file, line, key,
+                        "nested more than " + std::to_string(kMaxDepth) + " levels deep");
+    if (++visited > kMaxValues)
+      throw ConfigError(
+          file, line, key,
+          "expands to more than " + std::to_string(kMaxValues) + " values (aliases of aliases?)");
+    if (node.IsSequence()) {
+      ancestors.push_back(node);
+      for (std::size_t i = 0; i < node.size(); ++i)
+        walk(node[i], key + "[" + std::to_string(i) + "]");
+      ancestors.pop_back();
+      return;
+    }
+    if (!node.IsMap()) return;
+    // yaml-cpp keeps every pair of a map but lookups find the first, so a repeated key would
+    // silently lose its later value. Sorting the keys once keeps this O(n log n) for a map
+    // with thousands of robots.
+    std::vector<std::pair<std::string, int>> keys;
+    ancestors.push_back(node);
+    for (const auto& kv : node) {
+      const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : "";
+      keys.emplace_back(k, yaml::lineOf(kv.first));
+      walk(kv.second, key.empty() ? k : key + "." + k);
+    }
+    ancestors.pop_back();
+    std::stable_sort(keys.begin(), keys.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (std::size_t i = 1; i < keys.size(); ++i)
+      if (keys[i].first == keys[i - 1].first) {
+        const auto& [first, second] = std::minmax(keys[i - 1].second, keys[i].second);
+        // A --set value has no lines of its own.
+        const bool has_lines = file != "--set";
+        std::ostringstream message;
+        message << "duplicate key: ";
+        if (has_lines) message << "also given at line " << first << " ";
+        message << "(YAML would silently keep only the first)";
+        throw ConfigError(file, has_lines ? second : 0,
+                          key.empty() ? keys[i].first : key + "." + keys[i].first, message.str());
+      }
+  }
+};
+
+}  // namespace
+
 void yaml::checkDuplicateKeys(const YAML::Node& node, const std::string& file,
                               const std::string& key) {
-  // yaml-cpp keeps every pair of a map but lookups find the first, so a repeated key would
-  // silently lose its later value. Sorting the keys once keeps this O(n log n) for a map with
-  // thousands of robots.
-  if (node.IsSequence()) {
-    for (std::size_t i = 0; i < node.size(); ++i)
-      checkDuplicateKeys(node[i], file, key + "[" + std::to_string(i) + "]");
-    return;
-  }
-  if (!node.IsMap()) return;
-  std::vector<std::pair<std::string, int>> keys;
-  for (const auto& kv : node) {
-    const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : "";
-    keys.emplace_back(k, lineOf(kv.first));
-    checkDuplicateKeys(kv.second, file, key.empty() ? k : key + "." + k);
-  }
-  std::stable_sort(keys.begin(), keys.end(),
-                   [](const auto& a, const auto& b) { return a.first < b.first; });
-  for (std::size_t i = 1; i < keys.size(); ++i)
-    if (keys[i].first == keys[i - 1].first) {
-      const auto& [first, second] = std::minmax(keys[i - 1].second, keys[i].second);
-      // A --set value has no lines of its own.
-      const bool has_lines = file != "--set";
-      std::ostringstream message;
-      message << "duplicate key: ";
-      if (has_lines) message << "also given at line " << first << " ";
-      message << "(YAML would silently keep only the first)";
-      throw ConfigError(file, has_lines ? second : 0,
-                        key.empty() ? keys[i].first : key + "." + keys[i].first, message.str());
-    }
+  KeyWalk{file, {}, 0}.walk(node, key);
 }
 
 YAML::Node loadYamlMap(const std::string& file, const std::string& what) {
