@@ -92,12 +92,9 @@ void BM_PathLength(benchmark::State& state) {
   ControllerRegistry registry = formsim::builtinControllers();
   std::vector<std::string> sets;
   if (line) {
-    sets = {"robots.leader.path.type=line",
-            "robots.leader.path.from=[0, 0]",
-            "robots.leader.path.to=[" + std::to_string(0.05 * static_cast<double>(points)) + ", 0]",
-            "robots.leader.path.spacing=0.05",
-            "robots.leader.start=[0, 0, 0]",
-            "robots.follower.start=[-1, 0.5, 0]",
+    sets = {"robots.leader.path={type: line, from: [0, 0], to: [" +
+                std::to_string(0.05 * static_cast<double>(points)) + ", 0], spacing: 0.05}",
+            "robots.leader.start=[0, 0, 0]", "robots.follower.start=[-1, 0.5, 0]",
             "world.walls=[]"};
   } else {
     sets = {"robots.leader.path.laps=" + std::to_string(std::max<std::size_t>(1, points / 130))};
