@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "path/path.hpp"
+#include "spatial/uniform_grid.hpp"
 
 namespace formsim {
 
@@ -22,16 +23,14 @@ class SegmentGrid {
   Path::Projection project(const Vec2& p) const;
 
   /// Cells and segment entries, for tests and benchmarks.
-  std::size_t cellCount() const { return static_cast<std::size_t>(nx_) * ny_; }
+  std::size_t cellCount() const { return grid_.cells(); }
   std::size_t entryCount() const { return entries_.size(); }
 
  private:
   void build(double cell, const std::vector<std::uint32_t>& kept);
-  std::int64_t cellX(double x) const;  // clamped to the grid
-  std::int64_t cellY(double y) const;
   const Path* path_;
-  double x0_ = 0.0, y0_ = 0.0, cell_ = 1.0;
-  std::int64_t nx_ = 1, ny_ = 1;
+  double minx_ = 0.0, miny_ = 0.0, maxx_ = 0.0, maxy_ = 0.0;  // the path's bounding box
+  UniformGrid grid_;
   std::vector<std::uint32_t> first_;    // cell k's segments are entries_[first_[k], first_[k+1])
   std::vector<std::uint32_t> entries_;  // segment indices, ascending within a cell
 };

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/pose.hpp"
+#include "spatial/uniform_grid.hpp"
 
 namespace formsim {
 
@@ -29,21 +30,18 @@ class PointGrid {
   template <typename Visit>
   void forEachWithin(const Vec2& p, double radius, Visit&& visit) const {
     if (points_.empty()) return;
-    const std::int64_t i0 = cellX(p.x() - radius), i1 = cellX(p.x() + radius);
-    const std::int64_t j0 = cellY(p.y() - radius), j1 = cellY(p.y() + radius);
+    const std::int64_t i0 = grid_.cellX(p.x() - radius), i1 = grid_.cellX(p.x() + radius);
+    const std::int64_t j0 = grid_.cellY(p.y() - radius), j1 = grid_.cellY(p.y() + radius);
     for (std::int64_t j = j0; j <= j1; ++j)
       for (std::int64_t i = i0; i <= i1; ++i) {
-        const std::size_t c = static_cast<std::size_t>(j * nx_ + i);
+        const std::size_t c = grid_.index(i, j);
         for (std::uint32_t k = first_[c]; k < first_[c + 1]; ++k) visit(entries_[k]);
       }
   }
 
  private:
-  std::int64_t cellX(double x) const;  // clamped to the grid
-  std::int64_t cellY(double y) const;
   std::span<const Vec2> points_;
-  double x0_ = 0.0, y0_ = 0.0, cell_ = 1.0;
-  std::int64_t nx_ = 1, ny_ = 1;
+  UniformGrid grid_;
   std::vector<std::uint32_t> first_;    // cell c's points are entries_[first_[c], first_[c + 1])
   std::vector<std::uint32_t> entries_;  // point indices, ascending within a cell
   std::vector<std::uint32_t> cell_of_;  // scratch: each point's cell
