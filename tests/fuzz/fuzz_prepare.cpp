@@ -13,6 +13,8 @@
 #include <set>
 
 #include "batch/sweep.hpp"
+#include "config/yaml_reader.hpp"
+#include "core/config_error.hpp"
 #include "fuzz_support.hpp"
 #include "io/journal.hpp"
 #include "io/run_file.hpp"
@@ -96,9 +98,15 @@ int main(int argc, char** argv) {
       }
     for (int i = 2; i < argc; ++i) {
       try {
-        collectKeys(YAML::LoadFile(argv[i]), keys);
+        const YAML::Node node = YAML::LoadFile(argv[i]);
+        // Cases whose value contains itself or expands without bound are refused by this check
+        // (as formsim refuses them); walking them for keys would never end.
+        yaml::checkDuplicateKeys(node, argv[i], "");
+        collectKeys(node, keys);
       } catch (const YAML::Exception&) {
         // The invalid cases include files that are not YAML; their keys are not needed.
+      } catch (const ConfigError&) {
+        // Nor those of the cases the key check refuses.
       }
     }
     std::set<std::string> yaml = keys;
