@@ -96,47 +96,74 @@ namespace {
 // the document (the readers, the resolved-scenario writer) and would recurse forever.
 struct KeyWalk {
   const std::string& file;
-  std::vector<YAML::Node> ancestors;
+  std::string root;
+  // The key of the node being walked, as components: a map key or a list index. The dotted
+  // key is spelled out only for a message: building it for every node made a document of
+  // millions of values slow to check.
+  struct Part {
+    const std::string* name;  // null for a list index
+    std::size_t index;
+  };
+  std::vector<Part> parts;
+  std::vector<YAML::Node> ancestors;  // the maps and lists that contain the node
   std::size_t visited = 0;
   static constexpr std::size_t kMaxDepth = 64;
-  static constexpr std::size_t kMaxValues = 4'000'000;
+  static constexpr std::size_t kMaxValues = 2'000'000;
 
-  void walk(const YAML::Node& node, const std::string& key) {
-    const int line = file == "--set" ? 0 : yaml::lineOf(node);
+  std::string key() const {
+    std::string k = root;
+    for (const Part& p : parts) {
+      if (p.name == nullptr) {
+        k += "[" + std::to_string(p.index) + "]";
+      } else {
+        if (!k.empty()) k += ".";
+        k += *p.name;
+      }
+    }
+    return k;
+  }
+  ConfigError error(const YAML::Node& node, const std::string& message) const {
+    return ConfigError(file, file == "--set" ? 0 : yaml::lineOf(node), key(), message);
+  }
+
+  void walk(const YAML::Node& node) {
+    if (++visited > kMaxValues)
+      throw error(node, "expands to more than " + std::to_string(kMaxValues) +
+                            " values (aliases of aliases?)");
+    if (!node.IsSequence() && !node.IsMap()) return;
+    // Only a map or a list can contain itself.
     for (const YAML::Node& a : ancestors)
       if (a.is(node))
-        throw ConfigError(file, line, key,
-                          "the value contains itself (an alias inside the anchor it names)");
+        throw error(node, "the value contains itself (an alias inside the anchor it names)");
     if (ancestors.size() >= kMaxDepth)
-      throw ConfigError(file, line, key,
-                        "nested more than " + std::to_string(kMaxDepth) + " levels deep");
-    if (++visited > kMaxValues)
-      throw ConfigError(
-          file, line, key,
-          "expands to more than " + std::to_string(kMaxValues) + " values (aliases of aliases?)");
+      throw error(node, "nested more than " + std::to_string(kMaxDepth) + " levels deep");
+    ancestors.push_back(node);
     if (node.IsSequence()) {
-      ancestors.push_back(node);
-      for (std::size_t i = 0; i < node.size(); ++i)
-        walk(node[i], key + "[" + std::to_string(i) + "]");
+      for (std::size_t i = 0; i < node.size(); ++i) {
+        parts.push_back({nullptr, i});
+        walk(node[i]);
+        parts.pop_back();
+      }
       ancestors.pop_back();
       return;
     }
-    if (!node.IsMap()) return;
     // yaml-cpp keeps every pair of a map but lookups find the first, so a repeated key would
     // silently lose its later value. Sorting the keys once keeps this O(n log n) for a map
     // with thousands of robots.
-    std::vector<std::pair<std::string, int>> keys;
-    ancestors.push_back(node);
+    std::vector<std::pair<const std::string*, int>> keys;
+    static const std::string kNoName;
     for (const auto& kv : node) {
-      const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : "";
+      const std::string* k = kv.first.IsScalar() ? &kv.first.Scalar() : &kNoName;
       keys.emplace_back(k, yaml::lineOf(kv.first));
-      walk(kv.second, key.empty() ? k : key + "." + k);
+      parts.push_back({k, 0});
+      walk(kv.second);
+      parts.pop_back();
     }
     ancestors.pop_back();
     std::stable_sort(keys.begin(), keys.end(),
-                     [](const auto& a, const auto& b) { return a.first < b.first; });
+                     [](const auto& a, const auto& b) { return *a.first < *b.first; });
     for (std::size_t i = 1; i < keys.size(); ++i)
-      if (keys[i].first == keys[i - 1].first) {
+      if (*keys[i].first == *keys[i - 1].first) {
         const auto& [first, second] = std::minmax(keys[i - 1].second, keys[i].second);
         // A --set value has no lines of its own.
         const bool has_lines = file != "--set";
@@ -144,8 +171,10 @@ struct KeyWalk {
         message << "duplicate key: ";
         if (has_lines) message << "also given at line " << first << " ";
         message << "(YAML would silently keep only the first)";
-        throw ConfigError(file, has_lines ? second : 0,
-                          key.empty() ? keys[i].first : key + "." + keys[i].first, message.str());
+        parts.push_back({keys[i].first, 0});
+        const std::string k = key();
+        parts.pop_back();
+        throw ConfigError(file, has_lines ? second : 0, k, message.str());
       }
   }
 };
@@ -154,7 +183,8 @@ struct KeyWalk {
 
 void yaml::checkDuplicateKeys(const YAML::Node& node, const std::string& file,
                               const std::string& key) {
-  KeyWalk{file, {}, 0}.walk(node, key);
+  KeyWalk walk{file, key, {}, {}, 0};
+  walk.walk(node);
 }
 
 YAML::Node loadYamlMap(const std::string& file, const std::string& what) {

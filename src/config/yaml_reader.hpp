@@ -46,7 +46,7 @@ int lineOf(const YAML::Node& n);
 /// Throws ConfigError naming both lines when a map anywhere below `node` repeats a key
 /// (`key` is the dotted key of `node`, "" at the top); and naming the line when a value contains
 /// itself through an alias, nests more than 64 levels or expands (aliases of aliases) to more
-/// than 4 million values. Every YAML file is checked so before it is read.
+/// than 2 million values. Every YAML file is checked so before it is read.
 void checkDuplicateKeys(const YAML::Node& node, const std::string& file, const std::string& key);
 }  // namespace yaml
 

@@ -1,4 +1,4 @@
-# expect: expands to more than 4000000 values (aliases of aliases?)
+# expect: expands to more than 2000000 values (aliases of aliases?)
 # A few lines that expand to 10^9 values ("billion laughs"): refused, never expanded.
 a: &a [0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
 b: &b [*a, *a, *a, *a, *a, *a, *a, *a, *a, *a]
