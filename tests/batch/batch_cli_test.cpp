@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "io/sweep_file.hpp"
+#include "support/run_cli.hpp"
 
 namespace formsim {
 namespace {
@@ -25,19 +26,8 @@ const std::string kSmoke = std::string(FORMSIM_SOURCE_DIR) + "/experiments/smoke
 // Long enough (48 runs of 10 simulated seconds, one thread) to be caught in the middle.
 const std::vector<std::string> kLong = {"--seeds", "8", "--set", "duration=10", "-j", "1"};
 
-struct Result {
-  int code;
-  std::string out;
-};
-
-Result run(const std::string& args) {
-  FILE* p = popen((kCli + " " + args + " 2>&1").c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using Result = testing_support::CliResult;
+Result run(const std::string& args) { return testing_support::runCli(args); }
 
 std::string out(const std::string& name) {
   const std::string p = testing::TempDir() + "/formsim_bcli_" + name;

@@ -11,28 +11,16 @@
 
 #include "io/h5.hpp"
 #include "io/version.hpp"
+#include "support/run_cli.hpp"
 
 namespace formsim {
 namespace {
 
 namespace fs = std::filesystem;
-const std::string kCli = FORMSIM_CLI;
 const std::string kScenarios = std::string(FORMSIM_SOURCE_DIR) + "/scenarios/";
 
-struct Result {
-  int code;
-  std::string out;
-};
-
-Result run(const std::string& args) {
-  const std::string cmd = kCli + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using Result = testing_support::CliResult;
+Result run(const std::string& args) { return testing_support::runCli(args); }
 
 std::string tempPath(const std::string& name) {
   const std::string p = testing::TempDir() + "/formsim_cli_" + name;

@@ -13,25 +13,14 @@
 #include "cli/generate_command.hpp"
 #include "scenario/loader.hpp"
 #include "sim/simulation.hpp"
+#include "support/run_cli.hpp"
 
 namespace formsim {
 namespace {
 
-const std::string kCli = FORMSIM_CLI;
 
-struct Result {
-  int code;
-  std::string out;
-};
-
-Result run(const std::string& args) {
-  FILE* p = popen((kCli + " " + args + " 2>&1").c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using Result = testing_support::CliResult;
+Result run(const std::string& args) { return testing_support::runCli(args); }
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
