@@ -18,7 +18,6 @@
 namespace formsim {
 namespace {
 
-
 using Result = testing_support::CliResult;
 Result run(const std::string& args) { return testing_support::runCli(args); }
 
