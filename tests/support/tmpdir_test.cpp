@@ -50,7 +50,9 @@ TEST(TmpdirChild, WritesAFile) {
 TEST(TmpdirSupport, OwnFolderPerTest) {
   const fs::path dir = testing::TempDir();
   EXPECT_NE(dir.string().find("TmpdirSupport.OwnFolderPerTest."), std::string::npos) << dir;
-  EXPECT_EQ(dir.string().rfind("/tmp/", 0), std::string::npos) << "never the shared /tmp";
+  // A folder of its own below the base (the build tree's test_tmp/ unless TEST_TMPDIR says
+  // otherwise; the build tree may itself lie under /tmp), never the shared /tmp itself.
+  EXPECT_NE(fs::weakly_canonical(dir), fs::path("/tmp")) << dir;
   EXPECT_EQ(entries(dir), 0);
 }
 
