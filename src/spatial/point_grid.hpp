@@ -20,6 +20,8 @@ class PointGrid {
   void reserve(std::size_t points);
   /// Indexes `points` (kept by reference until the next build).
   void build(std::span<const Vec2> points);
+  /// A temporary would be gone before the first query.
+  void build(std::vector<Vec2>&&) = delete;
 
   /// The smallest |points[self] - points[j]| over j != self, computed as (a - b).norm(), if
   /// it is below `bound`; else `bound`. Cost: the cells within that distance.

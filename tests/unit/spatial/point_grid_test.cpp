@@ -63,8 +63,9 @@ TEST(PointGrid, LinesAndSinglePoints) {
   for (int k = 0; k < 200; ++k) line.push_back(Vec2(0.7 * k, 0.0));  // a platoon
   expectSame(line, 1.0);
   expectSame({Vec2(1, 1)}, 1.0);
+  const std::vector<Vec2> alone{Vec2(1, 1)};  // outlives the grid's queries
   PointGrid g;
-  g.build(std::vector<Vec2>{Vec2(1, 1)});
+  g.build(alone);
   EXPECT_EQ(g.nearestOther(0, 5.0), 5.0);  // nobody else: the bound
 }
 
