@@ -28,6 +28,7 @@ struct WorldSpec {
   std::vector<Box> boxes;
   std::vector<Wall> walls;  ///< polylines; a closed one is a polygon's outline
   bool robot_collisions = true;
+  bool step_every_body = false;  ///< see PhysicsWorld::step
   /// A ROS map (occupied cells become static geometry), when the scenario names one.
   std::shared_ptr<const OccupancyMap> map;
   std::string map_file;

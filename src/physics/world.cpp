@@ -2,6 +2,7 @@
 
 #include <box2d/box2d.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -64,6 +65,21 @@ struct PhysicsWorld::Impl {
   std::vector<bool> hit;  // scratch of step(): a contact began this step (sized with robots)
   ContactBuffer contacts;
   bool robot_collisions = true;
+  bool step_every_body = false;
+
+  // Free flight (see step()). Per robot: the radius of a circle about its centre that holds
+  // its fixtures with Box2D's skin; whether Box2D's centre of mass is its origin exactly, which
+  // makes Box2D's integration of a free body reproducible here; and this step's scratch.
+  std::vector<float> reach;
+  std::vector<bool> centred;
+  std::vector<bool> in_box2d;
+  std::vector<b2Vec2> next_position;
+  std::vector<float> next_angle;
+  std::vector<b2Vec2> held_v;
+  std::vector<float> held_w;
+
+  bool decideFree();
+  void stepBox2d(Stats& stats);
 
   b2FixtureDef staticFixture(const b2Shape* shape) const {
     b2FixtureDef fd;
@@ -132,6 +148,14 @@ int PhysicsWorld::addRobot(const Pose2& start, double length, double width, doub
     body->CreateFixture(&sensor);
   }
   impl_->robots.push_back(body);
+  impl_->reach.push_back(
+      static_cast<float>(0.5 * std::hypot(length, width) + 2.0 * b2_polygonRadius));
+  impl_->centred.push_back(body->GetLocalCenter() == b2Vec2(0.0f, 0.0f));
+  impl_->in_box2d.push_back(true);
+  impl_->next_position.emplace_back(0.0f, 0.0f);
+  impl_->next_angle.push_back(0.0f);
+  impl_->held_v.emplace_back(0.0f, 0.0f);
+  impl_->held_w.push_back(0.0f);
   impl_->exact.push_back(start);
   impl_->target.push_back(start);
   impl_->driven.push_back(false);
@@ -171,10 +195,103 @@ void PhysicsWorld::drive(int robot, const Twist& body) {
   b->SetAngularVelocity(static_cast<float>((t.theta - b->GetAngle()) / m.dt));
 }
 
+// Finds the robots Box2D must step this tick: those with a contact (touching or not), those
+// whose motion Box2D would clamp, and every pair whose swept discs, widened by a margin, reach
+// another body's fixture in Box2D's broadphase. The margin covers the other body's own motion
+// this step (at most `farthest`), so a pair that could touch is always found by both queries.
+bool PhysicsWorld::Impl::decideFree() {
+  const float h = static_cast<float>(dt);
+  float farthest = 0.0f;
+  bool any_free = false;
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    b2Body* b = robots[i];
+    const b2Vec2 v = b->GetLinearVelocity();
+    const float w = b->GetAngularVelocity();
+    // Box2D's position integration for a body without contacts, force, gravity or damping
+    // (b2Island::Solve): the same float operations in the same order, so the state below is
+    // the one Box2D's step would leave.
+    const b2Vec2 translation = h * v;
+    const float rotation = h * w;
+    const bool clamped = b2Dot(translation, translation) > b2_maxTranslationSquared ||
+                         rotation * rotation > b2_maxRotationSquared;
+    const b2Vec2 c = b->GetPosition();
+    next_position[i] = c + h * v;
+    next_angle[i] = b->GetAngle() + h * w;
+    in_box2d[i] =
+        step_every_body || !driven[i] || !centred[i] || clamped || b->GetContactList() != nullptr;
+    any_free = any_free || !in_box2d[i];
+    farthest = std::max(farthest, translation.Length() + std::abs(rotation) * reach[i]);
+  }
+  if (!any_free) return false;
+
+  struct Query : b2QueryCallback {
+    const b2Body* self = nullptr;
+    bool found = false;
+    std::vector<bool>* in_box2d = nullptr;
+    bool ReportFixture(b2Fixture* f) override {
+      const b2Body* other = f->GetBody();
+      if (other == self) return true;
+      found = true;
+      const int robot = ContactBuffer::robotOf(f);
+      if (robot >= 0) (*in_box2d)[static_cast<std::size_t>(robot)] = true;
+      return true;  // every robot it reaches is handed to Box2D too
+    }
+  } query;
+  query.in_box2d = &in_box2d;
+  const float margin = 2.0f * farthest + 2.0f * b2_linearSlop;
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    const b2Vec2 a = robots[i]->GetPosition(), z = next_position[i];
+    const float r = reach[i] + margin;
+    b2AABB box;
+    box.lowerBound = b2Vec2(std::min(a.x, z.x) - r, std::min(a.y, z.y) - r);
+    box.upperBound = b2Vec2(std::max(a.x, z.x) + r, std::max(a.y, z.y) + r);
+    query.self = robots[i];
+    query.found = false;
+    world.QueryAABB(&query, box);
+    if (query.found) in_box2d[i] = true;
+  }
+  for (std::size_t i = 0; i < robots.size(); ++i)
+    if (!in_box2d[i]) return true;
+  return false;
+}
+
+// Steps Box2D for the robots decideFree() handed to it; the others sleep through the step
+// (Box2D leaves a sleeping body alone) and are then put where Box2D would have put them, with
+// the velocity they had.
+void PhysicsWorld::Impl::stepBox2d(Stats& stats) {
+  const bool any_free = decideFree();
+  bool any_stepped = false;
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    b2Body* b = robots[i];
+    if (in_box2d[i]) {
+      any_stepped = true;
+      ++stats.robot_steps_in_box2d;
+      if (!b->IsAwake()) b->SetAwake(true);  // Box2D collides awake bodies only
+    } else {
+      ++stats.robot_steps_free;
+      held_v[i] = b->GetLinearVelocity();
+      held_w[i] = b->GetAngularVelocity();
+      b->SetAwake(false);
+    }
+  }
+  if (any_stepped) {
+    ++stats.box2d_steps;
+    world.Step(static_cast<float>(dt), kVelocityIterations, kPositionIterations);
+  }
+  if (!any_free) return;
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    if (in_box2d[i]) continue;
+    b2Body* b = robots[i];
+    b->SetTransform(next_position[i], next_angle[i]);
+    b->SetLinearVelocity(held_v[i]);
+    b->SetAngularVelocity(held_w[i]);
+  }
+}
+
 void PhysicsWorld::step() {
   Impl& m = *impl_;
   m.contacts.begun.clear();
-  m.world.Step(static_cast<float>(m.dt), kVelocityIterations, kPositionIterations);
+  m.stepBox2d(stats_);
   begun_.clear();
   std::vector<bool>& hit = m.hit;
   hit.assign(m.robots.size(), false);  // no allocation: as many robots as at the last step
@@ -207,6 +324,8 @@ void PhysicsWorld::setPose(int robot, const Pose2& p) {
                                      static_cast<float>(p.theta));
   impl_->exact[robot] = p;
 }
+
+void PhysicsWorld::setStepEveryBody(bool every) { impl_->step_every_body = every; }
 
 int PhysicsWorld::touching(int robot) const { return impl_->contacts.touching[robot]; }
 int PhysicsWorld::robotCount() const { return static_cast<int>(impl_->robots.size()); }

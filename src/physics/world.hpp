@@ -44,8 +44,23 @@ class PhysicsWorld {
   /// and w. Box2D's explicit Euler step (x += v dt, theta += w dt) then lands on the arc, where
   /// holding the heading over the tick would be first order in dt. Contacts still act.
   void drive(int robot, const Twist& body);
-  /// Advances the world by dt and collects contact events.
+  /// Advances the world by dt and collects contact events. Box2D steps only the robots that
+  /// can touch something this step (a contact, or another body within reach of their swept
+  /// disc); the others move as Box2D would move them, computed here in Box2D's own float
+  /// arithmetic, so their state is the same bits and Box2D's fixed cost per step and per
+  /// island is paid only near contact. What can differ from stepping every body is the
+  /// broadphase's tree, and with it the order in which Box2D creates several new contacts.
   void step();
+  /// Steps every body in Box2D every step (the reference the tests compare free flight with).
+  void setStepEveryBody(bool every);
+
+  /// Where the steps went, since the world was made.
+  struct Stats {
+    std::uint64_t box2d_steps = 0;  ///< steps that called Box2D at all
+    std::uint64_t robot_steps_in_box2d = 0;
+    std::uint64_t robot_steps_free = 0;
+  };
+  const Stats& stats() const { return stats_; }
 
   /// The true pose, in double precision: Box2D's float state plus where the arc put it (see
   /// step()), so the truth does not gather float rounding over thousands of ticks.
@@ -62,6 +77,7 @@ class PhysicsWorld {
   struct Impl;
   std::unique_ptr<Impl> impl_;
   std::vector<ContactEvent> begun_;
+  Stats stats_;
 };
 
 }  // namespace formsim

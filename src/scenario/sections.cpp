@@ -17,7 +17,10 @@ const Schema<PhysicsSection>& PhysicsSection::schema() {
           .number("rate", &P::rate, "Hz", Range::closed(1.0, 100000.0),
                   "physics rate; one tick is 1/rate s")
           .boolean("robot_collisions", &P::robot_collisions,
-                   "false: robots pass through each other (overlaps still count as collisions)");
+                   "false: robots pass through each other (overlaps still count as collisions)")
+          .boolean("step_every_body", &P::step_every_body,
+                   "true: Box2D steps every robot every tick; false: robots that cannot touch "
+                   "anything this tick move as Box2D would move them, without Box2D (faster)");
   return s;
 }
 

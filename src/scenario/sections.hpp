@@ -16,6 +16,7 @@ namespace formsim {
 struct PhysicsSection {
   double rate = 100.0;           ///< Hz; one tick is 1/rate s
   bool robot_collisions = true;  ///< false: robots pass through each other
+  bool step_every_body = false;  ///< true: no free flight (PhysicsWorld::step)
   static const Schema<PhysicsSection>& schema();
 };
 

@@ -86,6 +86,7 @@ struct Simulation::State {
       : spec(s), physics(s.dt), network(s.seed) {
     addStaticGeometry(physics, spec.built_world.geometry);
     physics.setRobotCollisions(spec.world.robot_collisions);
+    physics.setStepEveryBody(spec.world.step_every_body);
 
     robots.resize(spec.robots.size());
     inboxes.resize(spec.robots.size());

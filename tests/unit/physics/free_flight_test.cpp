@@ -1,0 +1,150 @@
+// Free flight: Box2D steps only the robots that can touch something, the others are moved as
+// Box2D would move them. A world stepped that way must give the same bits as one in which
+// Box2D steps every body, tick by tick: poses, contact events and contact counts, in crowds
+// that bump into walls, boxes and each other, with robot collisions on and off, and after a
+// kidnapping.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include "physics/world.hpp"
+
+namespace formsim {
+namespace {
+
+constexpr double kLength = 0.58, kWidth = 0.52, kMass = 20.0;  // the Volksbot's footprint
+
+struct Crowd {
+  int robots = 30;
+  bool collisions = true;
+  double dt = 0.01;
+  int ticks = 3000;
+  double arena = 12.0;  // m, side of the walled square
+  int kidnap_at = -1;   // tick at which robot 0 is moved to the arena's centre
+  // Compare only until a robot is in two contacts at once: there Box2D's result depends on the
+  // order in which it created the contacts, which follows its broadphase tree's history, and
+  // free flight builds that tree differently (see PhysicsWorld::step).
+  bool until_multi_contact = false;
+};
+
+struct Outcome {
+  PhysicsWorld::Stats stats;
+  int ticks_compared = 0;
+  std::uint64_t contacts = 0;
+};
+
+bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+void build(PhysicsWorld& w, const Crowd& c) {
+  const double h = 0.5 * c.arena;
+  w.addWall({{-h, -h}, {h, -h}, {h, h}, {-h, h}}, true);
+  w.addBox({1.0, 1.5}, {1.0, 0.4}, 0.3);
+  w.addBox({-2.0, -1.0}, {0.5, 2.0}, 0.0);
+  w.setRobotCollisions(c.collisions);
+  // A grid of starts 1.4 m apart, headings spread: no two overlap.
+  const int side = static_cast<int>(std::ceil(std::sqrt(c.robots)));
+  for (int k = 0; k < c.robots; ++k) {
+    const double x = -h + 1.0 + 1.4 * (k % side), y = -h + 1.0 + 1.4 * (k / side);
+    w.addRobot({x, y, 0.7 * k}, kLength, kWidth, kMass);
+  }
+}
+
+// Runs the crowd with random twists held for 40 ticks (one seeded stream for both worlds) and
+// compares the two worlds at every tick.
+Outcome compare(const Crowd& c) {
+  PhysicsWorld every(c.dt), free(c.dt);
+  every.setStepEveryBody(true);
+  build(every, c);
+  build(free, c);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> speed(-0.3, 1.2), turn(-1.5, 1.5);
+  std::vector<Twist> twist(static_cast<std::size_t>(c.robots));
+  Outcome out;
+  for (int t = 0; t < c.ticks; ++t) {
+    bool multi = false;
+    for (int i = 0; i < c.robots; ++i) multi = multi || every.touching(i) >= 2;
+    if (c.until_multi_contact && multi) break;
+    if (t % 40 == 0)
+      for (Twist& tw : twist) tw = {speed(rng), turn(rng)};
+    if (t == c.kidnap_at) {
+      every.setPose(0, {0.0, 0.0, 1.0});
+      free.setPose(0, {0.0, 0.0, 1.0});
+    }
+    for (int i = 0; i < c.robots; ++i) {
+      every.drive(i, twist[static_cast<std::size_t>(i)]);
+      free.drive(i, twist[static_cast<std::size_t>(i)]);
+    }
+    every.step();
+    free.step();
+    for (int i = 0; i < c.robots; ++i) {
+      const Pose2 a = every.pose(i), b = free.pose(i);
+      EXPECT_TRUE(sameBits(a.x, b.x) && sameBits(a.y, b.y) && sameBits(a.theta, b.theta))
+          << "robot " << i << " at tick " << t << " dx " << a.x - b.x << " dy " << a.y - b.y
+          << " dth " << a.theta - b.theta << " touching " << every.touching(i);
+      EXPECT_EQ(every.touching(i), free.touching(i)) << "robot " << i << " at tick " << t;
+    }
+    const auto& ea = every.contactsBegun();
+    const auto& eb = free.contactsBegun();
+    EXPECT_EQ(ea.size(), eb.size()) << "tick " << t;
+    // The same set of contacts; Box2D may report new ones in another order.
+    for (const ContactEvent& e : ea) {
+      bool found = false;
+      for (const ContactEvent& f : eb) found = found || (e.robot == f.robot && e.other == f.other);
+      EXPECT_TRUE(found) << "tick " << t;
+    }
+    out.contacts += ea.size();
+    out.ticks_compared = t + 1;
+    if (::testing::Test::HasFailure()) break;
+  }
+  EXPECT_GT(out.contacts, 20u) << "the crowd must actually collide for this test to mean anything";
+  out.stats = free.stats();
+  return out;
+}
+
+TEST(FreeFlight, SameBitsAsSteppingEveryBodyInACollidingCrowd) {
+  Crowd c;
+  c.kidnap_at = 2000;
+  const Outcome o = compare(c);
+  EXPECT_EQ(o.ticks_compared, c.ticks);
+  // Both paths are exercised: a sixth of the robot-steps are free in this crowd, which
+  // piles up against the walls.
+  EXPECT_GT(o.stats.robot_steps_free, o.stats.robot_steps_in_box2d / 10);
+  EXPECT_GT(o.stats.robot_steps_in_box2d, 0u);
+}
+
+TEST(FreeFlight, SameBitsWithRobotCollisionsOff) {
+  Crowd c;
+  c.collisions = false;
+  const Outcome o = compare(c);
+  EXPECT_EQ(o.ticks_compared, c.ticks);
+  EXPECT_GT(o.stats.robot_steps_free, 0u);
+}
+
+TEST(FreeFlight, SameBitsInADenseCrowdUntilARobotIsInTwoContacts) {
+  Crowd c;
+  c.robots = 49;
+  c.arena = 11.0;
+  c.dt = 1.0 / 50.0;
+  c.until_multi_contact = true;
+  const Outcome o = compare(c);
+  EXPECT_GT(o.ticks_compared, 50);  // 68: the first pile forms after 1.4 s
+}
+
+TEST(FreeFlight, ALoneRobotNeverCallsBox2d) {
+  PhysicsWorld w(0.01);
+  w.addRobot({0.0, 0.0, 0.0}, kLength, kWidth, kMass);
+  for (int t = 0; t < 1000; ++t) {
+    w.drive(0, {0.8, 0.5});
+    w.step();
+  }
+  EXPECT_EQ(w.stats().box2d_steps, 0u);
+  EXPECT_EQ(w.stats().robot_steps_free, 1000u);
+}
+
+}  // namespace
+}  // namespace formsim
