@@ -15,7 +15,8 @@ void PointGrid::reserve(std::size_t points) {
 
 void PointGrid::build(std::span<const Vec2> points) {
   points_ = points;
-  if (points.empty()) return;
+  direct_ = points.size() <= kDirectUpTo;
+  if (points.empty() || direct_) return;
   double minx = points[0].x(), maxx = minx, miny = points[0].y(), maxy = miny;
   for (const Vec2& q : points) {
     minx = std::min(minx, q.x());
@@ -47,6 +48,11 @@ void PointGrid::build(std::span<const Vec2> points) {
 double PointGrid::nearestOther(std::size_t self, double bound) const {
   const Vec2& p = points_[self];
   double best = bound;
+  if (direct_) {
+    for (std::size_t k = 0; k < points_.size(); ++k)
+      if (k != self) best = std::min(best, (p - points_[k]).norm());
+    return best;
+  }
   const auto visit = [&](std::int64_t i, std::int64_t j) {
     const std::size_t c = grid_.index(i, j);
     for (std::uint32_t k = first_[c]; k < first_[c + 1]; ++k)

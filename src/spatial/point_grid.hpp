@@ -32,6 +32,10 @@ class PointGrid {
   template <typename Visit>
   void forEachWithin(const Vec2& p, double radius, Visit&& visit) const {
     if (points_.empty()) return;
+    if (direct_) {
+      for (std::size_t k = 0; k < points_.size(); ++k) visit(static_cast<std::uint32_t>(k));
+      return;
+    }
     const std::int64_t i0 = grid_.cellX(p.x() - radius), i1 = grid_.cellX(p.x() + radius);
     const std::int64_t j0 = grid_.cellY(p.y() - radius), j1 = grid_.cellY(p.y() + radius);
     for (std::int64_t j = j0; j <= j1; ++j)
@@ -42,7 +46,10 @@ class PointGrid {
   }
 
  private:
+  // A few points are looked at one by one: a grid would cost more than it saves.
+  static constexpr std::size_t kDirectUpTo = 12;
   std::span<const Vec2> points_;
+  bool direct_ = false;
   UniformGrid grid_;
   std::vector<std::uint32_t> first_;    // cell c's points are entries_[first_[c], first_[c + 1])
   std::vector<std::uint32_t> entries_;  // point indices, ascending within a cell
