@@ -13,6 +13,7 @@
 #include <system_error>
 
 #include "config/yaml_reader.hpp"
+#include "config/yaml_writer.hpp"
 #include "core/hash.hpp"
 #include "scenario/loader.hpp"
 
@@ -315,9 +316,7 @@ std::string canonicalYaml(const Experiment& x, const std::string& description) {
   }
   br["metrics"] = bounds;
   root["break"] = br;
-  YAML::Emitter e;
-  e << root;
-  return e.c_str();
+  return writeYaml(root);
 }
 
 // Where each set or swept key is written, so that the loader's "--set" errors point there.

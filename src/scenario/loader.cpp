@@ -10,6 +10,7 @@
 #include <unordered_map>
 
 #include "config/yaml_reader.hpp"
+#include "config/yaml_writer.hpp"
 #include "control/plugin.hpp"
 #include "maps/ros_map.hpp"
 #include "path/generators.hpp"
@@ -504,9 +505,7 @@ ScenarioSpec readScenario(const std::shared_ptr<YamlSource>& source, YAML::Node&
         ->create()
         ->configure(rs.controller_params, controllerContext(spec, rs));
 
-  YAML::Emitter emitter;
-  emitter << resolved;
-  spec.resolved_yaml = emitter.c_str();
+  spec.resolved_yaml = writeYaml(resolved);
   return spec;
 }
 

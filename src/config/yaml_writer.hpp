@@ -1,0 +1,18 @@
+// Writing a YAML tree as text: the resolved scenario and experiment, which formsim stores in
+// every file and hashes, so the text must stay exactly what yaml-cpp's emitter writes.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+
+namespace formsim {
+
+/// The text `YAML::Emitter << node` gives, byte for byte, about three times faster on a
+/// scenario: a scalar that the emitter would write plain and unchanged (a number, a name) is
+/// written as it is, without the emitter's character-by-character check; everything else goes
+/// through the emitter. A tree with a node reached twice (which the emitter writes with an
+/// anchor and an alias) is handed to the emitter whole.
+std::string writeYaml(const YAML::Node& node);
+
+}  // namespace formsim
