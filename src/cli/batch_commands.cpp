@@ -67,6 +67,19 @@ void printRunInfo(const std::string& path) {
       }
       std::printf("  %-13s %s\n", kv.first.Scalar().c_str(), line.c_str());
     }
+  // The optional series, so that a reader (a viewer) knows what it can show.
+  for (const auto& [robot, rec] : run.recorded) {
+    std::string line;
+    const auto add = [&](const std::optional<std::uint64_t>& n, const char* what) {
+      if (n) line += (line.empty() ? "" : ", ") + std::to_string(*n) + " " + what;
+    };
+    add(rec.scans, "scans");
+    add(rec.particle_samples, "particle clouds");
+    add(rec.particles, "particles in them");
+    add(rec.contact_begins, "contact begins");
+    add(rec.waiting, "waiting flags");
+    if (!line.empty()) std::printf("  recorded      %s: %s\n", robot.c_str(), line.c_str());
+  }
   std::printf("\n  %-12s %-28s %14s\n", "robot", "metric", "value");
   for (const auto& [robot, metrics] : run.metrics)
     for (const auto& [m, v] : metrics)

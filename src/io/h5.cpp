@@ -283,6 +283,44 @@ void writeMatrix(const Handle& parent, const std::string& name, const std::vecto
           "write " + name);
 }
 
+namespace {
+// A (rows x cols) numeric dataset (1-D when cols == 0) of `file_type` from memory of
+// `mem_type`, chunked and checksummed like every other; shuffled then deflated with `compress`.
+void writeArray(const Handle& parent, const std::string& name, hid_t file_type, hid_t mem_type,
+                const void* data, std::size_t rows, std::size_t cols, bool compress) {
+  const hsize_t dims[2] = {rows, cols};
+  Handle space = make(H5Screate_simple(cols ? 2 : 1, dims, nullptr), H5Sclose, "space of " + name);
+  Handle dcpl = make(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset properties");
+  if (rows > 0) {
+    const hsize_t chunk[2] = {std::min<hsize_t>(rows, 1u << 15), cols ? cols : 1};
+    check(H5Pset_chunk(id(dcpl), cols ? 2 : 1, chunk), "chunk " + name);
+    if (compress) {
+      check(H5Pset_shuffle(id(dcpl)), "shuffle " + name);
+      check(H5Pset_deflate(id(dcpl), 4), "compress " + name);
+    }
+    checksummed(dcpl, name);
+  }
+  Handle ds = make(H5Dcreate2(id(parent), name.c_str(), file_type, id(space), H5P_DEFAULT, id(dcpl),
+                              H5P_DEFAULT),
+                   H5Dclose, "dataset " + name);
+  if (rows > 0)
+    check(H5Dwrite(id(ds), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write " + name);
+}
+}  // namespace
+
+void writeFloats(const Handle& parent, const std::string& name, const std::vector<float>& data,
+                 std::size_t rows, std::size_t cols, bool compress) {
+  if (data.size() != rows * (cols ? cols : 1))
+    throw std::runtime_error("HDF5: " + name + " has " + std::to_string(data.size()) +
+                             " values, not rows x cols");
+  writeArray(parent, name, H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, data.data(), rows, cols, compress);
+}
+
+void writeU8(const Handle& parent, const std::string& name, const std::vector<std::uint8_t>& v,
+             bool compress) {
+  writeArray(parent, name, H5T_STD_U8LE, H5T_NATIVE_UINT8, v.data(), v.size(), 0, compress);
+}
+
 void writeScalar(const Handle& parent, const std::string& name, double value) {
   Handle space = scalarSpace();
   Handle ds = make(H5Dcreate2(id(parent), name.c_str(), H5T_IEEE_F64LE, id(space), H5P_DEFAULT,
@@ -368,6 +406,18 @@ std::vector<std::string> readStrings(const Handle& parent, const std::string& na
   v.reserve(n);
   for (std::size_t i = 0; i < n; ++i) v.push_back(unpad(&buf[i * width], width));
   return v;
+}
+
+std::vector<std::uint64_t> shapeOf(const Handle& parent, const std::string& name) {
+  Handle ds = openDataset(parent, name);
+  Handle space = make(H5Dget_space(id(ds)), H5Sclose, "dataset space");
+  const int rank = H5Sget_simple_extent_ndims(id(space));
+  if (rank < 0 || rank > 32) throw std::runtime_error("HDF5: dataset " + name + " has a bad rank");
+  std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
+  if (rank > 0)
+    check(H5Sget_simple_extent_dims(id(space), dims.data(), nullptr) < 0 ? -1 : 0,
+          "read the dimensions of " + name);
+  return {dims.begin(), dims.end()};
 }
 
 bool isStringDataset(const Handle& parent, const std::string& name) {

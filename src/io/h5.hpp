@@ -53,6 +53,13 @@ bool hasAttr(const Handle& obj, const std::string& name);
 /// A (rows x cols) double dataset (1-D when cols == 0), optionally chunked + gzip.
 void writeMatrix(const Handle& parent, const std::string& name, const std::vector<double>& data,
                  std::size_t rows, std::size_t cols, bool compress = false);
+/// A (rows x cols) float32 dataset (1-D when cols == 0), chunked; with `compress` byte-shuffled
+/// and gzip-compressed (what a float array of millions of values needs).
+void writeFloats(const Handle& parent, const std::string& name, const std::vector<float>& data,
+                 std::size_t rows, std::size_t cols, bool compress);
+/// A 1-D uint8 dataset (flags), optionally chunked + gzip.
+void writeU8(const Handle& parent, const std::string& name, const std::vector<std::uint8_t>& v,
+             bool compress = false);
 void writeScalar(const Handle& parent, const std::string& name, double value);
 /// 1-D datasets of strings and integers (columns of tables).
 void writeStrings(const Handle& parent, const std::string& name, const std::vector<std::string>& v);
@@ -61,6 +68,8 @@ void writeU64(const Handle& parent, const std::string& name, const std::vector<s
 std::vector<double> readDoubles(const Handle& parent, const std::string& name);
 std::vector<std::uint64_t> readU64(const Handle& parent, const std::string& name);
 std::vector<std::string> readStrings(const Handle& parent, const std::string& name);
+/// The dimensions of the dataset `name` (empty for a scalar), without reading it.
+std::vector<std::uint64_t> shapeOf(const Handle& parent, const std::string& name);
 /// True when the dataset `name` holds strings.
 bool isStringDataset(const Handle& parent, const std::string& name);
 /// Names of the links in a group, in name order.

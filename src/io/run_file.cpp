@@ -26,6 +26,17 @@ void writeRunGroup(const h5::Handle& group, const RunResult& result, bool compre
     for (const Series& s : r.series)
       h5::writeMatrix(g, s.name, s.data, s.rows(), s.cols == 1 ? 0 : s.cols, compress);
     if (!r.path_xy.empty()) h5::writeMatrix(g, "path", r.path_xy, r.path_xy.size() / 2, 2);
+    // The opt-in series: only written when the scenario asked for them.
+    if (r.contact_time)
+      h5::writeMatrix(g, "contact_time", *r.contact_time, r.contact_time->size(), 0, compress);
+    if (r.waiting) h5::writeU8(g, "waiting", *r.waiting, compress);
+    if (const ParticleClouds* c = r.particle_clouds ? &*r.particle_clouds : nullptr) {
+      h5::writeMatrix(g, "particle_time", c->time, c->time.size(), 0, compress);
+      h5::writeU64(g, "particle_offset", c->offset);
+      // Millions of rows at 25 Hz: always compressed, also in a run file.
+      h5::writeFloats(g, "particle_pose", c->pose, c->pose.size() / 3, 3, true);
+      h5::writeFloats(g, "particle_weight", c->weight, c->weight.size(), 0, true);
+    }
     h5::Handle m = h5::createGroup(group, "metrics/" + r.name);
     for (const auto& [k, v] : r.metrics) h5::writeScalar(m, k, v);
   }
@@ -81,6 +92,24 @@ RunFileInfo readRunFile(const std::string& path) {
   info.end_reason = parseEndReason(text("end_reason"));
   if (h5::hasAttr(f, "ticks")) info.ticks = h5::readU64Attr(f, "ticks");
   if (h5::hasAttr(f, "dt")) info.dt = h5::readDoubleAttr(f, "dt");
+  // The optional series each robot keeps, by their row counts (the data itself is not read).
+  if (h5::exists(f, "/robots")) {
+    h5::Handle robots = h5::openGroup(f, "robots");
+    for (const std::string& robot : h5::children(robots)) {
+      h5::Handle g = h5::openGroup(robots, robot);
+      RunFileInfo::Recorded& rec = info.recorded[robot];
+      const auto rows = [&](const char* name) -> std::optional<std::uint64_t> {
+        if (!h5::exists(g, name)) return std::nullopt;
+        const std::vector<std::uint64_t> shape = h5::shapeOf(g, name);
+        return shape.empty() ? 1 : shape[0];
+      };
+      rec.scans = rows("scan_time");
+      rec.particle_samples = rows("particle_time");
+      rec.particles = rows("particle_weight");
+      rec.contact_begins = rows("contact_time");
+      rec.waiting = rows("waiting");
+    }
+  }
   if (!h5::exists(f, "/metrics")) return info;
   h5::Handle metrics = h5::openGroup(f, "metrics");
   for (const std::string& robot : h5::children(metrics)) {

@@ -34,6 +34,15 @@ struct RunFileInfo {
   std::optional<EndReason> end_reason;
   std::uint64_t ticks = 0;
   double dt = 0.0;  ///< s
+  /// Row counts of the optional series a robot keeps, absent when it keeps none.
+  struct Recorded {
+    std::optional<std::uint64_t> scans;             ///< scan_time
+    std::optional<std::uint64_t> particle_samples;  ///< particle_time
+    std::optional<std::uint64_t> particles;         ///< particle_weight: all clouds together
+    std::optional<std::uint64_t> contact_begins;    ///< contact_time
+    std::optional<std::uint64_t> waiting;           ///< waiting (one per record)
+  };
+  std::map<std::string, Recorded> recorded;  ///< robot -> its optional series
   /// robot -> metric -> value, both in name order.
   std::map<std::string, std::map<std::string, double>> metrics;
 };

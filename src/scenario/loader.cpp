@@ -220,6 +220,14 @@ void applyOverrides(YAML::Node& root, const std::vector<std::string>& overrides,
 
 namespace {
 
+// An opt-in switch that is mirrored into the resolved scenario only when given: a scenario
+// without it resolves, and so hashes (experiment hashes, resume checks), as before it existed.
+bool optionalFlag(MapReader& r, const std::string& name) {
+  if (r.has(name)) return r.boolean(name, false);
+  r.consume(name);
+  return false;
+}
+
 // name, seed, physics, duration, metrics, record: the run's clock and what is recorded.
 void readRunSettings(MapReader& top, const LoadOptions& options, YAML::Node& resolved,
                      ScenarioSpec& spec) {
@@ -237,7 +245,10 @@ void readRunSettings(MapReader& top, const LoadOptions& options, YAML::Node& res
   const double duration = top.number("duration", 120.0, 0.0, 1e7);
   spec.max_ticks = static_cast<std::uint64_t>(std::llround(duration * physics.rate));
   spec.steady_after = readSection<MetricsSection>(top.map("metrics")).steady_after;
-  spec.record_every = readSection<RecordSection>(top.map("record")).every;
+  MapReader record = top.map("record");
+  spec.record_every = readFields(record, RecordSection::schema()).every;
+  spec.record_events = optionalFlag(record, "events");
+  record.finish();
 }
 
 // Plugins first: they add controller types the robots may use.
@@ -334,8 +345,28 @@ Pose2 readInitialPose(MapReader& ar, const Pose2& start) {
   return p;
 }
 
-AmclSpec readAmcl(MapReader ar, const Pose2& start) {
+// `record_particles` Hz as ticks between samples. Like `laser.record` it is formsim's own key
+// beside nav2's; it is mirrored into the resolved scenario only when given (optionalFlag).
+std::uint64_t readParticleRecording(MapReader& ar, double physics_rate) {
+  const char* key = "record_particles";
+  if (!ar.has(key)) {
+    ar.consume(key);
+    return 0;
+  }
+  const double hz = ar.number(key, 0.0, 0.0, physics_rate);
+  if (hz == 0.0) return 0;
+  // Time is the integer tick: a sample every whole number of ticks, at the record's instant.
+  const double every = physics_rate / hz;
+  if (!(every <= 1e12) || std::abs(every - std::round(every)) > 1e-9 * every)
+    throw ar.error(key, cat("must divide the physics rate (", formatNumber(physics_rate),
+                            " Hz) into a whole number of ticks, got ", formatNumber(hz),
+                            " Hz; e.g. ", formatNumber(physics_rate / 4.0), " Hz"));
+  return static_cast<std::uint64_t>(std::llround(every));
+}
+
+AmclSpec readAmcl(MapReader ar, const Pose2& start, double physics_rate) {
   AmclSpec a;
+  a.record_particles_every = readParticleRecording(ar, physics_rate);
   a.params = readFields(ar, AmclParams::schema(), AmclParams{}, rosOnlyAmclKeys());
   a.initial_pose = readInitialPose(ar, start);
   // nav2_amcl's defaults: 0.5 m and pi/12 rad standard deviations.
@@ -353,7 +384,7 @@ AmclSpec readAmcl(MapReader ar, const Pose2& start) {
 }
 
 // localization, laser and amcl: what the robot senses and how it localises.
-void readSensing(MapReader& r, RobotSpec& rs) {
+void readSensing(MapReader& r, RobotSpec& rs, double physics_rate) {
   const std::vector<std::string> kinds(kLocalizationNames.begin(), kLocalizationNames.end());
   rs.localization = *parseLocalizationKind(
       r.choice("localization", std::string(toString(rs.localization)), kinds));
@@ -368,7 +399,7 @@ void readSensing(MapReader& r, RobotSpec& rs) {
   if (rs.localization == LocalizationKind::kAmcl) {
     if (!rs.laser)
       throw r.error("localization", "amcl needs a laser: add robots." + rs.name + ".laser");
-    rs.amcl = readAmcl(r.map("amcl"), rs.start);
+    rs.amcl = readAmcl(r.map("amcl"), rs.start, physics_rate);
   } else if (r.has("amcl")) {
     throw r.error("amcl", "amcl parameters need localization: amcl");
   } else {
@@ -407,7 +438,7 @@ RobotSpec readRobot(MapReader r, const std::string& name, const ScenarioSpec& sp
   if (const std::string problem = startProblem(spec.world, rs); !problem.empty())
     throw r.error("start", problem);
   rs.encoders = readEncoders(r.map("encoders"));
-  readSensing(r, rs);
+  readSensing(r, rs, 1.0 / spec.dt);
   rs.leader = r.text("leader", "");
   if (r.has("path")) {
     rs.path = readPath(r.map("path"), scenario_file);

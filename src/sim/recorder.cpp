@@ -4,6 +4,8 @@
 #include <cstring>
 #include <string>
 
+#include "localization/amcl.hpp"
+
 namespace formsim {
 
 namespace {
@@ -20,8 +22,13 @@ Recorder::Recorder(const std::vector<RobotRecordSetup>& robots, int record_every
       r.readings.push_back({name, 1, {}});
       r.readings.push_back({std::string(name) + "_time", 1, {}});
     }
+    if (s.particle_every) r.clouds.offset.push_back(0);
   }
 }
+
+// Contact begins cannot be bounded before the run: room for this many a robot, after which a
+// (rare) crowded run grows the series in the tick loop.
+constexpr std::size_t kReservedContacts = 4096;
 
 void Recorder::reserve(std::uint64_t ticks, const std::vector<std::size_t>& values) {
   const std::size_t samples = static_cast<std::size_t>(ticks / record_every_ + 1);
@@ -34,6 +41,17 @@ void Recorder::reserve(std::uint64_t ticks, const std::vector<std::size_t>& valu
       r.formation_distance.data.reserve(samples);
       r.formation_target.data.reserve(2 * samples);
     }
+    if (r.setup.particle_every) {
+      const std::size_t clouds = static_cast<std::size_t>(ticks / r.setup.particle_every + 1);
+      r.clouds.time.reserve(clouds);
+      r.clouds.offset.reserve(clouds + 1);
+      r.clouds.pose.reserve(3 * clouds * r.setup.max_particles);
+      r.clouds.weight.reserve(clouds * r.setup.max_particles);
+    }
+    if (r.setup.events) {
+      r.contact_time.reserve(kReservedContacts);
+      r.waiting.reserve(samples);
+    }
     for (std::size_t k = 0; k < r.setup.readings.size(); ++k) {
       const std::uint64_t every = k < r.setup.reading_every.size()
                                       ? std::max<std::uint64_t>(1, r.setup.reading_every[k])
@@ -45,11 +63,31 @@ void Recorder::reserve(std::uint64_t ticks, const std::vector<std::size_t>& valu
   }
 }
 
-void Recorder::add(const TickView& tick, const RunMetrics& metrics) {
+void Recorder::add(const TickView& tick, const RunMetrics& metrics,
+                   std::span<const ParticleCloud> clouds) {
   const bool sample = (tick.tick + 1) % record_every_ == 0;
-  if (sample) time_.push_back(static_cast<double>(tick.tick + 1) * tick.dt);
-  for (std::size_t i = 0; i < robots_.size(); ++i)
-    addRobot(robots_[i], tick.robots[i], tick, sample, metrics.formation(i));
+  const double time = static_cast<double>(tick.tick + 1) * tick.dt;
+  if (sample) time_.push_back(time);
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    Robot& r = robots_[i];
+    addRobot(r, tick.robots[i], tick, sample, metrics.formation(i));
+    // Clouds at the same instant as the records, on their own (integer-tick) period.
+    if (r.setup.particle_every && (tick.tick + 1) % r.setup.particle_every == 0 &&
+        i < clouds.size())
+      addCloud(r, clouds[i], time);
+  }
+}
+
+void Recorder::addCloud(Robot& r, const ParticleCloud& cloud, double time) {
+  ParticleClouds& c = r.clouds;
+  c.time.push_back(time);
+  for (const Particle& p : cloud.particles) {
+    const Pose2 now = composePose(p.pose, cloud.motion);
+    c.pose.insert(c.pose.end(), {static_cast<float>(now.x), static_cast<float>(now.y),
+                                 static_cast<float>(now.theta)});
+    c.weight.push_back(static_cast<float>(p.weight));
+  }
+  c.offset.push_back(c.weight.size());
 }
 
 void Recorder::addRobot(Robot& r, const RobotTick& t, const TickView& tick, bool sample,
@@ -60,6 +98,11 @@ void Recorder::addRobot(Robot& r, const RobotTick& t, const TickView& tick, bool
                                    {formation->target().x(), formation->target().y()});
   }
   if (r.setup.particles && sample) r.particles.data.push_back(static_cast<double>(t.particles));
+  if (r.setup.events) {
+    // A contact begun in this tick's physics step began by its end, the record's instant.
+    for (int k = 0; k < t.contacts_begun; ++k) r.contact_time.push_back(tick.time);
+    if (sample) r.waiting.push_back(t.waiting ? 1 : 0);
+  }
   // Every reading, not every record_every-th: a reading's time is its own series.
   for (const Reading& reading : t.readings)
     for (std::size_t k = 0; k < r.setup.readings.size(); ++k)
@@ -86,6 +129,11 @@ void Recorder::write(std::size_t robot, RobotResult& out) const {
     out.series.push_back(r.formation_distance);
     out.series.push_back(r.formation_target);
   }
+  if (r.setup.events) {
+    out.contact_time = r.contact_time;
+    out.waiting = r.waiting;
+  }
+  if (r.setup.particle_every) out.particle_clouds = r.clouds;
 }
 
 }  // namespace formsim

@@ -5,8 +5,10 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
+#include "localization/motion_model.hpp"
 #include "metrics/run_metrics.hpp"
 #include "metrics/tick_view.hpp"
 #include "sim/result.hpp"
@@ -20,6 +22,17 @@ struct RobotRecordSetup {
   bool formation = false;             ///< formation distance and optimal position
   /// Ticks between two of each reading, for reserve(); a reading without one: every tick.
   std::vector<std::uint64_t> reading_every;
+  std::uint64_t particle_every = 0;  ///< ticks between two particle clouds kept; 0: none
+  std::size_t max_particles = 0;     ///< the largest cloud, for reserve()
+  bool events = false;               ///< contact begins and waiting flags
+};
+
+/// A robot's AMCL particles as the record phase sees them: the particles of the last filter
+/// update and the odometry motion since then (robot frame), which carries them to the record's
+/// instant as it carries the estimate.
+struct ParticleCloud {
+  std::span<const Particle> particles;
+  Pose2 motion;
 };
 
 class Recorder {
@@ -30,7 +43,9 @@ class Recorder {
   /// that add() allocates nothing during the run.
   void reserve(std::uint64_t ticks, const std::vector<std::size_t>& values);
   /// One finished tick; the formation series read `metrics`, which must already hold it.
-  void add(const TickView& tick, const RunMetrics& metrics);
+  /// `clouds` has one entry per robot (read only for robots that keep particle clouds).
+  void add(const TickView& tick, const RunMetrics& metrics,
+           std::span<const ParticleCloud> clouds = {});
   /// s, one per recorded sample.
   const std::vector<double>& time() const { return time_; }
   /// Appends the robot's series to `out.series`, in the order the run file and hash expect.
@@ -45,9 +60,13 @@ class Recorder {
     std::vector<Series> readings;  // per kept reading: its rows, then their times
     Series formation_distance{"formation_distance", 1, {}},
         formation_target{"formation_target", 2, {}};
+    ParticleClouds clouds;
+    std::vector<double> contact_time;
+    std::vector<std::uint8_t> waiting;
   };
   void addRobot(Robot& r, const RobotTick& t, const TickView& tick, bool sample,
                 const FormationMetrics* formation);
+  static void addCloud(Robot& r, const ParticleCloud& cloud, double time);
 
   std::vector<Robot> robots_;
   std::uint64_t record_every_;

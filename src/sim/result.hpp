@@ -23,6 +23,17 @@ struct Series {
   std::size_t rows() const { return cols ? data.size() / cols : 0; }
 };
 
+/// AMCL particle clouds: sample k is rows [offset[k], offset[k + 1]) of pose and weight (the
+/// count changes with KLD sampling). Single precision: a cloud is for looking at, and it is by
+/// far the largest thing a run keeps.
+struct ParticleClouds {
+  std::vector<double> time;           ///< s, one per sample
+  std::vector<std::uint64_t> offset;  ///< samples + 1 entries, offset[0] = 0
+  std::vector<float> pose;            ///< total x 3: x, y (m), theta (rad)
+  std::vector<float> weight;          ///< total; they sum to 1 in each sample
+  std::size_t samples() const { return time.size(); }
+};
+
 struct RobotResult {
   std::string name;
   std::map<std::string, std::string> attrs;    ///< controller, localization, leader, ...
@@ -30,6 +41,11 @@ struct RobotResult {
   std::vector<Series> series;                  ///< truth, odom, estimate, cmd, ...
   std::vector<double> path_xy;                 ///< the known path, M x 2, may be empty
   MetricMap metrics;
+  // Opt-in series (record.events, amcl.record_particles), absent unless the scenario asks:
+  // a run without them hashes and writes exactly as before they existed.
+  std::optional<std::vector<double>> contact_time;   ///< s, one per contact begin
+  std::optional<std::vector<std::uint8_t>> waiting;  ///< per record: 1 when held by a safety rule
+  std::optional<ParticleClouds> particle_clouds;
 
   const Series* find(const std::string& series_name) const {
     for (const Series& s : series)

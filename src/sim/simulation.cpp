@@ -81,6 +81,7 @@ struct Simulation::State {
   double max_body_reach = 0.0;                 // the largest half diagonal of a robot body
   std::vector<RobotTick> robot_ticks;          // scratch for the record phase's view
   std::vector<std::vector<Reading>> readings;  // scratch: each robot's kept readings
+  std::vector<ParticleCloud> clouds;           // scratch: the clouds the recorder may keep
 
   State(const ScenarioSpec& s, const ControllerRegistry& registry)
       : spec(s), physics(s.dt), network(s.seed) {
@@ -159,6 +160,11 @@ struct Simulation::State {
         rec.reading_every.push_back(static_cast<std::uint64_t>(r.spec->laser->every));
       }
       rec.formation = m.formation.has_value();
+      if (r.amcl && r.spec->amcl->record_particles_every) {
+        rec.particle_every = r.spec->amcl->record_particles_every;
+        rec.max_particles = static_cast<std::size_t>(r.spec->amcl->params.max_particles);
+      }
+      rec.events = spec.record_events;
     }
     metrics.emplace(measured, spec.steady_after);
     recorder.emplace(recorded, spec.record_every);
@@ -170,6 +176,7 @@ struct Simulation::State {
     recorder->reserve(spec.max_ticks, beams);
     robot_ticks.resize(robots.size());
     readings.resize(robots.size());
+    clouds.resize(robots.size());
   }
 
   // The path a follower's formation is judged on: its leader's known path, or for along-track
@@ -335,7 +342,14 @@ struct Simulation::State {
   void record() {
     const TickView view = tickView();
     metrics->add(view);
-    recorder->add(view, *metrics);
+    // Read only: the clouds draw nothing and leave the filter as it is.
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      const RobotState& r = robots[i];
+      if (!r.amcl || !r.spec->amcl->record_particles_every) continue;
+      clouds[i] = {r.amcl->filter().particles(),
+                   relativePose(r.amcl->filterPose(), r.amcl->pose(r.odom.pose()))};
+    }
+    recorder->add(view, *metrics, clouds);
   }
 
   // The view fills only the scratch it points into; the robots and the world are read.

@@ -44,6 +44,9 @@ struct AmclSpec {
   Pose2 initial_pose;                                         ///< mean of the initial belief
   Eigen::Matrix3d initial_cov = Eigen::Matrix3d::Identity();  ///< x, y, yaw variances
   bool global_localization = false;                           ///< uniform initial particles
+  /// Ticks between two particle clouds kept in the run file (`amcl.record_particles`, in Hz,
+  /// as a whole number of ticks); 0: none, the default. Typical: 4 (25 Hz at 100 Hz physics).
+  std::uint64_t record_particles_every = 0;
 };
 
 struct RobotSpec {
@@ -69,6 +72,8 @@ struct ScenarioSpec {
   double dt = 0.01;             ///< physics step, s (1 / physics.rate)
   std::uint64_t max_ticks = 0;  ///< duration / dt
   int record_every = 1;         ///< ticks between recorded samples
+  /// `record.events`: every robot's contact begins and waiting flags go to the run file.
+  bool record_events = false;
   /// s after which formation errors count as steady; < 0: from the first entry into the band.
   double steady_after = -1.0;
   WorldSpec world;
