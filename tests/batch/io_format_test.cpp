@@ -320,6 +320,61 @@ TEST(SweepFile, WritesFixedLengthStringsThatReadBack) {
   EXPECT_NO_THROW(checkSweepFile(dir + "/s.h5"));
 }
 
+// The opt-in series (docs/hdf5_layout.md) as written: read back value for value, counted by
+// readRunFile (what `formsim info` prints), read whole by the untrusted-file check; a run without
+// them has none of their datasets.
+TEST(RunFile, KeepsParticleCloudsContactsAndWaitingWhenAskedFor) {
+  const std::string dir = folder("clouds");
+  ControllerRegistry registry = builtinControllers();
+  const std::string base = std::string(FORMSIM_SOURCE_DIR) + "/scenarios/eight_offset_amcl.yaml";
+  LoadOptions options;
+  options.overrides = {"duration=4", "robots.leader.amcl.record_particles=25",
+                       "robots.follower.amcl.record_particles=25", "record.events=true"};
+  const ScenarioSpec spec = loadScenario(base, options, registry);
+  const RunResult result = runScenario(spec, registry);
+  writeRunFile(dir + "/with.h5", spec, result, false);
+  EXPECT_NO_THROW(checkRunFile(dir + "/with.h5"));
+  const RunFileInfo info = readRunFile(dir + "/with.h5");
+  const ParticleClouds& c = *result.robots[0].particle_clouds;
+  ASSERT_EQ(c.samples(), 100u);  // 4 s at 25 Hz
+  const RunFileInfo::Recorded& leader = info.recorded.at("leader");
+  const auto rows = [](const std::optional<std::uint64_t>& n) {  // -1: absent
+    return n ? static_cast<long long>(*n) : -1LL;
+  };
+  EXPECT_EQ(rows(leader.particle_samples), 100);
+  EXPECT_EQ(rows(leader.particles), static_cast<long long>(c.weight.size()));
+  EXPECT_EQ(rows(leader.contact_begins), 0);  // empty, but there
+  EXPECT_EQ(rows(leader.waiting), static_cast<long long>(result.time.size()));
+  EXPECT_EQ(rows(leader.scans), -1);
+
+  h5::Handle f = h5::openFile(dir + "/with.h5", false);
+  h5::Handle g = h5::openGroup(f, "robots/leader");
+  EXPECT_EQ(h5::readDoubles(g, "particle_time"), c.time);
+  EXPECT_EQ(h5::readU64(g, "particle_offset"), c.offset);
+  EXPECT_EQ(h5::shapeOf(g, "particle_pose"), (std::vector<std::uint64_t>{c.weight.size(), 3}));
+  const std::vector<double> pose = h5::readDoubles(g, "particle_pose");
+  ASSERT_EQ(pose.size(), c.pose.size());
+  for (std::size_t i = 0; i < pose.size(); ++i) ASSERT_EQ(pose[i], static_cast<double>(c.pose[i]));
+  const std::vector<double> weight = h5::readDoubles(g, "particle_weight");
+  ASSERT_EQ(weight.size(), c.weight.size());
+  for (std::size_t i = 0; i < weight.size(); ++i) ASSERT_EQ(weight[i], static_cast<double>(c.weight[i]));
+  EXPECT_TRUE(h5::readDoubles(g, "contact_time").empty());
+  EXPECT_EQ(h5::readU64(g, "waiting"), std::vector<std::uint64_t>(result.time.size(), 0));
+
+  options.overrides = {"duration=4"};
+  const ScenarioSpec plain_spec = loadScenario(base, options, registry);
+  writeRunFile(dir + "/plain.h5", plain_spec, runScenario(plain_spec, registry), false);
+  const RunFileInfo plain = readRunFile(dir + "/plain.h5");
+  for (const auto& [robot, rec] : plain.recorded) {
+    EXPECT_FALSE(rec.particle_samples || rec.particles || rec.contact_begins || rec.waiting)
+        << robot;
+  }
+  h5::Handle p = h5::openFile(dir + "/plain.h5", false);
+  for (const char* name : {"particle_time", "particle_offset", "particle_pose", "particle_weight",
+                           "contact_time", "waiting"})
+    EXPECT_FALSE(h5::exists(p, std::string("robots/leader/") + name)) << name;
+}
+
 // Swarms: the resolved scenario of 300 robots (about 100 KB) and an experiment text of the same
 // size are attributes beyond the 64 KiB a version-1.0 object header holds.
 TEST(RunFile, AScenarioOfHundredsOfRobotsIsWrittenWhole) {

@@ -1,4 +1,5 @@
 formsim_test(sim_test SOURCES giovanni_sim_test.cpp determinism_test.cpp formation_test.cpp
+                      recording_test.cpp
                       localization_test.cpp
                       scenario_runs.cpp
              DEPS formsim::scenario formsim::sim)

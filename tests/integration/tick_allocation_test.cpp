@@ -89,6 +89,16 @@ TEST(TickAllocations, NoneWithAmclAndTheLaser) {
   EXPECT_EQ(allocationsWhileTicking(loadShipped("eight_offset_amcl"), 200, 1500), 0);
 }
 
+// Recorder::reserve makes room for rate x duration x max_particles particles before the run.
+TEST(TickAllocations, NoneWhileKeepingParticleCloudsAndEvents) {
+  const ScenarioSpec spec = loadShipped(
+      "eight_offset_amcl", {"robots.leader.amcl.record_particles=25",
+                            "robots.follower.amcl.record_particles=25", "record.events=true"});
+  ASSERT_EQ(spec.robots[0].amcl->record_particles_every, 4u);
+  ASSERT_EQ(spec.robots[1].amcl->record_particles_every, 4u);
+  EXPECT_EQ(allocationsWhileTicking(spec, 200, 3000), 0);
+}
+
 TEST(TickAllocations, NoneInAPlatoonOrAVFormation) {
   EXPECT_EQ(allocationsWhileTicking(loadShipped("platoon_10"), 200, 2000), 0);
   EXPECT_EQ(allocationsWhileTicking(loadShipped("v_formation"), 200, 2000), 0);
