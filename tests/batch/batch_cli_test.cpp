@@ -222,6 +222,31 @@ TEST(BatchCli, InfoAndExport) {
   EXPECT_EQ(run("export " + run_file + " --csv").code, 2);
 }
 
+// `formsim info` names the opt-in series a run file holds (what a replay viewer can show), and
+// none for a run without them.
+TEST(BatchCli, InfoNamesTheParticleCloudsAndEventsOfARunFile) {
+  const std::string scenario =
+      std::string(FORMSIM_SOURCE_DIR) + "/scenarios/eight_offset_amcl.yaml";
+  const std::string with = out("clouds.h5"), plain = out("plain.h5");
+  ASSERT_EQ(run("run " + scenario + " -o " + with +
+                " --set duration=2 --set robots.leader.amcl.record_particles=25"
+                " --set robots.follower.amcl.record_particles=25 --set record.events=true")
+                .code,
+            0);
+  ASSERT_EQ(run("run " + scenario + " -o " + plain + " --set duration=2").code, 0);
+  const Result wi = run("info " + with);
+  ASSERT_EQ(wi.code, 0) << wi.out;
+  // 2 s at 25 Hz: 50 clouds of at least min_particles = 300.
+  EXPECT_NE(wi.out.find("recorded      leader: 50 particle clouds, "), std::string::npos) << wi.out;
+  EXPECT_NE(wi.out.find("particles in them, 0 contact begins, 200 waiting flags"),
+            std::string::npos)
+      << wi.out;
+  EXPECT_NE(wi.out.find("recorded      follower: 50 particle clouds"), std::string::npos);
+  const Result pi = run("info " + plain);
+  ASSERT_EQ(pi.code, 0) << pi.out;
+  EXPECT_EQ(pi.out.find("recorded"), std::string::npos) << pi.out;
+}
+
 // A user selects the rows of a swept value by the number written in the experiment file: the
 // range 0.40 by -0.05 stores 0.35, not 0.35000000000000003.
 TEST(BatchCli, ARangeValueIsSelectableAsWritten) {

@@ -357,7 +357,8 @@ TEST(RunFile, KeepsParticleCloudsContactsAndWaitingWhenAskedFor) {
   for (std::size_t i = 0; i < pose.size(); ++i) ASSERT_EQ(pose[i], static_cast<double>(c.pose[i]));
   const std::vector<double> weight = h5::readDoubles(g, "particle_weight");
   ASSERT_EQ(weight.size(), c.weight.size());
-  for (std::size_t i = 0; i < weight.size(); ++i) ASSERT_EQ(weight[i], static_cast<double>(c.weight[i]));
+  for (std::size_t i = 0; i < weight.size(); ++i)
+    ASSERT_EQ(weight[i], static_cast<double>(c.weight[i]));
   EXPECT_TRUE(h5::readDoubles(g, "contact_time").empty());
   EXPECT_EQ(h5::readU64(g, "waiting"), std::vector<std::uint64_t>(result.time.size(), 0));
 

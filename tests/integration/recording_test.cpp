@@ -89,7 +89,8 @@ TEST(Recording, ParticleCloudsAt25HzOfTheAmclFormation) {
       ASSERT_NEAR(sum, 1.0, 1e-4) << k;
       // After convergence the cloud's weighted mean is near the true pose of that instant.
       const std::size_t row = 4 * k + 3;
-      const double err = std::hypot(mx / sum - truth.data[3 * row], my / sum - truth.data[3 * row + 1]);
+      const double err =
+          std::hypot(mx / sum - truth.data[3 * row], my / sum - truth.data[3 * row + 1]);
       if (c.time[k] > 10.0) worst_after_10s = std::max(worst_after_10s, err);
     }
     EXPECT_LT(worst_after_10s, 0.2);
@@ -145,9 +146,11 @@ TEST(Recording, TheKeysAppearInTheResolvedScenarioOnlyWhenGiven) {
           .resolved_yaml;
   EXPECT_NE(with.find("record_particles: 25"), std::string::npos);
   EXPECT_NE(with.find("events: true"), std::string::npos);
-  const ScenarioSpec off = loadShipped("eight_offset_amcl", {"robots.leader.amcl.record_particles=0"});
+  const ScenarioSpec off =
+      loadShipped("eight_offset_amcl", {"robots.leader.amcl.record_particles=0"});
   EXPECT_EQ(off.robots[0].amcl->record_particles_every, 0u);
-  const ScenarioSpec slow = loadShipped("eight_offset_amcl", {"robots.leader.amcl.record_particles=0.5"});
+  const ScenarioSpec slow =
+      loadShipped("eight_offset_amcl", {"robots.leader.amcl.record_particles=0.5"});
   EXPECT_EQ(slow.robots[0].amcl->record_particles_every, 200u);
 }
 

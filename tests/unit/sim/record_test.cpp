@@ -16,9 +16,9 @@ namespace {
 
 // Whatever records or measures a tick takes it as const TickView& ...
 static_assert(std::is_same_v<decltype(&RunMetrics::add), void (RunMetrics::*)(const TickView&)>);
-static_assert(std::is_same_v<decltype(&Recorder::add),
-                             void (Recorder::*)(const TickView&, const RunMetrics&,
-                                                std::span<const ParticleCloud>)>);
+static_assert(
+    std::is_same_v<decltype(&Recorder::add), void (Recorder::*)(const TickView&, const RunMetrics&,
+                                                                std::span<const ParticleCloud>)>);
 // ... and a TickView reaches the run's state only through spans of const: its robots and a
 // robot's scan cannot be written through it, even from a non-const copy.
 template <class T>
