@@ -1,5 +1,7 @@
 #include "metrics/tracking_metrics.hpp"
 
+#include <cstring>
+
 #include "metrics/percentile.hpp"
 
 namespace formsim {
@@ -12,8 +14,14 @@ void TrackingMetrics::add(const Pose2& seen, const Pose2& truth, const Pose2& od
   // Cross-track error: distance to the nearest point of the whole path (on the Eight's crossing
   // either branch is "on the path").
   if (path_ != nullptr && !path_->empty()) {
-    const Path::Projection a = grid_->project(seen.position());
+    // Same bits, same answer.
+    const bool again = has_projected_ && std::memcmp(seen.position().data(), projected_at_.data(),
+                                                     2 * sizeof(double)) == 0;
+    const Path::Projection a = again ? projected_ : grid_->project(seen.position());
     const Path::Projection b = grid_->project(truth.position());
+    projected_at_ = truth.position();
+    projected_ = b;
+    has_projected_ = true;
     tracking_.add(a.distance);
     path_error_.add(b.distance);
     path_errors_.push_back(b.distance);

@@ -37,6 +37,11 @@ class TrackingMetrics {
   const Path* path_;
   // The whole path's closest point at a cost that does not grow with its length.
   std::optional<SegmentGrid> grid_;
+  // The last true position and its projection: with truth localization the pose the
+  // controller sees next tick is that very position, so its projection is not searched again.
+  Vec2 projected_at_ = Vec2::Zero();
+  Path::Projection projected_{};
+  bool has_projected_ = false;
   RunningStats tracking_, path_error_;
   std::vector<double> path_errors_;  // m, per tick, for the p95
   Pose2 last_truth_, last_odom_;

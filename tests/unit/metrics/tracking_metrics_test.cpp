@@ -26,6 +26,28 @@ TEST(TrackingMetrics, PathErrorP95IsTheNearestRankOfTheTrueErrors) {
   EXPECT_LT(out.at("tracking_error_max"), 1e-12);  // the seen pose: the p95 is of the truth
 }
 
+TEST(TrackingMetrics, ASeenPoseThatWasTheLastTruthGetsTheSameErrorAsAnyOther) {
+  // With truth localization the pose seen is the last tick's truth, whose projection is
+  // reused; the tracking error must be what projecting the seen pose gives, whether or not it
+  // matches, and also when a truth repeats elsewhere on the path.
+  const Path zigzag({Vec2(0, 0), Vec2(2, 1), Vec2(4, 0), Vec2(6, 1), Vec2(8, 0)});
+  TrackingMetrics m(&zigzag);
+  RunningStats want;
+  Pose2 last{0.3, 0.9, 0.0};
+  for (int k = 0; k < 200; ++k) {
+    const double t = 0.04 * k;
+    const Pose2 truth{t, 0.5 + 0.4 * std::sin(3.0 * t), 0.0};
+    const Pose2 seen = k % 3 == 0 ? Pose2{t, -0.2, 0.0} : last;  // every third: elsewhere
+    m.add(seen, truth, {});
+    want.add(zigzag.project(seen.position()).distance);
+    last = truth;
+  }
+  MetricMap out;
+  m.write(out, 0.0);
+  EXPECT_EQ(out.at("tracking_error_rms"), want.rms());
+  EXPECT_EQ(out.at("tracking_error_max"), want.max());
+}
+
 TEST(TrackingMetrics, PathErrorP95IsNaNWithoutSamplesAndAbsentWithoutAPath) {
   const Path line({Vec2(0.0, 0.0), Vec2(1.0, 0.0)});
   MetricMap out;
