@@ -33,36 +33,26 @@ bool plainAsItIs(const std::string& s) {
   return true;
 }
 
-// Whether the emitter would write the tree exactly as the walk below does: no node twice (an
-// alias), no undefined node, no tag of its own. A node's identity is the address of its data
-// (two distinct nodes sharing data count as one, which only sends a tree to the emitter).
-bool walkable(const YAML::Node& n, std::unordered_set<const void*>& seen) {
+// The calls yaml-cpp's EmitFromEvents makes for the events of a node (NodeEvents), in order.
+// Returns false, having written a part, where the emitter would not write what this walk does:
+// a node reached twice (an alias), an undefined node, a tag of its own. A node's identity is
+// the address of its data (two distinct nodes sharing data count as one, which only sends a
+// tree to the emitter).
+bool emit(YAML::Emitter& e, const YAML::Node& n, std::unordered_set<const void*>& seen) {
   if (!n.IsDefined()) return false;
   const std::string& tag = n.Tag();
   if (!tag.empty() && tag != "?" && tag != "!") return false;
   if (!seen.insert(&tag).second) return false;
-  if (n.IsMap()) {
-    for (const auto& kv : n)
-      if (!walkable(kv.first, seen) || !walkable(kv.second, seen)) return false;
-  } else if (n.IsSequence()) {
-    for (const YAML::Node& c : n)
-      if (!walkable(c, seen)) return false;
-  }
-  return true;
-}
-
-// The calls yaml-cpp's EmitFromEvents makes for the events of a node (NodeEvents), in order.
-void emit(YAML::Emitter& e, const YAML::Node& n) {
   switch (n.Type()) {
     case YAML::NodeType::Null:
       e << YAML::Null;
-      return;
+      return true;
     case YAML::NodeType::Scalar:
       if (plainAsItIs(n.Scalar()))
         e.WriteStreamable(Verbatim{n.Scalar()});
       else
         e << n.Scalar();
-      return;
+      return true;
     case YAML::NodeType::Sequence:
     case YAML::NodeType::Map: {
       if (n.Style() == YAML::EmitterStyle::Block) e << YAML::Block;
@@ -70,34 +60,37 @@ void emit(YAML::Emitter& e, const YAML::Node& n) {
       e.RestoreGlobalModifiedSettings();
       if (n.IsSequence()) {
         e << YAML::BeginSeq;
-        for (const YAML::Node& c : n) emit(e, c);
+        for (const YAML::Node& c : n)
+          if (!emit(e, c, seen)) return false;
         e << YAML::EndSeq;
       } else {
         e << YAML::BeginMap;
         for (const auto& kv : n) {
           e << YAML::Key;
-          emit(e, kv.first);
+          if (!emit(e, kv.first, seen)) return false;
           e << YAML::Value;
-          emit(e, kv.second);
+          if (!emit(e, kv.second, seen)) return false;
         }
         e << YAML::EndMap;
       }
-      return;
+      return true;
     }
     case YAML::NodeType::Undefined:
-      return;  // walkable() refused it
+      break;
   }
+  return false;
 }
 
 }  // namespace
 
 std::string writeYaml(const YAML::Node& node) {
+  {
+    YAML::Emitter e;
+    std::unordered_set<const void*> seen;
+    if (emit(e, node, seen)) return e.c_str();
+  }
   YAML::Emitter e;
-  std::unordered_set<const void*> seen;
-  if (walkable(node, seen))
-    emit(e, node);
-  else
-    e << node;
+  e << node;
   return e.c_str();
 }
 
