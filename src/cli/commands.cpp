@@ -12,6 +12,7 @@
 #include "cli/list_command.hpp"
 #include "cli/numeric_option.hpp"
 #include "cli/regress_command.hpp"
+#include "cli/view_command.hpp"
 #include "control/controller.hpp"
 #include "control/plugin.hpp"
 #include "core/config_error.hpp"
@@ -157,6 +158,7 @@ void addCommands(CLI::App& app) {
   addBatchCommands(app);
   addGenerateCommand(app);
   addRegressCommand(app);
+  addViewCommand(app);
 }
 
 }  // namespace formsim::cli

@@ -1,0 +1,39 @@
+// Starts the page: decodes the data block and builds the run or the sweep page. Everything the
+// browser tests read is on window.formsimView; `ready` is set last, with the time it took.
+(function (FV) {
+  'use strict';
+  if (typeof document === 'undefined') return;
+
+  function start() {
+    const app = document.getElementById('app');
+    try {
+      const t = performance.now();
+      const raw = JSON.parse(document.getElementById('formsim-data').textContent);
+      const data = FV.decodeAll(raw);
+      const decodeMs = performance.now() - t;
+      let view;
+      if (data.kind === 'run') {
+        document.body.classList.add('run-page');
+        view = FV.createReplay(app, data.run, data.provenance);
+      } else {
+        view = FV.createSweepPage(app, data);
+      }
+      view.data = data;
+      view.decodeMs = decodeMs;
+      // Milliseconds from the start of navigation until the page answers input.
+      view.readyMs = performance.now();
+      view.ready = true;
+      window.formsimView = view;
+    } catch (e) {
+      app.innerHTML = '';
+      const p = document.createElement('pre');
+      p.className = 'error';
+      p.textContent = 'formsim view: cannot show this page: ' + e.message;
+      app.appendChild(p);
+      window.formsimView = {ready: false, error: String(e)};
+      throw e;
+    }
+  }
+  if (document.readyState === 'loading') document.addEventListener('DOMContentLoaded', start);
+  else start();
+})(typeof module !== 'undefined' ? module.exports : (globalThis.FV = globalThis.FV || {}));

@@ -1,0 +1,693 @@
+// The run page: the world view, the timeline and the time-series panels of one run, built by
+// FV.createReplay(container, run, provenance). One requestAnimationFrame loop draws when the
+// time or the view changed; its frame times are the page's FPS meter.
+(function (FV) {
+  'use strict';
+
+  const PALETTE = [[31, 119, 180], [214, 39, 40], [44, 160, 44], [148, 103, 189], [255, 127, 14],
+    [23, 190, 207], [227, 119, 194], [140, 86, 75], [188, 189, 34], [127, 127, 127]];
+  const TRAIL_SECONDS = 8, CONTACT_SECONDS = 3;
+
+  function rgb(c, a) {
+    return a === undefined ? 'rgb(' + c.join(',') + ')' : 'rgba(' + c.join(',') + ',' + a + ')';
+  }
+
+  function el(tag, attrs, children) {
+    const e = document.createElement(tag);
+    for (const k of Object.keys(attrs || {})) {
+      if (k === 'text') e.textContent = attrs[k];
+      else if (k === 'class') e.className = attrs[k];
+      else e.setAttribute(k, attrs[k]);
+    }
+    for (const c of children || []) e.appendChild(c);
+    return e;
+  }
+
+  // A canvas sized to its box in CSS pixels, drawn at the device's pixel ratio.
+  function fitCanvas(canvas) {
+    const r = canvas.getBoundingClientRect();
+    const dpr = window.devicePixelRatio || 1;
+    const w = Math.max(1, Math.round(r.width)), h = Math.max(1, Math.round(r.height));
+    if (canvas.width !== Math.round(w * dpr) || canvas.height !== Math.round(h * dpr)) {
+      canvas.width = Math.round(w * dpr);
+      canvas.height = Math.round(h * dpr);
+    }
+    const ctx = canvas.getContext('2d');
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    return {ctx: ctx, w: w, h: h};
+  }
+
+  // The map grid as an image: one pixel a cell, row 0 at the bottom (ROS convention).
+  function mapImage(map) {
+    const c = document.createElement('canvas');
+    c.width = map.width;
+    c.height = map.height;
+    const ctx = c.getContext('2d');
+    const img = ctx.createImageData(map.width, map.height);
+    for (let y = 0; y < map.height; y++)
+      for (let x = 0; x < map.width; x++) {
+        const v = map.cells[y * map.width + x];
+        const o = ((map.height - 1 - y) * map.width + x) * 4;
+        img.data[o] = img.data[o + 1] = img.data[o + 2] = v;
+        img.data[o + 3] = 255;
+      }
+    ctx.putImageData(img, 0, 0);
+    return c;
+  }
+
+  function createReplay(container, run, prov) {
+    const times = run.time;
+    const t0 = times.length ? times[0] : 0, t1 = times.length ? times[times.length - 1] : 0;
+    const robots = run.robots;
+    const byName = new Map(robots.map((r, i) => [r.name, i]));
+    robots.forEach((r, i) => { r.color = PALETTE[i % PALETTE.length]; });
+    const crowd = robots.length > 50;
+    const state = {t: t0, playing: false, speed: 1, follow: '', dirty: true, hover: null,
+      layers: {trails: true, estimate: true, laser: true, particles: true, paths: true, links: true,
+        names: true, targets: true, map: true}};
+    const frameTimes = [];  // performance.now() of the last drawn frames
+    const drawMs = [];
+    let lastTick = null;
+
+    // ---- layout ----
+    container.innerHTML = '';
+    const world = el('canvas', {class: 'world', tabindex: '0'});
+    const tooltip = el('div', {class: 'tooltip'});
+    const worldBox = el('div', {class: 'world-box'}, [world, tooltip]);
+    const slider = el('input', {type: 'range', min: String(t0), max: String(t1), step: 'any', value: String(t0), class: 'slider'});
+    const playBtn = el('button', {class: 'play', title: 'play / pause (space)', text: 'Play'});
+    const backBtn = el('button', {title: 'previous frame (\u2190)', text: '\u25c0|'});
+    const fwdBtn = el('button', {title: 'next frame (\u2192)', text: '|\u25b6'});
+    const speedSel = el('select', {title: 'speed (+/-)', class: 'speed'});
+    for (const s of FV.SPEEDS) speedSel.appendChild(el('option', {value: String(s), text: '\u00d7' + s}));
+    speedSel.value = '1';
+    const timeLabel = el('span', {class: 'time'});
+    const fitBtn = el('button', {title: 'fit the world in view (f)', text: 'Fit'});
+    const followSel = el('select', {title: 'follow a robot', class: 'follow'});
+    followSel.appendChild(el('option', {value: '', text: 'follow: none'}));
+    for (const r of robots) followSel.appendChild(el('option', {value: r.name, text: 'follow: ' + r.name}));
+    const fpsLabel = el('span', {class: 'fps'});
+    const marks = el('canvas', {class: 'marks'});
+    const controls = el('div', {class: 'controls'}, [playBtn, backBtn, fwdBtn, speedSel, timeLabel, fitBtn, followSel, fpsLabel]);
+    const layerBox = el('div', {class: 'layers'});
+    for (const k of Object.keys(state.layers)) {
+      const cb = el('input', {type: 'checkbox'});
+      cb.checked = true;
+      cb.addEventListener('change', () => { state.layers[k] = cb.checked; state.dirty = true; });
+      layerBox.appendChild(el('label', {}, [cb, document.createTextNode(' ' + k)]));
+    }
+    const timelineBox = el('div', {class: 'timeline'}, [el('div', {class: 'slider-box'}, [slider, marks]), controls, layerBox]);
+    const plotDefs = [
+      {key: 'formation_distance', title: 'formation distance (m), d_target dashed, band shaded'},
+      {key: 'optimal_distance', title: 'distance to the optimal point |truth - formation_target| (m)'},
+      {key: 'localization_error', title: 'localization error |estimate - truth| (m)'},
+    ];
+    const plots = plotDefs.map((d) => {
+      const c = el('canvas', {class: 'plot'});
+      const cursor = el('canvas', {class: 'plot-cursor'});
+      const box = el('div', {class: 'plot-box'}, [c, cursor]);
+      return Object.assign({canvas: c, cursor: cursor, box: box, frame: null}, d);
+    });
+    const plotsBox = el('div', {class: 'plots'}, plots.map((p) => p.box));
+    const side = el('div', {class: 'side'});
+    container.appendChild(el('div', {class: 'replay'}, [
+      el('div', {class: 'main'}, [worldBox, timelineBox, plotsBox]), side]));
+    buildSide(side);
+
+    // ---- data derived once ----
+    const box = FV.emptyBox();
+    if (run.world.map) {
+      const m = run.world.map;
+      box[0] = Math.min(box[0], m.origin[0]); box[1] = Math.min(box[1], m.origin[1]);
+      box[2] = Math.max(box[2], m.origin[0] + m.width * m.resolution);
+      box[3] = Math.max(box[3], m.origin[1] + m.height * m.resolution);
+    }
+    for (const b of run.world.boxes) FV.extendBox(box, [b.center[0] - b.size[0] / 2, b.center[1] - b.size[1] / 2, b.center[0] + b.size[0] / 2, b.center[1] + b.size[1] / 2]);
+    for (const w of run.world.walls) FV.extendBox(box, w.points.flat());
+    for (const r of robots) {
+      if (r.truth) FV.extendBox(box, r.truth, 3);
+      if (r.path) FV.extendBox(box, r.path);
+    }
+    if (!Number.isFinite(box[0])) { box[0] = box[1] = -5; box[2] = box[3] = 5; }
+    // With a map, fit what the robots used rather than the whole map.
+    const useBox = FV.emptyBox();
+    for (const r of robots) { if (r.truth) FV.extendBox(useBox, r.truth, 3); if (r.path) FV.extendBox(useBox, r.path); }
+    const fitBox = Number.isFinite(useBox[0]) ? [useBox[0] - 1.5, useBox[1] - 1.5, useBox[2] + 1.5, useBox[3] + 1.5] : box;
+    const mapCanvas = run.world.map ? mapImage(run.world.map) : null;
+    const frameDt = times.length > 1 ? (t1 - t0) / (times.length - 1) : 0.01;
+    const trailFrames = Math.max(2, Math.round((crowd ? 2 : TRAIL_SECONDS) / frameDt));
+
+    const cam = FV.makeCamera(800, 600);
+    let size = fitCanvas(world);
+    cam.width = size.w; cam.height = size.h;
+    FV.fit(cam, fitBox, 20);
+
+    function poseOf(r, t) {
+      if (!r.truth) return null;
+      return FV.poseAt(r.truth, FV.frameAt(times, t));
+    }
+
+    // ---- drawing the world ----
+    function robotPath(ctx, r, p, grow) {
+      const c = Math.cos(p[2]), s = Math.sin(p[2]);
+      const hl = r.length / 2 + (grow || 0), hw = r.width / 2 + (grow || 0);
+      const pts = [[hl, hw], [-hl, hw], [-hl, -hw], [hl, -hw]];
+      pts.forEach(([a, b], i) => {
+        const [sx, sy] = FV.worldToScreen(cam, p[0] + c * a - s * b, p[1] + s * a + c * b);
+        if (i === 0) ctx.moveTo(sx, sy); else ctx.lineTo(sx, sy);
+      });
+      ctx.closePath();
+    }
+
+    function drawWorld() {
+      const ctx = size.ctx;
+      ctx.fillStyle = '#f4f4f4';
+      ctx.fillRect(0, 0, size.w, size.h);
+      const f = FV.frameAt(times, state.t);
+      if (state.follow && byName.has(state.follow)) {
+        const p = poseOf(robots[byName.get(state.follow)], state.t);
+        if (p) { cam.cx = p[0]; cam.cy = p[1]; }
+      }
+      // Map image, then walls and boxes.
+      if (mapCanvas && state.layers.map) {
+        const m = run.world.map;
+        const [sx, sy] = FV.worldToScreen(cam, m.origin[0], m.origin[1] + m.height * m.resolution);
+        ctx.save();
+        ctx.imageSmoothingEnabled = false;
+        ctx.translate(sx, sy);
+        ctx.rotate(-m.origin[2]);
+        ctx.drawImage(mapCanvas, 0, 0, m.width * m.resolution * cam.scale, m.height * m.resolution * cam.scale);
+        ctx.restore();
+      }
+      ctx.fillStyle = '#555';
+      ctx.strokeStyle = '#333';
+      for (const b of run.world.boxes) {
+        ctx.beginPath();
+        robotPath(ctx, {length: b.size[0], width: b.size[1]}, [b.center[0], b.center[1], b.angle]);
+        ctx.fill();
+      }
+      ctx.lineWidth = 3;
+      for (const w of run.world.walls) {
+        ctx.beginPath();
+        w.points.forEach((pt, i) => {
+          const [sx, sy] = FV.worldToScreen(cam, pt[0], pt[1]);
+          if (i === 0) ctx.moveTo(sx, sy); else ctx.lineTo(sx, sy);
+        });
+        if (w.closed) ctx.closePath();
+        ctx.stroke();
+      }
+      // Paths.
+      ctx.lineWidth = 1;
+      if (state.layers.paths)
+        for (const r of robots) {
+          if (!r.path) continue;
+          ctx.strokeStyle = rgb(r.color, 0.45);
+          ctx.setLineDash([4, 3]);
+          ctx.beginPath();
+          for (let i = 0; i < r.path.length; i += 2) {
+            const [sx, sy] = FV.worldToScreen(cam, r.path[i], r.path[i + 1]);
+            if (i === 0) ctx.moveTo(sx, sy); else ctx.lineTo(sx, sy);
+          }
+          ctx.stroke();
+          ctx.setLineDash([]);
+        }
+      // Fading trails: four age bands, each one stroke for all robots of one colour.
+      if (state.layers.trails) {
+        const k1 = f.k;
+        for (let band = 0; band < 4; band++) {
+          const a = Math.max(0, k1 - Math.round(trailFrames * (4 - band) / 4));
+          const b = Math.max(0, k1 - Math.round(trailFrames * (3 - band) / 4));
+          if (b <= a) continue;
+          const step = Math.max(1, Math.floor((b - a) / 60));
+          ctx.lineWidth = crowd ? 1 : 2;
+          const groups = new Map();
+          for (const r of robots) {
+            if (!r.truth) continue;
+            const key = r.color;
+            if (!groups.has(key)) groups.set(key, []);
+            groups.get(key).push(r);
+          }
+          for (const [color, rs] of groups) {
+            ctx.strokeStyle = rgb(color, 0.12 + 0.18 * band);
+            ctx.beginPath();
+            for (const r of rs) {
+              let [sx, sy] = FV.worldToScreen(cam, r.truth[a * 3], r.truth[a * 3 + 1]);
+              ctx.moveTo(sx, sy);
+              for (let k = a + step; k <= b; k += step) {
+                [sx, sy] = FV.worldToScreen(cam, r.truth[k * 3], r.truth[k * 3 + 1]);
+                ctx.lineTo(sx, sy);
+              }
+              [sx, sy] = FV.worldToScreen(cam, r.truth[b * 3], r.truth[b * 3 + 1]);
+              ctx.lineTo(sx, sy);
+            }
+            ctx.stroke();
+          }
+        }
+      }
+      const poses = robots.map((r) => (r.truth ? FV.poseAt(r.truth, f) : null));
+      // Particles (the last set at or before t), alpha by weight.
+      if (state.layers.particles)
+        for (const r of robots) {
+          const P = r.particles;
+          if (!P) continue;
+          const j = FV.lastAtOrBefore(P.time, state.t);
+          if (j < 0) continue;
+          for (let i = P.offset[j]; i < P.offset[j + 1]; i++) {
+            const [sx, sy] = FV.worldToScreen(cam, P.pose[i * 3], P.pose[i * 3 + 1]);
+            ctx.fillStyle = rgb(r.color, (0.15 + 0.6 * P.weight[i] / 255).toFixed(2));
+            ctx.fillRect(sx - 1.5, sy - 1.5, 3, 3);
+          }
+        }
+      // Laser rays of the last scan at or before t, from the truth pose at the scan's time.
+      if (state.layers.laser)
+        for (const r of robots) {
+          const S = r.scans, L = r.laser;
+          if (!S || !L) continue;
+          const j = FV.lastAtOrBefore(S.time, state.t);
+          if (j < 0 || state.t - S.time[j] > 1.0) continue;
+          const p = poseOf(r, S.time[j]);
+          if (!p) continue;
+          const c = Math.cos(p[2]), s = Math.sin(p[2]);
+          const ox = p[0] + c * L.mount[0] - s * L.mount[1], oy = p[1] + s * L.mount[0] + c * L.mount[1];
+          const [sx0, sy0] = FV.worldToScreen(cam, ox, oy);
+          const beams = S.ranges.shape[1];
+          ctx.strokeStyle = rgb(r.color, 0.18);
+          ctx.lineWidth = 1;
+          ctx.beginPath();
+          const hits = [];
+          for (let b = 0; b < beams; b++) {
+            const range = S.ranges[j * beams + b];
+            if (!Number.isFinite(range)) continue;
+            const ang = p[2] + L.mount[2] + L.angle_min + b * L.increment;
+            const [sx, sy] = FV.worldToScreen(cam, ox + range * Math.cos(ang), oy + range * Math.sin(ang));
+            ctx.moveTo(sx0, sy0); ctx.lineTo(sx, sy);
+            if (range < L.range_max - 1e-3) hits.push(sx, sy);
+          }
+          ctx.stroke();
+          ctx.fillStyle = rgb(r.color, 0.9);
+          for (let i = 0; i < hits.length; i += 2) ctx.fillRect(hits[i] - 1, hits[i + 1] - 1, 2, 2);
+        }
+      // Leader -> follower links and formation targets.
+      robots.forEach((r, i) => {
+        const p = poses[i];
+        if (!p) return;
+        if (state.layers.links && r.leader && byName.has(r.leader)) {
+          const q = poses[byName.get(r.leader)];
+          if (q) {
+            const [ax, ay] = FV.worldToScreen(cam, q[0], q[1]), [bx, by] = FV.worldToScreen(cam, p[0], p[1]);
+            ctx.strokeStyle = 'rgba(80,80,80,0.6)'; ctx.lineWidth = 1; ctx.setLineDash([2, 3]);
+            ctx.beginPath(); ctx.moveTo(ax, ay); ctx.lineTo(bx, by); ctx.stroke(); ctx.setLineDash([]);
+          }
+        }
+        if (state.layers.targets && r.formation_target) {
+          const tx = FV.valueAt(r.formation_target, 2, 0, f), ty = FV.valueAt(r.formation_target, 2, 1, f);
+          if (Number.isFinite(tx) && Number.isFinite(ty)) {
+            const [sx, sy] = FV.worldToScreen(cam, tx, ty);
+            ctx.strokeStyle = rgb(r.color); ctx.lineWidth = 2;
+            ctx.beginPath(); ctx.moveTo(sx - 6, sy - 6); ctx.lineTo(sx + 6, sy + 6);
+            ctx.moveTo(sx + 6, sy - 6); ctx.lineTo(sx - 6, sy + 6); ctx.stroke();
+            ctx.beginPath(); ctx.arc(sx, sy, 8, 0, 2 * Math.PI); ctx.stroke();
+          }
+        }
+      });
+      // Estimate ghosts (outline only).
+      if (state.layers.estimate)
+        for (const r of robots) {
+          if (!r.estimate || !r.detailed) continue;
+          const e = FV.poseAt(r.estimate, f);
+          ctx.strokeStyle = rgb(r.color, 0.8); ctx.lineWidth = 1.5; ctx.setLineDash([3, 2]);
+          ctx.beginPath(); robotPath(ctx, r, e); ctx.stroke(); ctx.setLineDash([]);
+        }
+      // Robots: true size, opaque fill in the robot's colour (what the browser test samples at
+      // the centre), a white heading wedge in the front half.
+      const byColor = new Map();
+      robots.forEach((r, i) => {
+        if (!poses[i]) return;
+        const key = r.color;
+        if (!byColor.has(key)) byColor.set(key, []);
+        byColor.get(key).push(i);
+      });
+      for (const [color, idx] of byColor) {
+        ctx.fillStyle = rgb(color);
+        ctx.beginPath();
+        for (const i of idx) robotPath(ctx, robots[i], poses[i]);
+        ctx.fill();
+      }
+      const big = cam.scale * 0.3 > 6;
+      if (big) {
+        ctx.fillStyle = 'rgba(255,255,255,0.9)';
+        ctx.beginPath();
+        robots.forEach((r, i) => {
+          const p = poses[i];
+          if (!p) return;
+          const c = Math.cos(p[2]), s = Math.sin(p[2]);
+          const tip = [p[0] + c * r.length * 0.45, p[1] + s * r.length * 0.45];
+          const bl = [p[0] + c * r.length * 0.2 - s * r.width * 0.25, p[1] + s * r.length * 0.2 + c * r.width * 0.25];
+          const br = [p[0] + c * r.length * 0.2 + s * r.width * 0.25, p[1] + s * r.length * 0.2 - c * r.width * 0.25];
+          [tip, bl, br].forEach((q, j) => {
+            const [sx, sy] = FV.worldToScreen(cam, q[0], q[1]);
+            if (j === 0) ctx.moveTo(sx, sy); else ctx.lineTo(sx, sy);
+          });
+          ctx.closePath();
+        });
+        ctx.fill();
+      }
+      // Contacts (fading rings where a contact began) and safety waits (an orange outline).
+      robots.forEach((r, i) => {
+        const p = poses[i];
+        if (!p) return;
+        for (const tc of r.contacts || []) {
+          if (tc > state.t || state.t - tc > CONTACT_SECONDS) continue;
+          const q = poseOf(r, tc);
+          const [sx, sy] = FV.worldToScreen(cam, q[0], q[1]);
+          ctx.strokeStyle = 'rgba(220,0,0,' + (1 - (state.t - tc) / CONTACT_SECONDS).toFixed(2) + ')';
+          ctx.lineWidth = 3;
+          ctx.beginPath(); ctx.arc(sx, sy, Math.max(10, r.length * cam.scale * 0.8), 0, 2 * Math.PI); ctx.stroke();
+        }
+        if (r.waits && FV.inIntervals(r.waits, state.t)) {
+          ctx.strokeStyle = '#ff9800'; ctx.lineWidth = 3;
+          ctx.beginPath(); robotPath(ctx, r, p, 0.06); ctx.stroke();
+        }
+      });
+      // Names above the robots, when they fit.
+      if (state.layers.names && (!crowd || big)) {
+        ctx.font = '12px sans-serif'; ctx.textAlign = 'center'; ctx.textBaseline = 'bottom';
+        ctx.fillStyle = '#111';
+        robots.forEach((r, i) => {
+          const p = poses[i];
+          if (!p) return;
+          const [sx, sy] = FV.worldToScreen(cam, p[0], p[1]);
+          const rad = 0.5 * Math.hypot(r.length, r.width) * cam.scale;
+          if (sx < -50 || sy < -50 || sx > size.w + 50 || sy > size.h + 50) return;
+          ctx.fillText(r.name, sx, sy - rad - 2);
+        });
+      }
+      // Scale bar.
+      const meters = FV.niceTicks(0, 120 / cam.scale, 1)[1] || 1;
+      ctx.fillStyle = '#222'; ctx.fillRect(12, size.h - 14, meters * cam.scale, 3);
+      ctx.font = '11px sans-serif'; ctx.textAlign = 'left'; ctx.textBaseline = 'bottom';
+      ctx.fillText(FV.fmt(meters) + ' m', 12, size.h - 16);
+    }
+
+    // ---- the time-series panels (static curves, a cursor canvas above) ----
+    function curvesFor(key) {
+      const cs = [];
+      for (const r of robots) if (r[key] && r.detailed) cs.push({t: times, y: r[key], color: rgb(r.color), label: r.name, robot: r});
+      return cs;
+    }
+    function drawPlots() {
+      for (const p of plots) {
+        const s = fitCanvas(p.canvas);
+        const curves = curvesFor(p.key);
+        const lines = [], bands = [], extra = [];
+        if (p.key === 'formation_distance')
+          for (const r of robots) {
+            if (!r.formation_distance || !Number.isFinite(r.d_target)) continue;
+            lines.push({y: r.d_target, color: rgb(r.color)});
+            extra.push(r.d_target);
+            if (Number.isFinite(r.band)) {
+              bands.push({lo: r.d_target - r.band, hi: r.d_target + r.band, color: rgb(r.color, 0.12)});
+              extra.push(r.d_target - r.band, r.d_target + r.band);
+            }
+          }
+        p.curves = curves;
+        p.frame = FV.drawSeries(s.ctx, s.w, s.h, {t0: t0, t1: t1, curves: curves, lines: lines, bands: bands, extra: extra,
+          title: p.title, empty: p.key === 'localization_error' ? 'no estimate recorded' : 'no followers in this run'});
+      }
+    }
+    function drawCursors() {
+      for (const p of plots) {
+        const s = fitCanvas(p.cursor);
+        s.ctx.clearRect(0, 0, s.w, s.h);
+        if (!p.frame) continue;
+        const x = p.frame.x(state.t);
+        s.ctx.strokeStyle = '#000'; s.ctx.lineWidth = 1;
+        s.ctx.beginPath(); s.ctx.moveTo(x, p.frame.top); s.ctx.lineTo(x, p.frame.bottom); s.ctx.stroke();
+        const f = FV.frameAt(times, state.t);
+        for (const c of p.curves) {
+          const v = FV.valueAt(c.y, 1, 0, f);
+          if (!Number.isFinite(v)) continue;
+          s.ctx.fillStyle = c.color;
+          s.ctx.beginPath(); s.ctx.arc(x, p.frame.y(v), 3, 0, 2 * Math.PI); s.ctx.fill();
+        }
+      }
+    }
+    // Contact and wait marks under the slider.
+    function drawMarks() {
+      const s = fitCanvas(marks);
+      s.ctx.clearRect(0, 0, s.w, s.h);
+      const x = (t) => 8 + (t - t0) / (t1 - t0 || 1) * (s.w - 16);
+      for (const r of robots) {
+        s.ctx.fillStyle = 'rgba(255,152,0,0.6)';
+        for (const [a, b] of r.waits || []) s.ctx.fillRect(x(a), 0, Math.max(1, x(b) - x(a)), s.h);
+        s.ctx.fillStyle = '#d00';
+        for (const tc of r.contacts || []) s.ctx.fillRect(x(tc) - 1, 0, 2, s.h);
+      }
+    }
+
+    // ---- side panel: provenance, metrics, warnings ----
+    function buildSide(sideEl) {
+      const pv = prov || {};
+      const rows = [['file', pv.file], ['scenario', pv.scenario_name], ['scenario file', pv.scenario_file],
+        ['seed', pv.seed], ['formsim', (pv.formsim_version || '') + ' (git ' + (pv.git_revision || '?') + ')'],
+        ['dt', pv.dt !== undefined ? pv.dt + ' s' : undefined], ['ticks', pv.ticks], ['end', pv.end_reason],
+        ['robots', robots.length], ['frames', times.length + (run.frame_stride > 1 ? ' (every ' + run.frame_stride + 'th of ' + run.recorded_samples + ')' : '')]];
+      if (pv.index !== undefined) rows.unshift(['run index', pv.index]);
+      const table = el('table', {class: 'prov'});
+      for (const [k, v] of rows) if (v !== undefined && v !== '') table.appendChild(el('tr', {}, [el('th', {text: k}), el('td', {text: String(v)})]));
+      sideEl.appendChild(el('h2', {text: 'Provenance'}));
+      sideEl.appendChild(table);
+      for (const w of run.warnings || []) sideEl.appendChild(el('p', {class: 'warning', text: w}));
+      if (pv.scenario_yaml) {
+        const d = el('details', {}, [el('summary', {text: 'resolved scenario'}), el('pre', {text: pv.scenario_yaml})]);
+        sideEl.appendChild(d);
+      }
+      sideEl.appendChild(el('h2', {text: 'Metrics'}));
+      const names = Object.keys(run.metrics || {});
+      const shown = names.slice(0, 12);
+      const keys = [];
+      for (const n of shown) for (const k of Object.keys(run.metrics[n])) if (!keys.includes(k)) keys.push(k);
+      const mt = el('table', {class: 'metrics'});
+      mt.appendChild(el('tr', {}, [el('th', {text: 'metric'})].concat(shown.map((n) => el('th', {text: n})))));
+      for (const k of keys)
+        mt.appendChild(el('tr', {}, [el('td', {text: k})].concat(shown.map((n) => el('td', {text: FV.fmt(run.metrics[n][k])})))));
+      sideEl.appendChild(mt);
+      if (names.length > shown.length) sideEl.appendChild(el('p', {text: '(first ' + shown.length + ' of ' + names.length + ' robots)'}));
+      sideEl.appendChild(el('h2', {text: 'Keys'}));
+      sideEl.appendChild(el('p', {class: 'keys', text: 'space play/pause \u00b7 \u2190/\u2192 frame (shift: 1 s) \u00b7 +/- speed \u00b7 f fit \u00b7 wheel zoom \u00b7 drag pan \u00b7 click a robot to follow it'}));
+    }
+
+    // ---- hover ----
+    function robotAt(sx, sy) {
+      const [wx, wy] = FV.screenToWorld(cam, sx, sy);
+      const f = FV.frameAt(times, state.t);
+      let best = -1, bestD = Infinity;
+      robots.forEach((r, i) => {
+        if (!r.truth) return;
+        const p = FV.poseAt(r.truth, f);
+        const dx = wx - p[0], dy = wy - p[1];
+        const c = Math.cos(p[2]), s = Math.sin(p[2]);
+        const along = c * dx + s * dy, across = -s * dx + c * dy;
+        const slack = 4 / cam.scale;
+        if (Math.abs(along) <= r.length / 2 + slack && Math.abs(across) <= r.width / 2 + slack) {
+          const d = Math.hypot(dx, dy);
+          if (d < bestD) { bestD = d; best = i; }
+        }
+      });
+      return best;
+    }
+    function robotInfo(r) {
+      const f = FV.frameAt(times, state.t);
+      const p = FV.poseAt(r.truth, f);
+      const lines = [r.name + ' (' + (r.controller || '?') + ', ' + (r.localization || '?') + ')',
+        'x ' + p[0].toFixed(3) + ' m, y ' + p[1].toFixed(3) + ' m, \u03b8 ' + (p[2] * 180 / Math.PI).toFixed(1) + '\u00b0'];
+      if (r.leader) lines.push('leader ' + r.leader + (Number.isFinite(r.d_target) ? ', d_target ' + r.d_target + ' m' : ''));
+      for (const k of ['formation_distance', 'optimal_distance', 'localization_error'])
+        if (r[k]) lines.push(k.replace('_', ' ') + ' ' + FV.fmt(FV.valueAt(r[k], 1, 0, f)) + ' m');
+      if (r.waits && FV.inIntervals(r.waits, state.t)) lines.push('waiting (safety rule)');
+      return lines.join('\n');
+    }
+    function showTip(x, y, text) {
+      tooltip.textContent = text;
+      tooltip.style.display = 'block';
+      tooltip.style.left = (x + 14) + 'px';
+      tooltip.style.top = (y + 10) + 'px';
+    }
+
+    // ---- input ----
+    let drag = null;
+    world.addEventListener('wheel', (e) => {
+      e.preventDefault();
+      const r = world.getBoundingClientRect();
+      FV.zoomAt(cam, e.clientX - r.left, e.clientY - r.top, Math.exp(-e.deltaY * 0.0015));
+      state.dirty = true;
+    }, {passive: false});
+    world.addEventListener('mousedown', (e) => { drag = {x: e.clientX, y: e.clientY, moved: false}; });
+    window.addEventListener('mouseup', (e) => {
+      if (drag && !drag.moved) {
+        const r = world.getBoundingClientRect();
+        const i = robotAt(e.clientX - r.left, e.clientY - r.top);
+        if (e.target === world && i >= 0) setFollow(robots[i].name);
+      }
+      drag = null;
+    });
+    window.addEventListener('mousemove', (e) => {
+      if (drag) {
+        const dx = e.clientX - drag.x, dy = e.clientY - drag.y;
+        if (Math.abs(dx) + Math.abs(dy) > 2) drag.moved = true;
+        if (drag.moved) {
+          if (state.follow) setFollow('');
+          FV.pan(cam, dx, dy);
+          drag.x = e.clientX; drag.y = e.clientY;
+          state.dirty = true;
+        }
+      }
+    });
+    world.addEventListener('mousemove', (e) => {
+      const r = world.getBoundingClientRect();
+      const sx = e.clientX - r.left, sy = e.clientY - r.top;
+      const i = robotAt(sx, sy);
+      state.hover = i >= 0 ? {robot: i, x: sx, y: sy} : null;
+      if (i >= 0) showTip(sx, sy, robotInfo(robots[i])); else tooltip.style.display = 'none';
+    });
+    world.addEventListener('mouseleave', () => { tooltip.style.display = 'none'; state.hover = null; });
+    for (const p of plots) {
+      p.cursor.addEventListener('mousemove', (e) => {
+        if (!p.frame) return;
+        const r = p.cursor.getBoundingClientRect();
+        const t = p.frame.xInv(e.clientX - r.left);
+        const f = FV.frameAt(times, t);
+        const text = ['t ' + t.toFixed(2) + ' s'].concat(p.curves.map((c) => c.label + ': ' + FV.fmt(FV.valueAt(c.y, 1, 0, f)) + ' m')).join('\n');
+        p.box.title = '';
+        showPlotTip(p, e.clientX - r.left, e.clientY - r.top, text);
+      });
+      p.cursor.addEventListener('mouseleave', () => { p.tip && (p.tip.style.display = 'none'); });
+      p.cursor.addEventListener('click', (e) => {
+        if (!p.frame) return;
+        const r = p.cursor.getBoundingClientRect();
+        api.setTime(p.frame.xInv(e.clientX - r.left));
+      });
+    }
+    function showPlotTip(p, x, y, text) {
+      if (!p.tip) { p.tip = el('div', {class: 'tooltip'}); p.box.appendChild(p.tip); }
+      p.tip.textContent = text; p.tip.style.display = 'block';
+      p.tip.style.left = Math.min(x + 12, p.box.clientWidth - 160) + 'px'; p.tip.style.top = (y + 8) + 'px';
+    }
+    slider.addEventListener('input', () => { api.setTime(Number(slider.value)); });
+    playBtn.addEventListener('click', () => (state.playing ? api.pause() : api.play()));
+    backBtn.addEventListener('click', () => api.step(-1));
+    fwdBtn.addEventListener('click', () => api.step(1));
+    speedSel.addEventListener('change', () => { state.speed = Number(speedSel.value); });
+    fitBtn.addEventListener('click', () => api.fit());
+    followSel.addEventListener('change', () => setFollow(followSel.value));
+    function setFollow(name) { state.follow = name; followSel.value = name; state.dirty = true; }
+    function onKey(e) {
+      if (!container.isConnected || e.target.tagName === 'INPUT' && e.target.type !== 'range' || e.target.tagName === 'SELECT') return;
+      if (e.key === ' ') { e.preventDefault(); state.playing ? api.pause() : api.play(); }
+      else if (e.key === 'ArrowRight') { e.preventDefault(); e.shiftKey ? api.setTime(state.t + 1) : api.step(1); }
+      else if (e.key === 'ArrowLeft') { e.preventDefault(); e.shiftKey ? api.setTime(state.t - 1) : api.step(-1); }
+      else if (e.key === '+' || e.key === '=') api.setSpeed(FV.nextSpeed(state.speed, 1));
+      else if (e.key === '-' || e.key === '_') api.setSpeed(FV.nextSpeed(state.speed, -1));
+      else if (e.key === 'f') api.fit();
+    }
+    window.addEventListener('keydown', onKey);
+    window.addEventListener('resize', () => { state.resized = true; state.dirty = true; });
+
+    // ---- the loop ----
+    let raf = 0;
+    function loop(now) {
+      raf = requestAnimationFrame(loop);
+      if (state.playing) {
+        if (lastTick !== null) {
+          let t = state.t + (now - lastTick) / 1000 * state.speed;
+          if (t >= t1) { t = t1; state.playing = false; playBtn.textContent = 'Play'; }
+          state.t = t;
+          state.dirty = true;
+        }
+        lastTick = now;
+      }
+      if (!state.dirty) return;
+      const start = performance.now();
+      if (state.resized) {
+        state.resized = false;
+        size = fitCanvas(world);
+        cam.width = size.w; cam.height = size.h;
+        drawPlots(); drawMarks();
+      }
+      state.dirty = false;
+      drawWorld();
+      drawCursors();
+      slider.value = String(state.t);
+      timeLabel.textContent = state.t.toFixed(2) + ' / ' + t1.toFixed(2) + ' s';
+      if (state.hover) showTip(state.hover.x, state.hover.y, robotInfo(robots[state.hover.robot]));
+      frameTimes.push(now);
+      drawMs.push(performance.now() - start);
+      if (frameTimes.length > 240) { frameTimes.shift(); drawMs.shift(); }
+      if (frameTimes.length % 15 === 0) fpsLabel.textContent = api.fps().toFixed(0) + ' fps';
+    }
+
+    const api = {
+      kind: 'run',
+      get time() { return state.t; },
+      get playing() { return state.playing; },
+      get speed() { return state.speed; },
+      get follow() { return state.follow; },
+      t0: t0, t1: t1,
+      frameTimes: frameTimes,
+      drawMs: drawMs,
+      robots: robots.map((r) => r.name),
+      setTime(t) {
+        state.t = Math.max(t0, Math.min(t1, Number(t)));
+        state.dirty = true;
+        draw();
+        return state.t;
+      },
+      play() {
+        if (state.t >= t1) state.t = t0;
+        state.playing = true; lastTick = null; playBtn.textContent = 'Pause'; state.dirty = true;
+      },
+      pause() { state.playing = false; playBtn.textContent = 'Play'; },
+      step(dir) { api.pause(); api.setTime(FV.stepFrame(times, state.t, dir)); },
+      setSpeed(s) { state.speed = s; speedSel.value = String(s); },
+      fit() { setFollow(''); FV.fit(cam, fitBox, 20); state.dirty = true; },
+      setFollow: setFollow,
+      camera: cam,
+      // Where robot `name` is drawn at the current time, in CSS pixels from the world
+      // canvas's top-left corner, with the truth pose there; null for an unknown robot.
+      robotScreenPosition(name) {
+        const r = robots[byName.get(name)];
+        if (!r || !r.truth) return null;
+        const p = poseOf(r, state.t);
+        const [x, y] = FV.worldToScreen(cam, p[0], p[1]);
+        const rect = world.getBoundingClientRect();
+        return {x: x, y: y, pageX: rect.left + x, pageY: rect.top + y, pose: p};
+      },
+      robotColor(name) { const r = robots[byName.get(name)]; return r ? r.color.slice() : null; },
+      // Frames per second over the last second of drawn frames.
+      fps() {
+        const n = frameTimes.length;
+        if (n < 2) return 0;
+        const last = frameTimes[n - 1];
+        let i = n - 1;
+        while (i > 0 && last - frameTimes[i - 1] <= 1000) i--;
+        return (n - 1 - i) / Math.max(1e-3, (last - frameTimes[i]) / 1000);
+      },
+      resetFrameTimer() { frameTimes.length = 0; drawMs.length = 0; },
+      destroy() { cancelAnimationFrame(raf); window.removeEventListener('keydown', onKey); },
+    };
+    function draw() {
+      // Draw now (setTime is synchronous for tests); the loop draws again only if dirty.
+      state.dirty = false;
+      drawWorld(); drawCursors();
+      slider.value = String(state.t);
+      timeLabel.textContent = state.t.toFixed(2) + ' / ' + t1.toFixed(2) + ' s';
+    }
+    drawPlots();
+    drawMarks();
+    draw();
+    raf = requestAnimationFrame(loop);
+    return api;
+  }
+
+  FV.createReplay = createReplay;
+})(typeof module !== 'undefined' ? module.exports : (globalThis.FV = globalThis.FV || {}));
