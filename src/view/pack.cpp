@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -83,32 +85,35 @@ Scene sceneFromYaml(const std::string& yaml_text, const std::string& scenario_fi
   if (!root.IsMap()) return scene;
   anchorRelativeFiles(root, scenario_file, scene.warnings);
 
-  char tmpl[] = "/tmp/formsim-view-XXXXXX.yaml";
-  const int fd = mkstemps(tmpl, 5);
+  // The loader reads a file: a private copy in the temporary folder (TMPDIR), removed after.
+  const std::string pattern = (fs::temp_directory_path() / "formsim-view-XXXXXX.yaml").string();
+  std::vector<char> tmpl(pattern.begin(), pattern.end());
+  tmpl.push_back('\0');
+  const int fd = mkstemps(tmpl.data(), 5);
   if (fd >= 0) {
     close(fd);
     {
       YAML::Emitter e;
       e << root;
-      std::ofstream(tmpl) << e.c_str() << "\n";
+      std::ofstream(tmpl.data()) << e.c_str() << "\n";
     }
     try {
       ControllerRegistry registry = builtinControllers();
-      const ScenarioSpec spec = loadScenario(tmpl, LoadOptions{}, registry);
+      const ScenarioSpec spec = loadScenario(tmpl.data(), LoadOptions{}, registry);
       for (const RobotSpec& r : spec.robots) {
         scene.order.push_back(r.name);
         scene.robots[r.name] = {r.body.length, r.body.width, r.laser};
       }
       scene.world = spec.world;
-      std::remove(tmpl);
+      std::remove(tmpl.data());
       return scene;
     } catch (const std::exception& e) {
       std::string why = e.what();
-      if (why.rfind(tmpl, 0) == 0) why = "scenario" + why.substr(std::string(tmpl).size());
+      if (why.rfind(tmpl.data(), 0) == 0) why = "scenario" + why.substr(std::strlen(tmpl.data()));
       scene.warnings.push_back("the recorded scenario did not load (" + why +
                                "); sizes and lasers are read from its text");
     }
-    std::remove(tmpl);
+    std::remove(tmpl.data());
   }
   // Fallback: the few values the page draws, read from the text with the defaults of the specs.
   const auto num = [](const YAML::Node& n, double fallback) {

@@ -9,6 +9,8 @@
   };
 
   function base64ToBytes(s) {
+    // Native where the browser has it (Chromium 140+): several times faster than atob.
+    if (typeof Uint8Array.fromBase64 === 'function') return Uint8Array.fromBase64(s);
     const bin = atob(s);
     const out = new Uint8Array(bin.length);
     for (let i = 0; i < bin.length; i++) out[i] = bin.charCodeAt(i);

@@ -11,6 +11,7 @@
       const raw = JSON.parse(document.getElementById('formsim-data').textContent);
       const data = FV.decodeAll(raw);
       const decodeMs = performance.now() - t;
+      const buildStart = performance.now();
       let view;
       if (data.kind === 'run') {
         document.body.classList.add('run-page');
@@ -20,6 +21,8 @@
       }
       view.data = data;
       view.decodeMs = decodeMs;
+      view.buildMs = performance.now() - buildStart;
+      view.startMs = t;
       // Milliseconds from the start of navigation until the page answers input.
       view.readyMs = performance.now();
       view.ready = true;

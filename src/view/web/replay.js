@@ -44,13 +44,15 @@
     c.height = map.height;
     const ctx = c.getContext('2d');
     const img = ctx.createImageData(map.width, map.height);
-    for (let y = 0; y < map.height; y++)
+    // One 32-bit write a pixel (RGBA bytes little-endian: alpha in the top byte).
+    const px = new Uint32Array(img.data.buffer);
+    for (let y = 0; y < map.height; y++) {
+      const row = (map.height - 1 - y) * map.width, src = y * map.width;
       for (let x = 0; x < map.width; x++) {
-        const v = map.cells[y * map.width + x];
-        const o = ((map.height - 1 - y) * map.width + x) * 4;
-        img.data[o] = img.data[o + 1] = img.data[o + 2] = v;
-        img.data[o + 3] = 255;
+        const v = map.cells[src + x];
+        px[row + x] = 0xff000000 | (v << 16) | (v << 8) | v;
       }
+    }
     ctx.putImageData(img, 0, 0);
     return c;
   }
@@ -113,6 +115,9 @@
     container.appendChild(el('div', {class: 'replay'}, [
       el('div', {class: 'main'}, [worldBox, timelineBox, plotsBox]), side]));
     buildSide(side);
+    const T = (FV.timings = {});
+    let tm = performance.now();
+    const mark = (name) => { const n = performance.now(); T[name] = n - tm; tm = n; };
 
     // ---- data derived once ----
     const box = FV.emptyBox();
@@ -133,7 +138,9 @@
     const useBox = FV.emptyBox();
     for (const r of robots) { if (r.truth) FV.extendBox(useBox, r.truth, 3); if (r.path) FV.extendBox(useBox, r.path); }
     const fitBox = Number.isFinite(useBox[0]) ? [useBox[0] - 1.5, useBox[1] - 1.5, useBox[2] + 1.5, useBox[3] + 1.5] : box;
+    mark('layout');
     const mapCanvas = run.world.map ? mapImage(run.world.map) : null;
+    mark('map');
     const frameDt = times.length > 1 ? (t1 - t0) / (times.length - 1) : 0.01;
     const trailFrames = Math.max(2, Math.round((crowd ? 2 : TRAIL_SECONDS) / frameDt));
 
@@ -383,7 +390,9 @@
         });
       }
       // Scale bar.
-      const meters = FV.niceTicks(0, 120 / cam.scale, 1)[1] || 1;
+      // The largest 1, 2 or 5 times a power of ten that fits in 120 px.
+      const most = 120 / cam.scale, p10 = Math.pow(10, Math.floor(Math.log10(most)));
+      const meters = [5, 2, 1].map((m) => m * p10).find((m) => m <= most) || p10;
       ctx.fillStyle = '#222'; ctx.fillRect(12, size.h - 14, meters * cam.scale, 3);
       ctx.font = '11px sans-serif'; ctx.textAlign = 'left'; ctx.textBaseline = 'bottom';
       ctx.fillText(FV.fmt(meters) + ' m', 12, size.h - 16);
@@ -463,16 +472,27 @@
         sideEl.appendChild(d);
       }
       sideEl.appendChild(el('h2', {text: 'Metrics'}));
+      // Up to three robots side by side; more through a chooser, one robot at a time.
       const names = Object.keys(run.metrics || {});
-      const shown = names.slice(0, 12);
-      const keys = [];
-      for (const n of shown) for (const k of Object.keys(run.metrics[n])) if (!keys.includes(k)) keys.push(k);
       const mt = el('table', {class: 'metrics'});
-      mt.appendChild(el('tr', {}, [el('th', {text: 'metric'})].concat(shown.map((n) => el('th', {text: n})))));
-      for (const k of keys)
-        mt.appendChild(el('tr', {}, [el('td', {text: k})].concat(shown.map((n) => el('td', {text: FV.fmt(run.metrics[n][k])})))));
+      function fillMetrics(shown) {
+        mt.innerHTML = '';
+        const keys = [];
+        for (const n of shown) for (const k of Object.keys(run.metrics[n])) if (!keys.includes(k)) keys.push(k);
+        mt.appendChild(el('tr', {}, [el('th', {text: 'metric'})].concat(shown.map((n) => el('th', {text: n})))));
+        for (const k of keys)
+          mt.appendChild(el('tr', {}, [el('td', {text: k})].concat(shown.map((n) => el('td', {text: FV.fmt(run.metrics[n][k])})))));
+      }
+      if (names.length > 3) {
+        const pickRobot = el('select', {class: 'metrics-robot'});
+        for (const n of names) pickRobot.appendChild(el('option', {value: n, text: n}));
+        pickRobot.addEventListener('change', () => fillMetrics([pickRobot.value]));
+        sideEl.appendChild(el('p', {}, [document.createTextNode('robot '), pickRobot, document.createTextNode(' (' + names.length + ' robots)')]));
+        fillMetrics([names[0]]);
+      } else {
+        fillMetrics(names);
+      }
       sideEl.appendChild(mt);
-      if (names.length > shown.length) sideEl.appendChild(el('p', {text: '(first ' + shown.length + ' of ' + names.length + ' robots)'}));
       sideEl.appendChild(el('h2', {text: 'Keys'}));
       sideEl.appendChild(el('p', {class: 'keys', text: 'space play/pause \u00b7 \u2190/\u2192 frame (shift: 1 s) \u00b7 +/- speed \u00b7 f fit \u00b7 wheel zoom \u00b7 drag pan \u00b7 click a robot to follow it'}));
     }
@@ -682,9 +702,12 @@
       slider.value = String(state.t);
       timeLabel.textContent = state.t.toFixed(2) + ' / ' + t1.toFixed(2) + ' s';
     }
+    mark('setup');
     drawPlots();
+    mark('plots');
     drawMarks();
     draw();
+    mark('draw');
     raf = requestAnimationFrame(loop);
     return api;
   }
