@@ -3,7 +3,8 @@
 # thesis run and sweep of experiments/thesis.yaml, draws every figure and writes report.md,
 # which puts formsim's numbers beside the thesis's. Usage: scripts/reproduce.sh [OUTDIR]
 # (default out/reproduce). Env: FORMSIM (use this binary, skip setup and build), JOBS (sweep
-# threads). Layout of OUTDIR: <id>.h5 per thesis.yaml entry, figures/ (PNG + SVG), report.md.
+# threads). Layout of OUTDIR: <id>.h5 per thesis.yaml entry, figures/ (PNG + SVG, and <id>.html,
+# the `formsim view` replay of each run), report.md.
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 out=$(realpath -m "${1:-$top/out/reproduce}")
@@ -32,6 +33,8 @@ while IFS=$'\t' read -r -u 3 -a line; do
       "$FORMSIM" "${args[@]}" -o "$out/$id.h5" --force >"$out/$id.txt"
       "$py" "$top/analysis/plot_run.py" "$out/$id.h5" -o "$out/figures" --print \
         >"$out/$id.summary.txt" 2>/dev/null
+      # The interactive replay beside the PNGs (docs/viewer.md); report.md links it.
+      "$FORMSIM" view "$out/$id.h5" -o "$out/figures/$id.html" --force >/dev/null
       echo "reproduce: $id (${args[*]:1}) after $(elapsed) s" >&2 ;;
     sweep)
       "$FORMSIM" "${args[@]}" -o "$out/$id.h5" --force -q ${JOBS:+-j "$JOBS"}
@@ -45,5 +48,20 @@ while IFS=$'\t' read -r -u 3 -a line; do
 done 3<<<"$plan"
 
 "$py" "$top/analysis/report.py" "$out" --figures "$out/figures" --elapsed "$(elapsed)"
+# report.py knows the figures; the replays are listed here, one link per run, relative to OUTDIR.
+pages=("$out"/figures/*.html)
+if [ -e "${pages[0]}" ]; then
+  {
+    echo
+    echo "## Replays"
+    echo
+    echo "One self-contained page per run (\`formsim view\`, docs/viewer.md); open it in a browser, offline."
+    echo
+    for p in "${pages[@]}"; do
+      name=$(basename "$p" .html)
+      echo "- [$name](figures/$name.html) ($(du -k "$p" | cut -f1) KB)"
+    done
+  } >>"$out/report.md"
+fi
 echo "reproduce: $(ls "$out/figures" | wc -l) figure files in $out/figures, report $out/report.md" >&2
 echo "reproduce: took $(elapsed) s" >&2

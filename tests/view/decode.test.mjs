@@ -54,3 +54,15 @@ test('decodeAll replaces typed arrays anywhere and leaves the rest', () => {
   assert.equal(v.list[0][0], 7);
   assert.equal(v.nested.n, null);
 });
+
+test('members named for later stay encoded until decodeLater', () => {
+  const pending = [];
+  const enc = {dtype: 'u8', shape: [1], b64: 'Bw=='};
+  const v = FV.decodeAll({robots: [{truth: enc, scans: {time: enc}}]}, ['scans'], pending);
+  assert.equal(v.robots[0].truth[0], 7);
+  assert.equal(v.robots[0].scans.time.b64, 'Bw==');
+  assert.equal(pending.length, 1);
+  FV.decodeLater(pending);
+  assert.equal(v.robots[0].scans.time[0], 7);
+  assert.equal(pending.length, 0);
+});

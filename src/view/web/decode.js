@@ -45,19 +45,35 @@
     return out;
   }
 
-  // Every typed array anywhere in `v` decoded in place of its description.
-  function decodeAll(v) {
+  // Every typed array anywhere in `v` decoded in place of its description. Members named in
+  // `later` (e.g. scans, particles: most of a page's bytes) are left as they are and listed in
+  // `pending` as [object, key] for decodeLater, so the page can answer input before they are read.
+  function decodeAll(v, later, pending) {
     if (isTyped(v)) return decodeArray(v);
-    if (Array.isArray(v)) return v.map(decodeAll);
+    if (Array.isArray(v)) return v.map((x) => decodeAll(x, later, pending));
     if (v !== null && typeof v === 'object') {
       const out = {};
-      for (const k of Object.keys(v)) out[k] = decodeAll(v[k]);
+      for (const k of Object.keys(v)) {
+        if (later && later.includes(k) && pending) {
+          out[k] = v[k];
+          pending.push([out, k]);
+        } else {
+          out[k] = decodeAll(v[k], later, pending);
+        }
+      }
       return out;
     }
     return v;
   }
 
+  // Decodes what decodeAll left for later.
+  function decodeLater(pending) {
+    for (const [obj, k] of pending) obj[k] = decodeAll(obj[k]);
+    pending.length = 0;
+  }
+
   FV.base64ToBytes = base64ToBytes;
   FV.decodeArray = decodeArray;
   FV.decodeAll = decodeAll;
+  FV.decodeLater = decodeLater;
 })(typeof module !== 'undefined' ? module.exports : (globalThis.FV = globalThis.FV || {}));

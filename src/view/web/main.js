@@ -9,7 +9,9 @@
     try {
       const t = performance.now();
       const raw = JSON.parse(document.getElementById('formsim-data').textContent);
-      const data = FV.decodeAll(raw);
+      // Scans and particles are decoded right after the page is ready (they only add layers).
+      const pending = [];
+      const data = FV.decodeAll(raw, ['scans', 'particles'], pending);
       const decodeMs = performance.now() - t;
       const buildStart = performance.now();
       let view;
@@ -27,6 +29,13 @@
       view.readyMs = performance.now();
       view.ready = true;
       window.formsimView = view;
+      setTimeout(() => {
+        const t2 = performance.now();
+        FV.decodeLater(pending);
+        view.laterMs = performance.now() - t2;
+        if (view.redraw) view.redraw();
+        view.complete = true;
+      }, 0);
     } catch (e) {
       app.innerHTML = '';
       const p = document.createElement('pre');

@@ -256,7 +256,7 @@
       if (state.layers.particles)
         for (const r of robots) {
           const P = r.particles;
-          if (!P) continue;
+          if (!P || !(P.time instanceof Float64Array)) continue;
           const j = FV.lastAtOrBefore(P.time, state.t);
           if (j < 0) continue;
           for (let i = P.offset[j]; i < P.offset[j + 1]; i++) {
@@ -269,7 +269,7 @@
       if (state.layers.laser)
         for (const r of robots) {
           const S = r.scans, L = r.laser;
-          if (!S || !L) continue;
+          if (!S || !L || !(S.time instanceof Float64Array)) continue;
           const j = FV.lastAtOrBefore(S.time, state.t);
           if (j < 0 || state.t - S.time[j] > 1.0) continue;
           const p = poseOf(r, S.time[j]);
@@ -671,6 +671,7 @@
       setSpeed(s) { state.speed = s; speedSel.value = String(s); },
       fit() { setFollow(''); FV.fit(cam, fitBox, 20); state.dirty = true; },
       setFollow: setFollow,
+      redraw() { state.dirty = true; },
       camera: cam,
       // Where robot `name` is drawn at the current time, in CSS pixels from the world
       // canvas's top-left corner, with the truth pose there; null for an unknown robot.
