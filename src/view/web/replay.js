@@ -278,19 +278,22 @@
           const ox = p[0] + c * L.mount[0] - s * L.mount[1], oy = p[1] + s * L.mount[0] + c * L.mount[1];
           const [sx0, sy0] = FV.worldToScreen(cam, ox, oy);
           const beams = S.ranges.shape[1];
-          ctx.strokeStyle = rgb(r.color, 0.18);
           ctx.lineWidth = 1;
-          ctx.beginPath();
+          // Beams with a return drawn darker than those that read range_max (no return).
           const hits = [];
-          for (let b = 0; b < beams; b++) {
-            const range = S.ranges[j * beams + b];
-            if (!Number.isFinite(range)) continue;
-            const ang = p[2] + L.mount[2] + L.angle_min + b * L.increment;
-            const [sx, sy] = FV.worldToScreen(cam, ox + range * Math.cos(ang), oy + range * Math.sin(ang));
-            ctx.moveTo(sx0, sy0); ctx.lineTo(sx, sy);
-            if (range < L.range_max - 1e-3) hits.push(sx, sy);
+          for (const withReturn of [true, false]) {
+            ctx.strokeStyle = rgb(r.color, withReturn ? 0.1 : 0.035);
+            ctx.beginPath();
+            for (let b = 0; b < beams; b++) {
+              const range = S.ranges[j * beams + b];
+              if (!Number.isFinite(range) || (range < L.range_max - 1e-3) !== withReturn) continue;
+              const ang = p[2] + L.mount[2] + L.angle_min + b * L.increment;
+              const [sx, sy] = FV.worldToScreen(cam, ox + range * Math.cos(ang), oy + range * Math.sin(ang));
+              ctx.moveTo(sx0, sy0); ctx.lineTo(sx, sy);
+              if (withReturn) hits.push(sx, sy);
+            }
+            ctx.stroke();
           }
-          ctx.stroke();
           ctx.fillStyle = rgb(r.color, 0.9);
           for (let i = 0; i < hits.length; i += 2) ctx.fillRect(hits[i] - 1, hits[i + 1] - 1, 2, 2);
         }
