@@ -207,13 +207,21 @@ void writePoses(JsonWriter& w, const std::vector<double>& v, std::size_t rows, b
     w.f32(v, {rows, 3});
 }
 
-void writeScans(JsonWriter& w, const h5::Handle& g, const PackLimits& limits) {
-  if (!h5::exists(g, "scan") || !h5::exists(g, "scan_time")) return;
+bool hasScans(const h5::Handle& g) { return h5::exists(g, "scan") && h5::exists(g, "scan_time"); }
+bool hasParticles(const h5::Handle& g) {
+  return h5::exists(g, "particle_time") && h5::exists(g, "particle_offset") &&
+         h5::exists(g, "particle_pose");
+}
+
+// `budget`: bytes for this robot's scans (i16 ranges).
+void writeScans(JsonWriter& w, const h5::Handle& g, const PackLimits& limits, std::size_t budget) {
+  if (!hasScans(g)) return;
   const std::vector<double> t = h5::readDoubles(g, "scan_time");
   const std::vector<double> ranges = h5::readDoubles(g, "scan");
   if (t.empty() || ranges.size() % t.size() != 0) return;
   const std::size_t beams = ranges.size() / t.size();
-  const std::vector<std::size_t> rows = strided(t.size(), limits.max_scans);
+  const std::size_t fit = std::max<std::size_t>(1, budget / std::max<std::size_t>(1, beams * 2));
+  const std::vector<std::size_t> rows = strided(t.size(), std::min(limits.max_scans, fit));
   w.key("scans").beginObject();
   w.key("recorded").integer(t.size());
   w.key("time").f64(pick(t, 1, rows), {rows.size()});
@@ -221,10 +229,10 @@ void writeScans(JsonWriter& w, const h5::Handle& g, const PackLimits& limits) {
   w.endObject();
 }
 
-void writeParticles(JsonWriter& w, const h5::Handle& g, const PackLimits& limits) {
-  if (!h5::exists(g, "particle_time") || !h5::exists(g, "particle_offset") ||
-      !h5::exists(g, "particle_pose"))
-    return;
+// `budget`: bytes for this robot's particles (i16 x, y, theta and a u8 weight: 7 a particle).
+void writeParticles(JsonWriter& w, const h5::Handle& g, const PackLimits& limits,
+                    std::size_t budget) {
+  if (!hasParticles(g)) return;
   const std::vector<double> t = h5::readDoubles(g, "particle_time");
   const std::vector<std::uint64_t> offset = h5::readU64(g, "particle_offset");
   const std::vector<double> pose = h5::readDoubles(g, "particle_pose");
@@ -234,7 +242,11 @@ void writeParticles(JsonWriter& w, const h5::Handle& g, const PackLimits& limits
   if (t.empty() || offset.size() != t.size() + 1 || pose.size() % 3 != 0 ||
       offset.back() != total || (!weight.empty() && weight.size() != total))
     return;
-  const std::vector<std::size_t> frames = strided(t.size(), limits.max_particle_frames);
+  // Sets of the sizes they have (capped), as many as the budget holds.
+  const std::size_t per_set = std::min(limits.max_particles_per_frame, total / t.size() + 1);
+  const std::size_t fit = std::max<std::size_t>(1, budget / (7 * per_set));
+  const std::vector<std::size_t> frames =
+      strided(t.size(), std::min(limits.max_particle_frames, fit));
   std::vector<double> kept_pose, kept_t;
   std::vector<std::uint8_t> kept_w;
   std::vector<std::uint32_t> kept_offset{0};
@@ -283,7 +295,7 @@ void writeWaits(JsonWriter& w, const std::vector<double>& flag, const std::vecto
 void writeRobot(JsonWriter& w, const h5::Handle& root, const std::string& name,
                 const RobotScene& rs, const std::vector<double>& time,
                 const std::vector<std::size_t>& frames, bool detailed, bool compact,
-                const PackLimits& limits) {
+                const PackLimits& limits, std::size_t layer_budget) {
   const h5::Handle g = h5::openGroup(root, "robots/" + name);
   const std::size_t n = time.size(), f = frames.size();
   w.beginObject();
@@ -331,8 +343,8 @@ void writeRobot(JsonWriter& w, const h5::Handle& root, const std::string& name,
       }
     }
     if (rs.laser) writeLaser(w, *rs.laser);
-    writeScans(w, g, limits);
-    writeParticles(w, g, limits);
+    writeScans(w, g, limits, layer_budget);
+    writeParticles(w, g, limits, layer_budget);
   }
   if (h5::exists(g, "contact_time")) {
     w.key("contacts").beginArray();
@@ -433,6 +445,13 @@ void writeRun(JsonWriter& w, const h5::Handle& root, const Scene& scene, const P
       std::max<std::size_t>(1, limits.max_pose_samples / std::max<std::size_t>(robots.size(), 1));
   const std::vector<std::size_t> frames = strided(time.size(), cap);
   const bool compact = robots.size() > limits.max_detailed_robots;
+  // The layer budget, shared evenly by the scans and particle sets of the detailed robots.
+  std::size_t layers = 0;
+  for (std::size_t i = 0; i < robots.size() && i < limits.max_detailed_robots; ++i) {
+    const h5::Handle g = h5::openGroup(root, "robots/" + robots[i]);
+    layers += (hasScans(g) ? 1 : 0) + (hasParticles(g) ? 1 : 0);
+  }
+  const std::size_t layer_budget = limits.layer_bytes / std::max<std::size_t>(layers, 1);
 
   w.key("time").f64(pick(time, 1, frames), {frames.size()});
   w.key("recorded_samples").integer(time.size());
@@ -442,7 +461,7 @@ void writeRun(JsonWriter& w, const h5::Handle& root, const Scene& scene, const P
   for (std::size_t i = 0; i < robots.size(); ++i) {
     const auto it = scene.robots.find(robots[i]);
     writeRobot(w, root, robots[i], it != scene.robots.end() ? it->second : RobotScene{}, time,
-               frames, i < limits.max_detailed_robots, compact, limits);
+               frames, i < limits.max_detailed_robots, compact, limits, layer_budget);
   }
   w.endArray();
   writeMetrics(w, root, robots);

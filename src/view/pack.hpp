@@ -18,6 +18,10 @@ struct PackLimits {
   std::size_t max_detailed_robots = 50;
   /// AMCL particles per drawn frame, evenly strided from the recorded set.
   std::size_t max_particles_per_frame = 300;
+  /// Bytes (before base64) for scans and particles of the whole page, shared evenly by each
+  /// detailed robot's scans and particles: what keeps a 65 s two-robot AMCL run with both
+  /// recorded at 25 Hz under 5 MB. Scans and particle sets are strided in time to fit.
+  std::size_t layer_bytes = 2'400'000;
   /// Particle frames kept per robot (evenly strided in time).
   std::size_t max_particle_frames = 1000;
   /// Scans kept per robot (evenly strided in time).

@@ -265,6 +265,13 @@ TEST_F(ViewPack, ParticlesAreCappedPerFrameAndContactsAndWaitsRead) {
   EXPECT_NEAR(pose.values[299 * 3], 0.001 * (299 * 1000 / 300), 0.002);
   const Array w = decode(p["weight"]);
   EXPECT_EQ(w.values[0], std::round(255.0 / 1000.0));
+  // A budget of two sets of 300 keeps the first and the last set.
+  view::PackLimits small;
+  small.layer_bytes = 2 * 7 * 300;
+  const YAML::Node ps = YAML::Load(view::packRunFile(path, small))["run"]["robots"][1]["particles"];
+  EXPECT_EQ(decode(ps["offset"]).values, (std::vector<double>{0, 300, 600}));
+  EXPECT_EQ(decode(ps["time"]).values, (std::vector<double>{0.5, 1.5}));
+  EXPECT_EQ(ps["recorded_frames"].as<int>(), 3);
   EXPECT_EQ(fol["contacts"].size(), 2u);
   EXPECT_DOUBLE_EQ(fol["contacts"][1].as<double>(), 3.5);
   ASSERT_EQ(fol["waits"].size(), 1u);

@@ -470,6 +470,13 @@
       sideEl.appendChild(el('h2', {text: 'Provenance'}));
       sideEl.appendChild(table);
       for (const w of run.warnings || []) sideEl.appendChild(el('p', {class: 'warning', text: w}));
+      // What of the recorded scans and particle sets the page holds (pack.hpp's limits).
+      for (const r of robots) {
+        const kept = [];
+        if (r.scans) kept.push(r.scans.time.shape[0] + ' of ' + r.scans.recorded + ' scans');
+        if (r.particles) kept.push(r.particles.time.shape[0] + ' of ' + r.particles.recorded_frames + ' particle sets');
+        if (kept.length) sideEl.appendChild(el('p', {class: 'kept', text: r.name + ': ' + kept.join(', ')}));
+      }
       if (pv.scenario_yaml) {
         const d = el('details', {}, [el('summary', {text: 'resolved scenario'}), el('pre', {text: pv.scenario_yaml})]);
         sideEl.appendChild(d);
