@@ -12,6 +12,11 @@
     return a === undefined ? 'rgb(' + c.join(',') + ')' : 'rgba(' + c.join(',') + ',' + a + ')';
   }
 
+  // `c` blended by `a` over the world view's background (#f4f4f4).
+  function tint(c, a) {
+    return c.map((v) => Math.round(244 + (v - 244) * a));
+  }
+
   function el(tag, attrs, children) {
     const e = document.createElement(tag);
     for (const k of Object.keys(attrs || {})) {
@@ -144,6 +149,13 @@
     const frameDt = times.length > 1 ? (t1 - t0) / (times.length - 1) : 0.01;
     const trailFrames = Math.max(2, Math.round((crowd ? 2 : TRAIL_SECONDS) / frameDt));
 
+    // Robots with a trajectory by colour: one stroke or fill per colour draws them all.
+    const colourGroups = new Map();
+    for (const r of robots) {
+      if (!r.truth) continue;
+      if (!colourGroups.has(r.color)) colourGroups.set(r.color, []);
+      colourGroups.get(r.color).push(r);
+    }
     const cam = FV.makeCamera(800, 600);
     let size = fitCanvas(world);
     cam.width = size.w; cam.height = size.h;
@@ -218,29 +230,28 @@
           ctx.stroke();
           ctx.setLineDash([]);
         }
-      // Fading trails: four age bands, each one stroke for all robots of one colour.
+      // Fading trails: age bands, each one stroke for all robots of one colour. About 20,000
+      // vertices a frame in all (a crowd's trails are coarser), on frames that are multiples of
+      // the step so that a trail's corners do not move while it plays.
       if (state.layers.trails) {
         const k1 = f.k;
-        for (let band = 0; band < 4; band++) {
-          const a = Math.max(0, k1 - Math.round(trailFrames * (4 - band) / 4));
-          const b = Math.max(0, k1 - Math.round(trailFrames * (3 - band) / 4));
+        const bands = crowd ? 2 : 4;
+        const perRobot = Math.max(2, Math.min(240, Math.floor(20000 / Math.max(1, robots.length))));
+        const step = Math.max(1, Math.floor(trailFrames / perRobot));
+        for (let band = 0; band < bands; band++) {
+          const a = Math.max(0, k1 - Math.round(trailFrames * (bands - band) / bands));
+          const b = Math.max(0, k1 - Math.round(trailFrames * (bands - 1 - band) / bands));
           if (b <= a) continue;
-          const step = Math.max(1, Math.floor((b - a) / 60));
           ctx.lineWidth = crowd ? 1 : 2;
-          const groups = new Map();
-          for (const r of robots) {
-            if (!r.truth) continue;
-            const key = r.color;
-            if (!groups.has(key)) groups.set(key, []);
-            groups.get(key).push(r);
-          }
-          for (const [color, rs] of groups) {
-            ctx.strokeStyle = rgb(color, 0.12 + 0.18 * band);
+          for (const [color, rs] of colourGroups) {
+            // An opaque tint of the colour on the background rather than alpha: a translucent
+            // stroke of a thousand sub-paths costs the rasterizer several times more.
+            ctx.strokeStyle = rgb(tint(color, 0.12 + (0.54 / bands) * band));
             ctx.beginPath();
             for (const r of rs) {
               let [sx, sy] = FV.worldToScreen(cam, r.truth[a * 3], r.truth[a * 3 + 1]);
               ctx.moveTo(sx, sy);
-              for (let k = a + step; k <= b; k += step) {
+              for (let k = Math.ceil((a + 1) / step) * step; k < b; k += step) {
                 [sx, sy] = FV.worldToScreen(cam, r.truth[k * 3], r.truth[k * 3 + 1]);
                 ctx.lineTo(sx, sy);
               }
@@ -682,6 +693,8 @@
       fit() { setFollow(''); FV.fit(cam, fitBox, 20); state.dirty = true; },
       setFollow: setFollow,
       redraw() { state.dirty = true; },
+      layers: state.layers,
+      setLayer(name, on) { state.layers[name] = !!on; state.dirty = true; },
       camera: cam,
       // Where robot `name` is drawn at the current time, in CSS pixels from the world
       // canvas's top-left corner, with the truth pose there; null for an unknown robot.
