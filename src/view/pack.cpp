@@ -18,6 +18,7 @@
 #include "io/h5.hpp"
 #include "io/run_file.hpp"
 #include "io/sweep_file.hpp"
+#include "maps/ros_map.hpp"
 #include "scenario/loader.hpp"
 #include "view/json_writer.hpp"
 
@@ -147,6 +148,42 @@ Scene sceneFromYaml(const std::string& yaml_text, const std::string& scenario_fi
       scene.order.push_back(name);
       scene.robots[name] = r;
     }
+  // The world as written: boxes, walls and the map file itself (anchored above).
+  const YAML::Node world = root["world"];
+  if (world && world.IsMap()) {
+    const auto vec = [&](const YAML::Node& n, Vec2 fallback) {
+      return n && n.IsSequence() && n.size() == 2 ? Vec2(num(n[0], 0.0), num(n[1], 0.0)) : fallback;
+    };
+    if (world["boxes"] && world["boxes"].IsSequence())
+      for (const YAML::Node& b : world["boxes"]) {
+        if (!b.IsMap()) continue;
+        WorldSpec::Box box;
+        box.center = vec(b["center"], box.center);
+        box.size = vec(b["size"], box.size);
+        box.angle = num(b["angle"], 0.0);
+        scene.world.boxes.push_back(box);
+      }
+    if (world["walls"] && world["walls"].IsSequence())
+      for (const YAML::Node& wl : world["walls"]) {
+        if (!wl.IsMap() || !wl["points"] || !wl["points"].IsSequence()) continue;
+        WorldSpec::Wall wall;
+        for (const YAML::Node& p : wl["points"]) wall.points.push_back(vec(p, Vec2::Zero()));
+        try {
+          wall.closed = wl["closed"] && wl["closed"].as<bool>();
+        } catch (const YAML::Exception&) {
+        }
+        scene.world.walls.push_back(wall);
+      }
+    if (world["map"] && world["map"].IsScalar()) {
+      try {
+        scene.world.map =
+            std::make_shared<const OccupancyMap>(loadRosMap(world["map"].Scalar(), {}));
+        scene.world.map_file = world["map"].Scalar();
+      } catch (const std::exception& e) {
+        scene.warnings.push_back(std::string("the map did not load: ") + e.what());
+      }
+    }
+  }
   return scene;
 }
 

@@ -4,6 +4,7 @@ and filtering, and (marked perf) time-to-interactive and frame rate of large pag
 import io
 import math
 import os
+import subprocess
 import time
 
 import h5py
@@ -14,7 +15,7 @@ from selenium.webdriver.common.action_chains import ActionChains
 from selenium.webdriver.common.by import By
 from selenium.webdriver.common.keys import Keys
 
-from conftest import SOURCE, formsim
+from conftest import FORMSIM, SOURCE, formsim
 
 
 def open_page(browser, path, timeout=30.0):
@@ -143,6 +144,48 @@ def test_hover_shows_the_robot_and_a_click_follows_it(browser, offset_run):
     assert browser.execute_script("return window.formsimView.camera.scale") > scale * 1.2
 
 
+def test_particles_contacts_and_waits_are_drawn(browser, offset_run, workdir):
+    """The opt-in datasets of docs/hdf5_layout.md, added to a copy of the run: a particle set
+    away from both robots is drawn in the leader's dark shade where the file puts it."""
+    h5, _ = offset_run
+    copy = workdir / "offset_particles.h5"
+    copy.write_bytes(h5.read_bytes())
+    with h5py.File(copy, "r+") as f:
+        t = f["time"][:]
+        lead, fol = f["robots/leader/truth"][:], f["robots/follower/truth"][:]
+        k = int(np.searchsorted(t, 2.5))
+        # A point at least 1.5 m from both robots at 2.5 s.
+        spot = next(p for p in ([lead[k, 0] + dx, lead[k, 1] + dy] for dx in (-2, 2, 0) for dy in (-2, 2, 0))
+                    if min(np.hypot(*(np.array(p) - lead[k, :2])), np.hypot(*(np.array(p) - fol[k, :2]))) > 1.5)
+        g = f["robots/leader"]
+        g["particle_time"] = np.array([1.0, 2.0, 3.0])
+        g["particle_offset"] = np.array([0, 50, 100, 150], dtype=np.uint64)
+        g["particle_pose"] = np.tile(np.array([spot[0], spot[1], 0.0], dtype=np.float32), (150, 1))
+        g["particle_weight"] = np.ones(150, dtype=np.float32)
+        g["contact_time"] = np.array([2.0])
+        waiting = np.zeros(len(t), dtype=np.uint8)
+        waiting[200:300] = 1
+        g["waiting"] = waiting
+    page = workdir / "offset_particles.html"
+    formsim("view", copy, "-o", page)
+    open_page(browser, page)
+    while not browser.execute_script("return window.formsimView.complete"):
+        time.sleep(0.02)
+    browser.execute_script("window.formsimView.setTime(2.5)")
+    at = browser.execute_script("return window.formsimView.worldToScreen(arguments[0], arguments[1])", *spot)
+    dark = [round(v * 0.45) for v in browser.execute_script("return window.formsimView.robotColor('leader')")]
+    got = pixel(browser, at["pageX"], at["pageY"])
+    assert close_colour(got, dark), f"particle pixel {got}, expected {dark}"
+    # Before the first set there is nothing there.
+    browser.execute_script("window.formsimView.setTime(0.5)")
+    assert not close_colour(pixel(browser, at["pageX"], at["pageY"]), dark)
+    # The contact at 2 s and the wait (records 200 to 299) are in the page's data.
+    robot = browser.execute_script("return window.formsimView.data.run.robots[0]")
+    assert robot["contacts"] == [2.0]
+    assert len(robot["waits"]) == 1 and abs(robot["waits"][0][1] - t[299]) < 1e-9
+    assert console_problems(browser) == []
+
+
 @pytest.fixture(scope="module")
 def sweep_page(workdir):
     h5 = workdir / "smoke.h5"
@@ -191,11 +234,13 @@ def test_sweep_row_opens_its_replay(browser, sweep_page):
     assert console_problems(browser) == []
 
 
-def measure(browser, page, play_seconds=3.0, speed=1):
+def measure(browser, page, play_seconds=4.0, speed=1):
     """Seconds until ready (from the driver's get), the page's own ready time (ms since
     navigation start) and the frame rate while playing, from the page's frame timer."""
     wall = open_page(browser, page)
     ready_ms = browser.execute_script("return window.formsimView.readyMs")
+    while not browser.execute_script("return window.formsimView.complete"):
+        time.sleep(0.02)
     browser.execute_script(
         "const v = window.formsimView; v.setSpeed(arguments[0]); v.setTime(v.t0); v.resetFrameTimer(); v.play()", speed)
     time.sleep(play_seconds)
@@ -208,18 +253,31 @@ def measure(browser, page, play_seconds=3.0, speed=1):
 @pytest.mark.perf
 def test_amcl_page_size_and_time_to_interactive(browser, workdir):
     h5 = workdir / "eight_offset_amcl.h5"
-    formsim("run", SOURCE / "scenarios/eight_offset_amcl.yaml", "--set", "robots.leader.laser.record=true",
-            "--set", "robots.follower.laser.record=true", "-o", h5)
+    args = ["run", SOURCE / "scenarios/eight_offset_amcl.yaml", "-o", h5]
+    for robot in ("leader", "follower"):
+        args += ["--set", f"robots.{robot}.laser.record=true"]
+    # Particle clouds at 25 Hz and contact/wait events where this formsim records them.
+    recorded = args + ["--set", "record.events=true"] + [
+        a for robot in ("leader", "follower") for a in ("--set", f"robots.{robot}.amcl.record_particles=25")]
+    r = subprocess.run([FORMSIM, *map(str, recorded)], capture_output=True, text=True, timeout=900)
+    if r.returncode != 0:
+        assert "record_particles" in r.stderr or "events" in r.stderr, r.stderr
+        formsim(*args)
     page = workdir / "eight_offset_amcl.html"
     start = time.monotonic()
     formsim("view", h5, "-o", page)
     view_s = time.monotonic() - start
     size = os.path.getsize(page)
     wall, ready_ms, fps, draw = measure(browser, page)
-    print(f"\nVIEW eight_offset_amcl: page {size / 1e6:.2f} MB, formsim view {view_s:.2f} s, "
+    with h5py.File(h5) as f:
+        particles = "particle_time" in f["robots/leader"]
+    print(f"\nVIEW eight_offset_amcl ({'scans and particles' if particles else 'scans'} at 25 Hz): "
+          f"page {size / 1e6:.2f} MB, formsim view {view_s:.2f} s, "
           f"ready {ready_ms:.0f} ms after navigation start ({wall:.2f} s from get), "
           f"{fps:.1f} fps playing, median draw {draw:.1f} ms")
     assert size < 5e6
+    if os.environ.get("FORMSIM_VIEW_TARGETS"):  # timings hold on an idle machine, not a loaded one
+        assert ready_ms < 1000 and view_s < 1.0
     assert console_problems(browser) == []
 
 
@@ -228,7 +286,9 @@ def test_thousand_robot_page_frame_rate(browser, workdir):
     scenario = workdir / "swarm_1000.yaml"
     formsim("generate", "swarm", "--robots", 1000, "--duration", 60, "-o", scenario)
     h5 = workdir / "swarm_1000.h5"
-    formsim("run", scenario, "-o", h5)
+    # 25 records a second (the generated swarm records one): trails and interpolation as a
+    # replay of a swarm would have them.
+    formsim("run", scenario, "--set", "record.every=4", "-o", h5)
     page = workdir / "swarm_1000.html"
     start = time.monotonic()
     formsim("view", h5, "-o", page)
@@ -237,4 +297,6 @@ def test_thousand_robot_page_frame_rate(browser, workdir):
     print(f"\nVIEW swarm 1000 robots 60 s: page {os.path.getsize(page) / 1e6:.2f} MB, formsim view "
           f"{view_s:.2f} s, ready {ready_ms:.0f} ms, {fps:.1f} fps playing, median draw {draw:.1f} ms")
     assert fps > 0
+    if os.environ.get("FORMSIM_VIEW_TARGETS"):
+        assert fps >= 30
     assert console_problems(browser) == []

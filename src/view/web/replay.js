@@ -263,19 +263,6 @@
         }
       }
       const poses = robots.map((r) => (r.truth ? FV.poseAt(r.truth, f) : null));
-      // Particles (the last set at or before t), alpha by weight.
-      if (state.layers.particles)
-        for (const r of robots) {
-          const P = r.particles;
-          if (!P || !(P.time instanceof Float64Array)) continue;
-          const j = FV.lastAtOrBefore(P.time, state.t);
-          if (j < 0) continue;
-          for (let i = P.offset[j]; i < P.offset[j + 1]; i++) {
-            const [sx, sy] = FV.worldToScreen(cam, P.pose[i * 3], P.pose[i * 3 + 1]);
-            ctx.fillStyle = rgb(r.color, (0.15 + 0.6 * P.weight[i] / 255).toFixed(2));
-            ctx.fillRect(sx - 1.5, sy - 1.5, 3, 3);
-          }
-        }
       // Laser rays of the last scan at or before t, from the truth pose at the scan's time.
       if (state.layers.laser)
         for (const r of robots) {
@@ -373,6 +360,20 @@
         });
         ctx.fill();
       }
+      // Particles (the last set at or before t) above the robots, which they mostly lie under;
+      // a darker shade of the robot's colour, alpha by weight.
+      if (state.layers.particles)
+        for (const r of robots) {
+          const P = r.particles;
+          if (!P || !(P.time instanceof Float64Array)) continue;
+          const j = FV.lastAtOrBefore(P.time, state.t);
+          if (j < 0) continue;
+          for (let i = P.offset[j]; i < P.offset[j + 1]; i++) {
+            const [sx, sy] = FV.worldToScreen(cam, P.pose[i * 3], P.pose[i * 3 + 1]);
+            ctx.fillStyle = rgb(r.color.map((v) => Math.round(v * 0.45)), (0.25 + 0.75 * P.weight[i] / 255).toFixed(2));
+            ctx.fillRect(sx - 1, sy - 1, 2, 2);
+          }
+        }
       // Contacts (fading rings where a contact began) and safety waits (an orange outline).
       robots.forEach((r, i) => {
         const p = poses[i];
@@ -705,6 +706,12 @@
         const [x, y] = FV.worldToScreen(cam, p[0], p[1]);
         const rect = world.getBoundingClientRect();
         return {x: x, y: y, pageX: rect.left + x, pageY: rect.top + y, pose: p};
+      },
+      // A world point (m) in CSS pixels on the page.
+      worldToScreen(x, y) {
+        const [sx, sy] = FV.worldToScreen(cam, x, y);
+        const rect = world.getBoundingClientRect();
+        return {x: sx, y: sy, pageX: rect.left + sx, pageY: rect.top + sy};
       },
       robotColor(name) { const r = robots[byName.get(name)]; return r ? r.color.slice() : null; },
       // Frames per second over the last second of drawn frames.
