@@ -235,19 +235,21 @@ def test_sweep_row_opens_its_replay(browser, sweep_page):
 
 
 def measure(browser, page, play_seconds=4.0, speed=1):
-    """Seconds until ready (from the driver's get), the page's own ready time (ms since
-    navigation start) and the frame rate while playing, from the page's frame timer."""
+    """Seconds until ready (from the driver's get), the page's own ready and complete times (ms
+    since navigation start: input answered; panels, scans and particles drawn too) and the frame
+    rate while playing, from the page's frame timer, with the median draw call."""
     wall = open_page(browser, page)
     ready_ms = browser.execute_script("return window.formsimView.readyMs")
     while not browser.execute_script("return window.formsimView.complete"):
         time.sleep(0.02)
+    complete_ms = browser.execute_script("return window.formsimView.completeMs")
     browser.execute_script(
         "const v = window.formsimView; v.setSpeed(arguments[0]); v.setTime(v.t0); v.resetFrameTimer(); v.play()", speed)
     time.sleep(play_seconds)
     fps, draw = browser.execute_script(
         "const v = window.formsimView; const f = v.fps(); const d = v.drawMs.slice().sort((a, b) => a - b);"
         "v.pause(); return [f, d.length ? d[Math.floor(d.length / 2)] : null]")
-    return wall, ready_ms, fps, draw
+    return wall, ready_ms, complete_ms, fps, draw
 
 
 @pytest.mark.perf
@@ -268,12 +270,12 @@ def test_amcl_page_size_and_time_to_interactive(browser, workdir):
     formsim("view", h5, "-o", page)
     view_s = time.monotonic() - start
     size = os.path.getsize(page)
-    wall, ready_ms, fps, draw = measure(browser, page)
+    wall, ready_ms, complete_ms, fps, draw = measure(browser, page)
     with h5py.File(h5) as f:
         particles = "particle_time" in f["robots/leader"]
     print(f"\nVIEW eight_offset_amcl ({'scans and particles' if particles else 'scans'} at 25 Hz): "
           f"page {size / 1e6:.2f} MB, formsim view {view_s:.2f} s, "
-          f"ready {ready_ms:.0f} ms after navigation start ({wall:.2f} s from get), "
+          f"ready {ready_ms:.0f} ms after navigation start, complete {complete_ms:.0f} ms ({wall:.2f} s from get), "
           f"{fps:.1f} fps playing, median draw {draw:.1f} ms")
     assert size < 5e6
     if os.environ.get("FORMSIM_VIEW_TARGETS"):  # timings hold on an idle machine, not a loaded one
@@ -293,9 +295,9 @@ def test_thousand_robot_page_frame_rate(browser, workdir):
     start = time.monotonic()
     formsim("view", h5, "-o", page)
     view_s = time.monotonic() - start
-    wall, ready_ms, fps, draw = measure(browser, page, play_seconds=4.0)
+    wall, ready_ms, complete_ms, fps, draw = measure(browser, page)
     print(f"\nVIEW swarm 1000 robots 60 s: page {os.path.getsize(page) / 1e6:.2f} MB, formsim view "
-          f"{view_s:.2f} s, ready {ready_ms:.0f} ms, {fps:.1f} fps playing, median draw {draw:.1f} ms")
+          f"{view_s:.2f} s, ready {ready_ms:.0f} ms, complete {complete_ms:.0f} ms, {fps:.1f} fps playing, median draw {draw:.1f} ms")
     assert fps > 0
     if os.environ.get("FORMSIM_VIEW_TARGETS"):
         assert fps >= 30

@@ -17,7 +17,7 @@
       let view;
       if (data.kind === 'run') {
         document.body.classList.add('run-page');
-        view = FV.createReplay(app, data.run, data.provenance);
+        view = FV.createReplay(app, data.run, data.provenance, {deferPanels: true});
       } else {
         view = FV.createSweepPage(app, data);
       }
@@ -32,8 +32,11 @@
       setTimeout(() => {
         const t2 = performance.now();
         FV.decodeLater(pending);
+        if (view.finish) view.finish();
         view.laterMs = performance.now() - t2;
         if (view.redraw) view.redraw();
+        // Milliseconds from the start of navigation until everything is drawn.
+        view.completeMs = performance.now();
         view.complete = true;
       }, 0);
     } catch (e) {

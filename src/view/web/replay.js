@@ -62,7 +62,7 @@
     return c;
   }
 
-  function createReplay(container, run, prov) {
+  function createReplay(container, run, prov, opts) {
     const times = run.time;
     const t0 = times.length ? times[0] : 0, t1 = times.length ? times[times.length - 1] : 0;
     const robots = run.robots;
@@ -733,12 +733,19 @@
       slider.value = String(state.t);
       timeLabel.textContent = state.t.toFixed(2) + ' / ' + t1.toFixed(2) + ' s';
     }
+    // The panels: now, or (opts.deferPanels) when the page calls finish() in the task after it
+    // is ready - they take as long as the world view and nothing waits for them.
+    api.finish = () => {
+      const start = performance.now();
+      drawPlots();
+      drawMarks();
+      drawCursors();
+      T.plots = performance.now() - start;
+    };
     mark('setup');
-    drawPlots();
-    mark('plots');
-    drawMarks();
     draw();
     mark('draw');
+    if (!(opts && opts.deferPanels)) api.finish();
     raf = requestAnimationFrame(loop);
     return api;
   }
