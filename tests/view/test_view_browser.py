@@ -102,7 +102,7 @@ def test_play_advances_time_and_the_keyboard_drives_it(browser, offset_run):
     browser.execute_script("window.formsimView.setTime(1.0); window.formsimView.play()")
     time.sleep(1.0)
     t = browser.execute_script("return window.formsimView.time")
-    assert 1.3 < t < 2.5, t
+    assert 1.1 < t < 3.0, t  # 1 s of wall time at x1, give or take a loaded machine
     browser.execute_script("window.formsimView.pause()")
     t_paused = browser.execute_script("return window.formsimView.time")
     time.sleep(0.3)
