@@ -190,12 +190,15 @@
       // Map image, then walls and boxes.
       if (mapCanvas && state.layers.map) {
         const m = run.world.map;
-        const [sx, sy] = FV.worldToScreen(cam, m.origin[0], m.origin[1] + m.height * m.resolution);
+        // The origin pose is the lower-left corner of cell (0, 0); the map turns about it by
+        // its yaw (counter-clockwise in the world, so clockwise on the screen).
+        const [sx, sy] = FV.worldToScreen(cam, m.origin[0], m.origin[1]);
+        const w = m.width * m.resolution * cam.scale, h = m.height * m.resolution * cam.scale;
         ctx.save();
         ctx.imageSmoothingEnabled = false;
         ctx.translate(sx, sy);
         ctx.rotate(-m.origin[2]);
-        ctx.drawImage(mapCanvas, 0, 0, m.width * m.resolution * cam.scale, m.height * m.resolution * cam.scale);
+        ctx.drawImage(mapCanvas, 0, -h, w, h);
         ctx.restore();
       }
       ctx.fillStyle = '#555';
