@@ -427,16 +427,26 @@
         const s = fitCanvas(p.canvas);
         const curves = curvesFor(p.key);
         const lines = [], bands = [], extra = [];
-        if (p.key === 'formation_distance')
+        if (p.key === 'formation_distance') {
+          // One line and band per distinct (d_target, band): a platoon's followers share them.
+          const seen = new Map();
           for (const r of robots) {
-            if (!r.formation_distance || !Number.isFinite(r.d_target)) continue;
-            lines.push({y: r.d_target, color: rgb(r.color)});
-            extra.push(r.d_target);
-            if (Number.isFinite(r.band)) {
-              bands.push({lo: r.d_target - r.band, hi: r.d_target + r.band, color: rgb(r.color, 0.12)});
-              extra.push(r.d_target - r.band, r.d_target + r.band);
+            if (!r.formation_distance || !r.detailed || !Number.isFinite(r.d_target)) continue;
+            const key = r.d_target + '/' + r.band;
+            seen.set(key, seen.has(key) ? null : r);
+          }
+          for (const [key, r] of seen) {
+            const [d, band] = key.split('/').map(Number);
+            // The robot's colour when it alone has these values, grey when several share them.
+            const c = r ? r.color : [90, 90, 90];
+            lines.push({y: d, color: rgb(c)});
+            extra.push(d);
+            if (Number.isFinite(band)) {
+              bands.push({lo: d - band, hi: d + band, color: rgb(c, 0.12)});
+              extra.push(d - band, d + band);
             }
           }
+        }
         p.curves = curves;
         p.frame = FV.drawSeries(s.ctx, s.w, s.h, {t0: t0, t1: t1, curves: curves, lines: lines, bands: bands, extra: extra,
           title: p.title, empty: p.key === 'localization_error' ? 'no estimate recorded' : 'no followers in this run'});
