@@ -1,6 +1,6 @@
 # The page's files, in the order the page loads its scripts (each defines part of FV).
-set(FORMSIM_VIEW_SCRIPTS decode.js camera.js timeline.js plots.js sweep.js replay.js
-    sweep_page.js main.js)
+set(FORMSIM_VIEW_SCRIPTS decode.js camera.js timeline.js dom.js plots.js world.js side.js sweep.js
+    replay.js sweep_page.js main.js)
 set(web_files ${CMAKE_CURRENT_SOURCE_DIR}/web/index.html ${CMAKE_CURRENT_SOURCE_DIR}/web/style.css)
 foreach(s ${FORMSIM_VIEW_SCRIPTS})
   list(APPEND web_files ${CMAKE_CURRENT_SOURCE_DIR}/web/${s})

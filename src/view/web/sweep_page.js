@@ -5,16 +5,7 @@
 
   const PAGE_ROWS = 500;  // rows rendered at once; the rest are a click away
 
-  function el(tag, attrs, children) {
-    const e = document.createElement(tag);
-    for (const k of Object.keys(attrs || {})) {
-      if (k === 'text') e.textContent = attrs[k];
-      else if (k === 'class') e.className = attrs[k];
-      else e.setAttribute(k, attrs[k]);
-    }
-    for (const c of children || []) e.appendChild(c);
-    return e;
-  }
+  const el = FV.el;
 
   function cell(col, r) {
     const v = col.values[r];
