@@ -478,8 +478,9 @@ void writeRun(JsonWriter& w, const h5::Handle& root, const Scene& scene, const P
       if (std::find(robots.begin(), robots.end(), r) != robots.end()) ordered.push_back(r);
     robots = ordered;
   }
-  const std::size_t cap =
+  std::size_t cap =
       std::max<std::size_t>(1, limits.max_pose_samples / std::max<std::size_t>(robots.size(), 1));
+  if (limits.max_frames > 0) cap = std::min(cap, limits.max_frames);
   const std::vector<std::size_t> frames = strided(time.size(), cap);
   const bool compact = robots.size() > limits.max_detailed_robots;
   // The layer budget, shared evenly by the scans and particle sets of the detailed robots.
@@ -612,13 +613,15 @@ std::string packSweepFile(const std::string& path, const PackLimits& limits) {
   w.key("series").beginObject();
   if (!t.series.empty()) {
     const Scene scene = sceneFromYaml(t.attrs.base_scenario, t.attrs.experiment_file);
+    PackLimits series_limits = limits;
+    series_limits.max_frames = limits.series_frames;
     std::size_t kept = 0;
     for (const auto& [idx, ref] : t.series) {
       if (kept++ >= limits.max_series_runs) break;
       const h5::Handle f = h5::openFile(ref.file, false);
       const h5::Handle g = ref.object == "/" ? h5::openGroup(f, "/") : h5::openGroup(f, ref.object);
       w.key(std::to_string(idx)).beginObject();
-      writeRun(w, g, scene, limits);
+      writeRun(w, g, scene, series_limits);
       w.endObject();
     }
   }

@@ -26,8 +26,12 @@ struct PackLimits {
   std::size_t max_particle_frames = 1000;
   /// Scans kept per robot (evenly strided in time).
   std::size_t max_scans = 2000;
-  /// Sweep pages embed the replays of at most this many series runs.
+  /// Frames of one run at most, whatever the robot count (0: no cap beyond max_pose_samples).
+  std::size_t max_frames = 0;
+  /// Sweep pages embed the replays of at most this many series runs, each of at most
+  /// series_frames frames (about 23 a second for a 65 s run): 40 two-robot runs in about 9 MB.
   std::size_t max_series_runs = 40;
+  std::size_t series_frames = 1500;
 };
 
 /// The JSON of a run file's page. Throws ConfigError naming `path` when it is not a formsim

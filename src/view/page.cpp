@@ -80,6 +80,10 @@ std::string defaultPagePath(const std::string& input) {
 
 std::size_t writeViewPage(const std::string& input, const std::string& output, bool force,
                           const PackLimits& limits) {
+  // With --force the page would replace the file it is made from.
+  std::error_code ec;
+  if (std::filesystem::equivalent(input, output, ec))
+    throw ConfigError(output, 0, "", "is the input file; give another -o");
   checkOutputPath(output, force);
   // The child packs the page as the parent will, then reads every object: a file that crashes
   // or hangs libhdf5 or yaml-cpp does so there.

@@ -300,6 +300,12 @@ TEST_F(ViewPack, CommandWritesAPageAndKeepsAnExistingOneWithoutForce) {
   r = runCli("view " + run_ + " -o " + page + " --force");
   EXPECT_EQ(r.code, 0) << r.out;
   EXPECT_NE(slurp(page), "keep me");
+  // Never the input itself, even with --force.
+  const std::string before = slurp(run_);
+  r = runCli("view " + run_ + " -o " + run_ + " --force");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("is the input file"), std::string::npos) << r.out;
+  EXPECT_EQ(slurp(run_), before);
 }
 
 TEST(ViewCommand, RefusesFilesThatAreNotFormsimFilesNamingThem) {
@@ -349,6 +355,12 @@ TEST(ViewCommand, SweepPageHoldsTheRunsTableAndSeriesReplays) {
   ASSERT_TRUE(run0);
   EXPECT_EQ(run0["robots"][0]["name"].as<std::string>(), "solo");
   EXPECT_GT(decode(run0["time"]).values.size(), 50u);
+  // Series replays are capped in frames (here 60 of the 101 records of a 1 s run).
+  view::PackLimits few;
+  few.series_frames = 60;
+  const YAML::Node capped = YAML::Load(view::packSweepFile(sweep, few))["series"]["0"];
+  EXPECT_LE(decode(capped["time"]).values.size(), 61u);
+  EXPECT_GE(decode(capped["time"]).values.size(), 50u);
   EXPECT_EQ(runCli("view " + sweep).code, 0);
   EXPECT_TRUE(fs::exists(tmp("smoke.html")));
 }
