@@ -72,6 +72,8 @@ def test_run_page_opens_without_console_errors(browser, offset_run):
     assert state["kind"] == "run"
     assert state["robots"] == ["leader", "follower"]
     assert 19.9 < state["t1"] <= 20.0
+    # Self-contained: the page loaded nothing beside itself.
+    assert browser.execute_script("return performance.getEntriesByType('resource').length") == 0
     assert console_problems(browser) == []
 
 
