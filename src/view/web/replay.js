@@ -228,7 +228,10 @@
       state.dirty = true;
     }, {passive: false});
     world.addEventListener('mousedown', (e) => { drag = {x: e.clientX, y: e.clientY, moved: false}; });
-    window.addEventListener('mouseup', (e) => {
+    // Window listeners are kept to be removed by destroy() (a sweep page opens many replays).
+    const listeners = [];
+    const listen = (type, fn) => { window.addEventListener(type, fn); listeners.push([type, fn]); };
+    listen('mouseup', (e) => {
       if (drag && !drag.moved) {
         const r = world.getBoundingClientRect();
         const i = robotAt(e.clientX - r.left, e.clientY - r.top);
@@ -236,7 +239,7 @@
       }
       drag = null;
     });
-    window.addEventListener('mousemove', (e) => {
+    listen('mousemove', (e) => {
       if (drag) {
         const dx = e.clientX - drag.x, dy = e.clientY - drag.y;
         if (Math.abs(dx) + Math.abs(dy) > 2) drag.moved = true;
@@ -295,8 +298,8 @@
       else if (e.key === '-' || e.key === '_') api.setSpeed(FV.nextSpeed(state.speed, -1));
       else if (e.key === 'f') api.fit();
     }
-    window.addEventListener('keydown', onKey);
-    window.addEventListener('resize', () => { state.resized = true; state.dirty = true; });
+    listen('keydown', onKey);
+    listen('resize', () => { state.resized = true; state.dirty = true; });
 
     // ---- the loop ----
     let raf = 0;
@@ -387,7 +390,10 @@
         return (n - 1 - i) / Math.max(1e-3, (last - frameTimes[i]) / 1000);
       },
       resetFrameTimer() { frameTimes.length = 0; drawMs.length = 0; },
-      destroy() { cancelAnimationFrame(raf); window.removeEventListener('keydown', onKey); },
+      destroy() {
+        cancelAnimationFrame(raf);
+        for (const [type, fn] of listeners) window.removeEventListener(type, fn);
+      },
     };
     function draw() {
       // Draw now (setTime is synchronous for tests); the loop draws again only if dirty.
