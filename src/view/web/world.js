@@ -145,21 +145,31 @@
         const [sx0, sy0] = FV.worldToScreen(cam, ox, oy);
         const beams = S.ranges.shape[1];
         ctx.lineWidth = 1;
-        // Beams with a return drawn darker than those that read range_max (no return).
-        const hits = [];
-        for (const withReturn of [true, false]) {
-          ctx.strokeStyle = rgb(r.color, withReturn ? 0.1 : 0.035);
-          ctx.beginPath();
-          for (let b = 0; b < beams; b++) {
-            const range = S.ranges[j * beams + b];
-            if (!Number.isFinite(range) || (range < L.range_max - 1e-3) !== withReturn) continue;
-            const ang = p[2] + L.mount[2] + L.angle_min + b * L.increment;
-            const [sx, sy] = FV.worldToScreen(cam, ox + range * Math.cos(ang), oy + range * Math.sin(ang));
-            ctx.moveTo(sx0, sy0); ctx.lineTo(sx, sy);
-            if (withReturn) hits.push(sx, sy);
-          }
-          ctx.stroke();
+        // The scan as its fan (the polygon of the beams' ends, filled lightly), every beam's
+        // end with a return as a dot, and about 45 of the beams as rays: 271 separate rays of up
+        // to 20 m cost the rasterizer more than the rest of the view together.
+        const ends = [], hits = [];
+        for (let b = 0; b < beams; b++) {
+          const range = S.ranges[j * beams + b];
+          if (!Number.isFinite(range)) continue;
+          const ang = p[2] + L.mount[2] + L.angle_min + b * L.increment;
+          const [sx, sy] = FV.worldToScreen(cam, ox + range * Math.cos(ang), oy + range * Math.sin(ang));
+          ends.push(sx, sy);
+          if (range < L.range_max - 1e-3) hits.push(sx, sy);
         }
+        if (ends.length < 4) continue;
+        ctx.fillStyle = rgb(r.color, 0.07);
+        ctx.beginPath();
+        ctx.moveTo(sx0, sy0);
+        for (let i = 0; i < ends.length; i += 2) ctx.lineTo(ends[i], ends[i + 1]);
+        ctx.closePath();
+        ctx.fill();
+        const every = Math.max(1, Math.round(ends.length / 2 / 45));
+        ctx.strokeStyle = rgb(r.color, 0.22);
+        ctx.lineWidth = 1;
+        ctx.beginPath();
+        for (let i = 0; i < ends.length; i += 2 * every) { ctx.moveTo(sx0, sy0); ctx.lineTo(ends[i], ends[i + 1]); }
+        ctx.stroke();
         ctx.fillStyle = rgb(r.color, 0.9);
         for (let i = 0; i < hits.length; i += 2) ctx.fillRect(hits[i] - 1, hits[i + 1] - 1, 2, 2);
       }
