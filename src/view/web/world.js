@@ -246,10 +246,17 @@
         if (!P || !(P.time instanceof Float64Array)) continue;
         const j = FV.lastAtOrBefore(P.time, state.t);
         if (j < 0) continue;
-        for (let i = P.offset[j]; i < P.offset[j + 1]; i++) {
-          const [sx, sy] = FV.worldToScreen(cam, P.pose[i * 3], P.pose[i * 3 + 1]);
-          ctx.fillStyle = rgb(r.color.map((v) => Math.round(v * 0.45)), (0.25 + 0.75 * P.weight[i] / 255).toFixed(2));
-          ctx.fillRect(sx - 1, sy - 1, 2, 2);
+        // Four weight levels, one fill each (the heaviest quarter opaque).
+        const dark = r.color.map((v) => Math.round(v * 0.45));
+        for (let level = 0; level < 4; level++) {
+          ctx.fillStyle = rgb(dark, 0.25 + 0.75 * (level + 1) / 4);
+          ctx.beginPath();
+          for (let i = P.offset[j]; i < P.offset[j + 1]; i++) {
+            if (Math.min(3, P.weight[i] >> 6) !== level) continue;
+            const [sx, sy] = FV.worldToScreen(cam, P.pose[i * 3], P.pose[i * 3 + 1]);
+            ctx.rect(Math.round(sx) - 1, Math.round(sy) - 1, 2, 2);  // whole pixels: crisp dots
+          }
+          ctx.fill();
         }
       }
     // Contacts (fading rings where a contact began) and safety waits (an orange outline).
