@@ -184,7 +184,12 @@ void JsonWriter::typed(std::string_view dtype, std::span<const std::uint8_t> byt
     for (const double o : q->offset) number(o);
     endArray();
   }
-  key("b64").string(base64(bytes));
+  // Base64 needs no escaping: the text goes in as it is (jsonString would look at each byte).
+  key("b64");
+  separate();
+  out_ += '"';
+  out_ += base64(bytes);
+  out_ += '"';
   endObject();
 }
 

@@ -513,6 +513,20 @@ void writeRun(JsonWriter& w, const h5::Handle& root, const Scene& scene, const P
 
 }  // namespace
 
+void checkViewInput(const std::string& path) {
+  const std::string kind = fileKind(path);
+  if (kind == "run") {
+    const RunFileInfo info = readRunFile(path);
+    sceneFromYaml(info.scenario_yaml, info.scenario_file);
+  } else if (kind == "sweep") {
+    const SweepTable t = readSweepFile(path);
+    if (!t.series.empty()) sceneFromYaml(t.attrs.base_scenario, t.attrs.experiment_file);
+  } else {
+    throw ConfigError(path, 0, "", "unknown formsim file kind '" + kind + "'");
+  }
+  h5::readEveryObject(path);
+}
+
 std::string packRunFile(const std::string& path, const PackLimits& limits) {
   const RunFileInfo info = readRunFile(path);  // refuses what is not a formsim run file
   const h5::Handle f = h5::openFile(path, false);

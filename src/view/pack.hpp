@@ -42,4 +42,11 @@ std::string packRunFile(const std::string& path, const PackLimits& limits = {});
 /// replays of up to max_series_runs runs.
 std::string packSweepFile(const std::string& path, const PackLimits& limits = {});
 
+/// What a child process does with the input before formsim packs it (io/sandboxed_read.hpp):
+/// the file's readers (readRunFile or readSweepFile), the recorded scenario through the YAML
+/// parser and the scenario loader, and every object of the file read whole - each parser that
+/// packing uses on the untrusted bytes, without building the page. Throws ConfigError naming
+/// `path` when it is not a formsim run or sweep file.
+void checkViewInput(const std::string& path);
+
 }  // namespace formsim::view

@@ -85,12 +85,9 @@ std::size_t writeViewPage(const std::string& input, const std::string& output, b
   if (std::filesystem::equivalent(input, output, ec))
     throw ConfigError(output, 0, "", "is the input file; give another -o");
   checkOutputPath(output, force);
-  // The child packs the page as the parent will, then reads every object: a file that crashes
-  // or hangs libhdf5 or yaml-cpp does so there.
-  readInChild({input}, "run or sweep", [&limits](const std::string& p) {
-    pack(p, limits);
-    h5::readEveryObject(p);
-  });
+  // The child runs every parser packing uses on the file's bytes and reads every object: a
+  // file that crashes or hangs libhdf5 or yaml-cpp does so there.
+  readInChild({input}, "run or sweep", checkViewInput);
   const std::string page =
       renderPage(pack(input, limits), std::filesystem::path(input).filename().string());
   writeAtomically(
