@@ -1,0 +1,163 @@
+// Golden hashes of AMCL drives: every particle (pose and weight), the estimate, its covariance
+// and the recovery averages after every filter update, for each laser model and combination.
+// They pin the floating-point results bit for bit, so that a speed-up which reorders a sum or
+// swaps a formula for an "equivalent" one shows here. If a change must move them, say why in
+// the commit and paste the printed values.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "core/hash.hpp"
+#include "localization/amcl.hpp"
+#include "maps/ros_map.hpp"
+#include "sensors/laser.hpp"
+
+namespace formsim {
+namespace {
+
+const OccupancyMap& labMap() {
+  static const OccupancyMap m =
+      loadRosMap(std::string(FORMSIM_SOURCE_DIR) + "/scenarios/maps/lab.yaml");
+  return m;
+}
+
+// The lab map with its origin turned and shifted: the world -> map transform is not a pure
+// translation, which the sensor model handles on a path of its own.
+const OccupancyMap& turnedLabMap() {
+  static const OccupancyMap m = [] {
+    OccupancyMap t = labMap();
+    t.origin = {-6.0, -5.5, 0.3};
+    return t;
+  }();
+  return m;
+}
+
+std::uint64_t hashDoubles(std::uint64_t h, std::initializer_list<double> values) {
+  for (const double v : values) h = fnv1a(&v, sizeof v, h);
+  return h;
+}
+
+std::uint64_t hashState(std::uint64_t h, const AmclLocalizer& amcl) {
+  for (const Particle& p : amcl.filter().particles()) {
+    h = hashDoubles(h, {p.pose.x, p.pose.y, p.pose.theta, p.weight});
+  }
+  const Pose2& e = amcl.filterPose();
+  const Eigen::Matrix3d c = amcl.covariance();
+  h = hashDoubles(h, {e.x, e.y, e.theta, amcl.filter().wSlow(), amcl.filter().wFast()});
+  for (int i = 0; i < 9; ++i) h = hashDoubles(h, {c(i / 3, i % 3)});
+  return hashDoubles(h, {static_cast<double>(amcl.particleCount())});
+}
+
+struct Drive {
+  Pose2 start{0.0, 0.0, 0.785};
+  Eigen::Vector3d cov{0.01, 0.01, 0.005};
+  bool global = false;
+  double metres = 3.0;
+};
+
+// Drives a circle of radius 1.2 m from `start` at 5 cm steps with slightly wrong odometry and a
+// noisy laser; hashes the filter after every update.
+std::uint64_t driveHash(const AmclParams& p, const OccupancyMap& map, const Drive& d,
+                        std::uint64_t* updates) {
+  AmclLocalizer amcl(p, map, 7);
+  if (d.global) {
+    amcl.initializeGlobal();
+  } else {
+    amcl.initialize(d.start, d.cov.asDiagonal());
+  }
+  LaserParams lp;
+  lp.noise_sigma = 0.01;
+  lp.dropout_prob = 0.02;
+  lp.short_prob = 0.01;
+  LaserScanner laser(lp, map, 8);
+  LaserScan scan;
+  std::uint64_t h = hashState(kFnv1aOffset, amcl);
+  Pose2 truth = d.start, odom{0.0, 0.0, 0.0};
+  const double step = 0.05, turn = step / 1.2;
+  for (double s = 0.0; s <= d.metres; s += step) {
+    laser.scan(truth, {}, scan);
+    if (amcl.update(odom, &scan, laser.params().mount)) h = hashState(h, amcl);
+    truth = composePose(truth, {step, 0.0, turn});
+    odom = composePose(odom, {step * 1.01, 0.0, turn * 0.98});
+  }
+  *updates = amcl.updates();
+  return h;
+}
+
+struct Case {
+  const char* name;
+  AmclParams params;
+  const OccupancyMap* map;
+  Drive drive;
+  std::uint64_t hash;
+};
+
+AmclParams robotConfig() {
+  AmclParams p;
+  p.max_beams = 50;
+  p.update_min_d = 0.1;
+  p.update_min_a = 0.08;
+  p.z_hit = 0.98;
+  p.z_rand = 0.02;
+  p.alpha1 = p.alpha2 = p.alpha3 = p.alpha4 = 0.05;
+  p.min_particles = 300;
+  p.max_particles = 1000;
+  return p;
+}
+
+std::vector<Case> cases() {
+  std::vector<Case> out;
+  // The scenarios' configuration: product of likelihood-field beams, KLD between 300 and 1000.
+  out.push_back({"product", robotConfig(), &labMap(), {}, 0});
+  // A wide initial belief near a wall, on the turned map: beams end off the grid.
+  Drive wide;
+  wide.start = {-5.5, -2.0, 3.0};
+  wide.cov = {0.5, 0.5, 0.3};
+  wide.metres = 1.5;
+  out.push_back({"product_turned_map_wide", robotConfig(), &turnedLabMap(), wide, 0});
+  // nav2's cube sum with its defaults.
+  AmclParams cube;
+  cube.laser_beam_combination = "nav2_cube_sum";
+  cube.min_particles = 200;
+  cube.max_particles = 800;
+  out.push_back({"nav2_cube_sum", cube, &labMap(), {}, 0});
+  out.push_back({"nav2_cube_sum_turned_map_wide", cube, &turnedLabMap(), wide, 0});
+  // The beam model, product and cube sum.
+  AmclParams beam = robotConfig();
+  beam.laser_model_type = "beam";
+  beam.min_particles = 100;
+  beam.max_particles = 300;
+  beam.max_beams = 30;
+  out.push_back({"beam_product", beam, &labMap(), {}, 0});
+  beam.laser_beam_combination = "nav2_cube_sum";
+  out.push_back({"beam_cube_sum", beam, &turnedLabMap(), {}, 0});
+  // Global localisation with recovery: uniform injection during resampling.
+  AmclParams rec = robotConfig();
+  rec.recovery_alpha_slow = 0.001;
+  rec.recovery_alpha_fast = 0.1;
+  rec.max_particles = 2000;
+  Drive global;
+  global.global = true;
+  global.metres = 2.0;
+  out.push_back({"global_recovery", rec, &labMap(), global, 0});
+  // Golden values, from the reference implementation.
+  const std::uint64_t golden[] = {
+      0xa564bb816334950fULL, 0x7f9ab772a7fda2b4ULL, 0x44e69dfde7c0df5eULL, 0x864038027e501d9aULL,
+      0x0663c3fffa1b6790ULL, 0x8bcabb97b6697cacULL, 0x0b9371bb152ac6e2ULL};
+  for (std::size_t i = 0; i < out.size(); ++i) out[i].hash = golden[i];
+  return out;
+}
+
+TEST(AmclGolden, EveryParticleBitForBit) {
+  for (const Case& c : cases()) {
+    std::uint64_t updates = 0;
+    const std::uint64_t h = driveHash(c.params, *c.map, c.drive, &updates);
+    std::printf("%-30s %3llu updates  hash 0x%016llxULL\n", c.name,
+                static_cast<unsigned long long>(updates), static_cast<unsigned long long>(h));
+    EXPECT_GT(updates, 5u) << c.name;
+    EXPECT_EQ(h, c.hash) << c.name << ": actual 0x" << std::hex << h;
+  }
+}
+
+}  // namespace
+}  // namespace formsim
