@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
 
 namespace formsim {
 
@@ -25,12 +28,12 @@ LaserSensorModel::LaserSensorModel(const OccupancyMap& map, const LaserModelPara
   // cost is then one lookup instead of an exp.
   const double k = 1.0 / (2.0 * params_.sigma_hit * params_.sigma_hit);
   const std::vector<float>& d = field_->distances();
-  hit_table_.resize(d.size());
+  hit_table_.resize(d.size() + 1);
   for (std::size_t i = 0; i < d.size(); ++i) {
     hit_table_[i] = static_cast<float>(params_.z_hit * std::exp(-double(d[i]) * d[i] * k));
   }
   const double dm = field_->maxDistance();
-  hit_outside_ = static_cast<float>(params_.z_hit * std::exp(-dm * dm * k));
+  hit_table_[d.size()] = static_cast<float>(params_.z_hit * std::exp(-dm * dm * k));
 }
 
 void LaserSensorModel::setScan(const LaserScan& scan, const Pose2& mount) {
@@ -49,14 +52,17 @@ void LaserSensorModel::setScan(const LaserScan& scan, const Pose2& mount) {
     for (std::size_t i = 0; i < hit_table_.size(); ++i) {
       log_table_[i] = static_cast<float>(std::log(hit_table_[i] + zr));
     }
-    log_outside_ = static_cast<float>(std::log(hit_outside_ + zr));
     log_table_range_max_ = range_max_;
   }
   beams_.clear();
+  end_x_.clear();
+  end_y_.clear();
   const std::size_t n = scan.ranges.size();
   if (n == 0) return;
   const std::size_t m = std::min<std::size_t>(n, static_cast<std::size_t>(params_.max_beams));
   beams_.reserve(m);
+  end_x_.reserve(m);
+  end_y_.reserve(m);
   for (std::size_t j = 0; j < m; ++j) {
     // Evenly spread indices, first and last beam included.
     const std::size_t i = m == 1 ? 0 : (j * (n - 1) + (m - 1) / 2) / (m - 1);
@@ -73,40 +79,197 @@ void LaserSensorModel::setScan(const LaserScan& scan, const Pose2& mount) {
     b.ex = e.x();
     b.ey = e.y();
     beams_.push_back(b);
+    if (!b.max) {
+      end_x_.push_back(b.ex);
+      end_y_.push_back(b.ey);
+    }
   }
 }
 
-double LaserSensorModel::likelihoodField(const Pose2& mp) const {
-  // mp is the robot pose in the map frame (m); cells are floor(point / resolution).
-  const double c = std::cos(mp.theta), s = std::sin(mp.theta);
-  const double z_rand_term = params_.z_rand / range_max_;
+LaserSensorModel::MapPose LaserSensorModel::mapPose(const Pose2& pose) const {
+  // World pose -> map frame pose.
+  const Vec2 m = field_->toMap(pose.position());
+  const double theta = pose.theta - map_yaw_;
+  return {m.x(), m.y(), std::cos(theta), std::sin(theta)};
+}
+
+// A beam end point in the map frame (m) is pose (+) end; its cell is floor(point / resolution).
+// A point off the grid takes the table's last entry, index width * height = cell (0, height):
+// selecting the coordinates instead of branching keeps the loops free of jumps; the in-grid
+// test is the same four comparisons as ever.
+double LaserSensorModel::likelihoodField(const MapPose& p) const {
   const int w = field_->width(), h = field_->height();
-  if (params_.product) {
-    // Sum of tabulated log pz: one lookup per beam.
-    double l = 0.0;
-    for (const Beam& b : beams_) {
-      if (b.max) continue;  // nav2: a beam without return says nothing in this model
-      const double x = (mp.x + c * b.ex - s * b.ey) * inv_res_;
-      const double y = (mp.y + s * b.ex + c * b.ey) * inv_res_;
-      l += (x >= 0.0 && y >= 0.0 && x < w && y < h)
-               ? log_table_[static_cast<std::size_t>(static_cast<int>(y)) * w + static_cast<int>(x)]
-               : log_outside_;
+  const double wd = w, hd = h;
+  const std::size_t nb = end_x_.size();
+  const float* table = params_.product ? log_table_.data() : hit_table_.data();
+  const double z_rand_term = params_.z_rand / range_max_;
+  // product: the sum of tabulated log pz; nav2: p = 1 + the sum of pz^3.
+  double acc = params_.product ? 0.0 : 1.0;
+  for (std::size_t j = 0; j < nb; ++j) {
+    double x = (p.x + p.c * end_x_[j] - p.s * end_y_[j]) * inv_res_;
+    double y = (p.y + p.s * end_x_[j] + p.c * end_y_[j]) * inv_res_;
+    const bool inside = x >= 0.0 && y >= 0.0 && x < wd && y < hd;
+    x = inside ? x : 0.0;
+    y = inside ? y : hd;
+    const double v = table[static_cast<std::size_t>(static_cast<int>(y)) * w +
+                           static_cast<std::size_t>(static_cast<int>(x))];
+    if (params_.product) {
+      acc += v;
+    } else {
+      const double pz = v + z_rand_term;
+      acc += pz * pz * pz;
     }
-    return l;
   }
-  double p = 1.0;
-  for (const Beam& b : beams_) {
-    if (b.max) continue;
-    const double x = (mp.x + c * b.ex - s * b.ey) * inv_res_;
-    const double y = (mp.y + s * b.ex + c * b.ey) * inv_res_;
-    double pz = hit_outside_;
-    if (x >= 0.0 && y >= 0.0 && x < w && y < h) {
-      pz = hit_table_[static_cast<std::size_t>(static_cast<int>(y)) * w + static_cast<int>(x)];
+  return params_.product ? acc : std::log(acc);
+}
+
+namespace {
+
+// What the likelihood-field kernels read: the table (log pz for the product, pz for nav2's
+// cube sum, one extra entry for off-grid points), the grid and the beam end points.
+struct FieldKernel {
+  const float* table;
+  int w, h;
+  double inv_res, z_rand_term;
+  const double* ex;
+  const double* ey;
+  std::size_t beams;
+  bool product;
+};
+
+#if defined(__SSE2__)
+// Two poses per register; `n` (even) poses from mp. Lane for lane the operations of
+// likelihoodField, in its order.
+void fieldSse2(const FieldKernel& k, const LaserSensorModel::MapPose* mp, int n, double* out) {
+  const __m128d zero = _mm_setzero_pd(), wd = _mm_set1_pd(k.w), hd = _mm_set1_pd(k.h);
+  const __m128d inv_res = _mm_set1_pd(k.inv_res), z_rand_term = _mm_set1_pd(k.z_rand_term);
+  const __m128i wi = _mm_set1_epi32(k.w), zi = _mm_setzero_si128();
+  for (int b = 0; b < n; b += 4) {
+    __m128d px[2], py[2], c[2], s[2], acc[2];
+    for (int v = 0; v < 2; ++v) {
+      const LaserSensorModel::MapPose &p0 = mp[b + 2 * v], &p1 = mp[b + 2 * v + 1];
+      px[v] = _mm_setr_pd(p0.x, p1.x);
+      py[v] = _mm_setr_pd(p0.y, p1.y);
+      c[v] = _mm_setr_pd(p0.c, p1.c);
+      s[v] = _mm_setr_pd(p0.s, p1.s);
+      acc[v] = k.product ? zero : _mm_set1_pd(1.0);
     }
-    pz += z_rand_term;
-    p += pz * pz * pz;
+    for (std::size_t j = 0; j < k.beams; ++j) {
+      const __m128d bx = _mm_set1_pd(k.ex[j]), by = _mm_set1_pd(k.ey[j]);
+      for (int v = 0; v < 2; ++v) {
+        const __m128d x = _mm_mul_pd(
+            _mm_sub_pd(_mm_add_pd(px[v], _mm_mul_pd(c[v], bx)), _mm_mul_pd(s[v], by)), inv_res);
+        const __m128d y = _mm_mul_pd(
+            _mm_add_pd(_mm_add_pd(py[v], _mm_mul_pd(s[v], bx)), _mm_mul_pd(c[v], by)), inv_res);
+        const __m128d inside = _mm_and_pd(_mm_and_pd(_mm_cmpge_pd(x, zero), _mm_cmpge_pd(y, zero)),
+                                          _mm_and_pd(_mm_cmplt_pd(x, wd), _mm_cmplt_pd(y, hd)));
+        const __m128d xs = _mm_and_pd(inside, x);
+        const __m128d ys = _mm_or_pd(_mm_and_pd(inside, y), _mm_andnot_pd(inside, hd));
+        // Truncate to int32 (both lanes in range now), widen to 64 bits, index = y w + x.
+        const __m128i xi = _mm_unpacklo_epi32(_mm_cvttpd_epi32(xs), zi);
+        const __m128i yi = _mm_unpacklo_epi32(_mm_cvttpd_epi32(ys), zi);
+        const __m128i idx = _mm_add_epi64(_mm_mul_epu32(yi, wi), xi);
+        const auto i0 = static_cast<std::size_t>(_mm_cvtsi128_si64(idx));
+        const auto i1 = static_cast<std::size_t>(_mm_cvtsi128_si64(_mm_unpackhi_epi64(idx, idx)));
+        const __m128d val = _mm_cvtps_pd(_mm_setr_ps(k.table[i0], k.table[i1], 0.0f, 0.0f));
+        if (k.product) {
+          acc[v] = _mm_add_pd(acc[v], val);
+        } else {
+          const __m128d pz = _mm_add_pd(val, z_rand_term);
+          acc[v] = _mm_add_pd(acc[v], _mm_mul_pd(_mm_mul_pd(pz, pz), pz));
+        }
+      }
+    }
+    for (int v = 0; v < 2; ++v) _mm_storeu_pd(out + b + 2 * v, acc[v]);
   }
-  return std::log(p);
+}
+#endif
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define FORMSIM_FIELD_AVX2 1
+// Four poses per register, eight at a time, for CPUs with AVX2 (chosen at run time: the build
+// targets baseline x86-64). No FMA: the target is avx2 alone, so every product is rounded
+// before its sum, as in likelihoodField.
+template <bool kProduct>
+__attribute__((target("avx2"))) void fieldAvx2(const FieldKernel& k,
+                                               const LaserSensorModel::MapPose* mp, int n,
+                                               double* out) {
+  const __m256d zero = _mm256_setzero_pd(), wd = _mm256_set1_pd(k.w), hd = _mm256_set1_pd(k.h);
+  const __m256d inv_res = _mm256_set1_pd(k.inv_res);
+  const __m256d z_rand_term = _mm256_set1_pd(k.z_rand_term);
+  const __m128i wi = _mm_set1_epi32(k.w);
+  for (int b = 0; b < n; b += 8) {
+    __m256d px[2], py[2], c[2], s[2], acc[2];
+    for (int v = 0; v < 2; ++v) {
+      const LaserSensorModel::MapPose* p = mp + b + 4 * v;
+      px[v] = _mm256_setr_pd(p[0].x, p[1].x, p[2].x, p[3].x);
+      py[v] = _mm256_setr_pd(p[0].y, p[1].y, p[2].y, p[3].y);
+      c[v] = _mm256_setr_pd(p[0].c, p[1].c, p[2].c, p[3].c);
+      s[v] = _mm256_setr_pd(p[0].s, p[1].s, p[2].s, p[3].s);
+      acc[v] = kProduct ? zero : _mm256_set1_pd(1.0);
+    }
+    for (std::size_t j = 0; j < k.beams; ++j) {
+      const __m256d bx = _mm256_set1_pd(k.ex[j]), by = _mm256_set1_pd(k.ey[j]);
+      for (int v = 0; v < 2; ++v) {
+        const __m256d x = _mm256_mul_pd(
+            _mm256_sub_pd(_mm256_add_pd(px[v], _mm256_mul_pd(c[v], bx)), _mm256_mul_pd(s[v], by)),
+            inv_res);
+        const __m256d y = _mm256_mul_pd(
+            _mm256_add_pd(_mm256_add_pd(py[v], _mm256_mul_pd(s[v], bx)), _mm256_mul_pd(c[v], by)),
+            inv_res);
+        const __m256d inside = _mm256_and_pd(
+            _mm256_and_pd(_mm256_cmp_pd(x, zero, _CMP_GE_OQ), _mm256_cmp_pd(y, zero, _CMP_GE_OQ)),
+            _mm256_and_pd(_mm256_cmp_pd(x, wd, _CMP_LT_OQ), _mm256_cmp_pd(y, hd, _CMP_LT_OQ)));
+        const __m256d xs = _mm256_and_pd(inside, x);
+        const __m256d ys = _mm256_blendv_pd(hd, y, inside);
+        const __m128i idx =
+            _mm_add_epi32(_mm_mullo_epi32(_mm256_cvttpd_epi32(ys), wi), _mm256_cvttpd_epi32(xs));
+        const __m256d val = _mm256_cvtps_pd(_mm_i32gather_ps(k.table, idx, 4));
+        if constexpr (kProduct) {
+          acc[v] = _mm256_add_pd(acc[v], val);
+        } else {
+          const __m256d pz = _mm256_add_pd(val, z_rand_term);
+          acc[v] = _mm256_add_pd(acc[v], _mm256_mul_pd(_mm256_mul_pd(pz, pz), pz));
+        }
+      }
+    }
+    for (int v = 0; v < 2; ++v) _mm256_storeu_pd(out + b + 4 * v, acc[v]);
+  }
+}
+#endif
+
+}  // namespace
+
+void LaserSensorModel::likelihoodFieldBlock(const MapPose* mp, double* out) const {
+  const FieldKernel k{params_.product ? log_table_.data() : hit_table_.data(),
+                      field_->width(),
+                      field_->height(),
+                      inv_res_,
+                      params_.z_rand / range_max_,
+                      end_x_.data(),
+                      end_y_.data(),
+                      end_x_.size(),
+                      params_.product};
+#if defined(FORMSIM_FIELD_AVX2)
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  if (avx2) {
+    if (k.product) {
+      fieldAvx2<true>(k, mp, kBlock, out);
+    } else {
+      fieldAvx2<false>(k, mp, kBlock, out);
+    }
+  } else {
+    fieldSse2(k, mp, kBlock, out);
+  }
+#elif defined(__SSE2__)
+  fieldSse2(k, mp, kBlock, out);
+#else
+  for (int i = 0; i < kBlock; ++i) out[i] = likelihoodField(mp[i]);
+  return;
+#endif
+  if (!k.product) {
+    for (int i = 0; i < kBlock; ++i) out[i] = std::log(out[i]);
+  }
 }
 
 double LaserSensorModel::beamModel(const Pose2& mp) const {
@@ -135,15 +298,28 @@ double LaserSensorModel::beamModel(const Pose2& mp) const {
 }
 
 double LaserSensorModel::logLikelihood(const Pose2& pose) const {
-  // World pose -> map frame pose.
-  const Vec2 m = field_->toMap(pose.position());
-  const Pose2 mp{m.x(), m.y(), pose.theta - map_yaw_};
-  return params_.type == LaserModelType::kBeam ? beamModel(mp) : likelihoodField(mp);
+  if (params_.type == LaserModelType::kBeam) {
+    const Vec2 m = field_->toMap(pose.position());
+    return beamModel({m.x(), m.y(), pose.theta - map_yaw_});
+  }
+  return likelihoodField(mapPose(pose));
 }
 
 void LaserSensorModel::logLikelihoods(std::span<const Particle> particles,
                                       std::span<double> out) const {
-  for (std::size_t i = 0; i < particles.size(); ++i) out[i] = logLikelihood(particles[i].pose);
+  const std::size_t n = particles.size();
+  if (params_.type == LaserModelType::kBeam) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = logLikelihood(particles[i].pose);
+    return;
+  }
+  // Blocks of kBlock particles share each beam's end point; the tail goes one by one.
+  MapPose mp[kBlock];
+  std::size_t i = 0;
+  for (; i + kBlock <= n; i += kBlock) {
+    for (int k = 0; k < kBlock; ++k) mp[k] = mapPose(particles[i + k].pose);
+    likelihoodFieldBlock(mp, &out[i]);
+  }
+  for (; i < n; ++i) out[i] = likelihoodField(mapPose(particles[i].pose));
 }
 
 double LaserSensorModel::averageExponent() const {

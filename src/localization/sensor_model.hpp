@@ -67,6 +67,12 @@ class LaserSensorModel {
   const LikelihoodField& field() const { return *field_; }
   std::size_t beamsUsed() const { return beams_.size(); }
 
+  /// A particle pose in the map frame (m) with the cos and sin of its heading: the input of
+  /// the likelihood-field kernels.
+  struct MapPose {
+    double x, y, c, s;
+  };
+
  private:
   struct Beam {
     double range;   // m, as measured (clipped to range_max)
@@ -74,22 +80,33 @@ class LaserSensorModel {
     double ex, ey;  // end point in the robot frame (likelihood field), m
     bool max;       // reading at range_max (no return)
   };
-  double likelihoodField(const Pose2& map_pose) const;
   double beamModel(const Pose2& map_pose) const;
+  MapPose mapPose(const Pose2& world) const;
+  // Log likelihood of one pose in the likelihood field.
+  double likelihoodField(const MapPose& pose) const;
+  // The same for kBlock poses at once in SIMD registers: every lane runs the very operations
+  // of likelihoodField in the same order, so the results are the same bits.
+  static constexpr int kBlock = 8;
+  void likelihoodFieldBlock(const MapPose* poses, double* out) const;
 
   LaserModelParams params_;
   std::shared_ptr<const LikelihoodField> field_;
   std::shared_ptr<const GridRayCaster> caster_;  // beam model only
-  std::vector<float> hit_table_;                 // z_hit exp(-d^2 / (2 sigma^2)) per cell
-  float hit_outside_ = 0.0f;                     // the same at max distance, for points off the map
-  std::vector<float> log_table_;  // log(hit + z_rand / range_max) per cell, for the product
-  float log_outside_ = 0.0f;
+  // Per cell, then one more entry at index width * height for points off the grid (see
+  // cellIndex): z_hit exp(-d^2 / (2 sigma^2)) of the cell's distance, and the same at max
+  // distance for the extra entry.
+  std::vector<float> hit_table_;
+  // log(hit + z_rand / range_max) per cell and off the grid, for the product.
+  std::vector<float> log_table_;
   double log_table_range_max_ = -1.0;  // range_max the log table was built for
   double inv_res_ = 1.0;
   double map_yaw_ = 0.0;
   Pose2 mount_;
   double range_max_ = 0.0;
   std::vector<Beam> beams_;
+  // End points (robot frame, m) of the beams with a return, in scan order: the likelihood
+  // field's input, without the max-range beams it skips.
+  std::vector<double> end_x_, end_y_;
 };
 
 }  // namespace formsim

@@ -5,6 +5,7 @@
 // the commit and paste the printed values.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cstdio>
 
 #include "core/hash.hpp"
@@ -156,6 +157,35 @@ TEST(AmclGolden, EveryParticleBitForBit) {
                 static_cast<unsigned long long>(updates), static_cast<unsigned long long>(h));
     EXPECT_GT(updates, 5u) << c.name;
     EXPECT_EQ(h, c.hash) << c.name << ": actual 0x" << std::hex << h;
+  }
+}
+
+// The batched likelihood (SIMD lanes, blocks of poses) gives the bits of the one-pose path for
+// every pose, on and off the grid, for any particle count (a block and a tail).
+TEST(AmclGolden, BatchedLikelihoodsEqualOnePoseAtATime) {
+  LaserScanner laser(LaserParams{}, turnedLabMap(), 3);
+  const LaserScan scan = laser.scan({-2.0, 0.5, 0.4});
+  RandomStream rng(11);
+  std::vector<Particle> particles(37);
+  for (Particle& p : particles) {
+    // Anywhere from well inside the room to several metres off the map.
+    p.pose = {rng.uniform(-12.0, 12.0), rng.uniform(-9.0, 9.0), rng.uniform(-4.0, 4.0)};
+  }
+  particles[3].pose = {0.0, 0.0, 0.0};
+  particles[5].pose = {-6.0, -5.5, -0.3};  // the map's origin, heading along its x axis
+  for (const char* combination : {"product", "nav2_cube_sum"}) {
+    LaserModelParams mp;
+    mp.max_beams = 60;
+    mp.product = std::string(combination) == "product";
+    LaserSensorModel model(turnedLabMap(), mp);
+    model.setScan(scan, laser.params().mount);
+    std::vector<double> out(particles.size());
+    model.logLikelihoods(particles, out);
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+      const double one = model.logLikelihood(particles[i].pose);
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(out[i]), std::bit_cast<std::uint64_t>(one))
+          << combination << " particle " << i << ": " << out[i] << " vs " << one;
+    }
   }
 }
 
