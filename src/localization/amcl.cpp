@@ -1,6 +1,7 @@
 #include "localization/amcl.hpp"
 
 #include <cmath>
+#include <utility>
 
 namespace formsim {
 
@@ -196,7 +197,9 @@ bool AmclLocalizer::update(const Pose2& odom, const LaserScan* scan, const Pose2
   }
   // Correction.
   sensor_.setScan(*scan, mount);
-  sensor_.logLikelihoods(filter_.particles(), filter_.likelihoodBuffer());
+  const std::span<const double> cos_theta = filter_.headingCos(), sin_theta = filter_.headingSin();
+  sensor_.logLikelihoods(std::as_const(filter_).particles(), cos_theta, sin_theta,
+                         filter_.likelihoodBuffer());
   filter_.applyLogLikelihoods(sensor_.averageExponent());
   estimate_ = filter_.computeEstimate();
   filter_odom_ = odom;

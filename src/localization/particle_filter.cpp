@@ -56,6 +56,18 @@ ParticleFilter::ParticleFilter(const FilterParams& params)
   cluster_of_root_.resize(n);
   hypotheses_.reserve(n);
   acc_.reserve(n);
+  cos_.resize(n);
+  sin_.resize(n);
+  bin_seen_.resize(n);
+}
+
+void ParticleFilter::updateHeadings() {
+  if (headings_valid_) return;
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    cos_[i] = std::cos(particles_[i].pose.theta);
+    sin_[i] = std::sin(particles_[i].pose.theta);
+  }
+  headings_valid_ = true;
 }
 
 void ParticleFilter::initGaussian(const Pose2& mean, const Eigen::Matrix3d& cov,
@@ -72,6 +84,7 @@ void ParticleFilter::initGaussian(const Pose2& mean, const Eigen::Matrix3d& cov,
     p.pose = {mean.x + d.x(), mean.y + d.y(), wrapAngle(mean.theta + d.z())};
     p.weight = 1.0 / static_cast<double>(n);
   }
+  headings_valid_ = bins_valid_ = false;
   resetAverages();
   computeEstimate();
 }
@@ -83,6 +96,7 @@ void ParticleFilter::initUniform(const FreeSpaceSampler& free, RandomStream& rng
     p.pose = free.sample(rng);
     p.weight = 1.0 / static_cast<double>(n);
   }
+  headings_valid_ = bins_valid_ = false;
   resetAverages();
   computeEstimate();
 }
@@ -155,10 +169,27 @@ void ParticleFilter::resample(const FreeSpaceSampler& free, RandomStream& rng) {
     scratch_.resize(n);
     for (std::size_t j = 0; j < n_sys; ++j) scratch_[j] = particles_[picks_[j]];
     for (std::size_t j = n_sys; j < n; ++j) scratch_[j].pose = free.sample(rng);
-    // KLD: the bins the new set occupies decide how many particles it should have.
-    bins_.clear();
-    for (std::size_t j = 0; j < n; ++j) bins_.insert(PoseBin::of(scratch_[j].pose).key());
-    const double bound = kldBound(bins_.size(), params_.pf_err, z_);
+    // KLD: the bins the new set occupies decide how many particles it should have. A copy
+    // sits in its original's bin, so with the bins of computeEstimate() at hand and no uniform
+    // draws, counting the distinct bin ids of the picks gives the same count as hashing.
+    std::size_t occupied = 0;
+    if (bins_valid_ && n_rand == 0) {
+      if (++bin_stamp_ == 0) {  // the stamp wrapped: forget every old mark
+        std::fill(bin_seen_.begin(), bin_seen_.end(), 0u);
+        bin_stamp_ = 1;
+      }
+      for (std::size_t j = 0; j < n; ++j) {
+        const auto b = static_cast<std::size_t>(bin_of_[picks_[j]]);
+        occupied += bin_seen_[b] != bin_stamp_ ? 1 : 0;
+        bin_seen_[b] = bin_stamp_;
+      }
+    } else {
+      bins_valid_ = false;  // bins_ now holds the new set's bins, bin_of_ the old ids
+      bins_.clear();
+      for (std::size_t j = 0; j < n; ++j) bins_.insert(PoseBin::of(scratch_[j].pose).key());
+      occupied = bins_.size();
+    }
+    const double bound = kldBound(occupied, params_.pf_err, z_);
     const std::size_t want = std::clamp(static_cast<std::size_t>(std::ceil(bound)),
                                         params_.min_particles, params_.max_particles);
     // Accept when large enough; the count only grows, so this ends within a few passes.
@@ -167,6 +198,7 @@ void ParticleFilter::resample(const FreeSpaceSampler& free, RandomStream& rng) {
   }
   for (Particle& p : scratch_) p.weight = 1.0 / static_cast<double>(n);
   std::swap(particles_, scratch_);
+  headings_valid_ = bins_valid_ = false;
   // nav2 resets w_slow = w_fast = 0 after injecting; the next update then restarts both at the
   // (low) likelihood of the lost belief and recovery stops after one small injection. Here the
   // averages run on as in Probabilistic Robotics' Augmented MCL (table 8.3), so injection
@@ -213,7 +245,9 @@ const PoseHypothesis& ParticleFilter::computeEstimate() {
       }
     }
   }
+  bins_valid_ = true;
   // Per-cluster weight, mean position and mean heading vector.
+  updateHeadings();
   acc_.clear();
   for (int b = 0; b < nb; ++b) cluster_of_root_[b] = -1;
   for (std::size_t i = 0; i < m; ++i) {
@@ -227,8 +261,8 @@ const PoseHypothesis& ParticleFilter::computeEstimate() {
     a.w += p.weight;
     a.x += p.weight * p.pose.x;
     a.y += p.weight * p.pose.y;
-    a.c += p.weight * std::cos(p.pose.theta);
-    a.s += p.weight * std::sin(p.pose.theta);
+    a.c += p.weight * cos_[i];
+    a.s += p.weight * sin_[i];
   }
   std::size_t best = 0;
   for (std::size_t c = 0; c < acc_.size(); ++c) {

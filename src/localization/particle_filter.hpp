@@ -62,9 +62,23 @@ class ParticleFilter {
   /// max_particles samples uniform over the free space (nav2's global localisation).
   void initUniform(const FreeSpaceSampler& free, RandomStream& rng);
 
-  std::span<Particle> particles() { return {particles_.data(), particles_.size()}; }
+  /// Mutable access: forgets the headings and bins cached for the current poses.
+  std::span<Particle> particles() {
+    headings_valid_ = bins_valid_ = false;
+    return {particles_.data(), particles_.size()};
+  }
   std::span<const Particle> particles() const { return {particles_.data(), particles_.size()}; }
   std::span<double> likelihoodBuffer() { return {likelihood_.data(), particles_.size()}; }
+  /// cos and sin of every particle's heading, computed once per set of poses: the laser model
+  /// and computeEstimate() both need them.
+  std::span<const double> headingCos() {
+    updateHeadings();
+    return {cos_.data(), particles_.size()};
+  }
+  std::span<const double> headingSin() {
+    updateHeadings();
+    return {sin_.data(), particles_.size()};
+  }
 
   /// w_i <- w_i p_i with log p = likelihoodBuffer(), then normalise (shifted by the largest
   /// log p, so nothing underflows); updates the Augmented-MCL averages w_slow, w_fast from
@@ -91,6 +105,7 @@ class ParticleFilter {
 
  private:
   int findRoot(int i);
+  void updateHeadings();
   void updateAverages(double w_avg);
   void resetAverages() {
     w_slow_ = w_fast_ = 0.0;
@@ -110,6 +125,13 @@ class ParticleFilter {
     double w, x, y, c, s;
   };
   std::vector<Acc> acc_;
+  // cos_ / sin_ hold the headings' cos and sin while headings_valid_; bin_of_ and bins_ hold
+  // the particles' bins while bins_valid_ (set by computeEstimate(), which resample() follows in
+  // an AMCL update: a copied particle keeps its bin). Any mutable access clears both flags.
+  std::vector<double> cos_, sin_;
+  bool headings_valid_ = false, bins_valid_ = false;
+  std::vector<std::uint32_t> bin_seen_;  // per bin id: the stamp of the pass that last saw it
+  std::uint32_t bin_stamp_ = 0;
   double w_slow_ = 0.0, w_fast_ = 0.0;
   double decay_slow_ = 1.0, decay_fast_ = 1.0;  // (1 - alpha)^samples
   std::uint64_t avg_samples_ = 0;

@@ -307,19 +307,34 @@ double LaserSensorModel::logLikelihood(const Pose2& pose) const {
 
 void LaserSensorModel::logLikelihoods(std::span<const Particle> particles,
                                       std::span<double> out) const {
+  logLikelihoods(particles, {}, {}, out);
+}
+
+void LaserSensorModel::logLikelihoods(std::span<const Particle> particles,
+                                      std::span<const double> cos_theta,
+                                      std::span<const double> sin_theta,
+                                      std::span<double> out) const {
   const std::size_t n = particles.size();
   if (params_.type == LaserModelType::kBeam) {
     for (std::size_t i = 0; i < n; ++i) out[i] = logLikelihood(particles[i].pose);
     return;
   }
+  // With an unturned map the map-frame heading is theta - 0 = theta, bit for bit, so the
+  // given cos and sin are those mapPose would compute.
+  const bool given = map_yaw_ == 0.0 && cos_theta.size() == n && sin_theta.size() == n;
+  const auto pose = [&](std::size_t i) {
+    if (!given) return mapPose(particles[i].pose);
+    const Vec2 m = field_->toMap(particles[i].pose.position());
+    return MapPose{m.x(), m.y(), cos_theta[i], sin_theta[i]};
+  };
   // Blocks of kBlock particles share each beam's end point; the tail goes one by one.
   MapPose mp[kBlock];
   std::size_t i = 0;
   for (; i + kBlock <= n; i += kBlock) {
-    for (int k = 0; k < kBlock; ++k) mp[k] = mapPose(particles[i + k].pose);
+    for (int k = 0; k < kBlock; ++k) mp[k] = pose(i + k);
     likelihoodFieldBlock(mp, &out[i]);
   }
-  for (; i < n; ++i) out[i] = likelihoodField(mapPose(particles[i].pose));
+  for (; i < n; ++i) out[i] = likelihoodField(pose(i));
 }
 
 double LaserSensorModel::averageExponent() const {

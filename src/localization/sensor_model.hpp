@@ -57,6 +57,10 @@ class LaserSensorModel {
   void setScan(const LaserScan& scan, const Pose2& mount);
   /// Writes log p for each particle into out (out.size() == particles.size()).
   void logLikelihoods(std::span<const Particle> particles, std::span<double> out) const;
+  /// The same with cos and sin of every particle's heading given (ParticleFilter::headingCos,
+  /// headingSin): the likelihood field uses them when the map is not turned.
+  void logLikelihoods(std::span<const Particle> particles, std::span<const double> cos_theta,
+                      std::span<const double> sin_theta, std::span<double> out) const;
   /// log p of one pose (for tests).
   double logLikelihood(const Pose2& pose) const;
   /// The exponent that turns log p into the per-scan likelihood the recovery averages track:
