@@ -64,8 +64,11 @@ ParticleFilter::ParticleFilter(const FilterParams& params)
 void ParticleFilter::updateHeadings() {
   if (headings_valid_) return;
   for (std::size_t i = 0; i < particles_.size(); ++i) {
-    cos_[i] = std::cos(particles_[i].pose.theta);
-    sin_[i] = std::sin(particles_[i].pose.theta);
+    // One load of theta: the store to cos_ could alias it otherwise, and the compiler would
+    // not pair the two calls into one sincos.
+    const double theta = particles_[i].pose.theta;
+    cos_[i] = std::cos(theta);
+    sin_[i] = std::sin(theta);
   }
   headings_valid_ = true;
 }
@@ -275,13 +278,22 @@ const PoseHypothesis& ParticleFilter::computeEstimate() {
   }
   // Covariance of the heaviest cluster, heading deviations taken from the circular mean.
   PoseHypothesis& h = hypotheses_[best];
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  // The sum of w d d^T, element (r, c) += (w d_r) d_c, in nine locals: an Eigen matrix on the
+  // stack made every add wait for the store of the previous one.
+  double sum[3][3] = {};
   for (std::size_t i = 0; i < m; ++i) {
     if (cluster_of_root_[findRoot(bin_of_[i])] != static_cast<int>(best)) continue;
     const Particle& p = particles_[i];
-    const Eigen::Vector3d d(p.pose.x - h.mean.x, p.pose.y - h.mean.y,
-                            wrapAngle(p.pose.theta - h.mean.theta));
-    cov += p.weight * d * d.transpose();
+    const double d[3] = {p.pose.x - h.mean.x, p.pose.y - h.mean.y,
+                         wrapAngle(p.pose.theta - h.mean.theta)};
+    for (int r = 0; r < 3; ++r) {
+      const double wd = p.weight * d[r];
+      for (int c = 0; c < 3; ++c) sum[r][c] += wd * d[c];
+    }
+  }
+  Eigen::Matrix3d cov;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) cov(r, c) = sum[r][c];
   }
   if (h.weight > 0.0) cov /= h.weight;
   h.covariance = cov;
