@@ -50,23 +50,6 @@ double kldBound(std::size_t k, double pf_err, double z) {
   return km1 / (2.0 * pf_err) * b * b * b;
 }
 
-PoseBin PoseBin::of(const Pose2& p) {
-  PoseBin b;
-  b.x = static_cast<int>(std::floor(p.x / kXY));
-  b.y = static_cast<int>(std::floor(p.y / kXY));
-  int t = static_cast<int>(std::floor((wrapAngle(p.theta) + std::numbers::pi) / kTheta));
-  b.theta = ((t % kThetaBins) + kThetaBins) % kThetaBins;
-  return b;
-}
-
-// 28 bits each for x and y (offset to be non-negative), 8 for theta.
-std::uint64_t PoseBin::key() const {
-  constexpr std::int64_t kOff = 1 << 27;
-  const auto ux = static_cast<std::uint64_t>((x + kOff) & 0xFFFFFFF);
-  const auto uy = static_cast<std::uint64_t>((y + kOff) & 0xFFFFFFF);
-  return ux << 36 | uy << 8 | static_cast<std::uint64_t>(theta);
-}
-
 PoseBin PoseBin::fromKey(std::uint64_t key) {
   constexpr std::int64_t kOff = 1 << 27;
   PoseBin b;
@@ -97,20 +80,7 @@ void BinTable::clear() {
   keys_by_id_.clear();
 }
 
-int BinTable::insert(std::uint64_t key) {
-  if (2 * (keys_by_id_.size() + 1) > slots_.size()) {
-    throw std::length_error("BinTable: more bins than reserved");
-  }
-  std::size_t i = mix64(key) & mask_;
-  while (slots_[i] != 0) {
-    if (slots_[i] == key + 1) return ids_[i];
-    i = (i + 1) & mask_;
-  }
-  slots_[i] = key + 1;
-  ids_[i] = static_cast<int>(keys_by_id_.size());
-  keys_by_id_.push_back(key);
-  return ids_[i];
-}
+void BinTable::overflow() { throw std::length_error("BinTable: more bins than reserved"); }
 
 int BinTable::find(std::uint64_t key) const {
   std::size_t i = mix64(key) & mask_;

@@ -1,11 +1,13 @@
 // KLD-sampling (Fox 2003): how many particles a histogram with k occupied bins needs.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
 #include "core/pose.hpp"
+#include "core/random.hpp"
 
 namespace formsim {
 
@@ -26,8 +28,23 @@ struct PoseBin {
   static constexpr int kThetaBins = 36;
   int x = 0, y = 0, theta = 0;  ///< theta in [0, 36), wraps around
 
-  static PoseBin of(const Pose2& p);
-  std::uint64_t key() const;
+  // Inline: computeEstimate() and resample() bin every particle of every update.
+  static PoseBin of(const Pose2& p) {
+    PoseBin b;
+    b.x = static_cast<int>(std::floor(p.x / kXY));
+    b.y = static_cast<int>(std::floor(p.y / kXY));
+    const int t = static_cast<int>(std::floor((wrapAngle(p.theta) + std::numbers::pi) / kTheta));
+    // t is in [0, 36] for every finite heading; the modulo is for 36 (rounding at +pi).
+    b.theta = t >= 0 && t < kThetaBins ? t : ((t % kThetaBins) + kThetaBins) % kThetaBins;
+    return b;
+  }
+  /// 28 bits each for x and y (offset to be non-negative), 8 for theta.
+  std::uint64_t key() const {
+    constexpr std::int64_t kOff = 1 << 27;
+    const auto ux = static_cast<std::uint64_t>((x + kOff) & 0xFFFFFFF);
+    const auto uy = static_cast<std::uint64_t>((y + kOff) & 0xFFFFFFF);
+    return ux << 36 | uy << 8 | static_cast<std::uint64_t>(theta);
+  }
   static PoseBin fromKey(std::uint64_t key);
 };
 
@@ -38,13 +55,25 @@ class BinTable {
   void reserve(std::size_t max_entries);
   void clear();
   /// Dense id (0, 1, ...) of the bin, inserting it if new.
-  int insert(std::uint64_t key);
+  int insert(std::uint64_t key) {
+    if (2 * (keys_by_id_.size() + 1) > slots_.size()) overflow();
+    std::size_t i = mix64(key) & mask_;
+    while (slots_[i] != 0) {
+      if (slots_[i] == key + 1) return ids_[i];
+      i = (i + 1) & mask_;
+    }
+    slots_[i] = key + 1;
+    ids_[i] = static_cast<int>(keys_by_id_.size());
+    keys_by_id_.push_back(key);
+    return ids_[i];
+  }
   /// Dense id or -1 if absent.
   int find(std::uint64_t key) const;
   std::size_t size() const { return keys_by_id_.size(); }
   std::uint64_t keyOf(int id) const { return keys_by_id_[static_cast<std::size_t>(id)]; }
 
  private:
+  [[noreturn]] static void overflow();
   std::vector<std::uint64_t> slots_;  // key + 1, 0 = empty
   std::vector<int> ids_;
   std::vector<std::uint64_t> keys_by_id_;
