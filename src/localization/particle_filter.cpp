@@ -108,12 +108,26 @@ void ParticleFilter::applyLogLikelihoods(double avg_exponent) {
   const std::size_t n = particles_.size();
   if (n == 0) return;
   double lmax = -std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < n; ++i) lmax = std::max(lmax, likelihood_[i]);
+  bool nan = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    lmax = std::max(lmax, likelihood_[i]);
+    nan |= std::isnan(likelihood_[i]);
+  }
   if (!std::isfinite(lmax)) {
     // Every particle impossible: start over from equal weights; the belief explains nothing.
     for (Particle& p : particles_) p.weight = 1.0 / static_cast<double>(n);
     updateAverages(0.0);
     return;
+  }
+  // With recovery off the averages are frozen after their first sample: w += 0 (w_avg - w)
+  // leaves w as it is whenever w and w_avg are finite, so w_avg need not be summed (one exp per
+  // particle less). It is finite when no log p is NaN, every weight is in [0, 1] (summing to
+  // about 1) and e lmax <= 700, so that every term is at most e^700; otherwise it is summed.
+  bool frozen = params_.alpha_slow == 0.0 && params_.alpha_fast == 0.0 && avg_samples_ >= 1 &&
+                std::isfinite(w_slow_) && std::isfinite(w_fast_) && !nan &&
+                avg_exponent * lmax <= 700.0;
+  for (std::size_t i = 0; frozen && i < n; ++i) {
+    frozen = particles_[i].weight >= 0.0 && particles_[i].weight <= 1.0;
   }
   double total = 0.0, w_avg = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -122,12 +136,13 @@ void ParticleFilter::applyLogLikelihoods(double avg_exponent) {
     // per beam (p_i^e, the geometric mean of its beams) so it stays O(1) for any beam count.
     // This averages over every particle, the ones injected at the last resampling included
     // (table 8.3); nav2 sums p / N instead, which jumps whenever KLD changes N.
-    w_avg += p.weight * std::exp(avg_exponent * likelihood_[i]);
+    if (!frozen) w_avg += p.weight * std::exp(avg_exponent * likelihood_[i]);
     // New weight, shifted by exp(-lmax) so nothing underflows.
     p.weight *= std::exp(likelihood_[i] - lmax);
     total += p.weight;
   }
   for (Particle& p : particles_) p.weight /= total;
+  // Frozen: any finite w_avg gives the same w_slow and w_fast; 0 stands for the unsummed one.
   updateAverages(w_avg);
 }
 
