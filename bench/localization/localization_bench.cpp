@@ -49,5 +49,29 @@ void BM_AmclUpdate2000x60(benchmark::State& state) {
 }
 BENCHMARK(BM_AmclUpdate2000x60)->Unit(benchmark::kMicrosecond);
 
+// Exactly one AMCL update as nav2 counts it (laser update and resampling, no motion update),
+// 2,000 particles x 60 beams, likelihood field, nav2's defaults: each iteration starts from a
+// fresh Gaussian belief (0.2 m, 0.2 m, 0.1 rad standard deviations, drawn outside the timing)
+// so the particles have a tracking filter's spread, not the collapsed set that thousands of
+// repeated updates of one scan leave behind. The first update after initialize() weighs the
+// scan, computes the estimate and resamples.
+void BM_AmclSensorUpdateResample2000x60(benchmark::State& state) {
+  AmclParams p;
+  p.min_particles = p.max_particles = 2000;
+  AmclLocalizer amcl(p, lab(), 2);
+  LaserScanner laser(LaserParams{}, lab(), 3);
+  const Pose2 truth{0.3, 0.2, 0.4};
+  const LaserScan scan = laser.scan(truth);
+  const Eigen::Matrix3d cov = Eigen::Vector3d(0.04, 0.04, 0.01).asDiagonal();
+  for (auto _ : state) {
+    state.PauseTiming();
+    amcl.initialize(truth, cov);
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(amcl.update({0.0, 0.0, 0.0}, &scan, laser.params().mount));
+  }
+  state.counters["particles"] = static_cast<double>(amcl.particleCount());
+}
+BENCHMARK(BM_AmclSensorUpdateResample2000x60)->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 }  // namespace formsim
