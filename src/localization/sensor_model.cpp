@@ -236,6 +236,71 @@ __attribute__((target("avx2"))) void fieldAvx2(const FieldKernel& k,
     for (int v = 0; v < 2; ++v) _mm256_storeu_pd(out + b + 4 * v, acc[v]);
   }
 }
+
+// GCC 12's AVX-512 headers trip -Wmaybe-uninitialized on their own undefined-vector idiom
+// (GCC bug 105593), not on anything here.
+#if !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+// Eight poses per register, sixteen at a time, for CPUs with AVX-512F (run-time choice as
+// above). The target implies FMA instructions, but with -ffp-contract=off none is formed.
+template <bool kProduct>
+__attribute__((target("avx512f"))) void fieldAvx512(const FieldKernel& k,
+                                                    const LaserSensorModel::MapPose* mp, int n,
+                                                    double* out) {
+  const __m512d zero = _mm512_setzero_pd(), wd = _mm512_set1_pd(k.w), hd = _mm512_set1_pd(k.h);
+  const __m512d inv_res = _mm512_set1_pd(k.inv_res);
+  const __m512d z_rand_term = _mm512_set1_pd(k.z_rand_term);
+  const __m256i wi = _mm256_set1_epi32(k.w);
+  for (int b = 0; b < n; b += 16) {
+    __m512d px[2], py[2], c[2], s[2], acc[2];
+    for (int v = 0; v < 2; ++v) {
+      alignas(64) double t[4][8];
+      for (int l = 0; l < 8; ++l) {
+        const LaserSensorModel::MapPose& p = mp[b + 8 * v + l];
+        t[0][l] = p.x;
+        t[1][l] = p.y;
+        t[2][l] = p.c;
+        t[3][l] = p.s;
+      }
+      px[v] = _mm512_load_pd(t[0]);
+      py[v] = _mm512_load_pd(t[1]);
+      c[v] = _mm512_load_pd(t[2]);
+      s[v] = _mm512_load_pd(t[3]);
+      acc[v] = kProduct ? zero : _mm512_set1_pd(1.0);
+    }
+    for (std::size_t j = 0; j < k.beams; ++j) {
+      const __m512d bx = _mm512_set1_pd(k.ex[j]), by = _mm512_set1_pd(k.ey[j]);
+      for (int v = 0; v < 2; ++v) {
+        const __m512d x = _mm512_mul_pd(
+            _mm512_sub_pd(_mm512_add_pd(px[v], _mm512_mul_pd(c[v], bx)), _mm512_mul_pd(s[v], by)),
+            inv_res);
+        const __m512d y = _mm512_mul_pd(
+            _mm512_add_pd(_mm512_add_pd(py[v], _mm512_mul_pd(s[v], bx)), _mm512_mul_pd(c[v], by)),
+            inv_res);
+        const __mmask8 inside =
+            _mm512_cmp_pd_mask(x, zero, _CMP_GE_OQ) & _mm512_cmp_pd_mask(y, zero, _CMP_GE_OQ) &
+            _mm512_cmp_pd_mask(x, wd, _CMP_LT_OQ) & _mm512_cmp_pd_mask(y, hd, _CMP_LT_OQ);
+        const __m512d xs = _mm512_maskz_mov_pd(inside, x);
+        const __m512d ys = _mm512_mask_blend_pd(inside, hd, y);
+        const __m256i idx = _mm256_add_epi32(_mm256_mullo_epi32(_mm512_cvttpd_epi32(ys), wi),
+                                             _mm512_cvttpd_epi32(xs));
+        const __m512d val = _mm512_cvtps_pd(_mm256_i32gather_ps(k.table, idx, 4));
+        if constexpr (kProduct) {
+          acc[v] = _mm512_add_pd(acc[v], val);
+        } else {
+          const __m512d pz = _mm512_add_pd(val, z_rand_term);
+          acc[v] = _mm512_add_pd(acc[v], _mm512_mul_pd(_mm512_mul_pd(pz, pz), pz));
+        }
+      }
+    }
+    for (int v = 0; v < 2; ++v) _mm512_storeu_pd(out + b + 8 * v, acc[v]);
+  }
+}
+#if !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 #endif
 
 }  // namespace
@@ -251,8 +316,15 @@ void LaserSensorModel::likelihoodFieldBlock(const MapPose* mp, double* out) cons
                       end_x_.size(),
                       params_.product};
 #if defined(FORMSIM_FIELD_AVX2)
+  static const bool avx512 = __builtin_cpu_supports("avx512f");
   static const bool avx2 = __builtin_cpu_supports("avx2");
-  if (avx2) {
+  if (avx512) {
+    if (k.product) {
+      fieldAvx512<true>(k, mp, kBlock, out);
+    } else {
+      fieldAvx512<false>(k, mp, kBlock, out);
+    }
+  } else if (avx2) {
     if (k.product) {
       fieldAvx2<true>(k, mp, kBlock, out);
     } else {

@@ -90,7 +90,7 @@ class LaserSensorModel {
   double likelihoodField(const MapPose& pose) const;
   // The same for kBlock poses at once in SIMD registers: every lane runs the very operations
   // of likelihoodField in the same order, so the results are the same bits.
-  static constexpr int kBlock = 8;
+  static constexpr int kBlock = 16;
   void likelihoodFieldBlock(const MapPose* poses, double* out) const;
 
   LaserModelParams params_;
