@@ -264,12 +264,14 @@ const PoseHypothesis& ParticleFilter::computeEstimate() {
     }
   }
   bins_valid_ = true;
+  // Point every bin straight at its root: the per-particle loops below then read it.
+  for (int b = 0; b < nb; ++b) parent_[b] = findRoot(b);
   // Per-cluster weight, mean position and mean heading vector.
   updateHeadings();
   acc_.clear();
   for (int b = 0; b < nb; ++b) cluster_of_root_[b] = -1;
   for (std::size_t i = 0; i < m; ++i) {
-    const int r = findRoot(bin_of_[i]);
+    const int r = parent_[bin_of_[i]];
     if (cluster_of_root_[r] < 0) {
       cluster_of_root_[r] = static_cast<int>(acc_.size());
       acc_.push_back({0, 0, 0, 0, 0});
@@ -297,7 +299,7 @@ const PoseHypothesis& ParticleFilter::computeEstimate() {
   // stack made every add wait for the store of the previous one.
   double sum[3][3] = {};
   for (std::size_t i = 0; i < m; ++i) {
-    if (cluster_of_root_[findRoot(bin_of_[i])] != static_cast<int>(best)) continue;
+    if (cluster_of_root_[parent_[bin_of_[i]]] != static_cast<int>(best)) continue;
     const Particle& p = particles_[i];
     const double d[3] = {p.pose.x - h.mean.x, p.pose.y - h.mean.y,
                          wrapAngle(p.pose.theta - h.mean.theta)};
