@@ -406,7 +406,14 @@ void LaserSensorModel::logLikelihoods(std::span<const Particle> particles,
     for (int k = 0; k < kBlock; ++k) mp[k] = pose(i + k);
     likelihoodFieldBlock(mp, &out[i]);
   }
-  for (; i < n; ++i) out[i] = likelihoodField(pose(i));
+  // The tail: one more block, filled up with copies of the last pose whose results are dropped
+  // (lanes do not interact).
+  if (i < n) {
+    double tail[kBlock];
+    for (int k = 0; k < kBlock; ++k) mp[k] = pose(std::min(i + k, n - 1));
+    likelihoodFieldBlock(mp, tail);
+    std::copy(tail, tail + (n - i), &out[i]);
+  }
 }
 
 double LaserSensorModel::averageExponent() const {
