@@ -56,6 +56,21 @@ ParticleFilter::ParticleFilter(const FilterParams& params)
   cluster_of_root_.resize(n);
   hypotheses_.reserve(n);
   acc_.reserve(n);
+  cos_.resize(n);
+  sin_.resize(n);
+  bin_seen_.resize(n);
+}
+
+void ParticleFilter::updateHeadings() {
+  if (headings_valid_) return;
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    // One load of theta: the store to cos_ could alias it otherwise, and the compiler would
+    // not pair the two calls into one sincos.
+    const double theta = particles_[i].pose.theta;
+    cos_[i] = std::cos(theta);
+    sin_[i] = std::sin(theta);
+  }
+  headings_valid_ = true;
 }
 
 void ParticleFilter::initGaussian(const Pose2& mean, const Eigen::Matrix3d& cov,
@@ -72,6 +87,7 @@ void ParticleFilter::initGaussian(const Pose2& mean, const Eigen::Matrix3d& cov,
     p.pose = {mean.x + d.x(), mean.y + d.y(), wrapAngle(mean.theta + d.z())};
     p.weight = 1.0 / static_cast<double>(n);
   }
+  headings_valid_ = bins_valid_ = false;
   resetAverages();
   computeEstimate();
 }
@@ -83,6 +99,7 @@ void ParticleFilter::initUniform(const FreeSpaceSampler& free, RandomStream& rng
     p.pose = free.sample(rng);
     p.weight = 1.0 / static_cast<double>(n);
   }
+  headings_valid_ = bins_valid_ = false;
   resetAverages();
   computeEstimate();
 }
@@ -91,12 +108,26 @@ void ParticleFilter::applyLogLikelihoods(double avg_exponent) {
   const std::size_t n = particles_.size();
   if (n == 0) return;
   double lmax = -std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < n; ++i) lmax = std::max(lmax, likelihood_[i]);
+  bool nan = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    lmax = std::max(lmax, likelihood_[i]);
+    nan |= std::isnan(likelihood_[i]);
+  }
   if (!std::isfinite(lmax)) {
     // Every particle impossible: start over from equal weights; the belief explains nothing.
     for (Particle& p : particles_) p.weight = 1.0 / static_cast<double>(n);
     updateAverages(0.0);
     return;
+  }
+  // With recovery off the averages are frozen after their first sample: w += 0 (w_avg - w)
+  // leaves w as it is whenever w and w_avg are finite, so w_avg need not be summed (one exp per
+  // particle less). It is finite when no log p is NaN, every weight is in [0, 1] (summing to
+  // about 1) and e lmax <= 700, so that every term is at most e^700; otherwise it is summed.
+  bool frozen = params_.alpha_slow == 0.0 && params_.alpha_fast == 0.0 && avg_samples_ >= 1 &&
+                std::isfinite(w_slow_) && std::isfinite(w_fast_) && !nan &&
+                avg_exponent * lmax <= 700.0;
+  for (std::size_t i = 0; frozen && i < n; ++i) {
+    frozen = particles_[i].weight >= 0.0 && particles_[i].weight <= 1.0;
   }
   double total = 0.0, w_avg = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -105,12 +136,13 @@ void ParticleFilter::applyLogLikelihoods(double avg_exponent) {
     // per beam (p_i^e, the geometric mean of its beams) so it stays O(1) for any beam count.
     // This averages over every particle, the ones injected at the last resampling included
     // (table 8.3); nav2 sums p / N instead, which jumps whenever KLD changes N.
-    w_avg += p.weight * std::exp(avg_exponent * likelihood_[i]);
+    if (!frozen) w_avg += p.weight * std::exp(avg_exponent * likelihood_[i]);
     // New weight, shifted by exp(-lmax) so nothing underflows.
     p.weight *= std::exp(likelihood_[i] - lmax);
     total += p.weight;
   }
   for (Particle& p : particles_) p.weight /= total;
+  // Frozen: any finite w_avg gives the same w_slow and w_fast; 0 stands for the unsummed one.
   updateAverages(w_avg);
 }
 
@@ -155,10 +187,27 @@ void ParticleFilter::resample(const FreeSpaceSampler& free, RandomStream& rng) {
     scratch_.resize(n);
     for (std::size_t j = 0; j < n_sys; ++j) scratch_[j] = particles_[picks_[j]];
     for (std::size_t j = n_sys; j < n; ++j) scratch_[j].pose = free.sample(rng);
-    // KLD: the bins the new set occupies decide how many particles it should have.
-    bins_.clear();
-    for (std::size_t j = 0; j < n; ++j) bins_.insert(PoseBin::of(scratch_[j].pose).key());
-    const double bound = kldBound(bins_.size(), params_.pf_err, z_);
+    // KLD: the bins the new set occupies decide how many particles it should have. A copy
+    // sits in its original's bin, so with the bins of computeEstimate() at hand and no uniform
+    // draws, counting the distinct bin ids of the picks gives the same count as hashing.
+    std::size_t occupied = 0;
+    if (bins_valid_ && n_rand == 0) {
+      if (++bin_stamp_ == 0) {  // the stamp wrapped: forget every old mark
+        std::fill(bin_seen_.begin(), bin_seen_.end(), 0u);
+        bin_stamp_ = 1;
+      }
+      for (std::size_t j = 0; j < n; ++j) {
+        const auto b = static_cast<std::size_t>(bin_of_[picks_[j]]);
+        occupied += bin_seen_[b] != bin_stamp_ ? 1 : 0;
+        bin_seen_[b] = bin_stamp_;
+      }
+    } else {
+      bins_valid_ = false;  // bins_ now holds the new set's bins, bin_of_ the old ids
+      bins_.clear();
+      for (std::size_t j = 0; j < n; ++j) bins_.insert(PoseBin::of(scratch_[j].pose).key());
+      occupied = bins_.size();
+    }
+    const double bound = kldBound(occupied, params_.pf_err, z_);
     const std::size_t want = std::clamp(static_cast<std::size_t>(std::ceil(bound)),
                                         params_.min_particles, params_.max_particles);
     // Accept when large enough; the count only grows, so this ends within a few passes.
@@ -167,6 +216,7 @@ void ParticleFilter::resample(const FreeSpaceSampler& free, RandomStream& rng) {
   }
   for (Particle& p : scratch_) p.weight = 1.0 / static_cast<double>(n);
   std::swap(particles_, scratch_);
+  headings_valid_ = bins_valid_ = false;
   // nav2 resets w_slow = w_fast = 0 after injecting; the next update then restarts both at the
   // (low) likelihood of the lost belief and recovery stops after one small injection. Here the
   // averages run on as in Probabilistic Robotics' Augmented MCL (table 8.3), so injection
@@ -213,11 +263,15 @@ const PoseHypothesis& ParticleFilter::computeEstimate() {
       }
     }
   }
+  bins_valid_ = true;
+  // Point every bin straight at its root: the per-particle loops below then read it.
+  for (int b = 0; b < nb; ++b) parent_[b] = findRoot(b);
   // Per-cluster weight, mean position and mean heading vector.
+  updateHeadings();
   acc_.clear();
   for (int b = 0; b < nb; ++b) cluster_of_root_[b] = -1;
   for (std::size_t i = 0; i < m; ++i) {
-    const int r = findRoot(bin_of_[i]);
+    const int r = parent_[bin_of_[i]];
     if (cluster_of_root_[r] < 0) {
       cluster_of_root_[r] = static_cast<int>(acc_.size());
       acc_.push_back({0, 0, 0, 0, 0});
@@ -227,8 +281,8 @@ const PoseHypothesis& ParticleFilter::computeEstimate() {
     a.w += p.weight;
     a.x += p.weight * p.pose.x;
     a.y += p.weight * p.pose.y;
-    a.c += p.weight * std::cos(p.pose.theta);
-    a.s += p.weight * std::sin(p.pose.theta);
+    a.c += p.weight * cos_[i];
+    a.s += p.weight * sin_[i];
   }
   std::size_t best = 0;
   for (std::size_t c = 0; c < acc_.size(); ++c) {
@@ -241,13 +295,22 @@ const PoseHypothesis& ParticleFilter::computeEstimate() {
   }
   // Covariance of the heaviest cluster, heading deviations taken from the circular mean.
   PoseHypothesis& h = hypotheses_[best];
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  // The sum of w d d^T, element (r, c) += (w d_r) d_c, in nine locals: an Eigen matrix on the
+  // stack made every add wait for the store of the previous one.
+  double sum[3][3] = {};
   for (std::size_t i = 0; i < m; ++i) {
-    if (cluster_of_root_[findRoot(bin_of_[i])] != static_cast<int>(best)) continue;
+    if (cluster_of_root_[parent_[bin_of_[i]]] != static_cast<int>(best)) continue;
     const Particle& p = particles_[i];
-    const Eigen::Vector3d d(p.pose.x - h.mean.x, p.pose.y - h.mean.y,
-                            wrapAngle(p.pose.theta - h.mean.theta));
-    cov += p.weight * d * d.transpose();
+    const double d[3] = {p.pose.x - h.mean.x, p.pose.y - h.mean.y,
+                         wrapAngle(p.pose.theta - h.mean.theta)};
+    for (int r = 0; r < 3; ++r) {
+      const double wd = p.weight * d[r];
+      for (int c = 0; c < 3; ++c) sum[r][c] += wd * d[c];
+    }
+  }
+  Eigen::Matrix3d cov;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) cov(r, c) = sum[r][c];
   }
   if (h.weight > 0.0) cov /= h.weight;
   h.covariance = cov;
