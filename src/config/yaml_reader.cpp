@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 namespace formsim {
@@ -231,7 +232,16 @@ std::string MapReader::keyOf(const std::string& name) const {
 YAML::Node MapReader::child(const std::string& name) const {
   const YAML::Node& n = node_;
   if (!n.IsDefined() || !n.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
-  return n[name];
+  if (!indexed_) {
+    index_.reserve(n.size());
+    for (const auto& kv : n)
+      if (kv.first.IsScalar()) index_.emplace_back(kv.first.Scalar(), kv.second);
+    indexed_ = true;
+  }
+  // The first entry of that key, as yaml-cpp's lookup gives (duplicates are refused anyway).
+  for (const auto& [key, value] : index_)
+    if (key == name) return value;
+  return YAML::Node(YAML::NodeType::Undefined);
 }
 
 bool MapReader::has(const std::string& name) const {
@@ -244,8 +254,42 @@ ConfigError MapReader::error(const std::string& name, const std::string& message
   return source_->error(keyOf(name), c.IsDefined() ? c : node_, message);
 }
 
+namespace {
+
+// A plain decimal number (-?D+(.D+)?([eE][+-]?D+)?, e.g. "-12", "0.58", "1e-06") read with
+// from_chars: the value yaml-cpp's stream conversion gives, since both round correctly, without
+// building a stringstream per number. Anything else (".5", "+1", ".inf", out of range) is left
+// to yaml-cpp.
+std::optional<double> plainDecimal(const std::string& s) {
+  std::size_t i = 0;
+  const auto digits = [&] {
+    const std::size_t from = i;
+    while (i < s.size() && s[i] >= '0' && s[i] <= '9') ++i;
+    return i > from;
+  };
+  if (i < s.size() && s[i] == '-') ++i;
+  if (!digits()) return std::nullopt;
+  if (i < s.size() && s[i] == '.') {
+    ++i;
+    if (!digits()) return std::nullopt;
+  }
+  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+    if (!digits()) return std::nullopt;
+  }
+  if (i != s.size()) return std::nullopt;
+  double v = 0.0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || end != s.data() + s.size()) return std::nullopt;
+  return v;
+}
+
+}  // namespace
+
 double MapReader::toNumber(const std::string& name, const YAML::Node& n) const {
   if (!n.IsScalar()) throw source_->error(keyOf(name), n, "expected a number, got " + show(n));
+  if (const std::optional<double> fast = plainDecimal(n.Scalar())) return *fast;
   double v = 0.0;
   try {
     v = n.as<double>();

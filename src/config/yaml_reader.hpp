@@ -125,6 +125,10 @@ class MapReader {
   std::string key_;
   YAML::Node out_;
   std::vector<std::string> known_;
+  // The map's entries by key, built at the first lookup: yaml-cpp's own lookup converts every
+  // key it passes to a string, which made reading a map quadratic in its size.
+  mutable std::vector<std::pair<std::string, YAML::Node>> index_;
+  mutable bool indexed_ = false;
 };
 
 }  // namespace formsim

@@ -1,0 +1,97 @@
+// MapReader's lookups and numbers give what yaml-cpp's own lookup and conversion give: the
+// first entry of a key, and bit for bit the double of every numeric spelling (the decimal ones
+// take a fast path, the others yaml-cpp's), with the same refusals.
+#include "config/yaml_reader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace formsim {
+namespace {
+
+MapReader reader(const YAML::Node& n) {
+  auto source = std::make_shared<YamlSource>();
+  source->file = "test.yaml";
+  return MapReader(source, n, "", YAML::Node(YAML::NodeType::Map));
+}
+
+TEST(MapReader, NumbersAreYamlCppsConversionBitForBit) {
+  const std::vector<std::string> spellings = {"0",
+                                              "-0",
+                                              "7",
+                                              "007",
+                                              "-12",
+                                              "0.58",
+                                              "3.14159265358979323846",
+                                              "1e-06",
+                                              "1E+300",
+                                              "-2.5e3",
+                                              "1e22",
+                                              "9007199254740993",
+                                              "4.9406564584124654e-324",
+                                              "2.2250738585072011e-308",
+                                              "0.1",
+                                              "123456789012345678901234567890",
+                                              "1.5e-7",
+                                              ".5",
+                                              "+1",
+                                              "5.",
+                                              "1e5",
+                                              "0x10",
+                                              "1_000",
+                                              "1e",
+                                              "-",
+                                              "--1",
+                                              "1.2.3",
+                                              ".inf",
+                                              "-.inf",
+                                              ".nan",
+                                              "1e400",
+                                              "-1e400",
+                                              "1e-400",
+                                              " 1",
+                                              "1 ",
+                                              "abc",
+                                              ""};
+  for (const std::string& s : spellings) {
+    YAML::Node n(YAML::NodeType::Map);
+    n["x"] = s;
+    double want = 0.0;
+    bool yaml_ok = true;
+    try {
+      want = n["x"].as<double>();
+    } catch (const YAML::Exception&) {
+      yaml_ok = false;
+    }
+    MapReader r = reader(n);
+    if (yaml_ok && std::isfinite(want)) {
+      double got = 0.0;
+      ASSERT_NO_THROW(got = r.number("x", 0.0)) << "'" << s << "'";
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(got), std::bit_cast<std::uint64_t>(want))
+          << "'" << s << "'";
+    } else {
+      EXPECT_THROW(r.number("x", 0.0), ConfigError) << "'" << s << "'";
+    }
+  }
+}
+
+TEST(MapReader, LooksUpTheKeyItWasAskedFor) {
+  const YAML::Node n = YAML::Load("a: 1\nab: 2\nb: {c: 3}\n'1': 4\nnothing: ~\n");
+  MapReader r = reader(n);
+  EXPECT_EQ(r.number("ab", 0.0), 2.0);
+  EXPECT_EQ(r.number("a", 0.0), 1.0);
+  EXPECT_EQ(r.number("1", 0.0), 4.0);
+  EXPECT_EQ(r.number("absent", 9.0), 9.0);
+  EXPECT_TRUE(r.has("b"));
+  EXPECT_FALSE(r.has("nothing"));  // null counts as absent
+  EXPECT_FALSE(r.has("c"));        // not at this level
+  EXPECT_EQ(r.map("b").number("c", 0.0), 3.0);
+}
+
+}  // namespace
+}  // namespace formsim
