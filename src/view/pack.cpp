@@ -42,7 +42,7 @@ struct Scene {
   std::vector<std::string> warnings;
 };
 
-// The resolved YAML names its map, CSV paths and plugins relative to the scenario file it came
+// The resolved YAML names its map and CSV paths relative to the scenario file it came
 // from; the copy the loader reads lives elsewhere, so they are made absolute where they exist.
 void anchorRelativeFiles(YAML::Node root, const std::string& scenario_file,
                          std::vector<std::string>& warnings) {
@@ -63,8 +63,6 @@ void anchorRelativeFiles(YAML::Node root, const std::string& scenario_file,
     for (auto it : root["robots"])
       if (it.second.IsMap() && it.second["path"] && it.second["path"].IsMap())
         anchor(it.second["path"]["file"], "path file");
-  if (root["plugins"] && root["plugins"].IsSequence())
-    for (std::size_t i = 0; i < root["plugins"].size(); ++i) anchor(root["plugins"][i], "plugin");
 }
 
 // The scenario as the project's loader reads it, from the run file's resolved YAML. A scenario
@@ -84,6 +82,15 @@ Scene sceneFromYaml(const std::string& yaml_text, const std::string& scenario_fi
     return scene;
   }
   if (!root.IsMap()) return scene;
+  // A file to view may come from anyone: the libraries its scenario names are never loaded
+  // (that would run their code). A robot driven by a plugin's controller then fails the load
+  // below, and its page is drawn from the text.
+  if (root["plugins"]) {
+    root.remove("plugins");
+    scene.warnings.push_back(
+        "the scenario's plugins were not loaded (a page never runs code "
+        "from the file it shows)");
+  }
   anchorRelativeFiles(root, scenario_file, scene.warnings);
 
   // The loader reads a file: a private copy in the temporary folder (TMPDIR), removed after.

@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -306,6 +307,30 @@ TEST_F(ViewPack, CommandWritesAPageAndKeepsAnExistingOneWithoutForce) {
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_NE(r.out.find("is the input file"), std::string::npos) << r.out;
   EXPECT_EQ(slurp(run_), before);
+}
+
+TEST_F(ViewPack, NeverLoadsThePluginsTheFilesScenarioNames) {
+  // A run file whose scenario names a library: loading it would run the library's code. The
+  // test plugin has no entry point, so a load shows as the loader's refusal of it.
+  const std::string run = tmp("plugin_named.h5");
+  fs::copy_file(run_, run, fs::copy_options::overwrite_existing);
+  const std::string edit =
+      "/usr/bin/python3 -c \"import sys, h5py, numpy; f = h5py.File(sys.argv[1], 'r+'); "
+      "s = f.attrs['scenario'].decode() + '\\nplugins: [' + sys.argv[2] + ']\\n'; "
+      "del f.attrs['scenario']; f.attrs['scenario'] = numpy.bytes_(s)\" " +
+      run + " " + FORMSIM_PLUGIN_NO_ENTRY;
+  ASSERT_EQ(std::system(edit.c_str()), 0) << edit;
+  const std::string page = tmp("plugin_named.html");
+  const auto r = runCli("view " + run + " -o " + page + " --force");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string html = slurp(page);
+  const std::size_t at = html.find("\"warnings\":[");
+  ASSERT_NE(at, std::string::npos);
+  const std::string warnings = html.substr(at, html.find(']', at) - at);
+  EXPECT_NE(warnings.find("plugins were not loaded"), std::string::npos) << warnings;
+  // The rest loaded, world and all; a load of the library would have been refused by name.
+  EXPECT_EQ(warnings.find("did not load"), std::string::npos) << warnings;
+  EXPECT_EQ(warnings.find("no_entry"), std::string::npos) << warnings;
 }
 
 TEST(ViewCommand, RefusesFilesThatAreNotFormsimFilesNamingThem) {
