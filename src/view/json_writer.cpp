@@ -156,6 +156,12 @@ void JsonWriter::number(double v) {
   std::snprintf(buf, sizeof buf, "%.17g", v);
   out_ += buf;
 }
+void JsonWriter::numbers(std::initializer_list<double> values) {
+  beginArray();
+  for (const double v : values) number(v);
+  endArray();
+}
+
 void JsonWriter::integer(std::uint64_t v) {
   separate();
   out_ += std::to_string(v);

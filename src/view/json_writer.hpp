@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <initializer_list>
 #include <span>
 #include <string>
 #include <string_view>
@@ -39,6 +40,8 @@ class JsonWriter {
   void string(std::string_view s);
   /// A number with 17 significant digits; NaN and infinities become null.
   void number(double v);
+  /// A short array of numbers (a point, a pose).
+  void numbers(std::initializer_list<double> values);
   void integer(std::uint64_t v);
   void boolean(bool b);
   void null();

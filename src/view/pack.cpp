@@ -235,11 +235,7 @@ void writeLaser(JsonWriter& w, const LaserParams& l) {
   w.key("beams").integer(static_cast<std::uint64_t>(std::max(l.beams, 0)));
   w.key("range_min").number(l.range_min);
   w.key("range_max").number(l.range_max);
-  w.key("mount").beginArray();
-  w.number(l.mount.x);
-  w.number(l.mount.y);
-  w.number(l.mount.theta);
-  w.endArray();
+  w.key("mount").numbers({l.mount.x, l.mount.y, l.mount.theta});
   w.endObject();
 }
 
@@ -328,10 +324,7 @@ void writeWaits(JsonWriter& w, const std::vector<double>& flag, const std::vecto
     if (flag[k] == 0.0) continue;
     const std::size_t b = k;
     while (k + 1 < flag.size() && flag[k + 1] != 0.0) ++k;
-    w.beginArray();
-    w.number(b > 0 ? time[b - 1] : 0.0);
-    w.number(time[k]);
-    w.endArray();
+    w.numbers({b > 0 ? time[b - 1] : 0.0, time[k]});
   }
   w.endArray();
 }
@@ -419,14 +412,8 @@ void writeWorld(JsonWriter& w, const WorldSpec& world) {
   w.key("boxes").beginArray();
   for (const WorldSpec::Box& b : world.boxes) {
     w.beginObject();
-    w.key("center").beginArray();
-    w.number(b.center.x());
-    w.number(b.center.y());
-    w.endArray();
-    w.key("size").beginArray();
-    w.number(b.size.x());
-    w.number(b.size.y());
-    w.endArray();
+    w.key("center").numbers({b.center.x(), b.center.y()});
+    w.key("size").numbers({b.size.x(), b.size.y()});
     w.key("angle").number(b.angle);
     w.endObject();
   }
@@ -436,12 +423,7 @@ void writeWorld(JsonWriter& w, const WorldSpec& world) {
     w.beginObject();
     w.key("closed").boolean(wall.closed);
     w.key("points").beginArray();
-    for (const Vec2& p : wall.points) {
-      w.beginArray();
-      w.number(p.x());
-      w.number(p.y());
-      w.endArray();
-    }
+    for (const Vec2& p : wall.points) w.numbers({p.x(), p.y()});
     w.endArray();
     w.endObject();
   }
@@ -457,11 +439,7 @@ void writeWorld(JsonWriter& w, const WorldSpec& world) {
     w.key("map").beginObject();
     w.key("file").string(world.map_file);
     w.key("resolution").number(m.resolution);
-    w.key("origin").beginArray();
-    w.number(m.origin.x);
-    w.number(m.origin.y);
-    w.number(m.origin.theta);
-    w.endArray();
+    w.key("origin").numbers({m.origin.x, m.origin.y, m.origin.theta});
     w.key("width").integer(static_cast<std::uint64_t>(m.width));
     w.key("height").integer(static_cast<std::uint64_t>(m.height));
     w.key("cells").u8(grey,
