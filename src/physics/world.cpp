@@ -214,9 +214,8 @@ bool PhysicsWorld::Impl::decideFree() {
     const float rotation = h * w;
     const bool clamped = b2Dot(translation, translation) > b2_maxTranslationSquared ||
                          rotation * rotation > b2_maxRotationSquared;
-    const b2Vec2 c = b->GetPosition();
-    next_position[i] = c + h * v;
-    next_angle[i] = b->GetAngle() + h * w;
+    next_position[i] = b->GetPosition() + translation;
+    next_angle[i] = b->GetAngle() + rotation;
     in_box2d[i] =
         step_every_body || !driven[i] || !centred[i] || clamped || b->GetContactList() != nullptr;
     any_free = any_free || !in_box2d[i];
@@ -240,6 +239,8 @@ bool PhysicsWorld::Impl::decideFree() {
   query.in_box2d = &in_box2d;
   const float margin = 2.0f * farthest + 2.0f * b2_linearSlop;
   for (std::size_t i = 0; i < robots.size(); ++i) {
+    // A robot Box2D steps anyway need not look: every free robot it could reach finds it.
+    if (in_box2d[i]) continue;
     const b2Vec2 a = robots[i]->GetPosition(), z = next_position[i];
     const float r = reach[i] + margin;
     b2AABB box;
