@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <stdexcept>
 
 namespace formsim {
@@ -19,6 +20,24 @@ constexpr std::uint16_t kStaticCategory = 0x0001;
 // With robot-robot collisions off, a sensor fixture per robot still reports overlaps, so they
 // are counted like contacts (never ignored) without pushing the bodies apart.
 constexpr std::uint16_t kOverlapCategory = 0x0004;
+
+// Box2D 2.4 fills its table of contact kinds (b2Contact::s_registers) lazily, at the first
+// contact any world creates, behind a plain bool: two sweep workers meeting their first contact
+// at once would both write the table while the other reads it. So the first PhysicsWorld makes
+// one contact in a throwaway world, under std::call_once, before any world of formsim steps.
+void prepareBox2dContactTables() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    b2World scratch(b2Vec2(0.0f, 0.0f));
+    b2CircleShape disc;
+    disc.m_radius = 1.0f;
+    b2BodyDef def;
+    def.type = b2_dynamicBody;
+    scratch.CreateBody(&def)->CreateFixture(&disc, 1.0f);
+    scratch.CreateBody(&def)->CreateFixture(&disc, 1.0f);  // on the first: they overlap
+    scratch.Step(0.01f, 1, 1);
+  });
+}
 }  // namespace
 
 // Buffers contacts during the step; they are handled after it, as Box2D advises (bodies must
@@ -47,6 +66,7 @@ class ContactBuffer : public b2ContactListener {
 
 struct PhysicsWorld::Impl {
   explicit Impl(double step) : world(b2Vec2(0.0f, 0.0f)), dt(step) {
+    prepareBox2dContactTables();  // before this world can make a contact
     world.SetContactListener(&contacts);
     const b2BodyDef ground_def;
     ground = world.CreateBody(&ground_def);

@@ -3,6 +3,7 @@
 // collisions off the robots pass through each other and their overlap is still counted.
 #include "physics/world.hpp"
 
+#include <box2d/box2d.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -36,6 +37,20 @@ std::vector<Begun> drive(PhysicsWorld& w, double v, int steps, int first_step = 
       events.push_back({(first_step + i + 1) * kDt, e.robot, e.other});
   }
   return events;
+}
+
+// b2Contact keeps "its table of contact kinds is filled" as a protected static; a subclass
+// may read it.
+struct ContactTables : b2Contact {
+  static bool ready() { return s_initialized; }
+};
+
+// ctest runs each test in a process of its own, where no contact was made before this one.
+// Box2D would fill the table at its first contact, unguarded, on whichever sweep thread met it
+// first; formsim fills it when the first world is made, once for all threads.
+TEST(PhysicsWorld, ItsFirstWorldFillsBox2dsContactTablesBeforeAnyContact) {
+  const PhysicsWorld w(kDt);
+  EXPECT_TRUE(ContactTables::ready());
 }
 
 TEST(PhysicsWorld, ARobotRobotContactBeginsOnceForEachRobot) {
