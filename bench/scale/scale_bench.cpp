@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
 
 #include "cli/generate_command.hpp"
@@ -86,6 +87,12 @@ BENCHMARK(BM_Swarm)
 // Two robots, the leader on the Eight with `laps` laps (about 130 points a lap) or a line of
 // that many points, the follower holding the offset formation: the tracking metrics project
 // both onto the whole path every tick.
+//
+// Every path length times the same ticks: 1,000 ticks (10 s) after the 100-tick start, on a
+// simulation built afresh (untimed) for each iteration. Run on, the short paths would end within
+// the first iterations (a line of 100 points is 5 m, 17 s at 0.3 m/s) and the rest would time
+// robots standing at their goals, which cost less than robots following a path: the ratio would
+// then mix path length with what the robots are doing.
 void BM_PathLength(benchmark::State& state) {
   const auto points = static_cast<std::size_t>(state.range(0));
   const bool line = state.range(1) != 0;
@@ -102,7 +109,23 @@ void BM_PathLength(benchmark::State& state) {
   const ScenarioSpec spec =
       load(std::string(FORMSIM_SOURCE_DIR) + "/scenarios/eight_offset.yaml", registry, sets);
   state.counters["path_points"] = static_cast<double>(spec.robots[0].path->size());
-  stepTicks(state, spec, registry, 1000);
+  constexpr int kStart = 100, kTicks = 1000;
+  std::uint64_t ticks = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    auto sim = std::make_unique<formsim::Simulation>(spec, registry);
+    for (int i = 0; i < kStart; ++i) sim->step();
+    state.ResumeTiming();
+    for (int k = 0; k < kTicks; ++k) sim->step();
+    ticks += kTicks;
+    state.PauseTiming();
+    if (!(sim->command(0).v > 0.0))
+      state.SkipWithError("the leader stopped inside the timed ticks");
+    sim.reset();
+    state.ResumeTiming();
+  }
+  state.counters["ticks_per_s"] =
+      benchmark::Counter(static_cast<double>(ticks), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_PathLength)
     ->ArgNames({"points", "line"})
