@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <optional>
 #include <sstream>
+#include <unordered_map>
 
 namespace formsim {
 
@@ -127,27 +128,57 @@ struct KeyWalk {
     return ConfigError(file, file == "--set" ? 0 : yaml::lineOf(node), key(), message);
   }
 
-  void walk(const YAML::Node& node) {
+  // A map or list already walked whole, by its position in the text: an alias is the very
+  // node its anchor made, so the values under it are checked once, not at every alias (a fuzzed
+  // document of a few aliases took seconds here). Its totals let a revisit count as the walk
+  // would, and where that would cross a bound the revisit walks it again, so the error is the
+  // one the whole walk gives, at the same key and line.
+  struct Walked {
+    YAML::Node node;
+    std::size_t values;  // the values the walk of it visits, itself included
+    std::size_t levels;  // it and the maps and lists nested in it, on the deepest chain
+  };
+  std::unordered_map<int, Walked> walked;
+
+  // Returns the node's levels (0 for a scalar).
+  std::size_t walk(const YAML::Node& node) {
+    const std::size_t before = visited;
     if (++visited > kMaxValues)
       throw error(node, "expands to more than " + std::to_string(kMaxValues) +
                             " values (aliases of aliases?)");
-    if (!node.IsSequence() && !node.IsMap()) return;
+    if (!node.IsSequence() && !node.IsMap()) return 0;
     // Only a map or a list can contain itself.
     for (const YAML::Node& a : ancestors)
       if (a.is(node))
         throw error(node, "the value contains itself (an alias inside the anchor it names)");
     if (ancestors.size() >= kMaxDepth)
       throw error(node, "nested more than " + std::to_string(kMaxDepth) + " levels deep");
+    const int pos = node.Mark().pos;
+    if (const auto it = walked.find(pos); it != walked.end() && it->second.node.is(node) &&
+                                          before + it->second.values <= kMaxValues &&
+                                          ancestors.size() + it->second.levels <= kMaxDepth) {
+      visited = before + it->second.values;
+      return it->second.levels;
+    }
     ancestors.push_back(node);
+    std::size_t below = 0;
     if (node.IsSequence()) {
-      for (std::size_t i = 0; i < node.size(); ++i) {
-        parts.push_back({nullptr, i});
-        walk(node[i]);
+      // By iterator: node[i] copies the document's shared memory holder four times a call.
+      std::size_t i = 0;
+      for (const YAML::Node& item : node) {
+        parts.push_back({nullptr, i++});
+        below = std::max(below, walk(item));
         parts.pop_back();
       }
-      ancestors.pop_back();
-      return;
+    } else {
+      checkMap(node, below);
     }
+    ancestors.pop_back();
+    if (pos >= 0) walked.insert_or_assign(pos, Walked{node, visited - before, below + 1});
+    return below + 1;
+  }
+
+  void checkMap(const YAML::Node& node, std::size_t& below) {
     // yaml-cpp keeps every pair of a map but lookups find the first, so a repeated key would
     // silently lose its later value. Sorting the keys once keeps this O(n log n) for a map
     // with thousands of robots.
@@ -157,10 +188,9 @@ struct KeyWalk {
       const std::string* k = kv.first.IsScalar() ? &kv.first.Scalar() : &kNoName;
       keys.emplace_back(k, yaml::lineOf(kv.first));
       parts.push_back({k, 0});
-      walk(kv.second);
+      below = std::max(below, walk(kv.second));
       parts.pop_back();
     }
-    ancestors.pop_back();
     std::stable_sort(keys.begin(), keys.end(),
                      [](const auto& a, const auto& b) { return *a.first < *b.first; });
     for (std::size_t i = 1; i < keys.size(); ++i)
@@ -184,7 +214,7 @@ struct KeyWalk {
 
 void yaml::checkDuplicateKeys(const YAML::Node& node, const std::string& file,
                               const std::string& key) {
-  KeyWalk walk{file, key, {}, {}, 0};
+  KeyWalk walk{file, key, {}, {}, 0, {}};
   walk.walk(node);
 }
 
