@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # Runs formsim's libFuzzer harnesses (tests/fuzz, docs/testing.md "Fuzzing").
 #
-#   scripts/fuzz.sh [--ci] [--strict] [SECONDS] [HARNESS...]
+#   scripts/fuzz.sh [--ci] [--strict] [--runs N] [SECONDS] [HARNESS...]
 #
-# SECONDS per harness (default 600); HARNESS names without the fuzz_ prefix (default: all of
-# scenario experiment set map h5 journal). Builds build/fuzz (scripts/build.sh fuzz), makes the
-# seed corpora in build/fuzz/seeds/<harness> from the shipped files, and fuzzes into
-# build/fuzz/corpus/<harness> (kept between runs, never in git). A crash, hang (> 10 s for one
+# SECONDS per harness (default 600); --runs N ends a harness after N inputs if that comes first;
+# HARNESS names without the fuzz_ prefix (default: all of scenario experiment set map h5 journal).
+# Builds build/fuzz (scripts/build.sh fuzz), makes the seed corpora in build/fuzz/seeds/<harness>
+# from the shipped files, and fuzzes into build/fuzz/corpus/<harness> (kept between runs, never in
+# git). A crash, hang (> 10 s for one
 # input), leak or blow-up (> 2 GB, or one allocation > 1 GB) stops the harness; its input is
 # saved as build/fuzz/findings/<harness>-crash-<sha1> (or -timeout-, -oom-, -leak-) with the
 # stack beside it (.txt), and the script exits 1 after running the rest.
@@ -22,11 +23,15 @@ set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 ci=0
 strict=0
+runs=
 while [ $# -gt 0 ]; do
   case "$1" in
     --ci) ci=1; shift ;;
     --strict) strict=1; shift ;;
-    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
+    --runs)
+      [[ "${2:-}" =~ ^[1-9][0-9]*$ ]] || { echo "fuzz: --runs takes a positive count" >&2; exit 2; }
+      runs=$2; shift 2 ;;
+    -h|--help) sed -n '2,21p' "$0"; exit 0 ;;
     *) break ;;
   esac
 done
@@ -50,7 +55,11 @@ scratch=$tree/tmp
 mkdir -p "$scratch"
 trap 'rm -rf "$scratch"' EXIT
 export TMPDIR=$scratch
-export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:allocator_may_return_null=0
+# While fuzzing, ASan records no allocation stacks (malloc_context_size=0) and keeps a smaller
+# quarantine: unwinding the stack at every malloc and free was a third of a harness's time. A
+# finding is replayed below with full stacks, which is where they are read.
+fuzz_asan=detect_leaks=1:abort_on_error=0:allocator_may_return_null=0
+export ASAN_OPTIONS=$fuzz_asan:malloc_context_size=0:quarantine_size_mb=16
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 [ "$strict" = 1 ] && export FORMSIM_FUZZ_STRICT=1
 
@@ -86,6 +95,7 @@ for h in "${harnesses[@]}"; do
     args+=(-fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 -max_total_time="$seconds")
   else
     args+=(-max_total_time="$seconds")
+    [ -n "$runs" ] && args+=(-runs="$runs")
   fi
   echo "fuzz: $h ($mode, ${seconds}s) -> $log" >&2
   start=$(date +%s)
@@ -103,8 +113,8 @@ for h in "${harnesses[@]}"; do
   for a in "$tree/findings/$h"-*; do
     case "$a" in *.txt|*.log) continue ;; esac
     [ -f "$a" ] && [ ! -f "$a.txt" ] || continue
-    "$bin/fuzz_$h" -runs=1 -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 "$a" \
-      >"$a.txt" 2>&1 || true
+    ASAN_OPTIONS=$fuzz_asan "$bin/fuzz_$h" -runs=1 -timeout=10 -rss_limit_mb=2048 \
+      -malloc_limit_mb=1024 "$a" >"$a.txt" 2>&1 || true
     # The first frame of the first stack that is neither the sanitizers', libFuzzer's nor the C
     # and C++ runtime's (malloc, memcpy, signal delivery) says whose code faulted.
     first=$(grep -E '^ *#[0-9]+ ' "$a.txt" |
