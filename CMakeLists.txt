@@ -23,7 +23,14 @@ include(cmake/sanitizers.cmake)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(box2d REQUIRED)
+# HDF5 is linked statically: Debian's shared libhdf5 needs libcurl for its S3 driver, and with it
+# about 30 libraries (gnutls, kerberos, LDAP, ...) that every formsim process then loads, ~9 ms
+# of a run's start-up; formsim uses none of them, and the static archive of the same package
+# needs only libsz and zlib. --as-needed drops what FindHDF5 lists for the archive but formsim
+# never references.
+set(HDF5_USE_STATIC_LIBRARIES ON)
 find_package(HDF5 REQUIRED COMPONENTS C)
+add_link_options(LINKER:--as-needed)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)

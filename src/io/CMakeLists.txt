@@ -4,5 +4,6 @@ formsim_module(io SOURCES atomic_write.cpp child_process.cpp file_kind.cpp h5.cp
                sweep_file.cpp DEPS formsim::sim)
 target_include_directories(formsim_io PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 # Only io/*.cpp include <hdf5.h>: no io header names an HDF5 type, so HDF5 stays private.
-target_link_libraries(formsim_io PRIVATE hdf5::hdf5)
+# HDF5_C_LIBRARIES: the archive and the libraries it needs (hdf5::hdf5 names only the archive).
+target_link_libraries(formsim_io PRIVATE ${HDF5_C_LIBRARIES})
 target_include_directories(formsim_io PRIVATE ${HDF5_INCLUDE_DIRS})
