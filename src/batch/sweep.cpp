@@ -83,7 +83,7 @@ Outcome executeRun(const Experiment& x, const ScenarioSpec& combination, const R
         break;
       }
     }
-    RunResult result = sim.result();
+    RunResult result = sim.takeResult();
     for (const RobotResult& r : result.robots)
       for (const auto& [k, v] : r.metrics) row.metrics[r.name + "/" + k] = v;
     classifyRun(x.criteria, result, timed_out, row);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstring>
 #include <string>
+#include <type_traits>
+#include <utility>
 
 #include "localization/amcl.hpp"
 
@@ -120,20 +122,36 @@ void Recorder::addRobot(Robot& r, const RobotTick& t, const TickView& tick, bool
   }
 }
 
-void Recorder::write(std::size_t robot, RobotResult& out) const {
-  const Robot& r = robots_[robot];
-  out.series.insert(out.series.end(), {r.truth, r.odom, r.estimate, r.cmd});
-  if (r.setup.particles) out.series.push_back(r.particles);
-  out.series.insert(out.series.end(), r.readings.begin(), r.readings.end());
-  if (r.setup.formation) {
-    out.series.push_back(r.formation_distance);
-    out.series.push_back(r.formation_target);
+template <class R>
+void Recorder::fill(R&& r, RobotResult& out) {
+  // std::forward<R>(r).member is a copy source for a const Robot& and a move source for Robot&&.
+  auto&& f = std::forward<R>(r);
+  using Source = decltype(f);
+  const auto from = [](auto& member) -> decltype(auto) {
+    if constexpr (std::is_rvalue_reference_v<Source>)
+      return std::move(member);
+    else
+      return std::as_const(member);
+  };
+  out.series.push_back(from(f.truth));
+  out.series.push_back(from(f.odom));
+  out.series.push_back(from(f.estimate));
+  out.series.push_back(from(f.cmd));
+  if (f.setup.particles) out.series.push_back(from(f.particles));
+  for (auto& reading : f.readings) out.series.push_back(from(reading));
+  if (f.setup.formation) {
+    out.series.push_back(from(f.formation_distance));
+    out.series.push_back(from(f.formation_target));
   }
-  if (r.setup.events) {
-    out.contact_time = r.contact_time;
-    out.waiting = r.waiting;
+  if (f.setup.events) {
+    out.contact_time = from(f.contact_time);
+    out.waiting = from(f.waiting);
   }
-  if (r.setup.particle_every) out.particle_clouds = r.clouds;
+  if (f.setup.particle_every) out.particle_clouds = from(f.clouds);
 }
+
+void Recorder::write(std::size_t robot, RobotResult& out) const { fill(robots_[robot], out); }
+
+void Recorder::take(std::size_t robot, RobotResult& out) { fill(std::move(robots_[robot]), out); }
 
 }  // namespace formsim

@@ -50,6 +50,8 @@ class Recorder {
   const std::vector<double>& time() const { return time_; }
   /// Appends the robot's series to `out.series`, in the order the run file and hash expect.
   void write(std::size_t robot, RobotResult& out) const;
+  /// The same, moving the series out: the robot's record is left empty.
+  void take(std::size_t robot, RobotResult& out);
 
  private:
   struct Robot {
@@ -67,6 +69,9 @@ class Recorder {
   void addRobot(Robot& r, const RobotTick& t, const TickView& tick, bool sample,
                 const FormationMetrics* formation);
   static void addCloud(Robot& r, const ParticleCloud& cloud, double time);
+  // write() and take(): R is const Robot& (copies) or Robot&& (moves).
+  template <class R>
+  static void fill(R&& r, RobotResult& out);
 
   std::vector<Robot> robots_;
   std::uint64_t record_every_;

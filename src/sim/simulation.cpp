@@ -402,8 +402,10 @@ void Simulation::teleport(std::size_t i, const Pose2& pose) {
 }
 Twist Simulation::command(std::size_t i) const { return state_->robots[i].cmd; }
 
-RunResult Simulation::result() const {
-  const State& s = *state_;
+RunResult Simulation::result() const { return collect(*state_, /*take=*/false); }
+RunResult Simulation::takeResult() { return collect(*state_, /*take=*/true); }
+
+RunResult Simulation::collect(State& s, bool take) {
   RunResult out;
   out.time = s.recorder->time();
   out.ticks = s.tick;
@@ -418,7 +420,10 @@ RunResult Simulation::result() const {
     // Which robots finished tells a stalled follower from a run that was simply too short.
     if (r.finish_tick)
       rr.number_attrs["finish_time"] = static_cast<double>(*r.finish_tick) * s.spec.dt;
-    s.recorder->write(i, rr);
+    if (take)
+      s.recorder->take(i, rr);
+    else
+      s.recorder->write(i, rr);
     if (const FormationMetrics* f = s.metrics->formation(i)) writeFormationAttrs(f->goal(), rr);
     if (r.spec->path)
       for (const Vec2& p : r.spec->path->points())
@@ -432,7 +437,7 @@ RunResult Simulation::result() const {
 RunResult runScenario(const ScenarioSpec& spec, const ControllerRegistry& registry) {
   Simulation sim(spec, registry);
   sim.run();
-  return sim.result();
+  return sim.takeResult();
 }
 
 }  // namespace formsim

@@ -48,9 +48,13 @@ class Simulation {
 
   /// The recorded series and final metrics.
   RunResult result() const;
+  /// The same, with the series moved out instead of copied: for the end of a run, after which
+  /// the simulation is not stepped or asked again.
+  RunResult takeResult();
 
  private:
   struct State;
+  static RunResult collect(State& s, bool take);
   std::unique_ptr<State> state_;
 };
 

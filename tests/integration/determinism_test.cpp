@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "scenario_runs.hpp"
+#include "sim/simulation.hpp"
 
 namespace formsim {
 namespace {
@@ -38,6 +39,34 @@ TEST(Determinism, SeedChangesTheNoiseButNotTheSetup) {
   const RunResult a = runScenario(loadShipped("eight_single", {"seed=1"}), builtinControllers());
   const RunResult b = runScenario(loadShipped("eight_single", {"seed=2"}), builtinControllers());
   EXPECT_NE(a.hash(), b.hash());
+}
+
+// runScenario and the sweep take the result (the series moved out); it must be what result()
+// copies, every opt-in series included: scans, particle clouds, contact and waiting events.
+TEST(Determinism, TakenResultEqualsTheCopiedOne) {
+  const ScenarioSpec spec = loadShipped(
+      "eight_offset_amcl", {"duration=3", "robots.leader.amcl.record_particles=25",
+                            "robots.follower.amcl.record_particles=25", "record.events=true"});
+  Simulation sim(spec, builtinControllers());
+  sim.run();
+  const RunResult copied = sim.result();
+  const RunResult taken = sim.takeResult();
+  ASSERT_EQ(copied.robots.size(), taken.robots.size());
+  for (std::size_t i = 0; i < copied.robots.size(); ++i) {
+    const RobotResult &c = copied.robots[i], &t = taken.robots[i];
+    ASSERT_EQ(c.series.size(), t.series.size());
+    for (std::size_t s = 0; s < c.series.size(); ++s) {
+      EXPECT_EQ(c.series[s].name, t.series[s].name);
+      EXPECT_EQ(c.series[s].data, t.series[s].data) << c.series[s].name;
+    }
+    ASSERT_TRUE(c.particle_clouds && t.particle_clouds);
+    EXPECT_GT(t.particle_clouds->samples(), 0u);
+    EXPECT_EQ(c.particle_clouds->pose, t.particle_clouds->pose);
+    EXPECT_EQ(c.particle_clouds->weight, t.particle_clouds->weight);
+    EXPECT_EQ(c.contact_time, t.contact_time);
+    EXPECT_EQ(c.waiting, t.waiting);
+  }
+  EXPECT_EQ(copied.hash(), taken.hash());
 }
 
 // The reference run's fingerprint. A deliberate change to the simulation updates it (the test
