@@ -32,6 +32,14 @@ std::string scratch(const std::string& name, const std::string& text) {
   return p.string();
 }
 
+// Every robot count is timed on the same window of a one-minute run: ticks 100 to 6,000 (the
+// paths last its whole length), the simulation built afresh, untimed, whenever it reaches the
+// window's end. Run on instead, N = 10 would be timed over hours of simulated time and
+// N = 1,000 over its first seconds, and the paths made for hours (145 laps per circle) would
+// weigh on the larger swarms' caches alone.
+constexpr double kSwarmSeconds = 70.0;
+constexpr std::uint64_t kWindowStart = 100, kWindowEnd = 6000;
+
 std::string swarmText(std::size_t robots, bool laser) {
   formsim::cli::GenerateOptions o;
   o.kind = "swarm";
@@ -39,7 +47,7 @@ std::string swarmText(std::size_t robots, bool laser) {
   o.controller = laser ? "wander" : "giovanni";
   o.laser_beams = laser ? 24 : 0;
   o.laser_every = 1;
-  o.duration = 3600.0;  // the benchmark decides how many ticks run
+  o.duration = kSwarmSeconds;
   return formsim::cli::generateScenario(o);
 }
 
@@ -50,14 +58,24 @@ ScenarioSpec load(const std::string& file, ControllerRegistry& registry,
   return formsim::loadScenario(file, o, registry);
 }
 
-// Steps an already built simulation: the tick loop alone, start-up excluded.
+// Steps the simulation within [kWindowStart, kWindowEnd): the tick loop alone, start-up
+// excluded.
 void stepTicks(benchmark::State& state, const ScenarioSpec& spec, ControllerRegistry& registry,
                std::size_t ticks_per_iteration) {
-  formsim::Simulation sim(spec, registry);
-  for (int i = 0; i < 100; ++i) sim.step();  // past the start transient
+  std::unique_ptr<formsim::Simulation> sim;
+  const auto fresh = [&] {
+    sim = std::make_unique<formsim::Simulation>(spec, registry);
+    while (sim->tick() < kWindowStart) sim->step();  // past the start transient
+  };
+  fresh();
   std::uint64_t ticks = 0;
   for (auto _ : state) {
-    for (std::size_t k = 0; k < ticks_per_iteration; ++k) sim.step();
+    if (sim->tick() + ticks_per_iteration > kWindowEnd) {
+      state.PauseTiming();
+      fresh();
+      state.ResumeTiming();
+    }
+    for (std::size_t k = 0; k < ticks_per_iteration; ++k) sim->step();
     ticks += ticks_per_iteration;
   }
   const double robots = static_cast<double>(spec.robots.size());
