@@ -120,8 +120,10 @@ for h in "${harnesses[@]}"; do
     first=$(grep -E '^ *#[0-9]+ ' "$a.txt" |
       grep -vE '__interceptor_|__asan|__sanitizer|__ubsan|fuzzer::|libc\.so|libstdc\+\+|libgcc_s| in (malloc|calloc|realloc|free|operator new|operator delete)' |
       head -1 || true)
+    # libhdf5 is linked statically, so its frames are named by function: every one of its
+    # functions, public or internal, starts with H5 (formsim's own never do).
     case "$first" in
-      *libhdf5*) cls=libhdf5 ;;
+      *libhdf5*|*" in H5"*) cls=libhdf5 ;;
       "") cls="unknown (no stack: see the log)" ;;
       *) cls=formsim ;;
     esac
