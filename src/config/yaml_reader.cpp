@@ -259,6 +259,16 @@ std::string MapReader::keyOf(const std::string& name) const {
   return key_.empty() ? name : key_ + "." + name;
 }
 
+YAML::Node MapReader::put(const std::string& name, const YAML::Node& value) {
+  for (auto kv : out_)
+    if (kv.first.IsScalar() && kv.first.Scalar() == name) {
+      kv.second = value;  // the entry itself: an iterator's nodes are the map's
+      return kv.second;
+    }
+  out_.force_insert(name, value);  // appended, where out_[name] would have put it
+  return value;
+}
+
 YAML::Node MapReader::child(const std::string& name) const {
   const YAML::Node& n = node_;
   if (!n.IsDefined() || !n.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
@@ -346,7 +356,7 @@ double MapReader::number(const std::string& name, double def, double min, double
     v = toNumber(name, c);
     checkRange(name, c, v, min, max);
   }
-  out_[name] = exactNode(v);
+  put(name, exactNode(v));
   return v;
 }
 
@@ -366,7 +376,7 @@ long MapReader::integer(const std::string& name, long def, long min, long max) {
     checkRange(name, c, d, static_cast<double>(min), static_cast<double>(max));
     v = static_cast<long>(d);
   }
-  out_[name] = v;
+  put(name, YAML::Node(v));
   return v;
 }
 
@@ -382,7 +392,7 @@ bool MapReader::boolean(const std::string& name, bool def) {
       throw source_->error(keyOf(name), c, "expected true or false, got " + show(c));
     }
   }
-  out_[name] = v;
+  put(name, YAML::Node(v));
   return v;
 }
 
@@ -394,7 +404,7 @@ std::string MapReader::text(const std::string& name, const std::string& def) {
     if (!c.IsScalar()) throw source_->error(keyOf(name), c, "expected a string, got " + show(c));
     v = c.Scalar();
   }
-  out_[name] = v;
+  put(name, YAML::Node(v));
   return v;
 }
 
@@ -420,11 +430,11 @@ std::vector<double> MapReader::numbers(const std::string& name, std::size_t size
                          "expected a list of " + (size ? std::to_string(size) + " " : "") +
                              "numbers, got " + show(c));
   std::vector<double> v;
-  for (std::size_t i = 0; i < c.size(); ++i) v.push_back(toNumber(name, c[i]));
+  for (const YAML::Node& x : c) v.push_back(toNumber(name, x));
   YAML::Node seq(YAML::NodeType::Sequence);
   for (double x : v) seq.push_back(exactNode(x));
   seq.SetStyle(YAML::EmitterStyle::Flow);
-  out_[name] = seq;
+  put(name, seq);
   return v;
 }
 
@@ -435,7 +445,7 @@ Vec2 MapReader::vec2(const std::string& name, const Vec2& def) {
     seq.push_back(exactNode(def.x()));
     seq.push_back(exactNode(def.y()));
     seq.SetStyle(YAML::EmitterStyle::Flow);
-    out_[name] = seq;
+    put(name, seq);
     return def;
   }
   const std::vector<double> v = numbers(name, 2);
@@ -472,22 +482,20 @@ std::vector<Vec2> MapReader::points(const std::string& name, std::size_t min_poi
     q.SetStyle(YAML::EmitterStyle::Flow);
     seq.push_back(q);
   }
-  out_[name] = seq;
+  put(name, seq);
   return pts;
 }
 
 MapReader MapReader::map(const std::string& name) {
   known_.push_back(name);
   YAML::Node sub(YAML::NodeType::Map);
-  out_[name] = sub;
-  return MapReader(source_, child(name), keyOf(name), out_[name]);
+  return MapReader(source_, child(name), keyOf(name), put(name, sub));
 }
 
 std::vector<std::pair<std::string, MapReader>> MapReader::entries(const std::string& name) {
   known_.push_back(name);
   YAML::Node sub(YAML::NodeType::Map);
-  out_[name] = sub;
-  YAML::Node out = out_[name];
+  YAML::Node out = put(name, sub);
   std::vector<std::pair<std::string, MapReader>> items;
   const YAML::Node c = child(name);
   if (!c.IsDefined() || c.IsNull()) return items;
@@ -515,8 +523,8 @@ std::vector<YAML::Node> MapReader::sequence(const std::string& name) {
   std::vector<YAML::Node> items;
   if (!c.IsDefined() || c.IsNull()) return items;
   if (!c.IsSequence()) throw source_->error(keyOf(name), c, "expected a list, got " + show(c));
-  for (std::size_t i = 0; i < c.size(); ++i) items.push_back(c[i]);
-  out_[name] = YAML::Clone(c);
+  for (const YAML::Node& x : c) items.push_back(x);
+  put(name, YAML::Clone(c));
   return items;
 }
 
@@ -569,7 +577,7 @@ std::vector<double> MapReader::readVector(const ParamSpec& s) {
     YAML::Node seq(YAML::NodeType::Sequence);
     for (double x : s.def.vec) seq.push_back(exactNode(x));
     seq.SetStyle(YAML::EmitterStyle::Flow);
-    out_[s.name] = seq;
+    put(s.name, seq);
     return s.def.vec;
   }
   const std::vector<double> v = numbers(s.name, s.vec_size);
@@ -583,7 +591,7 @@ std::vector<double> MapReader::readPoints(const ParamSpec& s) {
   if (!has(s.name) && !s.required) {
     known_.push_back(s.name);
     YAML::Node seq(YAML::NodeType::Sequence);
-    out_[s.name] = seq;
+    put(s.name, seq);
     return s.def.vec;
   }
   const std::vector<Vec2> pts = points(s.name, s.vec_size);

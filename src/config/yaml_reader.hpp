@@ -112,6 +112,9 @@ class MapReader {
 
  private:
   YAML::Node child(const std::string& name) const;
+  // out_[name] = value, and the stored node, without yaml-cpp's keyed lookup: it converts every
+  // key it passes to a string, so a section of k parameters made O(k^2) strings.
+  YAML::Node put(const std::string& name, const YAML::Node& value);
   double toNumber(const std::string& name, const YAML::Node& n) const;
   void checkSpecRange(const ParamSpec& s, const YAML::Node& at, double v) const;
   ParamValue readValue(const ParamSpec& s);

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "config/yaml_writer.hpp"
+
 namespace formsim {
 namespace {
 
@@ -91,6 +93,26 @@ TEST(MapReader, LooksUpTheKeyItWasAskedFor) {
   EXPECT_FALSE(r.has("nothing"));  // null counts as absent
   EXPECT_FALSE(r.has("c"));        // not at this level
   EXPECT_EQ(r.map("b").number("c", 0.0), 3.0);
+}
+
+// The resolved tree (what run files record) holds each key once, in the order it was first
+// read, with the value read last: a key read twice is replaced in place, not appended again.
+TEST(MapReader, TheResolvedTreeHoldsEachKeyOnceInTheOrderRead) {
+  const YAML::Node n = YAML::Load("b: 2\na: 1\nm: {c: 3}\nflag: true\nname: x\nv: [1, 2]\n");
+  auto source = std::make_shared<YamlSource>();
+  source->file = "test.yaml";
+  YAML::Node out(YAML::NodeType::Map);
+  MapReader r(source, n, "", out);
+  r.number("a", 0.0);
+  r.number("b", 0.0);
+  r.text("name", "");
+  r.boolean("flag", false);
+  r.numbers("v", 2);
+  r.map("m").number("c", 0.0);
+  r.number("absent", 5.0);
+  r.number("a", 0.0);
+  r.integer("absent", 6, 0, 10);
+  EXPECT_EQ(writeYaml(out), "a: 1\nb: 2\nname: x\nflag: true\nv: [1, 2]\nm:\n  c: 3\nabsent: 6");
 }
 
 }  // namespace
