@@ -68,3 +68,34 @@
   args: [validate, "{tmp}/s.yaml"]
   expect: ["s.yaml:2:", "m.pgm"]
   timeout: 30
+# h5_8 ... h5_12: the fuzz_h5 findings of 21 December 2026 (scripts/fuzz.sh 300 h5, fork mode),
+# each a crash inside libhdf5 (H5MM_xfree and the like) when read in-process. The command line
+# reads them in a child and names the file.
+- name: h5_8_libhdf5_crash_info
+  copy: {"{here}/h5_8.h5": f.h5}
+  args: [info, f.h5]
+  expect: ["f.h5", "not a readable formsim run or sweep file"]
+  intact: ["{tmp}/f.h5"]
+- name: h5_8_libhdf5_crash_merge
+  copy: {"{here}/h5_8.h5": f.h5}
+  args: [merge, f.h5, -o, out.h5]
+  expect: ["f.h5", "not a readable formsim sweep file"]
+  absent: ["{tmp}/out.h5"]
+- name: h5_9_libhdf5_crash_export
+  copy: {"{here}/h5_9.h5": f.h5}
+  args: [export, f.h5, --csv, -o, out.csv]
+  expect: ["f.h5", "not a readable formsim sweep file"]
+  absent: ["{tmp}/out.csv"]
+- name: h5_10_metrics_links_info
+  copy: {"{here}/h5_10.h5": f.h5}
+  args: [info, f.h5]
+  expect: ["f.h5", "cannot list the links of /runs/metrics/solo"]
+- name: h5_11_libhdf5_crash_merge
+  copy: {"{here}/h5_11.h5": f.h5}
+  args: [merge, f.h5, -o, out.h5]
+  expect: ["f.h5", "not a readable formsim sweep file"]
+  absent: ["{tmp}/out.h5"]
+- name: h5_12_libhdf5_crash_info
+  copy: {"{here}/h5_12.h5": f.h5}
+  args: [info, f.h5]
+  expect: ["f.h5", "not a readable formsim run or sweep file"]
