@@ -89,7 +89,9 @@
 - name: h5_10_metrics_links_info
   copy: {"{here}/h5_10.h5": f.h5}
   args: [info, f.h5]
-  expect: ["f.h5", "cannot list the links of /runs/metrics/solo"]
+  # Release builds report libhdf5's error listing /runs/metrics/solo; under ASan the child's
+  # read aborts inside libhdf5 first. Either way: exit 2, naming the file.
+  expect: ["f.h5", "not a readable formsim run or sweep file"]
 - name: h5_11_libhdf5_crash_merge
   copy: {"{here}/h5_11.h5": f.h5}
   args: [merge, f.h5, -o, out.h5]
