@@ -12,6 +12,7 @@
 #include <fstream>
 #include <memory>
 #include <string>
+#include <system_error>
 
 #include "cli/generate_command.hpp"
 #include "scenario/loader.hpp"
@@ -23,11 +24,30 @@ namespace fs = std::filesystem;
 using formsim::ControllerRegistry;
 using formsim::ScenarioSpec;
 
+// The scenario files the benchmarks load, in a folder of this process that is removed when it
+// exits (a benchmark run leaves nothing in the temporary folder).
+class ScratchDir {
+ public:
+  ScratchDir()
+      : dir_(fs::temp_directory_path() /
+             ("formsim_scale_bench_" + std::to_string(static_cast<long>(::getpid())))) {
+    fs::create_directories(dir_);
+  }
+  ~ScratchDir() {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  const fs::path& path() const { return dir_; }
+
+ private:
+  fs::path dir_;
+};
+
 std::string scratch(const std::string& name, const std::string& text) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("formsim_scale_bench_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const fs::path p = dir / name;
+  static const ScratchDir dir;
+  const fs::path p = dir.path() / name;
   std::ofstream(p) << text;
   return p.string();
 }
