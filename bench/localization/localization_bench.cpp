@@ -19,7 +19,8 @@ void BM_LaserScan271TwoRobots(benchmark::State& state) {
   LaserParams p;
   p.noise_sigma = 0.01;
   LaserScanner laser(p, lab(), 1);
-  const Footprint others[2] = {{{1.5, 0.8, 0.3}, 0.6, 0.5}, {{-2.0, -1.0, -1.0}, 0.6, 0.5}};
+  const SeenBody others[2] = {SeenBody::of({{1.5, 0.8, 0.3}, 0.6, 0.5}),
+                              SeenBody::of({{-2.0, -1.0, -1.0}, 0.6, 0.5})};
   LaserScan scan;
   double theta = 0.0;
   for (auto _ : state) {

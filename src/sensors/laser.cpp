@@ -50,9 +50,20 @@ std::vector<ParamSpec> laserParamSpecs() { return LaserParams::schema().specs();
 
 LaserParams readLaserParams(const ParamSet& p) { return LaserParams::schema().from(p); }
 
+SeenBody SeenBody::of(const Footprint& f) {
+  SeenBody b;
+  b.centre = f.pose.position();
+  b.c = std::cos(f.pose.theta);
+  b.s = std::sin(f.pose.theta);
+  b.half_length = 0.5 * f.length;
+  b.half_width = 0.5 * f.width;
+  b.radius2 = 0.25 * (f.length * f.length + f.width * f.width);
+  return b;
+}
+
 namespace {
-// A footprint prepared for many rays from one origin: the origin in the box frame, the box's
-// rotation, and its bounding circle relative to the origin.
+// A body as seen from one ray origin: the origin in the body's frame and the body's centre
+// relative to the origin.
 struct BoxFrame {
   double c, s;     // cos, sin of the box heading
   double o[2];     // ray origin in the box frame
@@ -62,18 +73,18 @@ struct BoxFrame {
   double radius2;  // bounding circle radius^2 (half diagonal)
 };
 
-BoxFrame boxFrame(const Vec2& origin, const Footprint& box) {
+BoxFrame boxFrame(const Vec2& origin, const SeenBody& box) {
   BoxFrame f;
-  f.c = std::cos(box.pose.theta);
-  f.s = std::sin(box.pose.theta);
-  const double rx = origin.x() - box.pose.x, ry = origin.y() - box.pose.y;
+  f.c = box.c;
+  f.s = box.s;
+  const double rx = origin.x() - box.centre.x(), ry = origin.y() - box.centre.y();
   f.o[0] = f.c * rx + f.s * ry;
   f.o[1] = -f.s * rx + f.c * ry;
-  f.half[0] = 0.5 * box.length;
-  f.half[1] = 0.5 * box.width;
-  f.rel = box.pose.position() - origin;
+  f.half[0] = box.half_length;
+  f.half[1] = box.half_width;
+  f.rel = box.centre - origin;
   f.rel2 = f.rel.squaredNorm();
-  f.radius2 = 0.25 * (box.length * box.length + box.width * box.width);
+  f.radius2 = box.radius2;
   return f;
 }
 
@@ -101,7 +112,7 @@ double rayBoxDistance(const BoxFrame& f, const Vec2& dir) {
 }  // namespace
 
 double rayFootprintDistance(const Vec2& origin, const Vec2& dir, const Footprint& box) {
-  return rayBoxDistance(boxFrame(origin, box), dir);
+  return rayBoxDistance(boxFrame(origin, SeenBody::of(box)), dir);
 }
 
 LaserScanner::LaserScanner(const LaserParams& params, const OccupancyMap& map, std::uint64_t seed)
@@ -131,7 +142,16 @@ double LaserScanner::trueRange(const Pose2& sensor, double beam_angle,
   return r;
 }
 
-void LaserScanner::scan(const Pose2& robot, std::span<const Footprint> others, LaserScan& out) {
+LaserScan LaserScanner::scan(const Pose2& robot, std::span<const Footprint> others) {
+  std::vector<SeenBody> bodies;
+  bodies.reserve(others.size());
+  for (const Footprint& f : others) bodies.push_back(SeenBody::of(f));
+  LaserScan s;
+  scan(robot, bodies, s);
+  return s;
+}
+
+void LaserScanner::scan(const Pose2& robot, std::span<const SeenBody> others, LaserScan& out) {
   rng_.reseed(mix64(seed_ ^ mix64(scans_++)));
   const LaserParams& p = params_;
   const int n = p.beams;
@@ -171,7 +191,7 @@ void LaserScanner::scan(const Pose2& robot, std::span<const Footprint> others, L
       return;
     out.ranges[i] = std::min(out.ranges[i], rayBoxDistance(f, dw));
   };
-  for (const Footprint& other : others) {
+  for (const SeenBody& other : others) {
     const BoxFrame f = boxFrame(s, other);
     if (f.rel2 <= f.radius2) {  // the sensor is within the circle: any beam may hit
       for (int i = 0; i < n; ++i) test(f, i);

@@ -47,6 +47,18 @@ struct Footprint {
   double width = 0.0;   ///< extent across it, m
 };
 
+/// A footprint prepared for the lasers that see it: the cosine and sine of its heading and its
+/// bounding circle. A tick prepares each robot once, not once per laser that sees it (a robot
+/// in a swarm is seen by dozens).
+struct SeenBody {
+  Vec2 centre{0.0, 0.0};
+  double c = 1.0, s = 0.0;                     ///< cos, sin of the heading
+  double half_length = 0.0, half_width = 0.0;  ///< m
+  double radius2 = 0.0;                        ///< half diagonal squared, m^2
+
+  static SeenBody of(const Footprint& f);
+};
+
 /// Distance along a ray (origin, unit direction) to an oriented rectangle, or +infinity if the
 /// ray misses it or starts inside it.
 double rayFootprintDistance(const Vec2& origin, const Vec2& dir, const Footprint& box);
@@ -61,13 +73,10 @@ class LaserScanner {
   LaserScanner(const LaserParams& params, std::shared_ptr<const GridRayCaster> caster,
                std::uint64_t seed);
 
-  /// Scans from the robot pose (world) with the other robots' footprints; reuses out's buffer.
-  void scan(const Pose2& robot_pose, std::span<const Footprint> others, LaserScan& out);
-  LaserScan scan(const Pose2& robot_pose, std::span<const Footprint> others = {}) {
-    LaserScan s;
-    scan(robot_pose, others, s);
-    return s;
-  }
+  /// Scans from the robot pose (world) with the other robots' bodies; reuses out's buffer.
+  void scan(const Pose2& robot_pose, std::span<const SeenBody> others, LaserScan& out);
+  /// The same from footprints, prepared here (for tests and tools; the tick prepares once).
+  LaserScan scan(const Pose2& robot_pose, std::span<const Footprint> others = {});
   /// Counts a scan that is due but not needed, without casting it.
   void skipScan() { ++scans_; }
   /// Noise-free range of one beam (for tests and the beam model's checks).

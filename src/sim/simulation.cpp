@@ -74,11 +74,14 @@ struct Simulation::State {
   // Built after the controllers, which declare the formations the metrics judge.
   std::optional<RunMetrics> metrics;
   std::optional<Recorder> recorder;
-  std::vector<Footprint> footprints;  // scratch: the robots one scan can see
-  std::vector<Vec2> sense_positions;  // scratch: true positions at the sense phase
-  PointGrid robot_grid;               // over sense_positions, built at a tick's 1st scan
+  std::vector<SeenBody> seen;          // scratch: the robots one scan can see
+  std::vector<Vec2> sense_positions;   // scratch: true positions at the sense phase
+  std::vector<SeenBody> sense_bodies;  // scratch: robots' bodies at the sense phase, prepared
+  std::vector<std::uint64_t> sense_bodies_tick;  // when first seen: tick + 1, else 0
+  PointGrid robot_grid;                          // over sense_positions, built at a tick's 1st scan
   bool robots_indexed = false;
-  double max_body_reach = 0.0;                 // the largest half diagonal of a robot body
+  std::vector<double> body_reach;              // each robot body's half diagonal
+  double max_body_reach = 0.0;                 // the largest of them
   std::vector<RobotTick> robot_ticks;          // scratch for the record phase's view
   std::vector<std::vector<Reading>> readings;  // scratch: each robot's kept readings
   std::vector<ParticleCloud> clouds;           // scratch: the clouds the recorder may keep
@@ -135,10 +138,14 @@ struct Simulation::State {
     }
     buildObservers();
     sense_positions.resize(robots.size());
+    sense_bodies.resize(robots.size());
+    sense_bodies_tick.assign(robots.size(), 0);
     robot_grid.reserve(robots.size());
-    footprints.reserve(robots.size());
-    for (const RobotSpec& rs : spec.robots)
-      max_body_reach = std::max(max_body_reach, bodyReach(rs));
+    seen.reserve(robots.size());
+    for (const RobotSpec& rs : spec.robots) {
+      body_reach.push_back(0.5 * std::hypot(rs.body.length, rs.body.width));
+      max_body_reach = std::max(max_body_reach, body_reach.back());
+    }
   }
 
   // The metrics and the recorder: what each robot is measured on and which series it keeps.
@@ -223,8 +230,8 @@ struct Simulation::State {
   }
 
   // The other robots a scan can see: only those whose body reaches into the laser's range
-  // (a farther one cannot shorten any beam), found in a grid of the robots' positions built
-  // once per tick, at the first scan.
+  // (a farther one cannot shorten any beam), found in a grid of the robots' positions built at
+  // a tick's first scan. A body is prepared once per tick, by the first scan that sees it.
   void scan(std::size_t i) {
     if (!robots_indexed) {
       for (std::size_t j = 0; j < robots.size(); ++j)
@@ -235,17 +242,17 @@ struct Simulation::State {
     const RobotState& r = robots[i];
     const LaserParams& lp = *r.spec->laser;
     const Vec2 sensor = r.truth.position() + rotate(lp.mount.position(), r.truth.theta);
-    footprints.clear();
+    seen.clear();
     robot_grid.forEachWithin(sensor, lp.range_max + max_body_reach, [&](std::size_t j) {
-      const RobotState& o = robots[j];
-      if (j != i && (sense_positions[j] - sensor).norm() <= lp.range_max + bodyReach(*o.spec))
-        footprints.push_back({o.truth, o.spec->body.length, o.spec->body.width});
+      if (j == i || (sense_positions[j] - sensor).norm() > lp.range_max + body_reach[j]) return;
+      if (sense_bodies_tick[j] != tick + 1) {
+        const RobotState& o = robots[j];
+        sense_bodies[j] = SeenBody::of({o.truth, o.spec->body.length, o.spec->body.width});
+        sense_bodies_tick[j] = tick + 1;
+      }
+      seen.push_back(sense_bodies[j]);
     });
-    robots[i].laser->scan(r.truth, footprints, robots[i].scan);
-  }
-
-  static double bodyReach(const RobotSpec& rs) {
-    return 0.5 * std::hypot(rs.body.length, rs.body.width);
+    robots[i].laser->scan(r.truth, seen, robots[i].scan);
   }
 
   // 2 localize: the estimate each controller sees this tick.
