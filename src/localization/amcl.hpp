@@ -93,6 +93,8 @@ class AmclLocalizer {
   /// update_min_d / update_min_a since the last one, or the first scan after initialisation):
   /// the simulation skips casting scans the filter would ignore.
   bool wantsScan(const Pose2& odom_pose) const;
+  /// The beams of a `beams`-beam scan the filter reads (LaserSensorModel::beamsRead).
+  std::vector<std::uint8_t> beamsRead(std::size_t beams) const { return sensor_.beamsRead(beams); }
   /// Forces the next update() with a scan to run the filter (nav2's force_update).
   void forceUpdate() { force_update_ = true; }
 

@@ -36,6 +36,20 @@ LaserSensorModel::LaserSensorModel(const OccupancyMap& map, const LaserModelPara
   hit_table_[d.size()] = static_cast<float>(params_.z_hit * std::exp(-dm * dm * k));
 }
 
+namespace {
+// Beam j of the m read from a scan of n: evenly spread indices, first and last beam included.
+std::size_t beamIndex(std::size_t j, std::size_t m, std::size_t n) {
+  return m == 1 ? 0 : (j * (n - 1) + (m - 1) / 2) / (m - 1);
+}
+}  // namespace
+
+std::vector<std::uint8_t> LaserSensorModel::beamsRead(std::size_t n) const {
+  std::vector<std::uint8_t> read(n, 0);
+  const std::size_t m = std::min<std::size_t>(n, static_cast<std::size_t>(params_.max_beams));
+  for (std::size_t j = 0; j < m; ++j) read[beamIndex(j, m, n)] = 1;
+  return read;
+}
+
 void LaserSensorModel::setScan(const LaserScan& scan, const Pose2& mount) {
   mount_ = mount;
   // nav2: laser_max_range > 0 caps the scan's range_max; laser_min_range > 0 raises range_min.
@@ -64,8 +78,7 @@ void LaserSensorModel::setScan(const LaserScan& scan, const Pose2& mount) {
   end_x_.reserve(m);
   end_y_.reserve(m);
   for (std::size_t j = 0; j < m; ++j) {
-    // Evenly spread indices, first and last beam included.
-    const std::size_t i = m == 1 ? 0 : (j * (n - 1) + (m - 1) / 2) / (m - 1);
+    const std::size_t i = beamIndex(j, m, n);
     double r = scan.ranges[i];
     if (!std::isfinite(r) || r <= range_min || r >= range_max_) r = range_max_;
     const double a = scan.angle(i);

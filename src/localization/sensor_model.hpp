@@ -2,6 +2,7 @@
 // beam model (6.3), with nav2_amcl's parameters and its way of combining beams.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <span>
 #include <string>
@@ -55,6 +56,8 @@ class LaserSensorModel {
   /// precomputes their end points in the robot frame; `mount` is the laser pose on the robot.
   /// Readings <= range_min count as max range (nav2). Reuses buffers.
   void setScan(const LaserScan& scan, const Pose2& mount);
+  /// The beams setScan reads of a scan of `beams` beams: 1 for each of them, 0 elsewhere.
+  std::vector<std::uint8_t> beamsRead(std::size_t beams) const;
   /// Writes log p for each particle into out (out.size() == particles.size()).
   void logLikelihoods(std::span<const Particle> particles, std::span<double> out) const;
   /// The same with cos and sin of every particle's heading given (ParticleFilter::headingCos,

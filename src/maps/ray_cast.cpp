@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 
 #include "maps/likelihood_field.hpp"
@@ -40,6 +41,59 @@ bool clip(double px, double py, double dx, double dy, double W, double H, double
     t_exit = std::min(t_exit, t1);
   }
   return true;
+}
+
+// hitBound of every cell: the regions of non-occupied cells, 8-connected (a cell traversal
+// steps between 4-neighbours, and a jump stays within a disc of free cells, so a ray's cells
+// before its hit are one such region), each with its bounding box and whether it touches the
+// grid's edge.
+std::vector<float> regionHitBounds(const OccupancyMap& map) {
+  const int w = map.width, h = map.height;
+  const std::size_t n = map.cells.size();
+  constexpr std::uint32_t kUnseen = ~std::uint32_t{0};
+  std::vector<std::uint32_t> region(n, kUnseen);
+  std::vector<float> bound_of;  // per region
+  std::vector<std::uint32_t> stack;
+  const auto free = [&](std::size_t i) { return map.cells[i] != OccupancyMap::kOccupied; };
+  for (std::size_t seed = 0; seed < n; ++seed) {
+    if (!free(seed) || region[seed] != kUnseen) continue;
+    const auto id = static_cast<std::uint32_t>(bound_of.size());
+    int x0 = w, x1 = -1, y0 = h, y1 = -1;
+    bool edge = false;
+    region[seed] = id;
+    stack.assign(1, static_cast<std::uint32_t>(seed));
+    while (!stack.empty()) {
+      const std::uint32_t c = stack.back();
+      stack.pop_back();
+      const int x = static_cast<int>(c % static_cast<std::uint32_t>(w));
+      const int y = static_cast<int>(c / static_cast<std::uint32_t>(w));
+      x0 = std::min(x0, x);
+      x1 = std::max(x1, x);
+      y0 = std::min(y0, y);
+      y1 = std::max(y1, y);
+      edge = edge || x == 0 || y == 0 || x == w - 1 || y == h - 1;
+      for (int v = std::max(y - 1, 0); v <= std::min(y + 1, h - 1); ++v) {
+        for (int u = std::max(x - 1, 0); u <= std::min(x + 1, w - 1); ++u) {
+          const std::size_t j = static_cast<std::size_t>(v) * w + u;
+          if (free(j) && region[j] == kUnseen) {
+            region[j] = id;
+            stack.push_back(static_cast<std::uint32_t>(j));
+          }
+        }
+      }
+    }
+    // The origin lies in the box and the hit on an occupied cell next to the region: both in
+    // the box grown by a cell each side. One cell more covers rounding.
+    const double diagonal = std::hypot(x1 - x0 + 3.0, y1 - y0 + 3.0) + 1.0;
+    bound_of.push_back(edge ? std::numeric_limits<float>::infinity()
+                            : static_cast<float>(diagonal * map.resolution));
+  }
+  std::vector<float> bound(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    // A ray from inside an occupied cell hits at 0.
+    bound[i] = region[i] == kUnseen ? static_cast<float>(map.resolution) : bound_of[region[i]];
+  }
+  return bound;
 }
 
 }  // namespace
@@ -83,6 +137,14 @@ GridRayCaster::GridRayCaster(const OccupancyMap& map)
                                 : static_cast<float>(std::max(jump, 0.0));
     }
   }
+  hit_bound_ = regionHitBounds(map);
+}
+
+double GridRayCaster::hitBound(double ox, double oy) const {
+  const double x = std::floor(ox * inv_res_), y = std::floor(oy * inv_res_);
+  if (!(x >= 0.0 && x < width_ && y >= 0.0 && y < height_))
+    return std::numeric_limits<double>::infinity();
+  return hit_bound_[static_cast<std::size_t>(y) * width_ + static_cast<std::size_t>(x)];
 }
 
 double GridRayCaster::cast(const Vec2& origin, double angle, double max_range) const {

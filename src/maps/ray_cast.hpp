@@ -36,6 +36,13 @@ class GridRayCaster {
   double mapYaw() const { return yaw_; }
   bool empty() const { return width_ == 0; }
 
+  /// A distance (m) within which every ray from the map-frame point (ox, oy) enters an
+  /// occupied cell, whatever its direction: where the point's region of non-occupied cells
+  /// (8-connected) does not reach the grid's edge, no ray can leave the grid without entering
+  /// an occupied cell, and the first one it enters lies within the region's bounds grown by a
+  /// cell. +infinity where a ray may leave the grid (and return max_range).
+  double hitBound(double ox, double oy) const;
+
  private:
   // One float per cell of the grid padded by a one-cell border (row stride width_ + 2):
   // >= 0 the safe jump in cells from anywhere in the cell, kOccupied, or kOutside for the
@@ -45,6 +52,8 @@ class GridRayCaster {
     return static_cast<std::size_t>(y + 1) * static_cast<std::size_t>(stride_) +
            static_cast<std::size_t>(x + 1);
   }
+  // hitBound per cell (width_ x height_, no border): its region's bound, or +infinity.
+  std::vector<float> hit_bound_;
   int width_ = 0, height_ = 0, stride_ = 0;
   double res_ = 1.0, inv_res_ = 1.0;
   double ox_ = 0.0, oy_ = 0.0, yaw_ = 0.0, cos_ = 1.0, sin_ = 0.0;

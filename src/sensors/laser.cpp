@@ -151,7 +151,8 @@ LaserScan LaserScanner::scan(const Pose2& robot, std::span<const Footprint> othe
   return s;
 }
 
-void LaserScanner::scan(const Pose2& robot, std::span<const SeenBody> others, LaserScan& out) {
+void LaserScanner::scan(const Pose2& robot, std::span<const SeenBody> others, LaserScan& out,
+                        std::span<const std::uint8_t> read) {
   rng_.reseed(mix64(seed_ ^ mix64(scans_++)));
   const LaserParams& p = params_;
   const int n = p.beams;
@@ -170,9 +171,19 @@ void LaserScanner::scan(const Pose2& robot, std::span<const SeenBody> others, La
   const double cm = std::cos(heading - caster_->mapYaw()),
                smn = std::sin(heading - caster_->mapYaw());
 
+  // Beams nobody reads are skipped when each of them is known to return: they then stand at
+  // range_min, which draws their noise as any return does, and read NaN at the end.
+  const bool skip_unread =
+      static_cast<int>(read.size()) == n && caster_->hitBound(sm.x(), sm.y()) < p.range_max;
+  const auto wanted = [&](int i) { return !skip_unread || read[i] != 0; };
+
   // Grid ranges first (beam direction = heading rotated by the beam angle: angle-sum
   // identities on the per-scanner table, no trig per beam).
   for (int i = 0; i < n; ++i) {
+    if (!wanted(i)) {
+      out.ranges[i] = p.range_min;
+      continue;
+    }
     const double dmx = cm * cos_[i] - smn * sin_[i], dmy = smn * cos_[i] + cm * sin_[i];
     out.ranges[i] = caster_->castMap(sm.x(), sm.y(), dmx, dmy, p.range_max);
   }
@@ -183,6 +194,7 @@ void LaserScanner::scan(const Pose2& robot, std::span<const SeenBody> others, La
   // instead of O(boxes x beams).
   const double inc = out.angle_increment, two_pi = 2.0 * std::numbers::pi;
   const auto test = [&](const BoxFrame& f, int i) {
+    if (!wanted(i)) return;
     const Vec2 dw{cw * cos_[i] - sw * sin_[i], sw * cos_[i] + cw * sin_[i]};
     const double along = f.rel.dot(dw);
     // Cheap reject: the ray passes farther from the box centre than its half diagonal, or the
@@ -230,6 +242,9 @@ void LaserScanner::scan(const Pose2& robot, std::span<const SeenBody> others, La
     if (hit && p.noise_sigma > 0.0) r += rng_.normal(0.0, p.noise_sigma);
     out.ranges[i] = hit ? std::clamp(r, p.range_min, p.range_max) : p.range_max;
   }
+  if (skip_unread)
+    for (int i = 0; i < n; ++i)
+      if (!read[i]) out.ranges[i] = std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace formsim

@@ -74,7 +74,15 @@ class LaserScanner {
                std::uint64_t seed);
 
   /// Scans from the robot pose (world) with the other robots' bodies; reuses out's buffer.
-  void scan(const Pose2& robot_pose, std::span<const SeenBody> others, LaserScan& out);
+  ///
+  /// `read` (one entry per beam, or empty: all) names the beams the scan's consumers read.
+  /// The others are not cast where that cannot change the read ones: a beam's noise draws
+  /// depend on whether it returns, so this needs every beam from the sensor to return within
+  /// range_max (GridRayCaster::hitBound: the sensor in a closed room smaller than the range).
+  /// Such beams read NaN; the read beams are bit for bit those of a full scan. Elsewhere all
+  /// beams are cast.
+  void scan(const Pose2& robot_pose, std::span<const SeenBody> others, LaserScan& out,
+            std::span<const std::uint8_t> read = {});
   /// The same from footprints, prepared here (for tests and tools; the tick prepares once).
   LaserScan scan(const Pose2& robot_pose, std::span<const Footprint> others = {});
   /// Counts a scan that is due but not needed, without casting it.

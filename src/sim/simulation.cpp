@@ -35,7 +35,8 @@ struct RobotState {
   // Sensing and localisation beyond odometry.
   std::unique_ptr<LaserScanner> laser;
   LaserScan scan;
-  bool scanned = false;  // a scan was taken this tick
+  bool scanned = false;                  // a scan was taken this tick
+  std::vector<std::uint8_t> beams_read;  // the beams the scan's readers read; empty: all
   std::unique_ptr<AmclLocalizer> amcl;
   bool controller_reads_laser = false;  // ControllerInfo::reads_laser
   ControlOutput output;                 // scratch of the control step
@@ -124,6 +125,9 @@ struct Simulation::State {
       r.controller_reads_laser = info->reads_laser;
       r.controller->configure(rs.controller_params, controllerContext(spec, rs));
       r.controller->reset(r.estimate);
+      // A scan that only the filter reads needs only the filter's beams.
+      if (r.laser && r.amcl && !rs.record_scans && !r.controller_reads_laser)
+        r.beams_read = r.amcl->beamsRead(static_cast<std::size_t>(rs.laser->beams));
     }
     // Formation links: each leader -> follower edge carries the leader's messages.
     for (std::size_t i = 0; i < spec.robots.size(); ++i) {
@@ -252,7 +256,7 @@ struct Simulation::State {
       }
       seen.push_back(sense_bodies[j]);
     });
-    robots[i].laser->scan(r.truth, seen, robots[i].scan);
+    robots[i].laser->scan(r.truth, seen, robots[i].scan, r.beams_read);
   }
 
   // 2 localize: the estimate each controller sees this tick.

@@ -69,6 +69,33 @@ TEST(Determinism, TakenResultEqualsTheCopiedOne) {
   EXPECT_EQ(copied.hash(), taken.hash());
 }
 
+// A scan only AMCL reads casts only AMCL's beams (in the closed lab every beam returns, so the
+// others' noise draws are known without them); a recorded scan casts all. The filter, and so
+// every series but the scans themselves, must not tell the difference.
+TEST(Determinism, RecordingTheScansChangesNothingTheFilterSees) {
+  const std::vector<std::string> base = {"duration=25"};
+  std::vector<std::string> recorded = base;
+  recorded.push_back("robots.leader.laser.record=true");
+  recorded.push_back("robots.follower.laser.record=true");
+  const RunResult a = runScenario(loadShipped("eight_offset_amcl", base), builtinControllers());
+  const RunResult b = runScenario(loadShipped("eight_offset_amcl", recorded), builtinControllers());
+  ASSERT_EQ(a.time, b.time);
+  ASSERT_EQ(a.robots.size(), b.robots.size());
+  std::size_t compared = 0;
+  for (std::size_t i = 0; i < a.robots.size(); ++i) {
+    EXPECT_EQ(a.robots[i].find("scan"), nullptr);
+    ASSERT_NE(b.robots[i].find("scan"), nullptr);
+    for (const Series& s : a.robots[i].series) {
+      const Series* t = b.robots[i].find(s.name);
+      ASSERT_NE(t, nullptr) << s.name;
+      EXPECT_EQ(s.data, t->data) << a.robots[i].name << " " << s.name;
+      ++compared;
+    }
+    EXPECT_EQ(a.robots[i].metrics, b.robots[i].metrics);
+  }
+  EXPECT_GE(compared, 10u);
+}
+
 // The reference run's fingerprint. A deliberate change to the simulation updates it (the test
 // prints the new value); an accidental one - a float transform at -O2, a reordered draw - fails.
 constexpr std::uint64_t kGoldenEightSingle = 0xa4b7a4dfb49839a6ULL;

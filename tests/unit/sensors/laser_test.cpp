@@ -4,10 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <random>
+#include <vector>
 
 namespace formsim {
 namespace {
@@ -206,6 +210,60 @@ TEST(Laser, EveryBeamSeesWhatTestingEveryBoxSees) {
     }
   }
   EXPECT_GT(hits, 1000);  // the boxes are seen, so a skipped one would show
+}
+
+}  // namespace
+}  // namespace formsim
+
+namespace formsim {
+namespace {
+
+// A masked scan (the beams AMCL reads, or any others) against the full scan of a laser with
+// the same seed: the read beams are the same bits, with noise, dropouts, short readings and
+// other robots in view. In the closed room every beam returns, so the unread ones are not cast
+// and read NaN; where a beam may not return (a range shorter than the room, a door), all are.
+TEST(Laser, AMaskedScanReadsTheFullScansBitsOnTheBeamsItReads) {
+  OccupancyMap room = squareRoom();
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> pos(-1.8, 1.8), ang(-3.2, 3.2);
+  std::bernoulli_distribution coin(0.2);
+  for (const bool door : {false, true}) {
+    if (door)  // through the west wall, 20 cells thick
+      for (int y = 50; y < 70; ++y)
+        for (int x = 0; x < 20; ++x) room.cells[room.index(x, y)] = 0;
+    const auto caster = std::make_shared<const GridRayCaster>(room);
+    for (const double range_max : {20.0, 3.0}) {
+      LaserParams p;
+      p.noise_sigma = 0.02;
+      p.dropout_prob = 0.05;
+      p.short_prob = 0.05;
+      p.range_max = range_max;
+      const bool skips = !door && range_max == 20.0;
+      for (int trial = 0; trial < 40; ++trial) {
+        std::vector<std::uint8_t> read(static_cast<std::size_t>(p.beams));
+        for (auto& r : read) r = coin(rng);
+        LaserScanner full(p, caster, 7), masked(p, caster, 7);
+        std::vector<SeenBody> others;
+        for (int b = 0; b < 3; ++b)
+          others.push_back(SeenBody::of({{pos(rng), pos(rng), ang(rng)}, 0.6, 0.5}));
+        LaserScan a, b;
+        for (int k = 0; k < 3; ++k) {  // a few scans: the stream of scan k is its own
+          const Pose2 robot{pos(rng), pos(rng), ang(rng)};
+          full.scan(robot, others, a);
+          masked.scan(robot, others, b, read);
+          for (std::size_t i = 0; i < read.size(); ++i) {
+            if (read[i] || !skips)
+              ASSERT_EQ(std::bit_cast<std::uint64_t>(b.ranges[i]),
+                        std::bit_cast<std::uint64_t>(a.ranges[i]))
+                  << "door " << door << " range " << range_max << " trial " << trial << " beam "
+                  << i;
+            else
+              ASSERT_TRUE(std::isnan(b.ranges[i])) << "beam " << i;
+          }
+        }
+      }
+    }
+  }
 }
 
 }  // namespace
