@@ -1,5 +1,5 @@
 add_library(formsim_cli STATIC commands.cpp batch_commands.cpp list_command.cpp regress_command.cpp
-            generate_command.cpp numeric_option.cpp interrupt.cpp view_command.cpp)
+            generate_command.cpp heap.cpp numeric_option.cpp interrupt.cpp view_command.cpp)
 target_include_directories(formsim_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(formsim_cli PUBLIC formsim::scenario formsim::io formsim::sim formsim::batch formsim::view CLI11::CLI11
                       PRIVATE formsim_warnings)

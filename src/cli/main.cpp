@@ -5,10 +5,12 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/heap.hpp"
 #include "cli/interrupt.hpp"
 #include "io/version.hpp"
 
 int main(int argc, char** argv) {
+  formsim::cli::setUpHeap();
   CLI::App app{"formsim - deterministic leader-follower formation simulator"};
   app.require_subcommand(1);
   // The same version and revision that every output file records (io/version.hpp).

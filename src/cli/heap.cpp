@@ -1,0 +1,38 @@
+#include "cli/heap.hpp"
+
+#include <malloc.h>
+#include <sys/mman.h>
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstdlib>
+
+namespace formsim::cli {
+
+namespace {
+// The heap grows by this much at a time, so that it can be backed by huge pages in one madvise
+// before anything is allocated from it. Untouched pages cost nothing.
+constexpr int kHeapStep = 64 << 20;
+}  // namespace
+
+void setUpHeap() {
+  // Blocks below 32 MB (glibc's largest threshold) come from the heap, not from a fresh mmap
+  // each, which a free would unmap again; the heap is not trimmed below 256 MB of free space.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  mallopt(M_TOP_PAD, kHeapStep);
+  const auto before = reinterpret_cast<std::uintptr_t>(sbrk(0));
+  // A block larger than the heap's free top makes it grow: by the block and the step.
+  // (volatile: a compiler may drop a malloc whose block is only freed).
+  void* volatile block = std::malloc(kHeapStep / 4);
+  std::free(block);
+  const auto after = reinterpret_cast<std::uintptr_t>(sbrk(0));
+  const auto page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
+  const std::uintptr_t from = (before + page - 1) & ~(page - 1), to = after & ~(page - 1);
+  // Only the 2 MB-aligned stretches of the range can get huge pages; a heap grown later lies
+  // past it and keeps small pages. An allocator that does not use brk (a sanitizer's) leaves
+  // the range empty. Without THP, madvise fails and nothing is lost.
+  if (to > from) madvise(reinterpret_cast<void*>(from), to - from, MADV_HUGEPAGE);
+}
+
+}  // namespace formsim::cli
