@@ -46,52 +46,79 @@ bool clip(double px, double py, double dx, double dy, double W, double H, double
 // hitBound of every cell: the regions of non-occupied cells, 8-connected (a cell traversal
 // steps between 4-neighbours, and a jump stays within a disc of free cells, so a ray's cells
 // before its hit are one such region), each with its bounding box and whether it touches the
-// grid's edge.
+// grid's edge. Two passes: label the cells row by row, joining a cell's label with those of
+// its free neighbours in the row above and to its left (union-find); then gather each
+// region's box at its root.
 std::vector<float> regionHitBounds(const OccupancyMap& map) {
   const int w = map.width, h = map.height;
   const std::size_t n = map.cells.size();
-  constexpr std::uint32_t kUnseen = ~std::uint32_t{0};
-  std::vector<std::uint32_t> region(n, kUnseen);
-  std::vector<float> bound_of;  // per region
-  std::vector<std::uint32_t> stack;
-  const auto free = [&](std::size_t i) { return map.cells[i] != OccupancyMap::kOccupied; };
-  for (std::size_t seed = 0; seed < n; ++seed) {
-    if (!free(seed) || region[seed] != kUnseen) continue;
-    const auto id = static_cast<std::uint32_t>(bound_of.size());
-    int x0 = w, x1 = -1, y0 = h, y1 = -1;
-    bool edge = false;
-    region[seed] = id;
-    stack.assign(1, static_cast<std::uint32_t>(seed));
-    while (!stack.empty()) {
-      const std::uint32_t c = stack.back();
-      stack.pop_back();
-      const int x = static_cast<int>(c % static_cast<std::uint32_t>(w));
-      const int y = static_cast<int>(c / static_cast<std::uint32_t>(w));
-      x0 = std::min(x0, x);
-      x1 = std::max(x1, x);
-      y0 = std::min(y0, y);
-      y1 = std::max(y1, y);
-      edge = edge || x == 0 || y == 0 || x == w - 1 || y == h - 1;
-      for (int v = std::max(y - 1, 0); v <= std::min(y + 1, h - 1); ++v) {
-        for (int u = std::max(x - 1, 0); u <= std::min(x + 1, w - 1); ++u) {
-          const std::size_t j = static_cast<std::size_t>(v) * w + u;
-          if (free(j) && region[j] == kUnseen) {
-            region[j] = id;
-            stack.push_back(static_cast<std::uint32_t>(j));
-          }
-        }
+  constexpr int kNone = -1;
+  std::vector<int> label(n, kNone), parent;
+  const auto find = [&](int a) {
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  };
+  const auto join = [&](int a, int b) {
+    a = find(a);
+    b = find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    return std::min(a, b);
+  };
+  struct Box {
+    int x0, y0, x1, y1;
+  };
+  std::vector<Box> box;  // per label: the box of its cells (then per root: of its region's)
+  for (int y = 0; y < h; ++y) {
+    const std::size_t row = static_cast<std::size_t>(y) * w;
+    for (int x = 0; x < w; ++x) {
+      if (map.cells[row + x] == OccupancyMap::kOccupied) continue;
+      int l = kNone;
+      const auto meet = [&](std::size_t j) {
+        const int k = label[j];
+        if (k == kNone || k == l) return;  // neighbours mostly share one label
+        l = l == kNone ? k : join(l, k);
+      };
+      if (x > 0) meet(row + x - 1);
+      if (y > 0) {
+        const std::size_t up = row - w + x;
+        if (x > 0) meet(up - 1);
+        meet(up);
+        if (x + 1 < w) meet(up + 1);
       }
+      if (l == kNone) {
+        l = static_cast<int>(parent.size());
+        parent.push_back(l);
+        box.push_back({x, y, x, y});
+      }
+      label[row + x] = l;
+      Box& b = box[static_cast<std::size_t>(l)];
+      b.x0 = std::min(b.x0, x);
+      b.x1 = std::max(b.x1, x);
+      b.y1 = y;  // rows come in order
     }
+  }
+  for (std::size_t l = 0; l < parent.size(); ++l) {
+    const auto r = static_cast<std::size_t>(parent[l] = find(static_cast<int>(l)));
+    if (r == l) continue;
+    box[r] = {std::min(box[r].x0, box[l].x0), std::min(box[r].y0, box[l].y0),
+              std::max(box[r].x1, box[l].x1), std::max(box[r].y1, box[l].y1)};
+  }
+  std::vector<float> bound_of(parent.size());
+  for (std::size_t r = 0; r < parent.size(); ++r) {
+    if (parent[r] != static_cast<int>(r)) continue;
+    const Box& b = box[r];
+    const bool edge = b.x0 == 0 || b.y0 == 0 || b.x1 == w - 1 || b.y1 == h - 1;
     // The origin lies in the box and the hit on an occupied cell next to the region: both in
     // the box grown by a cell each side. One cell more covers rounding.
-    const double diagonal = std::hypot(x1 - x0 + 3.0, y1 - y0 + 3.0) + 1.0;
-    bound_of.push_back(edge ? std::numeric_limits<float>::infinity()
-                            : static_cast<float>(diagonal * map.resolution));
+    const double diagonal = std::hypot(b.x1 - b.x0 + 3.0, b.y1 - b.y0 + 3.0) + 1.0;
+    bound_of[r] = edge ? std::numeric_limits<float>::infinity()
+                       : static_cast<float>(diagonal * map.resolution);
   }
   std::vector<float> bound(n);
   for (std::size_t i = 0; i < n; ++i) {
     // A ray from inside an occupied cell hits at 0.
-    bound[i] = region[i] == kUnseen ? static_cast<float>(map.resolution) : bound_of[region[i]];
+    bound[i] = label[i] == kNone ? static_cast<float>(map.resolution)
+                                 : bound_of[static_cast<std::size_t>(parent[label[i]])];
   }
   return bound;
 }
