@@ -77,18 +77,36 @@ void LaserSensorModel::setScan(const LaserScan& scan, const Pose2& mount) {
   beams_.reserve(m);
   end_x_.reserve(m);
   end_y_.reserve(m);
+  // The beams' directions depend only on the scan's geometry, the same scan after scan: their
+  // cos and sin are computed when it changes.
+  if (n != beam_dirs_.scan_beams || m != beam_dirs_.ca.size() ||
+      scan.angle_min != beam_dirs_.angle_min ||
+      scan.angle_increment != beam_dirs_.angle_increment) {
+    beam_dirs_.scan_beams = n;
+    beam_dirs_.angle_min = scan.angle_min;
+    beam_dirs_.angle_increment = scan.angle_increment;
+    beam_dirs_.ca.resize(m);
+    beam_dirs_.sa.resize(m);
+    for (std::size_t j = 0; j < m; ++j) {
+      const double a = scan.angle(beamIndex(j, m, n));
+      beam_dirs_.ca[j] = std::cos(a);
+      beam_dirs_.sa[j] = std::sin(a);
+    }
+  }
+  // rotate(v, mount.theta), with its cos and sin taken once.
+  const double mc = std::cos(mount.theta), ms = std::sin(mount.theta);
   for (std::size_t j = 0; j < m; ++j) {
     const std::size_t i = beamIndex(j, m, n);
     double r = scan.ranges[i];
     if (!std::isfinite(r) || r <= range_min || r >= range_max_) r = range_max_;
-    const double a = scan.angle(i);
     Beam b;
     b.range = r;
-    b.ca = std::cos(a);
-    b.sa = std::sin(a);
+    b.ca = beam_dirs_.ca[j];
+    b.sa = beam_dirs_.sa[j];
     b.max = r >= range_max_;
     // End point: mount pose composed with (r cos a, r sin a).
-    const Vec2 e = mount.position() + rotate(Vec2{r * b.ca, r * b.sa}, mount.theta);
+    const double lx = r * b.ca, ly = r * b.sa;
+    const Vec2 e = mount.position() + Vec2{mc * lx - ms * ly, ms * lx + mc * ly};
     b.ex = e.x();
     b.ey = e.y();
     beams_.push_back(b);

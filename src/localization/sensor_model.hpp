@@ -111,6 +111,12 @@ class LaserSensorModel {
   Pose2 mount_;
   double range_max_ = 0.0;
   std::vector<Beam> beams_;
+  // cos and sin of the directions of the beams read, for the scan geometry they were taken for.
+  struct BeamDirections {
+    std::size_t scan_beams = 0;
+    double angle_min = 0.0, angle_increment = 0.0;
+    std::vector<double> ca, sa;
+  } beam_dirs_;
   // End points (robot frame, m) of the beams with a return, in scan order: the likelihood
   // field's input, without the max-range beams it skips.
   std::vector<double> end_x_, end_y_;

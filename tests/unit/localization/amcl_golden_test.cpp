@@ -189,5 +189,37 @@ TEST(AmclGolden, BatchedLikelihoodsEqualOnePoseAtATime) {
   }
 }
 
+// A model keeps its beams' directions from scan to scan while the scan geometry stays: scans of
+// changing geometry on one model give the bits of a fresh model for each scan, a turned mount
+// included.
+TEST(AmclGolden, AModelReusedAcrossScanGeometriesGivesAFreshModelsBits) {
+  LaserParams wide, narrow;
+  narrow.beams = 181;
+  narrow.fov = 3.1;
+  LaserScanner a(wide, labMap(), 3), b(narrow, labMap(), 4);
+  RandomStream rng(5);
+  std::vector<Particle> particles(40);
+  for (Particle& p : particles)
+    p.pose = {rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(-3.0, 3.0)};
+  LaserModelParams mp;
+  mp.max_beams = 60;
+  LaserSensorModel reused(labMap(), mp);
+  int k = 0;
+  for (LaserScanner* laser : {&a, &a, &b, &a, &b, &b}) {
+    const Pose2 mount{0.2, 0.05, 0.1 * k};
+    const LaserScan scan = laser->scan({0.1 * k, -0.2, 0.3 * k});
+    LaserSensorModel fresh(labMap(), mp);
+    reused.setScan(scan, mount);
+    fresh.setScan(scan, mount);
+    std::vector<double> got(particles.size()), want(particles.size());
+    reused.logLikelihoods(particles, got);
+    fresh.logLikelihoods(particles, want);
+    for (std::size_t i = 0; i < particles.size(); ++i)
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(got[i]), std::bit_cast<std::uint64_t>(want[i]))
+          << "scan " << k << " particle " << i;
+    ++k;
+  }
+}
+
 }  // namespace
 }  // namespace formsim
