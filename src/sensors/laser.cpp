@@ -5,6 +5,8 @@
 #include <limits>
 #include <numbers>
 
+#include "core/coarse_atan2.hpp"
+
 namespace formsim {
 
 const Schema<LaserParams>& LaserParams::schema() {
@@ -188,10 +190,13 @@ void LaserScanner::scan(const Pose2& robot, std::span<const SeenBody> others, La
     out.ranges[i] = caster_->castMap(sm.x(), sm.y(), dmx, dmy, p.range_max);
   }
   // Other robots: the nearer hit wins. Each box is tested only with the beams that can pass
-  // within its bounding circle: those in the angular interval the circle spans from the sensor
-  // (widened by a beam each side, for rounding). A beam outside it misses the box, so which
-  // beams are tried does not change any range, only the cost: O(boxes x beams they span)
-  // instead of O(boxes x beams).
+  // within its bounding circle: those in the angular interval the circle spans from the sensor,
+  // widened by kBearingSlack. A beam outside it misses the box, so which beams are tried does
+  // not change any range, only the cost: O(boxes x beams they span) instead of
+  // O(boxes x beams). The interval is bracketed without a trig call: the centre's bearing by
+  // coarseAtan2, the half width asin(r / d) by tan(asin(r / d)) = r / sqrt(d^2 - r^2) above it.
+  // The slack covers coarseAtan2's error and the rounding of the beams' own directions.
+  constexpr double kBearingSlack = 2.0 * kCoarseAtan2Error + 1e-9;
   const double inc = out.angle_increment, two_pi = 2.0 * std::numbers::pi;
   const auto test = [&](const BoxFrame& f, int i) {
     if (!wanted(i)) return;
@@ -209,18 +214,27 @@ void LaserScanner::scan(const Pose2& robot, std::span<const SeenBody> others, La
       for (int i = 0; i < n; ++i) test(f, i);
       continue;
     }
-    const double half = std::asin(std::sqrt(f.radius2 / f.rel2));
-    // The interval's start, as an offset from the first beam in [0, 2 pi).
-    double start = std::atan2(f.rel.y(), f.rel.x()) - heading - half - out.angle_min;
+    const double half = std::sqrt(f.radius2 / (f.rel2 - f.radius2)) + kBearingSlack;
+    if (half >= std::numbers::pi) {
+      for (int i = 0; i < n; ++i) test(f, i);
+      continue;
+    }
+    // The centre's bearing in the sensor frame; the interval's start as an offset from the
+    // first beam, in [0, 2 pi).
+    const double bearing =
+        coarseAtan2(-sw * f.rel.x() + cw * f.rel.y(), cw * f.rel.x() + sw * f.rel.y());
+    double start = bearing - half - out.angle_min;
     start -= two_pi * std::floor(start / two_pi);
     const auto span = [&](double from, double to) {
-      const int lo = std::max(0, static_cast<int>(std::floor(from / inc)) - 1);
-      const int hi = std::min(n - 1, static_cast<int>(std::ceil(to / inc)) + 1);
+      // (A millionth of a beam either way for the rounding of the divisions: the interval's
+      // end is clamped to the last beam's offset exactly.)
+      const int lo = std::max(0, static_cast<int>(std::ceil(from / inc - 1e-6)));
+      const int hi = std::min(n - 1, static_cast<int>(std::floor(to / inc + 1e-6)));
       for (int i = lo; i <= hi; ++i) test(f, i);
     };
     const double end = start + 2.0 * half;
-    if (start <= p.fov + inc) span(start, std::min(end, p.fov));
-    if (end > two_pi - inc) span(0.0, end - two_pi);  // wraps past the first beam
+    if (start <= p.fov) span(start, std::min(end, p.fov));
+    if (end >= two_pi) span(0.0, end - two_pi);  // wraps past the first beam
   }
   for (int i = 0; i < n; ++i) {
     double r = out.ranges[i];

@@ -187,7 +187,7 @@ TEST(Laser, EveryBeamSeesWhatTestingEveryBoxSees) {
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> pos(-1.9, 1.9), ang(-3.2, 3.2), size(0.05, 0.8);
   int hits = 0;
-  for (int trial = 0; trial < 300; ++trial) {
+  for (int trial = 0; trial < 1200; ++trial) {
     LaserParams p;
     const double fovs[] = {0.5, 4.712389, 6.0, 2 * std::numbers::pi * 23 / 24};
     p.fov = fovs[trial % 4];
@@ -209,7 +209,7 @@ TEST(Laser, EveryBeamSeesWhatTestingEveryBoxSees) {
       hits += want < laser.trueRange(sensor, scan.angle(static_cast<std::size_t>(i)), {});
     }
   }
-  EXPECT_GT(hits, 1000);  // the boxes are seen, so a skipped one would show
+  EXPECT_GT(hits, 4000);  // the boxes are seen, so a skipped one would show
 }
 
 }  // namespace
