@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <mutex>
 
 #include "maps/likelihood_field.hpp"
 
@@ -49,9 +50,9 @@ bool clip(double px, double py, double dx, double dy, double W, double H, double
 // grid's edge. Two passes: label the cells row by row, joining a cell's label with those of
 // its free neighbours in the row above and to its left (union-find); then gather each
 // region's box at its root.
-std::vector<float> regionHitBounds(const OccupancyMap& map) {
-  const int w = map.width, h = map.height;
-  const std::size_t n = map.cells.size();
+template <typename Occupied>
+std::vector<float> regionHitBounds(int w, int h, double resolution, Occupied&& occupied) {
+  const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
   constexpr int kNone = -1;
   std::vector<int> label(n, kNone), parent;
   const auto find = [&](int a) {
@@ -71,7 +72,7 @@ std::vector<float> regionHitBounds(const OccupancyMap& map) {
   for (int y = 0; y < h; ++y) {
     const std::size_t row = static_cast<std::size_t>(y) * w;
     for (int x = 0; x < w; ++x) {
-      if (map.cells[row + x] == OccupancyMap::kOccupied) continue;
+      if (occupied(x, y)) continue;
       int l = kNone;
       const auto meet = [&](std::size_t j) {
         const int k = label[j];
@@ -111,13 +112,13 @@ std::vector<float> regionHitBounds(const OccupancyMap& map) {
     // The origin lies in the box and the hit on an occupied cell next to the region: both in
     // the box grown by a cell each side. One cell more covers rounding.
     const double diagonal = std::hypot(b.x1 - b.x0 + 3.0, b.y1 - b.y0 + 3.0) + 1.0;
-    bound_of[r] = edge ? std::numeric_limits<float>::infinity()
-                       : static_cast<float>(diagonal * map.resolution);
+    bound_of[r] =
+        edge ? std::numeric_limits<float>::infinity() : static_cast<float>(diagonal * resolution);
   }
   std::vector<float> bound(n);
   for (std::size_t i = 0; i < n; ++i) {
     // A ray from inside an occupied cell hits at 0.
-    bound[i] = label[i] == kNone ? static_cast<float>(map.resolution)
+    bound[i] = label[i] == kNone ? static_cast<float>(resolution)
                                  : bound_of[static_cast<std::size_t>(parent[label[i]])];
   }
   return bound;
@@ -164,13 +165,19 @@ GridRayCaster::GridRayCaster(const OccupancyMap& map)
                                 : static_cast<float>(std::max(jump, 0.0));
     }
   }
-  hit_bound_ = regionHitBounds(map);
 }
 
 double GridRayCaster::hitBound(double ox, double oy) const {
   const double x = std::floor(ox * inv_res_), y = std::floor(oy * inv_res_);
   if (!(x >= 0.0 && x < width_ && y >= 0.0 && y < height_))
     return std::numeric_limits<double>::infinity();
+  // Built at the first call: only a scan with unread beams asks (a start-up cost of a few ms
+  // per 10^6 cells that no other run pays).
+  std::call_once(hit_bound_once_, [this] {
+    hit_bound_ = regionHitBounds(width_, height_, res_, [this](int cx, int cy) {
+      return cells_[index(cx, cy)] == kOccupied;
+    });
+  });
   return hit_bound_[static_cast<std::size_t>(y) * width_ + static_cast<std::size_t>(x)];
 }
 

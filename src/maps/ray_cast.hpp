@@ -1,6 +1,7 @@
 // Exact ray casting on an occupancy grid, shared by the simulated laser and AMCL's beam model.
 #pragma once
 
+#include <mutex>
 #include <vector>
 
 #include "maps/occupancy_map.hpp"
@@ -52,8 +53,10 @@ class GridRayCaster {
     return static_cast<std::size_t>(y + 1) * static_cast<std::size_t>(stride_) +
            static_cast<std::size_t>(x + 1);
   }
-  // hitBound per cell (width_ x height_, no border): its region's bound, or +infinity.
-  std::vector<float> hit_bound_;
+  // hitBound per cell (width_ x height_, no border): its region's bound, or +infinity; built
+  // by the first hitBound call.
+  mutable std::once_flag hit_bound_once_;
+  mutable std::vector<float> hit_bound_;
   int width_ = 0, height_ = 0, stride_ = 0;
   double res_ = 1.0, inv_res_ = 1.0;
   double ox_ = 0.0, oy_ = 0.0, yaw_ = 0.0, cos_ = 1.0, sin_ = 0.0;

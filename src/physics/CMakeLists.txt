@@ -1,2 +1,2 @@
-formsim_module(physics SOURCES world.cpp DEPS formsim::core)
+formsim_module(physics SOURCES world.cpp DEPS formsim::core formsim::spatial)
 target_link_libraries(formsim_physics PRIVATE box2d::box2d)

@@ -7,6 +7,9 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "spatial/point_grid.hpp"
+#include "spatial/uniform_grid.hpp"
+
 namespace formsim {
 
 namespace {
@@ -98,7 +101,25 @@ struct PhysicsWorld::Impl {
   std::vector<b2Vec2> held_v;
   std::vector<float> held_w;
 
-  bool decideFree();
+  // The prefilter of decideFree's queries. A static fixture's tree box is its AABB widened by
+  // b2_aabbExtension (the ground never moves). A robot's tree box holds its current AABB, which
+  // holds its centre, and was made as the AABB swept over one step (at most 2 reach + d wide),
+  // widened by b2_aabbExtension and by b2_aabbMultiplier (4) times that step's displacement d:
+  // so it lies within 2 reach + 2 extension + 5 d_max of the centre, d_max the largest step
+  // any robot has made.
+  bool query_prefilter = true;
+  std::vector<b2AABB> static_boxes;
+  UniformGrid static_grid;
+  std::vector<std::uint32_t> static_first, static_items;  // cell c: items [first[c], first[c+1])
+  bool statics_indexed = false;
+  std::vector<Vec2> centres, last_centres;
+  PointGrid robot_grid;
+  float moved_max = 0.0f, reach_max = 0.0f;
+
+  void indexStatics();
+  // False when no fixture's tree box can overlap `box` (robot `self`'s query box).
+  bool queryMayFind(std::size_t self, const b2AABB& box) const;
+  bool decideFree(Stats& stats);
   void stepBox2d(Stats& stats);
 
   b2FixtureDef staticFixture(const b2Shape* shape) const {
@@ -122,6 +143,7 @@ void PhysicsWorld::addBox(const Vec2& center, const Vec2& size, double angle) {
                static_cast<float>(angle));
   const b2FixtureDef fd = impl_->staticFixture(&box);
   impl_->ground->CreateFixture(&fd);
+  impl_->statics_indexed = false;
 }
 
 void PhysicsWorld::addBoxes(const std::vector<std::pair<Vec2, Vec2>>& boxes) {
@@ -139,6 +161,7 @@ void PhysicsWorld::addWall(const std::vector<Vec2>& points, bool closed) {
     const b2FixtureDef fd = impl_->staticFixture(&edge);
     impl_->ground->CreateFixture(&fd);
   }
+  impl_->statics_indexed = false;
 }
 
 int PhysicsWorld::addRobot(const Pose2& start, double length, double width, double mass) {
@@ -170,6 +193,10 @@ int PhysicsWorld::addRobot(const Pose2& start, double length, double width, doub
   impl_->robots.push_back(body);
   impl_->reach.push_back(
       static_cast<float>(0.5 * std::hypot(length, width) + 2.0 * b2_polygonRadius));
+  impl_->reach_max = std::max(impl_->reach_max, impl_->reach.back());
+  impl_->centres.emplace_back(start.x, start.y);
+  impl_->last_centres.emplace_back(body->GetPosition().x, body->GetPosition().y);
+  impl_->robot_grid.reserve(impl_->robots.size());
   impl_->centred.push_back(body->GetLocalCenter() == b2Vec2(0.0f, 0.0f));
   impl_->in_box2d.push_back(true);
   impl_->next_position.emplace_back(0.0f, 0.0f);
@@ -219,12 +246,15 @@ void PhysicsWorld::drive(int robot, const Twist& body) {
 // whose motion Box2D would clamp, and every pair whose swept discs, widened by a margin, reach
 // another body's fixture in Box2D's broadphase. The margin covers the other body's own motion
 // this step (at most `farthest`), so a pair that could touch is always found by both queries.
-bool PhysicsWorld::Impl::decideFree() {
+bool PhysicsWorld::Impl::decideFree(Stats& stats) {
   const float h = static_cast<float>(dt);
   float farthest = 0.0f;
   bool any_free = false;
   for (std::size_t i = 0; i < robots.size(); ++i) {
     b2Body* b = robots[i];
+    centres[i] = {b->GetPosition().x, b->GetPosition().y};
+    moved_max = std::max(moved_max, static_cast<float>((centres[i] - last_centres[i]).norm()));
+    last_centres[i] = centres[i];
     const b2Vec2 v = b->GetLinearVelocity();
     const float w = b->GetAngularVelocity();
     // Box2D's position integration for a body without contacts, force, gravity or damping
@@ -258,6 +288,10 @@ bool PhysicsWorld::Impl::decideFree() {
   } query;
   query.in_box2d = &in_box2d;
   const float margin = 2.0f * farthest + 2.0f * b2_linearSlop;
+  if (query_prefilter) {
+    if (!statics_indexed) indexStatics();
+    robot_grid.build(centres);
+  }
   for (std::size_t i = 0; i < robots.size(); ++i) {
     // A robot Box2D steps anyway need not look: every free robot it could reach finds it.
     if (in_box2d[i]) continue;
@@ -266,6 +300,11 @@ bool PhysicsWorld::Impl::decideFree() {
     b2AABB box;
     box.lowerBound = b2Vec2(std::min(a.x, z.x) - r, std::min(a.y, z.y) - r);
     box.upperBound = b2Vec2(std::max(a.x, z.x) + r, std::max(a.y, z.y) + r);
+    if (query_prefilter && !queryMayFind(i, box)) {
+      ++stats.queries_skipped;
+      continue;
+    }
+    ++stats.broadphase_queries;
     query.self = robots[i];
     query.found = false;
     world.QueryAABB(&query, box);
@@ -276,11 +315,81 @@ bool PhysicsWorld::Impl::decideFree() {
   return false;
 }
 
+void PhysicsWorld::Impl::indexStatics() {
+  static_boxes.clear();
+  const b2Vec2 r(b2_aabbExtension, b2_aabbExtension), slack(1e-4f, 1e-4f);
+  for (const b2Fixture* f = ground->GetFixtureList(); f != nullptr; f = f->GetNext()) {
+    for (int c = 0; c < f->GetShape()->GetChildCount(); ++c) {
+      const b2AABB& a = f->GetAABB(c);
+      b2AABB tree;
+      tree.lowerBound = a.lowerBound - r - slack;
+      tree.upperBound = a.upperBound + r + slack;
+      static_boxes.push_back(tree);
+    }
+  }
+  statics_indexed = true;
+  static_first.assign(2, 0);
+  static_items.clear();
+  if (static_boxes.empty()) return;
+  b2AABB all = static_boxes.front();
+  for (const b2AABB& b : static_boxes) all.Combine(b);
+  // At most 128 x 128 cells, at least 1 m: a wall spans few of them.
+  const double extent =
+      std::max(all.upperBound.x - all.lowerBound.x, all.upperBound.y - all.lowerBound.y);
+  static_grid = UniformGrid::over(all.lowerBound.x, all.lowerBound.y, all.upperBound.x,
+                                  all.upperBound.y, std::max(1.0, extent / 128.0));
+  // Two passes over the cells each box overlaps: count, then fill.
+  const auto cells = [&](const b2AABB& b, auto&& visit) {
+    for (std::int64_t j = static_grid.cellY(b.lowerBound.y); j <= static_grid.cellY(b.upperBound.y);
+         ++j)
+      for (std::int64_t i = static_grid.cellX(b.lowerBound.x);
+           i <= static_grid.cellX(b.upperBound.x); ++i)
+        visit(static_grid.index(i, j));
+  };
+  static_first.assign(static_grid.cells() + 1, 0);
+  for (const b2AABB& b : static_boxes) cells(b, [&](std::size_t c) { ++static_first[c + 1]; });
+  for (std::size_t c = 1; c < static_first.size(); ++c) static_first[c] += static_first[c - 1];
+  static_items.resize(static_first.back());
+  std::vector<std::uint32_t> cursor(static_first.begin(), static_first.end() - 1);
+  for (std::size_t k = 0; k < static_boxes.size(); ++k)
+    cells(static_boxes[k],
+          [&](std::size_t c) { static_items[cursor[c]++] = static_cast<std::uint32_t>(k); });
+}
+
+bool PhysicsWorld::Impl::queryMayFind(std::size_t self, const b2AABB& box) const {
+  if (!static_boxes.empty()) {
+    for (std::int64_t j = static_grid.cellY(box.lowerBound.y);
+         j <= static_grid.cellY(box.upperBound.y); ++j)
+      for (std::int64_t i = static_grid.cellX(box.lowerBound.x);
+           i <= static_grid.cellX(box.upperBound.x); ++i) {
+        const std::size_t c = static_grid.index(i, j);
+        for (std::uint32_t k = static_first[c]; k < static_first[c + 1]; ++k)
+          if (b2TestOverlap(box, static_boxes[static_items[k]])) return true;
+      }
+  }
+  // Another robot's tree box lies within `bound` of its centre (see the members), with 1 mm
+  // for the float rounding of the boxes.
+  const double grown = 2.0 * b2_aabbExtension + 5.0 * moved_max + 1e-3;
+  const double hx = 0.5 * (box.upperBound.x - box.lowerBound.x),
+               hy = 0.5 * (box.upperBound.y - box.lowerBound.y);
+  const Vec2 mid{0.5 * (box.lowerBound.x + box.upperBound.x),
+                 0.5 * (box.lowerBound.y + box.upperBound.y)};
+  const double most = 2.0 * reach_max + grown;
+  bool may = false;
+  robot_grid.forEachWithin(mid, std::hypot(hx + most, hy + most), [&](std::size_t j) {
+    if (j == self || may) return;
+    const double bound = 2.0 * reach[j] + grown;
+    may = std::abs(centres[j].x() - mid.x()) <= hx + bound &&
+          std::abs(centres[j].y() - mid.y()) <= hy + bound;
+  });
+  return may;
+}
+
 // Steps Box2D for the robots decideFree() handed to it; the others sleep through the step
 // (Box2D leaves a sleeping body alone) and are then put where Box2D would have put them, with
 // the velocity they had.
 void PhysicsWorld::Impl::stepBox2d(Stats& stats) {
-  const bool any_free = decideFree();
+  const bool any_free = decideFree(stats);
   bool any_stepped = false;
   for (std::size_t i = 0; i < robots.size(); ++i) {
     b2Body* b = robots[i];
@@ -344,9 +453,13 @@ void PhysicsWorld::setPose(int robot, const Pose2& p) {
   impl_->robots[robot]->SetTransform(b2Vec2(static_cast<float>(p.x), static_cast<float>(p.y)),
                                      static_cast<float>(p.theta));
   impl_->exact[robot] = p;
+  // A move by hand is no step: Box2D makes the robot's tree box afresh, without displacement.
+  impl_->last_centres[static_cast<std::size_t>(robot)] = {impl_->robots[robot]->GetPosition().x,
+                                                          impl_->robots[robot]->GetPosition().y};
 }
 
 void PhysicsWorld::setStepEveryBody(bool every) { impl_->step_every_body = every; }
+void PhysicsWorld::setQueryPrefilter(bool on) { impl_->query_prefilter = on; }
 
 int PhysicsWorld::touching(int robot) const { return impl_->contacts.touching[robot]; }
 int PhysicsWorld::robotCount() const { return static_cast<int>(impl_->robots.size()); }

@@ -50,15 +50,24 @@ class PhysicsWorld {
   /// arithmetic, so their state is the same bits and Box2D's fixed cost per step and per
   /// island is paid only near contact. What can differ from stepping every body is the
   /// broadphase's tree, and with it the order in which Box2D creates several new contacts.
+  /// A robot's query of the broadphase is skipped where it provably finds nothing: no static
+  /// fixture's tree box and no other robot's bound on its tree box overlaps the query's box,
+  /// seen in a grid (so the robots handed to Box2D are the same, at a cost that does not grow
+  /// with the tree).
   void step();
   /// Steps every body in Box2D every step (the reference the tests compare free flight with).
   void setStepEveryBody(bool every);
+  /// With the prefilter off, every free robot queries Box2D's broadphase each step (the
+  /// reference the tests compare the prefilter with; see step()).
+  void setQueryPrefilter(bool on);
 
   /// Where the steps went, since the world was made.
   struct Stats {
     std::uint64_t box2d_steps = 0;  ///< steps that called Box2D at all
     std::uint64_t robot_steps_in_box2d = 0;
     std::uint64_t robot_steps_free = 0;
+    std::uint64_t broadphase_queries = 0;  ///< queries made for robots that might fly free
+    std::uint64_t queries_skipped = 0;     ///< ... and skipped: they could have found nothing
   };
   const Stats& stats() const { return stats_; }
 

@@ -135,6 +135,59 @@ TEST(FreeFlight, SameBitsInADenseCrowdUntilARobotIsInTwoContacts) {
   EXPECT_GT(o.ticks_compared, 50);  // 68: the first pile forms after 1.4 s
 }
 
+// The query prefilter skips a robot's broadphase query only where it would have found nothing:
+// with it and without it the same robots go to Box2D at every step, so the worlds are the same
+// bits, and most queries of a spread-out crowd are skipped.
+void comparePrefilter(const Crowd& c, double min_skipped_share) {
+  PhysicsWorld with(c.dt), without(c.dt);
+  without.setQueryPrefilter(false);
+  build(with, c);
+  build(without, c);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> speed(-0.3, 1.2), turn(-1.5, 1.5);
+  std::vector<Twist> twist(static_cast<std::size_t>(c.robots));
+  for (int t = 0; t < c.ticks; ++t) {
+    if (t % 40 == 0)
+      for (Twist& tw : twist) tw = {speed(rng), turn(rng)};
+    if (t == c.kidnap_at) {
+      with.setPose(0, {0.0, 0.0, 1.0});
+      without.setPose(0, {0.0, 0.0, 1.0});
+    }
+    for (int i = 0; i < c.robots; ++i) {
+      with.drive(i, twist[static_cast<std::size_t>(i)]);
+      without.drive(i, twist[static_cast<std::size_t>(i)]);
+    }
+    with.step();
+    without.step();
+    ASSERT_EQ(with.stats().robot_steps_in_box2d, without.stats().robot_steps_in_box2d)
+        << "tick " << t;
+    ASSERT_EQ(with.stats().box2d_steps, without.stats().box2d_steps) << "tick " << t;
+    for (int i = 0; i < c.robots; ++i) {
+      const Pose2 a = with.pose(i), b = without.pose(i);
+      ASSERT_TRUE(sameBits(a.x, b.x) && sameBits(a.y, b.y) && sameBits(a.theta, b.theta))
+          << "robot " << i << " at tick " << t;
+      ASSERT_EQ(with.touching(i), without.touching(i)) << "robot " << i << " at tick " << t;
+    }
+  }
+  const PhysicsWorld::Stats& s = with.stats();
+  EXPECT_EQ(without.stats().queries_skipped, 0u);
+  EXPECT_EQ(s.broadphase_queries + s.queries_skipped, without.stats().broadphase_queries);
+  EXPECT_GE(static_cast<double>(s.queries_skipped),
+            min_skipped_share * static_cast<double>(without.stats().broadphase_queries));
+}
+
+TEST(FreeFlight, ThePrefilterSkipsOnlyQueriesThatFindNothing) {
+  Crowd crowd;  // colliding, a kidnapping
+  crowd.kidnap_at = 2000;
+  comparePrefilter(crowd, 0.05);
+  Crowd ghosts;
+  ghosts.collisions = false;
+  comparePrefilter(ghosts, 0.05);
+  Crowd sparse;  // 30 robots in a 40 m square: most of them alone most of the time
+  sparse.arena = 40.0;
+  comparePrefilter(sparse, 0.3);
+}
+
 TEST(FreeFlight, ALoneRobotNeverCallsBox2d) {
   PhysicsWorld w(0.01);
   w.addRobot({0.0, 0.0, 0.0}, kLength, kWidth, kMass);
