@@ -114,6 +114,7 @@ struct PhysicsWorld::Impl {
   bool statics_indexed = false;
   std::vector<Vec2> centres, last_centres;
   PointGrid robot_grid;
+  std::size_t grid_room = 0;  // robots robot_grid has room for
   float moved_max = 0.0f, reach_max = 0.0f;
 
   void indexStatics();
@@ -196,7 +197,10 @@ int PhysicsWorld::addRobot(const Pose2& start, double length, double width, doub
   impl_->reach_max = std::max(impl_->reach_max, impl_->reach.back());
   impl_->centres.emplace_back(start.x, start.y);
   impl_->last_centres.emplace_back(body->GetPosition().x, body->GetPosition().y);
-  impl_->robot_grid.reserve(impl_->robots.size());
+  if (impl_->robots.size() > impl_->grid_room) {  // room that grows geometrically
+    impl_->grid_room = 2 * impl_->robots.size();
+    impl_->robot_grid.reserve(impl_->grid_room);
+  }
   impl_->centred.push_back(body->GetLocalCenter() == b2Vec2(0.0f, 0.0f));
   impl_->in_box2d.push_back(true);
   impl_->next_position.emplace_back(0.0f, 0.0f);
