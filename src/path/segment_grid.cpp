@@ -102,9 +102,15 @@ void SegmentGrid::build(double cell, const std::vector<std::uint32_t>& kept) {
 }
 
 Path::Projection SegmentGrid::project(const Vec2& p) const {
+  return project(p, std::numeric_limits<std::size_t>::max());
+}
+
+Path::Projection SegmentGrid::project(const Vec2& p, std::size_t hint) const {
   if (path_->size() < 2 || !std::isfinite(p.x()) || !std::isfinite(p.y())) return path_->project(p);
   Path::Projection best;
   best.distance = std::numeric_limits<double>::infinity();
+  // Order does not change the answer (Path::refine breaks ties by index), only the work.
+  if (hint < path_->size() - 1) path_->refine(p, hint, best);
   const auto visit = [&](std::int64_t i, std::int64_t j) {
     const std::size_t c = grid_.index(i, j);
     for (std::uint32_t k = first_[c]; k < first_[c + 1]; ++k) path_->refine(p, entries_[k], best);

@@ -21,6 +21,10 @@ class SegmentGrid {
 
   /// Path::project(p): the closest point over the whole path, ties to the lower segment.
   Path::Projection project(const Vec2& p) const;
+  /// The same answer, the search started from segment `hint` (the previous projection's, for
+  /// a robot that moved a little): its distance bounds the search from the first cell on, so
+  /// the other segments there are mostly rejected by their boxes.
+  Path::Projection project(const Vec2& p, std::size_t hint) const;
 
   /// Cells and segment entries, for tests and benchmarks.
   std::size_t cellCount() const { return grid_.cells(); }

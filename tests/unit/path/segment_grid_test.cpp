@@ -1,11 +1,13 @@
 // SegmentGrid answers exactly what Path::project's exhaustive search answers (same segment,
-// same bits), on the shipped path shapes, long and multi-lap paths, random polylines and queries
-// near, on and far from the path; and it indexes each segment once, laps that coincide once.
+// same bits), from whatever segment its search starts, on the shipped path shapes, long and
+// multi-lap paths, random polylines and queries near, on and far from the path; and it indexes each
+// segment once, laps that coincide once.
 #include "path/segment_grid.hpp"
 
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <limits>
 #include <random>
 
 #include "path/generators.hpp"
@@ -49,11 +51,21 @@ void expectSameEverywhere(const Path& path, std::uint64_t seed, int queries = 30
       default:
         q = Vec2(unit(rng) - 0.5, unit(rng) - 0.5) * 2e4;
     }
-    const Path::Projection a = path.project(q), b = grid.project(q);
-    ASSERT_EQ(a.segment, b.segment) << "query " << k << " at " << q.transpose();
-    ASSERT_EQ(std::bit_cast<std::uint64_t>(a.distance), std::bit_cast<std::uint64_t>(b.distance));
-    ASSERT_EQ(std::bit_cast<std::uint64_t>(a.s), std::bit_cast<std::uint64_t>(b.s));
-    ASSERT_EQ(a.point, b.point);
+    const Path::Projection a = path.project(q);
+    // With no hint, and started from any segment: the answer's own, its neighbour, one at
+    // random, the last, and indices past the end (ignored).
+    const std::size_t segments = path.size() - 1;
+    for (const std::size_t hint :
+         {std::size_t{0}, a.segment, (a.segment + 1) % segments,
+          static_cast<std::size_t>(unit(rng) * static_cast<double>(segments)), segments - 1,
+          segments, std::numeric_limits<std::size_t>::max()}) {
+      const Path::Projection b = hint == 0 ? grid.project(q) : grid.project(q, hint);
+      ASSERT_EQ(a.segment, b.segment)
+          << "query " << k << " at " << q.transpose() << " hint " << hint;
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(a.distance), std::bit_cast<std::uint64_t>(b.distance));
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(a.s), std::bit_cast<std::uint64_t>(b.s));
+      ASSERT_EQ(a.point, b.point);
+    }
   }
 }
 
