@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <mutex>
 #include <stdexcept>
 
@@ -114,12 +115,25 @@ struct PhysicsWorld::Impl {
   bool statics_indexed = false;
   std::vector<Vec2> centres, last_centres;
   PointGrid robot_grid;
-  std::size_t grid_room = 0;  // robots robot_grid has room for
+  bool robot_grid_built = false;  // this step
+  std::size_t grid_room = 0;      // robots robot_grid has room for
   float moved_max = 0.0f, reach_max = 0.0f;
+  // Each robot's clearance at its last full check: the least Chebyshev distance from its
+  // centre to another robot's centre less that robot's 2 reach, and to a static tree box (each
+  // capped at what the check searched), with `travel` and `moves_by_hand` then. No robot moves
+  // by more than the travel since, so the clearances shrink by at most twice and once that.
+  struct Clearance {
+    double robots = 0.0, statics = 0.0, travel = 0.0;
+    std::uint64_t moves_by_hand = ~std::uint64_t{0};
+  };
+  std::vector<Clearance> clearance;
+  double travel = 0.0;  // the sum over steps of the largest step any robot made
+  std::uint64_t moves_by_hand = 0;
 
   void indexStatics();
-  // False when no fixture's tree box can overlap `box` (robot `self`'s query box).
-  bool queryMayFind(std::size_t self, const b2AABB& box) const;
+  // False when no fixture's tree box can overlap `box` (robot `self`'s query box, about its
+  // centre `a`).
+  bool queryMayFind(std::size_t self, const b2AABB& box);
   bool decideFree(Stats& stats);
   void stepBox2d(Stats& stats);
 
@@ -196,6 +210,8 @@ int PhysicsWorld::addRobot(const Pose2& start, double length, double width, doub
       static_cast<float>(0.5 * std::hypot(length, width) + 2.0 * b2_polygonRadius));
   impl_->reach_max = std::max(impl_->reach_max, impl_->reach.back());
   impl_->centres.emplace_back(start.x, start.y);
+  impl_->clearance.emplace_back();
+  ++impl_->moves_by_hand;  // a new robot: every clearance is to be checked again
   impl_->last_centres.emplace_back(body->GetPosition().x, body->GetPosition().y);
   if (impl_->robots.size() > impl_->grid_room) {  // room that grows geometrically
     impl_->grid_room = 2 * impl_->robots.size();
@@ -254,10 +270,13 @@ bool PhysicsWorld::Impl::decideFree(Stats& stats) {
   const float h = static_cast<float>(dt);
   float farthest = 0.0f;
   bool any_free = false;
+  double step_max = 0.0;
   for (std::size_t i = 0; i < robots.size(); ++i) {
     b2Body* b = robots[i];
     centres[i] = {b->GetPosition().x, b->GetPosition().y};
-    moved_max = std::max(moved_max, static_cast<float>((centres[i] - last_centres[i]).norm()));
+    const double moved = (centres[i] - last_centres[i]).norm();
+    step_max = std::max(step_max, moved);
+    moved_max = std::max(moved_max, static_cast<float>(moved));
     last_centres[i] = centres[i];
     const b2Vec2 v = b->GetLinearVelocity();
     const float w = b->GetAngularVelocity();
@@ -275,6 +294,7 @@ bool PhysicsWorld::Impl::decideFree(Stats& stats) {
     any_free = any_free || !in_box2d[i];
     farthest = std::max(farthest, translation.Length() + std::abs(rotation) * reach[i]);
   }
+  travel += step_max;
   if (!any_free) return false;
 
   struct Query : b2QueryCallback {
@@ -292,10 +312,8 @@ bool PhysicsWorld::Impl::decideFree(Stats& stats) {
   } query;
   query.in_box2d = &in_box2d;
   const float margin = 2.0f * farthest + 2.0f * b2_linearSlop;
-  if (query_prefilter) {
-    if (!statics_indexed) indexStatics();
-    robot_grid.build(centres);
-  }
+  if (query_prefilter && !statics_indexed) indexStatics();
+  robot_grid_built = false;
   for (std::size_t i = 0; i < robots.size(); ++i) {
     // A robot Box2D steps anyway need not look: every free robot it could reach finds it.
     if (in_box2d[i]) continue;
@@ -360,33 +378,49 @@ void PhysicsWorld::Impl::indexStatics() {
           [&](std::size_t c) { static_items[cursor[c]++] = static_cast<std::uint32_t>(k); });
 }
 
-bool PhysicsWorld::Impl::queryMayFind(std::size_t self, const b2AABB& box) const {
+bool PhysicsWorld::Impl::queryMayFind(std::size_t self, const b2AABB& box) {
+  // The box lies within `ext` (Chebyshev) of the robot's centre a. Another robot's tree box
+  // lies within 2 reach + `grown` of its centre (see the members), with 1 mm for the float
+  // rounding of the boxes; a static one is where it is.
+  const Vec2 a = centres[self];
+  const double ext = std::max({a.x() - box.lowerBound.x, box.upperBound.x - a.x(),
+                               a.y() - box.lowerBound.y, box.upperBound.y - a.y()});
+  const double grown = 2.0 * b2_aabbExtension + 5.0 * moved_max + 1e-3;
+  Clearance& c = clearance[self];
+  if (c.moves_by_hand == moves_by_hand) {
+    const double since = travel - c.travel;
+    if (c.robots - 2.0 * since > ext + grown && c.statics - since > ext) return false;
+  }
+  // A full check, out to `skin` beyond what this step needs, so that it lasts.
+  constexpr double kSkin = 0.5;
+  c = {ext + grown + kSkin,
+       static_boxes.empty() ? std::numeric_limits<double>::infinity() : ext + kSkin, travel,
+       moves_by_hand};
   if (!static_boxes.empty()) {
-    for (std::int64_t j = static_grid.cellY(box.lowerBound.y);
-         j <= static_grid.cellY(box.upperBound.y); ++j)
-      for (std::int64_t i = static_grid.cellX(box.lowerBound.x);
-           i <= static_grid.cellX(box.upperBound.x); ++i) {
-        const std::size_t c = static_grid.index(i, j);
-        for (std::uint32_t k = static_first[c]; k < static_first[c + 1]; ++k)
-          if (b2TestOverlap(box, static_boxes[static_items[k]])) return true;
+    const double r = ext + kSkin;
+    for (std::int64_t j = static_grid.cellY(a.y() - r); j <= static_grid.cellY(a.y() + r); ++j)
+      for (std::int64_t i = static_grid.cellX(a.x() - r); i <= static_grid.cellX(a.x() + r); ++i) {
+        const std::size_t cell = static_grid.index(i, j);
+        for (std::uint32_t k = static_first[cell]; k < static_first[cell + 1]; ++k) {
+          const b2AABB& b = static_boxes[static_items[k]];
+          const double dx = std::max({b.lowerBound.x - a.x(), 0.0, a.x() - b.upperBound.x});
+          const double dy = std::max({b.lowerBound.y - a.y(), 0.0, a.y() - b.upperBound.y});
+          c.statics = std::min(c.statics, std::max(dx, dy));
+        }
       }
   }
-  // Another robot's tree box lies within `bound` of its centre (see the members), with 1 mm
-  // for the float rounding of the boxes.
-  const double grown = 2.0 * b2_aabbExtension + 5.0 * moved_max + 1e-3;
-  const double hx = 0.5 * (box.upperBound.x - box.lowerBound.x),
-               hy = 0.5 * (box.upperBound.y - box.lowerBound.y);
-  const Vec2 mid{0.5 * (box.lowerBound.x + box.upperBound.x),
-                 0.5 * (box.lowerBound.y + box.upperBound.y)};
-  const double most = 2.0 * reach_max + grown;
-  bool may = false;
-  robot_grid.forEachWithin(mid, std::hypot(hx + most, hy + most), [&](std::size_t j) {
-    if (j == self || may) return;
-    const double bound = 2.0 * reach[j] + grown;
-    may = std::abs(centres[j].x() - mid.x()) <= hx + bound &&
-          std::abs(centres[j].y() - mid.y()) <= hy + bound;
+  if (!robot_grid_built) {
+    robot_grid.build(centres);
+    robot_grid_built = true;
+  }
+  // Every robot within Chebyshev distance `cheb` of a is within sqrt(2) cheb of it.
+  const double cheb = ext + grown + 2.0 * reach_max + kSkin;
+  robot_grid.forEachWithin(a, std::sqrt(2.0) * cheb, [&](std::size_t j) {
+    if (j == self) return;
+    const double d = std::max(std::abs(centres[j].x() - a.x()), std::abs(centres[j].y() - a.y()));
+    c.robots = std::min(c.robots, d - 2.0 * reach[j]);
   });
-  return may;
+  return c.robots <= ext + grown || c.statics <= ext;
 }
 
 // Steps Box2D for the robots decideFree() handed to it; the others sleep through the step
@@ -458,6 +492,8 @@ void PhysicsWorld::setPose(int robot, const Pose2& p) {
                                      static_cast<float>(p.theta));
   impl_->exact[robot] = p;
   // A move by hand is no step: Box2D makes the robot's tree box afresh, without displacement.
+  // Every clearance is to be checked again.
+  ++impl_->moves_by_hand;
   impl_->last_centres[static_cast<std::size_t>(robot)] = {impl_->robots[robot]->GetPosition().x,
                                                           impl_->robots[robot]->GetPosition().y};
 }

@@ -188,6 +188,44 @@ TEST(FreeFlight, ThePrefilterSkipsOnlyQueriesThatFindNothing) {
   comparePrefilter(sparse, 0.3);
 }
 
+// The prefilter keeps what it learnt of a robot's surroundings for as long as nothing can
+// have closed the gap. Where the gap closes - two robots meeting head-on at full speed, a robot
+// moved by hand next to another or to a wall - it must look again, in time: the worlds with
+// and without it hand the same robots to Box2D at every step, and every query the prefilter
+// does not skip is one the reference makes.
+TEST(FreeFlight, ThePrefilterLooksAgainWhenRobotsComeClose) {
+  // Without walls only the robots' gaps bound the prefilter's memory; with them the walls'.
+  for (const bool walls : {false, true}) {
+    const auto run = [walls](bool prefilter) {
+      PhysicsWorld w(0.01);
+      w.setQueryPrefilter(prefilter);
+      if (walls) w.addWall({{-20.0, -20.0}, {20.0, -20.0}, {20.0, 20.0}, {-20.0, 20.0}}, true);
+      w.addRobot({-8.0, 0.0, 0.0}, kLength, kWidth, kMass);
+      w.addRobot({8.0, 0.0, std::numbers::pi}, kLength, kWidth, kMass);
+      w.addRobot({0.0, 10.0, 0.0}, kLength, kWidth, kMass);
+      w.addRobot({0.0, -10.0, 0.0}, kLength, kWidth, kMass);
+      std::vector<std::uint64_t> in_box2d;
+      for (int t = 0; t < 1200; ++t) {
+        if (t == 900) w.setPose(2, {0.0, -9.3, 0.0});   // beside robot 3
+        if (t == 1000) w.setPose(3, {19.4, 0.0, 0.0});  // beside the east wall
+        w.drive(0, {t < 800 ? 2.0 : 0.0, 0.0});         // 0 and 1 meet head-on
+        w.drive(1, {t < 800 ? 2.0 : 0.0, 0.0});
+        w.drive(2, {0.1, 0.0});
+        w.drive(3, {0.1, 0.0});
+        w.step();
+        in_box2d.push_back(w.stats().robot_steps_in_box2d);
+      }
+      return std::pair{in_box2d, w.stats()};
+    };
+    const auto [with, with_stats] = run(true);
+    const auto [without, without_stats] = run(false);
+    for (std::size_t t = 0; t < with.size(); ++t)
+      ASSERT_EQ(with[t], without[t]) << "walls " << walls << " tick " << t;
+    EXPECT_GT(with_stats.robot_steps_in_box2d, 0u);  // the meetings did reach Box2D
+    EXPECT_GT(with_stats.queries_skipped, with_stats.broadphase_queries);
+  }
+}
+
 TEST(FreeFlight, ALoneRobotNeverCallsBox2d) {
   PhysicsWorld w(0.01);
   w.addRobot({0.0, 0.0, 0.0}, kLength, kWidth, kMass);
