@@ -131,8 +131,7 @@ struct PhysicsWorld::Impl {
   std::uint64_t moves_by_hand = 0;
 
   void indexStatics();
-  // False when no fixture's tree box can overlap `box` (robot `self`'s query box, about its
-  // centre `a`).
+  // False when no fixture's tree box can overlap `box`, robot `self`'s query box.
   bool queryMayFind(std::size_t self, const b2AABB& box);
   bool decideFree(Stats& stats);
   void stepBox2d(Stats& stats);
@@ -350,6 +349,7 @@ void PhysicsWorld::Impl::indexStatics() {
     }
   }
   statics_indexed = true;
+  ++moves_by_hand;  // new static geometry: every clearance is to be checked again
   static_first.assign(2, 0);
   static_items.clear();
   if (static_boxes.empty()) return;
