@@ -226,6 +226,33 @@ TEST(FreeFlight, ThePrefilterLooksAgainWhenRobotsComeClose) {
   }
 }
 
+// Geometry added while the world runs is seen by the prefilter's next check of every robot.
+TEST(FreeFlight, ThePrefilterSeesGeometryAddedLater) {
+  const auto run = [](bool prefilter) {
+    PhysicsWorld w(0.01);
+    w.setQueryPrefilter(prefilter);
+    w.addRobot({0.0, 0.0, 0.0}, kLength, kWidth, kMass);
+    w.addRobot({0.0, 5.0, 0.0}, kLength, kWidth, kMass);
+    std::vector<std::uint64_t> in_box2d;
+    for (int t = 0; t < 400; ++t) {
+      // Across robot 0's way, 2 cm ahead of its front (it is at x = 0.5 m): it touches within
+      // the prefilter's memory of a world without walls.
+      if (t == 100) w.addBox({0.5 + 0.5 * kLength + 0.02 + 0.1, 0.0}, {0.2, 2.0}, 0.0);
+      w.drive(0, {0.5, 0.0});
+      w.drive(1, {0.5, 0.0});
+      w.step();
+      in_box2d.push_back(w.stats().robot_steps_in_box2d);
+    }
+    return std::pair{in_box2d, w.pose(0)};
+  };
+  const auto [with, with_pose] = run(true);
+  const auto [without, without_pose] = run(false);
+  for (std::size_t t = 0; t < with.size(); ++t) ASSERT_EQ(with[t], without[t]) << "tick " << t;
+  EXPECT_GT(with.back(), 0u);
+  EXPECT_LT(with_pose.x, 0.6);  // stopped by the box
+  EXPECT_EQ(with_pose.x, without_pose.x);
+}
+
 TEST(FreeFlight, ALoneRobotNeverCallsBox2d) {
   PhysicsWorld w(0.01);
   w.addRobot({0.0, 0.0, 0.0}, kLength, kWidth, kMass);
