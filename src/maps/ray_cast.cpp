@@ -167,17 +167,21 @@ GridRayCaster::GridRayCaster(const OccupancyMap& map)
   }
 }
 
-double GridRayCaster::hitBound(double ox, double oy) const {
-  const double x = std::floor(ox * inv_res_), y = std::floor(oy * inv_res_);
-  if (!(x >= 0.0 && x < width_ && y >= 0.0 && y < height_))
-    return std::numeric_limits<double>::infinity();
-  // Built at the first call: only a scan with unread beams asks (a start-up cost of a few ms
-  // per 10^6 cells that no other run pays).
+void GridRayCaster::prepareHitBounds() const {
+  // Only a scan with unread beams asks: a start-up cost of a few ms per 10^6 cells that no
+  // other run pays.
   std::call_once(hit_bound_once_, [this] {
     hit_bound_ = regionHitBounds(width_, height_, res_, [this](int cx, int cy) {
       return cells_[index(cx, cy)] == kOccupied;
     });
   });
+}
+
+double GridRayCaster::hitBound(double ox, double oy) const {
+  const double x = std::floor(ox * inv_res_), y = std::floor(oy * inv_res_);
+  if (!(x >= 0.0 && x < width_ && y >= 0.0 && y < height_))
+    return std::numeric_limits<double>::infinity();
+  prepareHitBounds();
   return hit_bound_[static_cast<std::size_t>(y) * width_ + static_cast<std::size_t>(x)];
 }
 

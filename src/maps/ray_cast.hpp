@@ -43,6 +43,9 @@ class GridRayCaster {
   /// an occupied cell, and the first one it enters lies within the region's bounds grown by a
   /// cell. +infinity where a ray may leave the grid (and return max_range).
   double hitBound(double ox, double oy) const;
+  /// Builds hitBound's table now (it is built at the first hitBound call otherwise): a run that
+  /// will ask calls this while it is built, so its tick loop does not allocate.
+  void prepareHitBounds() const;
 
  private:
   // One float per cell of the grid padded by a one-cell border (row stride width_ + 2):

@@ -126,8 +126,10 @@ struct Simulation::State {
       r.controller->configure(rs.controller_params, controllerContext(spec, rs));
       r.controller->reset(r.estimate);
       // A scan that only the filter reads needs only the filter's beams.
-      if (r.laser && r.amcl && !rs.record_scans && !r.controller_reads_laser)
+      if (r.laser && r.amcl && !rs.record_scans && !r.controller_reads_laser) {
         r.beams_read = r.amcl->beamsRead(static_cast<std::size_t>(rs.laser->beams));
+        r.laser->caster().prepareHitBounds();  // here, not in the tick loop
+      }
     }
     // Formation links: each leader -> follower edge carries the leader's messages.
     for (std::size_t i = 0; i < spec.robots.size(); ++i) {
