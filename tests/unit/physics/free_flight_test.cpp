@@ -54,31 +54,46 @@ void build(PhysicsWorld& w, const Crowd& c) {
   }
 }
 
-// Runs the crowd with random twists held for 40 ticks (one seeded stream for both worlds) and
-// compares the two worlds at every tick.
+// The crowd's motion, the same for two worlds: random twists held for 40 ticks (one seeded
+// stream for both) and the kidnapping.
+class CrowdDriver {
+ public:
+  CrowdDriver(const Crowd& c, std::uint64_t seed)
+      : c_(c), rng_(seed), twist_(static_cast<std::size_t>(c.robots)) {}
+  // Before step t of both worlds.
+  void drive(int t, PhysicsWorld& a, PhysicsWorld& b) {
+    if (t % 40 == 0)
+      for (Twist& tw : twist_) tw = {speed_(rng_), turn_(rng_)};
+    if (t == c_.kidnap_at) {
+      a.setPose(0, {0.0, 0.0, 1.0});
+      b.setPose(0, {0.0, 0.0, 1.0});
+    }
+    for (int i = 0; i < c_.robots; ++i) {
+      a.drive(i, twist_[static_cast<std::size_t>(i)]);
+      b.drive(i, twist_[static_cast<std::size_t>(i)]);
+    }
+  }
+
+ private:
+  const Crowd& c_;
+  std::mt19937_64 rng_;
+  std::uniform_real_distribution<double> speed_{-0.3, 1.2}, turn_{-1.5, 1.5};
+  std::vector<Twist> twist_;
+};
+
+// Runs the crowd (CrowdDriver) and compares the two worlds at every tick.
 Outcome compare(const Crowd& c) {
   PhysicsWorld every(c.dt), free(c.dt);
   every.setStepEveryBody(true);
   build(every, c);
   build(free, c);
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> speed(-0.3, 1.2), turn(-1.5, 1.5);
-  std::vector<Twist> twist(static_cast<std::size_t>(c.robots));
+  CrowdDriver driver(c, 7);
   Outcome out;
   for (int t = 0; t < c.ticks; ++t) {
     bool multi = false;
     for (int i = 0; i < c.robots; ++i) multi = multi || every.touching(i) >= 2;
     if (c.until_multi_contact && multi) break;
-    if (t % 40 == 0)
-      for (Twist& tw : twist) tw = {speed(rng), turn(rng)};
-    if (t == c.kidnap_at) {
-      every.setPose(0, {0.0, 0.0, 1.0});
-      free.setPose(0, {0.0, 0.0, 1.0});
-    }
-    for (int i = 0; i < c.robots; ++i) {
-      every.drive(i, twist[static_cast<std::size_t>(i)]);
-      free.drive(i, twist[static_cast<std::size_t>(i)]);
-    }
+    driver.drive(t, every, free);
     every.step();
     free.step();
     for (int i = 0; i < c.robots; ++i) {
@@ -143,20 +158,9 @@ void comparePrefilter(const Crowd& c, double min_skipped_share) {
   without.setQueryPrefilter(false);
   build(with, c);
   build(without, c);
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> speed(-0.3, 1.2), turn(-1.5, 1.5);
-  std::vector<Twist> twist(static_cast<std::size_t>(c.robots));
+  CrowdDriver driver(c, 11);
   for (int t = 0; t < c.ticks; ++t) {
-    if (t % 40 == 0)
-      for (Twist& tw : twist) tw = {speed(rng), turn(rng)};
-    if (t == c.kidnap_at) {
-      with.setPose(0, {0.0, 0.0, 1.0});
-      without.setPose(0, {0.0, 0.0, 1.0});
-    }
-    for (int i = 0; i < c.robots; ++i) {
-      with.drive(i, twist[static_cast<std::size_t>(i)]);
-      without.drive(i, twist[static_cast<std::size_t>(i)]);
-    }
+    driver.drive(t, with, without);
     with.step();
     without.step();
     ASSERT_EQ(with.stats().robot_steps_in_box2d, without.stats().robot_steps_in_box2d)
