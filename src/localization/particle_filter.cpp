@@ -6,6 +6,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/union_find.hpp"
+
 namespace formsim {
 
 void systematicResample(std::span<const double> weights, double u, std::span<std::size_t> out) {
@@ -223,14 +225,6 @@ void ParticleFilter::resample(const FreeSpaceSampler& free, RandomStream& rng) {
   // continues until the belief explains the scans as well as it used to.
 }
 
-int ParticleFilter::findRoot(int i) {
-  while (parent_[i] != i) {
-    parent_[i] = parent_[parent_[i]];  // path halving
-    i = parent_[i];
-  }
-  return i;
-}
-
 const PoseHypothesis& ParticleFilter::computeEstimate() {
   const std::size_t m = particles_.size();
   hypotheses_.clear();
@@ -257,15 +251,14 @@ const PoseHypothesis& ParticleFilter::computeEstimate() {
                     (pb.theta + dt + PoseBin::kThetaBins) % PoseBin::kThetaBins};
           const int nbr = bins_.find(q.key());
           if (nbr < 0) continue;
-          const int ra = findRoot(b), rb = findRoot(nbr);
-          if (ra != rb) parent_[std::max(ra, rb)] = std::min(ra, rb);
+          unite(parent_, b, nbr);
         }
       }
     }
   }
   bins_valid_ = true;
   // Point every bin straight at its root: the per-particle loops below then read it.
-  for (int b = 0; b < nb; ++b) parent_[b] = findRoot(b);
+  for (int b = 0; b < nb; ++b) parent_[b] = findRoot(parent_, b);
   // Per-cluster weight, mean position and mean heading vector.
   updateHeadings();
   acc_.clear();

@@ -104,7 +104,6 @@ class ParticleFilter {
   double zQuantile() const { return z_; }
 
  private:
-  int findRoot(int i);
   void updateHeadings();
   void updateAverages(double w_avg);
   void resetAverages() {

@@ -7,6 +7,7 @@
 #include <limits>
 #include <mutex>
 
+#include "core/union_find.hpp"
 #include "maps/likelihood_field.hpp"
 
 namespace formsim {
@@ -55,16 +56,6 @@ std::vector<float> regionHitBounds(int w, int h, double resolution, Occupied&& o
   const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
   constexpr int kNone = -1;
   std::vector<int> label(n, kNone), parent;
-  const auto find = [&](int a) {
-    while (parent[a] != a) a = parent[a] = parent[parent[a]];
-    return a;
-  };
-  const auto join = [&](int a, int b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-    return std::min(a, b);
-  };
   struct Box {
     int x0, y0, x1, y1;
   };
@@ -77,7 +68,7 @@ std::vector<float> regionHitBounds(int w, int h, double resolution, Occupied&& o
       const auto meet = [&](std::size_t j) {
         const int k = label[j];
         if (k == kNone || k == l) return;  // neighbours mostly share one label
-        l = l == kNone ? k : join(l, k);
+        l = l == kNone ? k : unite(parent, l, k);
       };
       if (x > 0) meet(row + x - 1);
       if (y > 0) {
@@ -99,7 +90,7 @@ std::vector<float> regionHitBounds(int w, int h, double resolution, Occupied&& o
     }
   }
   for (std::size_t l = 0; l < parent.size(); ++l) {
-    const auto r = static_cast<std::size_t>(parent[l] = find(static_cast<int>(l)));
+    const auto r = static_cast<std::size_t>(parent[l] = findRoot(parent, static_cast<int>(l)));
     if (r == l) continue;
     box[r] = {std::min(box[r].x0, box[l].x0), std::min(box[r].y0, box[l].y0),
               std::max(box[r].x1, box[l].x1), std::max(box[r].y1, box[l].y1)};
