@@ -1,9 +1,14 @@
 #include "sensors/laser.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <numbers>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "core/coarse_atan2.hpp"
 
@@ -60,6 +65,7 @@ SeenBody SeenBody::of(const Footprint& f) {
   b.half_length = 0.5 * f.length;
   b.half_width = 0.5 * f.width;
   b.radius2 = 0.25 * (f.length * f.length + f.width * f.width);
+  b.radius = std::sqrt(b.radius2);
   return b;
 }
 
@@ -90,20 +96,22 @@ BoxFrame boxFrame(const Vec2& origin, const SeenBody& box) {
   return f;
 }
 
-double rayBoxDistance(const BoxFrame& f, const Vec2& dir) {
+inline double rayBoxDistance(const BoxFrame& f, double dx, double dy) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   // Slab test in the box frame: the ray is inside the box for t in [t0, t1] on both axes.
-  const double d[2] = {f.c * dir.x() + f.s * dir.y(), -f.s * dir.x() + f.c * dir.y()};
+  const double d[2] = {f.c * dx + f.s * dy, -f.s * dx + f.c * dy};
   double t0 = -kInf, t1 = kInf;
   for (int i = 0; i < 2; ++i) {
     if (d[i] == 0.0) {
       if (std::abs(f.o[i]) > f.half[i]) return kInf;
       continue;
     }
-    double a = (-f.half[i] - f.o[i]) / d[i], b = (f.half[i] - f.o[i]) / d[i];
-    if (a > b) std::swap(a, b);
-    t0 = std::max(t0, a);
-    t1 = std::min(t1, b);
+    const double a = (-f.half[i] - f.o[i]) / d[i], b = (f.half[i] - f.o[i]) / d[i];
+    // Selects, not a swap: which slab end comes first is a coin toss that a branch mispredicts.
+    const bool swapped = a > b;
+    const double lo = swapped ? b : a, hi = swapped ? a : b;
+    t0 = std::max(t0, lo);
+    t1 = std::min(t1, hi);
   }
   // t0 < 0 means the origin is inside (or the box is behind): a sensor inside a body sees
   // nothing of it.
@@ -114,7 +122,7 @@ double rayBoxDistance(const BoxFrame& f, const Vec2& dir) {
 }  // namespace
 
 double rayFootprintDistance(const Vec2& origin, const Vec2& dir, const Footprint& box) {
-  return rayBoxDistance(boxFrame(origin, SeenBody::of(box)), dir);
+  return rayBoxDistance(boxFrame(origin, SeenBody::of(box)), dir.x(), dir.y());
 }
 
 LaserScanner::LaserScanner(const LaserParams& params, const OccupancyMap& map, std::uint64_t seed)
@@ -126,6 +134,8 @@ LaserScanner::LaserScanner(const LaserParams& params, std::shared_ptr<const Grid
   const int n = params_.beams;
   cos_.resize(n);
   sin_.resize(n);
+  dir_x_.resize(n + 1);  // padded to an even length for nearBeams
+  dir_y_.resize(n + 1);
   const double inc = params_.fov / (n - 1);
   for (int i = 0; i < n; ++i) {
     const double a = -0.5 * params_.fov + i * inc;
@@ -189,53 +199,7 @@ void LaserScanner::scan(const Pose2& robot, std::span<const SeenBody> others, La
     const double dmx = cm * cos_[i] - smn * sin_[i], dmy = smn * cos_[i] + cm * sin_[i];
     out.ranges[i] = caster_->castMap(sm.x(), sm.y(), dmx, dmy, p.range_max);
   }
-  // Other robots: the nearer hit wins. Each box is tested only with the beams that can pass
-  // within its bounding circle: those in the angular interval the circle spans from the sensor,
-  // widened by kBearingSlack. A beam outside it misses the box, so which beams are tried does
-  // not change any range, only the cost: O(boxes x beams they span) instead of
-  // O(boxes x beams). The interval is bracketed without a trig call: the centre's bearing by
-  // coarseAtan2, the half width asin(r / d) by tan(asin(r / d)) = r / sqrt(d^2 - r^2) above it.
-  // The slack covers coarseAtan2's error and the rounding of the beams' own directions.
-  constexpr double kBearingSlack = 2.0 * kCoarseAtan2Error + 1e-9;
-  const double inc = out.angle_increment, two_pi = 2.0 * std::numbers::pi;
-  const auto test = [&](const BoxFrame& f, int i) {
-    if (!wanted(i)) return;
-    const Vec2 dw{cw * cos_[i] - sw * sin_[i], sw * cos_[i] + cw * sin_[i]};
-    const double along = f.rel.dot(dw);
-    // Cheap reject: the ray passes farther from the box centre than its half diagonal, or the
-    // box is behind the sensor beyond that radius.
-    if (along * along < f.rel2 - f.radius2 && (along < 0.0 || f.rel2 - along * along > f.radius2))
-      return;
-    out.ranges[i] = std::min(out.ranges[i], rayBoxDistance(f, dw));
-  };
-  for (const SeenBody& other : others) {
-    const BoxFrame f = boxFrame(s, other);
-    if (f.rel2 <= f.radius2) {  // the sensor is within the circle: any beam may hit
-      for (int i = 0; i < n; ++i) test(f, i);
-      continue;
-    }
-    const double half = std::sqrt(f.radius2 / (f.rel2 - f.radius2)) + kBearingSlack;
-    if (half >= std::numbers::pi) {
-      for (int i = 0; i < n; ++i) test(f, i);
-      continue;
-    }
-    // The centre's bearing in the sensor frame; the interval's start as an offset from the
-    // first beam, in [0, 2 pi).
-    const double bearing =
-        coarseAtan2(-sw * f.rel.x() + cw * f.rel.y(), cw * f.rel.x() + sw * f.rel.y());
-    double start = bearing - half - out.angle_min;
-    start -= two_pi * std::floor(start / two_pi);
-    const auto span = [&](double from, double to) {
-      // (A millionth of a beam either way for the rounding of the divisions: the interval's
-      // end is clamped to the last beam's offset exactly.)
-      const int lo = std::max(0, static_cast<int>(std::ceil(from / inc - 1e-6)));
-      const int hi = std::min(n - 1, static_cast<int>(std::floor(to / inc + 1e-6)));
-      for (int i = lo; i <= hi; ++i) test(f, i);
-    };
-    const double end = start + 2.0 * half;
-    if (start <= p.fov) span(start, std::min(end, p.fov));
-    if (end >= two_pi) span(0.0, end - two_pi);  // wraps past the first beam
-  }
+  if (!others.empty()) castRobots(s, cw, sw, others, out, skip_unread ? read : decltype(read){});
   for (int i = 0; i < n; ++i) {
     double r = out.ranges[i];
     // Failure modes, drawn in a fixed order from one uniform: dropout (no return), else a short
@@ -259,6 +223,116 @@ void LaserScanner::scan(const Pose2& robot, std::span<const SeenBody> others, La
   if (skip_unread)
     for (int i = 0; i < n; ++i)
       if (!read[i]) out.ranges[i] = std::numeric_limits<double>::quiet_NaN();
+}
+
+// Bit i: beam i's `along` (rx * dir_x + ry * dir_y) is at least `threshold`. Two beams at a
+// time where SSE2 is (the same products and sum, so the same bits as one at a time).
+std::uint64_t LaserScanner::nearBeams(double rx, double ry, double threshold) const {
+  const int n = params_.beams;
+  std::uint64_t near = 0;
+#if defined(__SSE2__)
+  const __m128d x = _mm_set1_pd(rx), y = _mm_set1_pd(ry), t = _mm_set1_pd(threshold);
+  // The arrays are padded to an even length with a zero direction, whose `along` of 0 never
+  // reaches a threshold (a tangent length, > 0).
+  for (int i = 0; i < n; i += 2) {
+    const __m128d along = _mm_add_pd(_mm_mul_pd(x, _mm_loadu_pd(&dir_x_[i])),
+                                     _mm_mul_pd(y, _mm_loadu_pd(&dir_y_[i])));
+    near |= static_cast<std::uint64_t>(_mm_movemask_pd(_mm_cmpge_pd(along, t))) << i;
+  }
+#else
+  for (int i = 0; i < n; ++i)
+    near |= static_cast<std::uint64_t>(rx * dir_x_[i] + ry * dir_y_[i] >= threshold) << i;
+#endif
+  return near;
+}
+
+// Other robots: the nearer hit wins. A beam is tested against a box (the slab test) only where
+// it can hit the box nearer than its range so far: it passes within the box's bounding circle,
+// and the circle is not beyond that range. Either test only skips boxes the beam cannot hit
+// nearer, so the ranges are those of testing every beam against every box, bit for bit.
+//
+// A ray from outside a circle of radius r at distance d passes within it iff its direction
+// makes an angle of at most asin(r / d) with the centre's bearing: iff the centre's projection
+// on it, `along`, is at least the tangent length sqrt(d^2 - r^2). Those beams are neighbours in
+// the scan (cyclically: the field of view may close the ring), so a box costs a few of these
+// dot products, not one per beam: from the beam nearest the centre's bearing (found by
+// coarseAtan2, so within a beam of it), outwards while beams pass. The threshold is lowered by
+// a relative kTangentSlack, far above the rounding of `along`, so that no beam is dropped that
+// the exact test would keep.
+void LaserScanner::castRobots(const Vec2& s, double cw, double sw, std::span<const SeenBody> others,
+                              LaserScan& out, std::span<const std::uint8_t> read) {
+  const int n = params_.beams;
+  const double fov = params_.fov, two_pi = 2.0 * std::numbers::pi;
+  const double inc = out.angle_increment, per_beam = 1.0 / inc;
+  double* const ranges = out.ranges.data();
+  const bool masked = !read.empty();
+  // Beams either side of the guess: coarseAtan2's error in beams, and one for the rounding.
+  const int reach = 1 + static_cast<int>(std::ceil(kCoarseAtan2Error * per_beam));
+  const int window = 2 * reach + 1;
+  const auto next = [n](int i) { return i + 1 == n ? 0 : i + 1; };
+  const auto prev = [n](int i) { return i == 0 ? n - 1 : i - 1; };
+  for (int i = 0; i < n; ++i) {
+    dir_x_[i] = cw * cos_[i] - sw * sin_[i];
+    dir_y_[i] = sw * cos_[i] + cw * sin_[i];
+  }
+  const auto test = [&](const BoxFrame& f, double radius, int i) {
+    if (masked && !read[i]) return;
+    const double dx = dir_x_[i], dy = dir_y_[i];
+    const double along = f.rel.x() * dx + f.rel.y() * dy;
+    // The ray passes farther from the box centre than its half diagonal, or the box is behind
+    // the sensor beyond that radius.
+    if (along * along < f.rel2 - f.radius2 && (along < 0.0 || f.rel2 - along * along > f.radius2))
+      return;
+    // Any hit lies at least along - radius out; the margin is far above the rounding of both.
+    if (along - radius > ranges[i] + kOcclusionMargin * (1.0 + ranges[i])) return;
+    ranges[i] = std::min(ranges[i], rayBoxDistance(f, dx, dy));
+  };
+  for (const SeenBody& other : others) {
+    const BoxFrame f = boxFrame(s, other);
+    if (f.rel2 <= f.radius2) {  // the sensor is within the circle: any beam may hit
+      for (int i = 0; i < n; ++i) test(f, other.radius, i);
+      continue;
+    }
+    const double rx = f.rel.x(), ry = f.rel.y();
+    const double threshold = std::sqrt(f.rel2 - f.radius2) * (1.0 - kTangentSlack);
+    if (n <= kMaskedUpTo) {
+      for (std::uint64_t near = nearBeams(rx, ry, threshold); near != 0; near &= near - 1)
+        test(f, other.radius, std::countr_zero(near));
+      continue;
+    }
+    const auto passes = [&](int i) { return rx * dir_x_[i] + ry * dir_y_[i] >= threshold; };
+    // The beam nearest the bearing, as an offset from the first beam in [0, 2 pi); in the gap
+    // behind a field of view short of the ring, the nearer end.
+    double offset = coarseAtan2(-sw * rx + cw * ry, cw * rx + sw * ry) - out.angle_min;
+    if (offset < 0.0) offset += two_pi;
+    int k;
+    if (offset <= fov)
+      k = std::min(n - 1, static_cast<int>(offset * per_beam + 0.5));
+    else
+      k = offset - fov < two_pi - offset ? n - 1 : 0;
+    // The nearest beam is within `reach` beams of k (coarseAtan2's error, and the choice of an
+    // end in the gap); the beams that pass, if any, are a run through it. All the beams of
+    // that window are tried, then the run followed out of either end of it.
+    if (window >= n) {
+      for (int i = 0; i < n; ++i)
+        if (passes(i)) test(f, other.radius, i);
+      continue;
+    }
+    int lo = k - reach;
+    if (lo < 0) lo += n;
+    int i = lo;
+    bool first_in = false, last_in = false;
+    for (int w = 0; w < window; ++w, i = next(i)) {
+      last_in = passes(i);
+      if (w == 0) first_in = last_in;
+      if (last_in) test(f, other.radius, i);
+    }
+    int tried = window;
+    for (; last_in && tried < n; i = next(i), ++tried)
+      if ((last_in = passes(i))) test(f, other.radius, i);
+    for (i = prev(lo); first_in && tried < n; i = prev(i), ++tried)
+      if ((first_in = passes(i))) test(f, other.radius, i);
+  }
 }
 
 }  // namespace formsim

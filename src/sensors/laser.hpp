@@ -55,6 +55,7 @@ struct SeenBody {
   double c = 1.0, s = 0.0;                     ///< cos, sin of the heading
   double half_length = 0.0, half_width = 0.0;  ///< m
   double radius2 = 0.0;                        ///< half diagonal squared, m^2
+  double radius = 0.0;                         ///< half diagonal, m
 
   static SeenBody of(const Footprint& f);
 };
@@ -95,12 +96,25 @@ class LaserScanner {
   const GridRayCaster& caster() const { return *caster_; }
 
  private:
+  // The other robots' part of a scan: lowers out.ranges where a robot is nearer. `read` as
+  // scan's when unread beams are skipped, else empty.
+  void castRobots(const Vec2& sensor, double cw, double sw, std::span<const SeenBody> others,
+                  LaserScan& out, std::span<const std::uint8_t> read);
+  // A scanner of at most this many beams finds those near a box by testing each (nearBeams).
+  static constexpr int kMaskedUpTo = 64;
+  std::uint64_t nearBeams(double rx, double ry, double threshold) const;
+  // Relative margins, far above the rounding they cover: on the lower bound of a box's hit
+  // distance, and on the tangent length that decides whether a beam passes near a box.
+  static constexpr double kOcclusionMargin = 1e-9;
+  static constexpr double kTangentSlack = 1e-9;
+
   LaserParams params_;
   std::shared_ptr<const GridRayCaster> caster_;
   std::uint64_t seed_;
   std::uint64_t scans_ = 0;  // scans taken or skipped so far
   RandomStream rng_;
-  std::vector<double> cos_, sin_;  // beam directions in the sensor frame
+  std::vector<double> cos_, sin_;      // beam directions in the sensor frame
+  std::vector<double> dir_x_, dir_y_;  // scratch: one scan's beam directions in the world
 };
 
 }  // namespace formsim

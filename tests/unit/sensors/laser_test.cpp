@@ -189,9 +189,10 @@ TEST(Laser, EveryBeamSeesWhatTestingEveryBoxSees) {
   int hits = 0;
   for (int trial = 0; trial < 1200; ++trial) {
     LaserParams p;
-    const double fovs[] = {0.5, 4.712389, 6.0, 2 * std::numbers::pi * 23 / 24};
-    p.fov = fovs[trial % 4];
-    p.beams = 2 + trial % 90;
+    const double fovs[] = {0.5, 4.712389, 6.0, 2 * std::numbers::pi * 23 / 24,
+                           2 * std::numbers::pi};
+    p.fov = fovs[trial % 5];
+    p.beams = 2 + trial % 90;  // both sides of LaserScanner's 64-beam switch
     p.mount = {0.0, 0.0, 0.0};
     LaserScanner laser(p, room, 1);
     const Pose2 sensor{pos(rng), pos(rng), ang(rng)};
@@ -210,6 +211,41 @@ TEST(Laser, EveryBeamSeesWhatTestingEveryBoxSees) {
     }
   }
   EXPECT_GT(hits, 4000);  // the boxes are seen, so a skipped one would show
+}
+
+// Where beams are closer together than coarseAtan2's error (1.15e-5 rad at its worst, near
+// 0.377 rad), the beam nearest a box's bearing may be two beams from the guess: a box narrower
+// than a beam apart, there, is still seen by the beam that crosses it. (With kTangentSlack at
+// 1e-9 the beams that pass reach 4.5e-5 rad past the box's circle, which covers the error by
+// itself; the scanner's window of beams is what keeps this true at any slack: at 1e-13 and a
+// window of one beam either side, this test fails.)
+TEST(Laser, ABoxNarrowerThanTheBearingErrorIsSeen) {
+  const OccupancyMap room = squareRoom();
+  LaserParams p;
+  p.fov = 0.8;
+  p.beams = 100000;  // 8e-6 rad apart
+  p.mount = {0.0, 0.0, 0.0};
+  LaserScanner laser(p, room, 1);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> jitter(-1e-3, 1e-3), ang(-3.2, 3.2);
+  int hits = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const Pose2 sensor{0.1, -0.2, ang(rng)};
+    const double bearing = (trial % 2 ? 0.377 : -0.377) + jitter(rng);
+    const double a = sensor.theta + bearing;
+    const std::vector<Footprint> box = {
+        {{sensor.x + 0.5 * std::cos(a), sensor.y + 0.5 * std::sin(a), ang(rng)}, 2e-6, 2e-6}};
+    const LaserScan scan = laser.scan(sensor, box);
+    const int centre =
+        static_cast<int>(std::lround((bearing + 0.5 * p.fov) / scan.angle_increment));
+    for (int i = centre - 20; i <= centre + 20; ++i) {
+      const auto b = static_cast<std::size_t>(i);
+      const double want = laser.trueRange(sensor, scan.angle(b), box);
+      ASSERT_NEAR(scan.ranges[b], want, 1e-9) << "trial " << trial << " beam " << i;
+      hits += want < 1.0;
+    }
+  }
+  EXPECT_GT(hits, 20);
 }
 
 }  // namespace
