@@ -165,6 +165,12 @@ LaserScan LaserScanner::scan(const Pose2& robot, std::span<const Footprint> othe
 
 void LaserScanner::scan(const Pose2& robot, std::span<const SeenBody> others, LaserScan& out,
                         std::span<const std::uint8_t> read) {
+  const std::span<const SeenBody> run[1] = {others};
+  scanAmong(robot, SeenBodies{run}, out, read);
+}
+
+void LaserScanner::scanAmong(const Pose2& robot, const SeenBodies& others, LaserScan& out,
+                             std::span<const std::uint8_t> read) {
   rng_.reseed(mix64(seed_ ^ mix64(scans_++)));
   const LaserParams& p = params_;
   const int n = p.beams;
@@ -199,7 +205,8 @@ void LaserScanner::scan(const Pose2& robot, std::span<const SeenBody> others, La
     const double dmx = cm * cos_[i] - smn * sin_[i], dmy = smn * cos_[i] + cm * sin_[i];
     out.ranges[i] = caster_->castMap(sm.x(), sm.y(), dmx, dmy, p.range_max);
   }
-  if (!others.empty()) castRobots(s, cw, sw, others, out, skip_unread ? read : decltype(read){});
+  if (!others.runs.empty())
+    castRobots(s, cw, sw, others, out, skip_unread ? read : decltype(read){});
   for (int i = 0; i < n; ++i) {
     double r = out.ranges[i];
     // Failure modes, drawn in a fixed order from one uniform: dropout (no return), else a short
@@ -259,7 +266,7 @@ std::uint64_t LaserScanner::nearBeams(double rx, double ry, double threshold) co
 // coarseAtan2, so within a beam of it), outwards while beams pass. The threshold is lowered by
 // a relative kTangentSlack, far above the rounding of `along`, so that no beam is dropped that
 // the exact test would keep.
-void LaserScanner::castRobots(const Vec2& s, double cw, double sw, std::span<const SeenBody> others,
+void LaserScanner::castRobots(const Vec2& s, double cw, double sw, const SeenBodies& others,
                               LaserScan& out, std::span<const std::uint8_t> read) {
   const int n = params_.beams;
   const double fov = params_.fov, two_pi = 2.0 * std::numbers::pi;
@@ -287,52 +294,59 @@ void LaserScanner::castRobots(const Vec2& s, double cw, double sw, std::span<con
     if (along - radius > ranges[i] + kOcclusionMargin * (1.0 + ranges[i])) return;
     ranges[i] = std::min(ranges[i], rayBoxDistance(f, dx, dy));
   };
-  for (const SeenBody& other : others) {
-    const BoxFrame f = boxFrame(s, other);
-    if (f.rel2 <= f.radius2) {  // the sensor is within the circle: any beam may hit
-      for (int i = 0; i < n; ++i) test(f, other.radius, i);
-      continue;
+  const double range_max = params_.range_max;
+  for (const std::span<const SeenBody> run : others.runs)
+    for (const SeenBody& other : run) {
+      // A body farther than range_max + its radius (widened far above rounding) has no point
+      // nearer than range_max, which no beam's range exceeds.
+      const Vec2 gap = other.centre - s;
+      const double cull = (range_max + other.radius) * (1.0 + 1e-9) + 1e-9;
+      if (gap.squaredNorm() > cull * cull || &other == others.self) continue;
+      const BoxFrame f = boxFrame(s, other);
+      if (f.rel2 <= f.radius2) {  // the sensor is within the circle: any beam may hit
+        for (int i = 0; i < n; ++i) test(f, other.radius, i);
+        continue;
+      }
+      const double rx = f.rel.x(), ry = f.rel.y();
+      const double threshold = std::sqrt(f.rel2 - f.radius2) * (1.0 - kTangentSlack);
+      if (n <= kMaskedUpTo) {
+        for (std::uint64_t near = nearBeams(rx, ry, threshold); near != 0; near &= near - 1)
+          test(f, other.radius, std::countr_zero(near));
+        continue;
+      }
+      const auto passes = [&](int i) { return rx * dir_x_[i] + ry * dir_y_[i] >= threshold; };
+      // The beam nearest the bearing, as an offset from the first beam in [0, 2 pi); in the gap
+      // behind a field of view short of the ring, the nearer end.
+      double offset = coarseAtan2(-sw * rx + cw * ry, cw * rx + sw * ry) - out.angle_min;
+      if (offset < 0.0) offset += two_pi;
+      int k;
+      if (offset <= fov)
+        k = std::min(n - 1, static_cast<int>(offset * per_beam + 0.5));
+      else
+        k = offset - fov < two_pi - offset ? n - 1 : 0;
+      // The nearest beam is within `reach` beams of k (coarseAtan2's error, and the choice of an
+      // end in the gap); the beams that pass, if any, are a run through it. All the beams of
+      // that window are tried, then the run followed out of either end of it.
+      if (window >= n) {
+        for (int i = 0; i < n; ++i)
+          if (passes(i)) test(f, other.radius, i);
+        continue;
+      }
+      int lo = k - reach;
+      if (lo < 0) lo += n;
+      int i = lo;
+      bool first_in = false, last_in = false;
+      for (int w = 0; w < window; ++w, i = next(i)) {
+        last_in = passes(i);
+        if (w == 0) first_in = last_in;
+        if (last_in) test(f, other.radius, i);
+      }
+      int tried = window;
+      for (; last_in && tried < n; i = next(i), ++tried)
+        if ((last_in = passes(i))) test(f, other.radius, i);
+      for (i = prev(lo); first_in && tried < n; i = prev(i), ++tried)
+        if ((first_in = passes(i))) test(f, other.radius, i);
     }
-    const double rx = f.rel.x(), ry = f.rel.y();
-    const double threshold = std::sqrt(f.rel2 - f.radius2) * (1.0 - kTangentSlack);
-    if (n <= kMaskedUpTo) {
-      for (std::uint64_t near = nearBeams(rx, ry, threshold); near != 0; near &= near - 1)
-        test(f, other.radius, std::countr_zero(near));
-      continue;
-    }
-    const auto passes = [&](int i) { return rx * dir_x_[i] + ry * dir_y_[i] >= threshold; };
-    // The beam nearest the bearing, as an offset from the first beam in [0, 2 pi); in the gap
-    // behind a field of view short of the ring, the nearer end.
-    double offset = coarseAtan2(-sw * rx + cw * ry, cw * rx + sw * ry) - out.angle_min;
-    if (offset < 0.0) offset += two_pi;
-    int k;
-    if (offset <= fov)
-      k = std::min(n - 1, static_cast<int>(offset * per_beam + 0.5));
-    else
-      k = offset - fov < two_pi - offset ? n - 1 : 0;
-    // The nearest beam is within `reach` beams of k (coarseAtan2's error, and the choice of an
-    // end in the gap); the beams that pass, if any, are a run through it. All the beams of
-    // that window are tried, then the run followed out of either end of it.
-    if (window >= n) {
-      for (int i = 0; i < n; ++i)
-        if (passes(i)) test(f, other.radius, i);
-      continue;
-    }
-    int lo = k - reach;
-    if (lo < 0) lo += n;
-    int i = lo;
-    bool first_in = false, last_in = false;
-    for (int w = 0; w < window; ++w, i = next(i)) {
-      last_in = passes(i);
-      if (w == 0) first_in = last_in;
-      if (last_in) test(f, other.radius, i);
-    }
-    int tried = window;
-    for (; last_in && tried < n; i = next(i), ++tried)
-      if ((last_in = passes(i))) test(f, other.radius, i);
-    for (i = prev(lo); first_in && tried < n; i = prev(i), ++tried)
-      if ((first_in = passes(i))) test(f, other.radius, i);
-  }
 }
 
 }  // namespace formsim

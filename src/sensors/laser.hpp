@@ -60,6 +60,14 @@ struct SeenBody {
   static SeenBody of(const Footprint& f);
 };
 
+/// The other robots as a scan is handed them: runs of prepared bodies, as a grid query gives
+/// them, and one of them to leave out (the scanning robot's own, or null). Bodies beyond the
+/// laser's reach may be among them: they cannot shorten a beam, and are dropped cheaply.
+struct SeenBodies {
+  std::span<const std::span<const SeenBody>> runs;
+  const SeenBody* self = nullptr;
+};
+
 /// Distance along a ray (origin, unit direction) to an oriented rectangle, or +infinity if the
 /// ray misses it or starts inside it.
 double rayFootprintDistance(const Vec2& origin, const Vec2& dir, const Footprint& box);
@@ -82,6 +90,9 @@ class LaserScanner {
   /// range_max (GridRayCaster::hitBound: the sensor in a closed room smaller than the range).
   /// Such beams read NaN; the read beams are bit for bit those of a full scan. Elsewhere all
   /// beams are cast.
+  void scanAmong(const Pose2& robot_pose, const SeenBodies& others, LaserScan& out,
+                 std::span<const std::uint8_t> read = {});
+  /// The same with the other robots in one run.
   void scan(const Pose2& robot_pose, std::span<const SeenBody> others, LaserScan& out,
             std::span<const std::uint8_t> read = {});
   /// The same from footprints, prepared here (for tests and tools; the tick prepares once).
@@ -98,7 +109,7 @@ class LaserScanner {
  private:
   // The other robots' part of a scan: lowers out.ranges where a robot is nearer. `read` as
   // scan's when unread beams are skipped, else empty.
-  void castRobots(const Vec2& sensor, double cw, double sw, std::span<const SeenBody> others,
+  void castRobots(const Vec2& sensor, double cw, double sw, const SeenBodies& others,
                   LaserScan& out, std::span<const std::uint8_t> read);
   // A scanner of at most this many beams finds those near a box by testing each (nearBeams).
   static constexpr int kMaskedUpTo = 64;

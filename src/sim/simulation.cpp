@@ -75,17 +75,20 @@ struct Simulation::State {
   // Built after the controllers, which declare the formations the metrics judge.
   std::optional<RunMetrics> metrics;
   std::optional<Recorder> recorder;
-  std::vector<SeenBody> seen;          // scratch: the robots one scan can see
-  std::vector<Vec2> sense_positions;   // scratch: true positions at the sense phase
-  std::vector<SeenBody> sense_bodies;  // scratch: robots' bodies at the sense phase, prepared
-  std::vector<std::uint64_t> sense_bodies_tick;  // when first seen: tick + 1, else 0
-  PointGrid robot_grid;                          // over sense_positions, built at a tick's 1st scan
+  std::vector<Vec2> sense_positions;  // scratch: true positions at the sense phase
+  PointGrid robot_grid;               // over sense_positions, built at a tick's 1st scan
   bool robots_indexed = false;
-  std::vector<double> body_reach;              // each robot body's half diagonal
-  double max_body_reach = 0.0;                 // the largest of them
-  std::vector<RobotTick> robot_ticks;          // scratch for the record phase's view
-  std::vector<std::vector<Reading>> readings;  // scratch: each robot's kept readings
-  std::vector<ParticleCloud> clouds;           // scratch: the clouds the recorder may keep
+  // The robots' bodies in robot_grid's order, so that a scan reads its neighbours in runs,
+  // each prepared by the first scan that sees it (when: tick + 1, else 0); and where each
+  // robot's body is in that order.
+  std::vector<SeenBody> grid_bodies;
+  std::vector<std::uint64_t> grid_bodies_tick;
+  std::vector<std::uint32_t> grid_slot;
+  std::vector<std::span<const SeenBody>> seen;  // scratch: the runs one scan can see
+  double max_body_reach = 0.0;                  // the largest body half diagonal
+  std::vector<RobotTick> robot_ticks;           // scratch for the record phase's view
+  std::vector<std::vector<Reading>> readings;   // scratch: each robot's kept readings
+  std::vector<ParticleCloud> clouds;            // scratch: the clouds the recorder may keep
 
   State(const ScenarioSpec& s, const ControllerRegistry& registry)
       : spec(s), physics(s.dt), network(s.seed) {
@@ -144,14 +147,13 @@ struct Simulation::State {
     }
     buildObservers();
     sense_positions.resize(robots.size());
-    sense_bodies.resize(robots.size());
-    sense_bodies_tick.assign(robots.size(), 0);
+    grid_bodies.resize(robots.size());
+    grid_bodies_tick.assign(robots.size(), 0);
+    grid_slot.resize(robots.size());
     robot_grid.reserve(robots.size());
-    seen.reserve(robots.size());
-    for (const RobotSpec& rs : spec.robots) {
-      body_reach.push_back(0.5 * std::hypot(rs.body.length, rs.body.width));
-      max_body_reach = std::max(max_body_reach, body_reach.back());
-    }
+    seen.reserve(3 * robots.size() + 2);  // a run per row of cells, at most 3N + 1 (PointGrid)
+    for (const RobotSpec& rs : spec.robots)
+      max_body_reach = std::max(max_body_reach, 0.5 * std::hypot(rs.body.length, rs.body.width));
   }
 
   // The metrics and the recorder: what each robot is measured on and which series it keeps.
@@ -235,30 +237,37 @@ struct Simulation::State {
     }
   }
 
-  // The other robots a scan can see: only those whose body reaches into the laser's range
-  // (a farther one cannot shorten any beam), found in a grid of the robots' positions built at
-  // a tick's first scan. A body is prepared once per tick, by the first scan that sees it.
+  // The other robots a scan can see: those in the cells of a grid of the robots' positions
+  // (built at a tick's first scan) that the laser's range reaches, handed to it as runs of
+  // bodies in the grid's order. A body is prepared once per tick, by the first scan that sees
+  // it; the laser drops those out of its reach.
   void scan(std::size_t i) {
     if (!robots_indexed) {
       for (std::size_t j = 0; j < robots.size(); ++j)
         sense_positions[j] = robots[j].truth.position();
       robot_grid.build(sense_positions);
+      const std::span<const std::uint32_t> order = robot_grid.order();
+      for (std::size_t k = 0; k < order.size(); ++k)
+        grid_slot[order[k]] = static_cast<std::uint32_t>(k);
       robots_indexed = true;
     }
     const RobotState& r = robots[i];
     const LaserParams& lp = *r.spec->laser;
     const Vec2 sensor = r.truth.position() + rotate(lp.mount.position(), r.truth.theta);
+    const std::span<const std::uint32_t> order = robot_grid.order();
     seen.clear();
-    robot_grid.forEachWithin(sensor, lp.range_max + max_body_reach, [&](std::size_t j) {
-      if (j == i || (sense_positions[j] - sensor).norm() > lp.range_max + body_reach[j]) return;
-      if (sense_bodies_tick[j] != tick + 1) {
-        const RobotState& o = robots[j];
-        sense_bodies[j] = SeenBody::of({o.truth, o.spec->body.length, o.spec->body.width});
-        sense_bodies_tick[j] = tick + 1;
-      }
-      seen.push_back(sense_bodies[j]);
-    });
-    robots[i].laser->scan(r.truth, seen, robots[i].scan, r.beams_read);
+    robot_grid.forEachRunWithin(
+        sensor, lp.range_max + max_body_reach, [&](std::uint32_t begin, std::uint32_t end) {
+          for (std::uint32_t k = begin; k < end; ++k)
+            if (grid_bodies_tick[k] != tick + 1) {
+              const RobotState& o = robots[order[k]];
+              grid_bodies[k] = SeenBody::of({o.truth, o.spec->body.length, o.spec->body.width});
+              grid_bodies_tick[k] = tick + 1;
+            }
+          seen.emplace_back(grid_bodies.data() + begin, end - begin);
+        });
+    robots[i].laser->scanAmong(r.truth, {seen, &grid_bodies[grid_slot[i]]}, robots[i].scan,
+                               r.beams_read);
   }
 
   // 2 localize: the estimate each controller sees this tick.

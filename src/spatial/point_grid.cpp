@@ -16,7 +16,11 @@ void PointGrid::reserve(std::size_t points) {
 void PointGrid::build(std::span<const Vec2> points) {
   points_ = points;
   direct_ = points.size() <= kDirectUpTo;
-  if (points.empty() || direct_) return;
+  if (direct_) {  // one cell, in index order
+    entries_.resize(points.size());
+    for (std::size_t k = 0; k < points.size(); ++k) entries_[k] = static_cast<std::uint32_t>(k);
+    return;
+  }
   double minx = points[0].x(), maxx = minx, miny = points[0].y(), maxy = miny;
   for (const Vec2& q : points) {
     minx = std::min(minx, q.x());

@@ -27,22 +27,35 @@ class PointGrid {
   /// it is below `bound`; else `bound`. Cost: the cells within that distance.
   double nearestOther(std::size_t self, double bound) const;
 
-  /// Calls visit(j) for every point j within `radius` of p (and possibly a few farther ones,
-  /// in cells the disc touches), in increasing j within a cell.
-  template <typename Visit>
-  void forEachWithin(const Vec2& p, double radius, Visit&& visit) const {
+  /// The points in the grid's order: by cell, cells row-major, ascending within a cell.
+  /// Data laid out in this order is read in runs by forEachRunWithin.
+  std::span<const std::uint32_t> order() const { return entries_; }
+
+  /// Calls visit(begin, end) for runs [begin, end) of positions in order() that together hold
+  /// every point within `radius` of p (and possibly a few farther ones, in cells the disc
+  /// touches), in increasing position: a row of cells is one run.
+  template <typename VisitRun>
+  void forEachRunWithin(const Vec2& p, double radius, VisitRun&& visit) const {
     if (points_.empty()) return;
     if (direct_) {
-      for (std::size_t k = 0; k < points_.size(); ++k) visit(static_cast<std::uint32_t>(k));
+      visit(std::uint32_t{0}, static_cast<std::uint32_t>(points_.size()));
       return;
     }
     const std::int64_t i0 = grid_.cellX(p.x() - radius), i1 = grid_.cellX(p.x() + radius);
     const std::int64_t j0 = grid_.cellY(p.y() - radius), j1 = grid_.cellY(p.y() + radius);
-    for (std::int64_t j = j0; j <= j1; ++j)
-      for (std::int64_t i = i0; i <= i1; ++i) {
-        const std::size_t c = grid_.index(i, j);
-        for (std::uint32_t k = first_[c]; k < first_[c + 1]; ++k) visit(entries_[k]);
-      }
+    for (std::int64_t j = j0; j <= j1; ++j) {
+      const std::uint32_t begin = first_[grid_.index(i0, j)], end = first_[grid_.index(i1, j) + 1];
+      if (begin < end) visit(begin, end);
+    }
+  }
+
+  /// Calls visit(j) for every point j within `radius` of p (and possibly a few farther ones,
+  /// in cells the disc touches), in the order of order().
+  template <typename Visit>
+  void forEachWithin(const Vec2& p, double radius, Visit&& visit) const {
+    forEachRunWithin(p, radius, [&](std::uint32_t begin, std::uint32_t end) {
+      for (std::uint32_t k = begin; k < end; ++k) visit(entries_[k]);
+    });
   }
 
  private:

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -11,6 +12,7 @@
 #include <memory>
 #include <numbers>
 #include <random>
+#include <span>
 #include <vector>
 
 namespace formsim {
@@ -258,6 +260,78 @@ namespace {
 // the same seed: the read beams are the same bits, with noise, dropouts, short readings and
 // other robots in view. In the closed room every beam returns, so the unread ones are not cast
 // and read NaN; where a beam may not return (a range shorter than the room, a door), all are.
+// The simulation hands a scan the robots of a grid query: runs of bodies that hold the
+// scanning robot's own and some beyond the laser's reach. The scan is the same bits as one
+// given only the others within reach; with the sensor mounted outside its own body, which
+// would otherwise be seen.
+TEST(Laser, ARunOfBodiesWithItsOwnAndFarOnesScansAsTheOthersInReach) {
+  const OccupancyMap room = squareRoom();
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> pos(-0.3, 0.3), ang(-3.2, 3.2), far(1.4, 1.7),
+      edge(1.2, 1.39), near(0.0, 1.3);
+  int seen = 0, edge_hits = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    LaserParams p;
+    p.beams = trial % 2 ? 24 : 271;  // both ways of finding a body's beams
+    p.fov = trial % 2 ? 2 * std::numbers::pi * 23 / 24 : 4.712389;
+    p.range_max = 1.0;          // the room (+-2 m) hides none of them
+    p.mount = {0.5, 0.0, 0.0};  // ahead of its own 0.6 m x 0.5 m body
+    const Pose2 robot{pos(rng), pos(rng), ang(rng)};
+    std::vector<SeenBody> bodies, within;
+    std::vector<Footprint> within_boxes;                // the same, for trueRange
+    bodies.push_back(SeenBody::of({robot, 0.6, 0.5}));  // its own
+    const std::size_t self = 0;
+    const Vec2 sensor = robot.position() + rotate(p.mount.position(), robot.theta);
+    for (int b = 0; b < 12; ++b) {
+      // Some beyond reach (range_max + the half diagonal, 0.39 m), some at its edge.
+      const double a = ang(rng);
+      const double d = b % 3 == 0 ? far(rng) : b % 3 == 1 ? edge(rng) : near(rng);
+      // An edge one turns a corner to the sensor: its nearest point is at d - 0.39 m.
+      const double heading = b % 3 == 1 ? a + std::numbers::pi - std::atan2(0.25, 0.3) : ang(rng);
+      const Footprint box{
+          {sensor.x() + d * std::cos(a), sensor.y() + d * std::sin(a), heading}, 0.6, 0.5};
+      const SeenBody body = SeenBody::of(box);
+      bodies.push_back(body);
+      if ((body.centre - sensor).norm() <= p.range_max + body.radius) {
+        within.push_back(body);
+        within_boxes.push_back(box);
+      }
+    }
+    std::shuffle(bodies.begin() + 1, bodies.end(), rng);
+    std::swap(bodies[self], bodies[static_cast<std::size_t>(trial) % bodies.size()]);
+    const SeenBody* own = &bodies[static_cast<std::size_t>(trial) % bodies.size()];
+    // Cut into runs, some empty.
+    std::vector<std::span<const SeenBody>> runs;
+    for (std::size_t at = 0; at < bodies.size();) {
+      const std::size_t len = std::min(bodies.size() - at, static_cast<std::size_t>(rng() % 4));
+      runs.emplace_back(bodies.data() + at, len);
+      at += len;
+    }
+    LaserScanner a(p, room, 9), b(p, room, 9), c(p, room, 9), laser(p, room, 9);
+    LaserScan sa, sb, sc;
+    a.scanAmong(robot, {runs, own}, sa);
+    b.scan(robot, within, sb);
+    std::vector<SeenBody> with_own = within;
+    with_own.push_back(*own);
+    c.scan(robot, with_own, sc);
+    const Pose2 sensor_pose{sensor.x(), sensor.y(), robot.theta};
+    for (std::size_t i = 0; i < sa.ranges.size(); ++i) {
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(sa.ranges[i]),
+                std::bit_cast<std::uint64_t>(sb.ranges[i]))
+          << "trial " << trial << " beam " << i;
+      // Neither dropped a body within reach: each beam as testing it against every box.
+      double want = laser.trueRange(sensor_pose, sa.angle(i), within_boxes);
+      if (want < p.range_max) want = std::max(want, p.range_min);  // what the scan reports
+      ASSERT_NEAR(sa.ranges[i], want, 1e-9) << "trial " << trial << " beam " << i;
+      edge_hits +=
+          sa.ranges[i] > 0.9 && sa.ranges[i] < laser.trueRange(sensor_pose, sa.angle(i), {});
+    }
+    seen += sb.ranges != sc.ranges;  // its own body is in view
+  }
+  EXPECT_GT(seen, 60);
+  EXPECT_GT(edge_hits, 100);  // boxes seen near the end of the range
+}
+
 TEST(Laser, AMaskedScanReadsTheFullScansBitsOnTheBeamsItReads) {
   OccupancyMap room = squareRoom();
   std::mt19937_64 rng(17);
