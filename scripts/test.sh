@@ -31,5 +31,6 @@ TSAN_OPTIONS="suppressions=$top/tests/tsan.supp halt_on_error=1 second_deadlock_
   -R '^(Sweep|ResumePlan|WorkerPool|SweepOutput|Journal|Regress)\.'
 
 cd "$top"
-/usr/bin/python3 -m pytest -q tests/analysis
+# Its temporary folders in the build tree, not /tmp/pytest-of-$USER (pytest empties it first).
+/usr/bin/python3 -m pytest -q --basetemp "$top/build/pytest" tests/analysis
 echo "all tests passed"

@@ -50,7 +50,17 @@ def browser():
               "--disable-background-timer-throttling", "--disable-renderer-backgrounding"):
         options.add_argument(a)
     options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
-    driver = webdriver.Chrome(service=Service(driver_path), options=options)
-    driver.set_script_timeout(60)
-    yield driver
-    driver.quit()
+    # Chromium makes its singleton folder (org.chromium.Chromium.XXXXXX) in TMPDIR and leaves it
+    # there: a folder of this fixture's own, removed after. A short one, as the folder holds a
+    # Unix socket, whose path may not exceed 107 bytes.
+    chromium_tmp = tempfile.mkdtemp(prefix="fsv.")
+    try:
+        service = Service(driver_path, env={**os.environ, "TMPDIR": chromium_tmp})
+        driver = webdriver.Chrome(service=service, options=options)
+        try:
+            driver.set_script_timeout(60)
+            yield driver
+        finally:
+            driver.quit()
+    finally:
+        shutil.rmtree(chromium_tmp, ignore_errors=True)
