@@ -254,9 +254,8 @@ std::uint64_t LaserScanner::nearBeams(double rx, double ry, double threshold) co
 }
 
 // Other robots: the nearer hit wins. A beam is tested against a box (the slab test) only where
-// it can hit the box nearer than its range so far: it passes within the box's bounding circle,
-// and the circle is not beyond that range. Either test only skips boxes the beam cannot hit
-// nearer, so the ranges are those of testing every beam against every box, bit for bit.
+// it passes within the box's bounding circle. That skips only boxes the beam cannot hit, so
+// the ranges are those of testing every beam against every box, bit for bit.
 //
 // A ray from outside a circle of radius r at distance d passes within it iff its direction
 // makes an angle of at most asin(r / d) with the centre's bearing: iff the centre's projection
@@ -282,7 +281,7 @@ void LaserScanner::castRobots(const Vec2& s, double cw, double sw, const SeenBod
     dir_x_[i] = cw * cos_[i] - sw * sin_[i];
     dir_y_[i] = sw * cos_[i] + cw * sin_[i];
   }
-  const auto test = [&](const BoxFrame& f, double radius, int i) {
+  const auto test = [&](const BoxFrame& f, int i) {
     if (masked && !read[i]) return;
     const double dx = dir_x_[i], dy = dir_y_[i];
     const double along = f.rel.x() * dx + f.rel.y() * dy;
@@ -290,8 +289,6 @@ void LaserScanner::castRobots(const Vec2& s, double cw, double sw, const SeenBod
     // the sensor beyond that radius.
     if (along * along < f.rel2 - f.radius2 && (along < 0.0 || f.rel2 - along * along > f.radius2))
       return;
-    // Any hit lies at least along - radius out; the margin is far above the rounding of both.
-    if (along - radius > ranges[i] + kOcclusionMargin * (1.0 + ranges[i])) return;
     ranges[i] = std::min(ranges[i], rayBoxDistance(f, dx, dy));
   };
   const double range_max = params_.range_max;
@@ -304,14 +301,14 @@ void LaserScanner::castRobots(const Vec2& s, double cw, double sw, const SeenBod
       if (gap.squaredNorm() > cull * cull || &other == others.self) continue;
       const BoxFrame f = boxFrame(s, other);
       if (f.rel2 <= f.radius2) {  // the sensor is within the circle: any beam may hit
-        for (int i = 0; i < n; ++i) test(f, other.radius, i);
+        for (int i = 0; i < n; ++i) test(f, i);
         continue;
       }
       const double rx = f.rel.x(), ry = f.rel.y();
       const double threshold = std::sqrt(f.rel2 - f.radius2) * (1.0 - kTangentSlack);
       if (n <= kMaskedUpTo) {
         for (std::uint64_t near = nearBeams(rx, ry, threshold); near != 0; near &= near - 1)
-          test(f, other.radius, std::countr_zero(near));
+          test(f, std::countr_zero(near));
         continue;
       }
       const auto passes = [&](int i) { return rx * dir_x_[i] + ry * dir_y_[i] >= threshold; };
@@ -329,7 +326,7 @@ void LaserScanner::castRobots(const Vec2& s, double cw, double sw, const SeenBod
       // that window are tried, then the run followed out of either end of it.
       if (window >= n) {
         for (int i = 0; i < n; ++i)
-          if (passes(i)) test(f, other.radius, i);
+          if (passes(i)) test(f, i);
         continue;
       }
       int lo = k - reach;
@@ -339,13 +336,13 @@ void LaserScanner::castRobots(const Vec2& s, double cw, double sw, const SeenBod
       for (int w = 0; w < window; ++w, i = next(i)) {
         last_in = passes(i);
         if (w == 0) first_in = last_in;
-        if (last_in) test(f, other.radius, i);
+        if (last_in) test(f, i);
       }
       int tried = window;
       for (; last_in && tried < n; i = next(i), ++tried)
-        if ((last_in = passes(i))) test(f, other.radius, i);
+        if ((last_in = passes(i))) test(f, i);
       for (i = prev(lo); first_in && tried < n; i = prev(i), ++tried)
-        if ((first_in = passes(i))) test(f, other.radius, i);
+        if ((first_in = passes(i))) test(f, i);
     }
 }
 

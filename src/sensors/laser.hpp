@@ -114,9 +114,8 @@ class LaserScanner {
   // A scanner of at most this many beams finds those near a box by testing each (nearBeams).
   static constexpr int kMaskedUpTo = 64;
   std::uint64_t nearBeams(double rx, double ry, double threshold) const;
-  // Relative margins, far above the rounding they cover: on the lower bound of a box's hit
-  // distance, and on the tangent length that decides whether a beam passes near a box.
-  static constexpr double kOcclusionMargin = 1e-9;
+  // A relative margin, far above the rounding it covers, on the tangent length that decides
+  // whether a beam passes near a box.
   static constexpr double kTangentSlack = 1e-9;
 
   LaserParams params_;
