@@ -100,19 +100,34 @@ inline double rayBoxDistance(const BoxFrame& f, double dx, double dy) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   // Slab test in the box frame: the ray is inside the box for t in [t0, t1] on both axes.
   const double d[2] = {f.c * dx + f.s * dy, -f.s * dx + f.c * dy};
-  double t0 = -kInf, t1 = kInf;
-  for (int i = 0; i < 2; ++i) {
-    if (d[i] == 0.0) {
-      if (std::abs(f.o[i]) > f.half[i]) return kInf;
-      continue;
+  double lo[2], hi[2];  // each slab's entry and exit
+#if defined(__SSE2__)
+  if (d[0] != 0.0 && d[1] != 0.0) {
+    // Both slabs at once: the same quotients, and min/max that pick as the selects below.
+    const __m128d dd = _mm_loadu_pd(d), o = _mm_loadu_pd(f.o), h = _mm_loadu_pd(f.half);
+    const __m128d a = _mm_div_pd(_mm_sub_pd(_mm_xor_pd(h, _mm_set1_pd(-0.0)), o), dd);
+    const __m128d b = _mm_div_pd(_mm_sub_pd(h, o), dd);
+    _mm_storeu_pd(lo, _mm_min_pd(b, a));  // a > b ? b : a
+    _mm_storeu_pd(hi, _mm_max_pd(a, b));  // a > b ? a : b
+  } else
+#endif
+  {
+    for (int i = 0; i < 2; ++i) {
+      if (d[i] == 0.0) {
+        if (std::abs(f.o[i]) > f.half[i]) return kInf;
+        lo[i] = -kInf;
+        hi[i] = kInf;
+        continue;
+      }
+      const double a = (-f.half[i] - f.o[i]) / d[i], b = (f.half[i] - f.o[i]) / d[i];
+      // Selects, not a swap: which slab end comes first is a coin toss that a branch mispredicts.
+      const bool swapped = a > b;
+      lo[i] = swapped ? b : a;
+      hi[i] = swapped ? a : b;
     }
-    const double a = (-f.half[i] - f.o[i]) / d[i], b = (f.half[i] - f.o[i]) / d[i];
-    // Selects, not a swap: which slab end comes first is a coin toss that a branch mispredicts.
-    const bool swapped = a > b;
-    const double lo = swapped ? b : a, hi = swapped ? a : b;
-    t0 = std::max(t0, lo);
-    t1 = std::min(t1, hi);
   }
+  const double t0 = std::max(std::max(-kInf, lo[0]), lo[1]);
+  const double t1 = std::min(std::min(kInf, hi[0]), hi[1]);
   // t0 < 0 means the origin is inside (or the box is behind): a sensor inside a body sees
   // nothing of it.
   if (t0 > t1 || t0 < 0.0) return kInf;

@@ -215,6 +215,49 @@ TEST(Laser, EveryBeamSeesWhatTestingEveryBoxSees) {
   EXPECT_GT(hits, 4000);  // the boxes are seen, so a skipped one would show
 }
 
+// The slab test, written plainly: the bits rayFootprintDistance must give, whether it takes
+// both slabs at once (SSE2) or one at a time (a ray parallel to a side).
+double plainSlab(const Vec2& origin, const Vec2& dir, const Footprint& box) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const double c = std::cos(box.pose.theta), s = std::sin(box.pose.theta);
+  const double rx = origin.x() - box.pose.x, ry = origin.y() - box.pose.y;
+  const double o[2] = {c * rx + s * ry, -s * rx + c * ry};
+  const double half[2] = {0.5 * box.length, 0.5 * box.width};
+  const double d[2] = {c * dir.x() + s * dir.y(), -s * dir.x() + c * dir.y()};
+  double t0 = -inf, t1 = inf;
+  for (int i = 0; i < 2; ++i) {
+    if (d[i] == 0.0) {
+      if (std::abs(o[i]) > half[i]) return inf;
+      continue;
+    }
+    double a = (-half[i] - o[i]) / d[i], b = (half[i] - o[i]) / d[i];
+    if (a > b) std::swap(a, b);
+    t0 = std::max(t0, a);
+    t1 = std::min(t1, b);
+  }
+  return t0 > t1 || t0 < 0.0 ? inf : t0;
+}
+
+TEST(Laser, RayFootprintDistanceIsThePlainSlabTestsBits) {
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> pos(-3.0, 3.0), ang(-3.2, 3.2), size(0.01, 1.5);
+  int hits = 0;
+  for (int k = 0; k < 200000; ++k) {
+    const Vec2 origin{pos(rng), pos(rng)};
+    // Every 8th ray along a side of an unrotated box: one slab's direction is exactly 0.
+    const bool parallel = k % 8 == 0;
+    const double a = ang(rng);
+    const Vec2 unit = !parallel     ? Vec2{std::cos(a), std::sin(a)}
+                      : k % 16 == 0 ? Vec2{1.0, 0.0}
+                                    : Vec2{0.0, 1.0};
+    const Footprint box{{pos(rng), pos(rng), parallel ? 0.0 : ang(rng)}, size(rng), size(rng)};
+    const double got = rayFootprintDistance(origin, unit, box), want = plainSlab(origin, unit, box);
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(got), std::bit_cast<std::uint64_t>(want)) << "ray " << k;
+    hits += std::isfinite(want);
+  }
+  EXPECT_GT(hits, 10000);
+}
+
 // Where beams are closer together than coarseAtan2's error (1.15e-5 rad at its worst, near
 // 0.377 rad), the beam nearest a box's bearing may be two beams from the guess: a box narrower
 // than a beam apart, there, is still seen by the beam that crosses it. (With kTangentSlack at
