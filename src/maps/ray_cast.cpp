@@ -194,6 +194,10 @@ double GridRayCaster::castMap(double ox, double oy, double dx, double dy, double
   // common case) only the exit distances are needed.
   double t = 0.0, t_exit = tmax;
   if (px >= 0.0 && px < W && py >= 0.0 && py < H) {
+    // From a cell whose free distance reaches max_range the first jump ends the ray, as the
+    // loop below would find: the exit distances are not needed (a crowd's scans in the open).
+    const float c0 = cells_[index(static_cast<int>(px), static_cast<int>(py))];
+    if (c0 >= kMinJumpCells && c0 >= tmax) return max_range;
     if (dx != 0.0) t_exit = std::min(t_exit, ((dx > 0.0 ? W : 0.0) - px) / dx);
     if (dy != 0.0) t_exit = std::min(t_exit, ((dy > 0.0 ? H : 0.0) - py) / dy);
   } else {
