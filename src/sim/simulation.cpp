@@ -83,6 +83,10 @@ struct Simulation::State {
   // robot's body is in that order.
   std::vector<SeenBody> grid_bodies;
   std::vector<std::uint64_t> grid_bodies_tick;
+  // Whether a tick prepares every body when it indexes the robots, not each at its first scan:
+  // where a quarter of the robots or more read their scans, nearly every body is seen, and
+  // checking at every scan whether each is prepared cost more than the sincos it saves.
+  bool prepare_every_body = false;
   std::vector<std::uint32_t> grid_slot;
   std::vector<std::span<const SeenBody>> seen;  // scratch: the runs one scan can see
   double max_body_reach = 0.0;                  // the largest body half diagonal
@@ -154,6 +158,10 @@ struct Simulation::State {
     seen.reserve(3 * robots.size() + 2);  // a run per row of cells, at most 3N + 1 (PointGrid)
     for (const RobotSpec& rs : spec.robots)
       max_body_reach = std::max(max_body_reach, 0.5 * std::hypot(rs.body.length, rs.body.width));
+    std::size_t scans_read = 0;
+    for (const RobotState& r : robots)
+      scans_read += r.laser && (r.spec->record_scans || r.controller_reads_laser || r.amcl);
+    prepare_every_body = 4 * scans_read >= robots.size();
   }
 
   // The metrics and the recorder: what each robot is measured on and which series it keeps.
@@ -237,6 +245,13 @@ struct Simulation::State {
     }
   }
 
+  // Prepares the body at position k of the grid's order for this tick's scans.
+  void prepare(std::size_t k) {
+    const RobotState& o = robots[robot_grid.order()[k]];
+    grid_bodies[k] = SeenBody::of({o.truth, o.spec->body.length, o.spec->body.width});
+    grid_bodies_tick[k] = tick + 1;
+  }
+
   // The other robots a scan can see: those in the cells of a grid of the robots' positions
   // (built at a tick's first scan) that the laser's range reaches, handed to it as runs of
   // bodies in the grid's order. A body is prepared once per tick, by the first scan that sees
@@ -247,25 +262,23 @@ struct Simulation::State {
         sense_positions[j] = robots[j].truth.position();
       robot_grid.build(sense_positions);
       const std::span<const std::uint32_t> order = robot_grid.order();
-      for (std::size_t k = 0; k < order.size(); ++k)
+      for (std::size_t k = 0; k < order.size(); ++k) {
         grid_slot[order[k]] = static_cast<std::uint32_t>(k);
+        if (prepare_every_body) prepare(k);
+      }
       robots_indexed = true;
     }
     const RobotState& r = robots[i];
     const LaserParams& lp = *r.spec->laser;
     const Vec2 sensor = r.truth.position() + rotate(lp.mount.position(), r.truth.theta);
-    const std::span<const std::uint32_t> order = robot_grid.order();
     seen.clear();
-    robot_grid.forEachRunWithin(
-        sensor, lp.range_max + max_body_reach, [&](std::uint32_t begin, std::uint32_t end) {
-          for (std::uint32_t k = begin; k < end; ++k)
-            if (grid_bodies_tick[k] != tick + 1) {
-              const RobotState& o = robots[order[k]];
-              grid_bodies[k] = SeenBody::of({o.truth, o.spec->body.length, o.spec->body.width});
-              grid_bodies_tick[k] = tick + 1;
-            }
-          seen.emplace_back(grid_bodies.data() + begin, end - begin);
-        });
+    robot_grid.forEachRunWithin(sensor, lp.range_max + max_body_reach,
+                                [&](std::uint32_t begin, std::uint32_t end) {
+                                  if (!prepare_every_body)
+                                    for (std::uint32_t k = begin; k < end; ++k)
+                                      if (grid_bodies_tick[k] != tick + 1) prepare(k);
+                                  seen.emplace_back(grid_bodies.data() + begin, end - begin);
+                                });
     robots[i].laser->scanAmong(r.truth, {seen, &grid_bodies[grid_slot[i]]}, robots[i].scan,
                                r.beams_read);
   }

@@ -2,6 +2,7 @@
 // avoidance keeps a crowded box nearly free of contacts, and without a laser it still walks.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -156,6 +157,40 @@ TEST(LaserCulling, ScansEqualScansAgainstEveryRobot) {
   }
   EXPECT_EQ(compared, watched.size() * poses.size() * 24);
   EXPECT_GT(saw_robots, compared / 10) << "the scans must see other robots to test anything";
+}
+
+// A tick prepares the other robots' bodies for the lasers either all at once (where a quarter
+// of the robots or more read their scans) or each at the first scan that sees it. One robot's
+// recorded scans are the same bits both ways: giovanni robots on their circles do not read
+// their lasers, so recording the others' scans changes nothing else.
+TEST(SwarmLaser, ARobotsScansAreTheSameWhetherFewOrManyRobotsScan) {
+  cli::GenerateOptions o;
+  o.kind = "swarm";
+  o.robots = 16;
+  o.controller = "giovanni";
+  o.laser_beams = 24;
+  o.duration = 8.0;
+  const std::string file = ::testing::TempDir() + "circles_laser.yaml";
+  std::ofstream(file) << cli::generateScenario(o);
+  ControllerRegistry registry = builtinControllers();
+  std::vector<std::string> all;
+  for (int i = 0; i < 16; ++i) all.push_back("robots.r" + std::to_string(i) + ".laser.record=true");
+  const RunResult few =
+      runScenario(load(file, registry, {"robots.r5.laser.record=true"}), registry);
+  const RunResult many = runScenario(load(file, registry, all), registry);
+  const Series* a = few.robots[5].find("scan");
+  const Series* b = many.robots[5].find("scan");
+  ASSERT_NE(a, nullptr);
+  ASSERT_NE(b, nullptr);
+  ASSERT_EQ(a->data.size(), b->data.size());
+  std::size_t robots_seen = 0;
+  for (std::size_t k = 0; k < a->data.size(); ++k) {
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(a->data[k]), std::bit_cast<std::uint64_t>(b->data[k]))
+        << "value " << k;
+    robots_seen += a->data[k] < 3.0;  // the walls are farther: another robot's body
+  }
+  EXPECT_GT(robots_seen, 1000u);
+  EXPECT_EQ(few.robots[0].find("scan"), nullptr);
 }
 
 }  // namespace
