@@ -274,12 +274,13 @@ std::uint64_t LaserScanner::nearBeams(double rx, double ry, double threshold) co
 //
 // A ray from outside a circle of radius r at distance d passes within it iff its direction
 // makes an angle of at most asin(r / d) with the centre's bearing: iff the centre's projection
-// on it, `along`, is at least the tangent length sqrt(d^2 - r^2). Those beams are neighbours in
-// the scan (cyclically: the field of view may close the ring), so a box costs a few of these
-// dot products, not one per beam: from the beam nearest the centre's bearing (found by
-// coarseAtan2, so within a beam of it), outwards while beams pass. The threshold is lowered by
-// a relative kTangentSlack, far above the rounding of `along`, so that no beam is dropped that
-// the exact test would keep.
+// on it, `along`, is at least the tangent length sqrt(d^2 - r^2). The threshold is lowered by a
+// relative kTangentSlack, far above the rounding of `along`, so that no beam is dropped that
+// the exact test would keep. A scanner of up to kMaskedUpTo beams projects on all of them at
+// once (nearBeams). In a larger one the beams that pass are neighbours (cyclically: the field
+// of view may close the ring), so a box costs a few projections, not one per beam: a window
+// around the beam nearest the centre's coarse bearing (wide enough for coarseAtan2's error in
+// beams), then outwards while beams pass.
 void LaserScanner::castRobots(const Vec2& s, double cw, double sw, const SeenBodies& others,
                               LaserScan& out, std::span<const std::uint8_t> read) {
   const int n = params_.beams;
