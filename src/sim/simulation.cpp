@@ -83,11 +83,11 @@ struct Simulation::State {
   // robot's body is in that order.
   std::vector<SeenBody> grid_bodies;
   std::vector<std::uint64_t> grid_bodies_tick;
+  std::vector<std::uint32_t> grid_slot;
   // Whether a tick prepares every body when it indexes the robots, not each at its first scan:
   // where a quarter of the robots or more read their scans, nearly every body is seen, and
   // checking at every scan whether each is prepared cost more than the sincos it saves.
   bool prepare_every_body = false;
-  std::vector<std::uint32_t> grid_slot;
   std::vector<std::span<const SeenBody>> seen;  // scratch: the runs one scan can see
   double max_body_reach = 0.0;                  // the largest body half diagonal
   std::vector<RobotTick> robot_ticks;           // scratch for the record phase's view

@@ -4,10 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <limits>
 #include <random>
 #include <set>
+#include <vector>
 
 namespace formsim {
 namespace {
@@ -35,7 +37,23 @@ void expectSame(const std::vector<Vec2>& p, double radius) {
       if ((p[j] - p[i]).norm() <= radius) {
         ASSERT_TRUE(seen.count(j)) << i << " misses " << j;
       }
+    // The runs name the same points through order(), each once, in increasing position.
+    std::vector<std::size_t> through_runs;
+    std::uint32_t last_end = 0;
+    grid.forEachRunWithin(p[i], radius, [&](std::uint32_t begin, std::uint32_t end) {
+      ASSERT_LT(begin, end);
+      ASSERT_LE(last_end, begin);
+      last_end = end;
+      for (std::uint32_t k = begin; k < end; ++k) through_runs.push_back(grid.order()[k]);
+    });
+    EXPECT_EQ(std::set<std::size_t>(through_runs.begin(), through_runs.end()), seen);
+    EXPECT_EQ(through_runs.size(), seen.size());
   }
+  // order() holds every point once.
+  std::vector<std::uint32_t> order(grid.order().begin(), grid.order().end());
+  std::sort(order.begin(), order.end());
+  ASSERT_EQ(order.size(), p.size());
+  for (std::size_t k = 0; k < order.size(); ++k) ASSERT_EQ(order[k], k);
 }
 
 TEST(PointGrid, SameAsEveryPairOnRandomCrowds) {
