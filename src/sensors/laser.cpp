@@ -81,7 +81,8 @@ struct BoxFrame {
   double radius2;  // bounding circle radius^2 (half diagonal)
 };
 
-BoxFrame boxFrame(const Vec2& origin, const SeenBody& box) {
+// `rel` is box.centre - origin and rel2 its squared norm, which a caller may have at hand.
+BoxFrame boxFrame(const Vec2& origin, const SeenBody& box, const Vec2& rel, double rel2) {
   BoxFrame f;
   f.c = box.c;
   f.s = box.s;
@@ -90,10 +91,15 @@ BoxFrame boxFrame(const Vec2& origin, const SeenBody& box) {
   f.o[1] = -f.s * rx + f.c * ry;
   f.half[0] = box.half_length;
   f.half[1] = box.half_width;
-  f.rel = box.centre - origin;
-  f.rel2 = f.rel.squaredNorm();
+  f.rel = rel;
+  f.rel2 = rel2;
   f.radius2 = box.radius2;
   return f;
+}
+
+BoxFrame boxFrame(const Vec2& origin, const SeenBody& box) {
+  const Vec2 rel = box.centre - origin;
+  return boxFrame(origin, box, rel, rel.squaredNorm());
 }
 
 inline double rayBoxDistance(const BoxFrame& f, double dx, double dy) {
@@ -312,10 +318,11 @@ void LaserScanner::castRobots(const Vec2& s, double cw, double sw, const SeenBod
     for (const SeenBody& other : run) {
       // A body farther than range_max + its radius (widened far above rounding) has no point
       // nearer than range_max, which no beam's range exceeds.
-      const Vec2 gap = other.centre - s;
+      const Vec2 rel = other.centre - s;
+      const double rel2 = rel.squaredNorm();
       const double cull = (range_max + other.radius) * (1.0 + 1e-9) + 1e-9;
-      if (gap.squaredNorm() > cull * cull || &other == others.self) continue;
-      const BoxFrame f = boxFrame(s, other);
+      if (rel2 > cull * cull || &other == others.self) continue;
+      const BoxFrame f = boxFrame(s, other, rel, rel2);
       if (f.rel2 <= f.radius2) {  // the sensor is within the circle: any beam may hit
         for (int i = 0; i < n; ++i) test(f, i);
         continue;
