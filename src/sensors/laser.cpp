@@ -135,7 +135,7 @@ inline double rayBoxDistance(const BoxFrame& f, double dx, double dy) {
   const double t0 = std::max(std::max(-kInf, lo[0]), lo[1]);
   const double t1 = std::min(std::min(kInf, hi[0]), hi[1]);
   // t0 < 0 means the origin is inside (or the box is behind): a sensor inside a body sees
-  // nothing of it.
+  // nothing of it. Selected by bits, not branched on: a hit or a miss is a coin toss.
   if (t0 > t1 || t0 < 0.0) return kInf;
   return t0;
 }
@@ -287,33 +287,21 @@ std::uint64_t LaserScanner::nearBeams(double rx, double ry, double threshold) co
 // of view may close the ring), so a box costs a few projections, not one per beam: a window
 // around the beam nearest the centre's coarse bearing (wide enough for coarseAtan2's error in
 // beams), then outwards while beams pass.
+//
+// The work goes in passes over a chunk of bodies. The cull writes every candidate and advances
+// over those in reach, without a branch on each (in a crowd, a coin toss). For a masked
+// scanner, the masks then list the (body, beam) pairs, and the slab tests take them in that
+// order: body by body, as testing each body in turn would.
 void LaserScanner::castRobots(const Vec2& s, double cw, double sw, const SeenBodies& others,
                               LaserScan& out, std::span<const std::uint8_t> read) {
   const int n = params_.beams;
-  const double fov = params_.fov, two_pi = 2.0 * std::numbers::pi;
-  const double inc = out.angle_increment, per_beam = 1.0 / inc;
-  double* const ranges = out.ranges.data();
-  const bool masked = !read.empty();
-  // Beams either side of the guess: coarseAtan2's error in beams, and one for the rounding.
-  const int reach = 1 + static_cast<int>(std::ceil(kCoarseAtan2Error * per_beam));
-  const int window = 2 * reach + 1;
-  const auto next = [n](int i) { return i + 1 == n ? 0 : i + 1; };
-  const auto prev = [n](int i) { return i == 0 ? n - 1 : i - 1; };
   for (int i = 0; i < n; ++i) {
     dir_x_[i] = cw * cos_[i] - sw * sin_[i];
     dir_y_[i] = sw * cos_[i] + cw * sin_[i];
   }
-  const auto test = [&](const BoxFrame& f, int i) {
-    if (masked && !read[i]) return;
-    const double dx = dir_x_[i], dy = dir_y_[i];
-    const double along = f.rel.x() * dx + f.rel.y() * dy;
-    // The ray passes farther from the box centre than its half diagonal, or the box is behind
-    // the sensor beyond that radius.
-    if (along * along < f.rel2 - f.radius2 && (along < 0.0 || f.rel2 - along * along > f.radius2))
-      return;
-    ranges[i] = std::min(ranges[i], rayBoxDistance(f, dx, dy));
-  };
   const double range_max = params_.range_max;
+  InReach kept[kChunk];
+  int m = 0;
   for (const std::span<const SeenBody> run : others.runs)
     for (const SeenBody& other : run) {
       // A body farther than range_max + its radius (widened far above rounding) has no point
@@ -321,52 +309,116 @@ void LaserScanner::castRobots(const Vec2& s, double cw, double sw, const SeenBod
       const Vec2 rel = other.centre - s;
       const double rel2 = rel.squaredNorm();
       const double cull = (range_max + other.radius) * (1.0 + 1e-9) + 1e-9;
-      if (rel2 > cull * cull || &other == others.self) continue;
-      const BoxFrame f = boxFrame(s, other, rel, rel2);
-      if (f.rel2 <= f.radius2) {  // the sensor is within the circle: any beam may hit
-        for (int i = 0; i < n; ++i) test(f, i);
-        continue;
+      kept[m] = {&other, rel.x(), rel.y(), rel2};
+      m += static_cast<int>(!(rel2 > cull * cull) & (&other != others.self));
+      if (m == kChunk) {
+        castInReach(s, cw, sw, {kept, kChunk}, out, read);
+        m = 0;
       }
-      const double rx = f.rel.x(), ry = f.rel.y();
-      const double threshold = std::sqrt(f.rel2 - f.radius2) * (1.0 - kTangentSlack);
-      if (n <= kMaskedUpTo) {
-        for (std::uint64_t near = nearBeams(rx, ry, threshold); near != 0; near &= near - 1)
-          test(f, std::countr_zero(near));
-        continue;
-      }
-      const auto passes = [&](int i) { return rx * dir_x_[i] + ry * dir_y_[i] >= threshold; };
-      // The beam nearest the bearing, as an offset from the first beam in [0, 2 pi); in the gap
-      // behind a field of view short of the ring, the nearer end.
-      double offset = coarseAtan2(-sw * rx + cw * ry, cw * rx + sw * ry) - out.angle_min;
-      if (offset < 0.0) offset += two_pi;
-      int k;
-      if (offset <= fov)
-        k = std::min(n - 1, static_cast<int>(offset * per_beam + 0.5));
-      else
-        k = offset - fov < two_pi - offset ? n - 1 : 0;
-      // The nearest beam is within `reach` beams of k (coarseAtan2's error, and the choice of an
-      // end in the gap); the beams that pass, if any, are a run through it. All the beams of
-      // that window are tried, then the run followed out of either end of it.
-      if (window >= n) {
-        for (int i = 0; i < n; ++i)
-          if (passes(i)) test(f, i);
-        continue;
-      }
-      int lo = k - reach;
-      if (lo < 0) lo += n;
-      int i = lo;
-      bool first_in = false, last_in = false;
-      for (int w = 0; w < window; ++w, i = next(i)) {
-        last_in = passes(i);
-        if (w == 0) first_in = last_in;
-        if (last_in) test(f, i);
-      }
-      int tried = window;
-      for (; last_in && tried < n; i = next(i), ++tried)
-        if ((last_in = passes(i))) test(f, i);
-      for (i = prev(lo); first_in && tried < n; i = prev(i), ++tried)
-        if ((first_in = passes(i))) test(f, i);
     }
+  if (m > 0) castInReach(s, cw, sw, {kept, static_cast<std::size_t>(m)}, out, read);
+}
+
+void LaserScanner::castInReach(const Vec2& s, double cw, double sw, std::span<const InReach> bodies,
+                               LaserScan& out, std::span<const std::uint8_t> read) const {
+  const int n = params_.beams;
+  double* const ranges = out.ranges.data();
+  const bool masked = !read.empty();
+  const auto misses = [&](const BoxFrame& f, int i) {
+    const double along = f.rel.x() * dir_x_[i] + f.rel.y() * dir_y_[i];
+    // The ray passes farther from the box centre than its half diagonal, or the box is behind
+    // the sensor beyond that radius.
+    return along * along < f.rel2 - f.radius2 &&
+           (along < 0.0 || f.rel2 - along * along > f.radius2);
+  };
+  const auto test = [&](const BoxFrame& f, int i) {
+    if ((masked && !read[i]) || misses(f, i)) return;
+    ranges[i] = std::min(ranges[i], rayBoxDistance(f, dir_x_[i], dir_y_[i]));
+  };
+  if (n <= kMaskedUpTo) {
+    // The beams a scan may lower, and each body's (body, beam) pairs to test.
+    std::uint64_t lowerable = n == 64 ? ~0ull : (1ull << n) - 1;
+    if (masked)
+      for (int i = 0; i < n; ++i)
+        if (!read[i]) lowerable &= ~(1ull << i);
+    BoxFrame frames[kChunk];
+    struct Pair {
+      std::uint8_t body, beam;
+    };
+    Pair pairs[kChunk * kMaskedUpTo + 1];
+    std::size_t count = 0;
+    for (std::size_t j = 0; j < bodies.size(); ++j) {
+      const InReach& b = bodies[j];
+      frames[j] = boxFrame(s, *b.body, {b.rx, b.ry}, b.rel2);
+      std::uint64_t near = lowerable;  // where the sensor is within the circle: any beam
+      if (!(b.rel2 <= b.body->radius2))
+        near &= nearBeams(b.rx, b.ry, std::sqrt(b.rel2 - b.body->radius2) * (1.0 - kTangentSlack));
+      // The first kPairsUnrolled pairs are written whether or not there are that many (each
+      // written over by the next where there is not): their count decides no branch.
+      const auto body = static_cast<std::uint8_t>(j);
+      for (int w = 0; w < kPairsUnrolled; ++w, near &= near - 1) {
+        pairs[count] = {body, static_cast<std::uint8_t>(std::countr_zero(near))};
+        count += near != 0;
+      }
+      for (; near != 0; near &= near - 1)
+        pairs[count++] = {body, static_cast<std::uint8_t>(std::countr_zero(near))};
+    }
+    for (std::size_t q = 0; q < count; ++q) {
+      const BoxFrame& f = frames[pairs[q].body];
+      const int i = pairs[q].beam;
+      if (misses(f, i)) continue;
+      ranges[i] = std::min(ranges[i], rayBoxDistance(f, dir_x_[i], dir_y_[i]));
+    }
+    return;
+  }
+  const double fov = params_.fov, two_pi = 2.0 * std::numbers::pi;
+  const double per_beam = 1.0 / out.angle_increment;
+  // Beams either side of the guess: coarseAtan2's error in beams, and one for the rounding.
+  const int reach = 1 + static_cast<int>(std::ceil(kCoarseAtan2Error * per_beam));
+  const int window = 2 * reach + 1;
+  const auto next = [n](int i) { return i + 1 == n ? 0 : i + 1; };
+  const auto prev = [n](int i) { return i == 0 ? n - 1 : i - 1; };
+  for (const InReach& b : bodies) {
+    const BoxFrame f = boxFrame(s, *b.body, {b.rx, b.ry}, b.rel2);
+    if (f.rel2 <= f.radius2) {  // the sensor is within the circle: any beam may hit
+      for (int i = 0; i < n; ++i) test(f, i);
+      continue;
+    }
+    const double rx = b.rx, ry = b.ry;
+    const double threshold = std::sqrt(f.rel2 - f.radius2) * (1.0 - kTangentSlack);
+    const auto passes = [&](int i) { return rx * dir_x_[i] + ry * dir_y_[i] >= threshold; };
+    // The beam nearest the bearing, as an offset from the first beam in [0, 2 pi); in the gap
+    // behind a field of view short of the ring, the nearer end.
+    double offset = coarseAtan2(-sw * rx + cw * ry, cw * rx + sw * ry) - out.angle_min;
+    if (offset < 0.0) offset += two_pi;
+    int k;
+    if (offset <= fov)
+      k = std::min(n - 1, static_cast<int>(offset * per_beam + 0.5));
+    else
+      k = offset - fov < two_pi - offset ? n - 1 : 0;
+    // The nearest beam is within `reach` beams of k (coarseAtan2's error, and the choice of an
+    // end in the gap); the beams that pass, if any, are a run through it. All the beams of
+    // that window are tried, then the run followed out of either end of it.
+    if (window >= n) {
+      for (int i = 0; i < n; ++i)
+        if (passes(i)) test(f, i);
+      continue;
+    }
+    int lo = k - reach;
+    if (lo < 0) lo += n;
+    int i = lo;
+    bool first_in = false, last_in = false;
+    for (int w = 0; w < window; ++w, i = next(i)) {
+      last_in = passes(i);
+      if (w == 0) first_in = last_in;
+      if (last_in) test(f, i);
+    }
+    int tried = window;
+    for (; last_in && tried < n; i = next(i), ++tried)
+      if ((last_in = passes(i))) test(f, i);
+    for (i = prev(lo); first_in && tried < n; i = prev(i), ++tried)
+      if ((first_in = passes(i))) test(f, i);
+  }
 }
 
 }  // namespace formsim

@@ -111,6 +111,18 @@ class LaserScanner {
   // scan's when unread beams are skipped, else empty.
   void castRobots(const Vec2& sensor, double cw, double sw, const SeenBodies& others,
                   LaserScan& out, std::span<const std::uint8_t> read);
+  // A body the cull kept: its centre relative to the sensor, and that offset's squared norm.
+  struct InReach {
+    const SeenBody* body;
+    double rx, ry, rel2;
+  };
+  // The cull hands on the bodies in reach this many at a time (a buffer on the stack).
+  static constexpr int kChunk = 64;
+  // A body's (body, beam) pairs are written this many at a time whatever their count.
+  static constexpr int kPairsUnrolled = 4;
+  // castRobots for one chunk of bodies in reach, with the beams' directions in dir_x_, dir_y_.
+  void castInReach(const Vec2& sensor, double cw, double sw, std::span<const InReach> bodies,
+                   LaserScan& out, std::span<const std::uint8_t> read) const;
   // A scanner of at most this many beams finds those near a box by testing each (nearBeams).
   static constexpr int kMaskedUpTo = 64;
   std::uint64_t nearBeams(double rx, double ry, double threshold) const;

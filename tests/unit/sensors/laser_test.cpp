@@ -375,6 +375,36 @@ TEST(Laser, ARunOfBodiesWithItsOwnAndFarOnesScansAsTheOthersInReach) {
   EXPECT_GT(edge_hits, 100);  // boxes seen near the end of the range
 }
 
+// The scan takes the bodies in reach a chunk at a time (LaserScanner::kChunk): crowds of up to
+// five chunks, each beam checked against every box.
+TEST(Laser, ACrowdOfSeveralChunksIsSeenWhole) {
+  const OccupancyMap room = squareRoom();
+  std::mt19937_64 rng(41);
+  std::uniform_real_distribution<double> pos(-1.9, 1.9), ang(-3.2, 3.2), size(0.02, 0.1);
+  int hits = 0;
+  for (int trial = 0; trial < 120; ++trial) {
+    LaserParams p;
+    p.beams = trial % 3 == 0 ? 271 : trial % 3 == 1 ? 24 : 64;
+    p.mount = {0.0, 0.0, 0.0};
+    LaserScanner laser(p, room, 3);
+    const Pose2 sensor{0.5 * pos(rng), 0.5 * pos(rng), ang(rng)};
+    std::vector<Footprint> boxes;
+    const int count = 60 + static_cast<int>(rng() % 260);
+    for (int b = 0; b < count; ++b)
+      boxes.push_back({{pos(rng), pos(rng), ang(rng)}, size(rng), size(rng)});
+    const LaserScan scan = laser.scan(sensor, boxes);
+    for (int i = 0; i < p.beams; ++i) {
+      const double angle = scan.angle(static_cast<std::size_t>(i));
+      double want = laser.trueRange(sensor, angle, boxes);
+      if (want < p.range_max) want = std::max(want, p.range_min);
+      ASSERT_NEAR(scan.ranges[static_cast<std::size_t>(i)], want, 1e-9)
+          << "trial " << trial << " beam " << i << " of " << count << " boxes";
+      hits += want < laser.trueRange(sensor, angle, {});
+    }
+  }
+  EXPECT_GT(hits, 10000);
+}
+
 TEST(Laser, AMaskedScanReadsTheFullScansBitsOnTheBeamsItReads) {
   OccupancyMap room = squareRoom();
   std::mt19937_64 rng(17);
@@ -393,6 +423,7 @@ TEST(Laser, AMaskedScanReadsTheFullScansBitsOnTheBeamsItReads) {
       p.range_max = range_max;
       const bool skips = !door && range_max == 20.0;
       for (int trial = 0; trial < 40; ++trial) {
+        p.beams = trial % 2 ? 24 : 271;  // both ways of finding a body's beams
         std::vector<std::uint8_t> read(static_cast<std::size_t>(p.beams));
         for (auto& r : read) r = coin(rng);
         LaserScanner full(p, caster, 7), masked(p, caster, 7);
