@@ -1,1 +1,1 @@
-formsim_module(sensors SOURCES laser.cpp DEPS formsim::core formsim::maps)
+formsim_module(sensors SOURCES beam_mask.cpp laser.cpp DEPS formsim::core formsim::maps)

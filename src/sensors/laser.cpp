@@ -155,8 +155,8 @@ LaserScanner::LaserScanner(const LaserParams& params, std::shared_ptr<const Grid
   const int n = params_.beams;
   cos_.resize(n);
   sin_.resize(n);
-  dir_x_.resize(n + 1);  // padded to an even length for nearBeams
-  dir_y_.resize(n + 1);
+  dir_x_.resize(n + kBeamMaskPadding);  // zero directions past the last beam, for beamMask
+  dir_y_.resize(n + kBeamMaskPadding);
   const double inc = params_.fov / (n - 1);
   for (int i = 0; i < n; ++i) {
     const double a = -0.5 * params_.fov + i * inc;
@@ -253,27 +253,6 @@ void LaserScanner::scanAmong(const Pose2& robot, const SeenBodies& others, Laser
       if (!read[i]) out.ranges[i] = std::numeric_limits<double>::quiet_NaN();
 }
 
-// Bit i: beam i's `along` (rx * dir_x + ry * dir_y) is at least `threshold`. Two beams at a
-// time where SSE2 is (the same products and sum, so the same bits as one at a time).
-std::uint64_t LaserScanner::nearBeams(double rx, double ry, double threshold) const {
-  const int n = params_.beams;
-  std::uint64_t near = 0;
-#if defined(__SSE2__)
-  const __m128d x = _mm_set1_pd(rx), y = _mm_set1_pd(ry), t = _mm_set1_pd(threshold);
-  // The arrays are padded to an even length with a zero direction, whose `along` of 0 never
-  // reaches a threshold (a tangent length, > 0).
-  for (int i = 0; i < n; i += 2) {
-    const __m128d along = _mm_add_pd(_mm_mul_pd(x, _mm_loadu_pd(&dir_x_[i])),
-                                     _mm_mul_pd(y, _mm_loadu_pd(&dir_y_[i])));
-    near |= static_cast<std::uint64_t>(_mm_movemask_pd(_mm_cmpge_pd(along, t))) << i;
-  }
-#else
-  for (int i = 0; i < n; ++i)
-    near |= static_cast<std::uint64_t>(rx * dir_x_[i] + ry * dir_y_[i] >= threshold) << i;
-#endif
-  return near;
-}
-
 // Other robots: the nearer hit wins. A beam is tested against a box (the slab test) only where
 // it passes within the box's bounding circle. That skips only boxes the beam cannot hit, so
 // the ranges are those of testing every beam against every box, bit for bit.
@@ -283,7 +262,7 @@ std::uint64_t LaserScanner::nearBeams(double rx, double ry, double threshold) co
 // on it, `along`, is at least the tangent length sqrt(d^2 - r^2). The threshold is lowered by a
 // relative kTangentSlack, far above the rounding of `along`, so that no beam is dropped that
 // the exact test would keep. A scanner of up to kMaskedUpTo beams projects on all of them at
-// once (nearBeams). In a larger one the beams that pass are neighbours (cyclically: the field
+// once (beamMask). In a larger one the beams that pass are neighbours (cyclically: the field
 // of view may close the ring), so a box costs a few projections, not one per beam: a window
 // around the beam nearest the centre's coarse bearing (wide enough for coarseAtan2's error in
 // beams), then outwards while beams pass.
@@ -352,7 +331,8 @@ void LaserScanner::castInReach(const Vec2& s, double cw, double sw, std::span<co
       frames[j] = boxFrame(s, *b.body, {b.rx, b.ry}, b.rel2);
       std::uint64_t near = lowerable;  // where the sensor is within the circle: any beam
       if (!(b.rel2 <= b.body->radius2))
-        near &= nearBeams(b.rx, b.ry, std::sqrt(b.rel2 - b.body->radius2) * (1.0 - kTangentSlack));
+        near &= beamMask(dir_x_.data(), dir_y_.data(), n, b.rx, b.ry,
+                         std::sqrt(b.rel2 - b.body->radius2) * (1.0 - kTangentSlack));
       // The first kPairsUnrolled pairs are written whether or not there are that many (each
       // written over by the next where there is not): their count decides no branch.
       const auto body = static_cast<std::uint8_t>(j);

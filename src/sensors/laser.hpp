@@ -13,6 +13,7 @@
 #include "core/schema.hpp"
 #include "maps/occupancy_map.hpp"
 #include "maps/ray_cast.hpp"
+#include "sensors/beam_mask.hpp"
 #include "sensors/laser_scan.hpp"
 
 namespace formsim {
@@ -123,9 +124,8 @@ class LaserScanner {
   // castRobots for one chunk of bodies in reach, with the beams' directions in dir_x_, dir_y_.
   void castInReach(const Vec2& sensor, double cw, double sw, std::span<const InReach> bodies,
                    LaserScan& out, std::span<const std::uint8_t> read) const;
-  // A scanner of at most this many beams finds those near a box by testing each (nearBeams).
-  static constexpr int kMaskedUpTo = 64;
-  std::uint64_t nearBeams(double rx, double ry, double threshold) const;
+  // A scanner of at most this many beams finds those near a box by testing each (beamMask).
+  static constexpr int kMaskedUpTo = kBeamMaskBits;
   // A relative margin, far above the rounding it covers, on the tangent length that decides
   // whether a beam passes near a box.
   static constexpr double kTangentSlack = 1e-9;

@@ -1,1 +1,1 @@
-formsim_test(sensors_test SOURCES laser_test.cpp DEPS formsim::sensors formsim::maps)
+formsim_test(sensors_test SOURCES beam_mask_test.cpp laser_test.cpp DEPS formsim::sensors formsim::maps)
