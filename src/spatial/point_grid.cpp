@@ -51,19 +51,21 @@ void PointGrid::build(std::span<const Vec2> points) {
 
 double PointGrid::nearestOther(std::size_t self, double bound) const {
   const Vec2& p = points_[self];
-  double best = bound;
+  // The least squared distance, and one square root: sqrt rounds monotonically, so this is the
+  // least of the distances, bit for bit.
+  double best2 = std::numeric_limits<double>::infinity();
   if (direct_) {
     for (std::size_t k = 0; k < points_.size(); ++k)
-      if (k != self) best = std::min(best, (p - points_[k]).norm());
-    return best;
+      if (k != self) best2 = std::min(best2, (p - points_[k]).squaredNorm());
+    return std::min(bound, std::sqrt(best2));
   }
   const auto visit = [&](std::int64_t i, std::int64_t j) {
     const std::size_t c = grid_.index(i, j);
     for (std::uint32_t k = first_[c]; k < first_[c + 1]; ++k)
-      if (entries_[k] != self) best = std::min(best, (p - points_[entries_[k]]).norm());
+      if (entries_[k] != self) best2 = std::min(best2, (p - points_[entries_[k]]).squaredNorm());
   };
-  grid_.ringSearch(p, visit, [&] { return best; });
-  return best;
+  grid_.ringSearch(p, visit, [&] { return std::min(bound, std::sqrt(best2)); });
+  return std::min(bound, std::sqrt(best2));
 }
 
 }  // namespace formsim

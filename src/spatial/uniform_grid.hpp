@@ -58,12 +58,14 @@ struct UniformGrid {
                    bx1 = x0 + static_cast<double>(bi1 + 1) * cell;
       const double by0 = y0 + static_cast<double>(bj0) * cell,
                    by1 = y0 + static_cast<double>(bj1 + 1) * cell;
-      double reach = std::numeric_limits<double>::infinity();
-      if (bi0 > 0) reach = std::min(reach, rectDistance(p, x0, y0, bx0, gy1));
-      if (bi1 < nx - 1) reach = std::min(reach, rectDistance(p, bx1, y0, gx1, gy1));
-      if (bj0 > 0) reach = std::min(reach, rectDistance(p, bx0, y0, bx1, by0));
-      if (bj1 < ny - 1) reach = std::min(reach, rectDistance(p, bx0, by1, bx1, gy1));
-      if (reach - 1e-9 > best()) return;
+      // Squared, one square root per ring: the 1e-9 below dwarfs how differently
+      // sqrt(dx^2 + dy^2) and hypot round, so no cell is skipped that could hold the answer.
+      double reach2 = std::numeric_limits<double>::infinity();
+      if (bi0 > 0) reach2 = std::min(reach2, rectDistance2(p, x0, y0, bx0, gy1));
+      if (bi1 < nx - 1) reach2 = std::min(reach2, rectDistance2(p, bx1, y0, gx1, gy1));
+      if (bj0 > 0) reach2 = std::min(reach2, rectDistance2(p, bx0, y0, bx1, by0));
+      if (bj1 < ny - 1) reach2 = std::min(reach2, rectDistance2(p, bx0, by1, bx1, gy1));
+      if (std::sqrt(reach2) - 1e-9 > best()) return;
     }
   }
 
@@ -71,10 +73,10 @@ struct UniformGrid {
   static std::int64_t clampTo(double f, std::int64_t n) {
     return static_cast<std::int64_t>(std::clamp(f, 0.0, static_cast<double>(n - 1)));
   }
-  static double rectDistance(const Vec2& p, double ax, double ay, double bx, double by) {
+  static double rectDistance2(const Vec2& p, double ax, double ay, double bx, double by) {
     const double dx = std::max({ax - p.x(), 0.0, p.x() - bx});
     const double dy = std::max({ay - p.y(), 0.0, p.y() - by});
-    return std::hypot(dx, dy);
+    return dx * dx + dy * dy;
   }
 };
 
