@@ -17,10 +17,9 @@ void TrackingMetrics::add(const Pose2& seen, const Pose2& truth, const Pose2& od
     // Same bits, same answer.
     const bool again = has_projected_ && std::memcmp(seen.position().data(), projected_at_.data(),
                                                      2 * sizeof(double)) == 0;
-    // Each search starts from the last truth's segment: the robot moved a few mm since.
-    const std::size_t hint = has_projected_ ? projected_.segment : 0;
-    const Path::Projection a = again ? projected_ : grid_->project(seen.position(), hint);
-    const Path::Projection b = grid_->project(truth.position(), hint);
+    // Each search starts from its own last one: the robot moved a few mm since.
+    const Path::Projection a = again ? projected_ : grid_->project(seen.position(), seen_cursor_);
+    const Path::Projection b = grid_->project(truth.position(), truth_cursor_);
     projected_at_ = truth.position();
     projected_ = b;
     has_projected_ = true;

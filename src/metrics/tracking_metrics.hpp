@@ -37,6 +37,7 @@ class TrackingMetrics {
   const Path* path_;
   // The whole path's closest point at a cost that does not grow with its length.
   std::optional<SegmentGrid> grid_;
+  SegmentGrid::Cursor seen_cursor_, truth_cursor_;
   // The last true position and its projection: with truth localization the pose the
   // controller sees next tick is that very position, so its projection is not searched again.
   Vec2 projected_at_ = Vec2::Zero();

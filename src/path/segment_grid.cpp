@@ -119,4 +119,64 @@ Path::Projection SegmentGrid::project(const Vec2& p, std::size_t hint) const {
   return best;
 }
 
+Path::Projection SegmentGrid::project(const Vec2& p, Cursor& cursor) const {
+  const bool usable = path_->size() >= 2 && std::isfinite(p.x()) && std::isfinite(p.y());
+  if (usable && cursor.clear >= 0.0) {
+    Path::Projection best;
+    best.distance = std::numeric_limits<double>::infinity();
+    for (std::uint32_t k = 0; k < cursor.count; ++k) path_->refine(p, cursor.near[k], best);
+    // Every other segment was farther than `clear` from `at`, so farther than clear - moved
+    // from p: it cannot tie with, let alone beat, an answer nearer than that. The margin
+    // covers the rounding of the three distances, which is of the order of 1e-16 of them.
+    const double moved = (p - cursor.at).norm();
+    const double margin = 1e-9 * (1.0 + cursor.clear + moved);
+    if (best.distance + moved + margin < cursor.clear) {
+      cursor.segment = best.segment;
+      return best;
+    }
+  }
+  const Path::Projection best = project(p, cursor.segment);
+  cursor.segment = best.segment;
+  cursor.clear = -1.0;
+  // The segments within a cell of the answer: the cursor then holds while the point moves
+  // about half a cell.
+  if (!usable) return best;
+  if (cursor.backoff > 0) {
+    --cursor.backoff;
+    return best;
+  }
+  constexpr std::uint32_t kBackoff = 32;
+  bool filled = false;
+  for (const double reach : {1.0, 0.25, 0.0625})
+    if ((filled = gather(p, best.distance + reach * grid_.cell, cursor))) break;
+  if (!filled) cursor.backoff = kBackoff;
+  return best;
+}
+
+bool SegmentGrid::gather(const Vec2& p, double clear, Cursor& cursor) const {
+  cursor.count = 0;
+  bool fits = true;
+  const auto visit = [&](std::int64_t i, std::int64_t j) {
+    const std::size_t c = grid_.index(i, j);
+    for (std::uint32_t k = first_[c]; k < first_[c + 1] && fits; ++k) {
+      const std::uint32_t s = entries_[k];
+      if (!(path_->segmentDistance(p, s) <= clear)) continue;
+      bool listed = false;  // a segment is in every cell its box overlaps
+      for (std::uint32_t m = 0; m < cursor.count; ++m) listed = listed || cursor.near[m] == s;
+      if (listed) continue;
+      if (cursor.count == Cursor::kNear) {
+        fits = false;
+        return;
+      }
+      cursor.near[cursor.count++] = s;
+    }
+  };
+  // Every segment nearer than `clear` is in a cell this visits (ringSearch's invariant).
+  grid_.ringSearch(p, visit, [&] { return fits ? clear : -1.0; });
+  if (!fits) return false;
+  cursor.at = p;
+  cursor.clear = clear;
+  return true;
+}
+
 }  // namespace formsim

@@ -1,12 +1,13 @@
 // SegmentGrid answers exactly what Path::project's exhaustive search answers (same segment,
 // same bits), from whatever segment its search starts, on the shipped path shapes, long and
-// multi-lap paths, random polylines and queries near, on and far from the path; and it indexes each
-// segment once, laps that coincide once.
+// multi-lap paths, random polylines and queries near, on and far from the path, and through a
+// cursor along walks; and it indexes each segment once, laps that coincide once.
 #include "path/segment_grid.hpp"
 
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <cmath>
 #include <limits>
 #include <random>
 
@@ -131,6 +132,71 @@ TEST(SegmentGrid, CoincidentLapsAreIndexedOnceAndCellsStayBounded) {
   const SegmentGrid g(long_line);
   EXPECT_LE(g.cellCount(), 3 * long_line.size() + 1);
   EXPECT_LE(g.entryCount(), 8 * long_line.size() + 64);
+}
+
+// A point walking along a path, as a robot does tick by tick, projected through one cursor:
+// every answer is the exhaustive search's, bit for bit, through small steps, steps across the
+// cursor's margin, jumps (a kidnapping) and far excursions. Most steps are answered by the
+// cursor's segments alone, which the walk checks by the cursor's state.
+void expectSameAlongWalks(const Path& path, std::uint64_t seed, int steps, double held_at_least) {
+  const SegmentGrid grid(path);
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> offset(0.0, 0.05), wobble(0.0, 0.003);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  SegmentGrid::Cursor cursor;
+  double s = 0.0;
+  int held = 0;
+  Vec2 q = path[0];
+  for (int k = 0; k < steps; ++k) {
+    const double roll = unit(rng);
+    if (roll < 0.01) {  // a jump anywhere along the path, or far off it
+      s = unit(rng) * path.length();
+      q = path.pointAt(s) + (roll < 0.005 ? Vec2(offset(rng), offset(rng)) : Vec2(40.0, -25.0));
+    } else if (roll < 0.05) {  // a step of about a cell
+      q += Vec2(0.3 * offset(rng), 0.3 * offset(rng));
+    } else {  // along the path, a few mm a step, a few cm off it
+      s = std::fmod(s + 0.003, path.length());
+      q = 0.9 * q + 0.1 * (path.pointAt(s) + Vec2(offset(rng), offset(rng))) +
+          Vec2(wobble(rng), wobble(rng));
+    }
+    const bool was_filled = cursor.clear >= 0.0;
+    const Vec2 was_at = cursor.at;
+    const Path::Projection a = path.project(q), b = grid.project(q, cursor);
+    ASSERT_EQ(a.segment, b.segment) << "step " << k << " at " << q.transpose();
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(a.distance), std::bit_cast<std::uint64_t>(b.distance))
+        << "step " << k;
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(a.s), std::bit_cast<std::uint64_t>(b.s));
+    ASSERT_EQ(a.point, b.point);
+    held += was_filled && cursor.at == was_at;  // answered without a search
+  }
+  EXPECT_GE(held, held_at_least * steps) << held << " of " << steps;
+}
+
+TEST(SegmentGrid, ACursorGivesTheExhaustiveSearchsAnswerAlongAWalk) {
+  expectSameAlongWalks(makeEight({}), 21, 20000, 0.8);
+  EightParams eight;
+  eight.laps = 5;
+  expectSameAlongWalks(makeEight(eight), 22, 20000, 0.8);  // laps that coincide
+  CircleParams circle;
+  circle.laps = 3;
+  expectSameAlongWalks(makeCircle(circle), 23, 20000, 0.8);
+  expectSameAlongWalks(makeRectangle({}), 24, 20000, 0.8);
+  expectSameAlongWalks(makeCircle({}).resampled(0.002), 25, 5000, 0.2);  // more near than it holds
+}
+
+// Where more segments are within the margin than the cursor holds (the centre of a circle is
+// as near every one of them), each query is still answered by a search, and right.
+TEST(SegmentGrid, ACursorThatCannotHoldItsSegmentsSearches) {
+  const Path circle = makeCircle({});
+  const SegmentGrid grid(circle);
+  SegmentGrid::Cursor cursor;
+  const Vec2 centre = 0.5 * (circle[0] + circle[circle.size() / 2]);
+  for (int k = 0; k < 200; ++k) {
+    const Vec2 q = centre + Vec2(1e-4 * k, 0.0);
+    const Path::Projection a = circle.project(q), b = grid.project(q, cursor);
+    ASSERT_EQ(a.segment, b.segment) << k;
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(a.distance), std::bit_cast<std::uint64_t>(b.distance));
+  }
 }
 
 }  // namespace
