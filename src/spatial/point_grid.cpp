@@ -59,6 +59,22 @@ double PointGrid::nearestOther(std::size_t self, double bound) const {
       if (k != self) best2 = std::min(best2, (p - points_[k]).squaredNorm());
     return std::min(bound, std::sqrt(best2));
   }
+  // A bound of a few cells (a swarm's closest approach so far): the cells of the square around
+  // it, row by row, are fewer than the rings around p's cell. Every point nearer than the bound
+  // is in them (widened far above the rounding of the cell edges), and a farther one does not
+  // change min(bound, ...): the same answer.
+  if (std::isfinite(bound)) {
+    const double r = bound * (1.0 + 1e-9) + 1e-9;
+    const std::int64_t i0 = grid_.cellX(p.x() - r), i1 = grid_.cellX(p.x() + r);
+    const std::int64_t j0 = grid_.cellY(p.y() - r), j1 = grid_.cellY(p.y() + r);
+    if ((i1 - i0 + 1) * (j1 - j0 + 1) <= 9) {
+      for (std::int64_t j = j0; j <= j1; ++j)
+        for (std::uint32_t k = first_[grid_.index(i0, j)]; k < first_[grid_.index(i1, j) + 1]; ++k)
+          if (entries_[k] != self)
+            best2 = std::min(best2, (p - points_[entries_[k]]).squaredNorm());
+      return std::min(bound, std::sqrt(best2));
+    }
+  }
   const auto visit = [&](std::int64_t i, std::int64_t j) {
     const std::size_t c = grid_.index(i, j);
     for (std::uint32_t k = first_[c]; k < first_[c + 1]; ++k)

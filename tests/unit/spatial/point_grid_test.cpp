@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <limits>
 #include <random>
 #include <set>
@@ -26,7 +27,11 @@ void expectSame(const std::vector<Vec2>& p, double radius) {
   grid.build(p);
   const double inf = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < p.size(); ++i) {
-    for (double bound : {inf, 1.0, 0.3}) {
+    // Fixed bounds, and bounds at the nearest point's distance: just above it (the point must
+    // be found), at it and just below (the bound is the answer).
+    const double nearest = bruteNearest(p, i, inf);
+    for (double bound : {inf, 1.0, 0.3, std::nextafter(nearest, inf), nearest,
+                         std::nextafter(nearest, 0.0), 1.01 * nearest}) {
       const double a = bruteNearest(p, i, bound), b = grid.nearestOther(i, bound);
       ASSERT_EQ(std::bit_cast<std::uint64_t>(a), std::bit_cast<std::uint64_t>(b))
           << "point " << i << " bound " << bound;
