@@ -135,9 +135,16 @@ inline double rayBoxDistance(const BoxFrame& f, double dx, double dy) {
   const double t0 = std::max(std::max(-kInf, lo[0]), lo[1]);
   const double t1 = std::min(std::min(kInf, hi[0]), hi[1]);
   // t0 < 0 means the origin is inside (or the box is behind): a sensor inside a body sees
-  // nothing of it. Selected by bits, not branched on: a hit or a miss is a coin toss.
+  // nothing of it.
+#if defined(__SSE2__)
+  // Selected by masks, not branched on: whether a beam near a box hits it is a coin toss.
+  const __m128d a = _mm_set_sd(t0), b = _mm_set_sd(t1);
+  const __m128d miss = _mm_or_pd(_mm_cmpgt_sd(a, b), _mm_cmplt_sd(a, _mm_setzero_pd()));
+  return _mm_cvtsd_f64(_mm_or_pd(_mm_and_pd(miss, _mm_set_sd(kInf)), _mm_andnot_pd(miss, a)));
+#else
   if (t0 > t1 || t0 < 0.0) return kInf;
   return t0;
+#endif
 }
 
 }  // namespace
