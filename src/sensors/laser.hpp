@@ -50,8 +50,8 @@ struct Footprint {
 
 /// A footprint prepared for the lasers that see it: the cosine and sine of its heading and its
 /// bounding circle. A tick prepares each robot once, not once per laser that sees it (a robot
-/// in a swarm is seen by dozens).
-struct SeenBody {
+/// in a swarm is seen by dozens). One cache line each: a scan reads dozens of them in a run.
+struct alignas(64) SeenBody {
   Vec2 centre{0.0, 0.0};
   double c = 1.0, s = 0.0;                     ///< cos, sin of the heading
   double half_length = 0.0, half_width = 0.0;  ///< m
