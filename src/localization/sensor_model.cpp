@@ -6,6 +6,8 @@
 #include <immintrin.h>
 #endif
 
+#include "core/cpu_features.hpp"
+
 namespace formsim {
 
 LaserSensorModel::LaserSensorModel(const OccupancyMap& map, const LaserModelParams& params)
@@ -347,8 +349,7 @@ void LaserSensorModel::likelihoodFieldBlock(const MapPose* mp, double* out) cons
                       end_x_.size(),
                       params_.product};
 #if defined(FORMSIM_FIELD_AVX2)
-  static const bool avx512 = __builtin_cpu_supports("avx512f");
-  static const bool avx2 = __builtin_cpu_supports("avx2");
+  const bool avx512 = cpuFeatures().avx512f, avx2 = cpuFeatures().avx2;
   if (avx512) {
     if (k.product) {
       fieldAvx512<true>(k, mp, kBlock, out);

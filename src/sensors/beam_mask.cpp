@@ -1,5 +1,7 @@
 #include "sensors/beam_mask.hpp"
 
+#include "core/cpu_features.hpp"
+
 #if defined(__x86_64__)
 #include <immintrin.h>
 #endif
@@ -45,11 +47,6 @@ std::uint64_t sse2Mask(const double* dx, const double* dy, int n, double rx, dou
   return near & firstBits(n);
 }
 
-// Asked once; __builtin_cpu_init first, as this may run before libgcc's own constructor.
-const bool kHasAvx2 = [] {
-  __builtin_cpu_init();
-  return __builtin_cpu_supports("avx2") != 0;
-}();
 #endif
 
 }  // namespace
@@ -62,7 +59,7 @@ bool beamMaskIsaAvailable(BeamMaskIsa isa) {
     case BeamMaskIsa::kSse2:
       return true;
     case BeamMaskIsa::kAvx2:
-      return kHasAvx2;
+      return cpuFeatures().avx2;
 #else
     default:
       return false;
@@ -82,7 +79,7 @@ std::uint64_t beamMaskWith(BeamMaskIsa isa, const double* dx, const double* dy, 
 
 std::uint64_t beamMask(const double* dx, const double* dy, int n, double rx, double ry, double t) {
 #if defined(__x86_64__)
-  return kHasAvx2 ? avx2Mask(dx, dy, n, rx, ry, t) : sse2Mask(dx, dy, n, rx, ry, t);
+  return cpuFeatures().avx2 ? avx2Mask(dx, dy, n, rx, ry, t) : sse2Mask(dx, dy, n, rx, ry, t);
 #else
   return scalarMask(dx, dy, n, rx, ry, t);
 #endif
