@@ -47,6 +47,8 @@ std::uint64_t sse2Mask(const double* dx, const double* dy, int n, double rx, dou
   return near & firstBits(n);
 }
 
+// Read once: beamMask runs for every body a scan sees.
+const bool kAvx2 = cpuFeatures().avx2;
 #endif
 
 }  // namespace
@@ -79,7 +81,7 @@ std::uint64_t beamMaskWith(BeamMaskIsa isa, const double* dx, const double* dy, 
 
 std::uint64_t beamMask(const double* dx, const double* dy, int n, double rx, double ry, double t) {
 #if defined(__x86_64__)
-  return cpuFeatures().avx2 ? avx2Mask(dx, dy, n, rx, ry, t) : sse2Mask(dx, dy, n, rx, ry, t);
+  return kAvx2 ? avx2Mask(dx, dy, n, rx, ry, t) : sse2Mask(dx, dy, n, rx, ry, t);
 #else
   return scalarMask(dx, dy, n, rx, ry, t);
 #endif
