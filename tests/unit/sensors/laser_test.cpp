@@ -180,6 +180,22 @@ TEST(Laser, ParamsValidateAndNameTheKey) {
   }
 }
 
+// Each beam of `scan` reads what testing it against every box reads (trueRange, which aims each
+// beam with its own sin/cos, so within rounding). `hits` counts the beams a box shortened.
+void expectEveryBeamAsTestingEveryBox(const LaserScanner& laser, const Pose2& sensor,
+                                      const std::vector<Footprint>& boxes, const LaserScan& scan,
+                                      int trial, int& hits) {
+  const LaserParams& p = laser.params();
+  for (int i = 0; i < p.beams; ++i) {
+    const double angle = scan.angle(static_cast<std::size_t>(i));
+    double want = laser.trueRange(sensor, angle, boxes);
+    if (want < p.range_max) want = std::max(want, p.range_min);  // what the scan reports
+    ASSERT_NEAR(scan.ranges[static_cast<std::size_t>(i)], want, 1e-9)
+        << "trial " << trial << " beam " << i << " of " << boxes.size() << " boxes";
+    hits += want < laser.trueRange(sensor, angle, {});
+  }
+}
+
 // Each box is tested only with the beams its bounding circle spans: on random crowds, fields of
 // view up to a full ring and sensors inside a circle, every beam still sees what testing it
 // against every box sees (trueRange, which aims each beam with its own sin/cos, so within
@@ -204,13 +220,8 @@ TEST(Laser, EveryBeamSeesWhatTestingEveryBoxSees) {
     if (trial % 7 == 0)  // the sensor within a box's bounding circle, outside the box
       boxes.push_back({{sensor.x + 0.3, sensor.y, 0.7}, 0.2, 0.5});
     const LaserScan scan = laser.scan(sensor, boxes);
-    for (int i = 0; i < p.beams; ++i) {
-      double want = laser.trueRange(sensor, scan.angle(static_cast<std::size_t>(i)), boxes);
-      if (want < p.range_max) want = std::max(want, p.range_min);  // what the scan reports
-      ASSERT_NEAR(scan.ranges[static_cast<std::size_t>(i)], want, 1e-9)
-          << "trial " << trial << " beam " << i;
-      hits += want < laser.trueRange(sensor, scan.angle(static_cast<std::size_t>(i)), {});
-    }
+    expectEveryBeamAsTestingEveryBox(laser, sensor, boxes, scan, trial, hits);
+    if (HasFatalFailure()) return;
   }
   EXPECT_GT(hits, 4000);  // the boxes are seen, so a skipped one would show
 }
@@ -393,14 +404,8 @@ TEST(Laser, ACrowdOfSeveralChunksIsSeenWhole) {
     for (int b = 0; b < count; ++b)
       boxes.push_back({{pos(rng), pos(rng), ang(rng)}, size(rng), size(rng)});
     const LaserScan scan = laser.scan(sensor, boxes);
-    for (int i = 0; i < p.beams; ++i) {
-      const double angle = scan.angle(static_cast<std::size_t>(i));
-      double want = laser.trueRange(sensor, angle, boxes);
-      if (want < p.range_max) want = std::max(want, p.range_min);
-      ASSERT_NEAR(scan.ranges[static_cast<std::size_t>(i)], want, 1e-9)
-          << "trial " << trial << " beam " << i << " of " << count << " boxes";
-      hits += want < laser.trueRange(sensor, angle, {});
-    }
+    expectEveryBeamAsTestingEveryBox(laser, sensor, boxes, scan, trial, hits);
+    if (HasFatalFailure()) return;
   }
   EXPECT_GT(hits, 10000);
 }
