@@ -275,9 +275,9 @@ void LaserScanner::scanAmong(const Pose2& robot, const SeenBodies& others, Laser
 // beams), then outwards while beams pass.
 //
 // The work goes in passes over a chunk of bodies. The cull writes every candidate and advances
-// over those in reach, without a branch on each (in a crowd, a coin toss). For a masked
-// scanner, the masks then list the (body, beam) pairs, and the slab tests take them in that
-// order: body by body, as testing each body in turn would.
+// over those in reach, without a branch on each (in a crowd, a coin toss). For a scanner of up
+// to kMaskedUpTo beams, the masks then list the (body, beam) pairs, and the slab tests take
+// them in that order: body by body, as testing each body in turn would.
 void LaserScanner::castRobots(const Vec2& s, double cw, double sw, const SeenBodies& others,
                               LaserScan& out, std::span<const std::uint8_t> read) {
   const int n = params_.beams;
@@ -309,7 +309,7 @@ void LaserScanner::castInReach(const Vec2& s, double cw, double sw, std::span<co
                                LaserScan& out, std::span<const std::uint8_t> read) const {
   const int n = params_.beams;
   double* const ranges = out.ranges.data();
-  const bool masked = !read.empty();
+  const bool skips_unread = !read.empty();
   const auto misses = [&](const BoxFrame& f, int i) {
     const double along = f.rel.x() * dir_x_[i] + f.rel.y() * dir_y_[i];
     // The ray passes farther from the box centre than its half diagonal, or the box is behind
@@ -318,13 +318,13 @@ void LaserScanner::castInReach(const Vec2& s, double cw, double sw, std::span<co
            (along < 0.0 || f.rel2 - along * along > f.radius2);
   };
   const auto test = [&](const BoxFrame& f, int i) {
-    if ((masked && !read[i]) || misses(f, i)) return;
+    if ((skips_unread && !read[i]) || misses(f, i)) return;
     ranges[i] = std::min(ranges[i], rayBoxDistance(f, dir_x_[i], dir_y_[i]));
   };
   if (n <= kMaskedUpTo) {
     // The beams a scan may lower, and each body's (body, beam) pairs to test.
     std::uint64_t lowerable = n == 64 ? ~0ull : (1ull << n) - 1;
-    if (masked)
+    if (skips_unread)
       for (int i = 0; i < n; ++i)
         if (!read[i]) lowerable &= ~(1ull << i);
     BoxFrame frames[kChunk];
