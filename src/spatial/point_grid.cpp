@@ -64,14 +64,13 @@ double PointGrid::nearestOther(std::size_t self, double bound) const {
   // is in them (widened far above the rounding of the cell edges), and a farther one does not
   // change min(bound, ...): the same answer.
   if (std::isfinite(bound)) {
-    const double r = bound * (1.0 + 1e-9) + 1e-9;
-    const std::int64_t i0 = grid_.cellX(p.x() - r), i1 = grid_.cellX(p.x() + r);
-    const std::int64_t j0 = grid_.cellY(p.y() - r), j1 = grid_.cellY(p.y() + r);
-    if ((i1 - i0 + 1) * (j1 - j0 + 1) <= 9) {
-      for (std::int64_t j = j0; j <= j1; ++j)
-        for (std::uint32_t k = first_[grid_.index(i0, j)]; k < first_[grid_.index(i1, j) + 1]; ++k)
+    const Cells c = cellsAround(p, bound * (1.0 + 1e-9) + 1e-9);
+    if ((c.i1 - c.i0 + 1) * (c.j1 - c.j0 + 1) <= 9) {
+      forEachRunIn(c, [&](std::uint32_t begin, std::uint32_t end) {
+        for (std::uint32_t k = begin; k < end; ++k)
           if (entries_[k] != self)
             best2 = std::min(best2, (p - points_[entries_[k]]).squaredNorm());
+      });
       return std::min(bound, std::sqrt(best2));
     }
   }

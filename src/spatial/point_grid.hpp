@@ -41,12 +41,7 @@ class PointGrid {
       visit(std::uint32_t{0}, static_cast<std::uint32_t>(points_.size()));
       return;
     }
-    const std::int64_t i0 = grid_.cellX(p.x() - radius), i1 = grid_.cellX(p.x() + radius);
-    const std::int64_t j0 = grid_.cellY(p.y() - radius), j1 = grid_.cellY(p.y() + radius);
-    for (std::int64_t j = j0; j <= j1; ++j) {
-      const std::uint32_t begin = first_[grid_.index(i0, j)], end = first_[grid_.index(i1, j) + 1];
-      if (begin < end) visit(begin, end);
-    }
+    forEachRunIn(cellsAround(p, radius), visit);
   }
 
   /// Calls visit(j) for every point j within `radius` of p (and possibly a few farther ones,
@@ -59,6 +54,24 @@ class PointGrid {
   }
 
  private:
+  // The block of cells columns i0..i1, rows j0..j1.
+  struct Cells {
+    std::int64_t i0, i1, j0, j1;
+  };
+  // The cells the square of half side `radius` around p overlaps.
+  Cells cellsAround(const Vec2& p, double radius) const {
+    return {grid_.cellX(p.x() - radius), grid_.cellX(p.x() + radius), grid_.cellY(p.y() - radius),
+            grid_.cellY(p.y() + radius)};
+  }
+  // visit(begin, end) for each row of the block that holds points: a run of order().
+  template <typename VisitRun>
+  void forEachRunIn(const Cells& c, VisitRun&& visit) const {
+    for (std::int64_t j = c.j0; j <= c.j1; ++j) {
+      const std::uint32_t begin = first_[grid_.index(c.i0, j)],
+                          end = first_[grid_.index(c.i1, j) + 1];
+      if (begin < end) visit(begin, end);
+    }
+  }
   // A few points are looked at one by one: a grid would cost more than it saves.
   static constexpr std::size_t kDirectUpTo = 12;
   std::span<const Vec2> points_;
