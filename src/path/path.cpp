@@ -16,10 +16,6 @@ double pointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b, double*
   return (a + t * ab - p).norm();
 }
 
-double Path::segmentDistance(const Vec2& p, std::size_t i) const {
-  return pointSegmentDistance(p, points_[i], points_[i + 1]);
-}
-
 Path::Path(std::vector<Vec2> points) {
   points_.reserve(points.size());
   cumulative_.reserve(points.size());

@@ -51,8 +51,6 @@ class Path {
   /// near with a lower index. Indexes over the segments (SegmentGrid) call it on candidates, so
   /// that they give exactly project()'s answer.
   void refine(const Vec2& p, std::size_t i, Projection& best) const { consider(p, i, best); }
-  /// Distance from p to segment i, as refine computes it.
-  double segmentDistance(const Vec2& p, std::size_t i) const;
 
   /// A copy in which no segment is longer than `max_segment` metres (> 0): long segments are
   /// split into equal parts; existing points are kept.

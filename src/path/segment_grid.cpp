@@ -160,7 +160,8 @@ bool SegmentGrid::gather(const Vec2& p, double clear, Cursor& cursor) const {
     const std::size_t c = grid_.index(i, j);
     for (std::uint32_t k = first_[c]; k < first_[c + 1] && fits; ++k) {
       const std::uint32_t s = entries_[k];
-      if (!(path_->segmentDistance(p, s) <= clear)) continue;
+      // As refine computes it.
+      if (!(pointSegmentDistance(p, (*path_)[s], (*path_)[s + 1]) <= clear)) continue;
       bool listed = false;  // a segment is in every cell its box overlaps
       for (std::uint32_t m = 0; m < cursor.count; ++m) listed = listed || cursor.near[m] == s;
       if (listed) continue;
