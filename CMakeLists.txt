@@ -33,6 +33,7 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 add_link_options(LINKER:--as-needed)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
 
 # The git revision is recorded in every output file.

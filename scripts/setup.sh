@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build git pkg-config clang-format clang-14 libfuzzer-14-dev
-  libbox2d-dev libeigen3-dev libhdf5-dev hdf5-tools libcli11-dev libyaml-cpp-dev
+  libbox2d-dev libeigen3-dev libhdf5-dev hdf5-tools libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-h5py python3-numpy python3-matplotlib python3-pytest python3-yaml
   chromium chromium-driver python3-selenium nodejs

@@ -1,10 +1,7 @@
 #include "cli/commands.hpp"
 
-#include <cmath>
 #include <cstdio>
-#include <iomanip>
 #include <iostream>
-#include <sstream>
 
 #include "cli/batch_commands.hpp"
 #include "cli/generate_command.hpp"
@@ -16,6 +13,7 @@
 #include "control/controller.hpp"
 #include "control/plugin.hpp"
 #include "core/config_error.hpp"
+#include "io/json_writer.hpp"
 #include "io/run_file.hpp"
 #include "scenario/loader.hpp"
 #include "sim/simulation.hpp"
@@ -26,28 +24,17 @@ namespace {
 
 int g_exit = 0;
 
-std::string jsonNumber(double v) {
-  if (!std::isfinite(v)) return "null";
-  std::ostringstream os;
-  os << std::setprecision(17) << v;
-  return os.str();
-}
-
 void printMetrics(const RunResult& result, bool json) {
   if (json) {
-    std::cout << "{";
-    bool first_robot = true;
+    JsonWriter w;
+    w.beginObject();
     for (const RobotResult& r : result.robots) {
-      std::cout << (first_robot ? "" : ",") << "\"" << r.name << "\":{";
-      first_robot = false;
-      bool first = true;
-      for (const auto& [k, v] : r.metrics) {
-        std::cout << (first ? "" : ",") << "\"" << k << "\":" << jsonNumber(v);
-        first = false;
-      }
-      std::cout << "}";
+      w.key(r.name).beginObject();
+      for (const auto& [k, v] : r.metrics) w.key(k).number(v);
+      w.endObject();
     }
-    std::cout << "}\n";
+    w.endObject();
+    std::cout << w.text() << "\n";
     return;
   }
   std::printf("%-12s %-28s %14s\n", "robot", "metric", "value");

@@ -6,20 +6,12 @@
 #include "cli/commands.hpp"
 #include "control/plugin.hpp"
 #include "core/config_error.hpp"
+#include "io/json_writer.hpp"
 #include "scenario/sections.hpp"
 
 namespace formsim::cli {
 
 namespace {
-
-std::string jsonString(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
 
 const char* typeName(ParamType t) {
   switch (t) {
@@ -39,29 +31,33 @@ const char* typeName(ParamType t) {
   return "";
 }
 
-void jsonParam(std::ostream& os, const ParamSpec& p) {
-  os << "{\"name\":" << jsonString(p.name) << ",\"type\":\"" << typeName(p.def.type)
-     << "\",\"unit\":" << jsonString(p.unit) << ",\"default\":" << jsonString(p.defaultText())
-     << ",\"range\":" << jsonString(p.rangeText())
-     << ",\"required\":" << (p.required ? "true" : "false")
-     << ",\"meaning\":" << jsonString(p.description) << "}";
+void jsonParam(JsonWriter& w, const ParamSpec& p) {
+  w.beginObject();
+  w.key("name").string(p.name);
+  w.key("type").string(typeName(p.def.type));
+  w.key("unit").string(p.unit);
+  w.key("default").string(p.defaultText());
+  w.key("range").string(p.rangeText());
+  w.key("required").boolean(p.required);
+  w.key("meaning").string(p.description);
+  w.endObject();
 }
 
 std::string json(const std::vector<SectionInfo>& sections) {
-  std::ostringstream os;
-  os << "[";
-  for (std::size_t i = 0; i < sections.size(); ++i) {
-    const SectionInfo& s = sections[i];
-    os << (i ? "," : "") << "{\"name\":" << jsonString(s.name) << ",\"key\":" << jsonString(s.key)
-       << ",\"description\":" << jsonString(s.description) << ",\"params\":[";
-    for (std::size_t k = 0; k < s.params.size(); ++k) {
-      if (k) os << ",";
-      jsonParam(os, s.params[k]);
-    }
-    os << "]}";
+  JsonWriter w;
+  w.beginArray();
+  for (const SectionInfo& s : sections) {
+    w.beginObject();
+    w.key("name").string(s.name);
+    w.key("key").string(s.key);
+    w.key("description").string(s.description);
+    w.key("params").beginArray();
+    for (const ParamSpec& p : s.params) jsonParam(w, p);
+    w.endArray();
+    w.endObject();
   }
-  os << "]\n";
-  return os.str();
+  w.endArray();
+  return w.take() + "\n";
 }
 
 std::string cell(const std::string& s) {

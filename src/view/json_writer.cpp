@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
 #include <limits>
 
 namespace formsim::view {
@@ -69,111 +67,7 @@ std::vector<std::int16_t> quantize(const std::vector<double>& values, const Quan
   return out;
 }
 
-std::string jsonString(std::string_view s) {
-  std::string out = "\"";
-  for (const char ch : s) {
-    const auto c = static_cast<unsigned char>(ch);
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\r':
-        out += "\\r";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      case '<':
-        out += "\\u003c";
-        break;
-      default:
-        if (c < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          out += buf;
-        } else {
-          out += ch;
-        }
-    }
-  }
-  out += '"';
-  return out;
-}
-
-void JsonWriter::separate() {
-  if (after_key_) {
-    after_key_ = false;
-    return;
-  }
-  if (!first_.empty()) {
-    if (!first_.back()) out_ += ',';
-    first_.back() = false;
-  }
-}
-
-void JsonWriter::beginObject() {
-  separate();
-  out_ += '{';
-  first_.push_back(true);
-}
-void JsonWriter::endObject() {
-  out_ += '}';
-  first_.pop_back();
-}
-void JsonWriter::beginArray() {
-  separate();
-  out_ += '[';
-  first_.push_back(true);
-}
-void JsonWriter::endArray() {
-  out_ += ']';
-  first_.pop_back();
-}
-JsonWriter& JsonWriter::key(std::string_view k) {
-  separate();
-  out_ += jsonString(k);
-  out_ += ':';
-  after_key_ = true;
-  return *this;
-}
-void JsonWriter::string(std::string_view s) {
-  separate();
-  out_ += jsonString(s);
-}
-void JsonWriter::number(double v) {
-  separate();
-  if (!std::isfinite(v)) {
-    out_ += "null";
-    return;
-  }
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  out_ += buf;
-}
-void JsonWriter::numbers(std::initializer_list<double> values) {
-  beginArray();
-  for (const double v : values) number(v);
-  endArray();
-}
-
-void JsonWriter::integer(std::uint64_t v) {
-  separate();
-  out_ += std::to_string(v);
-}
-void JsonWriter::boolean(bool b) {
-  separate();
-  out_ += b ? "true" : "false";
-}
-void JsonWriter::null() {
-  separate();
-  out_ += "null";
-}
+std::string jsonString(std::string_view s) { return formsim::jsonString(s, true); }
 
 void JsonWriter::typed(std::string_view dtype, std::span<const std::uint8_t> bytes,
                        const std::vector<std::size_t>& shape, const Quantization* q) {
@@ -192,10 +86,7 @@ void JsonWriter::typed(std::string_view dtype, std::span<const std::uint8_t> byt
   }
   // Base64 needs no escaping: the text goes in as it is (jsonString would look at each byte).
   key("b64");
-  separate();
-  out_ += '"';
-  out_ += base64(bytes);
-  out_ += '"';
+  rawValue('"' + base64(bytes) + '"');
   endObject();
 }
 

@@ -1,14 +1,16 @@
-// A small JSON writer for the page's data block, with typed arrays packed as
-// {"dtype", "shape", "b64"} (little-endian, base64): the page decodes them into JS typed arrays
-// without parsing millions of numbers as text (docs/viewer.md, "Data format").
+// The page's data block is written with formsim's JSON writer (io/json_writer.hpp), extended here
+// by typed arrays packed as {"dtype", "shape", "b64"} (little-endian, base64): the page decodes
+// them into JS typed arrays without parsing millions of numbers as text (docs/viewer.md, "Data
+// format").
 #pragma once
 
 #include <cstdint>
-#include <initializer_list>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "io/json_writer.hpp"
 
 namespace formsim::view {
 
@@ -27,24 +29,17 @@ struct Quantization {
 Quantization quantizationOf(const std::vector<double>& values, std::size_t cols);
 std::vector<std::int16_t> quantize(const std::vector<double>& values, const Quantization& q);
 
-/// Builds one JSON text. Values are appended in order; the caller writes commas through key()
-/// and the begin/end calls, which track whether a separator is due.
-class JsonWriter {
+/// The page's JSON writer: formsim::JsonWriter (io/json_writer.hpp) with every string made safe
+/// for a <script> element, and typed arrays.
+class JsonWriter : public formsim::JsonWriter {
  public:
-  void beginObject();
-  void endObject();
-  void beginArray();
-  void endArray();
-  /// The next member's name (inside an object).
-  JsonWriter& key(std::string_view k);
-  void string(std::string_view s);
-  /// A number with 17 significant digits; NaN and infinities become null.
-  void number(double v);
-  /// A short array of numbers (a point, a pose).
-  void numbers(std::initializer_list<double> values);
-  void integer(std::uint64_t v);
-  void boolean(bool b);
-  void null();
+  JsonWriter() : formsim::JsonWriter(Options{.script_safe = true}) {}
+
+  /// As formsim::JsonWriter::key, returning this writer so that a typed array can follow.
+  JsonWriter& key(std::string_view k) {
+    formsim::JsonWriter::key(k);
+    return *this;
+  }
 
   /// Typed arrays. `shape` is the logical shape, its product the element count.
   void f64(const std::vector<double>& v, const std::vector<std::size_t>& shape);
@@ -54,21 +49,13 @@ class JsonWriter {
   /// i16 with the quantization of quantizationOf(v, shape.back()).
   void i16(const std::vector<double>& v, const std::vector<std::size_t>& shape);
 
-  const std::string& text() const { return out_; }
-  std::string take() { return std::move(out_); }
-
  private:
-  void separate();
   void typed(std::string_view dtype, std::span<const std::uint8_t> bytes,
              const std::vector<std::size_t>& shape, const Quantization* q);
-
-  std::string out_;
-  std::vector<bool> first_;  ///< per open container: no member written yet
-  bool after_key_ = false;
 };
 
-/// `s` as a JSON string literal, quoted, with `<` escaped so that the text can sit inside a
-/// <script> element (no "</script>" can end it early).
+/// `s` as a JSON string literal that can sit inside a <script> element: formsim::jsonString(s,
+/// true).
 std::string jsonString(std::string_view s);
 
 }  // namespace formsim::view

@@ -5,12 +5,12 @@ formsim_test(sim_test SOURCES giovanni_sim_test.cpp determinism_test.cpp formati
              DEPS formsim::scenario formsim::sim)
 formsim_test(fidelity_test SOURCES odometry_fidelity_test.cpp scenario_runs.cpp
              DEPS formsim::scenario formsim::sim)
-formsim_test(cli_test SOURCES cli_test.cpp DEPS formsim::io)
+formsim_test(cli_test SOURCES cli_test.cpp DEPS formsim::io formsim::scenario nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_test PRIVATE FORMSIM_CLI="$<TARGET_FILE:formsim>")
 add_dependencies(cli_test formsim)
 
 # Test-only plugins that must be refused, and the installed-package plugin round trip.
-foreach(plugin no_entry taken_name)
+foreach(plugin no_entry taken_name odd_text)
   add_library(plugin_${plugin} MODULE ${PROJECT_SOURCE_DIR}/tests/data/plugins/${plugin}.cpp)
   target_include_directories(plugin_${plugin} PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(plugin_${plugin} PRIVATE Eigen3::Eigen formsim_warnings)
@@ -18,7 +18,8 @@ foreach(plugin no_entry taken_name)
 endforeach()
 target_compile_definitions(cli_test PRIVATE
   FORMSIM_PLUGIN_NO_ENTRY="$<TARGET_FILE:plugin_no_entry>"
-  FORMSIM_PLUGIN_TAKEN_NAME="$<TARGET_FILE:plugin_taken_name>")
+  FORMSIM_PLUGIN_TAKEN_NAME="$<TARGET_FILE:plugin_taken_name>"
+  FORMSIM_PLUGIN_ODD_TEXT="$<TARGET_FILE:plugin_odd_text>")
 add_test(NAME PluginInstall.BuildsAndRunsTheExample
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plugin_install_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(PluginInstall.BuildsAndRunsTheExample PROPERTIES TIMEOUT 300)

@@ -3,14 +3,17 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <string>
 
 #include "io/h5.hpp"
 #include "io/version.hpp"
+#include "scenario/sections.hpp"
 #include "support/run_cli.hpp"
 
 namespace formsim {
@@ -140,6 +143,84 @@ TEST(Cli, BadPluginsAreRefusedClearly) {
   EXPECT_EQ(taken.code, 2);
   EXPECT_NE(taken.out.find("'giovanni' is already registered"), std::string::npos) << taken.out;
   EXPECT_FALSE(fs::exists(out));
+}
+
+// What formsim prints on stdout alone (stderr dropped): the text a JSON consumer reads.
+std::string stdoutOf(const std::string& args, int& code) {
+  FILE* p = popen((std::string(FORMSIM_CLI) + " " + args + " 2>/dev/null").c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  const int status = pclose(p);
+  code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return out;
+}
+
+// A second, independent parser: Python's json module on the bytes decoded as strict UTF-8.
+bool pythonParses(const std::string& text) {
+  FILE* p = popen(
+      "/usr/bin/python3 -c 'import json, sys; json.loads(sys.stdin.buffer.read().decode()); "
+      "print(\"ok\")' >/dev/null 2>&1",
+      "w");
+  std::fwrite(text.data(), 1, text.size(), p);
+  const int status = pclose(p);
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+// Every command that prints JSON prints JSON that parses, also when a string holds quotes,
+// backslashes, control characters, "</script>" or bytes that are not UTF-8 (a plugin's texts).
+TEST(Cli, EveryJsonItPrintsParses) {
+  using nlohmann::json;
+  int code = 0;
+  // run --json: each metric as in the file, NaN as null.
+  const std::string out = tempPath("json.h5");
+  const std::string metrics = stdoutOf(
+      "run " + kScenarios + "eight_offset_amcl.yaml --set duration=2 -o " + out + " --json", code);
+  ASSERT_EQ(code, 0) << metrics;
+  EXPECT_TRUE(pythonParses(metrics)) << metrics;
+  const json m = json::parse(metrics);
+  h5::Handle f = h5::openFile(out, false);
+  std::size_t values = 0;
+  for (const auto& [robot, robot_metrics] : m.items())
+    for (const auto& [name, value] : robot_metrics.items()) {
+      const double stored = h5::readDoubles(f, "/metrics/" + robot + "/" + name)[0];
+      if (std::isnan(stored)) {
+        EXPECT_TRUE(value.is_null()) << robot << "/" << name;
+      } else {
+        EXPECT_EQ(value.get<double>(), stored) << robot << "/" << name;
+      }
+      ++values;
+    }
+  EXPECT_GT(values, 10u);
+  // list --json, every section.
+  for (const std::string& section : listSections()) {
+    const std::string text = stdoutOf("list " + section + " --json", code);
+    ASSERT_EQ(code, 0) << section;
+    EXPECT_TRUE(pythonParses(text)) << section;
+    const json j = json::parse(text);
+    ASSERT_TRUE(j.is_array()) << section;
+    EXPECT_FALSE(j.empty()) << section;
+    EXPECT_TRUE(j[0]["params"].is_array()) << section;
+  }
+  // A plugin's descriptions with every awkward byte.
+  const std::string text =
+      stdoutOf("list controllers --json --plugin " + std::string(FORMSIM_PLUGIN_ODD_TEXT), code);
+  ASSERT_EQ(code, 0) << text;
+  EXPECT_TRUE(pythonParses(text)) << text;
+  const json j = json::parse(text);
+  const json* odd = nullptr;
+  for (const json& c : j)
+    if (c["name"] == "odd_text") odd = &c;
+  ASSERT_NE(odd, nullptr) << text;
+  const std::string description = (*odd)["description"].get<std::string>();
+  EXPECT_EQ(description.rfind("description q\"x back\\slash </script> tab\tnewline\nreturn\r", 0),
+            0u)
+      << description;
+  EXPECT_NE(description.find(std::string("\x01\x02\x03")), std::string::npos);
+  EXPECT_NE(description.find("\xc3\xa9\xe2\x82\xac\xf0\x9f\x98\x80"), std::string::npos);
+  EXPECT_NE(description.find("\xef\xbf\xbd"), std::string::npos);  // U+FFFD for \xff
+  ASSERT_EQ((*odd)["params"].size(), 2u);
+  EXPECT_EQ((*odd)["params"][1]["default"], "a\"b");
 }
 
 TEST(Cli, ListShowsEveryBuiltInWithParameters) {

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
 #include <string>
@@ -331,6 +332,42 @@ TEST_F(ViewPack, NeverLoadsThePluginsTheFilesScenarioNames) {
   // The rest loaded, world and all; a load of the library would have been refused by name.
   EXPECT_EQ(warnings.find("did not load"), std::string::npos) << warnings;
   EXPECT_EQ(warnings.find("no_entry"), std::string::npos) << warnings;
+}
+
+// The page's data block is JSON whatever the file's texts hold: a hand-edited run file whose
+// scenario name and path carry quotes, backslashes, control characters, "</script>" and bytes
+// that are not UTF-8 still gives a block that a strict parser reads, and one <script> element.
+TEST_F(ViewPack, AwkwardTextsInTheFileGiveADataBlockThatParses) {
+  const std::string run = tmp("awkward_texts.h5");
+  fs::copy_file(run_, run, fs::copy_options::overwrite_existing);
+  // Bytes given to Python as \x escapes, so that no shell or C++ quoting is involved.
+  const std::string edit =
+      "/usr/bin/python3 -c \"import h5py, numpy, sys; f = h5py.File(sys.argv[1], 'r+'); "
+      "odd = b'q\\\"x \\\\\\\\ </script><!-- tab\\x09 nl\\x0a cr\\x0d \\x01\\x1f \\xc3\\xa9 "
+      "\\xff'; "
+      "[f.attrs.__delitem__(k) for k in ('scenario_name', 'scenario_file')]; "
+      "f.attrs['scenario_name'] = numpy.bytes_(odd); "
+      "f.attrs['scenario_file'] = numpy.bytes_(b'/odd/' + odd + b'.yaml')\" " +
+      run;
+  ASSERT_EQ(std::system(edit.c_str()), 0) << edit;
+  const std::string expected =
+      "q\"x \\ </script><!-- tab\t nl\n cr\r \x01\x1f \xc3\xa9 \xef\xbf\xbd";
+
+  const nlohmann::json packed = nlohmann::json::parse(view::packRunFile(run));
+  EXPECT_EQ(packed["provenance"]["scenario_name"], expected);
+  EXPECT_EQ(packed["provenance"]["scenario_file"], "/odd/" + expected + ".yaml");
+
+  const std::string page = tmp("awkward_texts.html");
+  const auto r = runCli("view " + run + " -o " + page + " --force");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string html = slurp(page);
+  const std::string open = "<script id=\"formsim-data\" type=\"application/json\">";
+  const std::size_t from = html.find(open);
+  ASSERT_NE(from, std::string::npos);
+  const std::size_t to = html.find("</script>", from);
+  const nlohmann::json block =
+      nlohmann::json::parse(html.substr(from + open.size(), to - from - open.size()));
+  EXPECT_EQ(block, packed);
 }
 
 TEST(ViewCommand, RefusesFilesThatAreNotFormsimFilesNamingThem) {
