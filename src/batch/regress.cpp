@@ -19,6 +19,7 @@
 #include "core/config_error.hpp"
 #include "core/random.hpp"
 #include "io/atomic_write.hpp"
+#include "io/csv.hpp"
 #include "scenario/loader.hpp"
 #include "sim/simulation.hpp"
 
@@ -109,38 +110,6 @@ const ToleranceRule* ruleFor(const RegressSuite& suite, const RegressCase& c,
 }
 
 using MemberMetrics = std::pair<std::size_t, std::map<std::pair<std::string, std::string>, double>>;
-
-std::vector<std::string> csvFields(const std::string& line) {
-  std::vector<std::string> out(1);
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char ch = line[i];
-    if (quoted) {
-      if (ch == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        out.back() += '"';
-        ++i;
-      } else if (ch == '"') {
-        quoted = false;
-      } else {
-        out.back() += ch;
-      }
-    } else if (ch == '"') {
-      quoted = true;
-    } else if (ch == ',') {
-      out.emplace_back();
-    } else {
-      out.back() += ch;
-    }
-  }
-  return out;
-}
-
-std::string csvQuote(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char ch : s) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-  return out + "\"";
-}
 
 std::string xmlEscape(const std::string& s) {
   std::string out;
@@ -462,29 +431,26 @@ std::string baselinePath(const RegressSuite& suite, const RegressCase& c) {
 }
 
 Baseline readBaseline(const std::string& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in)
     throw ConfigError(path, 0, "",
                       "no baseline; write it with `formsim regress CASES.yaml --update`");
   Baseline b;
-  std::string line;
-  int lineno = 0;
-  bool header = false;
-  while (std::getline(in, line)) {
-    ++lineno;
-    if (line.rfind("# signature: ", 0) == 0) {
-      b.signature = line.substr(13);
-      continue;
-    }
-    if (line.empty() || line[0] == '#') continue;
-    if (!header) {
-      if (line != kHeader)
-        throw ConfigError(path, lineno, "", "header must be '" + std::string(kHeader) + "'");
-      header = true;
-      continue;
-    }
-    const std::vector<std::string> f = csvFields(line);
-    if (f.size() != 6) throw ConfigError(path, lineno, "", "expected 6 fields");
+  CsvReader::Options options;
+  options.comment = '#';
+  options.skip_blank_lines = true;
+  options.on_comment = [&b](const std::string& line, int) {
+    if (line.rfind("# signature: ", 0) == 0) b.signature = line.substr(13);
+  };
+  CsvReader csv(in, path, options);
+  const std::vector<std::string> header = parseCsvRecord(kHeader);
+  std::vector<std::string> f;
+  if (!csv.next(f)) throw ConfigError(path, 0, "", "no header line; rewrite it with --update");
+  if (f != header)
+    throw ConfigError(path, csv.line(), "", "header must be '" + std::string(kHeader) + "'");
+  while (csv.next(f)) {
+    const int lineno = csv.line();
+    if (f.size() != header.size()) throw ConfigError(path, lineno, "", "expected 6 fields");
     BaselineRow r;
     r.key = f[0];
     r.metric = f[1];
@@ -498,7 +464,6 @@ Baseline readBaseline(const std::string& path) {
     r.why = f[5];
     b.rows.push_back(r);
   }
-  if (!header) throw ConfigError(path, 0, "", "no header line; rewrite it with --update");
   return b;
 }
 
@@ -512,8 +477,15 @@ void writeBaseline(const std::string& path, const RegressSuite& suite, const Reg
       << "# signature: " << caseSignature(c) << "\n"
       << kHeader << "\n";
   for (const BaselineRow& r : rows)
-    out << csvQuote(r.key) << ',' << csvQuote(r.metric) << ',' << r.stat << ',' << num(r.baseline)
-        << ',' << num(r.tol) << ',' << csvQuote(r.why) << '\n';
+    out << CsvRecord()
+               .add(r.key)
+               .add(r.metric)
+               .add(r.stat)
+               .add(num(r.baseline))
+               .add(num(r.tol))
+               .add(r.why)
+               .text()
+        << '\n';
   fs::create_directories(fs::path(path).parent_path());
   const std::string text = out.str();
   writeAtomically(path, [&](const std::string& tmp) {

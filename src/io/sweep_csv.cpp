@@ -8,19 +8,11 @@
 
 #include "core/config_error.hpp"
 #include "io/atomic_write.hpp"
+#include "io/csv.hpp"
 
 namespace formsim {
 
 namespace {
-
-std::string csvField(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos &&
-      (s.empty() || (s.front() != ' ' && s.back() != ' ')))
-    return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
 
 std::string exactNumber(double v) {
   if (std::isnan(v)) return "nan";
@@ -41,35 +33,30 @@ void checkOmitted(const SweepTable& t, const std::set<std::string>& omit) {
 void writeSweepCsv(std::ostream& out, const SweepTable& t, const std::set<std::string>& omit) {
   checkOmitted(t, omit);
   const std::vector<std::string> names = columnNames(t);
-  std::string header;
-  for (const std::string& n : names) {
-    if (omit.count(n)) continue;
-    if (!header.empty()) header += ',';
-    header += csvField(n);
-  }
-  out << header << "\n";
+  CsvRecord header;
+  for (const std::string& n : names)
+    if (!omit.count(n)) header.add(n);
+  out << header.text() << "\n";
   for (const RunRow& r : t.rows) {
-    std::string line;
+    CsvRecord line;
     const auto add = [&](const std::string& name, const std::string& value) {
-      if (omit.count(name)) return;
-      if (!line.empty()) line += ',';
-      line += value;
+      if (!omit.count(name)) line.add(value);
     };
     add("index", std::to_string(r.index));
     add("seed", std::to_string(r.seed));
     for (std::size_t k = 0; k < t.param_keys.size(); ++k)
       add("params/" + t.param_keys[k],
-          t.param_numeric[k] ? exactNumber(r.params[k].number) : csvField(r.params[k].text));
+          t.param_numeric[k] ? exactNumber(r.params[k].number) : r.params[k].text);
     for (const std::string& n : names) {
       if (n.rfind("metrics/", 0) != 0) continue;
       const auto it = r.metrics.find(n.substr(8));
       add(n, exactNumber(it == r.metrics.end() ? NAN : it->second));
     }
-    add("status", csvField(std::string(toString(r.status))));
-    add("message", csvField(r.message));
-    add("cause", csvField(std::string(toString(r.cause()))));
+    add("status", std::string(toString(r.status)));
+    add("message", r.message);
+    add("cause", std::string(toString(r.cause())));
     add("wall_time", exactNumber(r.wall_time));
-    out << line << "\n";
+    out << line.text() << "\n";
   }
 }
 

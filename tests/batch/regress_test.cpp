@@ -4,8 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <limits>
+#include <sstream>
 #include <vector>
+
+#include "core/config_error.hpp"
 
 namespace formsim {
 namespace {
@@ -95,6 +100,69 @@ TEST(Regress, JunitCountsFailures) {
   EXPECT_NE(xml.find("tests=\"2\" failures=\"1\""), std::string::npos);
   EXPECT_NE(xml.find("name=\"b&lt;&amp;&gt;\""), std::string::npos);
   EXPECT_NE(xml.find("<testcase classname=\"formsim.regress\" name=\"a\""), std::string::npos);
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// update_baselines.sh writes each baseline with writeBaseline from the rows it computed; the rows
+// read back from a checked-in baseline must write it again byte for byte, or an update that
+// changes no value would still rewrite the files.
+TEST(Regress, EveryCheckedInBaselineReadsBackAndRewritesToItsOwnBytes) {
+  const RegressSuite suite =
+      loadRegressSuite(std::string(FORMSIM_SOURCE_DIR) + "/tests/regression/cases.yaml");
+  ASSERT_GT(suite.cases.size(), 10u);
+  std::size_t rows = 0;
+  for (const RegressCase& c : suite.cases) {
+    const std::string path = baselinePath(suite, c);
+    const Baseline b = readBaseline(path);
+    EXPECT_EQ(b.signature, caseSignature(c)) << path;
+    ASSERT_FALSE(b.rows.empty()) << path;
+    rows += b.rows.size();
+    const std::string again = ::testing::TempDir() + "/rewritten_" + c.id + ".csv";
+    writeBaseline(again, suite, c, b.rows);
+    EXPECT_EQ(slurp(again), slurp(path)) << path;
+    std::filesystem::remove(again);
+  }
+  EXPECT_GT(rows, 100u);
+}
+
+TEST(Regress, ABaselineWithAwkwardTextRoundTrips) {
+  RegressSuite suite = suiteWith({});
+  RegressCase c;
+  c.id = "awkward";
+  c.scenario = "s.yaml";
+  const std::vector<BaselineRow> rows = {
+      {"a", "m", "value", 1.5, 0.0, "why, with \"quotes\", commas\nand a line break"},
+      {"b", "m", "mean", std::numeric_limits<double>::quiet_NaN(), 0.25, " padded "},
+  };
+  const std::string path = ::testing::TempDir() + "/awkward.csv";
+  writeBaseline(path, suite, c, rows);
+  const Baseline b = readBaseline(path);
+  ASSERT_EQ(b.rows.size(), 2u);
+  EXPECT_EQ(b.rows[0].why, rows[0].why);
+  EXPECT_EQ(b.rows[1].why, rows[1].why);
+  EXPECT_TRUE(std::isnan(b.rows[1].baseline));
+  EXPECT_EQ(b.rows[1].tol, 0.25);
+  EXPECT_EQ(b.signature, caseSignature(c));
+  std::filesystem::remove(path);
+}
+
+TEST(Regress, AMalformedBaselineNamesItsFileAndLine) {
+  const std::string path = ::testing::TempDir() + "/malformed.csv";
+  std::ofstream(path) << "# comment\nkey,metric,stat,baseline,tol,why\na,m,value,1,0,\"open\n";
+  try {
+    readBaseline(path);
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.file(), path);
+    EXPECT_EQ(e.line(), 3);
+  }
+  std::filesystem::remove(path);
 }
 
 }  // namespace

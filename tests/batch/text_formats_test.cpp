@@ -1,13 +1,17 @@
-// formsim's text formats, each pinned here in one place: the JSON writer (io/json_writer).
+// formsim's text formats, each pinned here in one place: the JSON writer (io/json_writer) and the
+// CSV writer and reader (io/csv).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include "core/config_error.hpp"
+#include "io/csv.hpp"
 #include "io/json_writer.hpp"
 
 namespace formsim {
@@ -124,6 +128,100 @@ TEST(JsonWriter, PutsInEveryCommaAndNoOther) {
   EXPECT_EQ(w.text(),
             "[1,[],{},{\"a\":[true,false,null],\"b\":[1.5,2],\"c\":18446744073709551615},"
             "\"z\"]");
+}
+
+// ---------------------------------------------------------------------------------------------
+// CSV
+
+std::vector<std::vector<std::string>> readAll(const std::string& text,
+                                              const CsvReader::Options& options = {}) {
+  std::istringstream in(text);
+  CsvReader reader(in, "test.csv", options);
+  std::vector<std::vector<std::string>> out;
+  for (std::vector<std::string> f; reader.next(f);) out.push_back(f);
+  return out;
+}
+
+TEST(Csv, FieldsAreQuotedWhereRfc4180NeedsItAndNowhereElse) {
+  EXPECT_EQ(csvField("plain"), "plain");
+  EXPECT_EQ(csvField(""), "");
+  EXPECT_EQ(csvField("1.5e-07"), "1.5e-07");
+  EXPECT_EQ(csvField("a,b"), "\"a,b\"");
+  EXPECT_EQ(csvField("say \"hi\""), "\"say \"\"hi\"\"\"");
+  EXPECT_EQ(csvField("two\nlines"), "\"two\nlines\"");
+  EXPECT_EQ(csvField("cr\r"), "\"cr\r\"");
+  EXPECT_EQ(csvField(" padded "), "\" padded \"");
+  EXPECT_EQ(csvField("inner space"), "inner space");
+  EXPECT_EQ(CsvRecord().add("a").add("").add("b,c").text(), "a,,\"b,c\"");
+}
+
+TEST(Csv, WhatTheWriterWritesTheReaderReadsBack) {
+  const std::vector<std::vector<std::string>> records = {
+      {"index", "message", "why"},
+      {"1", "a, b", "say \"hi\""},
+      {"2", "two\nlines\nhere", "\"\""},
+      {"3", "crlf\r\ninside", " lead and trail "},
+      {"", "", ""},
+      {"\"", ",", "\n"},
+      {"last"},
+  };
+  std::string text;
+  for (const auto& r : records) {
+    CsvRecord line;
+    for (const std::string& f : r) line.add(f);
+    text += line.text() + "\n";
+  }
+  EXPECT_EQ(readAll(text), records);
+  // And with CRLF line ends (a file saved on Windows): the same records.
+  std::string crlf;
+  for (const auto& r : records) {
+    CsvRecord line;
+    for (const std::string& f : r) line.add(f);
+    crlf += line.text() + "\r\n";
+  }
+  EXPECT_EQ(readAll(crlf), records);
+  // A whole record from a string.
+  EXPECT_EQ(parseCsvRecord("a,\"b\nc\",\"d\"\"e\""),
+            (std::vector<std::string>{"a", "b\nc", "d\"e"}));
+}
+
+TEST(Csv, CommentsBlankLinesAndLineNumbers) {
+  std::vector<std::pair<std::string, int>> comments;
+  CsvReader::Options o;
+  o.comment = '#';
+  o.skip_blank_lines = true;
+  o.on_comment = [&](const std::string& line, int n) { comments.emplace_back(line, n); };
+  std::istringstream in("# one\nh1,h2\n\n\"multi\nline\",x\n# two\nlast,\"#not a comment\"\n");
+  CsvReader reader(in, "c.csv", o);
+  std::vector<std::string> f;
+  ASSERT_TRUE(reader.next(f));
+  EXPECT_EQ(reader.line(), 2);
+  ASSERT_TRUE(reader.next(f));
+  EXPECT_EQ(reader.line(), 4);
+  EXPECT_EQ(f, (std::vector<std::string>{"multi\nline", "x"}));
+  ASSERT_TRUE(reader.next(f));
+  EXPECT_EQ(reader.line(), 7);
+  EXPECT_EQ(f, (std::vector<std::string>{"last", "#not a comment"}));
+  EXPECT_FALSE(reader.next(f));
+  EXPECT_EQ(comments, (std::vector<std::pair<std::string, int>>{{"# one", 1}, {"# two", 6}}));
+  // Without skip_blank_lines an empty line is a record of one empty field.
+  EXPECT_EQ(readAll("a\n\nb\n"), (std::vector<std::vector<std::string>>{{"a"}, {""}, {"b"}}));
+}
+
+TEST(Csv, MalformedTextIsAnErrorNamingTheFileAndLine) {
+  const auto error = [](const std::string& text) -> std::string {
+    try {
+      readAll(text);
+    } catch (const ConfigError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  EXPECT_EQ(error("ok\n\"open,\nstill open\n"),
+            "test.csv:2: a quoted field is not closed before the end of the input");
+  EXPECT_EQ(error("a,\"b\"c\n"), "test.csv:1: text after the closing quote of a field");
+  EXPECT_EQ(error("x\na\"b\n"),
+            "test.csv:2: a quote inside an unquoted field (quote the whole field)");
 }
 
 }  // namespace
