@@ -21,6 +21,7 @@
 #include "io/journal.hpp"
 #include "io/output_path.hpp"
 #include "io/run_file.hpp"
+#include "io/run_row_text.hpp"
 #include "metrics/formation_metrics.hpp"
 #include "sim/simulation.hpp"
 
@@ -182,22 +183,14 @@ std::size_t collectRuns(Pool& pool, const SweepPaths& paths, Journal& journal, S
   return ran;
 }
 
-// An isolated run's row travels from the child as text: status, message, wall time, then one
-// metric a line with its exact value (%a). Newlines and '%' in the message are escaped.
+// An isolated run's row travels from the child as text: its run row record (the journal's line,
+// exact), then what became of its series ("series", "abandoned" or "-"), each line ending in LF.
 std::string encodeOutcome(const Outcome& o) {
-  std::string message;
-  for (char c : o.row.message)
-    message += c == '\n' ? std::string("%0A") : c == '%' ? "%25" : std::string(1, c);
-  char buf[64];
-  std::string text = std::string(toString(o.row.status)) + "\n" + message + "\n";
-  std::snprintf(buf, sizeof buf, "%a\n", o.row.wall_time);
-  text += buf;
-  text += o.abandoned ? "abandoned\n" : o.series_written ? "series\n" : "-\n";
-  for (const auto& [k, v] : o.row.metrics) {
-    std::snprintf(buf, sizeof buf, "\t%a\n", v);
-    text += k + buf;
-  }
-  return text;
+  return runRowRecord(o.row) + "\n" +
+         (o.abandoned        ? "abandoned"
+          : o.series_written ? "series"
+                             : "-") +
+         "\n";
 }
 
 // The outcome of run p from the end of its child: the row it sent, or `failed` with how the
@@ -210,32 +203,18 @@ Outcome decodeOutcome(const Experiment& x, const RunPoint& p, const ChildEnd& en
   row.seed = p.seed;
   row.params = x.values(p.combination);
   row.wall_time = end.seconds;
-  std::vector<std::string> lines;
-  for (std::size_t a = 0, b; a < end.payload.size(); a = b + 1) {
-    b = end.payload.find('\n', a);
-    if (b == std::string::npos) break;
-    lines.push_back(end.payload.substr(a, b - a));
-  }
-  const std::optional<RunStatus> status =
-      lines.size() >= 4 ? parseRunStatus(lines[0]) : std::nullopt;
-  if (end.exit_code == 0 && status) {
-    row.status = *status;
-    for (std::size_t i = 0; i < lines[1].size(); ++i) {
-      if (lines[1][i] == '%' && i + 2 < lines[1].size()) {
-        row.message += lines[1].substr(i + 1, 2) == "0A" ? '\n' : '%';
-        i += 2;
-      } else {
-        row.message += lines[1][i];
-      }
-    }
-    row.wall_time = std::strtod(lines[2].c_str(), nullptr);
-    o.abandoned = lines[3] == "abandoned";
-    o.series_written = lines[3] == "series";
-    for (std::size_t i = 4; i < lines.size(); ++i) {
-      const std::size_t tab = lines[i].find('\t');
-      if (tab != std::string::npos)
-        row.metrics[lines[i].substr(0, tab)] = std::strtod(lines[i].c_str() + tab + 1, nullptr);
-    }
+  const std::size_t nl = end.payload.find('\n');
+  const std::string flag = nl == std::string::npos ? "" : end.payload.substr(nl + 1);
+  std::optional<RunRow> sent;
+  if (flag == "abandoned\n" || flag == "series\n" || flag == "-\n")
+    sent = parseRunRowRecord(std::string_view(end.payload).substr(0, nl));
+  if (end.exit_code == 0 && sent) {
+    row.status = sent->status;
+    row.message = std::move(sent->message);
+    row.wall_time = sent->wall_time;
+    row.metrics = std::move(sent->metrics);
+    o.abandoned = flag == "abandoned\n";
+    o.series_written = flag == "series\n";
     return o;
   }
   row.status = RunStatus::failed;

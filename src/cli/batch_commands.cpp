@@ -21,6 +21,7 @@
 #include "io/h5.hpp"
 #include "io/output_path.hpp"
 #include "io/run_file.hpp"
+#include "io/run_row_text.hpp"
 #include "io/sandboxed_read.hpp"
 #include "io/sweep_csv.hpp"
 #include "io/sweep_file.hpp"
@@ -28,20 +29,6 @@
 namespace formsim::cli {
 
 namespace {
-
-std::string shortNumber(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-
-std::string paramsText(const SweepTable& t, const RunRow& r) {
-  std::string s;
-  for (std::size_t k = 0; k < t.param_keys.size(); ++k)
-    s += (s.empty() ? "" : " ") + t.param_keys[k] + "=" +
-         (r.params[k].numeric ? shortNumber(r.params[k].number) : r.params[k].text);
-  return s;
-}
 
 void printRunInfo(const std::string& path) {
   const RunFileInfo run = readRunFile(path);
@@ -80,10 +67,10 @@ void printRunInfo(const std::string& path) {
     add(rec.waiting, "waiting flags");
     if (!line.empty()) std::printf("  recorded      %s: %s\n", robot.c_str(), line.c_str());
   }
-  std::printf("\n  %-12s %-28s %14s\n", "robot", "metric", "value");
+  std::vector<MetricLine> lines;
   for (const auto& [robot, metrics] : run.metrics)
-    for (const auto& [m, v] : metrics)
-      std::printf("  %-12s %-28s %14.6g\n", robot.c_str(), m.c_str(), v);
+    for (const auto& [m, v] : metrics) lines.push_back({robot, m, v});
+  std::printf("\n%s", metricTable(lines, "  ").c_str());
 }
 
 void printSweepInfo(const std::string& path) {
@@ -130,7 +117,7 @@ void printSweepInfo(const std::string& path) {
     };
     std::map<std::string, Tally> per;
     for (const RunRow& r : t.rows) {
-      Tally& c = per[paramsText(t, r)];
+      Tally& c = per[runRowParams(t, r)];
       if (c.ok + c.broken + c.failed == 0) c.first = r.index;
       if (r.status == RunStatus::ok) ++c.ok;
       if (r.status == RunStatus::broken) ++c.broken;
@@ -146,14 +133,12 @@ void printSweepInfo(const std::string& path) {
   std::size_t shown = 0;
   for (const RunRow& r : t.rows) {
     if (r.status == RunStatus::ok) continue;
-    if (shown == 0) std::printf("\n  not ok (index, seed, status: message)\n");
+    if (shown == 0) std::printf("\n  not ok (%s)\n", kRunRowSummaryColumns);
     if (++shown > 20) {
       std::printf("  ...\n");
       break;
     }
-    std::printf("  %5llu %5llu %-7s %s%s%s\n", static_cast<unsigned long long>(r.index),
-                static_cast<unsigned long long>(r.seed), std::string(toString(r.status)).c_str(),
-                paramsText(t, r).c_str(), t.param_keys.empty() ? "" : ": ", r.message.c_str());
+    std::printf("  %s\n", runRowSummary(t, r).c_str());
   }
 }
 

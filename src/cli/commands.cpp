@@ -37,10 +37,10 @@ void printMetrics(const RunResult& result, bool json) {
     std::cout << w.text() << "\n";
     return;
   }
-  std::printf("%-12s %-28s %14s\n", "robot", "metric", "value");
+  std::vector<MetricLine> lines;
   for (const RobotResult& r : result.robots)
-    for (const auto& [k, v] : r.metrics)
-      std::printf("%-12s %-28s %14.6g\n", r.name.c_str(), k.c_str(), v);
+    for (const auto& [k, v] : r.metrics) lines.push_back({r.name, k, v});
+  std::fputs(metricTable(lines).c_str(), stdout);
 }
 
 struct RunArgs {
@@ -69,6 +69,19 @@ void printWarnings(const ScenarioSpec& spec) {
 constexpr const char* kStrictHelp = "unknown keys in a ROS map YAML are errors, not warnings";
 
 }  // namespace
+
+std::string metricTable(const std::vector<MetricLine>& lines, const std::string& indent) {
+  // Columns widen for a long name rather than cut it: each line is sized before it is printed.
+  const auto line = [&indent](const char* format, const auto&... values) {
+    std::string text(static_cast<std::size_t>(std::snprintf(nullptr, 0, format, values...)), ' ');
+    std::snprintf(text.data(), text.size() + 1, format, values...);
+    return indent + text;
+  };
+  std::string out = line("%-12s %-28s %14s\n", "robot", "metric", "value");
+  for (const MetricLine& m : lines)
+    out += line("%-12s %-28s %14.6g\n", m.robot.c_str(), m.metric.c_str(), m.value);
+  return out;
+}
 
 int exitCode() { return g_exit; }
 void setExitCode(int code) { g_exit = code; }

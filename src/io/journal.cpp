@@ -15,52 +15,13 @@
 #include "core/config_error.hpp"
 #include "core/hash.hpp"
 #include "io/atomic_write.hpp"
+#include "io/run_row_text.hpp"
 
 namespace formsim {
 
 namespace {
 
 constexpr const char* kMagic = "formsim-journal";
-
-// Fields are tab-separated; a field's %, tab, CR and LF are percent-escaped.
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '%' || c == '\t' || c == '\n' || c == '\r') {
-      char buf[4];
-      std::snprintf(buf, sizeof buf, "%%%02X", static_cast<unsigned char>(c));
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
-
-std::string unescape(const std::string& s) {
-  std::string out;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s[i] == '%' && i + 2 < s.size()) {
-      out += static_cast<char>(std::strtol(s.substr(i + 1, 2).c_str(), nullptr, 16));
-      i += 2;
-    } else {
-      out += s[i];
-    }
-  }
-  return out;
-}
-
-std::string hexDouble(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%a", v);
-  return buf;
-}
-
-bool parseDouble(const std::string& s, double& v) {
-  char* end = nullptr;
-  v = std::strtod(s.c_str(), &end);
-  return !s.empty() && end == s.c_str() + s.size();
-}
 
 bool parseU64(const std::string& s, std::uint64_t& v) {
   if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos) return false;
@@ -94,35 +55,9 @@ bool verified(const std::string& line, std::string& body) {
   return checksum(body) == line.substr(tab + 1);
 }
 
-bool parseRecord(const std::string& body, RunRow& row) {
-  const std::vector<std::string> f = split(body);
-  if (f.size() < 7 || f[0] != "run") return false;
-  std::uint64_t count = 0;
-  if (!parseU64(f[1], row.index) || !parseU64(f[2], row.seed) ||
-      !parseDouble(f[4], row.wall_time) || !parseU64(f[6], count) || f.size() != 7 + 2 * count)
-    return false;
-  const std::optional<RunStatus> status = parseRunStatus(unescape(f[3]));
-  if (!status) return false;
-  row.status = *status;
-  row.message = unescape(f[5]);
-  for (std::size_t i = 0; i < count; ++i) {
-    double v = 0.0;
-    if (!parseDouble(f[8 + 2 * i], v)) return false;
-    row.metrics[unescape(f[7 + 2 * i])] = v;
-  }
-  return true;
-}
-
 }  // namespace
 
-std::string journalRecord(const RunRow& row) {
-  std::ostringstream os;
-  os << "run\t" << row.index << '\t' << row.seed << '\t'
-     << escape(std::string(toString(row.status))) << '\t' << hexDouble(row.wall_time) << '\t'
-     << escape(row.message) << '\t' << row.metrics.size();
-  for (const auto& [k, v] : row.metrics) os << '\t' << escape(k) << '\t' << hexDouble(v);
-  return os.str();
-}
+std::string journalRecord(const RunRow& row) { return runRowRecord(row); }
 
 JournalContents readJournal(const std::string& path) {
   JournalContents c;
@@ -153,9 +88,8 @@ JournalContents readJournal(const std::string& path) {
           c.header.shard = f[3];
         }
       } else {
-        RunRow row;
-        if (parseRecord(body, row))
-          c.rows.push_back(row);
+        if (std::optional<RunRow> row = parseRunRowRecord(body))
+          c.rows.push_back(std::move(*row));
         else
           intact = false;
       }

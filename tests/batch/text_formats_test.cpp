@@ -1,5 +1,5 @@
-// formsim's text formats, each pinned here in one place: the JSON writer (io/json_writer) and the
-// CSV writer and reader (io/csv).
+// formsim's text formats, each pinned here in one place: the JSON writer (io/json_writer), the
+// CSV writer and reader (io/csv) and the run row's record and summary (io/run_row_text).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,6 +13,7 @@
 #include "core/config_error.hpp"
 #include "io/csv.hpp"
 #include "io/json_writer.hpp"
+#include "io/run_row_text.hpp"
 
 namespace formsim {
 namespace {
@@ -222,6 +223,69 @@ TEST(Csv, MalformedTextIsAnErrorNamingTheFileAndLine) {
   EXPECT_EQ(error("a,\"b\"c\n"), "test.csv:1: text after the closing quote of a field");
   EXPECT_EQ(error("x\na\"b\n"),
             "test.csv:2: a quote inside an unquoted field (quote the whole field)");
+}
+
+// ---------------------------------------------------------------------------------------------
+// The run row
+
+RunRow awkwardRow() {
+  RunRow r;
+  r.index = 12;
+  r.seed = 3;
+  r.status = RunStatus::broken;
+  r.message = "collision\tof a and b\nat 50% of\r the lap";
+  r.wall_time = 0.1;
+  r.metrics["a/tracking_error_rms"] = 1.0 / 3.0;
+  r.metrics["a/localization_error"] = std::nan("");
+  r.metrics["b/time_to_wait"] = std::numeric_limits<double>::infinity();
+  r.metrics["b/min_gap"] = -4.9e-324;
+  return r;
+}
+
+TEST(RunRowText, TheRecordIsPinned) {
+  RunRow r;
+  r.index = 7;
+  r.seed = 2;
+  r.status = RunStatus::failed;
+  r.message = "50%\tdone\n";
+  r.wall_time = 0.5;
+  r.metrics["a/x"] = 1.0;
+  EXPECT_EQ(runRowRecord(r), "run\t7\t2\tfailed\t0x1p-1\t50%25%09done%0A\t1\ta/x\t0x1p+0");
+}
+
+TEST(RunRowText, TheRecordReadsBackExactly) {
+  const RunRow r = awkwardRow();
+  const std::string text = runRowRecord(r);
+  EXPECT_EQ(text.find('\n'), std::string::npos);
+  EXPECT_EQ(text.find('\r'), std::string::npos);
+  const std::optional<RunRow> back = parseRunRowRecord(text);
+  ASSERT_TRUE(back);
+  EXPECT_TRUE(back->sameResult(r));
+  EXPECT_EQ(back->index, r.index);
+  EXPECT_EQ(back->seed, r.seed);
+  EXPECT_EQ(back->message, r.message);
+  EXPECT_EQ(back->wall_time, r.wall_time);
+  EXPECT_EQ(std::signbit(back->metrics.at("b/min_gap")), true);
+  // Anything else is no record: a torn line, a wrong count, a stray word.
+  for (const std::string& bad :
+       {text.substr(0, text.size() - 3), std::string("walk") + text.substr(3),
+        std::string("run\t1\t2\tok\t0x0p+0\t\t1"),
+        std::string("run\t1\t2\tok\t0x0p+0\t\t99999999999"),
+        std::string("run\t-1\t2\tok\t0x0p+0\t\t0"), std::string("run\t1\t2\tfine\t0x0p+0\t\t0")})
+    EXPECT_FALSE(parseRunRowRecord(bad)) << bad;
+}
+
+TEST(RunRowText, TheSummaryIsPinned) {
+  SweepTable t;
+  RunRow r = awkwardRow();
+  // Without swept keys: index, seed, status, message.
+  EXPECT_EQ(runRowSummary(t, r), "   12     3 broken  collision of a and b\\nat 50% of  the lap");
+  t.param_keys = {"gain", "mode"};
+  r.params = {SweepValue::fromNumber(0.123456789), SweepValue{"fast", false, 0.0}};
+  EXPECT_EQ(runRowParams(t, r), "gain=0.123457 mode=fast");
+  r.message = "over";
+  r.status = RunStatus::failed;
+  EXPECT_EQ(runRowSummary(t, r), "   12     3 failed  gain=0.123457 mode=fast: over");
 }
 
 }  // namespace
