@@ -184,6 +184,36 @@
   args: [regress, '{src}/tests/regression/cases.yaml', --case, no.such.case, --junit, '{tmp}/junit.xml']
   expect: [--case, no case 'no.such.case']
   absent: ['{tmp}/junit.xml']
+# A baseline is RFC 4180 CSV read by src/io/csv.hpp: malformed quoting is exit 2 naming the
+# baseline and the line where its record begins (it was read as some other text before).
+- name: regress_baseline_unclosed_quote
+  files:
+    cases.yaml: "baselines: .\ntolerances:\n  - {name: all, tol: 0}\ncases:\n  - id: c\n    scenario: '{src}/scenarios/eight_single.yaml'\n    set: [duration=1]\n    mode: deterministic\n"
+    c.csv: "# signature: x\nkey,metric,stat,baseline,tol,why\nsolo,collisions,value,0,0,ok\nsolo,min_separation,value,0,0,\"open\nstill open\n"
+  args: [regress, '{tmp}/cases.yaml', --junit, '{tmp}/junit.xml']
+  expect: ["c.csv:4:", "a quoted field is not closed before the end of the input"]
+  absent: ['{tmp}/junit.xml']
+- name: regress_baseline_text_after_closing_quote
+  files:
+    cases.yaml: "baselines: .\ntolerances:\n  - {name: all, tol: 0}\ncases:\n  - id: c\n    scenario: '{src}/scenarios/eight_single.yaml'\n    set: [duration=1]\n    mode: deterministic\n"
+    c.csv: "# signature: x\nkey,metric,stat,baseline,tol,why\nsolo,collisions,value,0,0,ok\nsolo,min_separation,value,0,0,\"why\" not\n"
+  args: [regress, '{tmp}/cases.yaml', --junit, '{tmp}/junit.xml']
+  expect: ["c.csv:4:", "text after the closing quote of a field"]
+  absent: ['{tmp}/junit.xml']
+- name: regress_baseline_quote_inside_unquoted_field
+  files:
+    cases.yaml: "baselines: .\ntolerances:\n  - {name: all, tol: 0}\ncases:\n  - id: c\n    scenario: '{src}/scenarios/eight_single.yaml'\n    set: [duration=1]\n    mode: deterministic\n"
+    c.csv: "# signature: x\nkey,metric,stat,baseline,tol,why\nsolo,collisions,value,0,0,ok\nso\"lo,min_separation,value,0,0,why\n"
+  args: [regress, '{tmp}/cases.yaml', --junit, '{tmp}/junit.xml']
+  expect: ["c.csv:4:", "a quote inside an unquoted field"]
+  absent: ['{tmp}/junit.xml']
+- name: regress_baseline_quoted_header
+  files:
+    cases.yaml: "baselines: .\ntolerances:\n  - {name: all, tol: 0}\ncases:\n  - id: c\n    scenario: '{src}/scenarios/eight_single.yaml'\n    set: [duration=1]\n    mode: deterministic\n"
+    c.csv: "# signature: x\nkey,metric,stat,baseline,tol,\"why\n"
+  args: [regress, '{tmp}/cases.yaml', --junit, '{tmp}/junit.xml']
+  expect: ["c.csv:2:", "a quoted field is not closed"]
+  absent: ['{tmp}/junit.xml']
 # Numbers given through --set take the scenario's own strict reading (no nan, hex or overflow).
 - name: run_set_seed_negative
   args: [run, '{src}/scenarios/eight_single.yaml', --set, seed=-5, -o, '{tmp}/out.h5']
