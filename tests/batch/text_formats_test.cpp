@@ -143,7 +143,7 @@ std::vector<std::vector<std::string>> readAll(const std::string& text,
   return out;
 }
 
-TEST(Csv, FieldsAreQuotedWhereRfc4180NeedsItAndNowhereElse) {
+TEST(CsvFormat, FieldsAreQuotedWhereRfc4180NeedsItAndNowhereElse) {
   EXPECT_EQ(csvField("plain"), "plain");
   EXPECT_EQ(csvField(""), "");
   EXPECT_EQ(csvField("1.5e-07"), "1.5e-07");
@@ -156,7 +156,7 @@ TEST(Csv, FieldsAreQuotedWhereRfc4180NeedsItAndNowhereElse) {
   EXPECT_EQ(CsvRecord().add("a").add("").add("b,c").text(), "a,,\"b,c\"");
 }
 
-TEST(Csv, WhatTheWriterWritesTheReaderReadsBack) {
+TEST(CsvFormat, WhatTheWriterWritesTheReaderReadsBack) {
   const std::vector<std::vector<std::string>> records = {
       {"index", "message", "why"},
       {"1", "a, b", "say \"hi\""},
@@ -186,7 +186,7 @@ TEST(Csv, WhatTheWriterWritesTheReaderReadsBack) {
             (std::vector<std::string>{"a", "b\nc", "d\"e"}));
 }
 
-TEST(Csv, CommentsBlankLinesAndLineNumbers) {
+TEST(CsvFormat, CommentsBlankLinesAndLineNumbers) {
   std::vector<std::pair<std::string, int>> comments;
   CsvReader::Options o;
   o.comment = '#';
@@ -209,7 +209,7 @@ TEST(Csv, CommentsBlankLinesAndLineNumbers) {
   EXPECT_EQ(readAll("a\n\nb\n"), (std::vector<std::vector<std::string>>{{"a"}, {""}, {"b"}}));
 }
 
-TEST(Csv, MalformedTextIsAnErrorNamingTheFileAndLine) {
+TEST(CsvFormat, MalformedTextIsAnErrorNamingTheFileAndLine) {
   const auto error = [](const std::string& text) -> std::string {
     try {
       readAll(text);
