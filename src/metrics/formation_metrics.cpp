@@ -58,13 +58,13 @@ void FormationMetrics::add(double time, const Pose2& self, const Pose2& leader, 
       heading = headingAt(*reference_, leader_progress_.update(leader.position()));
     target_ = leader.position() + rotate(goal_.offset, heading);
   }
-  const double e = distance_ - goal_.d_target;
+  const double e = distance_error_ = distance_ - goal_.d_target;
   const bool in_band = std::abs(e) <= goal_.band;
   if (in_band && entered_band_at_ < 0.0) entered_band_at_ = time;
   if (!steady_started_) steady_started_ = steady_after_ < 0.0 ? in_band : time >= steady_after_;
   error_.add(e);
   if (steady_started_) steady_.add(e);
-  const double fe = (self.position() - target_).norm();  // (2.13)
+  const double fe = target_distance_ = (self.position() - target_).norm();  // (2.13)
   formation_error_.add(fe);
   integral_ += fe * dt;
   ticks_ += 1.0;

@@ -47,6 +47,11 @@ class FormationMetrics {
 
   double distance() const { return distance_; }
   const Vec2& target() const { return target_; }
+  /// m, the last tick's d - d_target: the value the distance_error_* metrics accumulate (3.5).
+  double distanceError() const { return distance_error_; }
+  /// m, the last tick's |self - target|: the value the formation_error_* metrics accumulate
+  /// (2.13); the recorder keeps it as `target_distance`.
+  double targetDistance() const { return target_distance_; }
   const FormationGoal& goal() const { return goal_; }
   double steadyErrorRms() const { return steady_.rms(); }
   /// m, the largest |d - d_target| over the steady part; NaN before it began.
@@ -62,6 +67,7 @@ class FormationMetrics {
   PathProgress self_progress_, leader_progress_;
   double distance_ = 0.0;
   Vec2 target_ = Vec2::Zero();
+  double distance_error_ = 0.0, target_distance_ = 0.0;  // the last tick's, m
   bool steady_started_ = false;
   RunningStats error_, steady_, formation_error_;
   double entered_band_at_ = -1.0;  // s, time of the first tick in the band

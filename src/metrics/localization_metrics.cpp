@@ -5,11 +5,11 @@
 namespace formsim {
 
 void LocalizationMetrics::add(const Pose2& estimate, const Pose2& truth) {
-  const double err = (estimate.position() - truth.position()).norm();
+  const double err = positionError(estimate, truth);
   if (!converged_ && err <= kConvergedWithin) converged_ = true;
   if (!converged_) return;
   error_.add(err);
-  heading_error_.add(wrapAngle(estimate.theta - truth.theta));
+  heading_error_.add(headingError(estimate, truth));
   errors_.push_back(err);
 }
 

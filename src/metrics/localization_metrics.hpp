@@ -10,6 +10,16 @@
 
 namespace formsim {
 
+/// m, |estimate - truth| of the position: the one definition the metrics and the recorded
+/// `localization_error` series share.
+inline double positionError(const Pose2& estimate, const Pose2& truth) {
+  return (estimate.position() - truth.position()).norm();
+}
+/// rad, estimate theta - truth theta wrapped to [-pi, pi) (`heading_error`).
+inline double headingError(const Pose2& estimate, const Pose2& truth) {
+  return wrapAngle(estimate.theta - truth.theta);
+}
+
 class LocalizationMetrics {
  public:
   /// m: the error counts from the first tick at or under it (the thesis's e_max), so a filter's

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "localization/amcl.hpp"
+#include "metrics/localization_metrics.hpp"
 
 namespace formsim {
 
@@ -37,12 +38,14 @@ void Recorder::reserve(std::uint64_t ticks, const std::vector<std::size_t>& valu
   time_.reserve(samples);
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     Robot& r = robots_[i];
-    for (Series* s : {&r.truth, &r.odom, &r.estimate, &r.cmd}) s->data.reserve(samples * s->cols);
+    for (Series* s :
+         {&r.truth, &r.odom, &r.estimate, &r.cmd, &r.localization_error, &r.heading_error})
+      s->data.reserve(samples * s->cols);
     if (r.setup.particles) r.particles.data.reserve(samples);
-    if (r.setup.formation) {
-      r.formation_distance.data.reserve(samples);
-      r.formation_target.data.reserve(2 * samples);
-    }
+    if (r.setup.formation)
+      for (Series* s :
+           {&r.formation_distance, &r.formation_target, &r.target_distance, &r.distance_error})
+        s->data.reserve(samples * s->cols);
     if (r.setup.particle_every) {
       const std::size_t clouds = static_cast<std::size_t>(ticks / r.setup.particle_every + 1);
       r.clouds.time.reserve(clouds);
@@ -98,6 +101,9 @@ void Recorder::addRobot(Robot& r, const RobotTick& t, const TickView& tick, bool
     r.formation_distance.data.push_back(formation->distance());
     r.formation_target.data.insert(r.formation_target.data.end(),
                                    {formation->target().x(), formation->target().y()});
+    // The values the formation metrics accumulated this tick, not a second computation.
+    r.target_distance.data.push_back(formation->targetDistance());
+    r.distance_error.data.push_back(formation->distanceError());
   }
   if (r.setup.particles && sample) r.particles.data.push_back(static_cast<double>(t.particles));
   if (r.setup.events) {
@@ -119,6 +125,9 @@ void Recorder::addRobot(Robot& r, const RobotTick& t, const TickView& tick, bool
     push(r.odom, t.odom);
     push(r.estimate, t.estimate_now);
     push(r.cmd, t.cmd);
+    // Of the rows just pushed: the estimate and the truth at the record's instant.
+    r.localization_error.data.push_back(positionError(t.estimate_now, t.truth));
+    r.heading_error.data.push_back(headingError(t.estimate_now, t.truth));
   }
 }
 
@@ -142,6 +151,12 @@ void Recorder::fill(R&& r, RobotResult& out) {
   if (f.setup.formation) {
     out.series.push_back(from(f.formation_distance));
     out.series.push_back(from(f.formation_target));
+  }
+  out.series.push_back(from(f.localization_error));
+  out.series.push_back(from(f.heading_error));
+  if (f.setup.formation) {
+    out.series.push_back(from(f.target_distance));
+    out.series.push_back(from(f.distance_error));
   }
   if (f.setup.events) {
     out.contact_time = from(f.contact_time);

@@ -48,7 +48,8 @@ class Recorder {
            std::span<const ParticleCloud> clouds = {});
   /// s, one per recorded sample.
   const std::vector<double>& time() const { return time_; }
-  /// Appends the robot's series to `out.series`, in the order the run file and hash expect.
+  /// Appends the robot's series to `out.series`, in the order the run file and hash expect;
+  /// the derived series (Series::derived) last.
   void write(std::size_t robot, RobotResult& out) const;
   /// The same, moving the series out: the robot's record is left empty.
   void take(std::size_t robot, RobotResult& out);
@@ -62,6 +63,11 @@ class Recorder {
     std::vector<Series> readings;  // per kept reading: its rows, then their times
     Series formation_distance{"formation_distance", 1, {}},
         formation_target{"formation_target", 2, {}};
+    // Derived at each record, here and nowhere else: readers plot these, never recompute them.
+    Series localization_error{"localization_error", 1, {}, true},
+        heading_error{"heading_error", 1, {}, true};
+    Series target_distance{"target_distance", 1, {}, true},
+        distance_error{"distance_error", 1, {}, true};
     ParticleClouds clouds;
     std::vector<double> contact_time;
     std::vector<std::uint8_t> waiting;

@@ -22,6 +22,7 @@ std::uint64_t RunResult::hash() const {
   for (const RobotResult& r : robots) {
     hashBytes(h, r.name.data(), r.name.size());
     for (const Series& s : r.series) {
+      if (s.derived) continue;  // a function of the series hashed here
       hashBytes(h, s.name.data(), s.name.size());
       hashDoubles(h, s.data);
     }

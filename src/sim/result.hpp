@@ -20,6 +20,9 @@ struct Series {
   std::string name;
   std::size_t cols = 1;
   std::vector<double> data;
+  /// A function of other recorded values (localization_error of truth and estimate, ...):
+  /// written to the file, but not part of RunResult::hash, which fingerprints what the run did.
+  bool derived = false;
   std::size_t rows() const { return cols ? data.size() / cols : 0; }
 };
 
@@ -77,6 +80,8 @@ struct RunResult {
   EndReason end_reason = EndReason::duration;
 
   /// FNV-1a over every recorded value and metric, in a fixed order: the determinism fingerprint.
+  /// Derived series (Series::derived) are left out: they add nothing a run could change on its
+  /// own, and a new one must not move the golden hash or a baseline.
   std::uint64_t hash() const;
 };
 

@@ -2,7 +2,9 @@
 // simulation: recording them changes nothing else, and what they hold is physically right.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <numeric>
 
 #include "scenario_runs.hpp"
@@ -152,6 +154,79 @@ TEST(Recording, TheKeysAppearInTheResolvedScenarioOnlyWhenGiven) {
   const ScenarioSpec slow =
       loadShipped("eight_offset_amcl", {"robots.leader.amcl.record_particles=0.5"});
   EXPECT_EQ(slow.robots[0].amcl->record_particles_every, 200u);
+}
+
+// The derived series are what they mean, recomputed here from the recorded poses, and at
+// record.every 1 (a record per tick) the formation metrics are exactly their statistics: the
+// series and the metrics read one value, so a reader plotting the series sees what was measured.
+TEST(Recording, DerivedSeriesAreWhatTheyMeanAndTheMetricsTheirStatistics) {
+  // An along-track and an offset follower, both with AMCL (a localisation error that moves).
+  for (const char* scenario : {"eight_distance_amcl", "eight_offset_amcl"}) {
+    SCOPED_TRACE(scenario);
+    const RunResult r = runShipped(scenario, {"duration=15", "record.every=1"});
+    ASSERT_EQ(r.time.size(), r.ticks);
+    std::size_t followers = 0;
+    for (const RobotResult& robot : r.robots) {
+      SCOPED_TRACE(robot.name);
+      const Series* truth = robot.find("truth");
+      const Series* estimate = robot.find("estimate");
+      const Series* error = robot.find("localization_error");
+      const Series* heading = robot.find("heading_error");
+      ASSERT_TRUE(truth && estimate && error && heading);
+      EXPECT_TRUE(error->derived && heading->derived);
+      EXPECT_FALSE(truth->derived || estimate->derived);
+      ASSERT_EQ(error->rows(), r.time.size());
+      ASSERT_EQ(heading->rows(), r.time.size());
+      double largest = 0.0;
+      for (std::size_t k = 0; k < r.time.size(); ++k) {
+        const double* t = &truth->data[3 * k];
+        const double* e = &estimate->data[3 * k];
+        ASSERT_NEAR(error->data[k], std::hypot(e[0] - t[0], e[1] - t[1]), 1e-12) << k;
+        // Wrapped: the same angle as the difference, in [-pi, pi).
+        const double h = heading->data[k], d = e[2] - t[2];
+        ASSERT_GE(h, -std::numbers::pi) << k;
+        ASSERT_LT(h, std::numbers::pi) << k;
+        ASSERT_NEAR(std::sin(h), std::sin(d), 1e-12) << k;
+        ASSERT_NEAR(std::cos(h), std::cos(d), 1e-12) << k;
+        largest = std::max(largest, error->data[k]);
+      }
+      EXPECT_GT(largest, 0.005);  // AMCL's estimate is not the truth: the check above bites
+
+      const auto d_target = robot.number_attrs.find("d_target");
+      if (d_target == robot.number_attrs.end()) {
+        EXPECT_FALSE(robot.find("target_distance") || robot.find("distance_error"));
+        continue;
+      }
+      ++followers;
+      const Series* target = robot.find("formation_target");
+      const Series* d = robot.find("formation_distance");
+      const Series* to_target = robot.find("target_distance");
+      const Series* d_error = robot.find("distance_error");
+      ASSERT_TRUE(target && d && to_target && d_error);
+      EXPECT_TRUE(to_target->derived && d_error->derived);
+      ASSERT_EQ(to_target->rows(), r.time.size());
+      ASSERT_EQ(d_error->rows(), r.time.size());
+      // (2.12)/(2.13) and (3.5), summed in tick order as a reader of the series would.
+      double sum = 0.0, e_sum = 0.0, e_abs = 0.0, e_sq = 0.0;
+      for (std::size_t k = 0; k < r.time.size(); ++k) {
+        const double* t = &truth->data[3 * k];
+        const double* o = &target->data[2 * k];
+        ASSERT_NEAR(to_target->data[k], std::hypot(t[0] - o[0], t[1] - o[1]), 1e-12) << k;
+        ASSERT_EQ(d_error->data[k], d->data[k] - d_target->second) << k;
+        sum += to_target->data[k];
+        e_sum += d_error->data[k];
+        e_abs += std::abs(d_error->data[k]);
+        e_sq += d_error->data[k] * d_error->data[k];
+      }
+      const double n = static_cast<double>(r.time.size());
+      EXPECT_EQ(metric(r, robot.name, "formation_error_sum"), sum);
+      EXPECT_EQ(metric(r, robot.name, "formation_error_mean"), sum / n);
+      EXPECT_EQ(metric(r, robot.name, "distance_error_mean"), e_sum / n);
+      EXPECT_EQ(metric(r, robot.name, "distance_error_abs_mean"), e_abs / n);
+      EXPECT_EQ(metric(r, robot.name, "distance_error_rms"), std::sqrt(e_sq / n));
+    }
+    EXPECT_EQ(followers, 1u);
+  }
 }
 
 }  // namespace

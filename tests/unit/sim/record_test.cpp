@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <span>
+#include <string>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -67,8 +68,9 @@ TEST(Recorder, SamplesEveryRecordEveryTicksButKeepsEveryScan) {
   EXPECT_DOUBLE_EQ(rec.time()[2], 0.06);
   RobotResult rr;
   rec.write(0, rr);
-  ASSERT_EQ(rr.series.size(), 6u);  // truth, odom, estimate, cmd, scan, scan_time
-  const char* names[] = {"truth", "odom", "estimate", "cmd", "scan", "scan_time"};
+  ASSERT_EQ(rr.series.size(), 8u);  // truth, odom, estimate, cmd, scan, scan_time, derived
+  const char* names[] = {"truth", "odom",      "estimate",           "cmd",
+                         "scan",  "scan_time", "localization_error", "heading_error"};
   for (std::size_t i = 0; i < rr.series.size(); ++i) EXPECT_EQ(rr.series[i].name, names[i]);
   const Series& truth = *rr.find("truth");
   ASSERT_EQ(truth.rows(), 3u);
@@ -87,7 +89,7 @@ TEST(Recorder, AKeptReadingNeverTakenStillHasItsSeries) {
   rec.add(v, f.metrics);
   RobotResult rr;
   rec.write(0, rr);
-  ASSERT_EQ(rr.series.size(), 7u);  // the four, particles, scan, scan_time
+  ASSERT_EQ(rr.series.size(), 9u);  // the four, particles, scan, scan_time, the two derived
   EXPECT_EQ(rr.series[4].name, "particles");
   EXPECT_EQ(rr.find("scan")->rows(), 0u);
   EXPECT_EQ(rr.find("scan_time")->rows(), 0u);
@@ -101,7 +103,7 @@ TEST(Recorder, OptionalSeriesOnlyWhenSetUp) {
   rec.add(v, f.metrics);
   RobotResult rr;
   rec.write(0, rr);
-  EXPECT_EQ(rr.series.size(), 4u);
+  EXPECT_EQ(rr.series.size(), 6u);  // the four and localization_error, heading_error
   EXPECT_EQ(rr.find("scan"), nullptr);
   EXPECT_EQ(rr.find("particles"), nullptr);
 }
@@ -143,10 +145,10 @@ TEST(Recorder, KeepsParticleCloudsOnTheirOwnPeriodCarriedToTheRecordsInstant) {
   EXPECT_FLOAT_EQ(c.weight[0], 0.5f);
   EXPECT_FLOAT_EQ(c.weight[2], 0.25f);
   EXPECT_FLOAT_EQ(c.weight[4], 0.25f);  // the second cloud's second particle
-  // Nothing else changed: no events, the usual four series.
+  // Nothing else changed: no events, the usual four series and the two derived ones.
   EXPECT_FALSE(rr.contact_time);
   EXPECT_FALSE(rr.waiting);
-  EXPECT_EQ(rr.series.size(), 4u);
+  EXPECT_EQ(rr.series.size(), 6u);
 }
 
 TEST(Recorder, KeepsEveryContactBeginAndTheWaitingFlagOfEachRecord) {
@@ -191,6 +193,44 @@ TEST(RunResultHash, OptInSeriesCountOnlyWhenPresent) {
   EXPECT_NE(r.hash(), with_cloud);
   r.robots[0].particle_clouds.reset();
   EXPECT_EQ(r.hash(), plain);
+}
+
+// Derived series are functions of hashed ones: adding one, or changing its values, leaves the
+// hash (and so the golden hash and the baselines) where it was; the same series not marked
+// derived is hashed.
+TEST(RunResultHash, DerivedSeriesAreLeftOut) {
+  RunResult r;
+  r.time = {0.01, 0.02};
+  r.robots.resize(1);
+  r.robots[0].name = "a";
+  r.robots[0].series.push_back({"truth", 1, {1.0, 2.0}});
+  const std::uint64_t plain = r.hash();
+  r.robots[0].series.push_back({"localization_error", 1, {0.1, 0.2}, true});
+  EXPECT_EQ(r.hash(), plain);
+  r.robots[0].series.back().data[1] = 7.0;
+  EXPECT_EQ(r.hash(), plain);
+  r.robots[0].series.back().derived = false;
+  EXPECT_NE(r.hash(), plain);
+}
+
+// The recorder's derived series sit after the hashed ones and are marked derived; a follower's
+// are the values its formation metrics accumulated that tick.
+TEST(Recorder, DerivedSeriesFollowTheHashedOnesAndAreMarked) {
+  Fixture f;
+  Recorder rec({RobotRecordSetup{}}, 1);
+  for (std::uint64_t k = 0; k < 3; ++k) {
+    const TickView v = f.tick(k);
+    f.metrics.add(v);
+    rec.add(v, f.metrics);
+  }
+  RobotResult rr;
+  rec.write(0, rr);
+  std::vector<std::string> names;
+  for (const Series& s : rr.series) names.push_back(s.name + (s.derived ? "*" : ""));
+  EXPECT_EQ(names, (std::vector<std::string>{"truth", "odom", "estimate", "cmd",
+                                             "localization_error*", "heading_error*"}));
+  // The fixture leaves the estimate after the step at the origin: the error is the truth's x.
+  EXPECT_EQ(rr.find("localization_error")->data, (std::vector<double>{0.1, 0.2, 0.1 * 3}));
 }
 
 }  // namespace
