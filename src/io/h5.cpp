@@ -183,6 +183,10 @@ Handle openGroup(const Handle& parent, const std::string& name) {
   return make(H5Gopen2(id(parent), name.c_str(), H5P_DEFAULT), H5Gclose, "group " + name);
 }
 
+Handle openObject(const Handle& parent, const std::string& name) {
+  return make(H5Oopen(id(parent), name.c_str(), H5P_DEFAULT), H5Oclose, "object " + name);
+}
+
 bool exists(const Handle& parent, const std::string& path) {
   // Check each component: H5Lexists fails on a missing intermediate link.
   std::size_t pos = 0;

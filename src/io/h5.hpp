@@ -36,6 +36,8 @@ Handle openFile(const std::string& path, bool writable);
 void flush(const Handle& file);
 Handle createGroup(const Handle& parent, const std::string& name);  ///< creates intermediates
 Handle openGroup(const Handle& parent, const std::string& name);
+/// A group or a dataset (e.g. to give a dataset attributes).
+Handle openObject(const Handle& parent, const std::string& name);
 bool exists(const Handle& parent, const std::string& path);
 /// Copies the object at `src_path` under `src` (with everything below it) to `dest_name`
 /// under `dest`.

@@ -9,6 +9,7 @@
 #include "io/h5.hpp"
 #include "io/output_path.hpp"
 #include "io/version.hpp"
+#include "sim/series_catalog.hpp"
 
 namespace formsim {
 
@@ -16,9 +17,22 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Gives every dataset under `g` its `unit`, `description` and `rows` from sim/series_catalog.hpp,
+// so the file says what each series is (one table; readers walk the file, not a copy of it).
+void describeDatasets(const h5::Handle& g) {
+  for (const std::string& name : h5::children(g))
+    if (const SeriesDescription* d = describeSeries(name)) {
+      h5::Handle ds = h5::openObject(g, name);
+      h5::writeAttr(ds, "unit", std::string(d->unit));
+      h5::writeAttr(ds, "description", std::string(d->description));
+      if (!d->rows.empty()) h5::writeAttr(ds, "rows", std::string(d->rows));
+    }
+}
+
 // The run's datasets and metrics under `group` (a run file's root, or a series part's).
 void writeRunGroup(const h5::Handle& group, const RunResult& result, bool compress) {
   h5::writeMatrix(group, "time", result.time, result.time.size(), 0, compress);
+  describeDatasets(group);
   for (const RobotResult& r : result.robots) {
     h5::Handle g = h5::createGroup(group, "robots/" + r.name);
     for (const auto& [k, v] : r.attrs) h5::writeAttr(g, k, v);
@@ -37,6 +51,7 @@ void writeRunGroup(const h5::Handle& group, const RunResult& result, bool compre
       h5::writeFloats(g, "particle_pose", c->pose, c->pose.size() / 3, 3, true);
       h5::writeFloats(g, "particle_weight", c->weight, c->weight.size(), 0, true);
     }
+    describeDatasets(g);
     h5::Handle m = h5::createGroup(group, "metrics/" + r.name);
     for (const auto& [k, v] : r.metrics) h5::writeScalar(m, k, v);
   }

@@ -2,6 +2,7 @@
 // tables, and the one FNV-1a whose values the files and the golden hash depend on.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
@@ -374,6 +375,56 @@ TEST(RunFile, KeepsParticleCloudsContactsAndWaitingWhenAskedFor) {
   for (const char* name : {"particle_time", "particle_offset", "particle_pose", "particle_weight",
                            "contact_time", "waiting"})
     EXPECT_FALSE(h5::exists(p, std::string("robots/leader/") + name)) << name;
+}
+
+// Every dataset a run writes says what it is: its unit and description from the one catalog
+// (sim/series_catalog.hpp), and where its rows pair with another dataset's, which. Checked on a
+// run keeping everything it can (scans, particle clouds, events), as a run file and a series part.
+TEST(RunFile, EveryDatasetCarriesItsUnitAndDescription) {
+  const std::string dir = folder("described");
+  ControllerRegistry registry = builtinControllers();
+  LoadOptions options;
+  options.overrides = {"duration=0.5", "robots.leader.amcl.record_particles=25",
+                       "record.events=true", "robots.leader.laser.record=true"};
+  const ScenarioSpec spec = loadScenario(
+      std::string(FORMSIM_SOURCE_DIR) + "/scenarios/eight_offset_amcl.yaml", options, registry);
+  const RunResult result = runScenario(spec, registry);
+  writeRunFile(dir + "/run.h5", spec, result, false);
+  writeSeriesPart(dir + "/part.h5", result);
+  for (const char* file : {"/run.h5", "/part.h5"}) {
+    SCOPED_TRACE(file);
+    h5::Handle f = h5::openFile(dir + file, false);
+    std::vector<std::string> seen;
+    const auto check = [&](const h5::Handle& g, const std::string& where, const std::string& name) {
+      SCOPED_TRACE(where + name);
+      const h5::Handle ds = h5::openObject(g, name);
+      ASSERT_TRUE(h5::hasAttr(ds, "unit"));
+      ASSERT_TRUE(h5::hasAttr(ds, "description"));
+      EXPECT_FALSE(h5::readStringAttr(ds, "unit").empty());
+      EXPECT_GT(h5::readStringAttr(ds, "description").size(), 10u);
+      if (!h5::hasAttr(ds, "rows")) return;
+      // The rows pair one to one with the dataset the attribute names.
+      const std::string rows = h5::readStringAttr(ds, "rows");
+      const h5::Handle& owner = rows == "time" ? f : g;
+      ASSERT_TRUE(h5::exists(owner, rows)) << rows;
+      EXPECT_EQ(h5::shapeOf(g, name)[0], h5::shapeOf(owner, rows)[0]) << rows;
+    };
+    check(f, "/", "time");
+    for (const std::string& robot : h5::children(h5::openGroup(f, "robots"))) {
+      const h5::Handle g = h5::openGroup(f, "robots/" + robot);
+      for (const std::string& name : h5::children(g)) {
+        check(g, "/robots/" + robot + "/", name);
+        if (robot == "leader") seen.push_back(name);
+      }
+    }
+    // The walk met every kind of series, the opt-in ones and the derived ones too.
+    for (const char* name : {"truth", "scan", "scan_time", "particle_time", "particle_offset",
+                             "particle_pose", "particle_weight", "contact_time", "waiting",
+                             "localization_error", "heading_error", "path"})
+      EXPECT_NE(std::find(seen.begin(), seen.end(), name), seen.end()) << name;
+    EXPECT_TRUE(h5::exists(f, "robots/follower/target_distance"));
+    EXPECT_TRUE(h5::exists(f, "robots/follower/distance_error"));
+  }
 }
 
 // Swarms: the resolved scenario of 300 robots (about 100 KB) and an experiment text of the same
