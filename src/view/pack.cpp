@@ -360,24 +360,26 @@ void writeRobot(JsonWriter& w, const h5::Handle& root, const std::string& name,
       w.key("estimate");
       writePoses(w, pick(*estimate, 3, frames), f, compact);
     }
-    if (truth && estimate) {
-      std::vector<double> err;
-      for (const std::size_t k : frames)
-        err.push_back(std::hypot((*estimate)[k * 3] - (*truth)[k * 3],
-                                 (*estimate)[k * 3 + 1] - (*truth)[k * 3 + 1]));
-      w.key("localization_error").f32(err, {f});
-    }
+    // The derived series as the run recorded them (sim/recorder.cpp), never recomputed here;
+    // a file from before they were recorded lacks them, and the page says which it lacks.
+    std::vector<std::string> not_recorded;
+    if (const auto err = series(g, "localization_error", n, 1))
+      w.key("localization_error").f32(pick(*err, 1, frames), {f});
+    else if (estimate)
+      not_recorded.push_back("localization_error");
     if (const auto d = series(g, "formation_distance", n, 1))
       w.key("formation_distance").f32(pick(*d, 1, frames), {f});
     if (const auto target = series(g, "formation_target", n, 2)) {
       w.key("formation_target").f32(pick(*target, 2, frames), {f, 2});
-      if (truth) {
-        std::vector<double> opt;
-        for (const std::size_t k : frames)
-          opt.push_back(std::hypot((*truth)[k * 3] - (*target)[k * 2],
-                                   (*truth)[k * 3 + 1] - (*target)[k * 2 + 1]));
-        w.key("optimal_distance").f32(opt, {f});
-      }
+      if (const auto d = series(g, "target_distance", n, 1))
+        w.key("target_distance").f32(pick(*d, 1, frames), {f});
+      else
+        not_recorded.push_back("target_distance");
+    }
+    if (!not_recorded.empty()) {
+      w.key("not_recorded").beginArray();
+      for (const std::string& s : not_recorded) w.string(s);
+      w.endArray();
     }
     if (rs.laser) writeLaser(w, *rs.laser);
     writeScans(w, g, limits, layer_budget);

@@ -1,6 +1,7 @@
 # formsim view (src/view): the packer in C++ (GoogleTest), the page's pure logic in node's test
 # runner, and the pages themselves in headless Chromium (pytest + selenium, label `browser`).
-formsim_test(view_test SOURCES view_test.cpp DEPS formsim::view formsim::io yaml-cpp)
+formsim_test(view_test SOURCES view_test.cpp DEPS formsim::view formsim::io formsim::scenario
+                                                   formsim::sim yaml-cpp)
 target_compile_definitions(view_test PRIVATE FORMSIM_CLI="$<TARGET_FILE:formsim>"
                                              FORMSIM_PLUGIN_NO_ENTRY="$<TARGET_FILE:plugin_no_entry>")
 add_dependencies(view_test formsim plugin_no_entry)

@@ -14,7 +14,11 @@
 #include <string>
 #include <vector>
 
+#include "control/controller.hpp"
 #include "io/h5.hpp"
+#include "io/run_file.hpp"
+#include "scenario/loader.hpp"
+#include "sim/simulation.hpp"
 #include "support/run_cli.hpp"
 #include "view/json_writer.hpp"
 #include "view/pack.hpp"
@@ -190,18 +194,77 @@ TEST_F(ViewPack, ArraysHoldTheFileValuesInTheirShapes) {
   ASSERT_EQ(tr.shape, (std::vector<std::size_t>{time.size(), 3}));
   for (std::size_t i = 0; i < truth.size(); ++i)
     ASSERT_EQ(tr.values[i], static_cast<double>(static_cast<float>(truth[i]))) << i;
-  const Array opt = decode(fol["optimal_distance"]);
-  ASSERT_EQ(product(opt.shape), time.size());
-  for (std::size_t k = 0; k < time.size(); k += 97) {
-    const double want =
-        std::hypot(truth[k * 3] - target[k * 2], truth[k * 3 + 1] - target[k * 2 + 1]);
-    EXPECT_NEAR(opt.values[k], want, 1e-6 * (1 + want));
+  // The derived series as recorded, to float precision (the page's arrays are f32).
+  for (const char* key : {"target_distance", "localization_error"}) {
+    SCOPED_TRACE(key);
+    const std::vector<double> recorded = h5::readDoubles(g, key);
+    const Array a = decode(fol[key]);
+    ASSERT_EQ(a.shape, std::vector<std::size_t>{time.size()});
+    for (std::size_t k = 0; k < time.size(); ++k)
+      ASSERT_EQ(a.values[k], static_cast<double>(static_cast<float>(recorded[k]))) << k;
   }
+  EXPECT_FALSE(fol["not_recorded"]);
   const Array path = decode(robots[0]["path"]);
   EXPECT_EQ(path.shape.size(), 2u);
   EXPECT_EQ(path.shape[1], 2u);
   EXPECT_GT(path.shape[0], 10u);
   EXPECT_GT(d["run"]["metrics"]["follower"]["distance_travelled"].as<double>(), 0.5);
+}
+
+// A run file whose derived series are not what recomputing them from the poses gives: the page
+// holds the recorded values (a packer that recomputes fails), and a file without them (as
+// formsim wrote before recording them) gets no such curve, and the robot says what it lacks.
+TEST(ViewDerived, ThePageHoldsTheRecordedSeriesAndNeverRecomputesThem) {
+  ControllerRegistry registry = builtinControllers();
+  LoadOptions options;
+  options.overrides = {"duration=3"};
+  const ScenarioSpec spec = loadScenario(kScenarios + "eight_offset_amcl.yaml", options, registry);
+  RunResult result = runScenario(spec, registry);
+  for (RobotResult& r : result.robots)
+    for (Series& s : r.series)
+      if (s.derived)
+        for (std::size_t k = 0; k < s.data.size(); ++k)
+          s.data[k] = 10.0 + static_cast<double>(k % 7);  // nothing a pose difference gives
+  const std::string edited = tmp("derived_edited.h5"), old = tmp("derived_old.h5");
+  writeRunFile(edited, spec, result, true);
+  for (RobotResult& r : result.robots)
+    std::erase_if(r.series, [](const Series& s) { return s.derived; });
+  writeRunFile(old, spec, result, true);
+
+  const YAML::Node page = YAML::Load(view::packRunFile(edited));
+  std::size_t checked = 0;
+  for (const YAML::Node& robot : page["run"]["robots"]) {
+    const std::string name = robot["name"].as<std::string>();
+    SCOPED_TRACE(name);
+    const RobotResult& r = result.robots[name == "leader" ? 0 : 1];
+    for (const char* key : {"localization_error", "target_distance"}) {
+      if (!robot[key]) continue;
+      const Array a = decode(robot[key]);
+      ASSERT_EQ(product(a.shape), result.time.size());
+      ASSERT_EQ(a.values.size(), result.time.size());
+      for (std::size_t k = 0; k < a.values.size(); ++k)
+        ASSERT_EQ(a.values[k], 10.0 + static_cast<double>(k % 7)) << key << " " << k;
+      ++checked;
+    }
+    EXPECT_EQ(r.name, name);
+    EXPECT_FALSE(robot["not_recorded"]);
+  }
+  EXPECT_EQ(checked, 3u);  // both robots' localization_error, the follower's target_distance
+
+  const YAML::Node before = YAML::Load(view::packRunFile(old));
+  for (const YAML::Node& robot : before["run"]["robots"]) {
+    const std::string name = robot["name"].as<std::string>();
+    SCOPED_TRACE(name);
+    EXPECT_FALSE(robot["localization_error"] || robot["target_distance"]);
+    std::vector<std::string> missing;
+    for (const YAML::Node& m : robot["not_recorded"]) missing.push_back(m.as<std::string>());
+    if (name == "follower")
+      EXPECT_EQ(missing, (std::vector<std::string>{"localization_error", "target_distance"}));
+    else
+      EXPECT_EQ(missing, std::vector<std::string>{"localization_error"});
+  }
+  fs::remove(edited);
+  fs::remove(old);
 }
 
 TEST_F(ViewPack, LongRunsAreStridedInTimeAndCrowdsQuantized) {

@@ -54,7 +54,7 @@
     const timelineBox = el('div', {class: 'timeline'}, [el('div', {class: 'slider-box'}, [slider, marks]), controls, layerBox]);
     const plotDefs = [
       {key: 'formation_distance', title: 'formation distance (m), d_target dashed, band shaded'},
-      {key: 'optimal_distance', title: 'distance to the optimal point |truth - formation_target| (m)'},
+      {key: 'target_distance', title: 'distance to the optimal point |truth - formation_target| (m)'},
       {key: 'localization_error', title: 'localization error |estimate - truth| (m)'},
     ];
     const plots = plotDefs.map((d) => {
@@ -121,6 +121,12 @@
       for (const r of robots) if (r[key] && r.detailed) cs.push({t: times, y: r[key], color: rgb(r.color), label: r.name, robot: r});
       return cs;
     }
+    // Why a panel has no curve: a file from before the series was recorded is told apart from a
+    // run that has nothing to show (the page never recomputes a series the file lacks).
+    function emptyNote(key) {
+      if (robots.some((r) => (r.not_recorded || []).includes(key))) return key + ' not recorded in this file (an older formsim)';
+      return key === 'localization_error' ? 'no estimate recorded' : 'no followers in this run';
+    }
     function drawPlots() {
       for (const p of plots) {
         const s = fitCanvas(p.canvas);
@@ -148,7 +154,7 @@
         }
         p.curves = curves;
         p.frame = FV.drawSeries(s.ctx, s.w, s.h, {t0: t0, t1: t1, curves: curves, lines: lines, bands: bands, extra: extra,
-          title: p.title, empty: p.key === 'localization_error' ? 'no estimate recorded' : 'no followers in this run'});
+          title: p.title, empty: emptyNote(p.key)});
       }
     }
     function drawCursors() {
@@ -207,7 +213,7 @@
       const lines = [r.name + ' (' + (r.controller || '?') + ', ' + (r.localization || '?') + ')',
         'x ' + p[0].toFixed(3) + ' m, y ' + p[1].toFixed(3) + ' m, \u03b8 ' + (p[2] * 180 / Math.PI).toFixed(1) + '\u00b0'];
       if (r.leader) lines.push('leader ' + r.leader + (Number.isFinite(r.d_target) ? ', d_target ' + r.d_target + ' m' : ''));
-      for (const k of ['formation_distance', 'optimal_distance', 'localization_error'])
+      for (const k of ['formation_distance', 'target_distance', 'localization_error'])
         if (r[k]) lines.push(k.replace('_', ' ') + ' ' + FV.fmt(FV.valueAt(r[k], 1, 0, f)) + ' m');
       if (r.waits && FV.inIntervals(r.waits, state.t)) lines.push('waiting (safety rule)');
       return lines.join('\n');

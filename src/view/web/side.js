@@ -16,6 +16,10 @@
     sideEl.appendChild(el('h2', {text: 'Provenance'}));
     sideEl.appendChild(table);
     for (const w of run.warnings || []) sideEl.appendChild(el('p', {class: 'warning', text: w}));
+    for (const r of robots)
+      if (r.not_recorded && r.not_recorded.length)
+        sideEl.appendChild(el('p', {class: 'warning', text: r.name + ': the file records no ' + r.not_recorded.join(', ') +
+          ' (written by an older formsim); those panels are left out'}));
     // What of the recorded scans and particle sets the page holds (pack.hpp's limits).
     for (const r of robots) {
       const kept = [];
