@@ -13,16 +13,6 @@ from dataclasses import dataclass, field
 import h5py
 import numpy as np
 
-# Per-robot time series of a run file and their trailing shape; "path" is not time-indexed.
-TIME_SERIES = {
-    "truth": (3,),
-    "odom": (3,),
-    "estimate": (3,),
-    "cmd": (2,),
-    "formation_distance": (),
-    "formation_target": (2,),
-    "particles": (),
-}
 STATUS_OK = "ok"
 
 
@@ -77,8 +67,14 @@ def _attrs(obj):
 class Robot:
     name: str
     attrs: dict
-    series: dict  # dataset name -> numpy array, only the datasets present
+    series: dict  # dataset name -> numpy array: every dataset of the robot's group
     metrics: dict = field(default_factory=dict)
+    # dataset name -> its attributes (`unit`, `description`, `rows`; empty in files before 0.2)
+    series_attrs: dict = field(default_factory=dict)
+
+    def unit(self, key):
+        """The recorded unit of series KEY, or None where the file does not say."""
+        return self.series_attrs.get(key, {}).get("unit")
 
     @property
     def leader(self):
@@ -131,7 +127,8 @@ def _layout_errors(read):
 
 @_layout_errors
 def read_run(path):
-    """Read a run file: root attributes, /time, every robot's datasets and metrics."""
+    """Read a run file: root attributes, /time, every robot's datasets (with their attributes)
+    and metrics."""
     with _open(path, "run") as f:
         if "time" not in f or "robots" not in f:
             raise FormsimFileError(f"{path}: run file without /time or /robots")
@@ -139,19 +136,41 @@ def read_run(path):
         metrics = f["metrics"] if "metrics" in f else {}
         robots = {}
         for name, group in f["robots"].items():
-            series = {}
-            for key, trailing in TIME_SERIES.items():
-                if key in group:
-                    series[key] = group[key][:]
-                    _check_shape(path, f"/robots/{name}/{key}", series[key],
-                                 (len(time),) + trailing)
-            if "path" in group:
-                series["path"] = group["path"][:]
-                _check_shape(path, f"/robots/{name}/path", series["path"], (None, 2))
+            series, series_attrs = _read_series(path, f"/robots/{name}", group, time)
             robot_metrics = ({k: float(v[()]) for k, v in metrics[name].items()}
                              if name in metrics else {})
-            robots[name] = Robot(name, _attrs(group), series, robot_metrics)
+            robots[name] = Robot(name, _attrs(group), series, robot_metrics, series_attrs)
         return Run(path, _attrs(f), time, robots)
+
+
+def _read_series(path, where, group, time):
+    """Every dataset of a robot group, found by walking it, and each one's attributes.
+
+    formsim writes each dataset's `unit` and `description`, and `rows` where its rows pair one
+    to one with another dataset's entries ("time": one row per /time entry); the shapes are
+    checked by that, so no list of series names is kept here.
+    """
+    series, attrs = {}, {}
+    for key, obj in group.items():
+        if isinstance(obj, h5py.Dataset):
+            series[key] = obj[()]
+            attrs[key] = _attrs(obj)
+    for key, info in attrs.items():
+        rows = info.get("rows")
+        if rows == "time":
+            expected = len(time)
+        elif rows in series:
+            expected = len(series[rows])
+        elif rows is None:
+            continue
+        else:
+            raise FormsimFileError(f"{path}: {where}/{key} pairs its rows with '{rows}', "
+                                   f"which {where} does not hold")
+        _check_shape(path, f"{where}/{key}", series[key],
+                     (expected,) + (None,) * (series[key].ndim - 1))
+    if "path" in series:
+        _check_shape(path, f"{where}/path", series["path"], (None, 2))
+    return series, attrs
 
 
 def _check_shape(path, name, array, expected):

@@ -4,7 +4,10 @@
 usage: plot_run.py RUN.h5 [-o OUTDIR] [--format png,svg] [--print] [--skip SECONDS]
 
 Writes <stem>_trajectory, <stem>_formation_distance, <stem>_target_distance and
-<stem>_localisation_error; a figure whose datasets the file lacks is skipped with a note.
+<stem>_localization_error; a figure whose datasets the file lacks is skipped with a note.
+Every curve is a series formsim recorded and every number a metric it computed: nothing the
+simulation derives is derived again here (a file without a derived series loses that curve,
+with a warning).
 """
 
 import argparse
@@ -17,9 +20,6 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import formsim_h5  # noqa: E402
 import plotting  # noqa: E402
 
-# numpy 2 renamed trapz; Debian 12 ships 1.24.
-_trapezoid = getattr(np, "trapezoid", None) or np.trapz
-
 # How each pose source is drawn in the trajectory figure; the robot gives the colour.
 POSE_STYLES = {
     "truth": dict(linestyle="-", linewidth=1.6),
@@ -28,17 +28,21 @@ POSE_STYLES = {
 }
 
 
-def target_distance(robot):
-    """|true position - formation_target| per record (NaN where the target is undefined)."""
-    return np.hypot(*(robot.series["truth"][:, :2] - robot.series["formation_target"]).T)
+def recorded(robots, key, notes, needs=()):
+    """The robots of ROBOTS that recorded series KEY.
+
+    A robot that has the series KEY is derived from (NEEDS) but not KEY itself comes from a file
+    written before formsim recorded KEY: it is left out, with a note, never recomputed.
+    """
+    have = [r for r in robots if key in r.series]
+    for r in robots:
+        if key not in r.series and needs and set(needs) <= r.series.keys():
+            notes.append(f"{r.name}: the file records no {key} (written by an older formsim); "
+                         f"its {key} curve is left out")
+    return have
 
 
-def pose_error(robot, source):
-    """Position error |source - truth| per record, source = 'estimate' or 'odom'."""
-    return np.hypot(*(robot.series[source][:, :2] - robot.series["truth"][:, :2]).T)
-
-
-def trajectory_figure(run, colours):
+def trajectory_figure(run, colours, notes):
     fig, ax = plotting.new_axes(f"Trajectories - {formsim_h5.provenance(run.attrs)}",
                                 "x [m]", "y [m]", figsize=(7, 7))
     for name, robot in run.robots.items():
@@ -64,7 +68,7 @@ def trajectory_figure(run, colours):
     return fig
 
 
-def formation_distance_figure(run, colours):
+def formation_distance_figure(run, colours, notes):
     followers = [r for r in run.followers if "formation_distance" in r.series]
     if not followers:
         return None
@@ -85,32 +89,30 @@ def formation_distance_figure(run, colours):
     return fig
 
 
-def target_distance_figure(run, colours):
-    followers = [r for r in run.followers if {"formation_target", "truth"} <= r.series.keys()]
+def target_distance_figure(run, colours, notes):
+    followers = recorded(run.followers, "target_distance", notes, ("truth", "formation_target"))
     if not followers:
         return None
     fig, ax = plotting.new_axes(
         f"Distance to optimal formation point - {formsim_h5.provenance(run.attrs)}",
         "time [s]", "distance to formation_target [m]")
     for robot in followers:
-        ax.plot(run.time, target_distance(robot), color=colours[robot.name], label=robot.name)
+        ax.plot(run.time, robot.series["target_distance"], color=colours[robot.name],
+                label=robot.name)
     ax.legend(fontsize=8)
     return fig
 
 
-def localisation_error_figure(run, colours):
-    robots = [r for r in run.robots.values()
-              if "truth" in r.series and ({"estimate", "odom"} & r.series.keys())]
+def localization_error_figure(run, colours, notes):
+    robots = recorded(run.robots.values(), "localization_error", notes, ("truth", "estimate"))
     if not robots:
         return None
     fig, ax = plotting.new_axes(
-        f"Localisation error - {formsim_h5.provenance(run.attrs)}",
-        "time [s]", "position error [m]")
+        f"Localization error - {formsim_h5.provenance(run.attrs)}",
+        "time [s]", "|estimate - truth| [m]")
     for robot in robots:
-        for source in ("estimate", "odom"):
-            if source in robot.series:
-                ax.plot(run.time, pose_error(robot, source), color=colours[robot.name],
-                        label=f"{robot.name} |{source} - truth|", **POSE_STYLES[source])
+        ax.plot(run.time, robot.series["localization_error"], color=colours[robot.name],
+                label=f"{robot.name} ({robot.attrs.get('localization', '?')})")
     ax.legend(fontsize=8)
     return fig
 
@@ -119,55 +121,41 @@ FIGURES = {
     "trajectory": trajectory_figure,
     "formation_distance": formation_distance_figure,
     "target_distance": target_distance_figure,
-    "localisation_error": localisation_error_figure,
+    "localization_error": localization_error_figure,
 }
 
 
-def make_figures(run):
-    """{figure name: Figure or None (data missing)} for every figure of FIGURES."""
+def make_figures(run, notes=None):
+    """{figure name: Figure or None (data missing)} for every figure of FIGURES.
+
+    NOTES, a list, receives a line for every curve left out because the file lacks its series.
+    """
+    notes = [] if notes is None else notes
     colours = plotting.robot_colours(run.robots)
-    return {name: build(run, colours) for name, build in FIGURES.items()}
+    return {name: build(run, colours, notes) for name, build in FIGURES.items()}
 
 
 def summary(run, skip=0.0):
-    """The numbers behind the figures, as {dotted key: float}, over records with t >= skip.
+    """The numbers behind the figures, as {dotted key: float}.
 
-    The formation error statistics are (3.5) (signed mean) plus mean |e| and RMS, as the
-    reading notes ask; the target distance is given as the thesis's sum (2.12), its mean and
-    its time integral, because the sum alone depends on the step count.
+    Every metric formsim computed, as `<robot>.<metric>` (per tick over the whole run, or its
+    steady part for the `_steady` ones; `docs/scenario.md`): the formation errors (3.5) and
+    (2.12)/(2.13) and the localisation errors are these, never recomputed from the records.
+    Besides them the statistics of the plotted formation distance d(t),
+    `<follower>.formation_distance.{mean,min,max}`, over the records with t >= SKIP.
     """
-    keep = run.time >= skip
-    t = run.time[keep]
     out = {}
+    for robot in run.robots.values():
+        for metric, value in robot.metrics.items():
+            out[f"{robot.name}.{metric}"] = value
+    keep = run.time >= skip
     for robot in run.followers:
-        key = robot.name
         if "formation_distance" in robot.series:
             d = robot.series["formation_distance"][keep]
-            out[f"{key}.formation_distance.mean"] = np.nanmean(d)
-            out[f"{key}.formation_distance.min"] = np.nanmin(d)
-            out[f"{key}.formation_distance.max"] = np.nanmax(d)
-            if robot.d_target is not None:
-                e = d - robot.d_target
-                out[f"{key}.formation_error.mean"] = np.nanmean(e)
-                out[f"{key}.formation_error.abs_mean"] = np.nanmean(np.abs(e))
-                out[f"{key}.formation_error.rms"] = np.sqrt(np.nanmean(e ** 2))
-                if robot.band is not None:
-                    out[f"{key}.formation_error.in_band_fraction"] = np.mean(
-                        np.abs(e) <= robot.band)
-        if {"formation_target", "truth"} <= robot.series.keys():
-            dt = target_distance(robot)[keep]
-            finite = np.isfinite(dt)
-            out[f"{key}.target_distance.mean"] = np.nanmean(dt)
-            out[f"{key}.target_distance.max"] = np.nanmax(dt)
-            out[f"{key}.target_distance.sum"] = np.nansum(dt)
-            out[f"{key}.target_distance.integral"] = _trapezoid(dt[finite], t[finite])
-    for robot in run.robots.values():
-        for source in ("estimate", "odom"):
-            if {source, "truth"} <= robot.series.keys():
-                err = pose_error(robot, source)[keep]
-                out[f"{robot.name}.{source}_error.rms"] = np.sqrt(np.mean(err ** 2))
-                out[f"{robot.name}.{source}_error.max"] = np.max(err)
-                out[f"{robot.name}.{source}_error.final"] = err[-1]
+            if np.isfinite(d).any():
+                out[f"{robot.name}.formation_distance.mean"] = np.nanmean(d)
+                out[f"{robot.name}.formation_distance.min"] = np.nanmin(d)
+                out[f"{robot.name}.formation_distance.max"] = np.nanmax(d)
     return {k: float(v) for k, v in out.items()}
 
 
@@ -178,7 +166,8 @@ def parse_args(argv):
     parser.add_argument("--print", dest="print_numbers", action="store_true",
                         help="print the plotted numbers as 'key value' lines on stdout")
     parser.add_argument("--skip", type=float, default=0.0, metavar="SECONDS",
-                        help="leave out t < SECONDS (start-up transient) from --print numbers")
+                        help="leave out t < SECONDS (start-up transient) from the formation "
+                             "distance statistics of --print (the metrics are formsim's own)")
     return parser.parse_args(argv)
 
 
@@ -188,7 +177,11 @@ def main(argv=None):
     if len(run.time) == 0:
         raise formsim_h5.FormsimFileError(f"{args.run}: /time is empty, nothing to plot")
     outdir, stem = plotting.output_location(args.run, args.outdir)
-    for name, fig in make_figures(run).items():
+    notes = []
+    figures = make_figures(run, notes)
+    for note in notes:
+        print(f"plot_run.py: warning: {note}", file=sys.stderr)
+    for name, fig in figures.items():
         if fig is None:
             print(f"plot_run.py: note: {name} skipped, the file has no data for it",
                   file=sys.stderr)

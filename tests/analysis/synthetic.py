@@ -41,11 +41,28 @@ def pose(xy):
     return np.column_stack([xy, heading(xy)])
 
 
-def write_run(path, strings="vlen", minimal=False, n=400):
+# What the formsim writer records beside the poses (sim/recorder.cpp): here deliberately not
+# what recomputing them from truth, estimate and formation_target would give, so a reader that
+# recomputes instead of reading them fails its test.
+DERIVED = ("localization_error", "heading_error")
+FOLLOWER_DERIVED = ("target_distance", "distance_error")
+
+
+def _describe(dataset, key):
+    # The attributes formsim's io/run_file.cpp gives each dataset (the text is the test's own).
+    dataset.attrs["unit"] = "m"
+    dataset.attrs["description"] = f"synthetic {key}"
+    if key != "path":
+        dataset.attrs["rows"] = "time"
+
+
+def write_run(path, strings="vlen", minimal=False, n=400, old=False):
     """A leader on the eight and two followers, `dist` (distance) and `off` (offset).
 
     With minimal=True only /time and the leader's truth are written (no optional data).
-    Returns the arrays written, so tests can compute expectations from them.
+    With old=True the file is as formsim wrote it before it recorded derived series: no
+    localization_error, heading_error, target_distance, distance_error, and no dataset
+    attributes. Returns the arrays written, so tests can compute expectations from them.
     """
     rng = np.random.default_rng(7)
     time = np.arange(n) * DT
@@ -79,6 +96,7 @@ def write_run(path, strings="vlen", minimal=False, n=400):
         f["time"] = time
         data["time"] = time
         robots = {"leader": dict(truth=leader)}
+        metrics = {}
         if not minimal:
             robots["leader"].update(
                 odom=leader + drift, estimate=leader + rng.normal(0, 0.02, leader.shape),
@@ -89,6 +107,15 @@ def write_run(path, strings="vlen", minimal=False, n=400):
             robots["off"] = dict(truth=off, odom=off + 2 * drift, estimate=off + 2 * drift,
                                  formation_distance=np.hypot(*(off[:, :2] - leader[:, :2]).T),
                                  formation_target=target, path=target[3:])
+            if not old:
+                wobble = 0.5 + 0.25 * np.sin(0.7 * time)
+                for name, series in robots.items():
+                    series["localization_error"] = wobble * (1 + len(name))
+                    series["heading_error"] = 0.01 * np.cos(time) * len(name)
+                robots["dist"]["target_distance"] = 3.0 + np.cos(time)
+                robots["dist"]["distance_error"] = -0.2 + 0.1 * np.sin(2 * time)
+                robots["off"]["target_distance"] = 1.0 + 0.1 * time
+                robots["off"]["distance_error"] = 0.3 * np.exp(-time)
         attrs = {"leader": dict(controller="giovanni", localization="amcl"),
                  "dist": dict(controller="distance_follower", localization="odometry",
                               leader="leader", d_target=2.0, band=0.1),
@@ -103,8 +130,22 @@ def write_run(path, strings="vlen", minimal=False, n=400):
                     g.attrs[key] = value
             for key, value in series.items():
                 g[key] = value
+                if not old:
+                    _describe(g[key], key)
             f[f"metrics/{name}/distance_travelled"] = 12.5
             f[f"metrics/{name}/collisions"] = 0.0
+        if not minimal:
+            # Per-tick metrics: by construction unlike any statistic of the 400 records.
+            metrics["dist"] = dict(distance_error_mean=-0.0123, distance_error_abs_mean=0.0456,
+                                   distance_error_rms=0.0789, formation_error_mean=0.321,
+                                   formation_error_sum=1234.5, time_in_formation=0.875)
+            metrics["off"] = dict(distance_error_mean=0.111, formation_error_mean=0.222)
+            metrics["leader"] = dict(localization_error_rms=0.0333, heading_error_rms=0.0044)
+            for name, values in metrics.items():
+                for key, value in values.items():
+                    f[f"metrics/{name}/{key}"] = value
+        data["metrics"] = {name: dict(distance_travelled=12.5, collisions=0.0, **values)
+                           for name, values in metrics.items()}
         data["robots"] = robots
         data["attrs"] = attrs
     return data

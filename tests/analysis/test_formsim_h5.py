@@ -26,7 +26,43 @@ def test_run_attrs_series_and_roles(run_file):
     for name, series in data["robots"].items():
         for key, value in series.items():
             np.testing.assert_array_equal(run.robots[name].series[key], value)
-    assert leader.metrics == {"distance_travelled": 12.5, "collisions": 0.0}
+    assert leader.metrics == data["metrics"]["leader"]
+    # Found by walking the file, each with the attributes the writer gave it.
+    assert set(dist.series) == set(data["robots"]["dist"])
+    assert dist.unit("target_distance") == "m"
+    assert dist.series_attrs["target_distance"]["rows"] == "time"
+
+
+def test_every_dataset_is_found_with_its_attributes(tmp_path):
+    # The opt-in series a hand-copied list of names once missed: scans, particle clouds,
+    # contact begins, waiting flags, and a series no reader knows yet.
+    path = tmp_path / "run.h5"
+    data = synthetic.write_run(path)
+    n = len(data["time"])
+    extra = {"scan": (np.full((7, 5), 2.5), "scan_time"), "scan_time": (np.arange(7.0), None),
+             "particle_time": (np.array([1.0, 2.0]), None),
+             "particle_offset": (np.array([0, 3, 5], dtype=np.uint64), None),
+             "particle_pose": (np.zeros((5, 3), dtype=np.float32), None),
+             "particle_weight": (np.full(5, 0.2, dtype=np.float32), None),
+             "contact_time": (np.array([0.5]), None),
+             "waiting": (np.zeros(n, dtype=np.uint8), "time"),
+             "future_series": (np.ones(n), "time")}
+    with h5py.File(path, "a") as f:
+        for key, (value, rows) in extra.items():
+            f[f"robots/leader/{key}"] = value
+            f[f"robots/leader/{key}"].attrs["unit"] = "s"
+            f[f"robots/leader/{key}"].attrs["description"] = key
+            if rows:
+                f[f"robots/leader/{key}"].attrs["rows"] = rows
+    leader = formsim_h5.read_run(str(path)).robots["leader"]
+    for key, (value, _) in extra.items():
+        np.testing.assert_array_equal(leader.series[key], value)
+        assert leader.series_attrs[key]["description"] == key
+    with h5py.File(path, "a") as f:
+        del f["robots/leader/scan_time"]
+        f["robots/leader/scan_time"] = np.arange(6.0)
+    with pytest.raises(formsim_h5.FormsimFileError, match=r"scan has shape \(7, 5\)"):
+        formsim_h5.read_run(str(path))
 
 
 def test_minimal_run_has_only_what_was_written(tmp_path):
@@ -86,8 +122,10 @@ def test_wrong_kind_and_malformed_shapes(tmp_path):
     run = tmp_path / "run.h5"
     synthetic.write_run(run)
     with h5py.File(run, "a") as f:
+        attrs = dict(f["robots/dist/formation_distance"].attrs)
         del f["robots/dist/formation_distance"]
         f["robots/dist/formation_distance"] = np.zeros(5)
+        f["robots/dist/formation_distance"].attrs.update(attrs)
     with pytest.raises(formsim_h5.FormsimFileError, match="formation_distance has shape"):
         formsim_h5.read_run(str(run))
 

@@ -1,4 +1,6 @@
-"""plot_run.py: the plotted curves and printed numbers equal numpy computed here."""
+"""plot_run.py: the plotted curves are the recorded series and the printed numbers the file's
+metrics. The synthetic file's derived series and metrics differ from what recomputing them from
+the poses would give, so a plot_run.py that recomputes one fails here."""
 
 import subprocess
 import sys
@@ -60,28 +62,49 @@ def test_formation_distance_with_target_and_band(run_file):
     assert ax.get_xlabel() == "time [s]" and ax.get_ylabel() == "distance [m]"
 
 
-def test_target_distance_is_hypot_to_formation_target(run_file):
+def recomputed_target_distance(series):
+    return np.hypot(*(series["truth"][:, :2] - series["formation_target"]).T)
+
+
+def test_target_distance_is_the_recorded_series(run_file):
     path, data = run_file
     fig = figures(path)["target_distance"]
-    off = data["robots"]["off"]
-    expected = np.sqrt(((off["truth"][:, :2] - off["formation_target"]) ** 2).sum(axis=1))
-    t, d = ydata(fig, "off")
-    np.testing.assert_array_equal(t, data["time"])
-    np.testing.assert_allclose(d, expected, equal_nan=True)
-    assert np.isnan(d[:3]).all()  # undefined target: a gap, not a zero
     labels = [line.get_label() for line in fig.axes[0].get_lines()]
-    assert labels == ["off"]  # the distance follower has no formation_target
+    assert labels == ["dist", "off"]  # every follower records it; the leader does not
+    for name in labels:
+        series = data["robots"][name]
+        t, d = ydata(fig, name)
+        np.testing.assert_array_equal(t, data["time"])
+        np.testing.assert_array_equal(d, series["target_distance"])
+        if "formation_target" in series:
+            # Not the recomputation from truth and formation_target.
+            assert not np.allclose(d, recomputed_target_distance(series), equal_nan=True)
 
 
-def test_localisation_error_is_hypot_of_differences(run_file):
+def test_localization_error_is_the_recorded_series(run_file):
     path, data = run_file
-    fig = figures(path)["localisation_error"]
+    fig = figures(path)["localization_error"]
     for name, series in data["robots"].items():
-        for source in ("estimate", "odom"):
-            dx = series[source][:, 0] - series["truth"][:, 0]
-            dy = series[source][:, 1] - series["truth"][:, 1]
-            _, err = ydata(fig, f"{name} |{source} - truth|")
-            np.testing.assert_allclose(err, np.sqrt(dx ** 2 + dy ** 2), rtol=1e-12)
+        localization = data["attrs"][name]["localization"]
+        _, err = ydata(fig, f"{name} ({localization})")
+        np.testing.assert_array_equal(err, series["localization_error"])
+        recomputed = np.hypot(*(series["estimate"][:, :2] - series["truth"][:, :2]).T)
+        assert not np.allclose(err, recomputed)
+
+
+def test_old_file_leaves_out_the_derived_curves_and_says_so(tmp_path):
+    path = tmp_path / "old.h5"
+    synthetic.write_run(path, old=True)
+    notes = []
+    figs = plot_run.make_figures(formsim_h5.read_run(str(path)), notes)
+    # Nothing recomputed: without the recorded series the panels are absent.
+    assert figs["target_distance"] is None and figs["localization_error"] is None
+    assert figs["trajectory"] is not None and figs["formation_distance"] is not None
+    assert sorted(notes) == sorted(
+        [f"{name}: the file records no localization_error (written by an older formsim); "
+         f"its localization_error curve is left out" for name in ("leader", "dist", "off")]
+        + ["off: the file records no target_distance (written by an older formsim); "
+           "its target_distance curve is left out"])
 
 
 def test_minimal_file_skips_panels(tmp_path):
@@ -89,33 +112,20 @@ def test_minimal_file_skips_panels(tmp_path):
     synthetic.write_run(path, minimal=True)
     figs = figures(str(path))
     assert figs["formation_distance"] is None and figs["target_distance"] is None
-    assert figs["localisation_error"] is None
+    assert figs["localization_error"] is None
     assert [line.get_label() for line in figs["trajectory"].axes[0].get_lines()
             if not line.get_label().startswith("_")] == ["leader truth"]
 
 
 def expected_numbers(data, skip):
+    # The metrics as the file holds them, whatever the records say.
+    out = {f"{robot}.{key}": value
+           for robot, metrics in data["metrics"].items() for key, value in metrics.items()}
     keep = data["time"] >= skip
-    out = {}
     d = data["robots"]["dist"]["formation_distance"][keep]
-    e = d - 2.0
     out["dist.formation_distance.mean"] = d.mean()
-    out["dist.formation_error.mean"] = e.mean()
-    out["dist.formation_error.abs_mean"] = np.abs(e).mean()
-    out["dist.formation_error.rms"] = np.sqrt((e ** 2).mean())
-    out["dist.formation_error.in_band_fraction"] = (np.abs(e) <= 0.1).mean()
-    off = data["robots"]["off"]
-    td = np.linalg.norm(off["truth"][:, :2] - off["formation_target"], axis=1)[keep]
-    t = data["time"][keep]
-    ok = ~np.isnan(td)
-    out["off.target_distance.mean"] = td[ok].mean()
-    out["off.target_distance.sum"] = td[ok].sum()
-    out["off.target_distance.integral"] = np.sum(
-        (td[ok][1:] + td[ok][:-1]) / 2 * np.diff(t[ok]))
-    lead = data["robots"]["leader"]
-    err = np.linalg.norm(lead["estimate"][:, :2] - lead["truth"][:, :2], axis=1)[keep]
-    out["leader.estimate_error.rms"] = np.sqrt((err ** 2).mean())
-    out["leader.estimate_error.max"] = err.max()
+    out["dist.formation_distance.min"] = d.min()
+    out["dist.formation_distance.max"] = d.max()
     return out
 
 
@@ -123,8 +133,17 @@ def expected_numbers(data, skip):
 def test_summary_numbers(run_file, skip):
     path, data = run_file
     numbers = plot_run.summary(formsim_h5.read_run(path), skip)
-    for key, value in expected_numbers(data, skip).items():
+    expected = expected_numbers(data, skip)
+    for key, value in expected.items():
         assert numbers[key] == pytest.approx(value, rel=1e-12), key
+    # The formation errors are the metrics, not statistics of the records.
+    e = data["robots"]["dist"]["formation_distance"] - 2.0
+    assert numbers["dist.distance_error_mean"] != pytest.approx(e.mean(), rel=1e-3)
+    assert numbers["dist.formation_error_mean"] != pytest.approx(
+        data["robots"]["dist"]["target_distance"].mean(), rel=1e-3)
+    assert set(numbers) == set(expected) | {"off.formation_distance.mean",
+                                            "off.formation_distance.min",
+                                            "off.formation_distance.max"}
 
 
 def run_script(script, *args, cwd=None):
@@ -145,6 +164,18 @@ def test_cli_writes_png_and_svg_and_prints(tmp_path, script):
     printed = dict(line.split() for line in result.stdout.splitlines())
     for key, value in expected_numbers(data, 0.0).items():
         assert float(printed[key]) == pytest.approx(value, rel=1e-8), key
+    assert "warning" not in result.stderr
+
+
+def test_cli_warns_about_an_old_file(tmp_path, script):
+    path = tmp_path / "old.h5"
+    synthetic.write_run(path, old=True)
+    result = run_script(script, str(path), "-o", str(tmp_path / "figs"), "--format", "png")
+    assert result.returncode == 0, result.stderr
+    assert ("plot_run.py: warning: off: the file records no target_distance (written by an "
+            "older formsim)") in result.stderr
+    assert "localization_error skipped" in result.stderr
+    assert not (tmp_path / "figs" / "old_localization_error.png").exists()
 
 
 def test_cli_default_outdir_and_format(tmp_path, script):

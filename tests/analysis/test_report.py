@@ -34,6 +34,8 @@ def write_run(path, metrics, d_target=2.0):
         f.move("robots/dist", "robots/follower")
         f.move("metrics/dist", "metrics/follower")
         for name, value in metrics.items():
+            if f"metrics/follower/{name}" in f:
+                del f[f"metrics/follower/{name}"]
             f[f"metrics/follower/{name}"] = value
         f["metrics/leader/localization_error_max"] = 0.0594
 
