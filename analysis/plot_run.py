@@ -104,7 +104,9 @@ def target_distance_figure(run, colours, notes):
 
 
 def localization_error_figure(run, colours, notes):
-    robots = recorded(run.robots.values(), "localization_error", notes, ("truth", "estimate"))
+    # A ground-truth robot's estimate is its truth: it records no error, and lacks none.
+    localized = [r for r in run.robots.values() if r.attrs.get("localization") != "truth"]
+    robots = recorded(localized, "localization_error", notes, ("truth", "estimate"))
     if not robots:
         return None
     fig, ax = plotting.new_axes(

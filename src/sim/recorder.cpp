@@ -38,9 +38,11 @@ void Recorder::reserve(std::uint64_t ticks, const std::vector<std::size_t>& valu
   time_.reserve(samples);
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     Robot& r = robots_[i];
-    for (Series* s :
-         {&r.truth, &r.odom, &r.estimate, &r.cmd, &r.localization_error, &r.heading_error})
-      s->data.reserve(samples * s->cols);
+    for (Series* s : {&r.truth, &r.odom, &r.estimate, &r.cmd}) s->data.reserve(samples * s->cols);
+    if (r.setup.localized) {
+      r.localization_error.data.reserve(samples);
+      r.heading_error.data.reserve(samples);
+    }
     if (r.setup.particles) r.particles.data.reserve(samples);
     if (r.setup.formation)
       for (Series* s :
@@ -125,6 +127,8 @@ void Recorder::addRobot(Robot& r, const RobotTick& t, const TickView& tick, bool
     push(r.odom, t.odom);
     push(r.estimate, t.estimate_now);
     push(r.cmd, t.cmd);
+  }
+  if (r.setup.localized && sample) {
     // Of the rows just pushed: the estimate and the truth at the record's instant.
     r.localization_error.data.push_back(positionError(t.estimate_now, t.truth));
     r.heading_error.data.push_back(headingError(t.estimate_now, t.truth));
@@ -152,8 +156,10 @@ void Recorder::fill(R&& r, RobotResult& out) {
     out.series.push_back(from(f.formation_distance));
     out.series.push_back(from(f.formation_target));
   }
-  out.series.push_back(from(f.localization_error));
-  out.series.push_back(from(f.heading_error));
+  if (f.setup.localized) {
+    out.series.push_back(from(f.localization_error));
+    out.series.push_back(from(f.heading_error));
+  }
   if (f.setup.formation) {
     out.series.push_back(from(f.target_distance));
     out.series.push_back(from(f.distance_error));

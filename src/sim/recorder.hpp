@@ -25,6 +25,9 @@ struct RobotRecordSetup {
   std::uint64_t particle_every = 0;  ///< ticks between two particle clouds kept; 0: none
   std::size_t max_particles = 0;     ///< the largest cloud, for reserve()
   bool events = false;               ///< contact begins and waiting flags
+  /// The estimate is not the truth (odometry, AMCL): localisation and heading error are kept,
+  /// as the localisation metrics are measured, only then.
+  bool localized = false;
 };
 
 /// A robot's AMCL particles as the record phase sees them: the particles of the last filter

@@ -37,11 +37,15 @@ constexpr std::array kSeries = {
                       "cloud k is rows [offset[k], offset[k + 1]) of particle_pose/weight"},
     SeriesDescription{"particle_pose", "m, m, rad", "each kept particle's x, y, theta"},
     SeriesDescription{"particle_weight", "1", "each kept particle's weight (a cloud sums to 1)"},
-    SeriesDescription{"localization_error", "m",
-                      "derived: |estimate - truth| of the position at each record", "time"},
-    SeriesDescription{"heading_error", "rad",
-                      "derived: estimate theta - truth theta at each record, wrapped to [-pi, pi)",
-                      "time"},
+    SeriesDescription{
+        "localization_error", "m",
+        "derived, a robot that localises: |estimate - truth| of the position at each record",
+        "time"},
+    SeriesDescription{
+        "heading_error", "rad",
+        "derived, a robot that localises: estimate theta - truth theta at each record, wrapped "
+        "to [-pi, pi)",
+        "time"},
     SeriesDescription{
         "target_distance", "m",
         "derived, follower: |truth - formation_target| at each record, the (2.13) value "

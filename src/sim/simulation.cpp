@@ -184,6 +184,7 @@ struct Simulation::State {
         rec.reading_every.push_back(static_cast<std::uint64_t>(r.spec->laser->every));
       }
       rec.formation = m.formation.has_value();
+      rec.localized = m.localized;
       if (r.amcl && r.spec->amcl->record_particles_every) {
         rec.particle_every = r.spec->amcl->record_particles_every;
         rec.max_particles = static_cast<std::size_t>(r.spec->amcl->params.max_particles);

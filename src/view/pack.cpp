@@ -365,7 +365,7 @@ void writeRobot(JsonWriter& w, const h5::Handle& root, const std::string& name,
     std::vector<std::string> not_recorded;
     if (const auto err = series(g, "localization_error", n, 1))
       w.key("localization_error").f32(pick(*err, 1, frames), {f});
-    else if (estimate)
+    else if (estimate && textAttr(g, "localization") != "truth")  // truth: no error to show
       not_recorded.push_back("localization_error");
     if (const auto d = series(g, "formation_distance", n, 1))
       w.key("formation_distance").f32(pick(*d, 1, frames), {f});

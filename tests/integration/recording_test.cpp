@@ -227,6 +227,14 @@ TEST(Recording, DerivedSeriesAreWhatTheyMeanAndTheMetricsTheirStatistics) {
     }
     EXPECT_EQ(followers, 1u);
   }
+  // Ground-truth localization: the estimate is the truth, and no error series is kept (as no
+  // localisation metric is measured); the follower's formation series are.
+  const RunResult truth = runShipped("eight_offset", {"duration=2"});
+  for (const RobotResult& robot : truth.robots) {
+    EXPECT_FALSE(robot.find("localization_error") || robot.find("heading_error")) << robot.name;
+    EXPECT_FALSE(robot.metrics.count("localization_error_rms")) << robot.name;
+  }
+  EXPECT_TRUE(truth.robots[1].find("target_distance") && truth.robots[1].find("distance_error"));
 }
 
 }  // namespace

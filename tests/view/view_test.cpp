@@ -195,14 +195,14 @@ TEST_F(ViewPack, ArraysHoldTheFileValuesInTheirShapes) {
   for (std::size_t i = 0; i < truth.size(); ++i)
     ASSERT_EQ(tr.values[i], static_cast<double>(static_cast<float>(truth[i]))) << i;
   // The derived series as recorded, to float precision (the page's arrays are f32).
-  for (const char* key : {"target_distance", "localization_error"}) {
-    SCOPED_TRACE(key);
-    const std::vector<double> recorded = h5::readDoubles(g, key);
-    const Array a = decode(fol[key]);
-    ASSERT_EQ(a.shape, std::vector<std::size_t>{time.size()});
-    for (std::size_t k = 0; k < time.size(); ++k)
-      ASSERT_EQ(a.values[k], static_cast<double>(static_cast<float>(recorded[k]))) << k;
-  }
+  const std::vector<double> recorded = h5::readDoubles(g, "target_distance");
+  const Array to_target = decode(fol["target_distance"]);
+  ASSERT_EQ(to_target.shape, std::vector<std::size_t>{time.size()});
+  for (std::size_t k = 0; k < time.size(); ++k)
+    ASSERT_EQ(to_target.values[k], static_cast<double>(static_cast<float>(recorded[k]))) << k;
+  // Ground-truth localization: no error recorded, none shown, and nothing missing.
+  EXPECT_FALSE(h5::exists(g, "localization_error"));
+  EXPECT_FALSE(fol["localization_error"]);
   EXPECT_FALSE(fol["not_recorded"]);
   const Array path = decode(robots[0]["path"]);
   EXPECT_EQ(path.shape.size(), 2u);

@@ -68,9 +68,8 @@ TEST(Recorder, SamplesEveryRecordEveryTicksButKeepsEveryScan) {
   EXPECT_DOUBLE_EQ(rec.time()[2], 0.06);
   RobotResult rr;
   rec.write(0, rr);
-  ASSERT_EQ(rr.series.size(), 8u);  // truth, odom, estimate, cmd, scan, scan_time, derived
-  const char* names[] = {"truth", "odom",      "estimate",           "cmd",
-                         "scan",  "scan_time", "localization_error", "heading_error"};
+  ASSERT_EQ(rr.series.size(), 6u);  // truth, odom, estimate, cmd, scan, scan_time
+  const char* names[] = {"truth", "odom", "estimate", "cmd", "scan", "scan_time"};
   for (std::size_t i = 0; i < rr.series.size(); ++i) EXPECT_EQ(rr.series[i].name, names[i]);
   const Series& truth = *rr.find("truth");
   ASSERT_EQ(truth.rows(), 3u);
@@ -89,7 +88,7 @@ TEST(Recorder, AKeptReadingNeverTakenStillHasItsSeries) {
   rec.add(v, f.metrics);
   RobotResult rr;
   rec.write(0, rr);
-  ASSERT_EQ(rr.series.size(), 9u);  // the four, particles, scan, scan_time, the two derived
+  ASSERT_EQ(rr.series.size(), 7u);  // the four, particles, scan, scan_time
   EXPECT_EQ(rr.series[4].name, "particles");
   EXPECT_EQ(rr.find("scan")->rows(), 0u);
   EXPECT_EQ(rr.find("scan_time")->rows(), 0u);
@@ -103,8 +102,9 @@ TEST(Recorder, OptionalSeriesOnlyWhenSetUp) {
   rec.add(v, f.metrics);
   RobotResult rr;
   rec.write(0, rr);
-  EXPECT_EQ(rr.series.size(), 6u);  // the four and localization_error, heading_error
+  EXPECT_EQ(rr.series.size(), 4u);
   EXPECT_EQ(rr.find("scan"), nullptr);
+  EXPECT_EQ(rr.find("localization_error"), nullptr);  // not localized: the estimate is the truth
   EXPECT_EQ(rr.find("particles"), nullptr);
 }
 
@@ -145,10 +145,10 @@ TEST(Recorder, KeepsParticleCloudsOnTheirOwnPeriodCarriedToTheRecordsInstant) {
   EXPECT_FLOAT_EQ(c.weight[0], 0.5f);
   EXPECT_FLOAT_EQ(c.weight[2], 0.25f);
   EXPECT_FLOAT_EQ(c.weight[4], 0.25f);  // the second cloud's second particle
-  // Nothing else changed: no events, the usual four series and the two derived ones.
+  // Nothing else changed: no events, the usual four series.
   EXPECT_FALSE(rr.contact_time);
   EXPECT_FALSE(rr.waiting);
-  EXPECT_EQ(rr.series.size(), 6u);
+  EXPECT_EQ(rr.series.size(), 4u);
 }
 
 TEST(Recorder, KeepsEveryContactBeginAndTheWaitingFlagOfEachRecord) {
@@ -213,11 +213,12 @@ TEST(RunResultHash, DerivedSeriesAreLeftOut) {
   EXPECT_NE(r.hash(), plain);
 }
 
-// The recorder's derived series sit after the hashed ones and are marked derived; a follower's
-// are the values its formation metrics accumulated that tick.
+// A localized robot's derived series sit after the hashed ones and are marked derived.
 TEST(Recorder, DerivedSeriesFollowTheHashedOnesAndAreMarked) {
   Fixture f;
-  Recorder rec({RobotRecordSetup{}}, 1);
+  RobotRecordSetup localized;
+  localized.localized = true;
+  Recorder rec({localized}, 1);
   for (std::uint64_t k = 0; k < 3; ++k) {
     const TickView v = f.tick(k);
     f.metrics.add(v);
