@@ -125,7 +125,7 @@
     // run that has nothing to show (the page never recomputes a series the file lacks).
     function emptyNote(key) {
       if (robots.some((r) => (r.not_recorded || []).includes(key))) return key + ' not recorded in this file (an older formsim)';
-      return key === 'localization_error' ? 'no estimate recorded' : 'no followers in this run';
+      return key === 'localization_error' ? 'no robot localises (ground truth only)' : 'no followers in this run';
     }
     function drawPlots() {
       for (const p of plots) {
