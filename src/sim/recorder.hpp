@@ -25,6 +25,9 @@ struct RobotRecordSetup {
   std::uint64_t particle_every = 0;  ///< ticks between two particle clouds kept; 0: none
   std::size_t max_particles = 0;     ///< the largest cloud, for reserve()
   bool events = false;               ///< contact begins and waiting flags
+  /// The estimate is not the truth (odometry, AMCL): localisation and heading error are kept,
+  /// as the localisation metrics are measured, only then.
+  bool localized = false;
 };
 
 /// A robot's AMCL particles as the record phase sees them: the particles of the last filter
@@ -48,7 +51,8 @@ class Recorder {
            std::span<const ParticleCloud> clouds = {});
   /// s, one per recorded sample.
   const std::vector<double>& time() const { return time_; }
-  /// Appends the robot's series to `out.series`, in the order the run file and hash expect.
+  /// Appends the robot's series to `out.series`, in the order the run file and hash expect;
+  /// the derived series (Series::derived) last.
   void write(std::size_t robot, RobotResult& out) const;
   /// The same, moving the series out: the robot's record is left empty.
   void take(std::size_t robot, RobotResult& out);
@@ -62,6 +66,11 @@ class Recorder {
     std::vector<Series> readings;  // per kept reading: its rows, then their times
     Series formation_distance{"formation_distance", 1, {}},
         formation_target{"formation_target", 2, {}};
+    // Derived at each record, here and nowhere else: readers plot these, never recompute them.
+    Series localization_error{"localization_error", 1, {}, true},
+        heading_error{"heading_error", 1, {}, true};
+    Series target_distance{"target_distance", 1, {}, true},
+        distance_error{"distance_error", 1, {}, true};
     ParticleClouds clouds;
     std::vector<double> contact_time;
     std::vector<std::uint8_t> waiting;

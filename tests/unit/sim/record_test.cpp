@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <span>
+#include <string>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -103,6 +104,7 @@ TEST(Recorder, OptionalSeriesOnlyWhenSetUp) {
   rec.write(0, rr);
   EXPECT_EQ(rr.series.size(), 4u);
   EXPECT_EQ(rr.find("scan"), nullptr);
+  EXPECT_EQ(rr.find("localization_error"), nullptr);  // not localized: the estimate is the truth
   EXPECT_EQ(rr.find("particles"), nullptr);
 }
 
@@ -191,6 +193,45 @@ TEST(RunResultHash, OptInSeriesCountOnlyWhenPresent) {
   EXPECT_NE(r.hash(), with_cloud);
   r.robots[0].particle_clouds.reset();
   EXPECT_EQ(r.hash(), plain);
+}
+
+// Derived series are functions of hashed ones: adding one, or changing its values, leaves the
+// hash (and so the golden hash and the baselines) where it was; the same series not marked
+// derived is hashed.
+TEST(RunResultHash, DerivedSeriesAreLeftOut) {
+  RunResult r;
+  r.time = {0.01, 0.02};
+  r.robots.resize(1);
+  r.robots[0].name = "a";
+  r.robots[0].series.push_back({"truth", 1, {1.0, 2.0}});
+  const std::uint64_t plain = r.hash();
+  r.robots[0].series.push_back({"localization_error", 1, {0.1, 0.2}, true});
+  EXPECT_EQ(r.hash(), plain);
+  r.robots[0].series.back().data[1] = 7.0;
+  EXPECT_EQ(r.hash(), plain);
+  r.robots[0].series.back().derived = false;
+  EXPECT_NE(r.hash(), plain);
+}
+
+// A localized robot's derived series sit after the hashed ones and are marked derived.
+TEST(Recorder, DerivedSeriesFollowTheHashedOnesAndAreMarked) {
+  Fixture f;
+  RobotRecordSetup localized;
+  localized.localized = true;
+  Recorder rec({localized}, 1);
+  for (std::uint64_t k = 0; k < 3; ++k) {
+    const TickView v = f.tick(k);
+    f.metrics.add(v);
+    rec.add(v, f.metrics);
+  }
+  RobotResult rr;
+  rec.write(0, rr);
+  std::vector<std::string> names;
+  for (const Series& s : rr.series) names.push_back(s.name + (s.derived ? "*" : ""));
+  EXPECT_EQ(names, (std::vector<std::string>{"truth", "odom", "estimate", "cmd",
+                                             "localization_error*", "heading_error*"}));
+  // The fixture leaves the estimate after the step at the origin: the error is the truth's x.
+  EXPECT_EQ(rr.find("localization_error")->data, (std::vector<double>{0.1, 0.2, 0.1 * 3}));
 }
 
 }  // namespace
