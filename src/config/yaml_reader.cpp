@@ -218,6 +218,18 @@ void yaml::checkDuplicateKeys(const YAML::Node& node, const std::string& file,
   walk.walk(node);
 }
 
+namespace {
+
+// What every YAML map file is checked for once it is parsed, from a file or from text.
+YAML::Node checkedMap(YAML::Node root, const std::string& file, const std::string& what) {
+  if (!root.IsMap())
+    throw ConfigError(file, 1, "", "the top level of a " + what + " file must be a YAML map");
+  yaml::checkDuplicateKeys(root, file, "");
+  return root;
+}
+
+}  // namespace
+
 YAML::Node loadYamlMap(const std::string& file, const std::string& what) {
   if (const std::string problem = inputFileProblem(file); !problem.empty())
     throw ConfigError(file, 0, "", std::string(what).append(" file ").append(problem));
@@ -229,10 +241,63 @@ YAML::Node loadYamlMap(const std::string& file, const std::string& what) {
   } catch (const YAML::Exception& e) {
     throw ConfigError(file, 0, "", std::string("cannot read: ") + e.what());
   }
-  if (!root.IsMap())
-    throw ConfigError(file, 1, "", "the top level of a " + what + " file must be a YAML map");
-  yaml::checkDuplicateKeys(root, file, "");
-  return root;
+  return checkedMap(root, file, what);
+}
+
+YAML::Node parseYamlMap(const std::string& text, const std::string& file, const std::string& what) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(file, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(file, 0, "", std::string("cannot read: ") + e.what());
+  }
+  return checkedMap(root, file, what);
+}
+
+}  // namespace formsim
+
+namespace formsim::yaml {
+struct MarkCopy;
+}
+
+// yaml-cpp offers no public way to give a node a position: Node's only setter is private, and
+// Node befriends every specialisation of its conversion helper as_if. This one, for a type of
+// our own, does that one thing and nothing else.
+template <>
+struct YAML::as_if<formsim::yaml::MarkCopy, void> {
+  static void copy(const YAML::Node& from, const YAML::Node& to) {
+    if (to.m_pNode != nullptr) to.m_pNode->set_mark(from.Mark());
+  }
+};
+
+namespace formsim {
+
+namespace {
+
+// `to` is YAML::Clone(from): the same shape, walked in step. An alias is walked at each of
+// its uses; checkDuplicateKeys has already bounded the values a document expands to.
+void copyMarks(const YAML::Node& from, const YAML::Node& to) {
+  YAML::as_if<yaml::MarkCopy, void>::copy(from, to);
+  if (from.IsSequence()) {
+    auto t = to.begin();
+    for (auto f = from.begin(); f != from.end(); ++f, ++t) copyMarks(*f, *t);
+  } else if (from.IsMap()) {
+    auto t = to.begin();
+    for (auto f = from.begin(); f != from.end(); ++f, ++t) {
+      copyMarks(f->first, t->first);
+      copyMarks(f->second, t->second);
+    }
+  }
+}
+
+}  // namespace
+
+YAML::Node copyWithMarks(const YAML::Node& node) {
+  const YAML::Node copy = YAML::Clone(node);
+  copyMarks(node, copy);
+  return copy;
 }
 
 std::string didYouMean(const std::string& word, const std::vector<std::string>& candidates) {
@@ -292,6 +357,14 @@ bool MapReader::has(const std::string& name) const {
 ConfigError MapReader::error(const std::string& name, const std::string& message) const {
   const YAML::Node c = child(name);
   return source_->error(keyOf(name), c.IsDefined() ? c : node_, message);
+}
+
+ConfigError MapReader::keyError(const std::string& name, const std::string& message) const {
+  if (node_.IsDefined() && node_.IsMap())
+    for (const auto& kv : node_)
+      if (kv.first.IsScalar() && kv.first.Scalar() == name)
+        return source_->error(keyOf(name), kv.first, message);
+  return error(name, message);
 }
 
 namespace {

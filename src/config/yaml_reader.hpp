@@ -59,6 +59,15 @@ std::string inputFileProblem(const std::string& path);
 /// repeated in any map, is an error too.
 YAML::Node loadYamlMap(const std::string& file, const std::string& what);
 
+/// The same for YAML text a caller already has: `file` is the name its errors give (the file
+/// the text came from, or one the caller names), and its lines are the text's.
+YAML::Node parseYamlMap(const std::string& text, const std::string& file, const std::string& what);
+
+/// A deep copy of `node` in which every node, keys included, keeps its position in the text it
+/// was parsed from, so that errors read from a changed copy still name the original lines
+/// (YAML::Clone gives every copied node an empty position).
+YAML::Node copyWithMarks(const YAML::Node& node);
+
 /// The closest candidate by edit distance, or "" when none is close.
 std::string didYouMean(const std::string& word, const std::vector<std::string>& candidates);
 
@@ -78,6 +87,8 @@ class MapReader {
   const std::shared_ptr<const YamlSource>& sourcePtr() const { return source_; }
   /// Error at this map (or at `name` inside it when present).
   ConfigError error(const std::string& name, const std::string& message) const;
+  /// Error at the key `name` itself, at its line (the key is wrong, not its value).
+  ConfigError keyError(const std::string& name, const std::string& message) const;
 
   double number(const std::string& name, double def, double min = -kInf, double max = kInf);
   double requiredNumber(const std::string& name, double min = -kInf, double max = kInf);

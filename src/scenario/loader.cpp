@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -131,6 +132,13 @@ LinkParams readLink(MapReader& r, double dt, const LinkParams& def) {
     r.consume("outages");
   }
   return l;
+}
+
+// A name read as `key` (a leader, a link's end) that refers to a robot: bad names are refused
+// as such, not as "unknown robot", so the rule reads the same wherever a name is written.
+void checkRobotReference(MapReader& r, const std::string& key, const std::string& name) {
+  if (const std::string problem = robotNameProblem(name); !problem.empty())
+    throw r.error(key, problem);
 }
 
 // Robot name -> index, built once: lookups by name would make validation O(N^2).
@@ -332,19 +340,27 @@ const std::set<std::string>& rosOnlyAmclKeys() {
   return keys;
 }
 
-Pose2 readInitialPose(MapReader& ar, const Pose2& start) {
+void readInitialPose(MapReader& ar, const Pose2& start, AmclSpec& a) {
   const double xy = kWorldCoordinate.max, angle = kAngleRange.max;
   if (!ar.has("initial_pose")) {
     ar.consume("initial_pose");
-    return start;
+    a.initial_pose = start;
+    return;
   }
-  if (!ar.node()["initial_pose"].IsMap()) return ar.pose("initial_pose", xy, angle);
+  // Read through a const node: the tree may be shared by other loads, and yaml-cpp's
+  // non-const operator[] adds the key it looks up.
+  const YAML::Node amcl = ar.node();
+  if (!amcl["initial_pose"].IsMap()) {
+    a.initial_pose = ar.pose("initial_pose", xy, angle);
+    a.initial_pose_from_start = {false, false, false};
+    return;
+  }
   MapReader ip = ar.map("initial_pose");  // nav2's form: {x, y, z, yaw}
-  const Pose2 p{ip.number("x", start.x, -xy, xy), ip.number("y", start.y, -xy, xy),
-                ip.number("yaw", start.theta, -angle, angle)};
+  a.initial_pose_from_start = {!ip.has("x"), !ip.has("y"), !ip.has("yaw")};
+  a.initial_pose = {ip.number("x", start.x, -xy, xy), ip.number("y", start.y, -xy, xy),
+                    ip.number("yaw", start.theta, -angle, angle)};
   ip.number("z", 0.0, -xy, xy);
   ip.finish();
-  return p;
 }
 
 // `record_particles` Hz as ticks between samples. Like `laser.record` it is formsim's own key
@@ -370,7 +386,7 @@ AmclSpec readAmcl(MapReader ar, const Pose2& start, double physics_rate) {
   AmclSpec a;
   a.record_particles_every = readParticleRecording(ar, physics_rate);
   a.params = readFields(ar, AmclParams::schema(), AmclParams{}, rosOnlyAmclKeys());
-  a.initial_pose = readInitialPose(ar, start);
+  readInitialPose(ar, start, a);
   // nav2_amcl's defaults: 0.5 m and pi/12 rad standard deviations.
   const std::vector<double> cov = ar.has("initial_cov") ? ar.numbers("initial_cov", 3)
                                                         : std::vector<double>{0.25, 0.25, 0.0685};
@@ -442,6 +458,7 @@ RobotSpec readRobot(MapReader r, const std::string& name, const ScenarioSpec& sp
   rs.encoders = readEncoders(r.map("encoders"));
   readSensing(r, rs, 1.0 / spec.dt);
   rs.leader = r.text("leader", "");
+  if (!rs.leader.empty()) checkRobotReference(r, "leader", rs.leader);
   if (r.has("path")) {
     rs.path = readPath(r.map("path"), scenario_file);
   } else {
@@ -456,13 +473,26 @@ RobotSpec readRobot(MapReader r, const std::string& name, const ScenarioSpec& sp
   return rs;
 }
 
+// A robot's name is its key under robots:, so the error is at the key's line; a robot that
+// only --set gives is named as the --set that made it.
+void checkRobotName(const MapReader& robots, const std::string& name) {
+  const std::string problem = robotNameProblem(name);
+  if (problem.empty()) return;
+  const std::string key = robots.keyOf(name);
+  for (const std::string& k : robots.source().overridden)
+    if (k == key || k.rfind(key + ".", 0) == 0) throw robots.source().setError(k, key, problem);
+  throw robots.keyError(name, problem);
+}
+
 void readRobots(MapReader& top, ScenarioSpec& spec, const ControllerRegistry& registry) {
   MapReader robots = top.map("robots");
   auto entries = top.entries("robots");
   if (entries.empty()) throw top.error("robots", "a scenario needs at least one robot");
   spec.robots.reserve(entries.size());
-  for (auto& [name, r] : entries)
+  for (auto& [name, r] : entries) {
+    checkRobotName(robots, name);
     spec.robots.push_back(readRobot(std::move(r), name, spec, registry));
+  }
   // Robots that do not collide with each other may share a start (the thesis's P(0,0)).
   if (const auto pair = spec.world.robot_collisions ? overlappingStarts(spec.robots) : std::nullopt)
     throw robots.map(spec.robots[pair->second].name)
@@ -499,6 +529,8 @@ void readLinks(MapReader& top, ScenarioSpec& spec) {
     ScenarioSpec::LinkOverride o;
     o.from = lr.text("from", "");
     o.to = lr.text("to", "");
+    checkRobotReference(lr, "from", o.from);
+    checkRobotReference(lr, "to", o.to);
     const auto to = index.find(o.to);
     if (to == index.end() || spec.robots[to->second].leader != o.from)
       throw lr.error("to", "no formation link " + o.from + " -> " + o.to);
@@ -542,11 +574,90 @@ ScenarioSpec readScenario(const std::shared_ptr<YamlSource>& source, YAML::Node&
 
 }  // namespace
 
+std::string robotNameProblem(const std::string& name) {
+  static const std::string kRule =
+      "a robot name is a letter or '_', then letters, digits, '_' or '-', at most " +
+      std::to_string(kMaxRobotNameLength) + " characters ([A-Za-z_][A-Za-z0-9_-]*)";
+  const auto letter = [](char c) {
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_';
+  };
+  const auto digitOrDash = [](char c) { return (c >= '0' && c <= '9') || c == '-'; };
+  std::string why;
+  if (name.empty()) {
+    why = "the robot name is empty";
+  } else if (name.size() > kMaxRobotNameLength) {
+    why = cat("the robot name is ", name.size(), " characters long");
+  } else if (!letter(name.front())) {
+    why = cat("the robot name '", name, "' does not start with a letter or '_'");
+  } else {
+    for (char c : name)
+      if (!letter(c) && !digitOrDash(c)) {
+        const auto byte = static_cast<unsigned char>(c);
+        char hex[8];
+        std::snprintf(hex, sizeof hex, "0x%02x", byte);
+        why = byte >= 0x20 && byte < 0x7f ? cat("the robot name '", name, "' contains '", c, "'")
+                                          : cat("the robot name '", name, "' contains the byte ",
+                                                hex, " (not an ASCII letter, digit, '_' or '-')");
+        break;
+      }
+  }
+  // Why it matters, so that the rule does not look arbitrary.
+  return why.empty() ? why
+                     : cat(why, ": ", kRule,
+                           ", since it names an HDF5 group, a --set key and a JSON string");
+}
+
+bool isValidRobotName(const std::string& name) { return robotNameProblem(name).empty(); }
+
+ScenarioSpec withStarts(const ScenarioSpec& spec, const std::vector<Pose2>& starts) {
+  ScenarioSpec moved = spec;
+  for (std::size_t i = 0; i < moved.robots.size(); ++i) {
+    RobotSpec& r = moved.robots[i];
+    r.start = starts.at(i);
+    if (r.amcl) {
+      const std::array<double, 3> at = {r.start.x, r.start.y, r.start.theta};
+      std::array<double*, 3> pose = {&r.amcl->initial_pose.x, &r.amcl->initial_pose.y,
+                                     &r.amcl->initial_pose.theta};
+      for (std::size_t k = 0; k < 3; ++k)
+        if (r.amcl->initial_pose_from_start[k]) *pose[k] = at[k];
+    }
+    const std::string key = "robots." + r.name + ".start";
+    if (!(std::abs(r.start.x) <= kWorldCoordinate.max &&
+          std::abs(r.start.y) <= kWorldCoordinate.max))
+      throw ConfigError(spec.source_file, 0, key,
+                        cat("the moved start (", formatNumber(r.start.x), ", ",
+                            formatNumber(r.start.y), ") is beyond the world's coordinates"));
+    if (const std::string problem = startProblem(moved.world, r); !problem.empty())
+      throw ConfigError(spec.source_file, 0, key, "the moved start: " + problem);
+  }
+  if (const auto pair =
+          moved.world.robot_collisions ? overlappingStarts(moved.robots) : std::nullopt)
+    throw ConfigError(spec.source_file, 0, "robots." + moved.robots[pair->second].name + ".start",
+                      "the moved start overlaps robot '" + moved.robots[pair->first].name + "'");
+  return moved;
+}
+
+ParsedScenario parseScenarioFile(const std::string& file) {
+  return {file, loadYamlMap(file, "scenario")};
+}
+
+ParsedScenario parseScenarioText(const std::string& text, const std::string& file) {
+  return {file, parseYamlMap(text, file, "scenario")};
+}
+
 ScenarioSpec loadScenario(const std::string& file, const LoadOptions& options,
                           ControllerRegistry& registry) {
+  return loadScenario(parseScenarioFile(file), options, registry);
+}
+
+ScenarioSpec loadScenario(const ParsedScenario& scenario, const LoadOptions& options,
+                          ControllerRegistry& registry) {
+  const std::string& file = scenario.file;
   auto source = std::make_shared<YamlSource>();
   source->file = file;
-  YAML::Node root = loadYamlMap(file, "scenario");
+  // Overrides change a copy: the parsed tree is shared by every load from it (a sweep's
+  // combinations). Without them the reader only reads it.
+  YAML::Node root = options.overrides.empty() ? scenario.root : copyWithMarks(scenario.root);
   applyOverrides(root, options.overrides, source->overridden, &source->overridden_lines);
   try {
     return readScenario(source, root, options, registry);

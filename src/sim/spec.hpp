@@ -41,7 +41,10 @@ constexpr std::optional<LocalizationKind> parseLocalizationKind(std::string_view
 
 struct AmclSpec {
   AmclParams params;
-  Pose2 initial_pose;                                         ///< mean of the initial belief
+  Pose2 initial_pose;  ///< mean of the initial belief
+  /// Which of initial_pose's x, y and yaw the file leaves to the start (nav2's map form may
+  /// give some): a start moved after loading (withStarts) moves these.
+  std::array<bool, 3> initial_pose_from_start = {true, true, true};
   Eigen::Matrix3d initial_cov = Eigen::Matrix3d::Identity();  ///< x, y, yaw variances
   bool global_localization = false;                           ///< uniform initial particles
   /// Ticks between two particle clouds kept in the run file (`amcl.record_particles`, in Hz,
