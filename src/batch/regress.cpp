@@ -293,52 +293,47 @@ std::string caseSignature(const RegressCase& c) {
 
 RegressSamples runRegressCase(const RegressCase& c, const std::vector<std::string>& extra_set,
                               std::size_t jobs) {
-  // One registry per loaded spec: a scenario's plugins register into the registry it is loaded
-  // with, and registering the same plugin twice into one is an error.
-  std::vector<std::unique_ptr<ControllerRegistry>> registries;
-  auto fresh = [&registries]() -> ControllerRegistry& {
-    registries.push_back(std::make_unique<ControllerRegistry>(builtinControllers()));
-    return *registries.back();
-  };
+  ControllerRegistry registry = builtinControllers();
   LoadOptions base;
   base.overrides = c.set;
   base.overrides.insert(base.overrides.end(), extra_set.begin(), extra_set.end());
   if (c.seed) base.seed = *c.seed;
-  const ScenarioSpec base_spec = loadScenario(c.scenario_path, base, fresh());
+  const ScenarioSpec base_spec = loadScenario(c.scenario_path, base, registry);
 
   // Member i: seed first + i, every robot's start moved by a uniform draw in [-a, a] on x and y
   // (its own stream, so the run's streams are untouched). The chaotic cases' spread comes from
-  // these 0.1 mm nudges when the scenario has no noise of its own.
+  // these 0.1 mm nudges when the scenario has no noise of its own. A member is the loaded spec
+  // changed, not the scenario loaded again: the seed is only stored by the loader, and
+  // withStarts moves what the loader derives from a start.
   std::vector<ScenarioSpec> specs;
-  std::vector<std::size_t> spec_registry;  // index into registries of each spec's registry
   const std::size_t members = c.mode == RegressMode::kEnsemble ? c.ensemble.members : 1;
   for (std::size_t i = 0; i < members; ++i) {
     if (c.mode == RegressMode::kDeterministic) {
       specs.push_back(base_spec);
-      spec_registry.push_back(0);
       break;
     }
-    LoadOptions o = base;
     const std::uint64_t seed = base_spec.seed + i;
-    o.seed = seed;
     const double a = c.ensemble.start_jitter;
-    if (a > 0.0) {
-      for (const RobotSpec& rs : base_spec.robots) {
+    std::vector<Pose2> starts;
+    for (const RobotSpec& rs : base_spec.robots) {
+      Pose2 start = rs.start;
+      if (a > 0.0) {
         RandomStream rng(streamSeed(seed, rs.name, "regress_start_jitter"));
         const double dx = rng.uniform(-a, a), dy = rng.uniform(-a, a);
-        o.overrides.push_back("robots." + rs.name + ".start=[" + num(rs.start.x + dx, 17) + ", " +
-                              num(rs.start.y + dy, 17) + ", " + num(rs.start.theta, 17) + "]");
+        start.x += dx;
+        start.y += dy;
       }
+      starts.push_back(start);
     }
-    specs.push_back(loadScenario(c.scenario_path, o, fresh()));
-    spec_registry.push_back(registries.size() - 1);
+    specs.push_back(a > 0.0 ? withStarts(base_spec, starts) : base_spec);
+    specs.back().seed = seed;
   }
 
   WorkerPool<MemberMetrics> pool(jobs, specs.size());
   pool.start([&](std::size_t k) {
     MemberMetrics m;
     m.first = k;
-    const RunResult result = runScenario(specs[k], *registries[spec_registry[k]]);
+    const RunResult result = runScenario(specs[k], registry);
     for (const RobotResult& r : result.robots)
       for (const auto& [name, v] : r.metrics) m.second[{r.name, name}] = v;
     return m;

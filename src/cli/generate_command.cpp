@@ -253,25 +253,23 @@ struct GenerateArgs {
   bool force = false;
 };
 
-// Loads the text from the temporary file it was written to: what is renamed into place is a
-// scenario formsim accepts (a generator bug is a runtime failure, exit 1, not bad input).
+// The text is loaded before it is written, named as the file it becomes (so its relative paths
+// resolve as they will there): what is renamed into place is a scenario formsim accepts (a
+// generator bug is a runtime failure, exit 1, not bad input).
 void writeChecked(const std::string& path, const std::string& text, bool force) {
+  ControllerRegistry registry = builtinControllers();
+  try {
+    (void)loadScenario(parseScenarioText(text, path), LoadOptions{}, registry);
+  } catch (const ConfigError& e) {
+    throw std::runtime_error(std::string("the generated scenario does not load: ") + e.what());
+  }
   writeAtomically(
       path,
       [&](const std::string& tmp) {
-        {
-          std::ofstream out(tmp, std::ios::binary);
-          out << text;
-          out.close();
-          if (!out) throw std::runtime_error("cannot write " + tmp);
-        }
-        ControllerRegistry registry = builtinControllers();
-        try {
-          (void)loadScenario(tmp, LoadOptions{}, registry);
-        } catch (const ConfigError& e) {
-          throw std::runtime_error(std::string("the generated scenario does not load: ") +
-                                   e.what());
-        }
+        std::ofstream out(tmp, std::ios::binary);
+        out << text;
+        out.close();
+        if (!out) throw std::runtime_error("cannot write " + tmp);
       },
       force ? Replace::allowed : Replace::never);
 }
