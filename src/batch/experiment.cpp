@@ -27,8 +27,8 @@ using yaml::lineOf;
 
 // The documented maximum of `seeds: N` and --seeds N.
 constexpr std::uint64_t kMaxSeedCount = 10'000'000;
-// Every combination is loaded and kept as a scenario before the first run (loadCombinations),
-// and every run has a row in the output: bounds that keep both within a machine's memory.
+// Every run has a row in the output, and `formsim info` tabulates every combination: bounds
+// that keep both within a machine's memory. (A sweep loads a combination when its run starts.)
 constexpr std::uint64_t kMaxCombinations = 100'000;
 constexpr std::uint64_t kMaxRuns = 1'000'000'000;
 
@@ -40,8 +40,8 @@ void checkExpansionSize(const Experiment& x, int seeds_line) {
     combinations = combinations > kMaxCombinations ? combinations : combinations * n;
     if (combinations > kMaxCombinations)
       throw ConfigError(x.file, a.line, "sweep." + group + "." + a.key,
-                        "the sweep has more than 10^5 parameter combinations (each is loaded "
-                        "before the first run); split it into several experiments");
+                        "the sweep has more than 10^5 parameter combinations; split it into "
+                        "several experiments");
   };
   for (const SweepAxis& a : x.grid) check(a, a.values.size(), "grid");
   if (!x.zip.empty()) check(x.zip.front(), x.zip.front().values.size(), "zip");
@@ -412,15 +412,16 @@ void applyCommandLine(const ExperimentOptions& options, Experiment& x,
 
 // The base scenario with set: applied; errors point at the set: line. Every break bound must
 // name one of its robots.
-ScenarioSpec loadBase(const Experiment& x, const std::vector<int>& set_lines,
+ScenarioSpec loadBase(Experiment& x, const std::vector<int>& set_lines,
                       ControllerRegistry& registry) {
   const KeyLines lines = keyLinesOf(x, set_lines);
   ScenarioSpec base;
   try {
+    x.base_scenario = parseScenarioFile(x.base_file);
     LoadOptions lo;
     lo.overrides = x.set;
     lo.strict = x.strict;
-    base = loadScenario(x.base_file, lo, registry);
+    base = loadScenario(x.base_scenario, lo, registry);
   } catch (const ConfigError& e) {
     lines.rethrow(e, "");
   }
@@ -606,29 +607,52 @@ Experiment loadExperiment(const std::string& file, const ExperimentOptions& opti
   return x;
 }
 
-std::vector<ScenarioSpec> loadCombinations(const Experiment& x, ControllerRegistry& registry) {
+ScenarioSpec loadCombination(const Experiment& x, std::size_t combination,
+                             ControllerRegistry& registry) {
   // The set: lines were only needed for errors in loadExperiment; here every set: key was
   // already validated, so a failure comes from a swept value.
   std::vector<int> set_lines(x.set.size(), 0);
   KeyLines lines = keyLinesOf(x, set_lines);
   lines.lines.erase(lines.lines.begin(),
                     lines.lines.begin() + static_cast<std::ptrdiff_t>(x.set.size()));
+  LoadOptions lo;
+  lo.overrides = x.overrides(combination);
+  lo.strict = x.strict;
+  try {
+    return loadScenario(x.base_scenario, lo, registry);
+  } catch (const ConfigError& e) {
+    const std::vector<std::string> keys = x.sweptKeys();
+    std::string context = " (in the combination";
+    const std::vector<SweepValue> v = x.values(combination);
+    for (std::size_t i = 0; i < keys.size(); ++i) context += " " + keys[i] + "=" + v[i].text;
+    lines.rethrow(e, context + ")");
+  }
+}
+
+std::vector<std::size_t> valueCombinations(const Experiment& x) {
+  // combination = ((g0 * |g1| + g1) * ... ) * |zip| + z, as Experiment::values reads it.
+  std::vector<std::size_t> sizes;
+  for (const SweepAxis& a : x.grid) sizes.push_back(a.values.size());
+  if (!x.zip.empty()) sizes.push_back(x.zip.front().values.size());
+  std::vector<std::size_t> combinations = {0};
+  std::size_t stride = 1;
+  for (std::size_t a = sizes.size(); a-- > 0;) {
+    for (std::size_t v = 1; v < sizes[a]; ++v) combinations.push_back(v * stride);
+    stride *= sizes[a];
+  }
+  std::sort(combinations.begin(), combinations.end());
+  return combinations;
+}
+
+void checkSweptValues(const Experiment& x, ControllerRegistry& registry) {
+  for (std::size_t c : valueCombinations(x)) (void)loadCombination(x, c, registry);
+}
+
+std::vector<ScenarioSpec> loadCombinations(const Experiment& x, ControllerRegistry& registry) {
   std::vector<ScenarioSpec> specs;
   specs.reserve(x.combinationCount());
-  const std::vector<std::string> keys = x.sweptKeys();
-  for (std::size_t c = 0; c < x.combinationCount(); ++c) {
-    LoadOptions lo;
-    lo.overrides = x.overrides(c);
-    lo.strict = x.strict;
-    try {
-      specs.push_back(loadScenario(x.base_file, lo, registry));
-    } catch (const ConfigError& e) {
-      std::string context = " (in the combination";
-      const std::vector<SweepValue> v = x.values(c);
-      for (std::size_t i = 0; i < keys.size(); ++i) context += " " + keys[i] + "=" + v[i].text;
-      lines.rethrow(e, context + ")");
-    }
-  }
+  for (std::size_t c = 0; c < x.combinationCount(); ++c)
+    specs.push_back(loadCombination(x, c, registry));
   return specs;
 }
 

@@ -10,6 +10,7 @@
 
 #include "control/controller.hpp"
 #include "io/sweep_file.hpp"
+#include "scenario/loader.hpp"
 #include "sim/spec.hpp"
 
 namespace formsim {
@@ -82,8 +83,11 @@ struct Experiment {
   BreakCriteria criteria;
   std::string resolved_yaml;  ///< canonical text: ranges expanded, defaults filled
   std::string base_yaml;      ///< the base scenario (with `set:`) resolved by the loader
-  std::uint64_t hash = 0;     ///< FNV-1a 64 of resolved_yaml + base_yaml
-  bool strict = false;        ///< ExperimentOptions::strict (not part of the hash)
+  /// The base scenario file as parsed, once per experiment: every combination is loaded from a
+  /// copy of this tree, never from the file again.
+  ParsedScenario base_scenario;
+  std::uint64_t hash = 0;  ///< FNV-1a 64 of resolved_yaml + base_yaml
+  bool strict = false;     ///< ExperimentOptions::strict (not part of the hash)
 
   std::string hashHex() const;
   std::size_t combinationCount() const;
@@ -105,9 +109,22 @@ struct Experiment {
 Experiment loadExperiment(const std::string& file, const ExperimentOptions& options,
                           ControllerRegistry& registry);
 
-/// Loads the scenario of every parameter combination once (seed left at the base's), so that a
-/// bad key or value fails the sweep before any run. Errors from a swept or set value are
-/// reported at its line in the experiment file.
+/// The scenario of one parameter combination (seed left at the base's), from a copy of the
+/// experiment's parsed base with set: and the combination's values applied. Errors from a swept
+/// value are reported at its line in the experiment file and name the combination.
+ScenarioSpec loadCombination(const Experiment& experiment, std::size_t combination,
+                             ControllerRegistry& registry);
+
+/// The combinations that together hold every swept value once: the first combination, and each
+/// other value of each axis (a zip group counting as one axis) with every other axis at its
+/// first value. 1 + sum(|axis| - 1) of them, in increasing order, instead of the product.
+std::vector<std::size_t> valueCombinations(const Experiment& experiment);
+
+/// Loads the valueCombinations, so that a bad swept key or value fails the sweep before any run,
+/// at its line in the experiment file, without loading every combination.
+void checkSweptValues(const Experiment& experiment, ControllerRegistry& registry);
+
+/// Loads the scenario of every parameter combination (loadCombination for each, in order).
 std::vector<ScenarioSpec> loadCombinations(const Experiment& experiment,
                                            ControllerRegistry& registry);
 

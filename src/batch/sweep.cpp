@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <string_view>
@@ -49,9 +50,34 @@ struct Outcome {
   bool abandoned = false;       // stopped mid-run: not recorded, rerun on --resume
 };
 
-Outcome executeRun(const Experiment& x, const ScenarioSpec& combination, const RunPoint& p,
-                   const ControllerRegistry& registry, const std::function<bool()>& stopping,
-                   const SweepOptions& options) {
+// A run's combination, loaded when the run starts from the experiment's parsed base: before
+// the first run only checkSweptValues loads anything. One load at a time, since every load
+// copies the one parsed tree and yaml-cpp does not promise that reading a node from two threads
+// is safe; each load gets its own copy of the registry, which a scenario's plugins are loaded
+// into, so that a load changes nothing a running worker reads.
+class Combinations {
+ public:
+  Combinations(const Experiment& x, const ControllerRegistry& registry)
+      : x_(x), registry_(registry) {}
+  struct Loaded {
+    ScenarioSpec spec;
+    ControllerRegistry registry;
+  };
+  Loaded load(std::size_t combination) const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    Loaded l{ScenarioSpec{}, registry_};
+    l.spec = loadCombination(x_, combination, l.registry);
+    return l;
+  }
+
+ private:
+  const Experiment& x_;
+  const ControllerRegistry& registry_;
+  mutable std::mutex mutex_;
+};
+
+Outcome executeRun(const Experiment& x, const Combinations& combinations, const RunPoint& p,
+                   const std::function<bool()>& stopping, const SweepOptions& options) {
   const Clock::time_point t0 = Clock::now();
   Outcome out;
   RunRow& row = out.row;
@@ -60,11 +86,13 @@ Outcome executeRun(const Experiment& x, const ScenarioSpec& combination, const R
   row.params = x.values(p.combination);
   try {
     if (options.before_run) options.before_run(p);
-    // The combination was loaded once; a run differs from it only in the seed, which the
-    // loader stores and nothing else reads at load time.
-    ScenarioSpec spec = combination;
+    // A run differs from its combination only in the seed, which the loader stores and nothing
+    // else reads at load time. A combination whose values each passed checkSweptValues but do
+    // not go together fails its runs here, as a run would.
+    Combinations::Loaded combination = combinations.load(p.combination);
+    ScenarioSpec& spec = combination.spec;
     spec.seed = p.seed;
-    Simulation sim(spec, registry);
+    Simulation sim(spec, combination.registry);
     bool timed_out = false;
     for (std::uint64_t steps = 1; !sim.done(); ++steps) {
       sim.step();
@@ -371,7 +399,8 @@ SweepSummary runSweep(const SweepOptions& options) {
   // Load and validate everything before touching any file.
   ControllerRegistry registry = builtinControllers();
   const Experiment x = loadExperiment(options.experiment_file, options.experiment, registry);
-  const std::vector<ScenarioSpec> combinations = loadCombinations(x, registry);
+  checkSweptValues(x, registry);
+  const Combinations combinations(x, registry);
   // A bad output path is bad input, found before any run; an existing output is planResume's.
   checkOutputPath(options.output, true);
 
@@ -414,7 +443,7 @@ SweepSummary runSweep(const SweepOptions& options) {
     processes.start([&](std::size_t k) {
       const RunPoint p = x.point(plan.todo[k]);
       Outcome o = executeRun(
-          x, combinations[p.combination], p, registry, [] { return false; }, options);
+          x, combinations, p, [] { return false; }, options);
       if (o.series) {
         writeSeriesPart(paths.part(p.index), *o.series);
         o.series.reset();
@@ -432,8 +461,7 @@ SweepSummary runSweep(const SweepOptions& options) {
     pool.start([&](std::size_t k) {
       const RunPoint p = x.point(plan.todo[k]);
       return executeRun(
-          x, combinations[p.combination], p, registry, [&pool] { return pool.stopping(); },
-          options);
+          x, combinations, p, [&pool] { return pool.stopping(); }, options);
     });
     ran = collectRuns(pool, paths, journal, output, summary, options);
   }

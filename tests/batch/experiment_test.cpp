@@ -6,11 +6,14 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "core/config_error.hpp"
 
 namespace formsim {
 namespace {
+
+namespace fs = std::filesystem;
 
 const std::string kBase = std::string(FORMSIM_SOURCE_DIR) + "/scenarios/eight_single.yaml";
 
@@ -215,6 +218,72 @@ TEST(Hash, CoversTheResolvedExperimentNotItsSpelling) {
   EXPECT_EQ(load(path).hash, load(path).hash);
   EXPECT_NE(load(path).hash, load(path, o).hash);
   EXPECT_EQ(load(path).hashHex().size(), 16u);
+}
+
+// The base is read and parsed once, in loadExperiment: the combinations come from that tree, so
+// they load the same with the file gone (before, each combination read the file again).
+TEST(Combinations, LoadFromTheBaseParsedOnceNotFromTheFile) {
+  const std::string base = testing::TempDir() + "/formsim_exp_once_base.yaml";
+  fs::copy_file(kBase, base, fs::copy_options::overwrite_existing);
+  const std::string path = testing::TempDir() + "/formsim_exp_once.yaml";
+  std::ofstream(path) << "base: " << base << "\nset:\n  duration: 2\nsweep:\n  grid:\n"
+                      << "    robots.solo.controller.speed: [0.2, 0.3]\n"
+                      << "    robots.solo.controller.h: [2.0, 3.0, 4.0]\n";
+  ControllerRegistry registry = builtinControllers();
+  const Experiment x = loadExperiment(path, {}, registry);
+  const std::vector<ScenarioSpec> before = loadCombinations(x, registry);
+  fs::remove(base);
+  const std::vector<ScenarioSpec> after = loadCombinations(x, registry);
+  ASSERT_EQ(after.size(), 6u);
+  for (std::size_t c = 0; c < after.size(); ++c) {
+    EXPECT_EQ(after[c].resolved_yaml, before[c].resolved_yaml) << c;
+    EXPECT_EQ(loadCombination(x, c, registry).resolved_yaml, before[c].resolved_yaml) << c;
+  }
+  EXPECT_NE(after[0].resolved_yaml, after[5].resolved_yaml);
+}
+
+// The values checked before the first run: every value of every axis once, not the product.
+TEST(Combinations, ValueCombinationsHoldEverySweptValueOnce) {
+  const Experiment x = load(writeExperiment(
+      "values",
+      "sweep:\n  grid:\n    robots.solo.controller.speed: [0.2, 0.25, 0.3]\n"
+      "    robots.solo.controller.h: [2.0, 3.0]\n  zip:\n    duration: [1, 2, 3, 4]\n"
+      "    robots.solo.controller.every: [1, 2, 3, 4]\n"));
+  ASSERT_EQ(x.combinationCount(), 24u);
+  const std::vector<std::size_t> c = valueCombinations(x);
+  EXPECT_EQ(c.size(), 1u + 2u + 1u + 3u);
+  const std::vector<std::string> keys = x.sweptKeys();
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    std::set<std::string> seen;
+    for (std::size_t i : c) seen.insert(x.values(i)[k].text);
+    const SweepAxis& axis = k < x.grid.size() ? x.grid[k] : x.zip[k - x.grid.size()];
+    EXPECT_EQ(seen.size(), axis.values.size()) << keys[k];
+  }
+  // Each checked combination differs from the first in one axis (or the zip group) only.
+  for (std::size_t i : c) {
+    std::size_t differ = 0;
+    for (std::size_t k = 0; k < 3; ++k) differ += x.values(i)[k].text != x.values(0)[k].text;
+    EXPECT_LE(differ, 1u) << i;
+  }
+}
+
+// A bad value anywhere in an axis fails before any run, though only some combinations hold it.
+TEST(Combinations, ABadValueOfALaterAxisIsFoundByTheValueCheck) {
+  const std::string path =
+      writeExperiment("late_bad",
+                      "sweep:\n  grid:\n    robots.solo.controller.speed: [0.2, 0.25, 0.3]\n"
+                      "    robots.solo.controller.h: [2.0, 3.0, -1]\n");
+  ControllerRegistry registry = builtinControllers();
+  const Experiment x = loadExperiment(path, {}, registry);
+  try {
+    checkSweptValues(x, registry);
+    ADD_FAILURE() << "h = -1 passed";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.file(), path);
+    EXPECT_EQ(e.line(), 5);
+    EXPECT_NE(std::string(e.what()).find("robots.solo.controller.h=-1"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

@@ -323,6 +323,32 @@ TEST(Sweep, StoppedAndResumedWithSeriesHasEverySeries) {
   EXPECT_FALSE(fs::exists(f + ".series.d"));
 }
 
+// Runs load their combinations when they start, from the base parsed before the first run: a
+// base file removed once the sweep has started changes nothing.
+TEST(Sweep, RunsLoadFromTheParsedBaseNotTheFile) {
+  const std::string dir = testing::TempDir() + "/formsim_sweep_parsed_base";
+  fs::create_directories(dir);
+  const std::string base = dir + "/base.yaml", experiment = dir + "/x.yaml";
+  fs::copy_file(std::string(FORMSIM_SOURCE_DIR) + "/scenarios/eight_single.yaml", base,
+                fs::copy_options::overwrite_existing);
+  std::ifstream in(kSmoke);
+  std::ofstream x(experiment);
+  for (std::string line; std::getline(in, line);)
+    x << (line.rfind("base:", 0) == 0 ? "base: base.yaml" : line) << "\n";
+  x.close();
+  const std::string a = out("parsed_base_a"), b = out("parsed_base_b");
+  SweepOptions o = options(a);
+  o.experiment_file = experiment;
+  runSweep(o);
+  o.output = b;
+  o.files_next = [&] { fs::remove(base); };
+  const SweepSummary s = runSweep(o);
+  EXPECT_FALSE(fs::exists(base));
+  EXPECT_EQ(s.failed, 0u);
+  expectSameRuns(a, b);
+  fs::remove_all(dir);
+}
+
 TEST(Journal, ATornTailIsDroppedAndEverythingBeforeItKept) {
   const std::string path = testing::TempDir() + "/formsim_journal_test";
   {
