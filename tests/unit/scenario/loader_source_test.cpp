@@ -196,7 +196,8 @@ TEST(WithStarts, EqualsTheSameStartsGivenBySet) {
 
 TEST(WithStarts, RefusesAStartMovedOntoAnotherRobot) {
   ControllerRegistry registry = builtinControllers();
-  const ScenarioSpec spec = loadScenario(kSource + "/scenarios/eight_offset.yaml", {}, registry);
+  const ScenarioSpec spec = loadScenario(kSource + "/scenarios/platoon_10.yaml", {}, registry);
+  ASSERT_TRUE(spec.world.robot_collisions);
   std::vector<Pose2> starts;
   for (const RobotSpec& r : spec.robots) starts.push_back(r.start);
   EXPECT_NO_THROW(withStarts(spec, starts));
