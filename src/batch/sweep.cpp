@@ -8,11 +8,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <deque>
 #include <filesystem>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <string_view>
+#include <thread>
 
 #include "batch/process_pool.hpp"
 #include "batch/resume_plan.hpp"
@@ -54,26 +57,33 @@ struct Outcome {
 // the first run only checkSweptValues loads anything. One load at a time, since every load
 // copies the one parsed tree and yaml-cpp does not promise that reading a node from two threads
 // is safe; each load gets its own copy of the registry, which a scenario's plugins are loaded
-// into, so that a load changes nothing a running worker reads.
+// into, so that a load changes nothing a running worker reads. The last few combinations are
+// kept: a combination's seeds are consecutive runs, so each is loaded about once.
 class Combinations {
  public:
-  Combinations(const Experiment& x, const ControllerRegistry& registry)
-      : x_(x), registry_(registry) {}
   struct Loaded {
     ScenarioSpec spec;
     ControllerRegistry registry;
   };
-  Loaded load(std::size_t combination) const {
+  Combinations(const Experiment& x, const ControllerRegistry& registry, std::size_t keep)
+      : x_(x), registry_(registry), keep_(std::max<std::size_t>(keep, 1)) {}
+  std::shared_ptr<const Loaded> load(std::size_t combination) const {
     const std::lock_guard<std::mutex> lock(mutex_);
-    Loaded l{ScenarioSpec{}, registry_};
-    l.spec = loadCombination(x_, combination, l.registry);
-    return l;
+    for (const auto& [c, loaded] : kept_)
+      if (c == combination) return loaded;
+    auto loaded = std::make_shared<Loaded>(Loaded{ScenarioSpec{}, registry_});
+    loaded->spec = loadCombination(x_, combination, loaded->registry);
+    if (kept_.size() == keep_) kept_.pop_front();
+    kept_.emplace_back(combination, loaded);
+    return loaded;
   }
 
  private:
   const Experiment& x_;
   const ControllerRegistry& registry_;
+  const std::size_t keep_;
   mutable std::mutex mutex_;
+  mutable std::deque<std::pair<std::size_t, std::shared_ptr<const Loaded>>> kept_;
 };
 
 Outcome executeRun(const Experiment& x, const Combinations& combinations, const RunPoint& p,
@@ -89,10 +99,11 @@ Outcome executeRun(const Experiment& x, const Combinations& combinations, const 
     // A run differs from its combination only in the seed, which the loader stores and nothing
     // else reads at load time. A combination whose values each passed checkSweptValues but do
     // not go together fails its runs here, as a run would.
-    Combinations::Loaded combination = combinations.load(p.combination);
-    ScenarioSpec& spec = combination.spec;
+    const std::shared_ptr<const Combinations::Loaded> combination =
+        combinations.load(p.combination);
+    ScenarioSpec spec = combination->spec;
     spec.seed = p.seed;
-    Simulation sim(spec, combination.registry);
+    Simulation sim(spec, combination->registry);
     bool timed_out = false;
     for (std::uint64_t steps = 1; !sim.done(); ++steps) {
       sim.step();
@@ -400,7 +411,9 @@ SweepSummary runSweep(const SweepOptions& options) {
   ControllerRegistry registry = builtinControllers();
   const Experiment x = loadExperiment(options.experiment_file, options.experiment, registry);
   checkSweptValues(x, registry);
-  const Combinations combinations(x, registry);
+  // Two per worker: one a worker runs, one it may start next.
+  const Combinations combinations(
+      x, registry, 2 * (options.jobs > 0 ? options.jobs : std::thread::hardware_concurrency()));
   // A bad output path is bad input, found before any run; an existing output is planResume's.
   checkOutputPath(options.output, true);
 

@@ -120,16 +120,17 @@ TEST(BatchCli, SigintWritesAValidFileAndExits130) {
   EXPECT_NE(info.out.find("incomplete"), std::string::npos) << info.out;
 }
 
-// SIGTERM while an experiment of 90,000 combinations is still being loaded (about a minute of
-// validation): formsim stops at once with 143 and has written nothing.
+// SIGTERM while an experiment of 90,000 swept values is still being checked (one load per
+// value, about a minute): formsim stops at once with 143 and has written nothing. One axis: a
+// grid's values are checked once each, not per combination, so 300 x 300 would start at once.
 TEST(BatchCli, SigtermWhileLoadingStopsAtOnceAndWritesNothing) {
   const std::string f = out("loading.h5");
   const std::string x =
       testing::TempDir() + "/formsim_bcli_loading_" + std::to_string(::getpid()) + ".yaml";
-  std::ofstream(x) << "base: " << FORMSIM_SOURCE_DIR << "/scenarios/eight_single.yaml\n"
-                   << "sweep:\n  grid:\n"
-                   << "    robots.solo.controller.speed: {start: 0.001, stop: 0.3, step: 0.001}\n"
-                   << "    robots.solo.controller.h: {start: 2, stop: 301, step: 1}\n";
+  std::ofstream(x)
+      << "base: " << FORMSIM_SOURCE_DIR << "/scenarios/eight_single.yaml\n"
+      << "sweep:\n  grid:\n"
+      << "    robots.solo.controller.speed: {start: 0.00001, stop: 0.9, step: 0.00001}\n";
   const pid_t pid = spawn({"sweep", x, "-o", f, "-q"});
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
   const auto t0 = std::chrono::steady_clock::now();
