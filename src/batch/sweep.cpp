@@ -45,6 +45,7 @@ std::string fmt(const char* format, double v) {
 struct Outcome {
   RunRow row;
   std::optional<RunResult> series;
+  std::optional<Scene> scene;   // with `series`: the run's /scene for its series part
   bool series_written = false;  // an isolated run wrote its series part itself
   bool abandoned = false;       // stopped mid-run: not recorded, rerun on --resume
 };
@@ -91,7 +92,10 @@ Outcome executeRun(const Experiment& x, const ScenarioSpec& combination, const R
       row.message = "timeout: over " + exactText(x.criteria.timeout) + " s of wall time at t = " +
                     fmt("%.2f", static_cast<double>(result.ticks) * spec.dt) + " s" +
                     (row.message.empty() ? "" : "; " + row.message);
-    if (options.series) out.series = std::move(result);
+    if (options.series) {
+      out.scene = sceneOf(spec);
+      out.series = std::move(result);
+    }
   } catch (const std::exception& e) {
     row.metrics.clear();
     row.status = RunStatus::failed;
@@ -159,7 +163,7 @@ std::size_t collectRuns(Pool& pool, const SweepPaths& paths, Journal& journal, S
       if (o.abandoned) continue;
       std::optional<SeriesRef> series;
       if (o.series) {
-        writeSeriesPart(paths.part(o.row.index), *o.series);
+        writeSeriesPart(paths.part(o.row.index), *o.scene, *o.series);
         series = SeriesRef{paths.part(o.row.index), "/"};
       } else if (o.series_written) {
         series = SeriesRef{paths.part(o.row.index), "/"};
@@ -416,8 +420,9 @@ SweepSummary runSweep(const SweepOptions& options) {
       Outcome o = executeRun(
           x, combinations[p.combination], p, registry, [] { return false; }, options);
       if (o.series) {
-        writeSeriesPart(paths.part(p.index), *o.series);
+        writeSeriesPart(paths.part(p.index), *o.scene, *o.series);
         o.series.reset();
+        o.scene.reset();
         o.series_written = true;
       }
       if (options.memory_limit_mb > 0 && o.row.message.find("bad_alloc") != std::string::npos)

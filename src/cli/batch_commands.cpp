@@ -43,6 +43,26 @@ std::string paramsText(const SweepTable& t, const RunRow& r) {
   return s;
 }
 
+// A resolved parameter as `formsim info` prints it: 0.8, true, [0.2, 0, 0].
+std::string paramText(const ParamValue& v) {
+  switch (v.type) {
+    case ParamType::kBool:
+      return v.flag ? "true" : "false";
+    case ParamType::kString:
+      return v.text;
+    case ParamType::kVector:
+    case ParamType::kPoints: {
+      std::string s;
+      for (const double x : v.vec) s += (s.empty() ? "" : ", ") + shortNumber(x);
+      return "[" + s + "]";
+    }
+    case ParamType::kNumber:
+    case ParamType::kInteger:
+      break;
+  }
+  return shortNumber(v.number);
+}
+
 void printRunInfo(const std::string& path) {
   const RunFileInfo run = readRunFile(path);
   const auto shown = [](const std::string& s) { return s.empty() ? std::string("?") : s; };
@@ -53,20 +73,26 @@ void printRunInfo(const std::string& path) {
               shown(run.git_revision).c_str());
   std::printf("  end           %s\n",
               run.end_reason ? std::string(toString(*run.end_reason)).c_str() : "?");
-  // Parameters: each robot's controller as resolved in the scenario text.
-  const YAML::Node scenario = YAML::Load(shown(run.scenario_yaml));
-  if (scenario["seed"]) std::printf("  seed          %s\n", scenario["seed"].Scalar().c_str());
-  if (scenario["robots"] && scenario["robots"].IsMap())
-    for (const auto& kv : scenario["robots"]) {
-      // One line per robot: key=value pairs of its resolved controller.
-      std::string line;
-      for (const auto& p : kv.second["controller"]) {
-        YAML::Emitter e;
-        e << YAML::Flow << p.second;
-        line += (line.empty() ? "" : ", ") + p.first.Scalar() + "=" + e.c_str();
-      }
-      std::printf("  %-13s %s\n", kv.first.Scalar().c_str(), line.c_str());
+  if (run.seed) std::printf("  seed          %llu\n", static_cast<unsigned long long>(*run.seed));
+  // The scene as the file records it (/scene): each robot's controller and resolved
+  // parameters, and the world.
+  if (!run.scene) {
+    std::printf("  scene         none recorded (a file of a formsim before /scene)\n");
+  } else {
+    for (const RobotSpec& r : run.scene->robots) {
+      std::string line = r.controller_type + ":";
+      for (const auto& [k, v] : r.controller_params.values()) line += " " + k + "=" + paramText(v);
+      std::printf("  %-13s %s\n", r.name.c_str(), line.c_str());
     }
+    const WorldSpec& w = run.scene->world;
+    std::string world =
+        std::to_string(w.boxes.size()) + " boxes, " + std::to_string(w.walls.size()) + " walls";
+    if (w.map)
+      world += ", map " + std::to_string(w.map->width) + " x " + std::to_string(w.map->height) +
+               " cells of " + shortNumber(w.map->resolution) + " m" +
+               (w.map_file.empty() ? "" : " (from " + w.map_file + ")");
+    std::printf("  world         %s\n", world.c_str());
+  }
   // The optional series, so that a reader (a viewer) knows what it can show.
   for (const auto& [robot, rec] : run.recorded) {
     std::string line;

@@ -1,6 +1,6 @@
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/io/version.hpp @ONLY)
 formsim_module(io SOURCES atomic_write.cpp child_process.cpp file_kind.cpp h5.cpp journal.cpp
-               metric_values.cpp output_path.cpp run_file.cpp sandboxed_read.cpp sweep_csv.cpp
+               metric_values.cpp output_path.cpp run_file.cpp sandboxed_read.cpp scene_file.cpp sweep_csv.cpp
                sweep_file.cpp DEPS formsim::sim)
 target_include_directories(formsim_io PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 # Only io/*.cpp include <hdf5.h>: no io header names an HDF5 type, so HDF5 stays private.

@@ -183,6 +183,10 @@ Handle openGroup(const Handle& parent, const std::string& name) {
   return make(H5Gopen2(id(parent), name.c_str(), H5P_DEFAULT), H5Gclose, "group " + name);
 }
 
+Handle openObject(const Handle& parent, const std::string& name) {
+  return make(H5Oopen(id(parent), name.c_str(), H5P_DEFAULT), H5Oclose, "object " + name);
+}
+
 bool exists(const Handle& parent, const std::string& path) {
   // Check each component: H5Lexists fails on a missing intermediate link.
   std::size_t pos = 0;
@@ -321,6 +325,14 @@ void writeU8(const Handle& parent, const std::string& name, const std::vector<st
   writeArray(parent, name, H5T_STD_U8LE, H5T_NATIVE_UINT8, v.data(), v.size(), 0, compress);
 }
 
+void writeI8(const Handle& parent, const std::string& name, const std::vector<std::int8_t>& v,
+             std::size_t rows, std::size_t cols, bool compress) {
+  if (v.size() != rows * (cols ? cols : 1))
+    throw std::runtime_error("HDF5: " + name + " has " + std::to_string(v.size()) +
+                             " values, not rows x cols");
+  writeArray(parent, name, H5T_STD_I8LE, H5T_NATIVE_INT8, v.data(), rows, cols, compress);
+}
+
 void writeScalar(const Handle& parent, const std::string& name, double value) {
   Handle space = scalarSpace();
   Handle ds = make(H5Dcreate2(id(parent), name.c_str(), H5T_IEEE_F64LE, id(space), H5P_DEFAULT,
@@ -378,6 +390,14 @@ std::vector<double> readDoubles(const Handle& parent, const std::string& name) {
 
 std::vector<std::uint64_t> readU64(const Handle& parent, const std::string& name) {
   return readNumbers<std::uint64_t>(parent, name, H5T_NATIVE_UINT64);
+}
+
+std::vector<std::uint8_t> readU8(const Handle& parent, const std::string& name) {
+  return readNumbers<std::uint8_t>(parent, name, H5T_NATIVE_UINT8);
+}
+
+std::vector<std::int8_t> readI8(const Handle& parent, const std::string& name) {
+  return readNumbers<std::int8_t>(parent, name, H5T_NATIVE_INT8);
 }
 
 std::vector<std::string> readStrings(const Handle& parent, const std::string& name) {

@@ -37,6 +37,8 @@ void flush(const Handle& file);
 Handle createGroup(const Handle& parent, const std::string& name);  ///< creates intermediates
 Handle openGroup(const Handle& parent, const std::string& name);
 bool exists(const Handle& parent, const std::string& path);
+/// A group or a dataset, e.g. to give a dataset attributes.
+Handle openObject(const Handle& parent, const std::string& name);
 /// Copies the object at `src_path` under `src` (with everything below it) to `dest_name`
 /// under `dest`.
 void copy(const Handle& src, const std::string& src_path, const Handle& dest,
@@ -60,6 +62,10 @@ void writeFloats(const Handle& parent, const std::string& name, const std::vecto
 /// A 1-D uint8 dataset (flags), optionally chunked + gzip.
 void writeU8(const Handle& parent, const std::string& name, const std::vector<std::uint8_t>& v,
              bool compress = false);
+/// A (rows x cols) int8 dataset (1-D when cols == 0), chunked; with `compress` gzip-compressed
+/// (an occupancy grid: mostly runs of one value).
+void writeI8(const Handle& parent, const std::string& name, const std::vector<std::int8_t>& v,
+             std::size_t rows, std::size_t cols, bool compress);
 void writeScalar(const Handle& parent, const std::string& name, double value);
 /// 1-D datasets of strings and integers (columns of tables).
 void writeStrings(const Handle& parent, const std::string& name, const std::vector<std::string>& v);
@@ -67,6 +73,8 @@ void writeU64(const Handle& parent, const std::string& name, const std::vector<s
 
 std::vector<double> readDoubles(const Handle& parent, const std::string& name);
 std::vector<std::uint64_t> readU64(const Handle& parent, const std::string& name);
+std::vector<std::uint8_t> readU8(const Handle& parent, const std::string& name);
+std::vector<std::int8_t> readI8(const Handle& parent, const std::string& name);
 std::vector<std::string> readStrings(const Handle& parent, const std::string& name);
 /// The dimensions of the dataset `name` (empty for a scalar), without reading it.
 std::vector<std::uint64_t> shapeOf(const Handle& parent, const std::string& name);

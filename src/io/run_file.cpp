@@ -16,6 +16,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
+std::vector<std::string> childrenOf(const h5::Handle& root, const char* group) {
+  return h5::exists(root, group) ? h5::children(h5::openGroup(root, group))
+                                 : std::vector<std::string>{};
+}
+
 // The run's datasets and metrics under `group` (a run file's root, or a series part's).
 void writeRunGroup(const h5::Handle& group, const RunResult& result, bool compress) {
   h5::writeMatrix(group, "time", result.time, result.time.size(), 0, compress);
@@ -46,6 +51,14 @@ void writeRunGroup(const h5::Handle& group, const RunResult& result, bool compre
 
 void checkWritable(const std::string& path, bool force) { checkOutputPath(path, force); }
 
+std::optional<Scene> readRunScene(const h5::Handle& root, const std::string& file) {
+  std::optional<Scene> scene = readScene(root, file);
+  if (!scene) return scene;
+  checkSceneRobots(*scene, childrenOf(root, "robots"), file, "robots");
+  checkSceneRobots(*scene, childrenOf(root, "metrics"), file, "metrics");
+  return scene;
+}
+
 void writeRunFile(const std::string& path, const ScenarioSpec& spec, const RunResult& result,
                   bool force) {
   // No second check of `path` here: the exclusive rename is the check that cannot race.
@@ -64,15 +77,17 @@ void writeRunFile(const std::string& path, const ScenarioSpec& spec, const RunRe
         h5::writeAttr(f, "ticks", result.ticks);
         h5::writeAttr(f, "end_reason", std::string(toString(result.end_reason)));
         writeRunGroup(f, result, false);
+        writeScene(f, sceneOf(spec));
         h5::flush(f);
       },
       force ? Replace::allowed : Replace::never);
 }
 
-void writeSeriesPart(const std::string& path, const RunResult& result) {
+void writeSeriesPart(const std::string& path, const Scene& scene, const RunResult& result) {
   writeAtomically(path, [&](const std::string& tmp) {
     h5::Handle f = h5::createFile(tmp);
     writeRunGroup(f, result, true);
+    writeScene(f, scene);
     h5::flush(f);
   });
 }
@@ -85,6 +100,10 @@ RunFileInfo readRunFile(const std::string& path) {
   };
   RunFileInfo info;
   info.formsim_version = text("formsim_version");
+  if (newerThanThisBuild(info.formsim_version))
+    throw ConfigError(path, 0, "formsim_version",
+                      "written by formsim " + info.formsim_version + ", newer than this build (" +
+                          kVersion + "): read it with a newer formsim");
   info.git_revision = text("git_revision");
   info.scenario_name = text("scenario_name");
   info.scenario_file = text("scenario_file");
@@ -92,6 +111,12 @@ RunFileInfo readRunFile(const std::string& path) {
   info.end_reason = parseEndReason(text("end_reason"));
   if (h5::hasAttr(f, "ticks")) info.ticks = h5::readU64Attr(f, "ticks");
   if (h5::hasAttr(f, "dt")) info.dt = h5::readDoubleAttr(f, "dt");
+  if (h5::hasAttr(f, "seed")) info.seed = h5::readU64Attr(f, "seed");
+  info.scene = readRunScene(f, path);
+  if (info.scene && info.seed && *info.seed != info.scene->seed)
+    throw ConfigError(path, 0, "scene/seed", "disagrees with the root attribute seed");
+  if (info.scene && h5::hasAttr(f, "dt") && info.dt != info.scene->dt)
+    throw ConfigError(path, 0, "scene/dt", "disagrees with the root attribute dt");
   // The optional series each robot keeps, by their row counts (the data itself is not read).
   if (h5::exists(f, "/robots")) {
     h5::Handle robots = h5::openGroup(f, "robots");
@@ -128,6 +153,7 @@ void checkSeriesPart(const std::string& path) {
   if (fs::is_directory(path)) throw ConfigError(path, 0, "", "is a directory, not a series part");
   if (!h5::isHdf5File(path)) throw ConfigError(path, 0, "", "not an HDF5 file");
   h5::readEveryObject(path);
+  readRunScene(h5::openFile(path, false), path);
 }
 
 }  // namespace formsim

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "io/scene_file.hpp"
 #include "sim/result.hpp"
 #include "sim/spec.hpp"
 
@@ -20,9 +21,9 @@ void writeRunFile(const std::string& path, const ScenarioSpec& spec, const RunRe
 /// Refuses early (before simulating) a bad output path: checkOutputPath (io/output_path.hpp).
 void checkWritable(const std::string& path, bool force);
 
-/// Writes a run's datasets and metrics (compressed) as the root of `path`, with
+/// Writes a run's datasets and metrics (compressed) and its /scene as the root of `path`, with
 /// writeAtomically: a sweep's series part, later copied to the sweep file's /series/<index>.
-void writeSeriesPart(const std::string& path, const RunResult& result);
+void writeSeriesPart(const std::string& path, const Scene& scene, const RunResult& result);
 
 /// What `formsim info` shows of a run file: its provenance and its metrics.
 struct RunFileInfo {
@@ -32,8 +33,11 @@ struct RunFileInfo {
   std::string scenario_file;
   std::string scenario_yaml;  ///< the resolved scenario
   std::optional<EndReason> end_reason;
+  std::optional<std::uint64_t> seed;  ///< the root attribute
   std::uint64_t ticks = 0;
   double dt = 0.0;  ///< s
+  /// The compiled scene (io/scene_file.hpp); absent in files written before it existed.
+  std::optional<Scene> scene;
   /// Row counts of the optional series a robot keeps, absent when it keeps none.
   struct Recorded {
     std::optional<std::uint64_t> scans;             ///< scan_time
@@ -47,15 +51,22 @@ struct RunFileInfo {
   std::map<std::string, std::map<std::string, double>> metrics;
 };
 
-/// Reads a run file's root attributes (absent ones empty) and /metrics. Throws ConfigError when
-/// `path` is not a formsim run file.
+/// Reads a run file's root attributes (absent ones empty), /metrics and /scene. Throws
+/// ConfigError when `path` is not a formsim run file, was written by a newer formsim, or holds
+/// a /scene that is damaged or disagrees with its /robots, /metrics, seed or dt.
 RunFileInfo readRunFile(const std::string& path);
+
+/// The /scene under `root` (a run file's root, a series part's, a sweep's /series/<index>),
+/// checked against the robots the run recorded there (its /robots and /metrics); nullopt when
+/// it has none. Throws ConfigError naming `file` and the key.
+std::optional<Scene> readRunScene(const h5::Handle& root, const std::string& file);
 
 /// Reads `path` as readRunFile does and then every object in it: what a child process does
 /// with an untrusted run file (io/sandboxed_read.hpp) before formsim reads it for real.
 void checkRunFile(const std::string& path);
 
-/// The same for a sweep's series part (a run group at the root of a file of its own).
+/// The same for a sweep's series part (a run group at the root of a file of its own), its
+/// /scene read and checked against its robots as readRunFile checks a run file's.
 void checkSeriesPart(const std::string& path);
 
 }  // namespace formsim

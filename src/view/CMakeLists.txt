@@ -16,5 +16,5 @@ add_custom_command(
   COMMENT "Embedding the view page's code" VERBATIM)
 string(REPLACE ";" "," scripts_csv "${FORMSIM_VIEW_SCRIPTS}")
 formsim_module(view SOURCES json_writer.cpp pack.cpp page.cpp ${assets_cpp}
-               DEPS formsim::io formsim::scenario)
+               DEPS formsim::io)
 target_compile_definitions(formsim_view PRIVATE FORMSIM_VIEW_SCRIPTS="${scripts_csv}")

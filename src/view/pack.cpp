@@ -1,25 +1,17 @@
 #include "view/pack.hpp"
 
-#include <unistd.h>
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <optional>
 
-#include "control/controller.hpp"
 #include "core/config_error.hpp"
 #include "io/file_kind.hpp"
 #include "io/h5.hpp"
 #include "io/run_file.hpp"
+#include "io/scene_file.hpp"
 #include "io/sweep_file.hpp"
-#include "maps/ros_map.hpp"
-#include "scenario/loader.hpp"
 #include "view/json_writer.hpp"
 
 namespace formsim::view {
@@ -28,170 +20,40 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// What the page needs of the scenario beside the run file's datasets: each robot's true size
-// and laser, and the static world.
+// What the page draws beside the run's datasets: each robot's true size and laser, and the
+// static world, all from the run's /scene.
 struct RobotScene {
   double length = VolksbotParams{}.length;  ///< m
   double width = VolksbotParams{}.width;    ///< m
   std::optional<LaserParams> laser;
 };
-struct Scene {
+struct PageScene {
   std::vector<std::string> order;  ///< robots in scenario (file) order
   std::map<std::string, RobotScene> robots;
   WorldSpec world;
   std::vector<std::string> warnings;
 };
 
-// The resolved YAML names its map and CSV paths relative to the scenario file it came
-// from; the copy the loader reads lives elsewhere, so they are made absolute where they exist.
-void anchorRelativeFiles(YAML::Node root, const std::string& scenario_file,
-                         std::vector<std::string>& warnings) {
-  const fs::path base = fs::path(scenario_file).parent_path();
-  const auto anchor = [&](YAML::Node node, const std::string& what) {
-    if (!node || !node.IsScalar()) return;
-    const fs::path p(node.Scalar());
-    if (p.is_absolute()) return;
-    std::error_code ec;
-    const fs::path full = fs::absolute(base / p, ec);
-    if (!ec && fs::exists(full, ec))
-      node = full.string();
-    else
-      warnings.push_back(what + " " + p.string() + " not found beside " + scenario_file);
-  };
-  if (root["world"] && root["world"].IsMap()) anchor(root["world"]["map"], "map");
-  if (root["robots"] && root["robots"].IsMap())
-    for (auto it : root["robots"])
-      if (it.second.IsMap() && it.second["path"] && it.second["path"].IsMap())
-        anchor(it.second["path"]["file"], "path file");
+// A file written before /scene existed still gives a page, and the page says what it lacks.
+PageScene pageScene(const std::optional<Scene>& scene) {
+  PageScene page;
+  if (!scene) {
+    page.warnings.push_back(
+        "the file has no /scene (written by a formsim before it recorded one): robots are "
+        "drawn at the default size, without lasers, and no world (walls, boxes, map) is drawn");
+    return page;
+  }
+  for (const RobotSpec& r : scene->robots) {
+    page.order.push_back(r.name);
+    page.robots[r.name] = {r.body.length, r.body.width, r.laser};
+  }
+  page.world = scene->world;
+  return page;
 }
 
-// The scenario as the project's loader reads it, from the run file's resolved YAML. A scenario
-// the loader refuses here (a map or plugin that is not where it was) still gives a page: sizes
-// and lasers are then read from the YAML text itself, and the page says so.
-Scene sceneFromYaml(const std::string& yaml_text, const std::string& scenario_file) {
-  Scene scene;
-  if (yaml_text.empty()) {
-    scene.warnings.push_back("the file records no scenario: robots are drawn at default size");
-    return scene;
-  }
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    scene.warnings.push_back(std::string("the recorded scenario is not YAML: ") + e.what());
-    return scene;
-  }
-  if (!root.IsMap()) return scene;
-  // A file to view may come from anyone: the libraries its scenario names are never loaded
-  // (that would run their code). A robot driven by a plugin's controller then fails the load
-  // below, and its page is drawn from the text.
-  if (root["plugins"]) {
-    root.remove("plugins");
-    scene.warnings.push_back(
-        "the scenario's plugins were not loaded (a page never runs code "
-        "from the file it shows)");
-  }
-  anchorRelativeFiles(root, scenario_file, scene.warnings);
-
-  // The loader reads a file: a private copy in the temporary folder (TMPDIR), removed after.
-  const std::string pattern = (fs::temp_directory_path() / "formsim-view-XXXXXX.yaml").string();
-  std::vector<char> tmpl(pattern.begin(), pattern.end());
-  tmpl.push_back('\0');
-  const int fd = mkstemps(tmpl.data(), 5);
-  if (fd >= 0) {
-    close(fd);
-    {
-      YAML::Emitter e;
-      e << root;
-      std::ofstream(tmpl.data()) << e.c_str() << "\n";
-    }
-    try {
-      ControllerRegistry registry = builtinControllers();
-      const ScenarioSpec spec = loadScenario(tmpl.data(), LoadOptions{}, registry);
-      for (const RobotSpec& r : spec.robots) {
-        scene.order.push_back(r.name);
-        scene.robots[r.name] = {r.body.length, r.body.width, r.laser};
-      }
-      scene.world = spec.world;
-      std::remove(tmpl.data());
-      return scene;
-    } catch (const std::exception& e) {
-      std::string why = e.what();
-      if (why.rfind(tmpl.data(), 0) == 0) why = "scenario" + why.substr(std::strlen(tmpl.data()));
-      scene.warnings.push_back("the recorded scenario did not load (" + why +
-                               "); sizes and lasers are read from its text");
-    }
-    std::remove(tmpl.data());
-  }
-  // Fallback: the few values the page draws, read from the text with the defaults of the specs.
-  const auto num = [](const YAML::Node& n, double fallback) {
-    try {
-      return n && n.IsScalar() ? n.as<double>() : fallback;
-    } catch (const YAML::Exception&) {
-      return fallback;
-    }
-  };
-  if (root["robots"] && root["robots"].IsMap())
-    for (auto it : root["robots"]) {
-      const std::string name = it.first.Scalar();
-      RobotScene r;
-      const YAML::Node body = it.second["body"];
-      if (body && body.IsMap()) {
-        r.length = num(body["length"], r.length);
-        r.width = num(body["width"], r.width);
-      }
-      const YAML::Node laser = it.second["laser"];
-      if (laser && laser.IsMap()) {
-        LaserParams l;
-        l.fov = num(laser["fov"], l.fov);
-        l.beams = static_cast<int>(num(laser["beams"], l.beams));
-        l.range_min = num(laser["range_min"], l.range_min);
-        l.range_max = num(laser["range_max"], l.range_max);
-        const YAML::Node m = laser["mount"];
-        if (m && m.IsSequence() && m.size() == 3)
-          l.mount = {num(m[0], 0.0), num(m[1], 0.0), num(m[2], 0.0)};
-        r.laser = l;
-      }
-      scene.order.push_back(name);
-      scene.robots[name] = r;
-    }
-  // The world as written: boxes, walls and the map file itself (anchored above).
-  const YAML::Node world = root["world"];
-  if (world && world.IsMap()) {
-    const auto vec = [&](const YAML::Node& n, Vec2 fallback) {
-      return n && n.IsSequence() && n.size() == 2 ? Vec2(num(n[0], 0.0), num(n[1], 0.0)) : fallback;
-    };
-    if (world["boxes"] && world["boxes"].IsSequence())
-      for (const YAML::Node& b : world["boxes"]) {
-        if (!b.IsMap()) continue;
-        WorldSpec::Box box;
-        box.center = vec(b["center"], box.center);
-        box.size = vec(b["size"], box.size);
-        box.angle = num(b["angle"], 0.0);
-        scene.world.boxes.push_back(box);
-      }
-    if (world["walls"] && world["walls"].IsSequence())
-      for (const YAML::Node& wl : world["walls"]) {
-        if (!wl.IsMap() || !wl["points"] || !wl["points"].IsSequence()) continue;
-        WorldSpec::Wall wall;
-        for (const YAML::Node& p : wl["points"]) wall.points.push_back(vec(p, Vec2::Zero()));
-        try {
-          wall.closed = wl["closed"] && wl["closed"].as<bool>();
-        } catch (const YAML::Exception&) {
-        }
-        scene.world.walls.push_back(wall);
-      }
-    if (world["map"] && world["map"].IsScalar()) {
-      try {
-        scene.world.map =
-            std::make_shared<const OccupancyMap>(loadRosMap(world["map"].Scalar(), {}));
-        scene.world.map_file = world["map"].Scalar();
-      } catch (const std::exception& e) {
-        scene.warnings.push_back(std::string("the map did not load: ") + e.what());
-      }
-    }
-  }
-  return scene;
+// How an error names the run under `object` of `file` (a sweep's series are groups in it).
+std::string runName(const SeriesRef& ref) {
+  return ref.object == "/" ? ref.file : ref.file + " at " + ref.object;
 }
 
 // Rows [0, n) reduced to at most `cap` evenly strided rows, always keeping the last.
@@ -450,7 +312,8 @@ void writeWorld(JsonWriter& w, const WorldSpec& world) {
 }
 
 // The replay of the run under `root` (a run file's root, or a sweep's /series/<index>).
-void writeRun(JsonWriter& w, const h5::Handle& root, const Scene& scene, const PackLimits& limits) {
+void writeRun(JsonWriter& w, const h5::Handle& root, const PageScene& scene,
+              const PackLimits& limits) {
   const std::vector<double> time = h5::readDoubles(root, "time");
   std::vector<std::string> robots;
   if (h5::exists(root, "robots")) robots = h5::children(h5::openGroup(root, "robots"));
@@ -501,11 +364,14 @@ void writeRun(JsonWriter& w, const h5::Handle& root, const Scene& scene, const P
 void checkViewInput(const std::string& path) {
   const std::string kind = fileKind(path);
   if (kind == "run") {
-    const RunFileInfo info = readRunFile(path);
-    sceneFromYaml(info.scenario_yaml, info.scenario_file);
+    readRunFile(path);  // reads and checks /scene
   } else if (kind == "sweep") {
     const SweepTable t = readSweepFile(path);
-    if (!t.series.empty()) sceneFromYaml(t.attrs.base_scenario, t.attrs.experiment_file);
+    for (const auto& [idx, ref] : t.series) {
+      const h5::Handle f = h5::openFile(ref.file, false);
+      readRunScene(ref.object == "/" ? h5::openGroup(f, "/") : h5::openGroup(f, ref.object),
+                   runName(ref));
+    }
   } else {
     throw ConfigError(path, 0, "", "unknown formsim file kind '" + kind + "'");
   }
@@ -515,7 +381,7 @@ void checkViewInput(const std::string& path) {
 std::string packRunFile(const std::string& path, const PackLimits& limits) {
   const RunFileInfo info = readRunFile(path);  // refuses what is not a formsim run file
   const h5::Handle f = h5::openFile(path, false);
-  const Scene scene = sceneFromYaml(info.scenario_yaml, info.scenario_file);
+  const PageScene scene = pageScene(info.scene);
   JsonWriter w;
   w.beginObject();
   w.key("kind").string("run");
@@ -523,7 +389,7 @@ std::string packRunFile(const std::string& path, const PackLimits& limits) {
   w.key("file").string(fs::path(path).filename().string());
   w.key("scenario_name").string(info.scenario_name);
   w.key("scenario_file").string(info.scenario_file);
-  w.key("seed").integer(h5::hasAttr(f, "seed") ? h5::readU64Attr(f, "seed") : 0);
+  w.key("seed").integer(info.seed.value_or(0));
   w.key("formsim_version").string(info.formsim_version);
   w.key("git_revision").string(info.git_revision);
   w.key("dt").number(info.dt);
@@ -607,11 +473,11 @@ std::string packSweepFile(const std::string& path, const PackLimits& limits) {
   }
   w.endObject();
 
-  // The recorded series replay with the base scenario's robots and world.
+  // Each recorded series replays with its own run's /scene: a sweep that changes the world
+  // draws the world of each run.
   w.key("series_recorded").integer(t.series.size());
   w.key("series").beginObject();
   if (!t.series.empty()) {
-    const Scene scene = sceneFromYaml(t.attrs.base_scenario, t.attrs.experiment_file);
     PackLimits series_limits = limits;
     series_limits.max_frames = limits.series_frames;
     std::size_t kept = 0;
@@ -620,7 +486,7 @@ std::string packSweepFile(const std::string& path, const PackLimits& limits) {
       const h5::Handle f = h5::openFile(ref.file, false);
       const h5::Handle g = ref.object == "/" ? h5::openGroup(f, "/") : h5::openGroup(f, ref.object);
       w.key(std::to_string(idx)).beginObject();
-      writeRun(w, g, scene, series_limits);
+      writeRun(w, g, pageScene(readRunScene(g, runName(ref))), series_limits);
       w.endObject();
     }
   }

@@ -133,7 +133,7 @@ TEST(ResumePlan, WithSeriesADoneRunWithoutItsSeriesIsRunAgain) {
   }
   fs::create_directories(p.parts);
   // A real (empty) part: a resume reads each part in a child process before it trusts it.
-  writeSeriesPart(p.part(2), RunResult{});
+  writeSeriesPart(p.part(2), Scene{}, RunResult{});
   const ResumePlan plan = planResume(smoke(), {1, 1}, {true, false, true}, p);
   EXPECT_EQ(keys(plan.done), (std::vector<std::uint64_t>{2}));
   ASSERT_EQ(plan.series.size(), 1u);
@@ -152,7 +152,7 @@ TEST(ResumePlan, ADamagedSeriesPartIsBadInputNamingIt) {
     j.append(row(2));
   }
   fs::create_directories(p.parts);
-  writeSeriesPart(p.part(2), RunResult{});
+  writeSeriesPart(p.part(2), Scene{}, RunResult{});
   fs::resize_file(p.part(2), fs::file_size(p.part(2)) / 2);  // a torn write
   try {
     planResume(smoke(), {1, 1}, {true, false, true}, p);
