@@ -9,7 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-h5py python3-numpy python3-matplotlib python3-pytest python3-yaml
   chromium chromium-driver python3-selenium nodejs
-  slurm-wlm munge
+  slurm-wlm munge strace
 )
 
 missing=()

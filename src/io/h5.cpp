@@ -183,6 +183,10 @@ Handle openGroup(const Handle& parent, const std::string& name) {
   return make(H5Gopen2(id(parent), name.c_str(), H5P_DEFAULT), H5Gclose, "group " + name);
 }
 
+void remove(const Handle& parent, const std::string& path) {
+  check(H5Ldelete(id(parent), path.c_str(), H5P_DEFAULT), "remove " + path);
+}
+
 Handle openObject(const Handle& parent, const std::string& name) {
   return make(H5Oopen(id(parent), name.c_str(), H5P_DEFAULT), H5Oclose, "object " + name);
 }
@@ -226,6 +230,10 @@ void writeAttr(const Handle& obj, const std::string& name, std::uint64_t value) 
 
 void writeAttr(const Handle& obj, const std::string& name, double value) {
   writeNumberAttr(obj, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, value);
+}
+
+void removeAttr(const Handle& obj, const std::string& name) {
+  check(H5Adelete(id(obj), name.c_str()), "remove attribute " + name);
 }
 
 bool hasAttr(const Handle& obj, const std::string& name) {

@@ -37,6 +37,8 @@ void flush(const Handle& file);
 Handle createGroup(const Handle& parent, const std::string& name);  ///< creates intermediates
 Handle openGroup(const Handle& parent, const std::string& name);
 bool exists(const Handle& parent, const std::string& path);
+/// Unlinks the object at `path` under `parent` (what a hand edit or a test's damage does).
+void remove(const Handle& parent, const std::string& path);
 /// A group or a dataset, e.g. to give a dataset attributes.
 Handle openObject(const Handle& parent, const std::string& name);
 /// Copies the object at `src_path` under `src` (with everything below it) to `dest_name`
@@ -51,6 +53,7 @@ std::string readStringAttr(const Handle& obj, const std::string& name);
 std::uint64_t readU64Attr(const Handle& obj, const std::string& name);
 double readDoubleAttr(const Handle& obj, const std::string& name);
 bool hasAttr(const Handle& obj, const std::string& name);
+void removeAttr(const Handle& obj, const std::string& name);
 
 /// A (rows x cols) double dataset (1-D when cols == 0), optionally chunked + gzip.
 void writeMatrix(const Handle& parent, const std::string& name, const std::vector<double>& data,

@@ -1,6 +1,6 @@
 formsim_test(batch_test SOURCES experiment_test.cpp sweep_test.cpp sweep_parts_test.cpp
                         sweep_isolation_test.cpp io_format_test.cpp regress_test.cpp
-                        child_process_test.cpp
+                        child_process_test.cpp scene_file_test.cpp
              DEPS formsim::batch)
 formsim_test(batch_cli_test SOURCES batch_cli_test.cpp DEPS formsim::batch)
 target_compile_definitions(batch_cli_test PRIVATE FORMSIM_CLI="$<TARGET_FILE:formsim>")

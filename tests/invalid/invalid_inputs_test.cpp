@@ -8,7 +8,8 @@
 //    optionally `# line: N`, `# exit: N`, `# args: ...`). By default formsim runs
 //    `validate FILE` and must exit 2 with "FILE:N:" and TEXT in its output.
 //  - cases.yaml in a group folder: a list of cases with args, files written first, set-up
-//    commands, byte corruption, expected fragments and files that must stay absent.
+//    commands, byte corruption, hand edits of HDF5 objects, expected fragments and files that
+//    must stay absent.
 // Placeholders in args and paths: {here} (the group folder), {tmp} (a fresh folder per case,
 // removed when the case passes), {src} (the checkout), {file} (a case file's path).
 #include <fcntl.h>
@@ -26,9 +27,12 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "io/h5.hpp"
 
 namespace formsim {
 namespace {
@@ -45,6 +49,23 @@ struct Corruption {
   long truncate = -1;  // >= 0: cut the file to this many bytes instead
 };
 
+// A hand edit of an HDF5 file, as a user with h5py would make one (checksums stay valid, unlike
+// a flipped byte): remove an object or an attribute, copy an object, set an attribute, or
+// replace a dataset by other doubles or strings.
+struct H5Edit {
+  std::string file;
+  std::string remove;                // an object's path
+  std::string copy, to;              // an object's path and where its copy goes
+  std::string object, attr;          // set (or with `drop`, remove) attribute `attr` of it
+  std::optional<std::uint64_t> u64;  // its new value: one of these three
+  std::optional<double> number;
+  std::optional<std::string> text;
+  bool drop = false;
+  std::string dataset;  // replaced by `doubles` or `strings`
+  std::optional<std::vector<double>> doubles;
+  std::optional<std::vector<std::string>> strings;
+};
+
 struct Case {
   std::string name;    // <group>.<case>, the gtest parameter name
   std::string origin;  // where it is defined, for failure messages
@@ -54,6 +75,7 @@ struct Case {
   std::map<std::string, std::string> copy;   // source path -> name in {tmp}, copied first
   std::vector<std::vector<std::string>> setup;
   std::vector<Corruption> corrupt;
+  std::vector<H5Edit> edit;
   int exit = 2;
   std::vector<std::string> expect;  // fragments that must all appear in stdout+stderr
   std::vector<std::string> absent;  // paths that must not exist afterwards
@@ -136,6 +158,27 @@ std::vector<Case> readManifest(const fs::path& file, const std::string& group) {
         if (k["xor"]) x.xor_mask = k["xor"].as<unsigned>();
         if (k["truncate"]) x.truncate = k["truncate"].as<long>();
         c.corrupt.push_back(x);
+      }
+    if (n["edit"])
+      for (const auto& k : n["edit"]) {
+        H5Edit e;
+        const auto text = [&](const char* key) {
+          return k[key] ? k[key].as<std::string>() : std::string();
+        };
+        e.file = text("file");
+        e.remove = text("remove");
+        e.copy = text("copy");
+        e.to = text("to");
+        e.object = text("object");
+        e.attr = text("attr");
+        e.dataset = text("dataset");
+        e.drop = k["drop"] && k["drop"].as<bool>();
+        if (k["u64"]) e.u64 = k["u64"].as<std::uint64_t>();
+        if (k["number"]) e.number = k["number"].as<double>();
+        if (k["text"]) e.text = k["text"].as<std::string>();
+        if (k["doubles"]) e.doubles = k["doubles"].as<std::vector<double>>();
+        if (k["strings"]) e.strings = k["strings"].as<std::vector<std::string>>();
+        c.edit.push_back(std::move(e));
       }
     if (n["exit"]) c.exit = n["exit"].as<int>();
     c.expect = strings(n["expect"]);
@@ -260,6 +303,33 @@ void applyCorruption(const Corruption& k, const fs::path& file) {
   std::ofstream(file, std::ios::binary | std::ios::trunc) << bytes;
 }
 
+void applyEdit(const H5Edit& e, const fs::path& file) {
+  const h5::Handle f = h5::openFile(file.string(), true);
+  if (!e.remove.empty()) h5::remove(f, e.remove);
+  if (!e.copy.empty()) h5::copy(f, e.copy, f, e.to);
+  if (!e.attr.empty()) {
+    const h5::Handle obj = h5::openObject(f, e.object);
+    if (h5::hasAttr(obj, e.attr)) h5::removeAttr(obj, e.attr);
+    if (e.u64) h5::writeAttr(obj, e.attr, *e.u64);
+    if (e.number) h5::writeAttr(obj, e.attr, *e.number);
+    if (e.text) h5::writeAttr(obj, e.attr, *e.text);
+  }
+  if (!e.dataset.empty()) {
+    // The column keeps its attributes (a parameter's `type`), as an edit in place would.
+    const fs::path p(e.dataset);
+    const h5::Handle parent = h5::openGroup(f, p.parent_path().string());
+    const std::string name = p.filename().string();
+    const h5::Handle old = h5::openObject(parent, name);
+    const bool typed = h5::hasAttr(old, "type");
+    const std::string type = typed ? h5::readStringAttr(old, "type") : "";
+    h5::remove(parent, name);
+    if (e.doubles) h5::writeMatrix(parent, name, *e.doubles, e.doubles->size(), 0);
+    if (e.strings) h5::writeStrings(parent, name, *e.strings);
+    if (typed) h5::writeAttr(h5::openObject(parent, name), "type", type);
+  }
+  h5::flush(f);
+}
+
 // gtest names a failing parameter by this instead of dumping its bytes.
 void PrintTo(const Case& c, std::ostream* os) { *os << c.origin; }
 
@@ -279,6 +349,7 @@ TEST_P(InvalidInput, FailsCleanly) {
     ASSERT_EQ(o.code, 0) << c.origin << ": set-up command failed:\n" << o.out;
   }
   for (const Corruption& k : c.corrupt) applyCorruption(k, expand(k.file, c, tmp));
+  for (const H5Edit& e : c.edit) applyEdit(e, expand(e.file, c, tmp));
   std::map<std::string, std::string> before;
   for (const std::string& p : expand(c.intact, c, tmp)) before[p] = slurp(p);
 

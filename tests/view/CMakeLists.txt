@@ -5,6 +5,13 @@ target_compile_definitions(view_test PRIVATE FORMSIM_CLI="$<TARGET_FILE:formsim>
                                              FORMSIM_PLUGIN_NO_ENTRY="$<TARGET_FILE:plugin_no_entry>")
 add_dependencies(view_test formsim plugin_no_entry)
 
+# `formsim view` opens no file but the run file (strace: no map, no scenario, no temporary).
+add_test(NAME view.reads_only_the_run_file
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/view_reads_only_the_run_file.sh
+                 $<TARGET_FILE:formsim> ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR}/test_tmp/view_reads_only_the_run_file)
+set_tests_properties(view.reads_only_the_run_file PROPERTIES TIMEOUT 300)
+
 find_program(FORMSIM_NODE node)
 if(NOT FORMSIM_NODE)
   message(FATAL_ERROR "node (Debian: nodejs) is needed for the view page's tests in tests/view; "

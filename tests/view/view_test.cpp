@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "io/h5.hpp"
+#include "robot/volksbot.hpp"
 #include "support/run_cli.hpp"
 #include "view/json_writer.hpp"
 #include "view/pack.hpp"
@@ -309,28 +310,67 @@ TEST_F(ViewPack, CommandWritesAPageAndKeepsAnExistingOneWithoutForce) {
   EXPECT_EQ(slurp(run_), before);
 }
 
-TEST_F(ViewPack, NeverLoadsThePluginsTheFilesScenarioNames) {
-  // A run file whose scenario names a library: loading it would run the library's code. The
-  // test plugin has no entry point, so a load shows as the loader's refusal of it.
-  const std::string run = tmp("plugin_named.h5");
+// The page draws what /scene holds and never reads the recorded scenario text: with that text
+// no YAML any more (naming a plugin that a load would refuse) and a body edited in /scene, the
+// page shows the edited sizes and warns of nothing.
+TEST_F(ViewPack, DrawsFromTheSceneNeverFromTheScenarioText) {
+  const std::string run = tmp("scene_only.h5");
   fs::copy_file(run_, run, fs::copy_options::overwrite_existing);
-  const std::string edit =
-      "/usr/bin/python3 -c \"import sys, h5py, numpy; f = h5py.File(sys.argv[1], 'r+'); "
-      "s = f.attrs['scenario'].decode() + '\\nplugins: [' + sys.argv[2] + ']\\n'; "
-      "del f.attrs['scenario']; f.attrs['scenario'] = numpy.bytes_(s)\" " +
-      run + " " + FORMSIM_PLUGIN_NO_ENTRY;
-  ASSERT_EQ(std::system(edit.c_str()), 0) << edit;
-  const std::string page = tmp("plugin_named.html");
-  const auto r = runCli("view " + run + " -o " + page + " --force");
+  {
+    const h5::Handle f = h5::openFile(run, true);
+    h5::removeAttr(f, "scenario");
+    h5::writeAttr(f, "scenario", std::string("plugins: [") + FORMSIM_PLUGIN_NO_ENTRY + "]\n{{[");
+    const h5::Handle body = h5::openGroup(f, "scene/robots/body");
+    h5::remove(body, "length");
+    h5::writeMatrix(body, "length", {0.9, 0.4}, 2, 0);
+    h5::writeAttr(h5::openObject(body, "length"), "type", std::string("number"));
+  }
+  const YAML::Node d = YAML::Load(view::packRunFile(run));
+  const YAML::Node robots = d["run"]["robots"];
+  ASSERT_EQ(robots.size(), 2u);
+  EXPECT_EQ(robots[0]["name"].as<std::string>(), "leader");  // scenario order, from /scene
+  EXPECT_EQ(robots[0]["length"].as<double>(), 0.9);
+  EXPECT_EQ(robots[1]["length"].as<double>(), 0.4);
+  EXPECT_EQ(d["run"]["warnings"].size(), 0u) << d["run"]["warnings"];
+}
+
+// A file of formsim 0.1.0 has no /scene: it still gives a page, which says what it could not draw.
+TEST(ViewCommand, FileWithoutSceneGivesAPageThatSaysWhatIsMissing) {
+  const YAML::Node d = YAML::Load(
+      view::packRunFile(std::string(FORMSIM_SOURCE_DIR) + "/tests/data/invalid/h5/old_run.h5"));
+  const YAML::Node warnings = d["run"]["warnings"];
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].as<std::string>().find("no /scene"), std::string::npos);
+  EXPECT_NE(warnings[0].as<std::string>().find("default size"), std::string::npos);
+  EXPECT_NE(warnings[0].as<std::string>().find("no world"), std::string::npos);
+  ASSERT_GE(d["run"]["robots"].size(), 1u);
+  EXPECT_EQ(d["run"]["robots"][0]["length"].as<double>(), VolksbotParams{}.length);
+  EXPECT_EQ(d["run"]["world"]["boxes"].size(), 0u);
+  EXPECT_FALSE(d["run"]["world"]["map"]);
+}
+
+// A sweep that changes the world: each series replays in its own run's world, not the base's.
+TEST(ViewCommand, EachSweepSeriesIsDrawnWithItsOwnScene) {
+  const std::string exp = tmp("boxes_exp.yaml");
+  std::ofstream(exp) << "name: boxes\nbase: " << kScenarios << "eight_single.yaml\n"
+                     << "set: {duration: 1}\nsweep:\n  zip:\n"
+                     << "    world.boxes: [[{center: [5, 5], size: [1, 1]}], "
+                        "[{center: [-5, 4], size: [2, 1]}, {center: [0, 9], size: [1, 3]}]]\n"
+                     << "    robots.solo.body.length: [0.4, 0.7]\n";
+  const std::string sweep = tmp("boxes_sweep.h5");
+  const auto r = runCli("sweep " + exp + " --series -q --force -o " + sweep);
   ASSERT_EQ(r.code, 0) << r.out;
-  const std::string html = slurp(page);
-  const std::size_t at = html.find("\"warnings\":[");
-  ASSERT_NE(at, std::string::npos);
-  const std::string warnings = html.substr(at, html.find(']', at) - at);
-  EXPECT_NE(warnings.find("plugins were not loaded"), std::string::npos) << warnings;
-  // The rest loaded, world and all; a load of the library would have been refused by name.
-  EXPECT_EQ(warnings.find("did not load"), std::string::npos) << warnings;
-  EXPECT_EQ(warnings.find("no_entry"), std::string::npos) << warnings;
+  const YAML::Node d = YAML::Load(view::packSweepFile(sweep));
+  const YAML::Node s0 = d["series"]["0"], s1 = d["series"]["1"];
+  ASSERT_TRUE(s0 && s1);
+  ASSERT_EQ(s0["world"]["boxes"].size(), 1u);
+  EXPECT_EQ(s0["world"]["boxes"][0]["center"][0].as<double>(), 5.0);
+  ASSERT_EQ(s1["world"]["boxes"].size(), 2u);
+  EXPECT_EQ(s1["world"]["boxes"][0]["center"][0].as<double>(), -5.0);
+  EXPECT_EQ(s1["world"]["boxes"][1]["size"][1].as<double>(), 3.0);
+  EXPECT_EQ(s0["robots"][0]["length"].as<double>(), 0.4);
+  EXPECT_EQ(s1["robots"][0]["length"].as<double>(), 0.7);
+  EXPECT_EQ(s1["warnings"].size(), 0u);
 }
 
 TEST(ViewCommand, RefusesFilesThatAreNotFormsimFilesNamingThem) {
