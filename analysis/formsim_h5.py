@@ -121,9 +121,9 @@ class Run:
 def _layout_errors(read):
     """Report a file that breaks the layout in an unforeseen way as FormsimFileError."""
     @functools.wraps(read)
-    def wrapper(path):
+    def wrapper(path, *args):
         try:
-            return read(path)
+            return read(path, *args)
         except (KeyError, ValueError, TypeError, AttributeError, OSError) as exc:
             raise FormsimFileError(f"{path}: does not follow the formsim layout ({exc})") from None
     return wrapper
@@ -221,6 +221,63 @@ def read_sweep(path):
             wall_time=column(runs["wall_time"]) if "wall_time" in runs else None,
             cause=column(runs["cause"]) if "cause" in runs else None,
         )
+
+
+@dataclass
+class Scene:
+    """What a run looked like, from its /scene (docs/hdf5_layout.md, "The scene")."""
+
+    robots: dict  # name -> {"length", "width", "controller", "params", "laser" (dict or None)}
+    boxes: list   # (center (2,), size (2,), angle)
+    walls: list   # (points (M, 2), closed)
+    grid: dict = None  # {"cells" (H, W) int8, "resolution", "origin" (x, y, theta)}, or None
+
+
+def _table(group, rows):
+    """A /scene parameter table as one {name: value} dict per row (vectors as arrays)."""
+    out = [{} for _ in range(rows)]
+    for name, obj in group.items():
+        if isinstance(obj, h5py.Group):  # ragged: values[offset[i]:offset[i + 1]]
+            values, offset = obj["values"][:], obj["offset"][:]
+            column = [values[offset[i]:offset[i + 1]] for i in range(rows)]
+        else:
+            column = [decode(v) for v in obj[:]]
+        for row, value in zip(out, column):
+            row[name] = value
+    return out
+
+
+@_layout_errors
+def read_scene(path, run="/"):
+    """The /scene of the run at RUN of PATH ("/" for a run file or series part,
+    "/series/<index>" in a sweep file); None for a file written before formsim kept one."""
+    with h5py.File(path, "r") as f:
+        if "scene" not in f[run]:
+            return None
+        s = f[run]["scene"]
+        r = s["robots"]
+        names = list(decode_column(r["name"][:]))
+        body = _table(r["body"], len(names))
+        robots = {n: {"length": float(b["length"]), "width": float(b["width"]), "laser": None}
+                  for n, b in zip(names, body)}
+        lasers = r["laser"]
+        for i, params in zip(lasers["robot"][:], _table(lasers["params"], len(lasers["robot"]))):
+            robots[names[i]]["laser"] = params
+        for ctype, c in s["controllers"].items():
+            for i, params in zip(c["robot"][:], _table(c["params"], len(c["robot"]))):
+                robots[names[i]].update(controller=ctype, params=params)
+        w = s["world"]
+        boxes = list(zip(w["boxes/center"][:], w["boxes/size"][:], w["boxes/angle"][:]))
+        points, offset = w["walls/points"][:], w["walls/offset"][:]
+        walls = [(points[offset[i]:offset[i + 1]], bool(c))
+                 for i, c in enumerate(w["walls/closed"][:])]
+        grid = None
+        if "grid" in w:
+            g = w["grid"]
+            grid = {"cells": g["cells"][:], "resolution": float(g.attrs["resolution"]),
+                    "origin": tuple(float(g.attrs[k])
+                                    for k in ("origin_x", "origin_y", "origin_theta"))}
+        return Scene(robots, boxes, walls, grid)
 
 
 def provenance(attrs):

@@ -41,6 +41,7 @@ def pose_error(robot, source):
 def trajectory_figure(run, colours):
     fig, ax = plotting.new_axes(f"Trajectories - {formsim_h5.provenance(run.attrs)}",
                                 "x [m]", "y [m]", figsize=(7, 7))
+    plotting.draw_world(ax, formsim_h5.read_scene(run.path))
     for name, robot in run.robots.items():
         c = colours[name]
         if "path" in robot.series:

@@ -66,3 +66,30 @@ def line_by_label(ax, label):
         if line.get_label() == label:
             return line
     raise KeyError(label)
+
+
+def draw_world(ax, scene):
+    """The static world of a formsim_h5.Scene under the trajectories: the map grid (occupied
+    black, unknown grey), walls and boxes; nothing for a file without /scene (None)."""
+    import numpy as np
+    from matplotlib.patches import Rectangle
+    from matplotlib.transforms import Affine2D
+
+    if scene is None:
+        return
+    if scene.grid is not None:
+        g = scene.grid
+        cells = g["cells"].astype(float)
+        shade = np.where(cells < 0, 0.8, 1.0 - np.clip(cells, 0, 100) / 100.0)
+        h, w = cells.shape
+        x0, y0, _ = g["origin"]  # ROS maps in practice have yaw 0; the viewer draws the same
+        ax.imshow(shade, cmap="gray", vmin=0.0, vmax=1.0, origin="lower", zorder=0,
+                  extent=(x0, x0 + w * g["resolution"], y0, y0 + h * g["resolution"]))
+    for points, closed in scene.walls:
+        xy = np.vstack([points, points[:1]]) if closed else points
+        ax.plot(xy[:, 0], xy[:, 1], color="0.2", linewidth=1.5, zorder=1)
+    for center, size, angle in scene.boxes:
+        box = Rectangle((center[0] - size[0] / 2, center[1] - size[1] / 2), size[0], size[1],
+                        facecolor="0.6", edgecolor="0.2", zorder=1)
+        box.set_transform(Affine2D().rotate_around(center[0], center[1], angle) + ax.transData)
+        ax.add_patch(box)

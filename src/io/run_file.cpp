@@ -92,6 +92,18 @@ void writeSeriesPart(const std::string& path, const Scene& scene, const RunResul
   });
 }
 
+std::optional<Scene> readSeriesScene(const std::string& file, const std::string& object) {
+  const std::string name = object == "/" ? file : file + " at " + object;
+  h5::Handle f, g;
+  try {
+    f = h5::openFile(file, false);
+    g = h5::openGroup(f, object);
+  } catch (const std::runtime_error& e) {
+    throw ConfigError(name, 0, "", std::string("cannot be read (") + e.what() + ")");
+  }
+  return readRunScene(g, name);
+}
+
 RunFileInfo readRunFile(const std::string& path) {
   requireFileKind(path, "run");
   h5::Handle f = h5::openFile(path, false);

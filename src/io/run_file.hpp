@@ -61,6 +61,10 @@ RunFileInfo readRunFile(const std::string& path);
 /// it has none. Throws ConfigError naming `file` and the key.
 std::optional<Scene> readRunScene(const h5::Handle& root, const std::string& file);
 
+/// readRunScene of the run at `object` of `file` ("/" for a series part, "/series/<index>" in a
+/// sweep file); its errors name it "FILE at /series/<index>".
+std::optional<Scene> readSeriesScene(const std::string& file, const std::string& object);
+
 /// Reads `path` as readRunFile does and then every object in it: what a child process does
 /// with an untrusted run file (io/sandboxed_read.hpp) before formsim reads it for real.
 void checkRunFile(const std::string& path);

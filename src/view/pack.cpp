@@ -51,11 +51,6 @@ PageScene pageScene(const std::optional<Scene>& scene) {
   return page;
 }
 
-// How an error names the run under `object` of `file` (a sweep's series are groups in it).
-std::string runName(const SeriesRef& ref) {
-  return ref.object == "/" ? ref.file : ref.file + " at " + ref.object;
-}
-
 // Rows [0, n) reduced to at most `cap` evenly strided rows, always keeping the last.
 std::vector<std::size_t> strided(std::size_t n, std::size_t cap) {
   std::vector<std::size_t> rows;
@@ -367,11 +362,7 @@ void checkViewInput(const std::string& path) {
     readRunFile(path);  // reads and checks /scene
   } else if (kind == "sweep") {
     const SweepTable t = readSweepFile(path);
-    for (const auto& [idx, ref] : t.series) {
-      const h5::Handle f = h5::openFile(ref.file, false);
-      readRunScene(ref.object == "/" ? h5::openGroup(f, "/") : h5::openGroup(f, ref.object),
-                   runName(ref));
-    }
+    for (const auto& [idx, ref] : t.series) readSeriesScene(ref.file, ref.object);
   } else {
     throw ConfigError(path, 0, "", "unknown formsim file kind '" + kind + "'");
   }
@@ -486,7 +477,7 @@ std::string packSweepFile(const std::string& path, const PackLimits& limits) {
       const h5::Handle f = h5::openFile(ref.file, false);
       const h5::Handle g = ref.object == "/" ? h5::openGroup(f, "/") : h5::openGroup(f, ref.object);
       w.key(std::to_string(idx)).beginObject();
-      writeRun(w, g, pageScene(readRunScene(g, runName(ref))), series_limits);
+      writeRun(w, g, pageScene(readSeriesScene(ref.file, ref.object)), series_limits);
       w.endObject();
     }
   }

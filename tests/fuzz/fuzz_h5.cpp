@@ -1,7 +1,8 @@
 // libFuzzer harness: a formsim HDF5 file (run or sweep file) read by formsim's own readers in
 // this process, as `formsim info`, `export`, `merge` and `sweep --resume` read it: fileKind, then
-// readRunFile, or readSweepFile + the CSV export + a merge of the file with itself + the resume
-// plan of the experiment it came from (fuzz::smokeExperiment).
+// readRunFile (with its /scene, io/scene_file.hpp), or readSweepFile + the CSV export + a merge
+// of the file with itself + the resume plan of the experiment it came from
+// (fuzz::smokeExperiment) + the /scene of every series, as `formsim view` reads them.
 //
 // libhdf5 (Debian's 1.10.8) itself crashes on some corrupted files; such crashes show up here
 // too. scripts/fuzz.sh classifies each crash by the frames of its stack (docs/testing.md); CI
@@ -34,12 +35,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::string kind;
   fuzz::expectConfigErrors("fileKind", [&] { kind = fileKind(file.string()); });
   if (kind == "run") {
+    // readRunFile reads /scene and checks it against /robots and /metrics.
     fuzz::expectConfigErrors("readRunFile", [&] { (void)readRunFile(file.string()); });
   } else if (kind == "sweep") {
     fuzz::expectConfigErrors("readSweepFile + export", [&] {
       const SweepTable t = readSweepFile(file.string());
       std::ostringstream csv;
       writeSweepCsv(csv, t, {});
+    });
+    fuzz::expectConfigErrors("series /scene", [&] {
+      const SweepTable t = readSweepFile(file.string());
+      for (const auto& [index, ref] : t.series) (void)readSeriesScene(ref.file, ref.object);
     });
     fuzz::expectConfigErrors(
         "merge", [&] { (void)mergeSweepFiles({file.string()}, merged.string(), true); });
