@@ -49,7 +49,9 @@ def test_each_series_has_its_own_world(tmp_path):
     second = formsim_h5.read_scene(str(tmp_path / "s.h5"), "/series/1")
     np.testing.assert_array_equal(first.boxes[0][0], [5.0, 5.0])
     np.testing.assert_array_equal(second.boxes[0][1], [2.0, 1.0])
-    assert first.grid is None and first.walls == []
+    # eight_single's arena: one closed wall of four corners, no map.
+    assert first.grid is None and len(first.walls) == 1
+    assert first.walls[0][1] and first.walls[0][0].shape == (4, 2)
 
 
 def test_a_file_without_scene_has_none():
