@@ -1,5 +1,6 @@
 // Packs a formsim run or sweep file into the JSON data block of a `formsim view` page
 // (docs/viewer.md, "Data format"): provenance, world, each robot's series as typed arrays.
+// The world and the robots' bodies and lasers come from each run's /scene (io/scene_file.hpp).
 // Reads with the io/ readers and io/h5.hpp only; the caller has read the file in a child
 // first (io/sandboxed_read.hpp), as for every untrusted file.
 #pragma once
@@ -43,10 +44,10 @@ std::string packRunFile(const std::string& path, const PackLimits& limits = {});
 std::string packSweepFile(const std::string& path, const PackLimits& limits = {});
 
 /// What a child process does with the input before formsim packs it (io/sandboxed_read.hpp):
-/// the file's readers (readRunFile or readSweepFile), the recorded scenario through the YAML
-/// parser and the scenario loader, and every object of the file read whole - each parser that
-/// packing uses on the untrusted bytes, without building the page. Throws ConfigError naming
-/// `path` when it is not a formsim run or sweep file.
+/// the file's readers (readRunFile with its /scene, or readSweepFile and every series' /scene)
+/// and every object of the file read whole - each reader that packing uses on the untrusted
+/// bytes, without building the page. Throws ConfigError naming `path` (and the key) when it is
+/// not a formsim run or sweep file or a /scene in it is bad.
 void checkViewInput(const std::string& path);
 
 }  // namespace formsim::view

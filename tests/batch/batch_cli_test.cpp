@@ -14,6 +14,7 @@
 #include <string>
 #include <thread>
 
+#include "io/h5.hpp"
 #include "io/sweep_file.hpp"
 #include "support/run_cli.hpp"
 
@@ -245,6 +246,33 @@ TEST(BatchCli, InfoNamesTheParticleCloudsAndEventsOfARunFile) {
   const Result pi = run("info " + plain);
   ASSERT_EQ(pi.code, 0) << pi.out;
   EXPECT_EQ(pi.out.find("recorded"), std::string::npos) << pi.out;
+}
+
+// `formsim info` shows the seed, the controllers and the world from the file's attributes and
+// /scene, not from the recorded YAML: with that text replaced by other values, it shows the run's.
+TEST(BatchCli, InfoShowsTheSceneNotTheScenarioText) {
+  const std::string f = out("info_scene.h5");
+  ASSERT_EQ(run("run " + std::string(FORMSIM_SOURCE_DIR) + "/scenarios/eight_offset_amcl.yaml -o " +
+                f + " --set duration=1 --seed 7 --set robots.follower.controller.head_margin=0.35")
+                .code,
+            0);
+  {
+    const formsim::h5::Handle h = formsim::h5::openFile(f, true);
+    formsim::h5::removeAttr(h, "scenario");
+    formsim::h5::writeAttr(h, "scenario",
+                           std::string("seed: 999\nrobots: {x: {controller: {speed: 5}}}\n"));
+  }
+  const Result info = run("info " + f);
+  ASSERT_EQ(info.code, 0) << info.out;
+  EXPECT_NE(info.out.find("seed          7\n"), std::string::npos) << info.out;
+  EXPECT_EQ(info.out.find("seed          999"), std::string::npos) << info.out;
+  EXPECT_NE(info.out.find("follower      offset_follower: "), std::string::npos) << info.out;
+  EXPECT_NE(info.out.find("head_margin=0.35"), std::string::npos) << info.out;
+  EXPECT_NE(info.out.find("offset=[1, 1]"), std::string::npos) << info.out;
+  EXPECT_NE(info.out.find("world         0 boxes, 0 walls, map 280 x 160 cells of 0.05 m"),
+            std::string::npos)
+      << info.out;
+  EXPECT_EQ(info.out.find("speed=5"), std::string::npos) << info.out;
 }
 
 // A user selects the rows of a swept value by the number written in the experiment file: the
