@@ -27,8 +27,9 @@ check() {  # INPUT: view it under strace, then judge every path it tried to open
   local input=$1 page=${1%.h5}.html
   rm -f "$page"
   # The checker's own temporaries go to a folder of their own, so they cannot hide a read.
+  # LeakSanitizer cannot run under ptrace: the sanitizer build traces without it.
   mkdir -p "$work/tmp"
-  TMPDIR="$work/tmp" strace -f -qq -e trace=open,openat,creat -o "trace.$input.txt" \
+  ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" TMPDIR="$work/tmp" strace -f -qq -e trace=open,openat,creat -o "trace.$input.txt" \
     "$formsim" view "$input" -o "$page" >/dev/null
   [ -s "$page" ] || { echo "FAIL: no page for $input"; status=1; }
   local bad
