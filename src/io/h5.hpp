@@ -39,6 +39,8 @@ Handle openGroup(const Handle& parent, const std::string& name);
 /// A group or a dataset (e.g. to give a dataset attributes).
 Handle openObject(const Handle& parent, const std::string& name);
 bool exists(const Handle& parent, const std::string& path);
+/// Unlinks the object at `path` under `parent` (what a hand edit or a test's damage does).
+void remove(const Handle& parent, const std::string& path);
 /// Copies the object at `src_path` under `src` (with everything below it) to `dest_name`
 /// under `dest`.
 void copy(const Handle& src, const std::string& src_path, const Handle& dest,
@@ -51,6 +53,7 @@ std::string readStringAttr(const Handle& obj, const std::string& name);
 std::uint64_t readU64Attr(const Handle& obj, const std::string& name);
 double readDoubleAttr(const Handle& obj, const std::string& name);
 bool hasAttr(const Handle& obj, const std::string& name);
+void removeAttr(const Handle& obj, const std::string& name);
 
 /// A (rows x cols) double dataset (1-D when cols == 0), optionally chunked + gzip.
 void writeMatrix(const Handle& parent, const std::string& name, const std::vector<double>& data,
@@ -62,6 +65,10 @@ void writeFloats(const Handle& parent, const std::string& name, const std::vecto
 /// A 1-D uint8 dataset (flags), optionally chunked + gzip.
 void writeU8(const Handle& parent, const std::string& name, const std::vector<std::uint8_t>& v,
              bool compress = false);
+/// A (rows x cols) int8 dataset (1-D when cols == 0), chunked; with `compress` gzip-compressed
+/// (an occupancy grid: mostly runs of one value).
+void writeI8(const Handle& parent, const std::string& name, const std::vector<std::int8_t>& v,
+             std::size_t rows, std::size_t cols, bool compress);
 void writeScalar(const Handle& parent, const std::string& name, double value);
 /// 1-D datasets of strings and integers (columns of tables).
 void writeStrings(const Handle& parent, const std::string& name, const std::vector<std::string>& v);
@@ -69,6 +76,8 @@ void writeU64(const Handle& parent, const std::string& name, const std::vector<s
 
 std::vector<double> readDoubles(const Handle& parent, const std::string& name);
 std::vector<std::uint64_t> readU64(const Handle& parent, const std::string& name);
+std::vector<std::uint8_t> readU8(const Handle& parent, const std::string& name);
+std::vector<std::int8_t> readI8(const Handle& parent, const std::string& name);
 std::vector<std::string> readStrings(const Handle& parent, const std::string& name);
 /// The dimensions of the dataset `name` (empty for a scalar), without reading it.
 std::vector<std::uint64_t> shapeOf(const Handle& parent, const std::string& name);
