@@ -20,6 +20,7 @@
 #include "io/output_path.hpp"
 #include "io/run_file.hpp"
 #include "io/sandboxed_read.hpp"
+#include "io/scene_file.hpp"
 #include "io/sweep_csv.hpp"
 #include "io/sweep_file.hpp"
 #include "scenario/loader.hpp"
@@ -390,7 +391,7 @@ TEST(RunFile, EveryDatasetCarriesItsUnitAndDescription) {
       std::string(FORMSIM_SOURCE_DIR) + "/scenarios/eight_offset_amcl.yaml", options, registry);
   const RunResult result = runScenario(spec, registry);
   writeRunFile(dir + "/run.h5", spec, result, false);
-  writeSeriesPart(dir + "/part.h5", result);
+  writeSeriesPart(dir + "/part.h5", sceneOf(spec), result);
   for (const char* file : {"/run.h5", "/part.h5"}) {
     SCOPED_TRACE(file);
     h5::Handle f = h5::openFile(dir + file, false);
