@@ -516,12 +516,7 @@ void writeBaseline(const std::string& path, const RegressSuite& suite, const Reg
         << ',' << num(r.tol) << ',' << csvQuote(r.why) << '\n';
   fs::create_directories(fs::path(path).parent_path());
   const std::string text = out.str();
-  writeAtomically(path, [&](const std::string& tmp) {
-    std::ofstream f(tmp, std::ios::binary);
-    f << text;
-    f.close();
-    if (!f) throw std::runtime_error("cannot write " + tmp);
-  });
+  writeAtomically(path, [&](const std::string& tmp) { writeFileBytes(tmp, text); });
 }
 
 std::string formatMoved(const CaseOutcome& o) {

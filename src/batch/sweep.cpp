@@ -92,6 +92,11 @@ Outcome executeRun(const Experiment& x, const ScenarioSpec& combination, const R
                     fmt("%.2f", static_cast<double>(result.ticks) * spec.dt) + " s" +
                     (row.message.empty() ? "" : "; " + row.message);
     if (options.series) out.series = std::move(result);
+  } catch (const std::bad_alloc&) {
+    // This run does not fit; the next one (a smaller combination) may: the sweep goes on.
+    row.metrics.clear();
+    row.status = RunStatus::failed;
+    row.message = "out of memory";
   } catch (const std::exception& e) {
     row.metrics.clear();
     row.status = RunStatus::failed;
@@ -420,7 +425,7 @@ SweepSummary runSweep(const SweepOptions& options) {
         o.series.reset();
         o.series_written = true;
       }
-      if (options.memory_limit_mb > 0 && o.row.message.find("bad_alloc") != std::string::npos)
+      if (options.memory_limit_mb > 0 && o.row.message == "out of memory")
         o.row.message = "over the memory limit of " + std::to_string(options.memory_limit_mb) +
                         " MB (" + o.row.message + ")";
       return encodeOutcome(o);

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
+#include <new>
 #include <sstream>
 
 #include "cli/batch_commands.hpp"
@@ -92,6 +93,10 @@ int guarded(const std::function<int()>& body) {
   } catch (const ConfigError& e) {
     std::cerr << "formsim: error: " << e.what() << "\n";
     return 2;
+  } catch (const std::bad_alloc&) {
+    // A run too large for the address space (ulimit -v) is a runtime failure like any other.
+    std::cerr << "formsim: error: out of memory\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "formsim: error: " << e.what() << "\n";
     return 1;

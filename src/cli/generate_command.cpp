@@ -2,7 +2,6 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <numbers>
@@ -259,12 +258,7 @@ void writeChecked(const std::string& path, const std::string& text, bool force) 
   writeAtomically(
       path,
       [&](const std::string& tmp) {
-        {
-          std::ofstream out(tmp, std::ios::binary);
-          out << text;
-          out.close();
-          if (!out) throw std::runtime_error("cannot write " + tmp);
-        }
+        writeFileBytes(tmp, text);
         ControllerRegistry registry = builtinControllers();
         try {
           (void)loadScenario(tmp, LoadOptions{}, registry);

@@ -2,6 +2,7 @@
 
 #include <malloc.h>
 #include <sys/mman.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <cstdint>
@@ -16,6 +17,13 @@ constexpr int kHeapStep = 64 << 20;
 }  // namespace
 
 void setUpHeap() {
+  // Under a small address-space limit (ulimit -v, a sweep's --memory-limit) a 64 MB step would
+  // make the first allocations fail outright, before a command could say "out of memory": keep
+  // glibc's defaults there. The heap's layout changes no result.
+  struct rlimit as {};
+  if (getrlimit(RLIMIT_AS, &as) == 0 && as.rlim_cur != RLIM_INFINITY &&
+      as.rlim_cur < 8 * static_cast<rlim_t>(kHeapStep))
+    return;
   // Blocks below 32 MB (glibc's largest threshold) come from the heap, not from a fresh mmap
   // each, which a free would unmap again; the heap is not trimmed below 256 MB of free space.
   mallopt(M_MMAP_THRESHOLD, 32 << 20);

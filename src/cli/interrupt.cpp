@@ -28,7 +28,9 @@ extern "C" void onInterrupt(int sig) {
   if (g_defer.load() > 0) return;
   // Nothing is being written: stop now. _exit skips atexit handlers and stdio buffers, which
   // hold nothing that must reach a file at this point.
-  say(sig == SIGTERM ? "formsim: terminated (SIGTERM)\n" : "formsim: interrupted (SIGINT)\n");
+  say(sig == SIGTERM  ? "formsim: terminated (SIGTERM)\n"
+      : sig == SIGHUP ? "formsim: hung up (SIGHUP)\n"
+                      : "formsim: interrupted (SIGINT)\n");
   ::_exit(128 + sig);
 }
 
@@ -40,6 +42,8 @@ void installInterruptHandlers() {
   sigemptyset(&sa.sa_mask);
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
+  // A closed terminal or an ssh session that drops: stop as cleanly as on SIGTERM.
+  sigaction(SIGHUP, &sa, nullptr);
 }
 
 int interruptSignal() { return g_signal.load(); }

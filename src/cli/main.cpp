@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
+#include <new>
 #include <string>
 
 #include "cli/commands.hpp"
@@ -9,8 +10,9 @@
 #include "cli/interrupt.hpp"
 #include "io/version.hpp"
 
-int main(int argc, char** argv) {
-  formsim::cli::setUpHeap();
+namespace {
+
+int run(int argc, char** argv) {
   CLI::App app{"formsim - deterministic leader-follower formation simulator"};
   app.require_subcommand(1);
   // The same version and revision that every output file records (io/version.hpp).
@@ -27,4 +29,18 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   return formsim::cli::exitCode();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  formsim::cli::setUpHeap();
+  // Every command catches its own errors (cli/commands.hpp, guarded); this is for what is
+  // outside them: building the command line under a tiny address space.
+  try {
+    return run(argc, argv);
+  } catch (const std::bad_alloc&) {
+    std::fputs("formsim: error: out of memory\n", stderr);
+    return 1;
+  }
 }

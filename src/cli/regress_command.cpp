@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -96,12 +95,7 @@ int runRegress(const RegressArgs& a) {
   if (!a.junit.empty() && !a.update) {
     const std::string xml = junitXml(a.cases, outcomes);
     const DeferInterrupts writing;
-    writeAtomically(a.junit, [&](const std::string& tmp) {
-      std::ofstream f(tmp, std::ios::binary);
-      f << xml;
-      f.close();
-      if (!f) throw std::runtime_error("cannot write " + tmp);
-    });
+    writeAtomically(a.junit, [&](const std::string& tmp) { writeFileBytes(tmp, xml); });
   }
   if (interruptSignal() != 0) return exitCodeAfterInterrupt(0);
   if (failed)

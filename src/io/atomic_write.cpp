@@ -56,6 +56,23 @@ void renameExclusively(const std::string& tmp, const std::string& path) {
 
 }  // namespace
 
+void writeFileBytes(const std::string& path, std::string_view bytes) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) fail("create", path);
+  for (std::size_t done = 0; done < bytes.size();) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const int error = errno;
+      ::close(fd);
+      errno = error;
+      fail("write", path);
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::close(fd) != 0) fail("write", path);
+}
+
 void syncFolderOf(const std::string& path) {
   const fs::path dir = fs::path(path).parent_path();
   syncPath(dir.empty() ? "." : dir.string(), "folder");
@@ -74,6 +91,16 @@ void writeAtomically(const std::string& path, const std::function<void(const std
     else
       renameExclusively(tmp, path);
     syncFolderOf(path);
+  } catch (const ConfigError&) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw;
+  } catch (const std::runtime_error& e) {
+    // A write, sync or rename failed (a full disk, EIO, a folder gone): name the output, which
+    // the reason alone (an HDF5 dataset, a temporary's name) does not.
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw std::runtime_error("cannot write " + path + ": " + e.what());
   } catch (...) {
     std::error_code ec;
     fs::remove(tmp, ec);

@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <string>
+#include <string_view>
 
 namespace formsim {
 
@@ -23,6 +24,10 @@ enum class Replace {
 /// `tmp` is removed and ConfigError says that this result was kept nowhere.
 void writeAtomically(const std::string& path, const std::function<void(const std::string&)>& write,
                      Replace replace = Replace::allowed);
+
+/// Writes `bytes` to the new file `path` (a writeAtomically temporary). Throws
+/// std::runtime_error with the system's reason (a full disk, EIO) when it cannot.
+void writeFileBytes(const std::string& path, std::string_view bytes);
 
 /// fsyncs the folder that holds `path`, so that a create, rename or remove in it is durable.
 /// Throws std::runtime_error when the folder cannot be opened or synced.

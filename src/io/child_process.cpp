@@ -60,6 +60,7 @@ void keepLastLine(std::string& tail) {
   // A Ctrl-C reaches the whole process group: the caller says whether the child dies with it
   // or leaves the decision to the parent. The parent's handlers are not for the copy.
   ::signal(SIGINT, options.ignore_sigint ? SIG_IGN : SIG_DFL);
+  ::signal(SIGHUP, options.ignore_sigint ? SIG_IGN : SIG_DFL);  // a hang-up reaches the group too
   ::signal(SIGTERM, SIG_DFL);
   if (options.stdout_to == ChildStream::null || options.stderr_to == ChildStream::null) {
     const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);

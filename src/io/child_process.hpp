@@ -30,7 +30,7 @@ enum class ChildStream {
 struct ChildOptions {
   ChildStream stdout_to = ChildStream::inherit;  ///< inherit or null
   ChildStream stderr_to = ChildStream::inherit;  ///< inherit, null or capture
-  /// SIGINT ignored in the child instead of its default action. SIGTERM always has its
+  /// SIGINT and SIGHUP ignored in the child instead of their default action. SIGTERM always has its
   /// default action there: the parent's handlers are meant for the parent.
   bool ignore_sigint = false;
   std::uint64_t memory_limit_mb = 0;  ///< address space of the child (RLIMIT_AS), 0 = none

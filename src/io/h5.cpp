@@ -3,6 +3,9 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
 #include <stdexcept>
 #include <type_traits>
 
@@ -14,18 +17,25 @@ static_assert(std::is_same_v<herr_t, int>, "h5::Handle stores H5*close as int(*)
 
 struct Access {
   static hid_t id(const Handle& h) { return h.id_; }
-  static Handle make(hid_t id, herr_t (*close)(hid_t), const std::string& what) {
-    if (id < 0) throw std::runtime_error("HDF5: cannot open " + what);
-    Handle h;
-    h.id_ = id;
-    h.close_ = close;
-    return h;
+  static Handle make(hid_t id, herr_t (*close)(hid_t), const std::string& what);
+  // Closes `h` now and returns what the close function returned.
+  static herr_t close(Handle& h) {
+    const herr_t status = h.id_ >= 0 && h.close_ ? h.close_(h.id_) : 0;
+    h.id_ = -1;
+    return status;
   }
 };
 
 namespace {
 struct Silence {
-  Silence() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+  Silence() {
+    // libhdf5 1.10 frees a file (or dataset) whose close fails on a write error but keeps its
+    // identifier; its atexit shutdown then closes that identifier again and crashes (a full disk
+    // ended formsim with SIGSEGV after its error message). formsim closes every handle itself,
+    // so the shutdown has nothing to do: it is not installed. Must precede the first HDF5 call.
+    H5dont_atexit();
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
 };
 const Silence kSilence;
 
@@ -34,9 +44,47 @@ Handle make(hid_t i, herr_t (*close)(hid_t), const std::string& what) {
   return Access::make(i, close, what);
 }
 
-void check(herr_t status, const std::string& what) {
-  if (status < 0) throw std::runtime_error("HDF5: cannot " + what);
+// The operating system's reason for the failure on HDF5's error stack ("errno = 28, error
+// message = ..." from its file driver), as strerror text; empty when the failure had none.
+// A malloc that failed inside libhdf5 is "out of memory", as a std::bad_alloc is elsewhere.
+std::string systemReason() {
+  int error = 0;
+  H5Ewalk2(
+      H5E_DEFAULT, H5E_WALK_DOWNWARD,
+      [](unsigned, const H5E_error2_t* e, void* out) -> herr_t {
+        int& found = *static_cast<int*>(out);
+        const char* at = e->desc ? std::strstr(e->desc, "errno = ") : nullptr;
+        if (at != nullptr && found == 0) found = std::atoi(at + std::strlen("errno = "));
+        if (e->min_num == H5E_CANTALLOC && found == 0) found = ENOMEM;
+        return 0;
+      },
+      &error);
+  H5Eclear2(H5E_DEFAULT);
+  if (error == ENOMEM) return "out of memory";
+  return error > 0 ? std::strerror(error) : std::string();
 }
+
+void check(herr_t status, const std::string& what) {
+  if (status >= 0) return;
+  const std::string reason = systemReason();
+  throw std::runtime_error("HDF5: cannot " + what + (reason.empty() ? "" : " (" + reason + ")"));
+}
+
+}  // namespace
+
+Handle Access::make(hid_t id, herr_t (*close)(hid_t), const std::string& what) {
+  if (id < 0) check(-1, "open " + what);
+  Handle h;
+  h.id_ = id;
+  h.close_ = close;
+  return h;
+}
+
+namespace {
+
+// A dataset keeps its last chunks in HDF5's cache until it is closed: a close that fails lost
+// data, so a writer closes each dataset through this.
+void closeChecked(Handle& h, const std::string& what) { check(Access::close(h), "write " + what); }
 
 // Variable-length strings: only to read files written before formsim 0.x wrote fixed-length
 // ones. libhdf5 1.10 reads them through the global heap without bounds checks, so a damaged
@@ -172,6 +220,11 @@ Handle openFile(const std::string& path, bool writable) {
 
 void flush(const Handle& file) { check(H5Fflush(id(file), H5F_SCOPE_GLOBAL), "flush file"); }
 
+void finish(Handle& file) {
+  flush(file);
+  closeChecked(file, "file");
+}
+
 Handle createGroup(const Handle& parent, const std::string& name) {
   Handle lcpl = make(H5Pcreate(H5P_LINK_CREATE), H5Pclose, "link property list");
   check(H5Pset_create_intermediate_group(id(lcpl), 1), "set intermediate groups");
@@ -281,6 +334,7 @@ void writeMatrix(const Handle& parent, const std::string& name, const std::vecto
   if (!data.empty())
     check(H5Dwrite(id(ds), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()),
           "write " + name);
+  closeChecked(ds, name);
 }
 
 namespace {
@@ -305,6 +359,7 @@ void writeArray(const Handle& parent, const std::string& name, hid_t file_type, 
                    H5Dclose, "dataset " + name);
   if (rows > 0)
     check(H5Dwrite(id(ds), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write " + name);
+  closeChecked(ds, name);
 }
 }  // namespace
 
@@ -328,6 +383,7 @@ void writeScalar(const Handle& parent, const std::string& name, double value) {
                    H5Dclose, "dataset " + name);
   check(H5Dwrite(id(ds), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &value),
         "write " + name);
+  closeChecked(ds, name);
 }
 
 void writeStrings(const Handle& parent, const std::string& name,
@@ -353,6 +409,7 @@ void writeStrings(const Handle& parent, const std::string& name,
       H5Dclose, "dataset " + name);
   if (!v.empty())
     check(H5Dwrite(id(ds), id(type), H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()), "write " + name);
+  closeChecked(ds, name);
 }
 
 void writeU64(const Handle& parent, const std::string& name, const std::vector<std::uint64_t>& v) {
@@ -370,6 +427,7 @@ void writeU64(const Handle& parent, const std::string& name, const std::vector<s
   if (!v.empty())
     check(H5Dwrite(id(ds), H5T_NATIVE_UINT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()),
           "write " + name);
+  closeChecked(ds, name);
 }
 
 std::vector<double> readDoubles(const Handle& parent, const std::string& name) {

@@ -34,6 +34,9 @@ Handle createFile(const std::string& path);  ///< truncates
 Handle openFile(const std::string& path, bool writable);
 /// Writes everything buffered for `file` to the operating system (not yet to the disk).
 void flush(const Handle& file);
+/// Flushes and closes a file being written; throws when either fails (a full disk, EIO), so
+/// that a writer never renames a file whose last bytes were lost into place.
+void finish(Handle& file);
 Handle createGroup(const Handle& parent, const std::string& name);  ///< creates intermediates
 Handle openGroup(const Handle& parent, const std::string& name);
 bool exists(const Handle& parent, const std::string& path);

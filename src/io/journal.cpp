@@ -1,6 +1,7 @@
 #include "io/journal.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -184,9 +185,15 @@ Journal Journal::create(const std::string& path, const JournalHeader& header) {
   if (fd < 0)
     throw std::runtime_error("cannot create journal " + path + ": " + std::strerror(errno));
   Journal j(fd, path);
-  j.writeLine(std::string(kMagic) + "\t1\t" + header.experiment_hash + "\t" + header.shard + "\t" +
-              std::to_string(header.run_count));
-  syncFolderOf(path);
+  try {
+    j.writeLine(std::string(kMagic) + "\t1\t" + header.experiment_hash + "\t" + header.shard +
+                "\t" + std::to_string(header.run_count));
+    syncFolderOf(path);
+  } catch (...) {
+    // A journal without its header holds nothing, but --resume would refuse it as foreign.
+    ::unlink(path.c_str());
+    throw;
+  }
   return j;
 }
 
@@ -202,7 +209,16 @@ Journal::~Journal() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-void Journal::append(const RunRow& row) { writeLine(journalRecord(row)); }
+void Journal::append(const RunRow& row) {
+  // A journal whose name is gone (its folder removed, or replaced by a file) still takes
+  // writes, into a file nobody will find: the runs would be lost at the end. Stop at once.
+  struct stat st {};
+  if (::fstat(fd_, &st) == 0 && st.st_nlink == 0)
+    throw std::runtime_error("journal " + path_ +
+                             " was removed while the sweep ran (its folder deleted?); the runs "
+                             "cannot be recorded");
+  writeLine(journalRecord(row));
+}
 
 void Journal::writeLine(const std::string& body) {
   // One write(2) per line: a kill leaves either the whole line or a torn tail, never a gap.

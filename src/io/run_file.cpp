@@ -64,7 +64,7 @@ void writeRunFile(const std::string& path, const ScenarioSpec& spec, const RunRe
         h5::writeAttr(f, "ticks", result.ticks);
         h5::writeAttr(f, "end_reason", std::string(toString(result.end_reason)));
         writeRunGroup(f, result, false);
-        h5::flush(f);
+        h5::finish(f);
       },
       force ? Replace::allowed : Replace::never);
 }
@@ -73,7 +73,7 @@ void writeSeriesPart(const std::string& path, const RunResult& result) {
   writeAtomically(path, [&](const std::string& tmp) {
     h5::Handle f = h5::createFile(tmp);
     writeRunGroup(f, result, true);
-    h5::flush(f);
+    h5::finish(f);
   });
 }
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include "core/config_error.hpp"
@@ -79,10 +79,10 @@ void writeSweepCsvFile(const std::string& path, const SweepTable& table,
   writeAtomically(
       path,
       [&](const std::string& tmp) {
-        std::ofstream out(tmp);
-        if (!out) throw std::runtime_error("cannot write " + path);
+        // Built in memory and written in one go, so that a failed write names its reason.
+        std::ostringstream out;
         writeSweepCsv(out, table, omit);
-        if (!out.flush()) throw std::runtime_error("cannot write " + path);
+        writeFileBytes(tmp, out.str());
       },
       force ? Replace::allowed : Replace::never);
 }

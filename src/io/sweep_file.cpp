@@ -278,7 +278,7 @@ void writeSweepFile(const std::string& path, const SweepTable& t, Replace replac
         writeAttrs(f, t.attrs);
         writeRuns(f, t);
         copySeries(f, t.series);
-        h5::flush(f);
+        h5::finish(f);
       },
       replace);
 }

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -91,13 +90,7 @@ std::size_t writeViewPage(const std::string& input, const std::string& output, b
   const std::string page =
       renderPage(pack(input, limits), std::filesystem::path(input).filename().string());
   writeAtomically(
-      output,
-      [&](const std::string& tmp) {
-        std::ofstream out(tmp, std::ios::binary);
-        out.write(page.data(), static_cast<std::streamsize>(page.size()));
-        out.close();
-        if (!out) throw std::runtime_error("cannot write " + tmp);
-      },
+      output, [&](const std::string& tmp) { writeFileBytes(tmp, page); },
       force ? Replace::allowed : Replace::never);
   return page.size();
 }

@@ -26,3 +26,23 @@ add_test(NAME batch.corrupt_old_files
                  ${PROJECT_SOURCE_DIR}/tests/data/invalid/h5/old_sweep.h5)
 set_tests_properties(batch.corrupt_files batch.corrupt_old_files PROPERTIES LABELS slow
                      TIMEOUT 900)
+
+# Faults (docs/testing.md): the binary on a full tmpfs, under ulimit -v, with its folder taken
+# away, under signals, and with the k-th write, sync or rename failing through an LD_PRELOAD
+# shim. The shim is built without the sanitizers (it is loaded into the binary's process).
+add_library(formsim_fault_shim MODULE ${PROJECT_SOURCE_DIR}/tests/support/fault_shim.c)
+target_compile_options(formsim_fault_shim PRIVATE -Wall -Wextra -Werror)
+target_link_libraries(formsim_fault_shim PRIVATE dl)
+formsim_test(faults_test SOURCES faults_test.cpp DEPS formsim::batch)
+target_compile_definitions(faults_test PRIVATE FORMSIM_CLI="$<TARGET_FILE:formsim>"
+                           FORMSIM_FAULT_SHIM="$<TARGET_FILE:formsim_fault_shim>")
+add_dependencies(faults_test formsim formsim_fault_shim)
+
+# Every injection point, not a sample: each write, sync and rename of a run, a sweep (with and
+# without --series), a merge, an export and a view failing in turn with EIO and EACCES, and each
+# sweep resumed. Prints the table of docs/testing.md ("Faults"). A few minutes.
+add_test(NAME faults.every_injection_point
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/inject_faults.py
+                 --formsim $<TARGET_FILE:formsim> --shim $<TARGET_FILE:formsim_fault_shim>
+                 --work ${PROJECT_BINARY_DIR}/test_tmp/inject_faults)
+set_tests_properties(faults.every_injection_point PROPERTIES LABELS slow TIMEOUT 1800)
