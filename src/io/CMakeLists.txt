@@ -1,5 +1,5 @@
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/io/version.hpp @ONLY)
-formsim_module(io SOURCES atomic_write.cpp child_process.cpp file_kind.cpp h5.cpp journal.cpp
+formsim_module(io SOURCES atomic_write.cpp child_process.cpp file_kind.cpp h5.cpp h5_driver.cpp journal.cpp
                metric_values.cpp output_path.cpp run_file.cpp sandboxed_read.cpp sweep_csv.cpp
                sweep_file.cpp DEPS formsim::sim)
 target_include_directories(formsim_io PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)

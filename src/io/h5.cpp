@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "io/h5_driver.hpp"
+
 namespace formsim::h5 {
 
 // The header stores identifiers and close functions without naming HDF5's types.
@@ -29,10 +31,11 @@ struct Access {
 namespace {
 struct Silence {
   Silence() {
-    // libhdf5 1.10 frees a file (or dataset) whose close fails on a write error but keeps its
-    // identifier; its atexit shutdown then closes that identifier again and crashes (a full disk
-    // ended formsim with SIGSEGV after its error message). formsim closes every handle itself,
-    // so the shutdown has nothing to do: it is not installed. Must precede the first HDF5 call.
+    // libhdf5 1.10 frees a file (or dataset) whose close fails but keeps its identifier; its
+    // atexit shutdown then closes that identifier again and crashes (a full disk ended formsim
+    // with SIGSEGV after its error message). Writes no longer fail inside libhdf5
+    // (io/h5_driver.hpp), but a close can still fail otherwise (out of memory); formsim closes
+    // every handle itself, so the shutdown is not installed. Must precede the first HDF5 call.
     H5dont_atexit();
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   }
@@ -82,9 +85,26 @@ Handle Access::make(hid_t id, herr_t (*close)(hid_t), const std::string& what) {
 
 namespace {
 
-// A dataset keeps its last chunks in HDF5's cache until it is closed: a close that fails lost
-// data, so a writer closes each dataset through this.
-void closeChecked(Handle& h, const std::string& what) { check(Access::close(h), "write " + what); }
+// A write the file driver could not make (io/h5_driver.hpp: it tells libhdf5 nothing, so that
+// libhdf5's error paths are never taken) is an error of the writer's from here on.
+void checkWrites(hid_t obj, const std::string& what) {
+  if (const int error = writeError(obj))
+    throw std::runtime_error("HDF5: cannot " + what + " (" + std::strerror(error) + ")");
+}
+
+// A dataset keeps its last chunks in HDF5's cache until it is closed: a writer closes each
+// dataset through this, and learns there whether they reached the file.
+void closeChecked(Handle& h, const std::string& what) {
+  const hid_t file = H5Iget_file_id(Access::id(h));
+  const herr_t status = Access::close(h);
+  if (file >= 0) {
+    const int error = writeError(file);
+    H5Fclose(file);
+    if (error != 0)
+      throw std::runtime_error("HDF5: cannot write " + what + " (" + std::strerror(error) + ")");
+  }
+  check(status, "write " + what);
+}
 
 // Variable-length strings: only to read files written before formsim 0.x wrote fixed-length
 // ones. libhdf5 1.10 reads them through the global heap without bounds checks, so a damaged
@@ -209,6 +229,7 @@ Handle createFile(const std::string& path) {
   // not. Every reader since HDF5 1.8 (2008; h5py included) reads it.
   Handle fapl = make(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "file access property list");
   check(H5Pset_libver_bounds(id(fapl), H5F_LIBVER_V18, H5F_LIBVER_LATEST), "set format bounds");
+  check(H5Pset_driver(id(fapl), guardedDriver(), nullptr), "set the file driver");
   return make(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, id(fapl)), H5Fclose,
               "file " + path + " for writing");
 }
@@ -222,7 +243,12 @@ void flush(const Handle& file) { check(H5Fflush(id(file), H5F_SCOPE_GLOBAL), "fl
 
 void finish(Handle& file) {
   flush(file);
-  closeChecked(file, "file");
+  checkWrites(id(file), "write the file");
+  takeClosingError();
+  check(Access::close(file), "close the file");
+  if (const int error = takeClosingError())
+    throw std::runtime_error(std::string("HDF5: cannot close the file (") + std::strerror(error) +
+                             ")");
 }
 
 Handle createGroup(const Handle& parent, const std::string& name) {
@@ -256,6 +282,7 @@ void copy(const Handle& src, const std::string& src_path, const Handle& dest,
           const std::string& dest_name) {
   check(H5Ocopy(id(src), src_path.c_str(), id(dest), dest_name.c_str(), H5P_DEFAULT, H5P_DEFAULT),
         "copy " + src_path + " to " + dest_name);
+  checkWrites(id(dest), "copy " + src_path + " to " + dest_name);
 }
 
 void writeAttr(const Handle& obj, const std::string& name, const std::string& value) {
