@@ -47,6 +47,9 @@ struct Outcome {
   std::optional<RunResult> series;
   bool series_written = false;  // an isolated run wrote its series part itself
   bool abandoned = false;       // stopped mid-run: not recorded, rerun on --resume
+  // An isolated run's series part could not be written (a full disk): the sweep's failure,
+  // not the run's; the run is not recorded, and reruns on --resume.
+  std::optional<std::string> write_error;
 };
 
 Outcome executeRun(const Experiment& x, const ScenarioSpec& combination, const RunPoint& p,
@@ -161,6 +164,7 @@ std::size_t collectRuns(Pool& pool, const SweepPaths& paths, Journal& journal, S
   bool finished = false;
   while (!finished) {
     for (Outcome& o : pool.collect(std::chrono::milliseconds(200), finished)) {
+      if (o.write_error) throw std::runtime_error(*o.write_error);
       if (o.abandoned) continue;
       std::optional<SeriesRef> series;
       if (o.series) {
@@ -197,7 +201,10 @@ std::string encodeOutcome(const Outcome& o) {
   std::string text = std::string(toString(o.row.status)) + "\n" + message + "\n";
   std::snprintf(buf, sizeof buf, "%a\n", o.row.wall_time);
   text += buf;
-  text += o.abandoned ? "abandoned\n" : o.series_written ? "series\n" : "-\n";
+  text += o.write_error      ? "unwritten\n"
+          : o.abandoned      ? "abandoned\n"
+          : o.series_written ? "series\n"
+                             : "-\n";
   for (const auto& [k, v] : o.row.metrics) {
     std::snprintf(buf, sizeof buf, "\t%a\n", v);
     text += k + buf;
@@ -236,6 +243,7 @@ Outcome decodeOutcome(const Experiment& x, const RunPoint& p, const ChildEnd& en
     row.wall_time = std::strtod(lines[2].c_str(), nullptr);
     o.abandoned = lines[3] == "abandoned";
     o.series_written = lines[3] == "series";
+    if (lines[3] == "unwritten") o.write_error = row.message;
     for (std::size_t i = 4; i < lines.size(); ++i) {
       const std::size_t tab = lines[i].find('\t');
       if (tab != std::string::npos)
@@ -421,9 +429,14 @@ SweepSummary runSweep(const SweepOptions& options) {
       Outcome o = executeRun(
           x, combinations[p.combination], p, registry, [] { return false; }, options);
       if (o.series) {
-        writeSeriesPart(paths.part(p.index), *o.series);
+        try {
+          writeSeriesPart(paths.part(p.index), *o.series);
+          o.series_written = true;
+        } catch (const std::exception& e) {
+          o.row.message = e.what();
+          o.write_error = o.row.message;
+        }
         o.series.reset();
-        o.series_written = true;
       }
       if (options.memory_limit_mb > 0 && o.row.message == "out of memory")
         o.row.message = "over the memory limit of " + std::to_string(options.memory_limit_mb) +

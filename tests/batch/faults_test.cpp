@@ -151,8 +151,9 @@ TEST(FullDisk, RunWithParticlesExitsOne) {
 
 // A sweep that fills the disk stops with exit 1 and its journal; with more room, --resume
 // ends where an undisturbed sweep ends, series included.
-void sweepThenResume(bool series, std::size_t leave) {
-  const std::string flags = std::string(" -q -j 1") + (series ? " --series" : "");
+void sweepThenResume(bool series, std::size_t leave, bool isolate = false) {
+  const std::string flags =
+      std::string(" -q -j 1") + (series ? " --series" : "") + (isolate ? " --isolate" : "");
   const std::string ref = tmp("ref.h5");
   ASSERT_EQ(formsim("sweep " + kSmoke + " -o " + ref + flags).code, 0);
   Tmpfs disk(600);
@@ -180,6 +181,12 @@ void sweepThenResume(bool series, std::size_t leave) {
 TEST(FullDisk, SweepWithSeriesThenResumeEqualsAnUndisturbedSweep) { sweepThenResume(true, 0); }
 
 TEST(FullDisk, SweepThenResumeEqualsAnUndisturbedSweep) { sweepThenResume(false, 12 << 10); }
+
+// With --isolate a child writes the series part: its full disk is the sweep's failure, not a
+// `failed` run (which --resume would keep).
+TEST(FullDisk, IsolatedSweepWithSeriesThenResumeEqualsAnUndisturbedSweep) {
+  sweepThenResume(true, 0, true);
+}
 
 // merge, export and view on a full disk: exit 1, no output, no temporary left.
 TEST(FullDisk, MergeExportAndViewExitOne) {
