@@ -219,11 +219,12 @@ long countCalls(const std::string& args) {
   return n;
 }
 
-// k = 1, 2, the middle, the last three and a few seeded at random: the sample the suite runs.
-std::vector<long> sample(long n, unsigned seed) {
+// k = 1, 2, the middle, the last three and `random` seeded at random: the sample the suite runs
+// (scripts/inject_faults.py tries every k).
+std::vector<long> sample(long n, unsigned seed, int random = 3) {
   std::vector<long> ks = {1, 2, n / 2, n - 2, n - 1, n};
   std::mt19937 rng(seed);
-  for (int i = 0; i < 3; ++i) ks.push_back(1 + static_cast<long>(rng() % n));
+  for (int i = 0; i < random; ++i) ks.push_back(1 + static_cast<long>(rng() % n));
   std::vector<long> kept;
   for (long k : ks)
     if (k >= 1 && k <= n && std::find(kept.begin(), kept.end(), k) == kept.end()) kept.push_back(k);
@@ -269,7 +270,7 @@ TEST(FaultInjection, SweepResumesToTheSameRunsAfterAFailureAtEveryCallSampled) {
   const long n = countCalls(args);
   fs::rename(out, ref);
   const SweepTable want = readSweepFile(ref);
-  for (long k : sample(n, 2)) {
+  for (long k : sample(n, 2, 1)) {
     SCOPED_TRACE("EIO at call " + std::to_string(k) + " of " + std::to_string(n));
     expectRuntimeFailure(formsim(args, fault(k, "EIO")), "Input/output error");
     if (fs::exists(out)) {
@@ -285,7 +286,7 @@ TEST(FaultInjection, SweepResumesToTheSameRunsAfterAFailureAtEveryCallSampled) {
   }
 }
 
-TEST(FaultInjection, MergeExportAndViewFailCleanlyAtEveryCall) {
+TEST(FaultInjection, MergeExportAndViewFailCleanlyAtEveryCallSampled) {
   const std::string sweep = tmp("s.h5"), dir = tmp("out"), out = dir + "/o";
   ASSERT_EQ(formsim("sweep " + kSmoke + " -o " + sweep + " -q").code, 0);
   fs::create_directories(dir);
@@ -294,7 +295,7 @@ TEST(FaultInjection, MergeExportAndViewFailCleanlyAtEveryCall) {
         "view " + sweep + " -o " + out}) {
     const long n = countCalls(args);
     fs::remove(out);
-    for (long k = 1; k <= n; ++k) {
+    for (long k : sample(n, 3, 1)) {
       SCOPED_TRACE(args + ": EACCES at call " + std::to_string(k) + " of " + std::to_string(n));
       expectRuntimeFailure(formsim(args, fault(k, "EACCES")), "Permission denied");
       if (k < n) {
