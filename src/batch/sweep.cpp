@@ -47,9 +47,6 @@ struct Outcome {
   std::optional<RunResult> series;
   bool series_written = false;  // an isolated run wrote its series part itself
   bool abandoned = false;       // stopped mid-run: not recorded, rerun on --resume
-  // An isolated run's series part could not be written (a full disk): the sweep's failure,
-  // not the run's; the run is not recorded, and reruns on --resume.
-  std::optional<std::string> write_error;
 };
 
 Outcome executeRun(const Experiment& x, const ScenarioSpec& combination, const RunPoint& p,
@@ -164,7 +161,6 @@ std::size_t collectRuns(Pool& pool, const SweepPaths& paths, Journal& journal, S
   bool finished = false;
   while (!finished) {
     for (Outcome& o : pool.collect(std::chrono::milliseconds(200), finished)) {
-      if (o.write_error) throw std::runtime_error(*o.write_error);
       if (o.abandoned) continue;
       std::optional<SeriesRef> series;
       if (o.series) {
@@ -201,10 +197,7 @@ std::string encodeOutcome(const Outcome& o) {
   std::string text = std::string(toString(o.row.status)) + "\n" + message + "\n";
   std::snprintf(buf, sizeof buf, "%a\n", o.row.wall_time);
   text += buf;
-  text += o.write_error      ? "unwritten\n"
-          : o.abandoned      ? "abandoned\n"
-          : o.series_written ? "series\n"
-                             : "-\n";
+  text += o.abandoned ? "abandoned\n" : o.series_written ? "series\n" : "-\n";
   for (const auto& [k, v] : o.row.metrics) {
     std::snprintf(buf, sizeof buf, "\t%a\n", v);
     text += k + buf;
@@ -243,7 +236,6 @@ Outcome decodeOutcome(const Experiment& x, const RunPoint& p, const ChildEnd& en
     row.wall_time = std::strtod(lines[2].c_str(), nullptr);
     o.abandoned = lines[3] == "abandoned";
     o.series_written = lines[3] == "series";
-    if (lines[3] == "unwritten") o.write_error = row.message;
     for (std::size_t i = 4; i < lines.size(); ++i) {
       const std::size_t tab = lines[i].find('\t');
       if (tab != std::string::npos)
@@ -266,7 +258,11 @@ Outcome decodeOutcome(const Experiment& x, const RunPoint& p, const ChildEnd& en
   return o;
 }
 
-// Adapts the process pool to the collector: each end becomes an Outcome.
+// The exit code of an isolated run whose series part could not be written (EX_TEMPFAIL).
+constexpr int kSeriesUnwritten = 75;
+
+// Adapts the process pool to the collector: each end becomes an Outcome; a series part the
+// child could not write stops the sweep.
 class IsolatedRuns {
  public:
   IsolatedRuns(ProcessPool& pool, const Experiment& x, const std::vector<std::uint64_t>& todo,
@@ -274,8 +270,10 @@ class IsolatedRuns {
       : pool_(pool), x_(x), todo_(todo), options_(options) {}
   std::vector<Outcome> collect(std::chrono::milliseconds timeout, bool& finished) {
     std::vector<Outcome> out;
-    for (auto& [k, end] : pool_.collect(timeout, finished))
+    for (auto& [k, end] : pool_.collect(timeout, finished)) {
+      if (end.exit_code == kSeriesUnwritten) throw std::runtime_error(end.stderr_tail);
       out.push_back(decodeOutcome(x_, x_.point(todo_[k]), end, options_));
+    }
     return out;
   }
 
@@ -431,12 +429,15 @@ SweepSummary runSweep(const SweepOptions& options) {
       if (o.series) {
         try {
           writeSeriesPart(paths.part(p.index), *o.series);
-          o.series_written = true;
         } catch (const std::exception& e) {
-          o.row.message = e.what();
-          o.write_error = o.row.message;
+          // A full disk is the sweep's failure, not the run's (--resume would keep a failed
+          // run): the parent stops on this exit code (IsolatedRuns).
+          std::fprintf(stderr, "%s\n", e.what());
+          std::fflush(stderr);
+          ::_exit(kSeriesUnwritten);
         }
         o.series.reset();
+        o.series_written = true;
       }
       if (options.memory_limit_mb > 0 && o.row.message == "out of memory")
         o.row.message = "over the memory limit of " + std::to_string(options.memory_limit_mb) +

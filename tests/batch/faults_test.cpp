@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "io/h5.hpp"
+#include "io/journal.hpp"
 #include "io/run_file.hpp"
 #include "io/sweep_file.hpp"
 
@@ -168,6 +169,9 @@ void sweepThenResume(bool series, std::size_t leave, bool isolate = false) {
   }
   for (const std::string& n : leftovers(disk.dir(), {}))
     EXPECT_EQ(n.find(".tmp."), std::string::npos) << n;
+  // The disk's failure is the sweep's, not a run's: no run is journaled as failed for it.
+  for (const RunRow& r : readJournal(out + ".journal").rows)
+    EXPECT_NE(r.status, RunStatus::failed) << "run " << r.index << ": " << r.message;
   fs::remove(disk.path("filler"));
   disk.grow(8192);
   const Ended resumed = formsim("sweep " + kSmoke + " -o " + out + flags + " --resume");
