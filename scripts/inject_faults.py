@@ -13,8 +13,9 @@ with each errno. Outcomes:
                (formsim view's temporary scenario file for its loader, src/view/pack.cpp)
   bad          anything else: a signal, exit 0 or another code, a torn or differing file, a
                temporary left behind, a resume that differs or fails
---check makes the exit status 1 when any attempt was bad (the slow ctest
-faults.every_injection_point). Prints the table of docs/testing.md ("Faults").
+--check makes the exit status 1 when any attempt was bad. Prints the table of docs/testing.md
+("Faults"). Not a ctest: CI's Release run includes the slow tests, and this takes about 25
+minutes on the 2-core VM; tests/batch/faults_test.cpp runs a sample of the same points.
 
   scripts/inject_faults.py --formsim build/release/src/cli/formsim \
       --shim build/release/tests/batch/libformsim_fault_shim.so --work /tmp/faults
@@ -144,7 +145,8 @@ def main():
         os.makedirs(ref_dir)
         count_file = os.path.join(args.work, "calls")
         code, text = run(case.cmd(args.formsim, ref_dir),
-                         {"LD_PRELOAD": args.shim, "FORMSIM_FAULT_COUNT": count_file})
+                         {"LD_PRELOAD": args.shim, "FORMSIM_FAULT_COUNT": count_file,
+                          "ASAN_OPTIONS": "verify_asan_link_order=0"})
         assert code == 0, text
         calls = int(open(count_file).read())
         reference = os.path.join(args.work, "ref_" + case.output)

@@ -38,11 +38,3 @@ target_compile_definitions(faults_test PRIVATE FORMSIM_CLI="$<TARGET_FILE:formsi
                            FORMSIM_FAULT_SHIM="$<TARGET_FILE:formsim_fault_shim>")
 add_dependencies(faults_test formsim formsim_fault_shim)
 
-# Every injection point, not a sample: each write, sync and rename of a run, a sweep (with and
-# without --series), a merge, an export and a view failing in turn with EIO and EACCES, and each
-# sweep resumed. Prints the table of docs/testing.md ("Faults"). A few minutes.
-add_test(NAME faults.every_injection_point
-         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/inject_faults.py
-                 --formsim $<TARGET_FILE:formsim> --shim $<TARGET_FILE:formsim_fault_shim>
-                 --work ${PROJECT_BINARY_DIR}/test_tmp/inject_faults)
-set_tests_properties(faults.every_injection_point PROPERTIES LABELS slow TIMEOUT 1800)

@@ -126,6 +126,15 @@ class Tmpfs {
   bool mounted_ = false;
 };
 
+// AddressSanitizer reserves terabytes of address space for its shadow: no ulimit -v fits it.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+#define REQUIRE_NO_ASAN() \
+  if (kAddressSanitizer) GTEST_SKIP() << "ulimit -v cannot hold AddressSanitizer's shadow"
+
 #define REQUIRE_TMPFS(disk) \
   if (!(disk).mounted()) GTEST_SKIP() << "needs root to mount a tmpfs (CI is root)"
 
@@ -215,7 +224,8 @@ TEST(FullDisk, MergeExportAndViewExitOne) {
 // How many counted calls (tests/support/fault_shim.c) `args` makes.
 long countCalls(const std::string& args) {
   const std::string count = tmp("calls");
-  const Ended e = formsim(args, "LD_PRELOAD=" + kShim + " FORMSIM_FAULT_COUNT=" + count);
+  const Ended e = formsim(args, "ASAN_OPTIONS=verify_asan_link_order=0 LD_PRELOAD=" + kShim +
+                                    " FORMSIM_FAULT_COUNT=" + count);
   EXPECT_EQ(e.code, 0) << e.out;
   std::ifstream in(count);
   long n = 0;
@@ -316,6 +326,7 @@ TEST(FaultInjection, MergeExportAndViewFailCleanlyAtEveryCallSampled) {
 // Under `ulimit -v` a 1,000-robot run died of an uncaught std::bad_alloc (exit 134): the heap's
 // 64 MB growth step alone failed before any command ran.
 TEST(OutOfMemory, ARunSaysOutOfMemoryAndExitsOne) {
+  REQUIRE_NO_ASAN();
   const std::string swarm = tmp("swarm.yaml");
   ASSERT_EQ(formsim("generate swarm --robots 1000 -o " + swarm).code, 0);
   expectRuntimeFailure(shell("ulimit -v 30000; " + kCli + " run " + swarm + " -o " + tmp("s.h5")),
@@ -325,6 +336,7 @@ TEST(OutOfMemory, ARunSaysOutOfMemoryAndExitsOne) {
 
 // A run that does not fit is failed; the sweep goes on with the next, which fits.
 TEST(OutOfMemory, ASweepFailsTheRunThatDoesNotFitAndGoesOn) {
+  REQUIRE_NO_ASAN();
   const std::string x = tmp("oom.yaml");
   std::ofstream(x) << "name: oom\nbase: " << kSource
                    << "/scenarios/eight_single_amcl.yaml\n"
