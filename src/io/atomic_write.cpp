@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "core/config_error.hpp"
+#include "io/held_signals.hpp"
 
 namespace formsim {
 
@@ -81,6 +82,7 @@ void syncFolderOf(const std::string& path) {
 void writeAtomically(const std::string& path, const std::function<void(const std::string&)>& write,
                      Replace replace) {
   const std::string tmp = temporaryName(path);
+  const HeldSignals held;  // the temporary is renamed or removed before a signal is taken
   try {
     write(tmp);
     // The data must be on disk before the rename makes it the file's content, and the rename

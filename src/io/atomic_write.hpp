@@ -19,9 +19,10 @@ enum class Replace {
 /// fsyncs `tmp`, renames it over `path` and fsyncs the folder. When `write`, the file's fsync or
 /// the rename throws, `tmp` is removed, `path` is left as it was, and the exception propagates
 /// (a failing folder fsync after the rename throws too, with `path` already replaced).
-/// With Replace::never the rename is atomic and exclusive (renameat2 RENAME_NOREPLACE, or
-/// link+unlink where the file system lacks it): when `path` exists by then, it is left as it is,
-/// `tmp` is removed and ConfigError says that this result was kept nowhere.
+/// SIGINT, SIGTERM and SIGHUP are held back from the calling thread meanwhile
+/// (io/held_signals.hpp). With Replace::never the rename is atomic and exclusive (renameat2
+/// RENAME_NOREPLACE, or link+unlink where the file system lacks it): when `path` exists by then, it
+/// is left as it is, `tmp` is removed and ConfigError says that this result was kept nowhere.
 void writeAtomically(const std::string& path, const std::function<void(const std::string&)>& write,
                      Replace replace = Replace::allowed);
 

@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "core/config_error.hpp"
+#include "io/held_signals.hpp"
 
 namespace formsim {
 
@@ -23,6 +24,7 @@ void probeFolder(const std::string& path, const fs::path& dir) {
   const fs::path probe =
       (dir.empty() ? fs::path(".") : dir) /
       (".formsim-probe." + std::to_string(::getpid()) + "." + std::to_string(counter++));
+  const HeldSignals held;  // the probe is gone before a signal is taken
   const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
   if (fd < 0)
     throw ConfigError(path, 0, "",

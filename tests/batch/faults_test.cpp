@@ -490,15 +490,17 @@ TEST(Signals, AtRandomMomentsOfASweepResumeToIdenticalRuns) {
   }
 }
 
-// The same at random moments of a run and of a merge: 128 + the signal (or 0 when it came
-// after the end), and at the output path nothing or the complete file.
+// The same at random moments of a run, a merge and a view: 128 + the signal (or 0 when it came
+// after the end), and at the output path nothing or the complete file; no temporary and no
+// probe of the output folder left (a signal between creating and removing one left it).
 TEST(Signals, AtRandomMomentsOfARunAndAMergeLeaveNothingOrTheWholeFile) {
   const std::string sweep = tmp("s.h5"), out = tmp("o.h5"), log = tmp("log");
   ASSERT_EQ(formsim("sweep " + kSmoke + " -o " + sweep + " -q --series").code, 0);
   std::mt19937 rng(29);
   for (const std::vector<std::string>& args :
        {std::vector<std::string>{"run", kSource + "/scenarios/eight_offset_amcl.yaml", "-o", out},
-        std::vector<std::string>{"merge", sweep, "-o", out}}) {
+        std::vector<std::string>{"merge", sweep, "-o", out},
+        std::vector<std::string>{"view", sweep, "-o", out}}) {
     for (int sig : {SIGTERM, SIGINT, SIGHUP}) {
       SCOPED_TRACE(args[0] + " " + strsignal(sig));
       fs::remove(out);
@@ -510,7 +512,10 @@ TEST(Signals, AtRandomMomentsOfARunAndAMergeLeaveNothingOrTheWholeFile) {
       if (code == 0) {
         EXPECT_TRUE(fs::exists(out));
       }
-      if (fs::exists(out)) {
+      if (fs::exists(out) && args[0] == "view") {
+        const std::string page = slurp(out);
+        EXPECT_EQ(page.substr(page.size() - std::min<std::size_t>(page.size(), 8)), "</html>\n");
+      } else if (fs::exists(out)) {
         EXPECT_NO_THROW(h5::readEveryObject(out));
       }
       EXPECT_EQ(leftovers(testing::TempDir(), {"s.h5", "o.h5", "log"}), std::vector<std::string>{});
