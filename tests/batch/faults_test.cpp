@@ -405,8 +405,9 @@ bool waitForLines(const std::string& path, std::size_t n) {
   return false;
 }
 
-// 48 runs of 10 simulated seconds on one thread: long enough to be caught in the middle.
-const std::vector<std::string> kLong = {"--seeds", "8", "--set", "duration=10", "-j", "1", "-q"};
+// 240 runs of 20 simulated seconds on one thread, each journaled with an fdatasync: about a
+// second, long enough to be caught in the middle (a run alone takes about a millisecond).
+const std::vector<std::string> kLong = {"--seeds", "40", "--set", "duration=20", "-j", "1", "-q"};
 
 std::vector<std::string> longSweep(const std::string& out) {
   std::vector<std::string> a = {"sweep", kSmoke, "-o", out};
@@ -482,7 +483,10 @@ TEST(Signals, AtRandomMomentsOfASweepResumeToIdenticalRuns) {
     ASSERT_TRUE(waitForLines(out + ".journal", 1 + rng() % 12));
     std::this_thread::sleep_for(std::chrono::milliseconds(rng() % 50));
     kill(pid, sig);
-    EXPECT_EQ(waitCode(pid), 128 + sig) << slurp(log);
+    const int code = waitCode(pid);
+    // 0 only when the sweep was already done: then there is nothing to resume.
+    EXPECT_TRUE(code == 128 + sig || (code == 0 && !fs::exists(out + ".journal")))
+        << code << ": " << slurp(log);
     std::vector<std::string> resume = longSweep(out);
     resume.push_back("--resume");
     ASSERT_EQ(waitCode(spawn(resume, log)), 0) << slurp(log);
