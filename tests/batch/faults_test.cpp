@@ -39,6 +39,12 @@ const std::string kShim = FORMSIM_FAULT_SHIM;
 const std::string kSource = FORMSIM_SOURCE_DIR;
 const std::string kSmoke = kSource + "/experiments/smoke.yaml";
 const std::string kSingle = kSource + "/scenarios/eight_single.yaml";  // an 800 KB run file
+// The ASan build (Debug) runs formsim some ten times slower: fewer and shorter runs do there.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
 
 struct Ended {
   int code = -1;  // exit status (a shell reports a signal as 128 + it)
@@ -127,11 +133,6 @@ class Tmpfs {
 };
 
 // AddressSanitizer reserves terabytes of address space for its shadow: no ulimit -v fits it.
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kAddressSanitizer = true;
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
 #define REQUIRE_NO_ASAN() \
   if (kAddressSanitizer) GTEST_SKIP() << "ulimit -v cannot hold AddressSanitizer's shadow"
 
@@ -236,6 +237,7 @@ long countCalls(const std::string& args) {
 // k = 1, 2, the middle, the last three and `random` seeded at random: the sample the suite runs
 // (scripts/inject_faults.py tries every k).
 std::vector<long> sample(long n, unsigned seed, int random = 3) {
+  if (kAddressSanitizer) return {1, n / 2, n};
   std::vector<long> ks = {1, 2, n / 2, n - 2, n - 1, n};
   std::mt19937 rng(seed);
   for (int i = 0; i < random; ++i) ks.push_back(1 + static_cast<long>(rng() % n));
@@ -406,8 +408,13 @@ bool waitForLines(const std::string& path, std::size_t n) {
 }
 
 // 240 runs of 20 simulated seconds on one thread, each journaled with an fdatasync: about a
-// second, long enough to be caught in the middle (a run alone takes about a millisecond).
-const std::vector<std::string> kLong = {"--seeds", "40", "--set", "duration=20", "-j", "1", "-q"};
+// second, long enough to be caught in the middle (a run alone takes about a millisecond); 48
+// of 10 s under ASan.
+const std::vector<std::string> kLong = {
+    "--seeds", kAddressSanitizer ? "8" : "40",
+    "--set",   kAddressSanitizer ? "duration=10" : "duration=20",
+    "-j",      "1",
+    "-q"};
 
 std::vector<std::string> longSweep(const std::string& out) {
   std::vector<std::string> a = {"sweep", kSmoke, "-o", out};
