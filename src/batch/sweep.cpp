@@ -136,6 +136,11 @@ Outcome executeRun(const Experiment& x, const Combinations& combinations, const 
       out.scene = sceneOf(spec);
       out.series = std::move(result);
     }
+  } catch (const std::bad_alloc&) {
+    // This run does not fit; the next one (a smaller combination) may: the sweep goes on.
+    row.metrics.clear();
+    row.status = RunStatus::failed;
+    row.message = "out of memory";
   } catch (const std::exception& e) {
     row.metrics.clear();
     row.status = RunStatus::failed;
@@ -275,7 +280,11 @@ Outcome decodeOutcome(const Experiment& x, const RunPoint& p, const ChildEnd& en
   return o;
 }
 
-// Adapts the process pool to the collector: each end becomes an Outcome.
+// The exit code of an isolated run whose series part could not be written (EX_TEMPFAIL).
+constexpr int kSeriesUnwritten = 75;
+
+// Adapts the process pool to the collector: each end becomes an Outcome; a series part the
+// child could not write stops the sweep.
 class IsolatedRuns {
  public:
   IsolatedRuns(ProcessPool& pool, const Experiment& x, const std::vector<std::uint64_t>& todo,
@@ -283,8 +292,10 @@ class IsolatedRuns {
       : pool_(pool), x_(x), todo_(todo), options_(options) {}
   std::vector<Outcome> collect(std::chrono::milliseconds timeout, bool& finished) {
     std::vector<Outcome> out;
-    for (auto& [k, end] : pool_.collect(timeout, finished))
+    for (auto& [k, end] : pool_.collect(timeout, finished)) {
+      if (end.exit_code == kSeriesUnwritten) throw std::runtime_error(end.stderr_tail);
       out.push_back(decodeOutcome(x_, x_.point(todo_[k]), end, options_));
+    }
     return out;
   }
 
@@ -441,12 +452,20 @@ SweepSummary runSweep(const SweepOptions& options) {
       Outcome o = executeRun(
           x, combinations, p, [] { return false; }, options);
       if (o.series) {
-        writeSeriesPart(paths.part(p.index), *o.scene, *o.series);
+        try {
+          writeSeriesPart(paths.part(p.index), *o.scene, *o.series);
+        } catch (const std::exception& e) {
+          // A full disk is the sweep's failure, not the run's (--resume would keep a failed
+          // run): the parent stops on this exit code (IsolatedRuns).
+          std::fprintf(stderr, "%s\n", e.what());
+          std::fflush(stderr);
+          ::_exit(kSeriesUnwritten);
+        }
         o.series.reset();
         o.scene.reset();
         o.series_written = true;
       }
-      if (options.memory_limit_mb > 0 && o.row.message.find("bad_alloc") != std::string::npos)
+      if (options.memory_limit_mb > 0 && o.row.message == "out of memory")
         o.row.message = "over the memory limit of " + std::to_string(options.memory_limit_mb) +
                         " MB (" + o.row.message + ")";
       return encodeOutcome(o);

@@ -2,7 +2,6 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <numbers>
@@ -264,13 +263,7 @@ void writeChecked(const std::string& path, const std::string& text, bool force) 
     throw std::runtime_error(std::string("the generated scenario does not load: ") + e.what());
   }
   writeAtomically(
-      path,
-      [&](const std::string& tmp) {
-        std::ofstream out(tmp, std::ios::binary);
-        out << text;
-        out.close();
-        if (!out) throw std::runtime_error("cannot write " + tmp);
-      },
+      path, [&](const std::string& tmp) { writeFileBytes(tmp, text); },
       force ? Replace::allowed : Replace::never);
 }
 

@@ -3,8 +3,13 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
 #include <stdexcept>
 #include <type_traits>
+
+#include "io/h5_driver.hpp"
 
 namespace formsim::h5 {
 
@@ -14,18 +19,26 @@ static_assert(std::is_same_v<herr_t, int>, "h5::Handle stores H5*close as int(*)
 
 struct Access {
   static hid_t id(const Handle& h) { return h.id_; }
-  static Handle make(hid_t id, herr_t (*close)(hid_t), const std::string& what) {
-    if (id < 0) throw std::runtime_error("HDF5: cannot open " + what);
-    Handle h;
-    h.id_ = id;
-    h.close_ = close;
-    return h;
+  static Handle make(hid_t id, herr_t (*close)(hid_t), const std::string& what);
+  // Closes `h` now and returns what the close function returned.
+  static herr_t close(Handle& h) {
+    const herr_t status = h.id_ >= 0 && h.close_ ? h.close_(h.id_) : 0;
+    h.id_ = -1;
+    return status;
   }
 };
 
 namespace {
 struct Silence {
-  Silence() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+  Silence() {
+    // libhdf5 1.10 frees a file (or dataset) whose close fails but keeps its identifier; its
+    // atexit shutdown then closes that identifier again and crashes (a full disk ended formsim
+    // with SIGSEGV after its error message). Writes no longer fail inside libhdf5
+    // (io/h5_driver.hpp), but a close can still fail otherwise (out of memory); formsim closes
+    // every handle itself, so the shutdown is not installed. Must precede the first HDF5 call.
+    H5dont_atexit();
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
 };
 const Silence kSilence;
 
@@ -34,8 +47,63 @@ Handle make(hid_t i, herr_t (*close)(hid_t), const std::string& what) {
   return Access::make(i, close, what);
 }
 
+// The operating system's reason for the failure on HDF5's error stack ("errno = 28, error
+// message = ..." from its file driver), as strerror text; empty when the failure had none.
+// A malloc that failed inside libhdf5 is "out of memory", as a std::bad_alloc is elsewhere.
+std::string systemReason() {
+  int error = 0;
+  H5Ewalk2(
+      H5E_DEFAULT, H5E_WALK_DOWNWARD,
+      [](unsigned, const H5E_error2_t* e, void* out) -> herr_t {
+        int& found = *static_cast<int*>(out);
+        const char* at = e->desc ? std::strstr(e->desc, "errno = ") : nullptr;
+        if (at != nullptr && found == 0) found = std::atoi(at + std::strlen("errno = "));
+        if (e->min_num == H5E_CANTALLOC && found == 0) found = ENOMEM;
+        return 0;
+      },
+      &error);
+  H5Eclear2(H5E_DEFAULT);
+  if (error == ENOMEM) return "out of memory";
+  return error > 0 ? std::strerror(error) : std::string();
+}
+
 void check(herr_t status, const std::string& what) {
-  if (status < 0) throw std::runtime_error("HDF5: cannot " + what);
+  if (status >= 0) return;
+  const std::string reason = systemReason();
+  throw std::runtime_error("HDF5: cannot " + what + (reason.empty() ? "" : " (" + reason + ")"));
+}
+
+}  // namespace
+
+Handle Access::make(hid_t id, herr_t (*close)(hid_t), const std::string& what) {
+  if (id < 0) check(-1, "open " + what);
+  Handle h;
+  h.id_ = id;
+  h.close_ = close;
+  return h;
+}
+
+namespace {
+
+// A write the file driver could not make (io/h5_driver.hpp: it tells libhdf5 nothing, so that
+// libhdf5's error paths are never taken) is an error of the writer's from here on.
+void checkWrites(hid_t obj, const std::string& what) {
+  if (const int error = writeError(obj))
+    throw std::runtime_error("HDF5: cannot " + what + " (" + std::strerror(error) + ")");
+}
+
+// A dataset keeps its last chunks in HDF5's cache until it is closed: a writer closes each
+// dataset through this, and learns there whether they reached the file.
+void closeChecked(Handle& h, const std::string& what) {
+  const hid_t file = H5Iget_file_id(Access::id(h));
+  const herr_t status = Access::close(h);
+  if (file >= 0) {
+    const int error = writeError(file);
+    H5Fclose(file);
+    if (error != 0)
+      throw std::runtime_error("HDF5: cannot write " + what + " (" + std::strerror(error) + ")");
+  }
+  check(status, "write " + what);
 }
 
 // Variable-length strings: only to read files written before formsim 0.x wrote fixed-length
@@ -161,6 +229,7 @@ Handle createFile(const std::string& path) {
   // not. Every reader since HDF5 1.8 (2008; h5py included) reads it.
   Handle fapl = make(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "file access property list");
   check(H5Pset_libver_bounds(id(fapl), H5F_LIBVER_V18, H5F_LIBVER_LATEST), "set format bounds");
+  check(H5Pset_driver(id(fapl), guardedDriver(), nullptr), "set the file driver");
   return make(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, id(fapl)), H5Fclose,
               "file " + path + " for writing");
 }
@@ -171,6 +240,16 @@ Handle openFile(const std::string& path, bool writable) {
 }
 
 void flush(const Handle& file) { check(H5Fflush(id(file), H5F_SCOPE_GLOBAL), "flush file"); }
+
+void finish(Handle& file) {
+  flush(file);
+  checkWrites(id(file), "write the file");
+  takeClosingError();
+  check(Access::close(file), "close the file");
+  if (const int error = takeClosingError())
+    throw std::runtime_error(std::string("HDF5: cannot close the file (") + std::strerror(error) +
+                             ")");
+}
 
 Handle createGroup(const Handle& parent, const std::string& name) {
   Handle lcpl = make(H5Pcreate(H5P_LINK_CREATE), H5Pclose, "link property list");
@@ -211,6 +290,7 @@ void copy(const Handle& src, const std::string& src_path, const Handle& dest,
           const std::string& dest_name) {
   check(H5Ocopy(id(src), src_path.c_str(), id(dest), dest_name.c_str(), H5P_DEFAULT, H5P_DEFAULT),
         "copy " + src_path + " to " + dest_name);
+  checkWrites(id(dest), "copy " + src_path + " to " + dest_name);
 }
 
 void writeAttr(const Handle& obj, const std::string& name, const std::string& value) {
@@ -293,6 +373,7 @@ void writeMatrix(const Handle& parent, const std::string& name, const std::vecto
   if (!data.empty())
     check(H5Dwrite(id(ds), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()),
           "write " + name);
+  closeChecked(ds, name);
 }
 
 namespace {
@@ -317,6 +398,7 @@ void writeArray(const Handle& parent, const std::string& name, hid_t file_type, 
                    H5Dclose, "dataset " + name);
   if (rows > 0)
     check(H5Dwrite(id(ds), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write " + name);
+  closeChecked(ds, name);
 }
 }  // namespace
 
@@ -348,6 +430,7 @@ void writeScalar(const Handle& parent, const std::string& name, double value) {
                    H5Dclose, "dataset " + name);
   check(H5Dwrite(id(ds), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &value),
         "write " + name);
+  closeChecked(ds, name);
 }
 
 void writeStrings(const Handle& parent, const std::string& name,
@@ -373,6 +456,7 @@ void writeStrings(const Handle& parent, const std::string& name,
       H5Dclose, "dataset " + name);
   if (!v.empty())
     check(H5Dwrite(id(ds), id(type), H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()), "write " + name);
+  closeChecked(ds, name);
 }
 
 void writeU64(const Handle& parent, const std::string& name, const std::vector<std::uint64_t>& v) {
@@ -390,6 +474,7 @@ void writeU64(const Handle& parent, const std::string& name, const std::vector<s
   if (!v.empty())
     check(H5Dwrite(id(ds), H5T_NATIVE_UINT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()),
           "write " + name);
+  closeChecked(ds, name);
 }
 
 std::vector<double> readDoubles(const Handle& parent, const std::string& name) {

@@ -93,7 +93,7 @@ void writeRunFile(const std::string& path, const ScenarioSpec& spec, const RunRe
         h5::writeAttr(f, "end_reason", std::string(toString(result.end_reason)));
         writeRunGroup(f, result, false);
         writeScene(f, sceneOf(spec));
-        h5::flush(f);
+        h5::finish(f);
       },
       force ? Replace::allowed : Replace::never);
 }
@@ -103,7 +103,7 @@ void writeSeriesPart(const std::string& path, const Scene& scene, const RunResul
     h5::Handle f = h5::createFile(tmp);
     writeRunGroup(f, result, true);
     writeScene(f, scene);
-    h5::flush(f);
+    h5::finish(f);
   });
 }
 

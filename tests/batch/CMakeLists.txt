@@ -26,3 +26,15 @@ add_test(NAME batch.corrupt_old_files
                  ${PROJECT_SOURCE_DIR}/tests/data/invalid/h5/old_sweep.h5)
 set_tests_properties(batch.corrupt_files batch.corrupt_old_files PROPERTIES LABELS slow
                      TIMEOUT 900)
+
+# Faults (docs/testing.md): the binary on a full tmpfs, under ulimit -v, with its folder taken
+# away, under signals, and with the k-th write, sync or rename failing through an LD_PRELOAD
+# shim. The shim is built without the sanitizers (it is loaded into the binary's process).
+add_library(formsim_fault_shim MODULE ${PROJECT_SOURCE_DIR}/tests/support/fault_shim.c)
+target_compile_options(formsim_fault_shim PRIVATE -Wall -Wextra -Werror)
+target_link_libraries(formsim_fault_shim PRIVATE dl)
+formsim_test(faults_test SOURCES faults_test.cpp DEPS formsim::batch)
+target_compile_definitions(faults_test PRIVATE FORMSIM_CLI="$<TARGET_FILE:formsim>"
+                           FORMSIM_FAULT_SHIM="$<TARGET_FILE:formsim_fault_shim>")
+add_dependencies(faults_test formsim formsim_fault_shim)
+
