@@ -436,6 +436,10 @@ void Simulation::teleport(std::size_t i, const Pose2& pose) {
   state_->physics.setPose(state_->robots[i].body, pose);
 }
 Twist Simulation::command(std::size_t i) const { return state_->robots[i].cmd; }
+const LaserScan* Simulation::latestScan(std::size_t i) const {
+  const RobotState& r = state_->robots[i];
+  return r.laser ? &r.scan : nullptr;
+}
 
 RunResult Simulation::result() const { return collect(*state_, /*take=*/false); }
 RunResult Simulation::takeResult() { return collect(*state_, /*take=*/true); }

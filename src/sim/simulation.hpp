@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "control/controller.hpp"
+#include "sensors/laser_scan.hpp"
 #include "sim/result.hpp"
 #include "sim/spec.hpp"
 
@@ -43,6 +44,10 @@ class Simulation {
   Pose2 estimate(std::size_t robot) const;
   Pose2 odometry(std::size_t robot) const;
   Twist command(std::size_t robot) const;
+  /// The latest scan the robot's laser took (empty ranges before the first), or nullptr when it
+  /// has no laser. A due scan that nothing reads (no recording, no controller or filter asking)
+  /// is not cast, so a scan is only as recent as its last reader made it.
+  const LaserScan* latestScan(std::size_t robot) const;
   /// Teleports a robot (a "kidnapping"): true pose only, the robot's belief is untouched.
   void teleport(std::size_t robot, const Pose2& pose);
 
