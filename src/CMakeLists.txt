@@ -9,7 +9,7 @@ function(formsim_module name)
 endfunction()
 
 foreach(module core spatial config maps path physics robot network control sensors localization metrics sim
-               scenario io batch view cli)
+               scenario io batch view cli python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt AND
      NOT module IN_LIST FORMSIM_EXCLUDE)
     add_subdirectory(${module})

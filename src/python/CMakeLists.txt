@@ -1,0 +1,49 @@
+# `import formsim`: the extension formsim._core over the libraries the CLI uses, and the pure
+# Python package beside it (formsim/). Both land in <build>/python/formsim/, so that the tests
+# import the build tree (PYTHONPATH=<build>/python), and install into the prefix's
+# lib/python3.<minor>/dist-packages, which /usr/bin/python3 searches for /usr/local.
+# Sanitizer and fuzz builds leave it out: their libraries cannot load into an uninstrumented
+# interpreter.
+if(FORMSIM_SANITIZE OR FORMSIM_TSAN OR FORMSIM_FUZZ)
+  return()
+endif()
+# Debian's /usr/bin/python3 (3.11), the interpreter the scripts and tests use.
+set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the formsim package is built for")
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 2.10 CONFIG QUIET)
+if(NOT pybind11_FOUND)
+  message(STATUS "formsim: pybind11 not found, the Python package is not built "
+                 "(scripts/setup.sh installs pybind11-dev and python3-pybind11)")
+  return()
+endif()
+
+set(FORMSIM_PYTHON_DIR ${PROJECT_BINARY_DIR}/python CACHE INTERNAL "")
+# NO_EXTRAS: no LTO or stripping; the module is compiled as the libraries under it are.
+pybind11_add_module(formsim_python NO_EXTRAS module.cpp)
+set_target_properties(formsim_python PROPERTIES OUTPUT_NAME _core
+                      LIBRARY_OUTPUT_DIRECTORY ${FORMSIM_PYTHON_DIR}/formsim)
+# formsim_io links the static libhdf5.a, which is not position independent and so cannot go
+# into a shared object: the module takes io's own object files (the same code) and Debian's
+# shared libhdf5 instead, the one h5py loads, so both share one HDF5 in a process.
+find_library(FORMSIM_HDF5_SHARED NAMES hdf5 PATHS ${HDF5_C_LIBRARY_DIRS}
+             /usr/lib/x86_64-linux-gnu/hdf5/serial NO_DEFAULT_PATH)
+if(NOT FORMSIM_HDF5_SHARED)
+  message(FATAL_ERROR "formsim: the Python package needs a shared libhdf5 (Debian: libhdf5-dev)")
+endif()
+target_sources(formsim_python PRIVATE $<TARGET_OBJECTS:formsim_io>)
+target_include_directories(formsim_python PRIVATE $<TARGET_PROPERTY:formsim_io,INCLUDE_DIRECTORIES>)
+target_link_libraries(formsim_python PRIVATE formsim::scenario formsim::sim ${FORMSIM_HDF5_SHARED}
+                                             formsim_warnings)
+
+# The package's Python files, copied next to the extension (configure_file: a change recopies).
+set(formsim_python_files __init__.py _errors.py __init__.pyi py.typed)
+foreach(f ${formsim_python_files})
+  configure_file(formsim/${f} ${FORMSIM_PYTHON_DIR}/formsim/${f} COPYONLY)
+endforeach()
+
+set(FORMSIM_PYTHON_INSTALL_DIR
+    lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages
+    CACHE STRING "Where, under the prefix, the formsim Python package is installed")
+install(TARGETS formsim_python LIBRARY DESTINATION ${FORMSIM_PYTHON_INSTALL_DIR}/formsim)
+list(TRANSFORM formsim_python_files PREPEND formsim/)
+install(FILES ${formsim_python_files} DESTINATION ${FORMSIM_PYTHON_INSTALL_DIR}/formsim)
