@@ -18,7 +18,7 @@ function(formsim_test name)
                                   LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(dir support unit unit/localization unit/sensors batch integration invalid regression view)
+foreach(dir support unit unit/localization unit/sensors batch integration invalid regression view python)
   get_filename_component(leaf ${dir} NAME)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt AND NOT leaf IN_LIST FORMSIM_EXCLUDE)
     add_subdirectory(${dir})
