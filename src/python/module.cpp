@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -48,12 +49,19 @@ class PySimulation {
   // taking it again would cost more than many a tick. Longer stretches let Python's other
   // threads run, and stop at a tick boundary for a pending signal (Ctrl-C).
   std::uint64_t step(std::uint64_t n) {
+    idle();
     if (n == 1) {
       if (sim_->done()) return 0;
       sim_->step();
       return 1;
     }
     std::uint64_t done = 0;
+    // Set and cleared with the GIL held, so every other call (which holds it) sees it.
+    stepping_ = true;
+    const struct Idle {
+      bool& flag;
+      ~Idle() { flag = false; }
+    } idle_again{stepping_};
     while (done < n && !sim_->done()) {
       const std::uint64_t chunk = std::min(n - done, kSignalCheckTicks);
       {
@@ -98,6 +106,7 @@ class PySimulation {
 
   // Every robot's true pose in one array, filled here: no Python object per robot.
   py::array_t<double> poses() const {
+    idle();
     const std::size_t n = sim_->robotCount();
     py::array_t<double> out({static_cast<py::ssize_t>(n), py::ssize_t{3}});
     double* d = out.mutable_data();
@@ -111,6 +120,7 @@ class PySimulation {
   }
 
   py::dict metrics() const {
+    idle();
     const RunResult result = sim_->result();
     py::dict out;
     for (const RobotResult& r : result.robots) {
@@ -121,24 +131,40 @@ class PySimulation {
     return out;
   }
 
-  std::uint64_t hash() const { return sim_->result().hash(); }
+  std::uint64_t hash() const {
+    idle();
+    return sim_->result().hash();
+  }
 
   // The run file `formsim run` writes, by the same writer, after the same early path check.
   void save(const std::string& path, bool force) const {
+    idle();
     checkWritable(path, force);
     const RunResult result = sim_->result();
     const py::gil_scoped_release unlocked;
     writeRunFile(path, spec_, result, force);
   }
 
-  std::uint64_t tick() const { return sim_->tick(); }
-  double time() const { return static_cast<double>(sim_->tick()) * spec_.dt; }
-  bool done() const { return sim_->done(); }
+  std::uint64_t tick() const {
+    idle();
+    return sim_->tick();
+  }
+  double time() const { return static_cast<double>(tick()) * spec_.dt; }
+  bool done() const {
+    idle();
+    return sim_->done();
+  }
   const ScenarioSpec& spec() const { return spec_; }
   const std::vector<std::string>& names() const { return names_; }
 
  private:
+  // While step(n) runs without the GIL, another Python thread must not read or step the state
+  // it is changing.
+  void idle() const {
+    if (stepping_) throw std::runtime_error("the simulation is being stepped in another thread");
+  }
   void check(std::size_t i) const {
+    idle();
     if (i >= names_.size()) throw py::index_error("robot index out of range");
   }
 
@@ -146,6 +172,7 @@ class PySimulation {
   ScenarioSpec spec_;
   std::unique_ptr<Simulation> sim_;
   std::vector<std::string> names_;
+  bool stepping_ = false;
 };
 
 // A C++ ConfigError becomes formsim.ConfigError (defined in Python, formsim/_errors.py) with

@@ -191,3 +191,23 @@ def test_an_unloaded_simulation_raises_instead_of_crashing():
     for call in (lambda: sim.tick, lambda: sim.step(), lambda: sim.poses(), lambda: sim.save("x")):
         with pytest.raises(AttributeError):
             call()
+
+
+def test_another_thread_cannot_touch_a_simulation_being_stepped(scenario):
+    # step(n) releases the GIL; meanwhile every other call refuses instead of racing the state.
+    import threading
+    sim = formsim.Simulation(scenario("platoon_50"), set={"duration": 6})
+    worker = threading.Thread(target=sim.run)
+    worker.start()
+    refused = 0
+    while worker.is_alive():
+        try:
+            sim.poses()
+        except RuntimeError as e:
+            assert "another thread" in str(e)
+            refused += 1
+    worker.join()
+    assert refused > 0 and sim.done
+    alone = formsim.Simulation(scenario("platoon_50"), set={"duration": 6})
+    alone.run()
+    assert alone.hash() == sim.hash()
