@@ -3,7 +3,8 @@
 # release). Build trees live in build/<variant>/ at the top of the checkout. The release build is
 # then installed with `cmake --install` into FORMSIM_PREFIX (default /usr/local; with sudo when
 # not root and the prefix is not writable), so `formsim` is on the PATH as the README and
-# docs/guide.md write it; FORMSIM_PREFIX= (empty) skips the install. The other builds are for
+# docs/guide.md write it, and `import formsim` works in /usr/bin/python3 (the package goes to
+# <prefix>/lib/python3.<minor>/dist-packages, which that Python searches for /usr/local); FORMSIM_PREFIX= (empty) skips the install. The other builds are for
 # tests and are never installed: fuzz builds only the libFuzzer harnesses of tests/fuzz (clang-14,
 # ASan + UBSan; run them with scripts/fuzz.sh), tsan only the batch tests under ThreadSanitizer
 # (docs/testing.md). Both are optimised (-O1) with assertions on, so that they run fast enough.
@@ -42,6 +43,14 @@ if [ "$variant" = release ] && [ -n "$prefix" ]; then
     *":$prefix/bin:"*) ;;
     *) echo "build: note: $prefix/bin is not on your PATH; add it to run \`formsim\`" >&2 ;;
   esac
+  # The Python package (src/python) goes where /usr/bin/python3 looks under /usr/local.
+  pydir=$prefix/$(/usr/bin/python3 -c \
+    'import sys; print("lib/python%d.%d/dist-packages" % sys.version_info[:2])')
+  if [ -d "$pydir/formsim" ] &&
+     ! /usr/bin/python3 -c 'import sys; sys.exit(sys.argv[1] not in sys.path)' "$pydir"; then
+    echo "build: note: /usr/bin/python3 does not search $pydir; add it to PYTHONPATH to" \
+         "\`import formsim\`" >&2
+  fi
   found=$(command -v formsim || true)
   if [ -n "$found" ] && [ "$found" != "$prefix/bin/formsim" ]; then
     echo "build: note: \`formsim\` runs $found, which comes first on the PATH" >&2

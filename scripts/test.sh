@@ -2,7 +2,7 @@
 # Sets up, builds and runs every test: the GoogleTest suite in Release and again under
 # AddressSanitizer + UndefinedBehaviorSanitizer (Debug), each libFuzzer harness for a bounded
 # time (FORMSIM_CI_FUZZ_SECONDS, default 45 s each), the batch tests under ThreadSanitizer, then
-# the analysis tests (docs/testing.md).
+# the analysis tests and the Python package's tests (docs/testing.md).
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 jobs=$(nproc)
@@ -33,4 +33,7 @@ TSAN_OPTIONS="suppressions=$top/tests/tsan.supp halt_on_error=1 second_deadlock_
 cd "$top"
 # Its temporary folders in the build tree, not /tmp/pytest-of-$USER (pytest empties it first).
 /usr/bin/python3 -m pytest -q --basetemp "$top/build/pytest" tests/analysis
+# The formsim Python package of the release build tree (not the installed copy).
+FORMSIM_BUILD_DIR="$top/build/release" \
+  /usr/bin/python3 -m pytest -q --basetemp "$top/build/pytest_python" tests/python
 echo "all tests passed"
