@@ -4,8 +4,9 @@
 # then installed with `cmake --install` into FORMSIM_PREFIX (default /usr/local; with sudo when
 # not root and the prefix is not writable), so `formsim` is on the PATH as the README and
 # docs/guide.md write it, and `import formsim` works in /usr/bin/python3 (the package goes to
-# <prefix>/lib/python3.<minor>/dist-packages, which that Python searches for /usr/local); FORMSIM_PREFIX= (empty) skips the install. The other builds are for
-# tests and are never installed: fuzz builds only the libFuzzer harnesses of tests/fuzz (clang-14,
+# <prefix>/lib/python3.<minor>/dist-packages, which that Python searches for /usr/local);
+# FORMSIM_PREFIX= (empty) skips the install. The other builds are for tests and are never
+# installed: fuzz builds only the libFuzzer harnesses of tests/fuzz (clang-14,
 # ASan + UBSan; run them with scripts/fuzz.sh), tsan only the batch tests under ThreadSanitizer
 # (docs/testing.md). Both are optimised (-O1) with assertions on, so that they run fast enough.
 set -euo pipefail
