@@ -31,6 +31,27 @@ assert m["path_error_rms"] < 0.05, m
 assert abs(m["distance_travelled"] - 19.4) < 0.5, m
 print("pure_pursuit path_error_rms", m["path_error_rms"])
 PY
+# The installed Python package runs the same scenario with the same plugin: the same run file.
+pydir=$(/usr/bin/python3 -c 'import sys; print("lib/python%d.%d/dist-packages" % sys.version_info[:2])')
+if [ -d "$work/prefix/$pydir/formsim" ]; then
+  PYTHONPATH="$work/prefix/$pydir" /usr/bin/python3 - "$src/examples/pure_pursuit/eight_pure_pursuit.yaml" \
+      "$plugin" "$work" <<'PY'
+import sys, h5py, formsim
+scenario, plugin, work = sys.argv[1:]
+assert formsim.__file__.startswith(work), formsim.__file__
+sim = formsim.Simulation(scenario, set={"plugins": [plugin]})
+sim.run()
+sim.save(work + "/py.h5")
+with h5py.File(work + "/run.h5") as a, h5py.File(work + "/py.h5") as b:
+    names = []
+    a.visit(names.append)
+    assert names and names == (lambda l: (b.visit(l.append), l)[1])([])
+    for n in names:
+        if isinstance(a[n], h5py.Dataset):
+            assert a[n][()].tobytes() == b[n][()].tobytes(), n
+print("pure_pursuit from Python: the same run file")
+PY
+fi
 # The example's regression cases (examples/pure_pursuit/CASES.yaml) pass with the installed
 # formsim, and its JUnit report is written.
 "$formsim" regress "$src/examples/pure_pursuit/CASES.yaml" --set "plugins=[$plugin]" -j 2 \

@@ -43,6 +43,11 @@ def cli_args(overrides):
     return out
 
 
+# Where the build and the scenario came from: a binary and a module built at different commits
+# differ there, and nowhere else.
+PROVENANCE = {"git_revision", "scenario_file"}
+
+
 def walk(f):
     """{path: object} of every group and dataset below the root."""
     found = {"/": f}
@@ -60,6 +65,8 @@ def assert_same_files(a_path, b_path):
             assert type(obj) is type(other), name
             assert sorted(obj.attrs) == sorted(other.attrs), name
             for attr in obj.attrs:
+                if name == "/" and attr in PROVENANCE:
+                    continue
                 x, y = obj.attrs[attr], other.attrs[attr]
                 assert np.asarray(x).tobytes() == np.asarray(y).tobytes(), f"{name} @{attr}"
             if isinstance(obj, h5py.Dataset):

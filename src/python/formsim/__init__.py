@@ -20,10 +20,21 @@ docs/python.md describes the API.
 
 import math
 import numbers
+import os
+import sys
 from collections.abc import Mapping
 
 from ._errors import ConfigError
-from . import _core
+
+# The core is loaded with RTLD_GLOBAL, as the formsim executable exports its symbols: a C++
+# controller plugin named in `plugins:` resolves formsim's symbols (ParamSpec, Path, ...) from it.
+_flags = sys.getdlopenflags()
+sys.setdlopenflags(_flags | os.RTLD_GLOBAL)
+try:
+    from . import _core
+finally:
+    sys.setdlopenflags(_flags)
+del _flags
 
 __version__ = _core.version
 __git_revision__ = _core.git_revision
