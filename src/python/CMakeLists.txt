@@ -32,8 +32,9 @@ if(NOT FORMSIM_HDF5_SHARED)
 endif()
 target_sources(formsim_python PRIVATE $<TARGET_OBJECTS:formsim_io>)
 target_include_directories(formsim_python PRIVATE $<TARGET_PROPERTY:formsim_io,INCLUDE_DIRECTORIES>)
+# CLI11: cli/numeric_option.hpp, the owner of --seed's range, is header-only.
 target_link_libraries(formsim_python PRIVATE formsim::scenario formsim::sim ${FORMSIM_HDF5_SHARED}
-                                             formsim_warnings)
+                                             CLI11::CLI11 formsim_warnings)
 
 # The package's Python files, copied next to the extension (configure_file: a change recopies).
 set(formsim_python_files __init__.py _errors.py __init__.pyi py.typed)

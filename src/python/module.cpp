@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/numeric_option.hpp"
 #include "control/controller.hpp"
 #include "core/config_error.hpp"
 #include "io/run_file.hpp"
@@ -196,6 +197,8 @@ PYBIND11_MODULE(_core, m) {
   m.doc() = "formsim's C++ core (internal; use the formsim package)";
   m.attr("version") = formsim::kVersion;
   m.attr("git_revision") = formsim::kGitRevision;
+  // The range --seed takes (a seed must mean what the same `seed:` in a file means).
+  m.attr("max_seed") = formsim::cli::kMaxSeed;
   py::register_exception_translator(&formsim::translateConfigError);
 
   // Every method takes the object by reference: an instance whose __init__ failed or never ran

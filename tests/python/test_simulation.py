@@ -211,3 +211,14 @@ def test_another_thread_cannot_touch_a_simulation_being_stepped(scenario):
     alone = formsim.Simulation(scenario("platoon_50"), set={"duration": 6})
     alone.run()
     assert alone.hash() == sim.hash()
+
+
+@pytest.mark.parametrize("seed", [-1, 2**53, 2**64, 1.0, "3", True])
+def test_seed_in_the_range_of_dash_dash_seed(scenario, seed):
+    with pytest.raises(formsim.ConfigError) as error:
+        formsim.Simulation(scenario("eight_single"), seed=seed)
+    assert error.value.key == "seed" and "2^53 - 1" in str(error.value)
+
+
+def test_largest_seed_is_taken(scenario):
+    assert formsim.Simulation(scenario("eight_single"), seed=2**53 - 1).seed == 2**53 - 1

@@ -65,6 +65,17 @@ def _yaml_text(value, key):
                       "--set", 0, key, f"a {type(value).__name__} is not a YAML scalar or list")
 
 
+def _seed(seed):
+    """``seed=`` checked as ``--seed`` is: an integer from 0 to 2^53 - 1."""
+    if seed is None:
+        return None
+    if isinstance(seed, numbers.Integral) and not isinstance(seed, bool) \
+            and 0 <= int(seed) <= _core.max_seed:
+        return int(seed)
+    problem = f"{seed!r} is not an integer from 0 to 2^53 - 1 = {_core.max_seed}"
+    raise ConfigError(f"key 'seed': {problem}", "", 0, "seed", problem)
+
+
 def _overrides(values):
     """``set=`` as the loader's "dotted.key=value" overrides, in the dict's order."""
     if values is None:
@@ -151,7 +162,7 @@ class Simulation:
     """
 
     def __init__(self, path, seed=None, set=None):  # noqa: A002 - the CLI's option name
-        self._core = _core.Simulation(str(path), seed, _overrides(set))
+        self._core = _core.Simulation(str(path), _seed(seed), _overrides(set))
         # The C++ methods themselves, not Python ones calling them: no Python frame per tick.
         self.step = self._core.step
         self.run = self._core.run
