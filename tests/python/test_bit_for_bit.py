@@ -19,18 +19,17 @@ TOP = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 # both sides apply the same way, so that the whole file stays a few seconds.
 CASES = [
     ("eight_single", 1, {}, "tick"),
-    ("eight_single_amcl", 2, {"duration": 8}, "tick"),
-    ("eight_distance", 3, {"duration": 40, "network.jitter": 2}, "stretch"),
-    ("eight_distance_amcl", 1, {"duration": 10}, "run"),
-    ("eight_distance_far", 5, {"duration": 30,
-                               "robots.follower.controller.speed_control": "hysteresis"}, "tick"),
-    ("eight_offset", 3, {"duration": 60}, "stretch"),
-    ("eight_offset_amcl", 1, {"duration": 8}, "tick"),
-    ("eight_offset_origin", 4, {"duration": 40}, "run"),
-    ("eight_offset_r1", 1, {"duration": 40}, "tick"),
-    ("platoon_10", 2, {"duration": 20}, "stretch"),
-    ("platoon_50", 1, {"duration": 6}, "run"),
-    ("v_formation", 6, {"duration": 20}, "tick"),
+    ("eight_single_amcl", 2, {"duration": 20}, "tick"),
+    ("eight_distance", 3, {"network.jitter": 2}, "stretch"),
+    ("eight_distance_amcl", 1, {"duration": 20}, "run"),
+    ("eight_distance_far", 5, {"robots.follower.controller.speed_control": "hysteresis"}, "tick"),
+    ("eight_offset", 3, {}, "stretch"),
+    ("eight_offset_amcl", 1, {"duration": 20}, "tick"),
+    ("eight_offset_origin", 4, {}, "run"),
+    ("eight_offset_r1", 1, {"duration": 90}, "tick"),
+    ("platoon_10", 2, {"duration": 40}, "stretch"),
+    ("platoon_50", 1, {"duration": 10}, "run"),
+    ("v_formation", 6, {"duration": 40}, "tick"),
 ]
 
 
