@@ -5,7 +5,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include <algorithm>
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -26,10 +26,11 @@ namespace py = pybind11;
 namespace formsim {
 namespace {
 
-// Ticks between two looks at Python's pending signals in a long step(n): Ctrl-C stops a run at
-// a tick boundary within a few milliseconds, and the check (which takes the GIL) costs nothing
-// measurable at this spacing.
-constexpr std::uint64_t kSignalCheckTicks = 1024;
+// How often a long step(n) takes the GIL back to look at Python's pending signals: Ctrl-C stops
+// a run at a tick boundary within about this time, whatever a tick costs (4 us on the Eight,
+// milliseconds with 1,000 robots). The clock is read every kClockTicks ticks (~20 ns a read).
+constexpr std::chrono::milliseconds kSignalCheckEvery{20};
+constexpr std::uint64_t kClockTicks = 8;
 
 // A scenario loaded as `formsim run` loads it, and its simulation. The registry and the spec
 // outlive the Simulation, which keeps references into both (the spec, the controllers' code).
@@ -46,9 +47,10 @@ class PySimulation {
     for (const RobotSpec& r : spec_.robots) names_.push_back(r.name);
   }
 
-  // Up to n ticks, fewer when the run ends first. A single tick keeps the GIL: releasing and
-  // taking it again would cost more than many a tick. Longer stretches let Python's other
-  // threads run, and stop at a tick boundary for a pending signal (Ctrl-C).
+  // Up to n ticks, fewer when the run ends first. A single tick keeps the GIL: a loop calling
+  // step() once per tick is Python's anyway, and a release per call would only add to each
+  // call's cost. Longer stretches let Python's other threads run, and stop at a tick boundary
+  // for a pending signal (Ctrl-C).
   std::uint64_t step(std::uint64_t n) {
     idle();
     if (n == 1) {
@@ -64,10 +66,14 @@ class PySimulation {
       ~Idle() { flag = false; }
     } idle_again{stepping_};
     while (done < n && !sim_->done()) {
-      const std::uint64_t chunk = std::min(n - done, kSignalCheckTicks);
       {
         const py::gil_scoped_release unlocked;
-        for (std::uint64_t k = 0; k < chunk && !sim_->done(); ++k, ++done) sim_->step();
+        const auto until = std::chrono::steady_clock::now() + kSignalCheckEvery;
+        while (done < n && !sim_->done()) {
+          sim_->step();
+          ++done;
+          if (done % kClockTicks == 0 && std::chrono::steady_clock::now() >= until) break;
+        }
       }
       if (PyErr_CheckSignals() != 0) throw py::error_already_set();
     }

@@ -222,3 +222,22 @@ def test_seed_in_the_range_of_dash_dash_seed(scenario, seed):
 
 def test_largest_seed_is_taken(scenario):
     assert formsim.Simulation(scenario("eight_single"), seed=2**53 - 1).seed == 2**53 - 1
+
+
+def test_ctrl_c_stops_a_long_run_at_a_tick_boundary(scenario):
+    # SIGINT during run() (which runs without the GIL) is a KeyboardInterrupt soon after, with
+    # the simulation at a whole tick that can be stepped on.
+    import signal
+    import threading
+    import time
+    sim = formsim.Simulation(scenario("platoon_50"))
+    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+    start = time.monotonic()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        sim.run()
+    elapsed = time.monotonic() - start
+    timer.join()
+    assert not sim.done and sim.tick > 0 and elapsed < 3
+    tick = sim.tick
+    assert sim.step(3) == 3 and sim.tick == tick + 3
