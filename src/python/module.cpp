@@ -126,14 +126,14 @@ class PySimulation {
     return out;
   }
 
+  // Metrics alone: result() would copy every recorded series first.
   py::dict metrics() const {
     idle();
-    const RunResult result = sim_->result();
     py::dict out;
-    for (const RobotResult& r : result.robots) {
+    for (std::size_t i = 0; i < names_.size(); ++i) {
       py::dict m;
-      for (const auto& [k, v] : r.metrics) m[py::str(k)] = v;
-      out[py::str(r.name)] = std::move(m);
+      for (const auto& [k, v] : sim_->metrics(i)) m[py::str(k)] = v;
+      out[py::str(names_[i])] = std::move(m);
     }
     return out;
   }

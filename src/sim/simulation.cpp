@@ -441,6 +441,11 @@ const LaserScan* Simulation::latestScan(std::size_t i) const {
   return r.laser ? &r.scan : nullptr;
 }
 
+MetricMap Simulation::metrics(std::size_t i) const {
+  MetricMap out;
+  state_->metrics->write(i, out);
+  return out;
+}
 RunResult Simulation::result() const { return collect(*state_, /*take=*/false); }
 RunResult Simulation::takeResult() { return collect(*state_, /*take=*/true); }
 

@@ -51,6 +51,8 @@ class Simulation {
   /// Teleports a robot (a "kidnapping"): true pose only, the robot's belief is untouched.
   void teleport(std::size_t robot, const Pose2& pose);
 
+  /// One robot's metrics so far, as result() gives them, without copying the series.
+  MetricMap metrics(std::size_t robot) const;
   /// The recorded series and final metrics.
   RunResult result() const;
   /// The same, with the series moved out instead of copied: for the end of a run, after which
