@@ -10,7 +10,7 @@ with each errno. Outcomes:
   resumed      (sweeps) the same, and `--resume` without the fault gives the /runs of an
                undisturbed sweep (export --csv --omit wall_time compared)
   unnoticed    exit 0 with the complete output: the call that failed was not the output's
-               (formsim view's temporary scenario file for its loader, src/view/pack.cpp)
+               (none is left since formsim view stopped writing a temporary scenario file)
   bad          anything else: a signal, exit 0 or another code, a torn or differing file, a
                temporary left behind, a resume that differs or fails
 --check makes the exit status 1 when any attempt was bad. Prints the table of docs/testing.md
