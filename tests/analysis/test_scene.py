@@ -34,7 +34,7 @@ def test_run_scene_holds_bodies_lasers_controllers_and_the_map(tmp_path):
     assert scene.grid["resolution"] == 0.05
     # The trajectory figure draws that grid under the robots.
     fig = plot_run.trajectory_figure(formsim_h5.read_run(str(tmp_path / "run.h5")),
-                                     {"leader": "C0", "follower": "C1"})
+                                     {"leader": "C0", "follower": "C1"}, [])
     assert len(fig.axes[0].images) == 1
 
 
