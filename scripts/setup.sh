@@ -8,7 +8,7 @@ packages=(
   libbox2d-dev libeigen3-dev libhdf5-dev hdf5-tools libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-h5py python3-numpy python3-matplotlib python3-pytest python3-yaml
-  pybind11-dev python3-pybind11
+  pybind11-dev python3-pybind11 python3-pandas
   chromium chromium-driver python3-selenium nodejs
   slurm-wlm munge strace
 )

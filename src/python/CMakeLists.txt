@@ -19,7 +19,7 @@ endif()
 
 set(FORMSIM_PYTHON_DIR ${PROJECT_BINARY_DIR}/python CACHE INTERNAL "")
 # NO_EXTRAS: no LTO or stripping; the module is compiled as the libraries under it are.
-pybind11_add_module(formsim_python NO_EXTRAS module.cpp)
+pybind11_add_module(formsim_python NO_EXTRAS module.cpp results.cpp)
 set_target_properties(formsim_python PROPERTIES OUTPUT_NAME _core
                       LIBRARY_OUTPUT_DIRECTORY ${FORMSIM_PYTHON_DIR}/formsim)
 # formsim_io links the static libhdf5.a, which is not position independent and so cannot go
@@ -32,12 +32,17 @@ if(NOT FORMSIM_HDF5_SHARED)
 endif()
 target_sources(formsim_python PRIVATE $<TARGET_OBJECTS:formsim_io>)
 target_include_directories(formsim_python PRIVATE $<TARGET_PROPERTY:formsim_io,INCLUDE_DIRECTORIES>)
+# formsim.sweep runs runSweep: batch links io too, so its object files come in the same way.
+target_sources(formsim_python PRIVATE $<TARGET_OBJECTS:formsim_batch>)
+target_include_directories(formsim_python
+                           PRIVATE $<TARGET_PROPERTY:formsim_batch,INCLUDE_DIRECTORIES>)
 # CLI11: cli/numeric_option.hpp, the owner of --seed's range, is header-only.
 target_link_libraries(formsim_python PRIVATE formsim::scenario formsim::sim ${FORMSIM_HDF5_SHARED}
-                                             CLI11::CLI11 formsim_warnings)
+                                             CLI11::CLI11 formsim::config Threads::Threads
+                                             formsim_warnings)
 
 # The package's Python files, copied next to the extension (configure_file: a change recopies).
-set(formsim_python_files __init__.py _errors.py __init__.pyi py.typed)
+set(formsim_python_files __init__.py _errors.py _results.py __init__.pyi py.typed)
 foreach(f ${formsim_python_files})
   configure_file(formsim/${f} ${FORMSIM_PYTHON_DIR}/formsim/${f} COPYONLY)
 endforeach()

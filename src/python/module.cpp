@@ -46,6 +46,17 @@ class PySimulation {
     sim_ = std::make_unique<Simulation>(spec_, registry_);
     for (const RobotSpec& r : spec_.robots) names_.push_back(r.name);
   }
+  // A scenario given as text (a Python dict's YAML), named `name` in its errors.
+  PySimulation(const ParsedScenario& parsed, std::optional<std::uint64_t> seed,
+               std::vector<std::string> overrides)
+      : registry_(builtinControllers()) {
+    LoadOptions options;
+    options.overrides = std::move(overrides);
+    options.seed = seed;
+    spec_ = loadScenario(parsed, options, registry_);
+    sim_ = std::make_unique<Simulation>(spec_, registry_);
+    for (const RobotSpec& r : spec_.robots) names_.push_back(r.name);
+  }
 
   // Up to n ticks, fewer when the run ends first. A single tick keeps the GIL: a loop calling
   // step() once per tick is Python's anyway, and a release per call would only add to each
@@ -197,6 +208,10 @@ void translateConfigError(std::exception_ptr p) {
 }  // namespace
 }  // namespace formsim
 
+namespace formsim {
+void bindResults(py::module_& m);  // results.cpp
+}
+
 PYBIND11_MODULE(_core, m) {
   using formsim::PySimulation;
   using formsim::Simulation;
@@ -206,6 +221,7 @@ PYBIND11_MODULE(_core, m) {
   // The range --seed takes (a seed must mean what the same `seed:` in a file means).
   m.attr("max_seed") = formsim::cli::kMaxSeed;
   py::register_exception_translator(&formsim::translateConfigError);
+  formsim::bindResults(m);
 
   // Every method takes the object by reference: an instance whose __init__ failed or never ran
   // (Simulation.__new__) then raises a Python error instead of calling through a null pointer.
@@ -213,6 +229,12 @@ PYBIND11_MODULE(_core, m) {
   py::class_<S>(m, "Simulation")
       .def(py::init<const std::string&, std::optional<std::uint64_t>, std::vector<std::string>>(),
            py::arg("path"), py::arg("seed"), py::arg("overrides"))
+      .def(py::init([](const std::string& text, const std::string& name,
+                       std::optional<std::uint64_t> seed, std::vector<std::string> overrides) {
+             return std::make_unique<S>(formsim::parseScenarioText(text, name), seed,
+                                        std::move(overrides));
+           }),
+           py::arg("text"), py::arg("name"), py::arg("seed"), py::arg("overrides"))
       .def(
           "step", [](S& s, std::uint64_t n) { return s.step(n); }, py::arg("n") = 1,
           "Advances n ticks (default 1), fewer when the run ends first; returns how many.\n"

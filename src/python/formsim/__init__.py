@@ -39,7 +39,8 @@ del _flags
 __version__ = _core.version
 __git_revision__ = _core.git_revision
 
-__all__ = ["ConfigError", "Robot", "Simulation", "__version__"]
+__all__ = ["ConfigError", "FileError", "Robot", "RunFile", "RunView", "Simulation", "SweepFile",
+           "__version__", "open", "sweep"]
 
 
 def _yaml_text(value, key):
@@ -155,14 +156,20 @@ class _Robots(Mapping):
 class Simulation:
     """A scenario loaded as ``formsim run`` loads it, stepped from Python.
 
-    ``path`` is a scenario YAML file; ``seed`` replaces its ``seed:`` (``--seed``); ``set``
+    ``path`` is a scenario YAML file, or a dict of the same keys (loaded through the loader's
+    text entry; its errors name ``name``, default ``"<dict>"``, and the key, line 0; its relative
+    paths resolve against the directory of ``name``: the working directory for the default);
+    ``seed`` replaces its ``seed:`` (``--seed``); ``set``
     maps dotted keys to values, applied in order like ``--set key=value`` (numbers, booleans,
     lists; a str is YAML text as on the command line). Raises :class:`ConfigError` for a bad
     scenario or override. ``robots`` maps each robot's name to a :class:`Robot`.
     """
 
-    def __init__(self, path, seed=None, set=None):  # noqa: A002 - the CLI's option name
-        self._core = _core.Simulation(str(path), _seed(seed), _overrides(set))
+    def __init__(self, path, seed=None, set=None, name=None):  # noqa: A002 - the CLI's name
+        if isinstance(path, Mapping):  # a dict scenario (docs/python.md, "Dict scenarios")
+            self._core = _results._dict_core(path, name, _seed(seed), _overrides(set))
+        else:
+            self._core = _core.Simulation(str(path), _seed(seed), _overrides(set))
         # The C++ methods themselves, not Python ones calling them: no Python frame per tick.
         self.step = self._core.step
         self.run = self._core.run
@@ -255,3 +262,7 @@ class Simulation:
             return "<formsim.Simulation (not loaded)>"
         return (f"<formsim.Simulation {self.name!r} seed {self.seed}, tick {self.tick} of "
                 f"{self.max_ticks}, {len(self.robots)} robot(s)>")
+
+
+from . import _results  # noqa: E402 - uses _overrides above
+from ._results import FileError, RunFile, RunView, SweepFile, open, sweep  # noqa: E402,F401,A004
