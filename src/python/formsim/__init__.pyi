@@ -35,8 +35,9 @@ class Robot:
 
 class Simulation:
     robots: Mapping[str, Robot]
-    def __init__(self, path: Union[str, PathLike[str]], seed: Optional[int] = ...,
-                 set: Optional[Mapping[str, SetValue]] = ...) -> None: ...
+    def __init__(self, path: Union[str, PathLike[str], Mapping[str, Any]],
+                 seed: Optional[int] = ..., set: Optional[Mapping[str, SetValue]] = ...,
+                 name: Optional[str] = ...) -> None: ...
     def step(self, n: int = ...) -> int: ...
     def run(self) -> int: ...
     @property
@@ -61,3 +62,66 @@ class Simulation:
     def metrics(self) -> dict[str, dict[str, float]]: ...
     def hash(self) -> int: ...
     def save(self, path: Union[str, PathLike[str]], force: bool = ...) -> None: ...
+
+# Results (formsim/_results.py): run and sweep files, sweeps, dict scenarios.
+import pandas as pd
+
+class FileError(ConfigError): ...
+
+class RunFile:
+    path: str
+    formsim_version: str
+    git_revision: str
+    scenario_name: str
+    scenario_file: str
+    scenario: str
+    end_reason: Optional[str]
+    seed: Optional[int]
+    dt: float
+    ticks: int
+    scene: Optional[dict[str, Any]]
+    metrics: dict[str, dict[str, float]]
+    robots: list[str]
+    def __init__(self, path: Union[str, PathLike[str]]) -> None: ...
+    def series_names(self) -> dict[str, list[str]]: ...
+    def series(self, robot: str, name: str) -> npt.NDArray[Any]: ...
+    @property
+    def time(self) -> npt.NDArray[np.float64]: ...
+
+class RunView:
+    path: str
+    index: int
+    seed: int
+    row: pd.Series
+    metrics: dict[str, dict[str, float]]
+    def series_names(self) -> dict[str, list[str]]: ...
+    def series(self, robot: str, name: str) -> npt.NDArray[Any]: ...
+    @property
+    def time(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def scene(self) -> Optional[dict[str, Any]]: ...
+    @property
+    def robots(self) -> list[str]: ...
+
+class SweepFile:
+    path: str
+    formsim_version: str
+    git_revision: str
+    experiment: str
+    experiment_hash: str
+    experiment_file: str
+    scenario: str
+    run_count: int
+    shard: str
+    param_keys: list[str]
+    metric_columns: list[str]
+    with_series: list[int]
+    runs: pd.DataFrame
+    def __init__(self, path: Union[str, PathLike[str]]) -> None: ...
+    def series(self, index: int) -> RunView: ...
+
+def open(path: Union[str, PathLike[str]]) -> Union[RunFile, SweepFile]: ...
+def sweep(experiment: Union[str, PathLike[str]], jobs: int = ...,
+          output: Optional[Union[str, PathLike[str]]] = ..., series: bool = ...,
+          resume: bool = ..., force: bool = ..., quiet: bool = ..., seeds: Optional[int] = ...,
+          set: Optional[Mapping[str, SetValue]] = ...) -> pd.DataFrame: ...
