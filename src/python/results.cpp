@@ -6,6 +6,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <exception>
 #include <limits>
@@ -13,6 +15,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "batch/sweep.hpp"
@@ -355,6 +358,9 @@ py::object readSweepScene(const std::string& path, const std::string& object) {
   });
 }
 
+// How often formsim.sweep looks at Python's pending signals (Ctrl-C) while the sweep runs.
+constexpr std::chrono::milliseconds kSweepPoll{20};
+
 // `formsim sweep` itself. The GIL is released while the pool runs; the progress line goes to
 // stderr as the CLI's does.
 py::dict sweep(const std::string& experiment, const std::string& output, std::size_t jobs,
@@ -370,11 +376,40 @@ py::dict sweep(const std::string& experiment, const std::string& output, std::si
   o.progress = !quiet;
   o.experiment.seeds = seeds;
   o.experiment.sets = std::move(sets);
+  // The sweep runs on a thread of its own while this one, Python's, looks at pending signals:
+  // Ctrl-C sets `stop`, which ends the sweep as SIGINT ends `formsim sweep` (the runs done are
+  // written, the rest left to resume=True), and its KeyboardInterrupt is raised once the file
+  // is written. The sweep's thread never touches Python.
+  std::atomic<bool> stop{false};
+  std::atomic<bool> finished{false};
+  o.stop = &stop;
   SweepSummary s;
+  std::exception_ptr failure;
+  std::optional<py::error_already_set> interrupt;
+  std::thread runner([&] {
+    try {
+      s = runSweep(o);
+    } catch (...) {
+      failure = std::current_exception();
+    }
+    finished = true;
+  });
+  while (!finished) {
+    {
+      const py::gil_scoped_release unlocked;
+      std::this_thread::sleep_for(kSweepPoll);
+    }
+    if (!interrupt && PyErr_CheckSignals() != 0) {
+      interrupt.emplace();  // takes the pending exception (KeyboardInterrupt) off Python
+      stop = true;
+    }
+  }
   {
     const py::gil_scoped_release unlocked;
-    s = runSweep(o);
+    runner.join();
   }
+  if (failure) std::rethrow_exception(failure);
+  if (interrupt) throw std::move(*interrupt);
   py::dict d;
   d["total"] = s.total;
   d["done"] = s.done;

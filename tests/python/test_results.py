@@ -261,3 +261,24 @@ def test_dict_scenario_paths_resolve_against_the_working_directory(monkeypatch):
         formsim.Simulation(d)
     assert e.value.file == "<dict>" or "maps/lab.yaml" in str(e.value)
     assert "lab.yaml" in str(e.value)
+
+
+def test_ctrl_c_stops_a_sweep_that_resume_finishes(tmp_path):
+    # SIGINT during formsim.sweep ends it as it ends `formsim sweep`: the runs done are in the
+    # file, KeyboardInterrupt follows, and resume=True runs the rest.
+    import signal
+    import threading
+    import time
+
+    path = str(tmp_path / "stopped.h5")
+    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+    start = time.monotonic()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        formsim.sweep(SMOKE, jobs=2, output=path, quiet=True, seeds=100)
+    assert time.monotonic() - start < 3
+    timer.join()
+    done = len(formsim.open(path).runs)
+    assert 0 < done < 600
+    runs = formsim.sweep(SMOKE, jobs=2, output=path, quiet=True, seeds=100, resume=True)
+    assert len(runs) == 600 and list(runs.index) == list(range(600))
