@@ -23,6 +23,13 @@ inline constexpr const char* kPluginRegisterSymbol = "formsim_register_controlle
 /// Loads a plugin into `registry`. Throws std::runtime_error naming the library when it cannot
 /// be opened, lacks an entry point, has another API version, or registers a taken type.
 /// Libraries stay loaded for the life of the process (their code backs the controllers).
+/// A plugin named by a `.py` file goes to this handler instead of dlopen. The formsim Python
+/// package installs one (it imports the file, which registers Python controllers); without one,
+/// as in the formsim command, such a plugin is an error naming it. The handler throws
+/// std::runtime_error naming the file when it cannot load it.
+using ScriptPluginHandler = void (*)(const std::string& file, ControllerRegistry& registry);
+void setScriptPluginHandler(ScriptPluginHandler handler);
+
 void loadControllerPlugin(const std::string& library, ControllerRegistry& registry);
 
 }  // namespace formsim

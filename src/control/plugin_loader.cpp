@@ -5,8 +5,30 @@
 #include "control/plugin.hpp"
 
 namespace formsim {
+namespace {
+
+ScriptPluginHandler script_handler = nullptr;
+
+bool isScript(const std::string& library) {
+  return library.size() > 3 && library.compare(library.size() - 3, 3, ".py") == 0;
+}
+
+}  // namespace
+
+void setScriptPluginHandler(ScriptPluginHandler handler) { script_handler = handler; }
 
 void loadControllerPlugin(const std::string& library, ControllerRegistry& registry) {
+  if (isScript(library)) {
+    if (script_handler == nullptr)
+      throw std::runtime_error("plugin " + library +
+                               " is a Python file: Python controllers run from Python "
+                               "(formsim.Simulation); this program cannot load them");
+    // As below: a failing plugin leaves the registry unchanged.
+    ControllerRegistry scratch = registry;
+    script_handler(library, scratch);
+    registry = std::move(scratch);
+    return;
+  }
   // RTLD_NOW: an unresolved symbol is reported here, not as a crash mid-run.
   void* handle = dlopen(library.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (handle == nullptr) {

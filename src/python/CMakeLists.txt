@@ -19,7 +19,7 @@ endif()
 
 set(FORMSIM_PYTHON_DIR ${PROJECT_BINARY_DIR}/python CACHE INTERNAL "")
 # NO_EXTRAS: no LTO or stripping; the module is compiled as the libraries under it are.
-pybind11_add_module(formsim_python NO_EXTRAS module.cpp)
+pybind11_add_module(formsim_python NO_EXTRAS module.cpp controllers.cpp)
 set_target_properties(formsim_python PROPERTIES OUTPUT_NAME _core
                       LIBRARY_OUTPUT_DIRECTORY ${FORMSIM_PYTHON_DIR}/formsim)
 # formsim_io links the static libhdf5.a, which is not position independent and so cannot go
@@ -37,7 +37,7 @@ target_link_libraries(formsim_python PRIVATE formsim::scenario formsim::sim ${FO
                                              CLI11::CLI11 formsim_warnings)
 
 # The package's Python files, copied next to the extension (configure_file: a change recopies).
-set(formsim_python_files __init__.py _errors.py __init__.pyi py.typed)
+set(formsim_python_files __init__.py _errors.py _controller.py __init__.pyi py.typed)
 foreach(f ${formsim_python_files})
   configure_file(formsim/${f} ${FORMSIM_PYTHON_DIR}/formsim/${f} COPYONLY)
 endforeach()

@@ -18,6 +18,7 @@
 #include "core/config_error.hpp"
 #include "io/run_file.hpp"
 #include "io/version.hpp"
+#include "python/controllers.hpp"
 #include "scenario/loader.hpp"
 #include "sim/simulation.hpp"
 
@@ -42,6 +43,7 @@ class PySimulation {
     LoadOptions options;
     options.overrides = std::move(overrides);
     options.seed = seed;
+    addPythonControllers(registry_);
     spec_ = loadScenario(path, options, registry_);
     sim_ = std::make_unique<Simulation>(spec_, registry_);
     for (const RobotSpec& r : spec_.robots) names_.push_back(r.name);
@@ -206,6 +208,7 @@ PYBIND11_MODULE(_core, m) {
   // The range --seed takes (a seed must mean what the same `seed:` in a file means).
   m.attr("max_seed") = formsim::cli::kMaxSeed;
   py::register_exception_translator(&formsim::translateConfigError);
+  formsim::bindControllers(m);
 
   // Every method takes the object by reference: an instance whose __init__ failed or never ran
   // (Simulation.__new__) then raises a Python error instead of calling through a null pointer.

@@ -35,6 +35,7 @@ try:
 finally:
     sys.setdlopenflags(_flags)
 del _flags
+from ._controller import Controller, ControllerError, Random, params, register_controller  # noqa: E402 - after _core
 
 __version__ = _core.version
 __git_revision__ = _core.git_revision

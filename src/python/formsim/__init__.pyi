@@ -61,3 +61,51 @@ class Simulation:
     def metrics(self) -> dict[str, dict[str, float]]: ...
     def hash(self) -> int: ...
     def save(self, path: Union[str, PathLike[str]], force: bool = ...) -> None: ...
+
+# Controllers written in Python (formsim/_controller.py, src/python/controllers.cpp).
+from typing import NoReturn
+class ControllerError(RuntimeError): ...
+
+class Random:
+    def __init__(self, seed: int) -> None: ...
+    def uniform(self, lo: float = 0.0, hi: float = 1.0) -> float: ...
+    def normal(self, mean: float = 0.0, std: float = 1.0) -> float: ...
+    def below(self, n: int) -> int: ...
+
+class Message:
+    topic: str
+    sender: str
+    sent_tick: int
+    seq: int
+    data: tuple[float, ...]
+
+class Observation:
+    tick: int
+    time: float
+    pose: tuple[float, float, float]
+    x: float
+    y: float
+    theta: float
+    inbox: list[Message]
+    scan: Optional[npt.NDArray[np.float64]]
+    scan_angle_min: float
+    scan_angle_increment: float
+    scan_range_max: float
+
+def params(**declared: tuple[Any, str, Any, str]) -> dict[str, Any]: ...
+
+class Controller:
+    params: dict[str, Any]
+    description: str
+    needs_path: bool
+    needs_leader: bool
+    reads_laser: bool
+    finished: bool
+    ctx: Any
+    random: Random
+    def configure(self, ctx: Any) -> None: ...
+    def reset(self, start: tuple[float, float, float]) -> None: ...
+    def command(self, obs: Observation) -> tuple[float, float]: ...
+    def param_error(self, name: str, message: str) -> NoReturn: ...
+
+def register_controller(type: str, cls: type[Controller]) -> None: ...

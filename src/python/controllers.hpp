@@ -1,0 +1,18 @@
+// Controllers written in Python (formsim.Controller), in the loop: the bindings and the
+// registry of the classes registered with formsim.register_controller.
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+#include "control/controller.hpp"
+
+namespace formsim {
+
+/// Adds formsim._core's controller bindings (Random, Observation, the registration calls) and
+/// installs the handler that loads `.py` files named in `plugins:`.
+void bindControllers(pybind11::module_& m);
+
+/// Adds every Python controller registered outside a plugin file to `registry`.
+void addPythonControllers(ControllerRegistry& registry);
+
+}  // namespace formsim
