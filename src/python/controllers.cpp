@@ -118,6 +118,7 @@ class PyController final : public Controller {
       py::object self = (*cls_)();
       self.attr("_formsim_setup")(values, ctx);
       command_ = hold(self.attr("command"));
+      outbox_ = hold(self.attr("_formsim_outbox"));
       self_ = hold(std::move(self));
     } catch (py::error_already_set& e) {
       // param_error(name, message): the file:line:key error a C++ controller raises.
@@ -165,6 +166,7 @@ class PyController final : public Controller {
         v = seq[0].cast<double>();
         omega = seq[1].cast<double>();
         readFinished();
+        takeOutbox(obs.tick, out);
       } catch (py::error_already_set& e) {
         throw ControllerFailure(where(obs.tick) + "command() raised:\n" + traceback(e));
       } catch (const py::cast_error&) {
@@ -188,6 +190,25 @@ class PyController final : public Controller {
            type_ + "' ";
   }
 
+  // The messages send() queued in this call, as the C++ controller's outbox.
+  void takeOutbox(std::uint64_t tick, ControlOutput& out) {
+    const py::list queued = py::reinterpret_borrow<py::list>(*outbox_);
+    if (queued.empty()) return;
+    for (const py::handle item : queued) {
+      const py::tuple t = py::reinterpret_borrow<py::tuple>(item);
+      Message m;
+      m.topic = t[0].cast<std::string>();
+      for (const py::handle x : py::reinterpret_borrow<py::tuple>(t[1])) {
+        if (m.data.size() == MessageData::kMaxValues)
+          throw ControllerFailure(where(tick) + "sent a message of more than " +
+                                  std::to_string(MessageData::kMaxValues) + " values");
+        m.data.push_back(x.cast<double>());
+      }
+      out.outbox.push_back(std::move(m));
+    }
+    queued.attr("clear")();
+  }
+
   // `finished` is an attribute or a property; a method is called.
   void readFinished() {
     py::object f = self_->attr("finished");
@@ -201,6 +222,7 @@ class PyController final : public Controller {
   std::string robot_;
   PyRef self_;
   PyRef command_;
+  PyRef outbox_;
   bool finished_ = false;
 };
 

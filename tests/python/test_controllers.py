@@ -92,6 +92,46 @@ def test_inbox_holds_the_leaders_messages():
     assert any(g[0] == "path" and len(g[3]) >= 2 for g in got)
 
 
+class Talker(formsim.Controller):
+    values = 2
+
+    def command(self, obs):
+        self.send("hello", *([obs.tick] * Talker.values))
+        return 0.0, 0.0
+
+
+formsim.register_controller("talker", Talker)
+
+
+def test_messages_sent_by_a_python_controller_reach_its_follower():
+    got = []
+
+    class Hearer(formsim.Controller):
+        def command(self, obs):
+            got.extend((m.topic, m.sender, m.sent_tick, m.data) for m in obs.inbox)
+            return 0.0, 0.0
+
+    formsim.register_controller("hearer", Hearer)
+    Talker.values = 2
+    sim = formsim.Simulation(OFFSET, set={"robots.leader.controller": "{type: talker}",
+                                          "robots.follower.controller": "{type: hearer}"})
+    sim.step(50)
+    assert got and all(g[0] == "hello" and g[1] == "leader" for g in got)
+    assert all(g[3] == (float(g[2]), float(g[2])) for g in got)
+    assert len({g[2] for g in got}) > 30  # one per control step, none repeated
+    assert len({g[2] for g in got}) == len(got)
+
+
+def test_a_message_of_more_than_eight_values_fails_the_run():
+    Talker.values = 9
+    try:
+        sim = formsim.Simulation(OFFSET, set={"robots.leader.controller": "{type: talker}"})
+        with pytest.raises(formsim.ControllerError, match="robot 'leader', tick 0.*more than 8"):
+            sim.step()
+    finally:
+        Talker.values = 2
+
+
 def test_a_laser_reading_controller_gets_the_scan():
     scans = []
 

@@ -108,7 +108,8 @@ class Controller:
     first step, ``reset(start)``. At every control step it calls ``command(obs)`` with an
     :class:`Observation` (``obs.tick``, ``obs.time``, ``obs.pose`` the estimate, ``obs.x``,
     ``obs.y``, ``obs.theta``, ``obs.inbox`` the messages received, ``obs.scan``) and drives
-    ``(v, omega)`` (m/s, rad/s) until the next one. ``finished`` (an attribute or property) says
+    ``(v, omega)`` (m/s, rad/s) until the next one; ``self.send(topic, *data)`` broadcasts a
+    message to the robots that follow this one. ``finished`` (an attribute or property) says
     the task is done; a run ends when every controller is finished.
     """
 
@@ -124,6 +125,7 @@ class Controller:
             setattr(self, name, value)
         self.ctx = ctx
         self.random = Random(ctx.seed)
+        self._formsim_outbox = []
         self.configure(ctx)
 
     def configure(self, ctx):
@@ -135,6 +137,13 @@ class Controller:
     def command(self, obs):
         """One control step: returns ``(v, omega)``."""
         raise NotImplementedError("a formsim.Controller defines command(obs)")
+
+    def send(self, topic, *data):
+        """Broadcasts a message to the robots that follow this one, after this control step:
+        ``topic`` (a str) and up to 8 numbers (``self.send("position", x, y, theta)``)."""
+        if not isinstance(topic, str):
+            raise TypeError("send(topic, *data): topic is a str")
+        self._formsim_outbox.append((topic, tuple(float(x) for x in data)))
 
     def param_error(self, name, message):
         """Raises, from ``configure``, the file:line:key error of parameter ``name`` (a bad
