@@ -26,6 +26,9 @@ class Follow(formsim.Controller):
         self.max_speed = min(self.max_speed, ctx.max_speed)
         self.leader = None  # (x, y, theta) last announced
 
+    def formation_goal(self):  # for the formation metrics
+        return {"along_track": self.d_target}
+
     def command(self, obs):
         for m in obs.inbox:
             if m.topic == "position":

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -119,6 +120,7 @@ class PyController final : public Controller {
       self.attr("_formsim_setup")(values, ctx);
       command_ = hold(self.attr("command"));
       outbox_ = hold(self.attr("_formsim_outbox"));
+      goal_ = readGoal(self.attr("_formsim_goal")());
       self_ = hold(std::move(self));
     } catch (py::error_already_set& e) {
       // param_error(name, message): the file:line:key error a C++ controller raises.
@@ -180,6 +182,8 @@ class PyController final : public Controller {
     out.cmd = {v, omega};
   }
 
+  std::optional<FormationGoal> formationGoal() const override { return goal_; }
+
   // Read after each call into Python: the simulation asks every tick, and the state it
   // depends on changes only inside those calls.
   bool finished() const override { return finished_; }
@@ -188,6 +192,24 @@ class PyController final : public Controller {
   std::string where(std::uint64_t tick) const {
     return "robot '" + robot_ + "', tick " + std::to_string(tick) + ": the Python controller '" +
            type_ + "' ";
+  }
+
+  // formation_goal()'s {"along_track": d} or {"offset": (x, y)}, with an optional "band"
+  // (checked by formsim/_controller.py), as a C++ follower's FormationGoal.
+  static std::optional<FormationGoal> readGoal(const py::object& g) {
+    if (g.is_none()) return std::nullopt;
+    const py::dict d = g;
+    FormationGoal goal;
+    if (d.contains("band")) goal.band = d["band"].cast<double>();
+    if (d.contains("offset")) {
+      const auto xy = d["offset"].cast<std::pair<double, double>>();
+      goal.kind = FormationGoal::Kind::kOffset;
+      goal.offset = Vec2(xy.first, xy.second);
+      goal.d_target = goal.offset.norm();
+    } else {
+      goal.d_target = d["along_track"].cast<double>();
+    }
+    return goal;
   }
 
   // The messages send() queued in this call, as the C++ controller's outbox.
@@ -223,6 +245,7 @@ class PyController final : public Controller {
   PyRef self_;
   PyRef command_;
   PyRef outbox_;
+  std::optional<FormationGoal> goal_;
   bool finished_ = false;
 };
 

@@ -393,3 +393,31 @@ def test_the_distance_follower_example_holds_the_formation(tmp_path):
     leader, follower = sim.robots["leader"].truth, sim.robots["follower"].truth
     d = math.hypot(leader[0] - follower[0], leader[1] - follower[1])
     assert 0.7 < d < 1.6, d
+    # Its formation_goal() gives the follower the formation metrics a C++ follower has.
+    m = sim.metrics()["follower"]
+    assert math.isfinite(m["formation_error_mean"]) and m["formation_error_mean"] < 1.0
+
+
+class BadGoal(formsim.Controller):
+    needs_leader = True
+    goal = None
+
+    def formation_goal(self):
+        return BadGoal.goal
+
+    def command(self, obs):
+        return 0.0, 0.0
+
+
+formsim.register_controller("bad_goal", BadGoal)
+
+
+@pytest.mark.parametrize("goal", [{"along": 1.0}, {"along_track": math.nan},
+                                  {"offset": (0.0, -0.6), "along_track": 1.0},
+                                  {"offset": (1.0,)}, {"along_track": 1.0, "band": 0.0}, 1.0])
+def test_a_bad_formation_goal_is_a_config_error_at_the_type(goal):
+    BadGoal.goal = goal
+    with pytest.raises(formsim.ConfigError) as error:
+        formsim.Simulation(OFFSET, set={"robots.follower.controller": "{type: bad_goal}"})
+    assert error.value.key == "robots.follower.controller.type"
+    assert "formation_goal() returned" in str(error.value)

@@ -138,6 +138,35 @@ class Controller:
         """One control step: returns ``(v, omega)``."""
         raise NotImplementedError("a formsim.Controller defines command(obs)")
 
+    def formation_goal(self):
+        """The formation this controller holds, for the formation metrics (asked once, after
+        ``configure``, of a robot with a leader): ``None`` (the default: no formation metrics),
+        ``{"along_track": d}`` (d m behind the leader on its track) or ``{"offset": (x, y)}``
+        (that offset in the leader's path frame), each with an optional ``"band"`` (m, the
+        half-width counted as in formation, 0.1 by default)."""
+        return None
+
+    def _formsim_goal(self):
+        goal = self.formation_goal()
+        if goal is None:
+            return None
+        ok = isinstance(goal, dict) and set(goal) <= {"along_track", "offset", "band"} and \
+            len(set(goal) & {"along_track", "offset"}) == 1
+        if ok and "offset" in goal:
+            o = goal["offset"]
+            ok = isinstance(o, (tuple, list)) and len(o) == 2 and \
+                all(isinstance(v, numbers.Real) and math.isfinite(v) for v in o)
+        if ok and "along_track" in goal:
+            v = goal["along_track"]
+            ok = isinstance(v, numbers.Real) and math.isfinite(v) and v >= 0
+        if ok and "band" in goal:
+            v = goal["band"]
+            ok = isinstance(v, numbers.Real) and math.isfinite(v) and v > 0
+        if not ok:
+            raise ValueError(f"formation_goal() returned {goal!r}: expected None, "
+                             "{'along_track': d} or {'offset': (x, y)}, optionally with 'band'")
+        return goal
+
     def send(self, topic, *data):
         """Broadcasts a message to the robots that follow this one, after this control step:
         ``topic`` (a str) and up to 8 numbers (``self.send("position", x, y, theta)``)."""
