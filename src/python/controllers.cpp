@@ -73,6 +73,15 @@ std::vector<ControllerInfo>& registered() {
 }
 ControllerRegistry* loading = nullptr;
 std::size_t loaded_count = 0;
+// Python controller calls in progress (with the GIL): a controller that steps a simulation
+// from inside its own call would re-enter the simulation mid-tick.
+int calls_in_progress = 0;
+struct InCall {
+  InCall() { ++calls_in_progress; }
+  ~InCall() { --calls_in_progress; }
+  InCall(const InCall&) = delete;
+  InCall& operator=(const InCall&) = delete;
+};
 
 class PyController final : public Controller {
  public:
@@ -156,6 +165,11 @@ class PyController final : public Controller {
     double v = 0.0, omega = 0.0;
     {
       const py::gil_scoped_acquire gil;
+      if (calls_in_progress > 0)
+        throw ControllerFailure(where(obs.tick) +
+                                "was called from inside a Python controller's call: a "
+                                "controller must not step a simulation");
+      const InCall in_call;
       try {
         const py::object r = (*command_)(py::cast(std::move(o)));
         if (!py::isinstance<py::tuple>(r) && !py::isinstance<py::list>(r))

@@ -244,6 +244,31 @@ def test_a_command_that_is_not_a_pair_fails():
         sim.step()
 
 
+class Stepper(formsim.Controller):
+    sim = None
+
+    def command(self, obs):
+        if obs.tick == 3:
+            Stepper.sim.step()
+        return 0.1, 0.0
+
+
+formsim.register_controller("stepper", Stepper)
+
+
+@pytest.mark.parametrize("stepping", ["one_by_one", "inside_cpp"])
+def test_a_controller_that_steps_its_simulation_fails_the_run(stepping):
+    sim = Stepper.sim = formsim.Simulation(SINGLE, set=solo("{type: stepper}"))
+    with pytest.raises(formsim.ControllerError, match="robot 'solo', tick 3") as error:
+        if stepping == "one_by_one":
+            for _ in range(10):
+                sim.step()
+        else:
+            sim.step(10)
+    assert "RecursionError" not in str(error.value)
+    Stepper.sim = None
+
+
 # --- bad input: a scenario file naming a plugin file, errors with file:line:key -----------
 
 PLUGIN = '''
