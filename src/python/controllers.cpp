@@ -184,6 +184,9 @@ class PyController final : public Controller {
         readFinished();
         takeOutbox(obs.tick, out);
       } catch (py::error_already_set& e) {
+        // Ctrl-C (KeyboardInterrupt, raised by Python's handler inside the call) and
+        // SystemExit stay what they are: the user stopped the run, the controller did not fail.
+        if (!e.matches(PyExc_Exception)) throw;
         throw ControllerFailure(where(obs.tick) + "command() raised:\n" + traceback(e));
       } catch (const py::cast_error&) {
         throw ControllerFailure(where(obs.tick) + "command() must return two numbers (v, omega)");

@@ -228,6 +228,45 @@ def test_an_exception_fails_the_run_with_the_traceback(stepping):
     assert "test_controllers.py" in text and 'raise ValueError("boom' in text
 
 
+class Interrupted(formsim.Controller):
+    def command(self, obs):
+        if obs.tick == 5:
+            raise KeyboardInterrupt
+        return 0.1, 0.0
+
+
+class BadConfigure(formsim.Controller):
+    def configure(self, ctx):
+        raise LookupError("no such table")
+
+    def command(self, obs):
+        return 0.0, 0.0
+
+
+formsim.register_controller("interrupted", Interrupted)
+formsim.register_controller("bad_configure", BadConfigure)
+
+
+@pytest.mark.parametrize("stepping", ["one_by_one", "inside_cpp"])
+def test_ctrl_c_inside_a_controller_stays_a_keyboard_interrupt(stepping):
+    sim = formsim.Simulation(SINGLE, set=solo("{type: interrupted}"))
+    with pytest.raises(KeyboardInterrupt):
+        if stepping == "one_by_one":
+            for _ in range(10):
+                sim.step()
+        else:
+            sim.run()
+    assert sim.tick == 5
+
+
+def test_an_exception_in_configure_is_a_config_error_with_the_traceback():
+    with pytest.raises(formsim.ConfigError) as error:
+        formsim.Simulation(SINGLE, set=solo("{type: bad_configure}"))
+    e = error.value
+    assert e.key == "robots.solo.controller.type"
+    assert "LookupError: no such table" in str(e) and "Traceback" in str(e)
+
+
 @pytest.mark.parametrize("kind,tick,shown", [("nan_cmd", 4, "nan"), ("inf_cmd", 3, "inf")])
 def test_a_command_that_is_not_finite_fails_naming_robot_and_tick(kind, tick, shown):
     sim = formsim.Simulation(SINGLE, set=solo(f"{{type: {kind}}}"))
@@ -446,3 +485,13 @@ def test_a_bad_formation_goal_is_a_config_error_at_the_type(goal):
         formsim.Simulation(OFFSET, set={"robots.follower.controller": "{type: bad_goal}"})
     assert error.value.key == "robots.follower.controller.type"
     assert "formation_goal() returned" in str(error.value)
+
+
+def test_the_tutorial_in_docs_is_the_example_file():
+    docs = open(os.path.join(TOP, "docs", "python.md")).read()
+    example = open(os.path.join(EXAMPLES, "distance_follower.py")).read()
+    start = docs.index("class Follow(formsim.Controller):")
+    end = docs.index('formsim.register_controller("follow_py", Follow)', start)
+    shown = docs[start:end]
+    assert shown in example
+    assert len(shown.splitlines()) + 3 <= 40  # "in 40 lines", the imports and registration included
