@@ -35,7 +35,8 @@ try:
 finally:
     sys.setdlopenflags(_flags)
 del _flags
-from ._controller import Controller, ControllerError, Random, params, register_controller  # noqa: E402 - after _core
+from ._controller import (Controller, ControllerError, Random, params,  # noqa: E402 after _core
+                          register_controller)
 
 __version__ = _core.version
 __git_revision__ = _core.git_revision
