@@ -275,10 +275,13 @@ def test_ctrl_c_stops_a_sweep_that_resume_finishes(tmp_path):
     start = time.monotonic()
     timer.start()
     with pytest.raises(KeyboardInterrupt):
-        formsim.sweep(SMOKE, jobs=2, output=path, quiet=True, seeds=100)
+        # 300 runs of 100 s: some seconds of work, so that the signal at 0.3 s comes mid-sweep
+        # however fast the machine (600 runs of 4 s can all be done by then).
+        formsim.sweep(SMOKE, jobs=2, output=path, quiet=True, seeds=50, set={"duration": 100})
     assert time.monotonic() - start < 3
     timer.join()
     done = len(formsim.open(path).runs)
-    assert 0 < done < 600
-    runs = formsim.sweep(SMOKE, jobs=2, output=path, quiet=True, seeds=100, resume=True)
-    assert len(runs) == 600 and list(runs.index) == list(range(600))
+    assert 0 < done < 300
+    runs = formsim.sweep(SMOKE, jobs=2, output=path, quiet=True, seeds=50, set={"duration": 100},
+                         resume=True)
+    assert len(runs) == 300 and list(runs.index) == list(range(300))
