@@ -54,9 +54,12 @@ std::string token(const std::string& s) {
   return out + "\"";
 }
 
+// libFuzzer refuses a whole dictionary for one empty token (`""`: "ParseDictionaryFile: error
+// in line 1"), and the bad-input cases hold empty keys (a robot named ""): those are left out.
 void writeDict(const fs::path& path, const std::set<std::string>& tokens) {
   std::ofstream out(path);
-  for (const std::string& t : tokens) out << token(t) << "\n";
+  for (const std::string& t : tokens)
+    if (!t.empty()) out << token(t) << "\n";
 }
 
 SweepOptions smokeSweep(const fs::path& output) {
