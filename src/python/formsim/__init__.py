@@ -18,13 +18,13 @@ Bad scenarios and bad overrides raise :class:`ConfigError` (``.file``, ``.line``
 docs/python.md describes the API.
 """
 
-import math
 import numbers
 import os
 import sys
 from collections.abc import Mapping
 
 from ._errors import ConfigError
+from ._yaml import number_text
 
 # The core is loaded with RTLD_GLOBAL, as the formsim executable exports its symbols: a C++
 # controller plugin named in `plugins:` resolves formsim's symbols (ParamSpec, Path, ...) from it.
@@ -41,25 +41,18 @@ from ._controller import (Controller, ControllerError, Random, params,  # noqa: 
 __version__ = _core.version
 __git_revision__ = _core.git_revision
 
-__all__ = ["ConfigError", "FileError", "Robot", "RunFile", "RunView", "Simulation", "SweepFile",
-           "__version__", "open", "sweep"]
+__all__ = ["ConfigError", "Controller", "ControllerError", "FileError", "Random", "Robot",
+           "RunFile", "RunView", "Simulation", "SweepFile", "__version__", "open", "params",
+           "register_controller", "sweep"]
 
 
 def _yaml_text(value, key):
     """A Python value as the YAML text ``--set key=TEXT`` would carry: the same loader reads
     it, so it gets the same checks and errors. A str is YAML text already, as on the command
     line. Floats are written in their shortest exact form (repr), so nothing is rounded."""
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if isinstance(value, numbers.Integral):
-        return str(int(value))
-    if isinstance(value, numbers.Real):
-        x = float(value)
-        if math.isnan(x):
-            return ".nan"
-        if math.isinf(x):
-            return ".inf" if x > 0 else "-.inf"
-        return repr(x)
+    number = number_text(value)
+    if number is not None:
+        return number
     if isinstance(value, str):
         return value
     if isinstance(value, (list, tuple)):

@@ -2,7 +2,6 @@
 runSweep, and scenarios given as dicts. docs/python.md, "Results", describes the API."""
 
 import json
-import math
 import numbers
 import os
 import shutil
@@ -11,6 +10,7 @@ from collections.abc import Mapping
 
 from . import _core
 from ._errors import ConfigError
+from ._yaml import number_text
 
 __all__ = ["FileError", "RunFile", "SweepFile", "RunView", "open", "sweep"]
 
@@ -223,17 +223,9 @@ def sweep(experiment, jobs=0, output=None, series=False, resume=False, force=Fal
 def _scalar_yaml(value, key):
     if value is None:
         return "null"
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if isinstance(value, numbers.Integral):
-        return str(int(value))
-    if isinstance(value, numbers.Real):
-        x = float(value)
-        if math.isnan(x):
-            return ".nan"
-        if math.isinf(x):
-            return ".inf" if x > 0 else "-.inf"
-        return repr(x)
+    number = number_text(value)
+    if number is not None:
+        return number
     if isinstance(value, str):
         # A JSON string is a YAML double-quoted scalar: every character kept, nothing parsed.
         return json.dumps(value)
