@@ -600,6 +600,7 @@ Experiment loadExperiment(const std::string& file, const ExperimentOptions& opti
   // The base scenario with set: applied must load; its resolved text is part of the hash.
   const ScenarioSpec base = loadBase(x, set_lines, registry);
   x.base_yaml = base.resolved_yaml;
+  x.plugins = base.plugins;
   // Once per experiment, not once per combination.
   for (const std::string& w : base.warnings) std::cerr << "formsim: " << w << "\n";
   x.resolved_yaml = canonicalYaml(x, description);

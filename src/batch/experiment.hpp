@@ -86,6 +86,8 @@ struct Experiment {
   /// The base scenario file as parsed, once per experiment: every combination is loaded from a
   /// copy of this tree, never from the file again.
   ParsedScenario base_scenario;
+  /// The base scenario's plugins, resolved (a swept value cannot name plugins).
+  std::vector<std::string> plugins;
   std::uint64_t hash = 0;  ///< FNV-1a 64 of resolved_yaml + base_yaml
   bool strict = false;     ///< ExperimentOptions::strict (not part of the hash)
 

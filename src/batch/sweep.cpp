@@ -3,6 +3,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -21,6 +22,7 @@
 #include "batch/resume_plan.hpp"
 #include "batch/sweep_output.hpp"
 #include "batch/worker_pool.hpp"
+#include "control/plugin.hpp"
 #include "core/config_error.hpp"
 #include "io/journal.hpp"
 #include "io/output_path.hpp"
@@ -400,6 +402,12 @@ void classifyRun(const BreakCriteria& criteria, const RunResult& result, bool ti
     if (!r.empty()) row.message += (row.message.empty() ? "" : "; ") + r;
 }
 
+// Python controllers take the GIL at every call, so that in worker threads a sweep of them
+// would run one run at a time; in child processes every run has an interpreter of its own.
+bool usesPython(const Experiment& x) {
+  return std::any_of(x.plugins.begin(), x.plugins.end(), isScriptPlugin);
+}
+
 SweepSummary runSweep(const SweepOptions& options) {
   // Load and validate everything before touching any file.
   ControllerRegistry registry = builtinControllers();
@@ -443,7 +451,7 @@ SweepSummary runSweep(const SweepOptions& options) {
   // Workers run the remaining runs; this thread alone writes files.
   const Clock::time_point t0 = Clock::now();
   std::size_t ran = 0;
-  if (options.isolate) {
+  if (options.isolate || usesPython(x)) {
     // One child process per run, started from this thread (no worker thread exists).
     ProcessPool processes(options.jobs, plan.todo.size(),
                           {options.time_limit, options.memory_limit_mb}, options.stop);

@@ -10,9 +10,12 @@
 #include <condition_variable>
 #include <cstddef>
 #include <deque>
+#include <exception>
 #include <functional>
 #include <mutex>
+#include <optional>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace formsim {
@@ -59,31 +62,47 @@ class WorkerPool {
   }
 
   /// Stops the pool and waits for the workers (a job in flight runs to its end or gives up).
+  /// A job's exception is dropped: halt() runs from the destructor too.
   void halt() {
     halt_ = true;
     space_.notify_all();
-    join();
+    joinWorkers();
   }
 
-  /// Waits for the workers to run out of jobs.
+  /// Waits for the workers to run out of jobs. A job that threw stopped the pool (no new job
+  /// started); its exception (the first, if several threw) is rethrown here.
   void join() {
+    joinWorkers();
+    if (failure_) std::rethrow_exception(std::exchange(failure_, nullptr));
+  }
+
+ private:
+  void joinWorkers() {
     for (std::thread& t : workers_) t.join();
     workers_.clear();
   }
 
- private:
   void work() {
     while (!stopping()) {
       const std::size_t k = next_.fetch_add(1);
       if (k >= count_) break;
-      Result r = job_(k);
+      std::optional<Result> r;
+      try {
+        r.emplace(job_(k));
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(mutex_);
+        if (!failure_) failure_ = std::current_exception();
+        halt_ = true;
+        space_.notify_all();
+        break;
+      }
       std::unique_lock<std::mutex> lock(mutex_);
       // Backpressure: workers finishing short runs faster than the collector journals them
       // (one fdatasync each) would otherwise queue without bound, and a stop would wait for
       // the whole backlog. The timeout notices a stop from outside, which notifies nobody.
       while (queue_.size() >= maxQueued() && !stopping())
         space_.wait_for(lock, std::chrono::milliseconds(100));
-      queue_.push_back(std::move(r));
+      queue_.push_back(std::move(*r));
       ready_.notify_one();
     }
     const std::lock_guard<std::mutex> lock(mutex_);
@@ -105,6 +124,7 @@ class WorkerPool {
   std::condition_variable space_;
   std::deque<Result> queue_;
   std::size_t running_ = 0;
+  std::exception_ptr failure_;  // the first job's exception, for join()
   std::vector<std::thread> workers_;
 };
 

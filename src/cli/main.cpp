@@ -8,6 +8,7 @@
 #include "cli/commands.hpp"
 #include "cli/heap.hpp"
 #include "cli/interrupt.hpp"
+#include "cli/python_plugins.hpp"
 #include "io/version.hpp"
 
 namespace {
@@ -21,6 +22,7 @@ int run(int argc, char** argv) {
   formsim::cli::addCommands(app);
   // Before anything is read: Ctrl-C or SIGTERM stops formsim in every phase (cli/interrupt.hpp).
   formsim::cli::installInterruptHandlers();
+  formsim::cli::enablePythonPlugins();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

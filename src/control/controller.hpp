@@ -93,9 +93,14 @@ class ControllerRegistry {
   const ControllerInfo* find(const std::string& type) const;
   const std::vector<ControllerInfo>& entries() const { return entries_; }
   std::string typeList() const;  ///< "a, b, c"
+  /// The plugins loaded into this registry (loadControllerPlugin), as named: a scenario loaded
+  /// again into a copy (every combination of a sweep) finds its plugins' types there already.
+  bool hasPlugin(const std::string& library) const;
+  void addPlugin(const std::string& library) { plugins_.push_back(library); }
 
  private:
   std::vector<ControllerInfo> entries_;
+  std::vector<std::string> plugins_;
 };
 
 /// The registry holding every built-in controller.

@@ -22,13 +22,16 @@ inline constexpr const char* kPluginRegisterSymbol = "formsim_register_controlle
 
 /// Loads a plugin into `registry`. Throws std::runtime_error naming the library when it cannot
 /// be opened, lacks an entry point, has another API version, or registers a taken type.
-/// Libraries stay loaded for the life of the process (their code backs the controllers).
+/// Libraries stay loaded for the life of the process (their code backs the controllers). A
+/// plugin the registry has loaded already (the same name) is not loaded again.
 /// A plugin named by a `.py` file goes to this handler instead of dlopen. The formsim Python
 /// package installs one (it imports the file, which registers Python controllers); without one,
 /// as in the formsim command, such a plugin is an error naming it. The handler throws
 /// std::runtime_error naming the file when it cannot load it.
 using ScriptPluginHandler = void (*)(const std::string& file, ControllerRegistry& registry);
 void setScriptPluginHandler(ScriptPluginHandler handler);
+/// True for a plugin that goes to the script handler (a `.py` file).
+bool isScriptPlugin(const std::string& library);
 
 void loadControllerPlugin(const std::string& library, ControllerRegistry& registry);
 

@@ -9,23 +9,25 @@ namespace {
 
 ScriptPluginHandler script_handler = nullptr;
 
-bool isScript(const std::string& library) {
+}  // namespace
+
+bool isScriptPlugin(const std::string& library) {
   return library.size() > 3 && library.compare(library.size() - 3, 3, ".py") == 0;
 }
-
-}  // namespace
 
 void setScriptPluginHandler(ScriptPluginHandler handler) { script_handler = handler; }
 
 void loadControllerPlugin(const std::string& library, ControllerRegistry& registry) {
-  if (isScript(library)) {
+  if (registry.hasPlugin(library)) return;
+  if (isScriptPlugin(library)) {
     if (script_handler == nullptr)
       throw std::runtime_error("plugin " + library +
-                               " is a Python file: Python controllers run from Python "
-                               "(formsim.Simulation); this program cannot load them");
+                               " is a Python file, and this program has no Python to load it "
+                               "with");
     // As below: a failing plugin leaves the registry unchanged.
     ControllerRegistry scratch = registry;
     script_handler(library, scratch);
+    scratch.addPlugin(library);
     registry = std::move(scratch);
     return;
   }
@@ -54,6 +56,7 @@ void loadControllerPlugin(const std::string& library, ControllerRegistry& regist
   } catch (const std::exception& e) {
     throw std::runtime_error("plugin " + library + ": " + e.what());
   }
+  scratch.addPlugin(library);
   registry = std::move(scratch);
 }
 

@@ -21,6 +21,12 @@ const ControllerInfo* ControllerRegistry::find(const std::string& type) const {
   return nullptr;
 }
 
+bool ControllerRegistry::hasPlugin(const std::string& library) const {
+  for (const std::string& p : plugins_)
+    if (p == library) return true;
+  return false;
+}
+
 std::string ControllerRegistry::typeList() const {
   std::string s;
   for (const ControllerInfo& e : entries_) s += (s.empty() ? "" : ", ") + e.type;

@@ -17,6 +17,8 @@ namespace formsim {
 
 namespace {
 
+ForkHooks fork_hooks;
+
 bool writeAll(int fd, std::string_view bytes) {
   std::size_t done = 0;
   while (done < bytes.size()) {
@@ -89,6 +91,8 @@ void keepLastLine(std::string& tail) {
 
 }  // namespace
 
+void setForkHooks(const ForkHooks& hooks) { fork_hooks = hooks; }
+
 bool PayloadWriter::write(std::string_view bytes) { return writeAll(fd_, bytes); }
 
 SpawnError::SpawnError(Step step, int error)
@@ -109,7 +113,9 @@ ChildProcess::ChildProcess(const ChildOptions& options, const Body& body) {
   }
   // Nothing buffered in the parent may be written a second time from the child's copy.
   std::fflush(nullptr);
+  if (fork_hooks.before != nullptr) fork_hooks.before();
   const pid_t pid = ::fork();
+  if (pid != 0 && fork_hooks.after_parent != nullptr) fork_hooks.after_parent();
   if (pid < 0) {
     const int error = errno;
     for (const int fd : {payload[0], payload[1], err[0], err[1]})
@@ -117,6 +123,7 @@ ChildProcess::ChildProcess(const ChildOptions& options, const Body& body) {
     throw SpawnError(SpawnError::Step::fork, error);
   }
   if (pid == 0) {
+    if (fork_hooks.after_child != nullptr) fork_hooks.after_child();
     ::close(payload[0]);
     if (err[0] >= 0) ::close(err[0]);
     runChild(options, payload[1], err[1], body);

@@ -57,6 +57,19 @@ class PayloadWriter {
   int fd_;
 };
 
+/// What must be told of every fork ChildProcess makes: an embedded Python interpreter must
+/// hold its GIL across the fork and re-initialise its thread states in the child (what
+/// os.fork does around fork()), or a child could start with the GIL held by a thread it does
+/// not have. Each may be null. `after_child` runs in the child before the body.
+struct ForkHooks {
+  void (*before)() = nullptr;
+  void (*after_parent)() = nullptr;
+  void (*after_child)() = nullptr;
+};
+/// Replaces the hooks (none by default). Set them before a child is started, from the thread
+/// that starts children.
+void setForkHooks(const ForkHooks& hooks);
+
 /// Thrown when the child cannot be started; what() is "pipe: <why>" or "fork: <why>".
 class SpawnError : public std::runtime_error {
  public:

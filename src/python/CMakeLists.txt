@@ -19,7 +19,7 @@ endif()
 
 set(FORMSIM_PYTHON_DIR ${PROJECT_BINARY_DIR}/python CACHE INTERNAL "")
 # NO_EXTRAS: no LTO or stripping; the module is compiled as the libraries under it are.
-pybind11_add_module(formsim_python NO_EXTRAS module.cpp results.cpp controllers.cpp)
+pybind11_add_module(formsim_python NO_EXTRAS module.cpp results.cpp controllers.cpp embedding.cpp)
 set_target_properties(formsim_python PROPERTIES OUTPUT_NAME _core
                       LIBRARY_OUTPUT_DIRECTORY ${FORMSIM_PYTHON_DIR}/formsim)
 # formsim_io links the static libhdf5.a, which is not position independent and so cannot go
@@ -41,6 +41,35 @@ target_link_libraries(formsim_python PRIVATE formsim::scenario formsim::sim ${FO
                                              CLI11::CLI11 formsim::config Threads::Threads
                                              formsim_warnings)
 
+set(FORMSIM_PYTHON_INSTALL_DIR
+    lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages
+    CACHE STRING "Where, under the prefix, the formsim Python package is installed")
+# The formsim command's Python (python_host.cpp): loaded by the command only for a `.py` plugin,
+# it starts an interpreter and imports the package it sits in. It uses formsim's headers for the
+# embedding table's types only and links none of formsim's code.
+add_library(formsim_python_host MODULE python_host.cpp)
+set_target_properties(formsim_python_host PROPERTIES OUTPUT_NAME formsim_python_host
+                      LIBRARY_OUTPUT_DIRECTORY ${FORMSIM_PYTHON_DIR}/formsim
+                      CXX_VISIBILITY_PRESET hidden)
+target_include_directories(formsim_python_host
+                           PRIVATE $<TARGET_PROPERTY:formsim_control,INTERFACE_INCLUDE_DIRECTORIES>
+                                   $<TARGET_PROPERTY:formsim_io,INCLUDE_DIRECTORIES>)
+target_link_libraries(formsim_python_host PRIVATE pybind11::embed ${CMAKE_DL_LIBS} formsim_warnings)
+install(TARGETS formsim_python_host LIBRARY DESTINATION ${FORMSIM_PYTHON_INSTALL_DIR}/formsim)
+# Where the formsim command looks for the host (cli/python_plugins.cpp): beside the package once
+# installed (relative to its own folder, bin/), else in this build tree; and the interpreter
+# whose prefix the embedded Python takes.
+if(TARGET formsim_cli)
+  target_compile_definitions(
+    formsim_cli
+    PRIVATE
+      FORMSIM_PYTHON_HOST_INSTALLED="../${FORMSIM_PYTHON_INSTALL_DIR}/formsim/$<TARGET_FILE_NAME:formsim_python_host>"
+      FORMSIM_PYTHON_HOST_BUILT="$<TARGET_FILE:formsim_python_host>"
+      FORMSIM_PYTHON_EXECUTABLE="${Python_EXECUTABLE}")
+  # The formsim command's `.py` plugins need the host and the package beside it.
+  add_dependencies(formsim_cli formsim_python_host formsim_python)
+endif()
+
 # The package's Python files, copied next to the extension (configure_file: a change recopies).
 set(formsim_python_files __init__.py _errors.py _results.py _controller.py _yaml.py __init__.pyi
     py.typed)
@@ -48,9 +77,6 @@ foreach(f ${formsim_python_files})
   configure_file(formsim/${f} ${FORMSIM_PYTHON_DIR}/formsim/${f} COPYONLY)
 endforeach()
 
-set(FORMSIM_PYTHON_INSTALL_DIR
-    lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages
-    CACHE STRING "Where, under the prefix, the formsim Python package is installed")
 install(TARGETS formsim_python LIBRARY DESTINATION ${FORMSIM_PYTHON_INSTALL_DIR}/formsim)
 list(TRANSFORM formsim_python_files PREPEND formsim/)
 install(FILES ${formsim_python_files} DESTINATION ${FORMSIM_PYTHON_INSTALL_DIR}/formsim)

@@ -19,6 +19,7 @@
 
 #include "control/plugin.hpp"
 #include "core/random.hpp"
+#include "python/embedding.hpp"
 
 namespace py = pybind11;
 
@@ -73,9 +74,11 @@ std::vector<ControllerInfo>& registered() {
 }
 ControllerRegistry* loading = nullptr;
 std::size_t loaded_count = 0;
-// Python controller calls in progress (with the GIL): a controller that steps a simulation
-// from inside its own call would re-enter the simulation mid-tick.
-int calls_in_progress = 0;
+// Python controller calls in progress on this thread: a controller that steps a simulation from
+// inside its own call would re-enter the simulation mid-tick. Per thread, since Python hands
+// the GIL to another thread's controller (a run of `formsim regress -j 2`) in the middle of a
+// call.
+thread_local int calls_in_progress = 0;
 struct InCall {
   InCall() { ++calls_in_progress; }
   ~InCall() { --calls_in_progress; }
@@ -321,6 +324,17 @@ void registerController(const std::string& type, const py::object& cls,
   registered().push_back(std::move(info));
 }
 
+void translateControllerFailure(std::exception_ptr p) {
+  try {
+    if (p) std::rethrow_exception(p);
+  } catch (const ControllerFailure& e) {
+    const py::object type = py::module_::import("formsim._controller").attr("ControllerError");
+    PyErr_SetString(type.ptr(), e.what());
+  }
+}
+
+}  // namespace
+
 void loadPythonPlugin(const std::string& file, ControllerRegistry& registry) {
   const py::gil_scoped_acquire gil;
   ControllerRegistry* const outer = loading;
@@ -346,17 +360,6 @@ void loadPythonPlugin(const std::string& file, ControllerRegistry& registry) {
                              "formsim.register_controller)");
 }
 
-void translateControllerFailure(std::exception_ptr p) {
-  try {
-    if (p) std::rethrow_exception(p);
-  } catch (const ControllerFailure& e) {
-    const py::object type = py::module_::import("formsim._controller").attr("ControllerError");
-    PyErr_SetString(type.ptr(), e.what());
-  }
-}
-
-}  // namespace
-
 void addPythonControllers(ControllerRegistry& registry) {
   for (const ControllerInfo& i : registered())
     if (registry.find(i.type) == nullptr) registry.add(i);
@@ -364,6 +367,7 @@ void addPythonControllers(ControllerRegistry& registry) {
 
 void bindControllers(py::module_& m) {
   setScriptPluginHandler(&loadPythonPlugin);
+  setForkHooks(pythonEmbedding().fork_hooks);
   py::register_exception_translator(&translateControllerFailure);
   // Drop the registered classes while the interpreter still runs.
   py::module_::import("atexit").attr("register")(py::cpp_function([] { registered().clear(); }));

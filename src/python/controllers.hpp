@@ -12,6 +12,11 @@ namespace formsim {
 /// installs the handler that loads `.py` files named in `plugins:`.
 void bindControllers(pybind11::module_& m);
 
+/// Imports the `.py` plugin `file` (fresh each time) into `registry`: the script plugin handler
+/// of control/plugin.hpp. Throws std::runtime_error naming the file, with Python's traceback,
+/// when it does not import or registers nothing.
+void loadPythonPlugin(const std::string& file, ControllerRegistry& registry);
+
 /// Adds every Python controller registered outside a plugin file to `registry`.
 void addPythonControllers(ControllerRegistry& registry);
 

@@ -19,6 +19,7 @@
 #include "io/run_file.hpp"
 #include "io/version.hpp"
 #include "python/controllers.hpp"
+#include "python/embedding.hpp"
 #include "scenario/loader.hpp"
 #include "sim/simulation.hpp"
 
@@ -225,6 +226,8 @@ PYBIND11_MODULE(_core, m) {
   py::register_exception_translator(&formsim::translateConfigError);
   formsim::bindResults(m);
   formsim::bindControllers(m);
+  // For the formsim command's Python host (python/embedding.hpp).
+  m.add_object("_embedding", py::capsule(&formsim::pythonEmbedding(), formsim::kEmbeddingCapsule));
 
   // Every method takes the object by reference: an instance whose __init__ failed or never ran
   // (Simulation.__new__) then raises a Python error instead of calling through a null pointer.

@@ -235,6 +235,29 @@ TEST(WorkerPool, AnOutsideStopStartsNoNewJob) {
   EXPECT_EQ(results, started.load());  // a job that ran is never lost
 }
 
+// A job that throws (a run failing in `formsim regress`) stops the pool, and the collector gets
+// the exception from join(), not the process a std::terminate from the worker thread.
+TEST(WorkerPool, AJobThatThrowsStopsThePoolAndJoinRethrowsIt) {
+  for (std::size_t threads : {1u, 2u}) {
+    WorkerPool<int> pool(threads, 100);
+    pool.start([](std::size_t k) {
+      if (k == 3) throw std::runtime_error("job 3 failed");
+      return static_cast<int>(k);
+    });
+    bool finished = false;
+    std::size_t results = 0;
+    while (!finished) results += pool.collect(std::chrono::milliseconds(50), finished).size();
+    EXPECT_TRUE(pool.stopping());
+    EXPECT_LT(results, 100u);
+    try {
+      pool.join();
+      ADD_FAILURE() << "join() did not rethrow";
+    } catch (const std::runtime_error& e) {
+      EXPECT_STREQ(e.what(), "job 3 failed");
+    }
+  }
+}
+
 // ---- output writer ----
 
 // A row as the sweep hands it over: with the params of its index.

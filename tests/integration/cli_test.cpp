@@ -223,6 +223,31 @@ TEST(Cli, EveryJsonItPrintsParses) {
   EXPECT_EQ((*odd)["params"][1]["default"], "a\"b");
 }
 
+// Every combination of a sweep is loaded from the base with its plugins, into a copy of the
+// registry the base was loaded into: a plugin loaded already is not registered a second time.
+TEST(Cli, SweepsAScenarioWithAPlugin) {
+  const std::string dir = tempPath("plugin_sweep");
+  fs::create_directories(dir);
+  std::ifstream in(kScenarios + "eight_single.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // The controller's section ends the file: odd_text takes gain and mode, not giovanni's keys.
+  const std::size_t at = text.find("type: giovanni\n");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, std::string::npos, "type: odd_text\n");
+  const std::size_t duration = text.find("duration: 120");
+  ASSERT_NE(duration, std::string::npos);
+  text.replace(duration, 13, "duration: 5");
+  std::ofstream(dir + "/base.yaml") << "plugins: [" << FORMSIM_PLUGIN_ODD_TEXT << "]\n" << text;
+  std::ofstream(dir + "/x.yaml") << "base: base.yaml\nseeds: 2\nsweep:\n  grid:\n"
+                                 << "    robots.solo.controller.gain: [0.5, 1.5]\n";
+  for (const char* jobs : {"1", "2"}) {
+    const std::string out = dir + "/sweep_" + jobs + ".h5";
+    const Result r = run("sweep " + dir + "/x.yaml -o " + out + " -j " + jobs);
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_NE(r.out.find("4 ok"), std::string::npos) << r.out;
+  }
+}
+
 TEST(Cli, ListShowsEveryBuiltInWithParameters) {
   const Result l = run("list controllers");
   for (const char* type : {"giovanni", "leader", "distance_follower", "offset_follower"})
