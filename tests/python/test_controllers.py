@@ -364,6 +364,14 @@ BAD = [
 ]
 
 
+def cli_error(cli, path):
+    """`formsim validate` of a bad scenario: exit 2 and its one error's text."""
+    r = subprocess.run([cli, "validate", path], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2, (r.returncode, r.stdout, r.stderr)
+    assert r.stderr.startswith("formsim: error: "), r.stderr
+    return r.stderr
+
+
 @pytest.mark.parametrize("name,lines,key,offset", BAD, ids=[b[0] for b in BAD])
 def test_bad_parameters_are_config_errors_with_file_line_key(tmp_path, name, lines, key, offset):
     path, first = write_scenario(tmp_path, lines)
@@ -373,6 +381,16 @@ def test_bad_parameters_are_config_errors_with_file_line_key(tmp_path, name, lin
     assert e.file == path and e.line == first + offset, str(e)
     assert e.key == f"robots.solo.controller.{key}", str(e)
     assert f"scenario.yaml:{first + offset}:" in str(e)
+
+
+@pytest.mark.parametrize("name,lines,key,offset", BAD, ids=[b[0] for b in BAD])
+def test_the_cli_gives_the_same_errors_for_bad_parameters(tmp_path, cli, name, lines, key, offset):
+    path, first = write_scenario(tmp_path, lines)
+    with pytest.raises(formsim.ConfigError) as error:
+        formsim.Simulation(path)
+    # The same text, up to the list of valid types (this process registered more of them).
+    assert cli_error(cli, path).startswith(f"formsim: error: {str(error.value).split(';')[0]}")
+    assert f"{path}:{first + offset}: key 'robots.solo.controller.{key}'" in str(error.value)
 
 
 def test_a_good_plugin_file_loads_and_runs(tmp_path):
@@ -409,17 +427,19 @@ def test_a_plugin_file_that_fails_is_a_config_error_naming_it(tmp_path, name, so
     assert str(tmp_path / "ctl.py") in str(e) and problem in str(e) and detail in str(e)
 
 
+@pytest.mark.parametrize("name,source,problem,detail", BAD_PLUGINS, ids=[b[0] for b in BAD_PLUGINS])
+def test_the_cli_refuses_a_plugin_file_that_fails_with_exit_2_naming_it(tmp_path, cli, name,
+                                                                        source, problem, detail):
+    path, _ = write_scenario(tmp_path, ["type: tuned"], plugin=source)
+    text = cli_error(cli, path)
+    assert f"{path}:1: key 'plugins'" in text, text
+    assert str(tmp_path / "ctl.py") in text and problem in text and detail in text, text
+
+
 def test_a_missing_plugin_file_is_a_config_error(tmp_path):
     path, _ = write_scenario(tmp_path, ["type: tuned"], plugin=None)
     with pytest.raises(formsim.ConfigError, match="plugin not found"):
         formsim.Simulation(path)
-
-
-def test_the_cli_refuses_a_python_plugin_with_a_message(tmp_path, cli):
-    path, _ = write_scenario(tmp_path, ["type: tuned"])
-    r = subprocess.run([cli, "validate", path], capture_output=True, text=True)
-    assert r.returncode == 2
-    assert "ctl.py is a Python file" in r.stderr and "scenario.yaml:1:" in r.stderr
 
 
 # --- the examples -----------------------------------------------------------------------
