@@ -56,6 +56,7 @@ class PySimulation {
     LoadOptions options;
     options.overrides = std::move(overrides);
     options.seed = seed;
+    addPythonControllers(registry_);
     spec_ = loadScenario(parsed, options, registry_);
     sim_ = std::make_unique<Simulation>(spec_, registry_);
     for (const RobotSpec& r : spec_.robots) names_.push_back(r.name);

@@ -62,6 +62,14 @@ def test_a_registered_class_drives_the_robot_and_sees_the_contract():
     assert len(last[3]) == 3 and last[3] != tuple(sim.robots["solo"].truth)
 
 
+def test_a_dict_scenario_uses_a_registered_class_too():
+    scenario = {"duration": 1, "robots": {"a": {"start": [0, 0, 0],
+                                                "controller": {"type": "spiral", "speed": 0.2}}}}
+    sim = formsim.Simulation(scenario)
+    sim.run()
+    assert sim.robots["a"].command[0] == 0.2 and sim.robots["a"].truth[0] > 0.1
+
+
 def test_finished_ends_the_run():
     class Stopper(formsim.Controller):
         def command(self, obs):
