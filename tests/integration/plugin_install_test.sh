@@ -52,6 +52,19 @@ with h5py.File(work + "/run.h5") as a, h5py.File(work + "/py.h5") as b:
 print("pure_pursuit from Python: the same run file")
 PY
 fi
+# The installed command runs a Python plugin through the installed package's host (not the
+# build tree's, which it would fall back to): the Giovanni port, the built-in's metrics.
+if [ -f "$work/prefix/$pydir/formsim/libformsim_python_host.so" ]; then
+  cp "$src/examples/python/giovanni.py" "$work/giovanni.py"
+  { echo "plugins: [giovanni.py]"
+    sed 's/type: giovanni$/type: giovanni_py/' "$src/scenarios/eight_single.yaml"; } >"$work/port.yaml"
+  trace=$(strace -f -e trace=openat -o "$work/trace" "$formsim" run "$work/port.yaml" \
+            -o "$work/port.h5" --json)
+  builtin=$("$formsim" run "$src/scenarios/eight_single.yaml" -o "$work/builtin.h5" --json)
+  test "$trace" = "$builtin"
+  grep -q "\"$work/prefix/$pydir/formsim/libformsim_python_host.so\"" "$work/trace"
+  echo "giovanni_py with the installed formsim: the built-in's metrics"
+fi
 # The example's regression cases (examples/pure_pursuit/CASES.yaml) pass with the installed
 # formsim, and its JUnit report is written.
 "$formsim" regress "$src/examples/pure_pursuit/CASES.yaml" --set "plugins=[$plugin]" -j 2 \
