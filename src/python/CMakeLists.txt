@@ -71,7 +71,7 @@ if(TARGET formsim_cli)
 endif()
 
 # The package's Python files, copied next to the extension (configure_file: a change recopies).
-set(formsim_python_files __init__.py _errors.py _results.py _controller.py _yaml.py __init__.pyi
+set(formsim_python_files __init__.py _errors.py _results.py _controller.py _yaml.py benchmark.py __init__.pyi
     py.typed)
 foreach(f ${formsim_python_files})
   configure_file(formsim/${f} ${FORMSIM_PYTHON_DIR}/formsim/${f} COPYONLY)
