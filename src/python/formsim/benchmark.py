@@ -270,6 +270,9 @@ def load_suite(path):
         t.valid = ("what", "scenario", "places", "localization", "networks", "set")
         scenario = os.path.normpath(os.path.join(here, t.value("scenario", kind=str)))
         leaders = _scenario_robots(scenario, lambda m: t.error(m, "scenario"))
+        if not t.has("places") and not any(leaders.values()):
+            t.items["places"] = (None, yaml.MappingNode("tag:yaml.org,2002:map", [],
+                                                        start_mark=t.node.start_mark))
         pl = t.map("places")
         pl.valid = tuple(pl.items)
         places = {}
@@ -356,11 +359,16 @@ class Cell:
         return f"{self.task.id}.{self.controller.id}.{self.filter}"
 
 
+# A task without followers (the antipodal swap: every robot on its own path) runs the
+# scenario's own controllers, once per filter.
+SCENARIO_CONTROLLERS = Controller(id="scenario", type=None, params={})
+
+
 def cells(suite):
     out = []
     for task in suite.tasks:
         column = all(left == 0.0 for _, left in task.places.values())
-        for c in suite.controllers:
+        for c in suite.controllers if task.places else [SCENARIO_CONTROLLERS]:
             if c.column_only and not column:
                 continue
             for f in suite.filters:

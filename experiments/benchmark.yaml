@@ -1,0 +1,59 @@
+# The formation-control benchmark (docs/benchmark.md): every controller below on every task it
+# applies to, with and without the safety filter, under every localisation and network its task
+# lists, over the seeds. Run it with scripts/benchmark.sh (resumable: run it again after a stop).
+# A controller of your own joins with one line under `controllers:` (its plugin, its type and
+# how its parameters follow from a follower's place: see docs/benchmark.md).
+name: formation
+seeds: 10
+rank_by: formation_error_mean
+
+# Networks: the thesis's clean link, and a degraded one (latency in ticks, jitter in ticks).
+networks:
+  clean: {}
+  degraded: {latency: 10, jitter: 3, loss: 0.05}
+
+# Localisations, set on every robot: truth, wheel odometry with the Volksbot's encoder noise
+# (as experiments/headmargin.yaml), and AMCL (tasks whose scenario has a map and a laser).
+localizations:
+  truth: {localization: truth, encoders.noise_density: 0}
+  odometry: {localization: odometry, encoders.noise_density: 0.00055}
+  amcl: {localization: amcl}
+
+filters:
+  off: null
+
+# Each follower's parameters from its place in the task: {leader}, {place} = [along, left] from
+# its leader (m, leader's frame), {along}, {left}, {distance}, {bearing} (rad), {root} and
+# {root_place} (from the formation's leader).
+controllers:
+  distance_follower: {type: distance_follower, params: {d_target: "{distance}"}, column_only: true}
+  offset_follower: {type: offset_follower, params: {offset: "{place}", speed_rule: along_track}}
+
+tasks:
+  eight_r15:
+    what: "The thesis's Eight (R = 1.5 m), a leader and one follower at O = (1, 1)."
+    scenario: ../scenarios/eight_offset.yaml
+    places: {follower: [1, 1]}
+    localization: [truth, odometry]
+  eight_r15_amcl:
+    what: "The same on AMCL in the lab map (laser, 300 particles a robot)."
+    scenario: ../scenarios/eight_offset_amcl.yaml
+    places: {follower: [1, 1]}
+    localization: [amcl]
+  eight_r10:
+    what: "The Eight with R = 1.0 m, where the thesis's follower comes within 0.1 m of its leader."
+    scenario: ../scenarios/eight_offset_r1.yaml
+    places: {follower: [1, 1]}
+    localization: [truth, odometry]
+  wedge5:
+    what: "A wedge of five: r0 leads around a circle, two wings of two, 1 m back and 1 m out."
+    scenario: ../scenarios/wedge5.yaml
+    places: {r1: [-1, 1], r2: [-1, -1], r3: [-1, 1], r4: [-1, -1]}
+    localization: [truth, odometry]
+  platoon10:
+    what: "A platoon of ten 2 m apart on a 20 m x 10 m rectangle (string stability down the chain)."
+    scenario: ../scenarios/platoon_10.yaml
+    places: {r1: [-2, 0], r2: [-2, 0], r3: [-2, 0], r4: [-2, 0], r5: [-2, 0], r6: [-2, 0],
+             r7: [-2, 0], r8: [-2, 0], r9: [-2, 0]}
+    localization: [truth, odometry]
+    set: {duration: 90}
