@@ -57,3 +57,8 @@ tasks:
              r7: [-2, 0], r8: [-2, 0], r9: [-2, 0]}
     localization: [truth, odometry]
     set: {duration: 90}
+  warehouse_gap:
+    what: "A wedge of three on AMCL in nav2's warehouse map, through a 1.9 m gap narrower than the 2.4 m wedge: the formation must give way and form again."
+    scenario: ../scenarios/warehouse_gap.yaml
+    places: {left: [-1.2, 1.2], right: [-1.2, -1.2]}
+    localization: [amcl]
