@@ -247,6 +247,26 @@ py::dict seriesNames(const std::string& path, const std::string& object) {
   });
 }
 
+// The attributes of each /robots/<robot> group of the run group `object` (docs/hdf5_layout.md):
+// the strings as str, the numbers (m, s) as float, each only where the file has it.
+py::dict robotAttrs(const std::string& path, const std::string& object) {
+  return fileErrors(path, [&] {
+    const h5::Handle f = h5::openFile(path, false);
+    const h5::Handle robots = h5::openGroup(runRoot(f, object), "robots");
+    py::dict out;
+    for (const std::string& r : h5::children(robots)) {
+      const h5::Handle g = h5::openGroup(robots, r);
+      py::dict d;
+      for (const char* a : {"controller", "localization", "leader", "formation_kind"})
+        if (h5::hasAttr(g, a)) d[a] = h5::readStringAttr(g, a);
+      for (const char* a : {"d_target", "band", "offset_x", "offset_y", "finish_time"})
+        if (h5::hasAttr(g, a)) d[a] = h5::readDoubleAttr(g, a);
+      out[py::str(r)] = std::move(d);
+    }
+    return out;
+  });
+}
+
 template <class T>
 py::array_t<T> shaped(const std::vector<T>& v, const std::vector<std::uint64_t>& shape) {
   std::vector<py::ssize_t> dims(shape.begin(), shape.end());
@@ -429,6 +449,7 @@ void bindResults(py::module_& m) {
         "Reads the whole file in a child process (as `formsim info` does), then its kind.");
   m.def("read_run", &readRun, py::arg("path"));
   m.def("series_names", &seriesNames, py::arg("path"), py::arg("object"));
+  m.def("robot_attrs", &robotAttrs, py::arg("path"), py::arg("object"));
   m.def("read_series", &readSeries, py::arg("path"), py::arg("object"), py::arg("robot"),
         py::arg("name"));
   m.def("read_runs", &readRuns, py::arg("path"));

@@ -29,12 +29,24 @@ class _Run:
         self.path = str(path)
         self._object = object_
         self._names = None
+        self._attrs = None
 
     def series_names(self):
         """``{robot: [dataset, ...]}``: every series each robot recorded, in name order."""
         if self._names is None:
             self._names = _core.series_names(self.path, self._object)
         return self._names
+
+    def robot_attrs(self):
+        """``{robot: {attribute: value}}``: the attributes of each ``/robots/<robot>`` group
+        (docs/hdf5_layout.md), each only where the file has it: ``controller``,
+        ``localization``, for followers ``leader``, ``formation_kind`` (``along_track`` or
+        ``offset``), ``d_target`` and ``band`` (m), for offset followers ``offset_x``,
+        ``offset_y`` (m, leader's path frame), and ``finish_time`` (s) where the controller
+        finished. Strings are str, numbers float."""
+        if self._attrs is None:
+            self._attrs = _core.robot_attrs(self.path, self._object)
+        return self._attrs
 
     def series(self, robot, name):
         """The dataset ``/robots/<robot>/<name>`` as a new numpy array with the file's shape and
