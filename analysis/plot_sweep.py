@@ -6,7 +6,8 @@ usage: plot_sweep.py SWEEP.h5 --x KEY --y ROBOT/METRIC [-o OUTDIR] [--format png
 
 Statistics per x value use the runs with status 'ok' and a finite metric; 'broken' and
 'failed' runs are left out of them (a broken run's metrics describe a run that stopped being
-the experiment) and counted instead. x values keep the sweep's expansion order.
+the experiment) and counted instead. x values keep the sweep's expansion order. The file is
+read by the formsim package (formsim.open): /runs as SweepFile.runs, a pandas DataFrame.
 """
 
 import argparse
@@ -14,28 +15,46 @@ import os
 import sys
 
 import numpy as np
+import pandas as pd
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import formsim_h5  # noqa: E402
-import plotting  # noqa: E402  (selects the Agg backend first)
-from matplotlib.transforms import blended_transform_factory  # noqa: E402
+import cli  # noqa: E402  (imports formsim, or exits 2 saying how to get it)
+import plotting  # noqa: E402
 
 SPREADS = ("std", "minmax", "iqr")
 
 
+def runs_in_order(sweep):
+    """A SweepFile's runs sorted by run index: the expansion order (a shard or a merge in
+    progress stores them in the order they finished)."""
+    return sweep.runs.sort_index(kind="stable")
+
+
+def metric_column(name):
+    """The SweepFile.runs column of a metric given as ROBOT/METRIC (or as the column itself)."""
+    return name.replace("/", ".", 1) if "/" in name else name
+
+
+def metric_names(sweep):
+    """The sweep's metrics as ROBOT/METRIC, the spelling of --y and of /runs/metrics."""
+    return ["/".join(c.rsplit(".", 1)) for c in sweep.metric_columns]
+
+
 def x_values(column):
     """Distinct values of a parameter column in order of first appearance (expansion order)."""
-    _, first = np.unique(column, return_index=True)
-    return column[np.sort(first)]
+    return pd.unique(np.asarray(column))
 
 
-def x_stats(sweep, key, metric):
-    """Per x value of KEY: counts and statistics of METRIC, as a list of dicts."""
-    xs, ys, status = sweep.params[key], sweep.metrics[metric], sweep.status
+def x_stats(runs, key, metric):
+    """Per x value of parameter KEY: counts and statistics of METRIC (ROBOT/METRIC or its
+    column), over RUNS (runs_in_order of a SweepFile), as a list of dicts."""
+    xs = runs[key].to_numpy()
+    ys = runs[metric_column(metric)].to_numpy(dtype=float)
+    status = runs["status"].to_numpy()
     rows = []
     for x in x_values(xs):
         at = xs == x
-        ok = at & (status == formsim_h5.STATUS_OK)
+        ok = at & (status == cli.STATUS_OK)
         values = ys[ok & np.isfinite(ys)]
         n = len(values)
         rows.append(dict(
@@ -69,7 +88,7 @@ def x_positions(rows):
 
 def sweep_figure(sweep, key, metric, rows, spreads=("std", "minmax")):
     pos, numeric = x_positions(rows)
-    title = f"{metric} vs {key}\n{formsim_h5.provenance(sweep.attrs)}"
+    title = f"{metric} vs {key}\n{cli.provenance(sweep)}"
     fig, ax = plotting.new_axes(title, key + (" [m]" if _is_length(key) else ""), metric)
     mean = np.array([r["mean"] for r in rows])
     bands = {
@@ -88,6 +107,8 @@ def sweep_figure(sweep, key, metric, rows, spreads=("std", "minmax")):
     # Not-ok runs have no usable metric, so they sit on the x axis with their counts.
     bad = [(p, r) for p, r in zip(pos, rows) if r["broken"] or r["failed"]]
     if bad:
+        from matplotlib.transforms import blended_transform_factory
+
         # Free a strip at the bottom so the marks never sit on top of data.
         low, high = ax.get_ylim()
         ax.set_ylim(low - 0.15 * (high - low), high)
@@ -146,7 +167,8 @@ def parse_args(argv):
     parser.add_argument("--x", required=True, metavar="KEY",
                         help="dotted parameter name under /runs/params")
     parser.add_argument("--y", required=True, metavar="ROBOT/METRIC",
-                        help="metric under /runs/metrics, e.g. follower/formation_error_mean")
+                        help="metric under /runs/metrics, e.g. follower/formation_error_mean "
+                             "(or its column follower.formation_error_mean)")
     plotting.add_output_args(parser)
     parser.add_argument("--spread", type=spread_list, default=["std", "minmax"],
                         help="bands around the mean: std, minmax, iqr (default: std,minmax)")
@@ -158,28 +180,33 @@ def parse_args(argv):
 def check_choice(what, name, valid):
     if name not in valid:
         listing = ", ".join(sorted(valid)) or "(none)"
-        raise formsim_h5.FormsimFileError(f"unknown {what} '{name}'; valid: {listing}")
+        raise cli.InputError(f"unknown {what} '{name}'; valid: {listing}")
 
 
 def main(argv=None):
     args = parse_args(argv)
-    sweep = formsim_h5.read_sweep(args.sweep)
-    check_choice("--x key", args.x, sweep.params)
-    check_choice("--y metric", args.y, sweep.metrics)
-    others = [k for k in sweep.params if k != args.x and len(x_values(sweep.params[k])) > 1]
+    sweep = cli.open_sweep(args.sweep)
+    if sweep.runs.empty:
+        raise cli.InputError(f"{args.sweep}: the file holds no runs (of {sweep.run_count}), "
+                             "nothing to plot")
+    metric = "/".join(metric_column(args.y).rsplit(".", 1))
+    check_choice("--x key", args.x, sweep.param_keys)
+    check_choice("--y metric", metric, metric_names(sweep))
+    runs = runs_in_order(sweep)
+    others = [k for k in sweep.param_keys if k != args.x and len(x_values(runs[k])) > 1]
     if others:
         print(f"plot_sweep.py: note: statistics pool over the other swept keys: "
               f"{', '.join(others)}", file=sys.stderr)
-    rows = x_stats(sweep, args.x, args.y)
-    fig = sweep_figure(sweep, args.x, args.y, rows, args.spread)
+    rows = x_stats(runs, args.x, metric)
+    fig = sweep_figure(sweep, args.x, metric, rows, args.spread)
     outdir, stem = plotting.output_location(args.sweep, args.outdir)
-    name = f"{stem}_{args.y.replace('/', '_')}_vs_{args.x.rsplit('.', 1)[-1]}"
+    name = f"{stem}_{metric.replace('/', '_')}_vs_{args.x.rsplit('.', 1)[-1]}"
     for path in plotting.save(fig, outdir, name, args.format):
         print(f"wrote {path}", file=sys.stderr)
     if args.table:
-        print(markdown_table(args.x, args.y, rows))
+        print(markdown_table(args.x, metric, rows))
     return 0
 
 
 if __name__ == "__main__":
-    sys.exit(formsim_h5.run_cli(main, "plot_sweep.py"))
+    sys.exit(cli.run_cli(main, "plot_sweep.py"))

@@ -1,14 +1,24 @@
-"""Matplotlib plumbing shared by plot_run.py and plot_sweep.py (headless, PNG/SVG output)."""
+"""Matplotlib plumbing shared by plot_run.py and plot_sweep.py (headless, PNG/SVG output).
+
+matplotlib is imported on the first figure, not with this module: a script that refuses its
+input (most bad-input exits) then answers in a fraction of the time.
+"""
 
 import argparse
 import os
 
-import matplotlib
-
-matplotlib.use("Agg")  # analysis runs on cluster nodes and in CI without a display
-import matplotlib.pyplot as plt  # noqa: E402  (must follow the backend choice)
-
 FORMATS = ("png", "svg")
+
+
+def pyplot():
+    """matplotlib.pyplot on the Agg backend (analysis runs on cluster nodes and in CI without a
+    display)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
 
 
 def format_list(text):
@@ -28,7 +38,7 @@ def add_output_args(parser):
 
 
 def new_axes(title, xlabel, ylabel, figsize=(8, 5)):
-    fig, ax = plt.subplots(figsize=figsize, constrained_layout=True)
+    fig, ax = pyplot().subplots(figsize=figsize, constrained_layout=True)
     ax.set_title(title, fontsize=10)
     ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
@@ -44,7 +54,7 @@ def save(fig, outdir, stem, formats):
         path = os.path.join(outdir, f"{stem}.{fmt}")
         fig.savefig(path, dpi=120)
         paths.append(path)
-    plt.close(fig)
+    pyplot().close(fig)
     return paths
 
 
@@ -56,7 +66,7 @@ def output_location(input_path, outdir):
 
 def robot_colours(names):
     """A stable colour per robot, so one robot looks the same in every figure of a run."""
-    cycle = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    cycle = pyplot().rcParams["axes.prop_cycle"].by_key()["color"]
     return {name: cycle[i % len(cycle)] for i, name in enumerate(names)}
 
 
@@ -69,27 +79,31 @@ def line_by_label(ax, label):
 
 
 def draw_world(ax, scene):
-    """The static world of a formsim_h5.Scene under the trajectories: the map grid (occupied
-    black, unknown grey), walls and boxes; nothing for a file without /scene (None)."""
+    """The static world of a run's scene (formsim.RunFile.scene) under the trajectories: the map
+    grid (occupied black, unknown grey), walls and boxes; nothing for a file without /scene
+    (None)."""
     import numpy as np
     from matplotlib.patches import Rectangle
     from matplotlib.transforms import Affine2D
 
     if scene is None:
         return
-    if scene.grid is not None:
-        g = scene.grid
-        cells = g["cells"].astype(float)
+    world = scene["world"]
+    grid = world["map"]
+    if grid is not None:
+        cells = grid["cells"].astype(float)
         shade = np.where(cells < 0, 0.8, 1.0 - np.clip(cells, 0, 100) / 100.0)
         h, w = cells.shape
-        x0, y0, _ = g["origin"]  # ROS maps in practice have yaw 0; the viewer draws the same
+        x0, y0 = grid["origin"][:2]  # ROS maps in practice have yaw 0; the viewer draws the same
+        r = grid["resolution"]
         ax.imshow(shade, cmap="gray", vmin=0.0, vmax=1.0, origin="lower", zorder=0,
-                  extent=(x0, x0 + w * g["resolution"], y0, y0 + h * g["resolution"]))
-    for points, closed in scene.walls:
-        xy = np.vstack([points, points[:1]]) if closed else points
+                  extent=(x0, x0 + w * r, y0, y0 + h * r))
+    for wall in world["walls"]:
+        points = wall["points"]
+        xy = np.vstack([points, points[:1]]) if wall["closed"] else points
         ax.plot(xy[:, 0], xy[:, 1], color="0.2", linewidth=1.5, zorder=1)
-    for center, size, angle in scene.boxes:
-        box = Rectangle((center[0] - size[0] / 2, center[1] - size[1] / 2), size[0], size[1],
-                        facecolor="0.6", edgecolor="0.2", zorder=1)
-        box.set_transform(Affine2D().rotate_around(center[0], center[1], angle) + ax.transData)
+    for cx, cy, sx, sy, angle in world["boxes"]:
+        box = Rectangle((cx - sx / 2, cy - sy / 2), sx, sy, facecolor="0.6", edgecolor="0.2",
+                        zorder=1)
+        box.set_transform(Affine2D().rotate_around(cx, cy, angle) + ax.transData)
         ax.add_patch(box)

@@ -7,6 +7,7 @@ Reads the run and sweep files that scripts/reproduce.sh writes into OUTDIR, one 
 entry of experiments/thesis.yaml; a missing file gives a row saying so. Every number in the table is a metric that
 formsim wrote into /metrics (run files) or /runs/metrics (the sweep), named in the table, or a
 plain function of them (d_target + mean error); nothing is recomputed from the time series.
+The files are read by the formsim package (formsim.open).
 """
 
 import argparse
@@ -15,7 +16,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import formsim_h5  # noqa: E402
+import cli  # noqa: E402  (imports formsim, or exits 2 saying how to get it)
 import plot_sweep  # noqa: E402
 import variants  # noqa: E402
 
@@ -37,32 +38,33 @@ def thesis_entries():
 
 
 def load(outdir):
-    """{id: Run or None} for the thesis's runs and the headMargin sweep (Sweep or None)."""
+    """{id: formsim.RunFile or None} for the thesis's runs, and the headMargin sweep
+    (formsim.SweepFile or None)."""
     runs = {}
     for run_id, entry in thesis_entries().items():
         if entry["kind"] != "run":
             continue
         path = os.path.join(outdir, f"{run_id}.h5")
-        runs[run_id] = formsim_h5.read_run(path) if os.path.exists(path) else None
+        runs[run_id] = cli.open_run(path) if os.path.exists(path) else None
     path = os.path.join(outdir, f"{SWEEP}.h5")
-    sweep = formsim_h5.read_sweep(path) if os.path.exists(path) else None
+    sweep = cli.open_sweep(path) if os.path.exists(path) else None
     return runs, sweep
 
 
 def load_variants(outdir):
-    """{id: Sweep or None} for the radius and end-of-path sweeps."""
+    """{id: formsim.SweepFile or None} for the radius and end-of-path sweeps."""
     out = {}
     for sweep_id in (RADIUS_SWEEP, GOAL_SWEEP):
         path = os.path.join(outdir, f"{sweep_id}.h5")
-        out[sweep_id] = formsim_h5.read_sweep(path) if os.path.exists(path) else None
+        out[sweep_id] = cli.open_sweep(path) if os.path.exists(path) else None
     return out
 
 
 def m(run, robot, metric):
     """A metric of a run, NaN when the run or the metric is absent."""
-    if run is None or robot not in run.robots:
+    if run is None:
         return math.nan
-    return run.robots[robot].metrics.get(metric, math.nan)
+    return run.metrics.get(robot, {}).get(metric, math.nan)
 
 
 def num(value, digits=3, unit=""):
@@ -72,18 +74,19 @@ def num(value, digits=3, unit=""):
 
 
 def d_target(run, robot=FOLLOWER):
-    if run is None or robot not in run.robots or run.robots[robot].d_target is None:
+    """The follower's d_target as formsim recorded it (the attribute of /robots/<robot>)."""
+    if run is None:
         return math.nan
-    return run.robots[robot].d_target
+    return run.robot_attrs().get(robot, {}).get("d_target", math.nan)
 
 
 def headmargin_rows(sweep, metric=f"{FOLLOWER}/formation_error_mean"):
     """Per headMargin value: plot_sweep's statistics of METRIC (ok runs only) and counts."""
-    for name, valid in (("parameter", sweep.params), ("metric", sweep.metrics)):
-        key = HEAD_MARGIN if name == "parameter" else metric
+    for name, key, valid in (("parameter", HEAD_MARGIN, sweep.param_keys),
+                             ("metric", metric, plot_sweep.metric_names(sweep))):
         if key not in valid:
-            raise formsim_h5.FormsimFileError(f"{sweep.path}: sweep has no {name} '{key}'")
-    return plot_sweep.x_stats(sweep, HEAD_MARGIN, metric)
+            raise cli.InputError(f"{sweep.path}: sweep has no {name} '{key}'")
+    return plot_sweep.x_stats(plot_sweep.runs_in_order(sweep), HEAD_MARGIN, metric)
 
 
 def smallest_working(rows):
@@ -116,7 +119,7 @@ def variant_rows(runs, swept):
                  f" m at R = 1.0 m without safety, "
                  f"{num(m(r1, FOLLOWER, 'min_separation_steady'))} m with it")
     if radius is not None:
-        rr = variants.radius_rows(radius)
+        rr = variants.radius_rows(plot_sweep.runs_in_order(radius))
         for start in variants.in_order([r["start"] for r in rr]):
             top = variants.wait_radius(rr, start)
             wait_text += (f"; radius sweep from {start}: most seeds wait at R ≤ "
@@ -136,7 +139,7 @@ def variant_rows(runs, swept):
 def goal_row(swept):
     goal = swept.get(GOAL_SWEEP)
     text = "n/a (not run)" if goal is None else "; ".join(
-        variants.goal_summary(variants.goal_rows(goal)))
+        variants.goal_summary(variants.goal_rows(plot_sweep.runs_in_order(goal))))
     return ("headMargin sweep with formsim's end-of-path model (goal_mode, goal_tolerance)",
             "limit blamed on the path library", text,
             "/runs/status, /runs/cause; follower/formation_error_mean of ok runs")
@@ -186,9 +189,9 @@ def table_rows(runs, sweep, swept=None):
         if run is None:
             parts.append(f"{label}: n/a")
             continue
-        per = ", ".join(f"{name} {num(rob.metrics.get('localization_error_max', math.nan))}"
-                        for name, rob in run.robots.items()
-                        if "localization_error_max" in rob.metrics)
+        per = ", ".join(f"{name} {num(metrics['localization_error_max'])}"
+                        for name, metrics in run.metrics.items()
+                        if "localization_error_max" in metrics)
         parts.append(f"{label}: {per}")
     rows.append(("AMCL position error", "assumed ≤ 0.10 m",
                  "; ".join(parts) + " (m)", "<robot>/localization_error_max"))
@@ -259,15 +262,16 @@ def headmargin_table(sweep):
 
     def column(metric):
         key = f"{FOLLOWER}/{metric}"
-        return (headmargin_rows(sweep, key) if key in sweep.metrics
+        return (headmargin_rows(sweep, key) if key in plot_sweep.metric_names(sweep)
                 else [dict(mean=math.nan)] * len(hm))
 
     sep, conv = column("min_separation"), column("time_to_formation")
+    runs = plot_sweep.runs_in_order(sweep)
     lines = ["| head_margin [m] | runs | ok | broken | failed | formation error mean [m] "
              "| std [m] | min separation mean [m] | time to formation mean [s] | causes |",
              "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|"]
     for r, s, c in zip(hm, sep, conv):
-        why = variants.causes(sweep, sweep.params[HEAD_MARGIN] == r["x"]) or "-"
+        why = variants.causes(runs, (runs[HEAD_MARGIN] == r["x"]).to_numpy()) or "-"
         lines.append(f"| {r['x']:.2f} | {r['runs']} | {r['n']} | {r['broken']} | {r['failed']} "
                      f"| {num(r['mean'], 4)} | {num(r['std'], 4)} | {num(s['mean'], 3)} "
                      f"| {num(c['mean'], 2)} | {why} |")
@@ -275,15 +279,16 @@ def headmargin_table(sweep):
 
 
 def broken_messages(sweep, limit=5):
-    bad = [(int(i), s, msg) for i, s, msg in zip(sweep.index, sweep.status, sweep.message)
-           if s != formsim_h5.STATUS_OK]
+    runs = plot_sweep.runs_in_order(sweep)
+    bad = [(int(i), s, msg) for i, s, msg in zip(runs.index, runs["status"], runs["message"])
+           if s != cli.STATUS_OK]
     return [f"- run {i} ({s}): {msg}" for i, s, msg in bad[:limit]], len(bad)
 
 
 def provenance(runs, sweep):
     files = [r for r in runs.values() if r is not None] + ([sweep] if sweep else [])
-    revs = sorted({str(f.attrs.get("git_revision", "unknown")) for f in files})
-    versions = sorted({str(f.attrs.get("formsim_version", "?")) for f in files})
+    revs = sorted({f.git_revision or "unknown" for f in files})
+    versions = sorted({f.formsim_version or "?" for f in files})
     return f"formsim {', '.join(versions)}, git {', '.join(revs)}"
 
 
@@ -311,19 +316,20 @@ def variant_sections(swept):
     radius = swept.get(RADIUS_SWEEP)
     if radius is not None:
         parts += ["## Radius sweep: where the 300° wait and the near-approach appear", "",
-                  f"`{radius.attrs.get('experiment_file', RADIUS_SWEEP)}`, {len(radius.index)} "
+                  f"`{radius.experiment_file or RADIUS_SWEEP}`, {len(radius.runs)} "
                   "runs. A seed \"waited\" when follower/wait_time_steady > 0.05 s (the waits "
                   "after forming and before the leader finished, with the safety check); the "
                   "nearest approach is follower/min_separation_steady without it.", "",
-                  variants.radius_table(variants.radius_rows(radius)), ""]
+                  variants.radius_table(variants.radius_rows(plot_sweep.runs_in_order(radius))),
+                  ""]
     goal = swept.get(GOAL_SWEEP)
     if goal is not None:
         parts += ["## headMargin with the end-of-path model", "",
-                  f"`{goal.attrs.get('experiment_file', GOAL_SWEEP)}`, {len(goal.index)} runs: "
+                  f"`{goal.experiment_file or GOAL_SWEEP}`, {len(goal.runs)} runs: "
                   "`goal_mode: end` ends the follower's path for good within the tolerance of "
                   "its last point (it stops short: stalled_at_track_end); `wait` stops it there "
                   "until the path grows (docs/controllers.md, \"End of path\").", "",
-                  variants.goal_table(variants.goal_rows(goal)), ""]
+                  variants.goal_table(variants.goal_rows(plot_sweep.runs_in_order(goal))), ""]
     return parts
 
 
@@ -350,7 +356,7 @@ def report(outdir, figdir=None, elapsed=None):
     if sweep is not None:
         messages, n_bad = broken_messages(sweep)
         parts += ["## headMargin sweep", "",
-                  f"`{sweep.attrs.get('experiment_file', SWEEP)}`, {len(sweep.index)} runs. "
+                  f"`{sweep.experiment_file or SWEEP}`, {len(sweep.runs)} runs. "
                   "Statistics over the ok runs (sample std, ddof = 1); broken runs are counted, "
                   "not averaged.", "", headmargin_table(sweep), ""]
         if n_bad:
@@ -373,7 +379,7 @@ def main(argv=None):
     parser.add_argument("--elapsed", type=float, help="seconds the reproduction took so far")
     args = parser.parse_args(argv)
     if not os.path.isdir(args.outdir):
-        raise formsim_h5.FormsimFileError(f"{args.outdir}: no such folder")
+        raise cli.InputError(f"{args.outdir}: no such folder")
     text = report(args.outdir, args.figures, args.elapsed)
     output = args.output or os.path.join(args.outdir, "report.md")
     with open(output, "w") as f:
@@ -383,4 +389,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(formsim_h5.run_cli(main, "report.py"))
+    sys.exit(cli.run_cli(main, "report.py"))

@@ -2,7 +2,8 @@
 wait at the 300 deg curve and its near-approach without the safety check appear over the Eight's
 radius (experiments/radius.yaml), and what the end-of-path model makes of the headMargin sweep
 (experiments/headmargin_goal.yaml). Every number is a /runs column; nothing is recomputed from
-time series.
+time series. Each function takes the runs of a sweep as formsim.SweepFile.runs (a pandas
+DataFrame with flat `robot.metric` columns), in expansion order (plot_sweep.runs_in_order).
 """
 
 import math
@@ -32,28 +33,30 @@ def in_order(values):
     return seen
 
 
-def groups(sweep, keys):
+def groups(runs, keys):
     """[(values, mask)] for every combination of the parameters KEYS, in sweep order."""
-    columns = [sweep.params[k] for k in keys]
+    columns = [runs[k].to_numpy() for k in keys]
     out = []
     for combo in in_order(list(zip(*columns))):
-        mask = np.ones(len(sweep.index), dtype=bool)
+        mask = np.ones(len(runs), dtype=bool)
         for column, value in zip(columns, combo):
             mask &= column == value
         out.append((combo, mask))
     return out
 
 
-def causes(sweep, mask):
+def causes(runs, mask):
     """'cause n, ...' of the broken runs in MASK ('' when none broke)."""
-    if sweep.cause is None:
-        return ""
-    c = Counter(str(x) for x in sweep.cause[mask] if str(x))
+    c = Counter(str(x) for x in runs["cause"].to_numpy()[mask] if str(x))
     return ", ".join(f"{k} {v}" for k, v in sorted(c.items()))
 
 
-def metric(sweep, name):
-    return sweep.metrics.get(f"{FOLLOWER}/{name}", np.full(len(sweep.index), math.nan))
+def metric(runs, name):
+    """The follower's metric NAME per run (NaN where the sweep has no such column)."""
+    column = f"{FOLLOWER}.{name}"
+    if column not in runs:
+        return np.full(len(runs), math.nan)
+    return runs[column].to_numpy(dtype=float)
 
 
 def start_label(text):
@@ -69,12 +72,13 @@ def truthy(value):
     return str(value).lower() in ("true", "1")
 
 
-def radius_rows(sweep):
+def radius_rows(runs):
     """Per start and radius: the waits with the safety check on, the nearest approach without."""
-    wait, near = metric(sweep, "wait_time_steady"), metric(sweep, "min_separation_steady")
+    wait, near = metric(runs, "wait_time_steady"), metric(runs, "min_separation_steady")
+    safety = np.array([truthy(v) for v in runs[SAFETY]], dtype=bool)
     rows = []
-    for (start, radius), at in groups(sweep, [START, RADIUS]):
-        on = at & np.array([truthy(v) for v in sweep.params[SAFETY]])
+    for (start, radius), at in groups(runs, [START, RADIUS]):
+        on = at & safety
         off = at & ~on
         n_on = int(on.sum())
         waited = int((wait[on] > WAIT_S).sum())
@@ -84,7 +88,7 @@ def radius_rows(sweep):
             wait_mean=float(wait[on].mean()) if n_on else math.nan,
             near_median=float(np.median(near_off)) if len(near_off) else math.nan,
             near_min=float(near_off.min()) if len(near_off) else math.nan,
-            causes_on=causes(sweep, on), causes_off=causes(sweep, off)))
+            causes_on=causes(runs, on), causes_off=causes(runs, off)))
     return rows
 
 
@@ -118,18 +122,19 @@ def radius_table(rows):
     return "\n".join(lines)
 
 
-def goal_rows(sweep):
+def goal_rows(runs):
     """Per goal mode, tolerance and headMargin: broken runs by cause and the ok runs' error."""
-    error, ttf = metric(sweep, "formation_error_mean"), metric(sweep, "time_to_formation")
-    ok_status = np.array([str(s) == "ok" for s in sweep.status])
+    error, ttf = metric(runs, "formation_error_mean"), metric(runs, "time_to_formation")
+    ok_status = (runs["status"] == "ok").to_numpy()
     rows = []
-    for (mode, tol, h), at in groups(sweep, [GOAL_MODE, GOAL_TOLERANCE, HEAD_MARGIN]):
+    for (mode, tol, h), at in groups(runs, [GOAL_MODE, GOAL_TOLERANCE, HEAD_MARGIN]):
         ok = at & ok_status
+        formed = ttf[ok & np.isfinite(ttf)]  # NaN: the follower never formed
         rows.append(dict(
             mode=str(mode), tolerance=float(tol), head_margin=float(h), runs=int(at.sum()),
-            broken=int((at & ~ok_status).sum()), causes=causes(sweep, at),
+            broken=int((at & ~ok_status).sum()), causes=causes(runs, at),
             error=float(error[ok].mean()) if ok.any() else math.nan,
-            ttf=float(np.nanmean(ttf[ok])) if ok.any() else math.nan))
+            ttf=float(formed.mean()) if len(formed) else math.nan))
     return rows
 
 

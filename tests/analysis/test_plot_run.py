@@ -1,59 +1,78 @@
-"""plot_run.py: the plotted curves are the recorded series and the printed numbers the file's
-metrics. The synthetic file's derived series and metrics differ from what recomputing them from
-the poses would give, so a plot_run.py that recomputes one fails here."""
+"""plot_run.py on real run files: the plotted curves are the recorded series and the printed
+numbers the file's metrics. Copies whose derived series and metrics were overwritten with values
+no recomputation from the poses would give show that nothing is recomputed."""
 
-import subprocess
-import sys
+import math
 
+import h5py
 import numpy as np
 import pytest
 
-import formsim_h5
+import formsim
 import plot_run
 import plotting
-import synthetic
+from conftest import TOP, finish, run_script, start_script
 
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
+OLD_RUN = f"{TOP}/tests/data/invalid/h5/old_run.h5"   # formsim 0.1.0: no /scene, no derived series
+DERIVED = ("localization_error", "heading_error", "target_distance", "distance_error")
 
 
-def figures(path):
-    return plot_run.make_figures(formsim_h5.read_run(path))
+def figures(path, notes=None):
+    return plot_run.make_figures(formsim.open(path), notes)
 
 
-def ydata(fig, label):
+def xy(fig, label):
     line = plotting.line_by_label(fig.axes[0], label)
     return np.asarray(line.get_xdata(), float), np.asarray(line.get_ydata(), float)
 
 
-def test_trajectory_lines_are_the_datasets(run_file):
-    path, data = run_file
-    fig = figures(path)["trajectory"]
-    for name, series in data["robots"].items():
-        for source in ("truth", "odom", "estimate", "path"):
-            if source in series:
-                x, y = ydata(fig, f"{name} {source}")
-                np.testing.assert_array_equal(x, series[source][:, 0])
-                np.testing.assert_array_equal(y, series[source][:, 1])
-    x, y = ydata(fig, "off formation target")
-    np.testing.assert_array_equal(y, data["robots"]["off"]["formation_target"][:, 1])
+def labels(fig):
+    return [line.get_label() for line in fig.axes[0].get_lines()
+            if not line.get_label().startswith("_")]
+
+
+def overwrite(path, dataset, values):
+    """Replace a dataset of a run file in place, keeping its attributes."""
+    with h5py.File(path, "a") as f:
+        attrs = dict(f[dataset].attrs)
+        del f[dataset]
+        f[dataset] = values
+        f[dataset].attrs.update(attrs)
+
+
+def test_trajectory_lines_are_the_series(trio_run):
+    f = formsim.open(trio_run)
+    fig = figures(trio_run)["trajectory"]
+    drawn = 0
+    for robot, names in f.series_names().items():
+        for source, label in [("truth", "truth"), ("odom", "odom"), ("estimate", "estimate"),
+                              ("path", "path"), ("formation_target", "formation target")]:
+            if source in names:
+                x, y = xy(fig, f"{robot} {label}")
+                np.testing.assert_array_equal(x, f.series(robot, source)[:, 0])
+                np.testing.assert_array_equal(y, f.series(robot, source)[:, 1])
+                drawn += 1
+    # Every robot's three poses, the leader's path and both followers' formation targets.
+    assert drawn == 3 * 3 + 1 + 2
     ax = fig.axes[0]
     assert ax.get_aspect() == 1.0
     assert ax.get_xlabel() == "x [m]" and ax.get_ylabel() == "y [m]"
-    assert "eight_offset" in ax.get_title() and "seed 42" in ax.get_title()
-    assert "abc1234def56" in ax.get_title()
+    title = ax.get_title()
+    assert "trio" in title and "seed 3" in title and f.git_revision in title
 
 
-def test_formation_distance_with_target_and_band(run_file):
-    path, data = run_file
-    fig = figures(path)["formation_distance"]
+def test_formation_distance_with_target_and_band(trio_run):
+    f = formsim.open(trio_run)
+    fig = figures(trio_run)["formation_distance"]
     ax = fig.axes[0]
-    for name in ("dist", "off"):
-        t, d = ydata(fig, f"{name} d (to leader)")
-        np.testing.assert_array_equal(t, data["time"])
-        np.testing.assert_array_equal(d, data["robots"][name]["formation_distance"])
-        d_target, band = data["attrs"][name]["d_target"], data["attrs"][name]["band"]
-        _, target = ydata(fig, f"{name} d_target = {d_target:g} m")
-        np.testing.assert_array_equal(target, [d_target, d_target])
+    # d_target and band as the scenario (data/trio.yaml) gives them: the band is leader_margin.
+    for name, d_target, band in [("dist", 1.5, 0.15), ("off", math.sqrt(2), 0.2)]:
+        t, d = xy(fig, f"{name} d (to leader)")
+        np.testing.assert_array_equal(t, f.time)
+        np.testing.assert_array_equal(d, f.series(name, "formation_distance"))
+        _, target = xy(fig, f"{name} d_target = {d_target:g} m")
+        np.testing.assert_allclose(target, [d_target, d_target], rtol=1e-15)
         patch = next(c for c in ax.collections
                      if c.get_label() == f"{name} d_target ± {band:g} m")
         ys = patch.get_paths()[0].vertices[:, 1]
@@ -62,142 +81,174 @@ def test_formation_distance_with_target_and_band(run_file):
     assert ax.get_xlabel() == "time [s]" and ax.get_ylabel() == "distance [m]"
 
 
-def recomputed_target_distance(series):
-    return np.hypot(*(series["truth"][:, :2] - series["formation_target"]).T)
+def test_target_and_localization_error_are_the_recorded_series(trio_run, copy):
+    f = formsim.open(trio_run)
+    figs = figures(trio_run)
+    assert labels(figs["target_distance"]) == ["dist", "off"]   # the followers
+    for name in ("dist", "off"):
+        t, d = xy(figs["target_distance"], name)
+        np.testing.assert_array_equal(t, f.time)
+        np.testing.assert_array_equal(d, f.series(name, "target_distance"))
+    # The offset follower steers on the truth: no error of its own to plot.
+    assert labels(figs["localization_error"]) == ["leader (odometry)", "dist (odometry)"]
+    for name in ("leader", "dist"):
+        _, e = xy(figs["localization_error"], f"{name} (odometry)")
+        np.testing.assert_array_equal(e, f.series(name, "localization_error"))
+
+    # A copy whose derived series are no function of its poses: the curves follow the file.
+    tampered = copy(trio_run)
+    n = len(f.time)
+    fake_target = 3.0 + np.cos(np.arange(n) * 0.01)
+    fake_error = 0.5 + 0.25 * np.sin(np.arange(n) * 0.007)
+    overwrite(tampered, "robots/off/target_distance", fake_target)
+    overwrite(tampered, "robots/leader/localization_error", fake_error)
+    figs = figures(tampered)
+    np.testing.assert_array_equal(xy(figs["target_distance"], "off")[1], fake_target)
+    np.testing.assert_array_equal(xy(figs["localization_error"], "leader (odometry)")[1],
+                                  fake_error)
 
 
-def test_target_distance_is_the_recorded_series(run_file):
-    path, data = run_file
-    fig = figures(path)["target_distance"]
-    labels = [line.get_label() for line in fig.axes[0].get_lines()]
-    assert labels == ["dist", "off"]  # every follower records it; the leader does not
-    for name in labels:
-        series = data["robots"][name]
-        t, d = ydata(fig, name)
-        np.testing.assert_array_equal(t, data["time"])
-        np.testing.assert_array_equal(d, series["target_distance"])
-        if "formation_target" in series:
-            # Not the recomputation from truth and formation_target.
-            assert not np.allclose(d, recomputed_target_distance(series), equal_nan=True)
+def without_derived(path):
+    """The run as formsim wrote it before it recorded derived series."""
+    with h5py.File(path, "a") as f:
+        for robot in f["robots"].values():
+            for name in DERIVED:
+                if name in robot:
+                    del robot[name]
+    return path
 
 
-def test_localization_error_is_the_recorded_series(run_file):
-    path, data = run_file
-    fig = figures(path)["localization_error"]
-    for name, series in data["robots"].items():
-        localization = data["attrs"][name]["localization"]
-        _, err = ydata(fig, f"{name} ({localization})")
-        np.testing.assert_array_equal(err, series["localization_error"])
-        recomputed = np.hypot(*(series["estimate"][:, :2] - series["truth"][:, :2]).T)
-        assert not np.allclose(err, recomputed)
-
-
-def test_old_file_leaves_out_the_derived_curves_and_says_so(tmp_path):
-    path = tmp_path / "old.h5"
-    synthetic.write_run(path, old=True)
+def test_old_file_leaves_out_the_derived_curves_and_says_so(trio_run, copy):
     notes = []
-    figs = plot_run.make_figures(formsim_h5.read_run(str(path)), notes)
+    figs = figures(without_derived(copy(trio_run, "old.h5")), notes)
     # Nothing recomputed: without the recorded series the panels are absent.
     assert figs["target_distance"] is None and figs["localization_error"] is None
     assert figs["trajectory"] is not None and figs["formation_distance"] is not None
     assert sorted(notes) == sorted(
         [f"{name}: the file records no localization_error (written by an older formsim); "
-         f"its localization_error curve is left out" for name in ("leader", "dist", "off")]
-        + ["off: the file records no target_distance (written by an older formsim); "
-           "its target_distance curve is left out"])
+         f"its localization_error curve is left out" for name in ("leader", "dist")]
+        + [f"{name}: the file records no target_distance (written by an older formsim); "
+           f"its target_distance curve is left out" for name in ("dist", "off")])
 
 
-def test_minimal_file_skips_panels(tmp_path):
-    path = tmp_path / "min.h5"
-    synthetic.write_run(path, minimal=True)
-    figs = figures(str(path))
+def test_a_file_of_formsim_0_1_without_scene_or_followers(tmp_path):
+    notes = []
+    figs = figures(OLD_RUN, notes)
     assert figs["formation_distance"] is None and figs["target_distance"] is None
     assert figs["localization_error"] is None
-    assert [line.get_label() for line in figs["trajectory"].axes[0].get_lines()
-            if not line.get_label().startswith("_")] == ["leader truth"]
+    assert notes == ["solo: the file records no localization_error (written by an older "
+                     "formsim); its localization_error curve is left out"]
+    ax = figs["trajectory"].axes[0]
+    assert labels(figs["trajectory"]) == ["solo path", "solo truth", "solo odom", "solo estimate"]
+    assert not ax.images and not ax.patches   # no /scene: no world drawn
 
 
-def expected_numbers(data, skip):
-    # The metrics as the file holds them, whatever the records say.
+def expected_numbers(f, skip):
+    """The metrics as the file holds them, and the statistics of the plotted d(t)."""
     out = {f"{robot}.{key}": value
-           for robot, metrics in data["metrics"].items() for key, value in metrics.items()}
-    keep = data["time"] >= skip
-    d = data["robots"]["dist"]["formation_distance"][keep]
-    out["dist.formation_distance.mean"] = d.mean()
-    out["dist.formation_distance.min"] = d.min()
-    out["dist.formation_distance.max"] = d.max()
+           for robot, metrics in f.metrics.items() for key, value in metrics.items()}
+    keep = f.time >= skip
+    for name in ("dist", "off"):
+        d = f.series(name, "formation_distance")[keep]
+        out.update({f"{name}.formation_distance.mean": d.mean(),
+                    f"{name}.formation_distance.min": d.min(),
+                    f"{name}.formation_distance.max": d.max()})
     return out
 
 
 @pytest.mark.parametrize("skip", [0.0, 5.0])
-def test_summary_numbers(run_file, skip):
-    path, data = run_file
-    numbers = plot_run.summary(formsim_h5.read_run(path), skip)
-    expected = expected_numbers(data, skip)
+def test_summary_numbers(trio_run, skip):
+    f = formsim.open(trio_run)
+    numbers = plot_run.summary(f, skip)
+    expected = expected_numbers(f, skip)
+    assert set(numbers) == set(expected)
     for key, value in expected.items():
-        assert numbers[key] == pytest.approx(value, rel=1e-12), key
-    # The formation errors are the metrics, not statistics of the records.
-    e = data["robots"]["dist"]["formation_distance"] - 2.0
-    assert numbers["dist.distance_error_mean"] != pytest.approx(e.mean(), rel=1e-3)
-    assert numbers["dist.formation_error_mean"] != pytest.approx(
-        data["robots"]["dist"]["target_distance"].mean(), rel=1e-3)
-    assert set(numbers) == set(expected) | {"off.formation_distance.mean",
-                                            "off.formation_distance.min",
-                                            "off.formation_distance.max"}
+        assert numbers[key] == pytest.approx(value, rel=1e-12, nan_ok=True), key
+    assert numbers["dist.formation_distance.min"] < 1.5 < numbers["dist.formation_distance.max"]
 
 
-def run_script(script, *args, cwd=None):
-    return subprocess.run([sys.executable, script("plot_run.py"), *args], cwd=cwd,
-                          capture_output=True, text=True, timeout=60)
+def test_summary_prints_the_metrics_of_the_file(trio_run, copy):
+    # The formation errors are the file's metrics, not statistics of its records: a copy with
+    # other values in /metrics prints those.
+    tampered = copy(trio_run)
+    with h5py.File(tampered, "a") as h:
+        h["metrics/dist/distance_error_mean"][()] = 12.345
+        h["metrics/off/formation_error_mean"][()] = -6.5
+    numbers = plot_run.summary(formsim.open(tampered))
+    assert numbers["dist.distance_error_mean"] == 12.345
+    assert numbers["off.formation_error_mean"] == -6.5
 
 
-def test_cli_writes_png_and_svg_and_prints(tmp_path, script):
-    path = tmp_path / "eight.h5"
-    data = synthetic.write_run(path)
+def test_cli_writes_png_and_svg_and_prints(trio_run, copy, tmp_path):
+    path = copy(trio_run, "eight.h5")
     out = tmp_path / "figs"
-    result = run_script(script, str(path), "-o", str(out), "--print")
+    result = run_script("plot_run.py", path, "-o", out, "--print")
     assert result.returncode == 0, result.stderr
     for name in plot_run.FIGURES:
         png, svg = out / f"eight_{name}.png", out / f"eight_{name}.svg"
         assert png.read_bytes()[:8] == PNG_MAGIC and png.stat().st_size > 1000
         assert b"<svg" in svg.read_bytes()[:2000]
     printed = dict(line.split() for line in result.stdout.splitlines())
-    for key, value in expected_numbers(data, 0.0).items():
-        assert float(printed[key]) == pytest.approx(value, rel=1e-8), key
+    expected = expected_numbers(formsim.open(path), 0.0)
+    assert set(printed) == set(expected)
+    for key, value in expected.items():
+        assert float(printed[key]) == pytest.approx(value, rel=1e-8, nan_ok=True), key
     assert "warning" not in result.stderr
 
 
-def test_cli_warns_about_an_old_file(tmp_path, script):
-    path = tmp_path / "old.h5"
-    synthetic.write_run(path, old=True)
-    result = run_script(script, str(path), "-o", str(tmp_path / "figs"), "--format", "png")
+def test_cli_old_files(trio_run, copy, tmp_path):
+    old = start_script("plot_run.py", without_derived(copy(trio_run, "old.h5")),
+                       "-o", tmp_path / "figs", "--format", "png")
+    # formsim 0.1.0's file, into the default folder (the input's, not the working directory).
+    v01 = copy(OLD_RUN, "eight.h5")
+    default = start_script("plot_run.py", v01, "--format", "png", cwd="/")
+    result = finish(old)
     assert result.returncode == 0, result.stderr
     assert ("plot_run.py: warning: off: the file records no target_distance (written by an "
             "older formsim)") in result.stderr
     assert "localization_error skipped" in result.stderr
     assert not (tmp_path / "figs" / "old_localization_error.png").exists()
-
-
-def test_cli_default_outdir_and_format(tmp_path, script):
-    path = tmp_path / "eight.h5"
-    synthetic.write_run(path, minimal=True)
-    result = run_script(script, str(path), "--format", "png", cwd="/")
+    assert (tmp_path / "figs" / "old_trajectory.png").exists()
+    result = finish(default)
     assert result.returncode == 0, result.stderr
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["eight.h5", "eight_trajectory.png"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["eight.h5", "eight_trajectory.png",
+                                                         "figs", "old.h5"]
     assert "formation_distance skipped" in result.stderr
 
 
-def test_cli_bad_inputs(tmp_path, script):
+def bad_files(tmp_path, trio_run, headmargin_sweep, copy):
+    """(path, what the message must say) of inputs plot_run.py must refuse."""
     text = tmp_path / "notes.txt"
     text.write_text("hello\n")
-    sweep = tmp_path / "sweep.h5"
-    synthetic.write_sweep(sweep)
-    cases = [(str(tmp_path / "nope.h5"), "no such file"),
-             (str(text), "not an HDF5 file"),
-             (str(sweep), "kind 'sweep', expected 'run'")]
-    for path, message in cases:
-        result = run_script(script, path)
-        assert result.returncode != 0
+    plain = tmp_path / "plain.h5"
+    with h5py.File(plain, "w") as f:
+        f["data"] = np.zeros(3)
+    table = tmp_path / "table.h5"
+    with h5py.File(table, "w") as f:
+        f.attrs["kind"] = "table"
+    truncated = copy(trio_run, "truncated.h5")
+    with open(truncated, "r+b") as f:
+        f.truncate(4096)
+    short = copy(trio_run, "short.h5")
+    overwrite(short, "robots/dist/formation_distance", np.zeros(5))
+    return [(tmp_path / "nope.h5", "no such file"),
+            (text, "not an HDF5 file"),
+            (plain, "not a formsim file (no root attribute 'kind')"),
+            (table, "unknown formsim file kind 'table'"),
+            (headmargin_sweep, "a sweep file, expected a run file"),
+            (truncated, "not a readable formsim run or sweep file"),
+            (short, "/robots/dist/formation_distance has shape (5,), expected (2000)")]
+
+
+def test_cli_bad_inputs(tmp_path, trio_run, headmargin_sweep, copy):
+    cases = bad_files(tmp_path, trio_run, headmargin_sweep, copy)
+    procs = [start_script("plot_run.py", path, "-o", tmp_path / "figs") for path, _ in cases]
+    fmt = start_script("plot_run.py", trio_run, "--format", "jpg")
+    for (path, message), proc in zip(cases, procs):
+        result = finish(proc)
+        assert result.returncode == 2, (path, result.stderr)
+        assert result.stderr.startswith(f"plot_run.py: error: {path}: "), result.stderr
         assert message in result.stderr and "Traceback" not in result.stderr
-    result = run_script(script, str(sweep), "--format", "jpg")
-    assert result.returncode != 0 and "unknown format jpg" in result.stderr
+        assert len(result.stderr.strip().splitlines()) == 1, result.stderr
+    result = finish(fmt)
+    assert result.returncode == 2 and "unknown format jpg" in result.stderr

@@ -1,86 +1,108 @@
-"""plot_sweep.py: per-x statistics, plotted curve and table equal numpy computed here."""
+"""plot_sweep.py on a real sweep (data/headmargin_small.yaml): per-x statistics, plotted curve
+and table equal pandas computations done here on the file's /runs."""
 
-import subprocess
-import sys
-
+import h5py
 import numpy as np
 import pytest
 
-import formsim_h5
+import formsim
 import plot_sweep
 import plotting
-import synthetic
+from conftest import TOP, finish, formsim_cli, start_script
 
 KEY = "robots.follower.controller.head_margin"
 METRIC = "follower/formation_error_mean"
+HEAD_MARGINS = [0.40, 0.30, 0.20, 0.10]   # the experiment's order
 
 
-def expected(cols):
-    """Independent per-x statistics over ok runs with finite metric, in sweep order."""
+def expected(sweep, column="follower.formation_error_mean", key=KEY):
+    """Per x value, over the ok runs with a finite metric, from the DataFrame."""
+    runs = sweep.runs
     out = {}
-    for hm in synthetic.HEAD_MARGINS:
-        at = cols["head_margin"] == hm
-        v = cols["error"][at & (cols["status"] == "ok")]
-        v = v[~np.isnan(v)]
-        out[hm] = dict(n=len(v), mean=np.mean(v) if len(v) else np.nan,
-                       std=np.std(v, ddof=1) if len(v) > 1 else np.nan,
-                       min=np.min(v) if len(v) else np.nan,
-                       max=np.max(v) if len(v) else np.nan,
-                       broken=int(np.sum(at & (cols["status"] == "broken"))),
-                       failed=int(np.sum(at & (cols["status"] == "failed"))))
+    for x, at in runs.groupby(key, sort=False):
+        v = at[at.status == "ok"][column].dropna().to_numpy()
+        out[x] = dict(runs=len(at), n=len(v), mean=v.mean() if len(v) else np.nan,
+                      std=v.std(ddof=1) if len(v) > 1 else np.nan,
+                      min=v.min() if len(v) else np.nan, max=v.max() if len(v) else np.nan,
+                      broken=int((at.status == "broken").sum()),
+                      failed=int((at.status == "failed").sum()))
     return out
 
 
-def test_stats_per_x(sweep_file):
-    path, cols = sweep_file
-    rows = plot_sweep.x_stats(formsim_h5.read_sweep(path), KEY, METRIC)
-    assert [r["x"] for r in rows] == synthetic.HEAD_MARGINS  # the sweep's own order
-    want = expected(cols)
+def test_the_sweep_has_every_kind_of_run(headmargin_sweep):
+    # What the other tests rely on (data/headmargin_small.yaml says how each comes about).
+    runs = formsim.open(headmargin_sweep).runs
+    by_x = runs.groupby(KEY)
+    assert (by_x.status.apply(lambda s: (s == "failed").sum())[0.10]) == 3
+    assert (runs.status == "broken").sum() >= 2
+    assert not (runs[runs[KEY] >= 0.30].status != "ok").any()
+    ok = runs[runs.status == "ok"]
+    assert ok["follower.time_to_formation"].isna().any()
+    assert ok["follower.time_to_formation"].notna().any()
+
+
+@pytest.mark.parametrize("metric", [METRIC, "follower/time_to_formation"])
+def test_stats_per_x(headmargin_sweep, metric):
+    sweep = formsim.open(headmargin_sweep)
+    rows = plot_sweep.x_stats(plot_sweep.runs_in_order(sweep), KEY, metric)
+    assert [r["x"] for r in rows] == HEAD_MARGINS   # the sweep's own order
+    want = expected(sweep, metric.replace("/", "."))
     for row in rows:
         for key, value in want[row["x"]].items():
             assert row[key] == pytest.approx(value, nan_ok=True), (row["x"], key)
-    by_x = {r["x"]: r for r in rows}
-    assert by_x[0.30]["n"] == 2 and by_x[0.30]["broken"] == by_x[0.30]["failed"] == 0
-    assert by_x[0.10]["broken"] == 3 and by_x[0.10]["n"] == 0
 
 
-def test_figure_shows_the_stats(sweep_file):
-    path, cols = sweep_file
-    sweep = formsim_h5.read_sweep(path)
-    fig = plot_sweep.sweep_figure(sweep, KEY, METRIC, plot_sweep.x_stats(sweep, KEY, METRIC))
+def test_rows_stored_out_of_order_are_taken_in_index_order(headmargin_sweep, copy):
+    # A merge in progress or a shard need not store its rows by index.
+    shuffled = copy(headmargin_sweep)
+    with h5py.File(shuffled, "a") as f:
+        order = np.random.default_rng(3).permutation(len(f["runs/index"]))
+        f["runs"].visititems(lambda name, obj: obj.write_direct(obj[()][order])
+                             if isinstance(obj, h5py.Dataset) else None)
+    stored = formsim.open(shuffled)
+    assert list(stored.runs.index) != sorted(stored.runs.index)
+    rows = plot_sweep.x_stats(plot_sweep.runs_in_order(stored), KEY, METRIC)
+    reference = plot_sweep.x_stats(plot_sweep.runs_in_order(formsim.open(headmargin_sweep)),
+                                   KEY, METRIC)
+    assert [r["x"] for r in rows] == HEAD_MARGINS
+    for a, b in zip(rows, reference):
+        np.testing.assert_array_equal(a["values"], b["values"])
+
+
+def test_figure_shows_the_stats(headmargin_sweep):
+    sweep = formsim.open(headmargin_sweep)
+    fig = plot_sweep.sweep_figure(sweep, KEY, METRIC, plot_sweep.x_stats(
+        plot_sweep.runs_in_order(sweep), KEY, METRIC))
     ax = fig.axes[0]
-    want = expected(cols)
+    want = expected(sweep)
     mean = plotting.line_by_label(ax, "mean")
-    np.testing.assert_array_equal(mean.get_xdata(), synthetic.HEAD_MARGINS)
-    np.testing.assert_allclose(mean.get_ydata(), [want[x]["mean"] for x in synthetic.HEAD_MARGINS])
+    np.testing.assert_array_equal(mean.get_xdata(), HEAD_MARGINS)
+    np.testing.assert_allclose(mean.get_ydata(), [want[x]["mean"] for x in HEAD_MARGINS])
     assert ax.xaxis_inverted()  # 0.40 -> 0.10 reads left to right
     runs = plotting.line_by_label(ax, "ok runs")
     assert len(runs.get_ydata()) == sum(w["n"] for w in want.values())
-    bad = plotting.line_by_label(ax, "broken / failed runs")
-    assert list(bad.get_xdata()) == [x for x in synthetic.HEAD_MARGINS
-                                     if want[x]["broken"] or want[x]["failed"]]
+    bad = [x for x in HEAD_MARGINS if want[x]["broken"] or want[x]["failed"]]
+    assert list(plotting.line_by_label(ax, "broken / failed runs").get_xdata()) == bad
     texts = sorted(t.get_text() for t in ax.texts)
-    assert texts == ["1 broken", "1 failed", "3 broken"]
+    assert texts == sorted("\n".join(f"{want[x][k]} {k}" for k in ("broken", "failed")
+                                     if want[x][k]) for x in bad)
     std = next(c for c in ax.collections if c.get_label() == "± std")
     top = std.get_paths()[0].vertices[:, 1].max()
-    assert top == pytest.approx(max(w["mean"] + w["std"] for w in want.values()
-                                    if w["n"] > 1))
+    assert top == pytest.approx(max(w["mean"] + w["std"] for w in want.values() if w["n"] > 1))
+    assert "headmargin_small.yaml" in ax.get_title() and sweep.git_revision in ax.get_title()
 
 
-def test_string_parameter_is_categorical(tmp_path):
-    path = tmp_path / "s.h5"
-    synthetic.write_sweep(path)
-    sweep = formsim_h5.read_sweep(str(path))
-    key = "robots.follower.controller.speed_mode"
-    rows = plot_sweep.x_stats(sweep, key, METRIC)
-    assert [r["x"] for r in rows] == ["multistep"] and rows[0]["broken"] == 4
+def test_string_parameter_is_categorical(headmargin_sweep):
+    sweep = formsim.open(headmargin_sweep)
+    key = "robots.follower.controller.speed_rule"
+    rows = plot_sweep.x_stats(plot_sweep.runs_in_order(sweep), key, METRIC)
+    want = expected(sweep, key=key)
+    assert [r["x"] for r in rows] == ["thesis", "along_track"]
+    for r in rows:
+        assert (r["n"], r["broken"], r["failed"]) == tuple(want[r["x"]][k]
+                                                           for k in ("n", "broken", "failed"))
     fig = plot_sweep.sweep_figure(sweep, key, METRIC, rows, ["iqr"])
-    assert [t.get_text() for t in fig.axes[0].get_xticklabels()] == ["multistep"]
-
-
-def run_script(script, *args):
-    return subprocess.run([sys.executable, script("plot_sweep.py"), *args],
-                          capture_output=True, text=True, timeout=60)
+    assert [t.get_text() for t in fig.axes[0].get_xticklabels()] == ["thesis", "along_track"]
 
 
 def parse_table(stdout):
@@ -89,39 +111,54 @@ def parse_table(stdout):
     return {float(r[0]): [float(c) for c in r[1:]] for r in rows}
 
 
-def test_cli_table_and_images(tmp_path, script):
-    path = tmp_path / "hm.h5"
-    cols = synthetic.write_sweep(path, strings="fixed")
-    result = run_script(script, str(path), "--x", KEY, "--y", METRIC, "-o", str(tmp_path / "o"),
-                        "--table")
+def test_cli_table_and_images(headmargin_sweep, copy, tmp_path):
+    path = copy(headmargin_sweep, "hm.h5")
+    # --y as ROBOT/METRIC (as in /runs/metrics) and as the DataFrame's column name.
+    slash = start_script("plot_sweep.py", path, "--x", KEY, "--y", METRIC, "-o", tmp_path / "o",
+                         "--table")
+    dot = start_script("plot_sweep.py", path, "--x", KEY, "--y", METRIC.replace("/", "."),
+                       "-o", tmp_path / "dot", "--format", "png", "--table")
+    result = finish(slash)
     assert result.returncode == 0, result.stderr
     stem = tmp_path / "o" / "hm_follower_formation_error_mean_vs_head_margin"
     assert stem.with_suffix(".png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert b"<svg" in stem.with_suffix(".svg").read_bytes()[:2000]
+    assert "statistics pool over the other swept keys" in result.stderr
     table = parse_table(result.stdout)
-    want = expected(cols)
-    assert list(table) == synthetic.HEAD_MARGINS
+    want = expected(formsim.open(path))
+    assert list(table) == HEAD_MARGINS
     for x, (runs, n, mean, std, lo, hi, broken, failed) in table.items():
         w = want[x]
-        assert runs == 3 and (n, broken, failed) == (w["n"], w["broken"], w["failed"])
+        assert (runs, n, broken, failed) == (w["runs"], w["n"], w["broken"], w["failed"])
         for got, key in [(mean, "mean"), (std, "std"), (lo, "min"), (hi, "max")]:
             assert got == pytest.approx(w[key], rel=1e-5, nan_ok=True), (x, key)
+    same = finish(dot)
+    assert same.returncode == 0, same.stderr
+    assert same.stdout == result.stdout
+    assert (tmp_path / "dot" / "hm_follower_formation_error_mean_vs_head_margin.png").exists()
 
 
-def test_cli_bad_inputs(tmp_path, script):
-    path = tmp_path / "hm.h5"
-    synthetic.write_sweep(path)
-    result = run_script(script, str(path), "--x", "head_margin", "--y", METRIC)
-    assert result.returncode != 0 and "Traceback" not in result.stderr
-    assert "unknown --x key 'head_margin'" in result.stderr and KEY in result.stderr
-    result = run_script(script, str(path), "--x", KEY, "--y", "follower/nope")
-    assert result.returncode != 0 and METRIC in result.stderr
-    run = tmp_path / "run.h5"
-    synthetic.write_run(run)
-    for bad, message in [(str(run), "expected 'sweep'"),
-                         (str(tmp_path / "missing.h5"), "no such file")]:
-        result = run_script(script, bad, "--x", KEY, "--y", METRIC)
-        assert result.returncode != 0 and message in result.stderr
+def test_cli_bad_inputs(headmargin_sweep, trio_run, tmp_path):
+    empty = tmp_path / "empty.h5"   # a shard that got none of the runs
+    formsim_cli("sweep", f"{TOP}/tests/data/experiments/decimal_range.yaml", "--shard", "7/7",
+                "-o", empty, "-q")
+    cases = [
+        ((headmargin_sweep, "--x", "head_margin", "--y", METRIC),
+         ["unknown --x key 'head_margin'; valid: ", KEY]),
+        ((headmargin_sweep, "--x", KEY, "--y", "follower/nope"),
+         ["unknown --y metric 'follower/nope'", METRIC]),
+        ((trio_run, "--x", KEY, "--y", METRIC), [f"{trio_run}: a run file, expected a sweep"]),
+        ((tmp_path / "missing.h5", "--x", KEY, "--y", METRIC), ["missing.h5: no such file"]),
+        ((empty, "--x", KEY, "--y", METRIC), [f"{empty}: the file holds no runs (of 6)"]),
+    ]
+    procs = [start_script("plot_sweep.py", *args, "-o", tmp_path / "o") for args, _ in cases]
+    no_x = start_script("plot_sweep.py", headmargin_sweep, "--y", METRIC)
+    for (args, messages), proc in zip(cases, procs):
+        result = finish(proc)
+        assert result.returncode == 2, (args, result.stderr)
+        assert result.stderr.startswith("plot_sweep.py: error: ")
+        assert all(m in result.stderr for m in messages), result.stderr
         assert "Traceback" not in result.stderr
-    result = run_script(script, str(path), "--y", METRIC)
-    assert result.returncode != 0 and "--x" in result.stderr
+    result = finish(no_x)
+    assert result.returncode == 2 and "--x" in result.stderr
+    assert not (tmp_path / "o").exists()

@@ -1,51 +1,45 @@
-"""report.py: the numbers in its table are the metrics in the files, computed here independently."""
+"""report.py on the files reproduce.sh writes (the thesis's runs at full length, its sweeps with
+fewer seeds): the numbers in its table are the metrics in the files, read here independently."""
 
+import functools
 import math
 import os
+import shutil
 
-import h5py
 import numpy as np
 import pytest
 
+import formsim
 import report
-import synthetic
+from conftest import finish, run_script, start_script
 
-# Per stem: follower metrics written into the synthetic run file (and d_target).
-FOLLOWER_METRICS = {
-    "eight_distance.constant": dict(distance_error_abs_mean=0.1388, distance_error_mean=-0.0742,
-                              distance_error_abs_mean_steady=0.0362, time_in_formation=0.901),
-    "eight_distance_far.constant": dict(distance_error_mean_steady=0.6784,
-                                  distance_error_abs_mean_steady=0.6808),
-    "eight_offset": dict(distance_error_mean=-0.1678, distance_error_rms=0.1989,
-                   time_in_formation=0.222, min_separation=0.7898, wait_time=0.0),
-    "eight_offset.blocked": dict(min_separation=0.4004, wait_time=1.8),
-    "eight_offset.blocked.no_safety": dict(min_separation=0.0612, wait_time=0.0),
-    "eight_distance_amcl.constant": dict(distance_error_abs_mean=0.235, distance_error_mean=0.2333,
-                                   localization_error_max=0.0512),
-}
-D_TARGET = {run_id: math.sqrt(2) for run_id in
-            ("eight_offset", "eight_offset.blocked", "eight_offset.blocked.no_safety")}
+HEAD_MARGIN = "robots.follower.controller.head_margin"
 
 
-def write_run(path, metrics, d_target=2.0):
-    synthetic.write_run(path)
-    with h5py.File(path, "a") as f:
-        f["robots/dist"].attrs["d_target"] = d_target
-        f.move("robots/dist", "robots/follower")
-        f.move("metrics/dist", "metrics/follower")
-        for name, value in metrics.items():
-            if f"metrics/follower/{name}" in f:
-                del f[f"metrics/follower/{name}"]
-            f[f"metrics/follower/{name}"] = value
-        f["metrics/leader/localization_error_max"] = 0.0594
+def num(value, digits=3):
+    return "n/a" if math.isnan(value) else f"{value:.{digits}f}"
 
 
-@pytest.fixture
-def outdir(tmp_path):
-    for stem, metrics in FOLLOWER_METRICS.items():
-        write_run(tmp_path / f"{stem}.h5", metrics, D_TARGET.get(stem, 2.0))
-    columns = synthetic.write_sweep(tmp_path / "headmargin.h5")
-    return tmp_path, columns
+@functools.lru_cache(maxsize=None)
+def opened(outdir, run_id):
+    return formsim.open(os.path.join(outdir, f"{run_id}.h5"))
+
+
+@pytest.fixture(scope="module")
+def loaded(thesis_dir):
+    """report.load and report.load_variants of the folder, read once for the module."""
+    runs, sweep = report.load(str(thesis_dir))
+    return runs, sweep, report.load_variants(str(thesis_dir))
+
+
+def metric(outdir, run_id, name, robot="follower"):
+    return opened(outdir, run_id).metrics[robot][name]
+
+
+def scenario_d_target(outdir, run_id):
+    """d_target as the run's scenario gave it (an offset follower's is |O|)."""
+    params = opened(outdir, run_id).scene["robots"]["follower"]["controller_params"]
+    return params["d_target"] if "d_target" in params else float(np.hypot(*params["offset"]))
 
 
 def row(rows, start):
@@ -54,71 +48,84 @@ def row(rows, start):
     return found[0]
 
 
-def test_table_numbers_equal_the_metrics(outdir):
-    path, _ = outdir
-    runs, sweep = report.load(str(path))
-    rows = report.table_rows(runs, sweep)
-    c = FOLLOWER_METRICS["eight_distance.constant"]
+def test_table_numbers_equal_the_metrics(thesis_dir, loaded):
+    rows = report.table_rows(*loaded)
+    m = lambda run_id, name, robot="follower": metric(thesis_dir, run_id, name, robot)  # noqa
     claim = row(rows, "distance follower, P(0,0) start, constant")
     assert claim[1] == "0.137 m"
-    assert f"{c['distance_error_abs_mean']:.3f} m abs mean" in claim[2]
-    assert f"{c['distance_error_mean']:.3f} m signed" in claim[2]
+    assert f"{num(m('eight_distance.constant', 'distance_error_abs_mean'))} m abs mean" in claim[2]
+    assert f"{num(m('eight_distance.constant', 'distance_error_mean'))} m signed" in claim[2]
     assert "distance_error_abs_mean" in claim[3]
     # The far start: d_target + steady signed mean.
     far = row(rows, "distance follower, far start, constant")
-    expected = 2.0 + FOLLOWER_METRICS["eight_distance_far.constant"]["distance_error_mean_steady"]
-    assert f"{expected:.3f} m mean" in far[2]
+    steady = scenario_d_target(thesis_dir, "eight_distance_far.constant") + m(
+        "eight_distance_far.constant", "distance_error_mean_steady")
+    assert f"{num(steady)} m mean" in far[2]
     # Offset: |O| + mean error, and the separations with and without safety.
     off = row(rows, "offset follower, O = (1 m, 1 m)")
-    expected = math.sqrt(2) + FOLLOWER_METRICS["eight_offset"]["distance_error_mean"]
-    assert f"{expected:.3f} m mean" in off[2]
+    assert scenario_d_target(thesis_dir, "eight_offset") == pytest.approx(math.sqrt(2))
+    assert f"{num(math.sqrt(2) + m('eight_offset', 'distance_error_mean'))} m mean" in off[2]
     sep = row(rows, "offset follower starting in the leader's way")
-    assert "0.400 m with, 0.061 m without" in sep[2]
-    assert "waited 1.8 s / 0.0 s" in sep[2]
+    assert (f"{num(m('eight_offset.blocked', 'min_separation'))} m with, "
+            f"{num(m('eight_offset.blocked.no_safety', 'min_separation'))} m without") in sep[2]
+    assert (f"waited {num(m('eight_offset.blocked', 'wait_time'), 1)} s / "
+            f"{num(m('eight_offset.blocked.no_safety', 'wait_time'), 1)} s") in sep[2]
     amcl = row(rows, "AMCL position error")
-    assert "follower 0.051" in amcl[2] and "leader 0.059" in amcl[2]
-    # Runs not written are reported as n/a, not invented.
-    hyst = row(rows, "distance follower, P(0,0) start, hysteresis")
-    assert "n/a" in hyst[2]
+    for robot in ("leader", "follower"):
+        value = m("eight_distance_amcl.constant", "localization_error_max", robot)
+        assert f"{robot} {num(value)}" in amcl[2]
+    # The run not written is reported as n/a, not invented.
+    assert "n/a" in row(rows, "distance follower, P(0,0) start, hysteresis")[2]
+    # The variant sweeps were read: a statement per start of the radius sweep.
+    wait = row(rows, "offset follower: wait for the leader")
+    assert "radius sweep from P(0,0)" in wait[2] and "radius sweep from (-0.4, 1.2)" in wait[2]
+    goal = row(rows, "headMargin sweep with formsim's end-of-path model")
+    assert goal[2].startswith("end 0.05 m: ")
 
 
-def test_headmargin_statistics_match_numpy(outdir):
-    path, columns = outdir
-    _, sweep = report.load(str(path))
+def test_headmargin_statistics_match_pandas(loaded):
+    _, sweep, _ = loaded
     rows = report.headmargin_rows(sweep)
+    runs = sweep.runs
+    assert [r["x"] for r in rows] == [0.40, 0.35, 0.30, 0.25, 0.20, 0.15, 0.10]
     for r in rows:
-        at = np.isclose(columns["head_margin"], r["x"])
-        ok = at & (columns["status"] == "ok") & np.isfinite(columns["error"])
-        assert r["runs"] == at.sum()
-        assert r["broken"] == (at & (columns["status"] == "broken")).sum()
-        if ok.sum():
-            assert r["mean"] == pytest.approx(columns["error"][ok].mean())
-        else:
-            assert math.isnan(r["mean"])
-        if ok.sum() > 1:
-            assert r["std"] == pytest.approx(columns["error"][ok].std(ddof=1))
-    # 0.20 has a broken run, so the thesis's procedure (lower until it breaks) stops at 0.25.
+        at = runs[runs[HEAD_MARGIN] == r["x"]]
+        ok = at[at.status == "ok"]["follower.formation_error_mean"].dropna()
+        assert r["runs"] == len(at) == 2
+        assert r["broken"] == (at.status == "broken").sum()
+        assert r["mean"] == pytest.approx(ok.mean(), nan_ok=True)
+        if len(ok) > 1:
+            assert r["std"] == pytest.approx(ok.std(ddof=1))
+    # The thesis's procedure: lower headMargin until the experiment breaks.
+    bad = {x for x, at in runs.groupby(HEAD_MARGIN) if (at.status != "ok").any()}
+    assert bad, "the headMargin sweep has no broken run to stop at"
     last, clean = report.smallest_working(rows)
-    assert last == pytest.approx(0.25)
-    assert 0.30 in [round(x, 2) for x in clean] and 0.10 not in [round(x, 2) for x in clean]
+    walked = [x for x in (r["x"] for r in rows)]
+    first_bad = next(i for i, x in enumerate(walked) if x in bad)
+    assert last == (walked[first_bad - 1] if first_bad else None)
+    assert clean == [x for x in walked if x not in bad]
 
 
-def test_report_file_and_cli(outdir, script):
-    path, _ = outdir
-    import subprocess
-    proc = subprocess.run(["/usr/bin/python3", script("report.py"), str(path), "--elapsed", "12"],
-                          capture_output=True, text=True)
+def test_report_file_and_cli(thesis_dir, tmp_path):
+    output = tmp_path / "report.md"
+    proc = run_script("report.py", thesis_dir, "-o", output, "--elapsed", "12")
     assert proc.returncode == 0, proc.stderr
-    text = (path / "report.md").read_text()
+    text = output.read_text()
     assert "| claim | thesis | formsim | formsim metric shown |" in text
     assert "took 12 s" in text
-    assert "| 0.25 | 3 | 3 | 0 | 0 |" in text
+    sweep = formsim.open(thesis_dir / "headmargin.h5")
+    first = sweep.runs[sweep.runs[HEAD_MARGIN] == 0.40]
+    ok = int((first.status == "ok").sum())
+    assert (f"| 0.40 | {len(first)} | {ok} | {int((first.status == 'broken').sum())} | "
+            f"{int((first.status == 'failed').sum())} |") in text
     assert "Missing run files" in text and "eight_distance.hysteresis.h5" in text
     # The runs section lists every reproduced thesis.yaml entry with its thesis reference.
     assert "| `eight_distance.constant` | distance follower from P(0,0), constant speed | " \
         "3.2.2, Figures 3.2 and 3.3; (3.5) error 0.137 m | yes |" in text
     assert "| `eight_offset_amcl` |" in text and "| `headmargin` |" in text
     assert "eight_offset.no_safety" not in text   # a regression-only case, not reproduced
+    assert "## Radius sweep" in text and "## headMargin with the end-of-path model" in text
+    assert f"formsim {formsim.__version__}, git {sweep.git_revision}" in text
 
 
 def test_report_reads_its_runs_from_thesis_yaml(tmp_path):
@@ -133,9 +140,20 @@ def test_report_reads_its_runs_from_thesis_yaml(tmp_path):
     assert all("n/a" in r[2] for r in rows)
 
 
-def test_missing_folder_is_a_clean_error(tmp_path, script):
-    import subprocess
-    proc = subprocess.run(["/usr/bin/python3", script("report.py"), str(tmp_path / "nope")],
-                          capture_output=True, text=True)
-    assert proc.returncode == 2
-    assert "report.py: error:" in proc.stderr and "Traceback" not in proc.stderr
+def test_bad_folders_are_clean_errors(thesis_dir, tmp_path):
+    damaged = tmp_path / "damaged"
+    damaged.mkdir()
+    (damaged / "eight_offset.h5").write_text("not hdf5\n")
+    swapped = tmp_path / "swapped"   # a sweep file where a run file belongs
+    swapped.mkdir()
+    shutil.copyfile(thesis_dir / "headmargin.h5", swapped / "eight_single.h5")
+    cases = [(tmp_path / "nope", f"{tmp_path / 'nope'}: no such folder"),
+             (damaged, f"{damaged / 'eight_offset.h5'}: not an HDF5 file"),
+             (swapped, f"{swapped / 'eight_single.h5'}: a sweep file, expected a run file")]
+    procs = [start_script("report.py", folder) for folder, _ in cases]
+    for (folder, message), proc in zip(cases, procs):
+        result = finish(proc)
+        assert result.returncode == 2, result.stderr
+        assert result.stderr.startswith("report.py: error: ") and message in result.stderr
+        assert "Traceback" not in result.stderr
+        assert not (folder / "report.md").exists()

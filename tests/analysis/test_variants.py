@@ -1,47 +1,50 @@
-"""variants.py: the radius and end-of-path summaries count what the /runs columns say."""
+"""variants.py on the real radius (2 seeds) and end-of-path (1 seed) sweeps: the summaries count
+what the /runs columns say, counted here again with pandas."""
+
+import math
 
 import numpy as np
 import pytest
 
-import formsim_h5
+import formsim
+import plot_sweep
 import variants
 
 
-def sweep(params, metrics, status, cause):
-    n = len(status)
-    return formsim_h5.Sweep(path="x.h5", attrs={}, index=np.arange(n), seed=np.ones(n),
-                            status=np.array(status), message=np.array([""] * n),
-                            params={k: np.array(v) for k, v in params.items()},
-                            metrics={k: np.array(v, dtype=float) for k, v in metrics.items()},
-                            cause=np.array(cause))
+def runs(thesis_dir, name):
+    return plot_sweep.runs_in_order(formsim.open(thesis_dir / f"{name}.h5"))
 
 
-def radius_sweep():
-    # Two radii x safety on/off x two seeds, from P(0,0); waits only at R = 1.0 with safety on.
-    start = ["[0.0, 0.0, 0.785]"] * 8
-    radius = [1.0] * 4 + [1.5] * 4
-    safety = ["true", "true", "false", "false"] * 2
-    wait = [1.2, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]   # one of two seeds waited at R = 1.0
-    near = [0.4, 0.5, 0.06, 0.08, 0.6, 0.6, 0.62, float("nan")]
-    status = ["broken", "ok", "ok", "broken", "ok", "ok", "ok", "ok"]
-    cause = ["stalled_at_track_end", "", "", "lost_formation", "", "", "", ""]
-    return sweep({variants.START: start, variants.RADIUS: radius, variants.SAFETY: safety},
-                 {"follower/wait_time_steady": wait, "follower/min_separation_steady": near},
-                 status, cause)
-
-
-def test_radius_rows_count_waits_and_the_nearest_approach():
-    rows = variants.radius_rows(radius_sweep())
-    assert [(r["start"], r["radius"]) for r in rows] == [("P(0,0)", 1.0), ("P(0,0)", 1.5)]
-    assert rows[0]["waited"] == 1 and rows[0]["seeds"] == 2
-    assert rows[0]["wait_mean"] == pytest.approx(0.6)
-    assert rows[0]["near_median"] == pytest.approx(0.07) and rows[0]["near_min"] == 0.06
-    assert rows[1]["near_median"] == pytest.approx(0.62)   # the NaN (never formed) is left out
-    assert rows[0]["causes_on"] == "stalled_at_track_end 1"
-    assert rows[0]["causes_off"] == "lost_formation 1"
-    assert variants.wait_radius(rows, "P(0,0)") == 1.0
-    assert variants.near_radii(rows, "P(0,0)") == [1.0]
-    assert "| P(0,0) | 1.0 | 1/2 | 0.60 | 0.070 / 0.060 |" in variants.radius_table(rows)
+def test_radius_rows_count_waits_and_the_nearest_approach(thesis_dir):
+    r = runs(thesis_dir, "radius")
+    rows = variants.radius_rows(r)
+    starts = list(dict.fromkeys(r[variants.START]))
+    radii = list(dict.fromkeys(r[variants.RADIUS]))
+    assert [(row["start"], row["radius"]) for row in rows] == [
+        (variants.start_label(s), x) for s in starts for x in radii]
+    assert {row["start"] for row in rows} == {"P(0,0)", "(-0.4, 1.2)"}
+    for row, (start, radius) in zip(rows, [(s, x) for s in starts for x in radii]):
+        at = r[(r[variants.START] == start) & (r[variants.RADIUS] == radius)]
+        on, off = at[at[variants.SAFETY] == "true"], at[at[variants.SAFETY] == "false"]
+        assert row["seeds"] == len(on) == 2
+        assert row["waited"] == (on["follower.wait_time_steady"] > variants.WAIT_S).sum()
+        assert row["wait_mean"] == pytest.approx(on["follower.wait_time_steady"].mean())
+        near = off["follower.min_separation_steady"].dropna()
+        assert row["near_median"] == pytest.approx(near.median() if len(near) else math.nan,
+                                                   nan_ok=True)
+        causes = on[on.cause != ""].cause.value_counts()
+        assert row["causes_on"] == ", ".join(f"{c} {n}" for c, n in sorted(causes.items()))
+    # The largest radius where at least half the seeds wait, and the radii of near-approaches.
+    for start in ("P(0,0)", "(-0.4, 1.2)"):
+        mine = [row for row in rows if row["start"] == start]
+        waits = [row["radius"] for row in mine if row["waited"] * 2 >= row["seeds"]]
+        assert variants.wait_radius(rows, start) == (max(waits) if waits else None)
+        assert variants.near_radii(rows, start) == [row["radius"] for row in mine
+                                                    if row["near_median"] < variants.NEAR_M]
+    table = variants.radius_table(rows)
+    assert table.count("\n") == len(rows) + 1
+    first = rows[0]
+    assert f"| {first['start']} | {first['radius']:.1f} | {first['waited']}/2 |" in table
 
 
 def test_start_labels():
@@ -49,18 +52,23 @@ def test_start_labels():
     assert variants.start_label("[-0.4, 1.2, 0.7853981633974483]") == "(-0.4, 1.2)"
 
 
-def test_goal_rows_group_by_mode_tolerance_and_head_margin():
-    s = sweep({variants.GOAL_MODE: ["end", "end", "wait", "wait"],
-               variants.GOAL_TOLERANCE: [0.25] * 4,
-               variants.HEAD_MARGIN: [0.4, 0.1, 0.4, 0.1]},
-              {"follower/formation_error_mean": [2.0, 2.1, 0.55, 0.58],
-               "follower/time_to_formation": [float("nan"), float("nan"), 2.8, 1.9]},
-              ["broken", "broken", "ok", "ok"],
-              ["stalled_at_track_end", "stalled_at_track_end", "", ""])
-    rows = variants.goal_rows(s)
-    assert [(r["mode"], r["head_margin"], r["broken"]) for r in rows] == [
-        ("end", 0.4, 1), ("end", 0.1, 1), ("wait", 0.4, 0), ("wait", 0.1, 0)]
-    assert rows[2]["error"] == pytest.approx(0.55) and np.isnan(rows[0]["error"])
+def test_goal_rows_group_by_mode_tolerance_and_head_margin(thesis_dir):
+    r = runs(thesis_dir, "headmargin_goal")
+    rows = variants.goal_rows(r)
+    keys = [variants.GOAL_MODE, variants.GOAL_TOLERANCE, variants.HEAD_MARGIN]
+    groups = list(r.groupby(keys, sort=False))
+    assert len(rows) == len(groups) == 2 * 2 * 7
+    for row, ((mode, tol, h), at) in zip(rows, groups):
+        assert (row["mode"], row["tolerance"], row["head_margin"]) == (mode, tol, h)
+        ok = at[at.status == "ok"]
+        assert row["runs"] == len(at) and row["broken"] == len(at) - len(ok)
+        assert row["error"] == pytest.approx(ok["follower.formation_error_mean"].mean()
+                                             if len(ok) else math.nan, nan_ok=True)
     summary = variants.goal_summary(rows)
-    assert summary[0] == "end 0.25 m: 2/2 broken"
-    assert summary[1] == "wait 0.25 m: 0/2 broken; ok-run error by headMargin: 0.40 0.550, 0.10 0.580"
+    assert len(summary) == 4
+    for line, (mode, tol) in zip(summary, [("end", 0.05), ("end", 0.25), ("wait", 0.05),
+                                            ("wait", 0.25)]):
+        at = r[(r[variants.GOAL_MODE] == mode) & (r[variants.GOAL_TOLERANCE] == tol)]
+        assert line.startswith(f"{mode} {tol:.2f} m: {(at.status != 'ok').sum()}/{len(at)} "
+                               "broken")
+    assert np.isfinite([row["error"] for row in rows if row["broken"] < row["runs"]]).all()
