@@ -17,7 +17,19 @@ if [ -z "${FORMSIM:-}" ]; then
   FORMSIM=$top/build/release/src/cli/formsim
 fi
 case "$FORMSIM" in */*) FORMSIM=$(realpath "$FORMSIM") ;; esac   # the loop below runs in $top
-py=/usr/bin/python3   # Debian's python with h5py/numpy/matplotlib (docs/analysis.md)
+py=/usr/bin/python3   # Debian's python with numpy/pandas/matplotlib (docs/analysis.md)
+# The analysis scripts read the files through the formsim Python package: that of FORMSIM's
+# build tree when FORMSIM is a build tree's binary (as it is after the build above), else the
+# installed one or PYTHONPATH's. Their messages go to /dev/null below, so check it here.
+tree=$(dirname "$FORMSIM")/../../python
+if [ -f "$tree/formsim/__init__.py" ]; then
+  export PYTHONPATH=$(realpath "$tree")${PYTHONPATH:+:$PYTHONPATH}
+fi
+if ! "$py" -c 'import formsim' 2>/dev/null; then
+  echo "reproduce: error: $py cannot import the formsim Python package; build and install it" \
+    "with scripts/build.sh release, or set PYTHONPATH=<build tree>/python" >&2
+  exit 2
+fi
 mkdir -p "$out/figures"
 echo "reproduce: build ready after $(elapsed) s; writing $out" >&2
 

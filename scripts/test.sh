@@ -32,7 +32,9 @@ TSAN_OPTIONS="suppressions=$top/tests/tsan.supp halt_on_error=1 second_deadlock_
 
 cd "$top"
 # Its temporary folders in the build tree, not /tmp/pytest-of-$USER (pytest empties it first).
-/usr/bin/python3 -m pytest -q --basetemp "$top/build/pytest" tests/analysis
+# The analysis scripts and their tests use the release build tree's package and binary.
+FORMSIM_BUILD_DIR="$top/build/release" \
+  /usr/bin/python3 -m pytest -q --basetemp "$top/build/pytest" tests/analysis
 # The formsim Python package of the release build tree (not the installed copy).
 FORMSIM_BUILD_DIR="$top/build/release" \
   /usr/bin/python3 -m pytest -q --basetemp "$top/build/pytest_python" tests/python
