@@ -62,9 +62,10 @@ class Run:
         ok = (a.ndim == 1 and cols == 1 or a.ndim == 2 and a.shape[1] == cols) and \
             (rows is None or a.shape[0] == rows)
         if not ok:
-            want = ("M" if rows is None else rows,) + (() if cols == 1 else (cols,))
+            want = ("M" if rows is None else str(rows),) + (() if cols == 1 else (str(cols),))
+            shape = f"({', '.join(want)}{',' if len(want) == 1 else ''})"
             raise cli.InputError(f"{self.path}: /robots/{robot}/{name} has shape {a.shape}, "
-                                 f"expected ({', '.join(map(str, want))})")
+                                 f"expected {shape}")
         return a
 
     def leader(self, robot):

@@ -237,7 +237,7 @@ def bad_files(tmp_path, trio_run, headmargin_sweep, copy):
             (table, "unknown formsim file kind 'table'"),
             (headmargin_sweep, "a sweep file, expected a run file"),
             (truncated, "not a readable formsim run or sweep file"),
-            (short, "/robots/dist/formation_distance has shape (5,), expected (2000)")]
+            (short, "/robots/dist/formation_distance has shape (5,), expected (2000,)")]
 
 
 def test_cli_bad_inputs(tmp_path, trio_run, headmargin_sweep, copy):
