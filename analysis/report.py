@@ -60,6 +60,20 @@ def load_variants(outdir):
     return out
 
 
+# The parameters variants.py groups the radius and end-of-path sweeps by.
+RADIUS_KEYS = (variants.START, variants.RADIUS, variants.SAFETY)
+GOAL_KEYS = (variants.GOAL_MODE, variants.GOAL_TOLERANCE, variants.HEAD_MARGIN)
+
+
+def swept_runs(sweep, keys):
+    """The runs of SWEEP in expansion order; InputError naming the file when it did not sweep
+    one of KEYS (another experiment under the expected name)."""
+    for key in keys:
+        if key not in sweep.param_keys:
+            raise cli.InputError(f"{sweep.path}: sweep has no parameter '{key}'")
+    return plot_sweep.runs_in_order(sweep)
+
+
 def m(run, robot, metric):
     """A metric of a run, NaN when the run or the metric is absent."""
     if run is None:
@@ -119,7 +133,7 @@ def variant_rows(runs, swept):
                  f" m at R = 1.0 m without safety, "
                  f"{num(m(r1, FOLLOWER, 'min_separation_steady'))} m with it")
     if radius is not None:
-        rr = variants.radius_rows(plot_sweep.runs_in_order(radius))
+        rr = variants.radius_rows(swept_runs(radius, RADIUS_KEYS))
         for start in variants.in_order([r["start"] for r in rr]):
             top = variants.wait_radius(rr, start)
             wait_text += (f"; radius sweep from {start}: most seeds wait at R ≤ "
@@ -139,7 +153,7 @@ def variant_rows(runs, swept):
 def goal_row(swept):
     goal = swept.get(GOAL_SWEEP)
     text = "n/a (not run)" if goal is None else "; ".join(
-        variants.goal_summary(variants.goal_rows(plot_sweep.runs_in_order(goal))))
+        variants.goal_summary(variants.goal_rows(swept_runs(goal, GOAL_KEYS))))
     return ("headMargin sweep with formsim's end-of-path model (goal_mode, goal_tolerance)",
             "limit blamed on the path library", text,
             "/runs/status, /runs/cause; follower/formation_error_mean of ok runs")
@@ -320,7 +334,7 @@ def variant_sections(swept):
                   "runs. A seed \"waited\" when follower/wait_time_steady > 0.05 s (the waits "
                   "after forming and before the leader finished, with the safety check); the "
                   "nearest approach is follower/min_separation_steady without it.", "",
-                  variants.radius_table(variants.radius_rows(plot_sweep.runs_in_order(radius))),
+                  variants.radius_table(variants.radius_rows(swept_runs(radius, RADIUS_KEYS))),
                   ""]
     goal = swept.get(GOAL_SWEEP)
     if goal is not None:
@@ -329,7 +343,7 @@ def variant_sections(swept):
                   "`goal_mode: end` ends the follower's path for good within the tolerance of "
                   "its last point (it stops short: stalled_at_track_end); `wait` stops it there "
                   "until the path grows (docs/controllers.md, \"End of path\").", "",
-                  variants.goal_table(variants.goal_rows(plot_sweep.runs_in_order(goal))), ""]
+                  variants.goal_table(variants.goal_rows(swept_runs(goal, GOAL_KEYS))), ""]
     return parts
 
 

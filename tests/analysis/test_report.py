@@ -147,9 +147,13 @@ def test_bad_folders_are_clean_errors(thesis_dir, tmp_path):
     swapped = tmp_path / "swapped"   # a sweep file where a run file belongs
     swapped.mkdir()
     shutil.copyfile(thesis_dir / "headmargin.h5", swapped / "eight_single.h5")
+    other = tmp_path / "other"   # another experiment's sweep under the radius sweep's name
+    other.mkdir()
+    shutil.copyfile(thesis_dir / "headmargin.h5", other / "radius.h5")
     cases = [(tmp_path / "nope", f"{tmp_path / 'nope'}: no such folder"),
              (damaged, f"{damaged / 'eight_offset.h5'}: not an HDF5 file"),
-             (swapped, f"{swapped / 'eight_single.h5'}: a sweep file, expected a run file")]
+             (swapped, f"{swapped / 'eight_single.h5'}: a sweep file, expected a run file"),
+             (other, f"{other / 'radius.h5'}: sweep has no parameter 'robots.follower.start'")]
     procs = [start_script("report.py", folder) for folder, _ in cases]
     for (folder, message), proc in zip(cases, procs):
         result = finish(proc)
