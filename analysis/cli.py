@@ -60,9 +60,14 @@ def provenance(f):
 
 def run_cli(main, prog):
     """Run main(); a file formsim cannot read (formsim.FileError, naming it) or an InputError
-    becomes a one-line message and exit status 2."""
+    becomes a one-line message and exit status 2, an output that cannot be written (a figure,
+    report.md) one and exit status 1."""
     try:
         return main()
     except (formsim.FileError, InputError) as exc:
         print(f"{prog}: error: {exc}", file=sys.stderr)
         return 2
+    except OSError as exc:
+        where = f"{exc.filename}: " if exc.filename else ""
+        print(f"{prog}: error: {where}{exc.strerror or exc}", file=sys.stderr)
+        return 1

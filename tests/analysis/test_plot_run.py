@@ -244,6 +244,9 @@ def test_cli_bad_inputs(tmp_path, trio_run, headmargin_sweep, copy):
     cases = bad_files(tmp_path, trio_run, headmargin_sweep, copy)
     procs = [start_script("plot_run.py", path, "-o", tmp_path / "figs") for path, _ in cases]
     fmt = start_script("plot_run.py", trio_run, "--format", "jpg")
+    # An output folder that cannot be made: a runtime failure, exit 1.
+    unwritable = tmp_path / "notes.txt" / "figs"
+    write = start_script("plot_run.py", trio_run, "-o", unwritable)
     for (path, message), proc in zip(cases, procs):
         result = finish(proc)
         assert result.returncode == 2, (path, result.stderr)
@@ -252,3 +255,7 @@ def test_cli_bad_inputs(tmp_path, trio_run, headmargin_sweep, copy):
         assert len(result.stderr.strip().splitlines()) == 1, result.stderr
     result = finish(fmt)
     assert result.returncode == 2 and "unknown format jpg" in result.stderr
+    result = finish(write)
+    assert result.returncode == 1, result.stderr
+    assert result.stderr.strip().splitlines()[-1] == \
+        f"plot_run.py: error: {unwritable}: Not a directory"
