@@ -37,6 +37,8 @@ struct ControllerContext {
   /// Seed of this controller's own random stream (streamSeed(run seed, robot, "controller")):
   /// a controller that draws random numbers seeds one RandomStream with it, so that runs repeat.
   std::uint64_t seed = 0;
+  double tick_period = 0.01;        ///< s per simulation tick (Message::sent_tick counts them)
+  std::vector<std::string> robots;  ///< every robot's name, to check names a parameter lists
 };
 
 /// What a controller sees at each of its control steps.
@@ -71,6 +73,9 @@ class Controller {
   virtual bool finished() const = 0;
   /// The formation this controller holds, if it is a follower.
   virtual std::optional<FormationGoal> formationGoal() const { return std::nullopt; }
+  /// Robots besides its leader whose broadcasts this controller needs (e.g. its neighbours in a
+  /// consensus graph): the run adds a link from each to this robot. Valid after configure().
+  virtual std::vector<std::string> listensTo() const { return {}; }
 };
 
 /// A registry entry: everything `formsim list controllers` prints and the loader validates.

@@ -1,10 +1,14 @@
 #include <stdexcept>
 
+#include "control/consensus_controller.hpp"
 #include "control/controller.hpp"
 #include "control/distance_follower.hpp"
 #include "control/giovanni_controller.hpp"
 #include "control/leader_controller.hpp"
 #include "control/offset_follower.hpp"
+#include "control/separation_bearing.hpp"
+#include "control/separation_separation.hpp"
+#include "control/virtual_structure.hpp"
 #include "control/wander_controller.hpp"
 
 namespace formsim {
@@ -35,6 +39,10 @@ ControllerRegistry builtinControllers() {
   r.add(DistanceFollower::info());
   r.add(OffsetFollower::info());
   r.add(WanderController::info());
+  r.add(SeparationBearingController::info());
+  r.add(SeparationSeparationController::info());
+  r.add(ConsensusController::info());
+  r.add(VirtualStructureController::info());
   return r;
 }
 

@@ -149,6 +149,17 @@ struct Simulation::State {
         if (o.from == rs.leader && o.to == rs.name) params = o.params;
       network.addLink(l, static_cast<int>(i), rs.leader, rs.name, params);
     }
+    // Links a controller asks for besides its leader's (a consensus graph's neighbours), after
+    // every leader link so that scenarios without them build the same network as before.
+    for (std::size_t i = 0; i < spec.robots.size(); ++i) {
+      const RobotSpec& rs = spec.robots[i];
+      for (const std::string& from : robots[i].controller->listensTo()) {
+        LinkParams params = spec.network;
+        for (const auto& o : spec.links)
+          if (o.from == from && o.to == rs.name) params = o.params;
+        network.addLink(spec.robotIndex(from), static_cast<int>(i), from, rs.name, params);
+      }
+    }
     buildObservers();
     sense_positions.resize(robots.size());
     grid_bodies.resize(robots.size());

@@ -37,3 +37,7 @@ add_dependencies(swarm_test formsim)
 # Issue 12: no heap allocation in the tick loop (a counting operator new of its own binary).
 formsim_test(tick_allocation_test SOURCES tick_allocation_test.cpp scenario_runs.cpp
              DEPS formsim::scenario formsim::sim)
+# Issue 24: the baseline formation controllers (l-psi, l-l, consensus, virtual structure)
+# converge by simulation from offset starts.
+formsim_test(baseline_formation_test SOURCES baseline_formation_test.cpp scenario_runs.cpp
+             DEPS formsim::scenario formsim::sim)
