@@ -19,7 +19,7 @@ PlaceReference placeReference(const PeerMotion& body, const Vec2& place) {
 }
 
 void VirtualStructureParams::validate(const ParamSet& at) const {
-  if (place.norm() <= 0.0) throw at.error("place", "a place at the leader's own is taken");
+  if (place.norm() <= 0.0) throw at.error("place", "[0, 0] is the leader's own place");
 }
 
 const Schema<VirtualStructureParams>& VirtualStructureParams::schema() {

@@ -30,6 +30,10 @@ CASES = [
     ("platoon_10", 2, {"duration": 40}, "stretch"),
     ("platoon_50", 1, {"duration": 10}, "run"),
     ("v_formation", 6, {"duration": 40}, "tick"),
+    ("eight_separation_bearing", 2, {"duration": 20}, "stretch"),
+    ("wedge5_separation_separation", 1, {"duration": 20}, "run"),
+    ("consensus4", 3, {"duration": 20}, "tick"),
+    ("virtual_structure_wedge", 4, {"duration": 20}, "stretch"),
 ]
 
 
