@@ -29,7 +29,7 @@ robots:
     leader: lead
     controller: {type: consensus, place: [-1.0, 0.75], neighbours: "r1, r3"}
   r1:
-    start: [-3.5, -0.5, 1.0]
+    start: [-3.2, 1.8, 1.0]
     localization: truth
     controller: {type: consensus, place: [-2.0, 0.75], neighbours: "r0, r2"}
   r2:
@@ -38,6 +38,6 @@ robots:
     leader: lead
     controller: {type: consensus, place: [-1.0, -0.75], neighbours: "r1, r3"}
   r3:
-    start: [-4.0, 1.0, 0.3]
+    start: [-3.5, -1.5, 0.3]
     localization: truth
     controller: {type: consensus, place: [-2.0, -0.75], neighbours: "r2, r0"}
