@@ -37,8 +37,10 @@ struct ControllerContext {
   /// Seed of this controller's own random stream (streamSeed(run seed, robot, "controller")):
   /// a controller that draws random numbers seeds one RandomStream with it, so that runs repeat.
   std::uint64_t seed = 0;
-  double tick_period = 0.01;        ///< s per simulation tick (Message::sent_tick counts them)
-  std::vector<std::string> robots;  ///< every robot's name, to check names a parameter lists
+  double tick_period = 0.01;  ///< s per simulation tick (Message::sent_tick counts them)
+  /// True for the name of a robot in the scenario, to check names a parameter lists; valid
+  /// during configure() only (it reads the scenario). Empty: every name is taken as known.
+  std::function<bool(const std::string&)> robot_exists;
 };
 
 /// What a controller sees at each of its control steps.

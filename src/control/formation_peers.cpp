@@ -75,7 +75,7 @@ std::vector<std::string> robotNames(const ParamSet& params, const std::string& k
   for (std::string name; in >> name;) {
     if (name == context.robot)
       throw params.error(key, "robot '" + name + "' cannot be its own neighbour");
-    if (std::find(context.robots.begin(), context.robots.end(), name) == context.robots.end())
+    if (context.robot_exists && !context.robot_exists(name))
       throw params.error(key, "no robot named '" + name + "' in the scenario");
     if (std::find(names.begin(), names.end(), name) != names.end())
       throw params.error(key, "robot '" + name + "' is named twice");

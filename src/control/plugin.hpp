@@ -13,7 +13,7 @@
 /// Bumped whenever Controller, ControllerInfo, ControllerContext, Observation or ControlOutput
 /// change layout (2: ControllerContext carries the body limits; 3: Observation carries the
 /// laser scan, ControllerInfo says reads_laser, ControllerContext carries a seed; 4: Controller
-/// has listensTo(), ControllerContext carries tick_period and the robots' names).
+/// has listensTo(), ControllerContext carries tick_period and robot_exists).
 #define FORMSIM_PLUGIN_API_VERSION 4
 
 namespace formsim {

@@ -150,16 +150,12 @@ struct Simulation::State {
       network.addLink(l, static_cast<int>(i), rs.leader, rs.name, params);
     }
     // Links a controller asks for besides its leader's (a consensus graph's neighbours), after
-    // every leader link so that scenarios without them build the same network as before.
-    for (std::size_t i = 0; i < spec.robots.size(); ++i) {
-      const RobotSpec& rs = spec.robots[i];
-      for (const std::string& from : robots[i].controller->listensTo()) {
-        LinkParams params = spec.network;
-        for (const auto& o : spec.links)
-          if (o.from == from && o.to == rs.name) params = o.params;
-        network.addLink(spec.robotIndex(from), static_cast<int>(i), from, rs.name, params);
-      }
-    }
+    // every leader link so that scenarios without them build the same network as before. They
+    // take the `network` parameters (`links:` overrides name formation links only).
+    for (std::size_t i = 0; i < spec.robots.size(); ++i)
+      for (const std::string& from : robots[i].controller->listensTo())
+        network.addLink(spec.robotIndex(from), static_cast<int>(i), from, spec.robots[i].name,
+                        spec.network);
     buildObservers();
     sense_positions.resize(robots.size());
     grid_bodies.resize(robots.size());

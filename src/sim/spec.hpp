@@ -112,8 +112,7 @@ inline ControllerContext controllerContext(const ScenarioSpec& spec, const Robot
   ctx.limits.max_angular_speed = rs.body.maxAngularSpeed();
   ctx.seed = streamSeed(spec.seed, rs.name, "controller");
   ctx.tick_period = spec.dt;
-  ctx.robots.reserve(spec.robots.size());
-  for (const RobotSpec& r : spec.robots) ctx.robots.push_back(r.name);
+  ctx.robot_exists = [&spec](const std::string& name) { return spec.robotIndex(name) >= 0; };
   return ctx;
 }
 

@@ -117,7 +117,7 @@ TEST(PeerTracker, EstimatesTheVelocityOfAnArcAndIgnoresLateMessages) {
 TEST(RobotNames, ChecksEveryNameAgainstTheScenario) {
   ControllerContext ctx;
   ctx.robot = "me";
-  ctx.robots = {"me", "a", "b"};
+  ctx.robot_exists = [](const std::string& n) { return n == "me" || n == "a" || n == "b"; };
   auto with = [](const std::string& text) {
     ParamSet p("s.yaml", "robots.me.controller");
     ParamValue v;
