@@ -92,6 +92,29 @@ TEST(SeparationBearing, HoldsItsPlaceOnTheEight) {
   EXPECT_LT(metric(r, "follower", "formation_error_mean"), 0.2);
 }
 
+TEST(SeparationBearing, HoldsOnTheBenchmarksDegradedNetworkOnEverySeed) {
+  // Latency 10 ticks, jitter 3, loss 5 % (issue 24's degraded network): within 0.1 m in l and
+  // 0.1 rad in psi after 15 s on each of 5 seeds (about 0.05-0.07 as built).
+  for (int seed = 1; seed <= 5; ++seed) {
+    const RunResult r = testing_support::runShipped(
+        "eight_separation_bearing", {"seed=" + std::to_string(seed), "network.latency=10",
+                                     "network.jitter=3", "network.loss=0.05"});
+    const auto poses = truths(r);
+    const std::vector<Pose2>& lead = poses.at("leader");
+    const std::vector<Pose2>& me = poses.at("follower");
+    double worst_l = 0.0, worst_psi = 0.0;
+    for (std::size_t i = at(r, 15.0); i < me.size(); ++i) {
+      const Vec2 rel = ahead(me[i], 0.2) - lead[i].position();
+      worst_l = std::max(worst_l, std::abs(rel.norm() - 1.2));
+      worst_psi =
+          std::max(worst_psi,
+                   std::abs(wrapAngle(std::atan2(rel.y(), rel.x()) - lead[i].theta - 2.35619449)));
+    }
+    EXPECT_LT(worst_l, 0.1) << "seed " << seed;
+    EXPECT_LT(worst_psi, 0.1) << "seed " << seed;
+  }
+}
+
 TEST(SeparationSeparation, WedgeOfFiveFormsAndHolds) {
   // The rear corners f3, f4 hold both distances to the first row within 5 cm after 25 s, on
   // the side behind it (the l-l law has a mirror solution ahead of the row).
