@@ -149,6 +149,13 @@ struct Simulation::State {
         if (o.from == rs.leader && o.to == rs.name) params = o.params;
       network.addLink(l, static_cast<int>(i), rs.leader, rs.name, params);
     }
+    // Links a controller asks for besides its leader's (a consensus graph's neighbours), after
+    // every leader link so that scenarios without them build the same network as before. They
+    // take the `network` parameters (`links:` overrides name formation links only).
+    for (std::size_t i = 0; i < spec.robots.size(); ++i)
+      for (const std::string& from : robots[i].controller->listensTo())
+        network.addLink(spec.robotIndex(from), static_cast<int>(i), from, spec.robots[i].name,
+                        spec.network);
     buildObservers();
     sense_positions.resize(robots.size());
     grid_bodies.resize(robots.size());

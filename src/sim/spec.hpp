@@ -111,6 +111,8 @@ inline ControllerContext controllerContext(const ScenarioSpec& spec, const Robot
   ctx.limits.max_speed = rs.body.maxSpeed();
   ctx.limits.max_angular_speed = rs.body.maxAngularSpeed();
   ctx.seed = streamSeed(spec.seed, rs.name, "controller");
+  ctx.tick_period = spec.dt;
+  ctx.robot_exists = [&spec](const std::string& name) { return spec.robotIndex(name) >= 0; };
   return ctx;
 }
 
