@@ -5,6 +5,7 @@ import subprocess
 import sys
 
 import pytest
+import yaml
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SCRIPTS = os.path.join(HERE, "..", "..", "scripts")
@@ -20,6 +21,14 @@ def test_the_checked_in_file_is_valid_and_complete():
     # Every canonical scenario is a regression case at least once. The ones `formsim generate`
     # wrote (their first line is the command) are no thesis runs; a test checks them against it.
     scenarios = {e["scenario"] for e in runs if e.get("regression")}
+    # formsim's own scenarios beyond the thesis are regression cases of their own file.
+    own = os.path.join(thesis_runs.TOP, "tests", "regression", "formsim_cases.yaml")
+    with open(own) as f:
+        beyond = {os.path.relpath(os.path.normpath(os.path.join(os.path.dirname(own),
+                                                                c["scenario"])), thesis_runs.TOP)
+                  for c in yaml.safe_load(f)["cases"]}
+    assert not beyond & scenarios, "a thesis scenario in formsim_cases.yaml"
+    scenarios |= beyond
     folder = os.path.join(thesis_runs.TOP, "scenarios")
     shipped = {f"scenarios/{n}" for n in os.listdir(folder) if n.endswith(".yaml")
                and not open(os.path.join(folder, n)).readline().startswith("# formsim generate ")}

@@ -34,6 +34,8 @@ CASES = [
     ("wedge5_separation_separation", 1, {"duration": 20}, "run"),
     ("consensus4", 3, {"duration": 20}, "tick"),
     ("virtual_structure_wedge", 4, {"duration": 20}, "stretch"),
+    ("wedge5", 2, {"duration": 30}, "tick"),
+    ("warehouse_gap", 3, {"duration": 20}, "stretch"),
 ]
 
 

@@ -21,6 +21,21 @@ foreach(case IN LISTS _cases)
   set_tests_properties(regression.${case} PROPERTIES LABELS regression TIMEOUT 300)
 endforeach()
 
+# formsim's own scenarios beyond the thesis (formsim_cases.yaml, written by hand).
+execute_process(COMMAND ${FORMSIM_REGRESSION_PYTHON} -c
+                        "import sys, yaml; print('\\n'.join(c['id'] for c in yaml.safe_load(open(sys.argv[1]))['cases']))"
+                        ${_regression}/formsim_cases.yaml
+                OUTPUT_VARIABLE _own RESULT_VARIABLE _rc OUTPUT_STRIP_TRAILING_WHITESPACE)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_regression}/formsim_cases.yaml)
+if(_rc EQUAL 0)
+  string(REPLACE "\n" ";" _own "${_own}")
+  foreach(case IN LISTS _own)
+    add_test(NAME regression.${case}
+             COMMAND formsim regress ${_regression}/formsim_cases.yaml --case ${case} -j 2)
+    set_tests_properties(regression.${case} PROPERTIES LABELS regression TIMEOUT 300)
+  endforeach()
+endif()
+
 # formsim regress itself: both ways (a moved or rotated eight_offset passes, a worse controller
 # fails), its JUnit report, exit codes, -j independence and the generated cases.yaml.
 foreach(check translated rotated worse arrival_order junit bad_input jobs generated)

@@ -1,0 +1,29 @@
+# formsim's own scenarios beyond the thesis (issue 24's baseline controllers and benchmark
+# tasks), as regression cases: hand-written, unlike cases.yaml, which experiments/thesis.yaml
+# generates. Every one is an ensemble (docs/regression.md): the new followers steer on the
+# network's delayed, jittered poses, and AMCL is chaotic. Run with
+# `formsim regress tests/regression/formsim_cases.yaml`; baselines beside cases.yaml's.
+baselines: baselines
+tolerances: tolerances.yaml
+ensemble: {members: 20, k: 4, quantiles: [0.1, 0.5, 0.9], start_jitter: 0.01}
+cases:
+  - id: "eight_separation_bearing"
+    what: "l-psi follower on the Eight (Desai, Ostrowski & Kumar 2001)"
+    scenario: "../../scenarios/eight_separation_bearing.yaml"
+    mode: ensemble
+  - id: "wedge5_separation_separation"
+    what: "l-l wedge of five behind a leader"
+    scenario: "../../scenarios/wedge5_separation_separation.yaml"
+    mode: ensemble
+  - id: "consensus4"
+    what: "displacement-based consensus of four following a leader"
+    scenario: "../../scenarios/consensus4.yaml"
+    mode: ensemble
+  - id: "virtual_structure_wedge"
+    what: "virtual-structure wedge following the leader's path"
+    scenario: "../../scenarios/virtual_structure_wedge.yaml"
+    mode: ensemble
+  - id: "warehouse_gap"
+    what: "wedge of three on AMCL through a gap narrower than the wedge (benchmark task)"
+    scenario: "../../scenarios/warehouse_gap.yaml"
+    mode: ensemble
