@@ -22,12 +22,20 @@ localizations:
 filters:
   off: null
 
-# Each follower's parameters from its place in the task: {leader}, {place} = [along, left] from
-# its leader (m, leader's frame), {along}, {left}, {distance}, {bearing} (rad), {root} and
-# {root_place} (from the formation's leader).
+# Each follower's parameters from its place in the task (docs/benchmark.md): {leader},
+# {place} = [along, left] from its leader (m, leader's frame), {along}, {left}, {distance},
+# {bearing} (rad), {root}, {root_place} (from the formation's leader), {second} and
+# {second_distance} (the robot nearest its place other than its leader and those behind it),
+# {followers} and {siblings} (names). A controller whose variables a task lacks skips it.
 controllers:
   distance_follower: {type: distance_follower, params: {d_target: "{distance}"}, column_only: true}
   offset_follower: {type: offset_follower, params: {offset: "{place}", speed_rule: along_track}}
+  separation_bearing: {type: separation_bearing, params: {l_target: "{distance}", psi_target: "{bearing}"}}
+  separation_separation:
+    type: separation_separation
+    params: {second: "{second}", l1_target: "{distance}", l2_target: "{second_distance}"}
+  consensus: {type: consensus, params: {place: "{root_place}", neighbours: "{followers}"}}
+  virtual_structure: {type: virtual_structure, params: {place: "{place}"}}
 
 tasks:
   eight_r15:

@@ -3,7 +3,10 @@
 // interface.
 #pragma once
 
+#include <string>
+
 #include "core/pose.hpp"
+#include "core/schema.hpp"
 
 namespace formsim {
 
@@ -14,6 +17,19 @@ struct FormationGoal {
   double d_target = 0.0;       ///< m: along-track distance, or |offset|
   double band = 0.1;           ///< m: half-width of the band counted as "in formation"
   Vec2 offset = Vec2::Zero();  ///< kOffset: offset in the leader's path frame, m
+};
+
+/// `robots.<name>.formation`: the formation formsim measures a follower against, given by the
+/// scenario instead of its controller (which may declare none, as consensus does, or another).
+/// The benchmark sets it on every follower, so that every controller is judged by one yardstick.
+struct FormationSpec {
+  std::string kind = "offset";
+  Vec2 offset = Vec2(-1.0, 0.0);  ///< m, in the leader's path frame: [along, left]
+  double along_track = 1.0;       ///< m
+  double band = 0.1;              ///< m
+  static const Schema<FormationSpec>& schema();
+  void validate(const ParamSet& at) const;
+  FormationGoal goal() const;
 };
 
 }  // namespace formsim

@@ -117,7 +117,7 @@ void writeRobots(const h5::Handle& s, const Scene& scene) {
   std::vector<bool> record_scans;
   std::vector<const VolksbotParams*> body;
   std::vector<const EncoderParams*> encoders;
-  std::vector<std::size_t> with_laser, with_amcl;
+  std::vector<std::size_t> with_laser, with_amcl, with_formation;
   for (std::size_t i = 0; i < scene.robots.size(); ++i) {
     const RobotSpec& r = scene.robots[i];
     names.push_back(r.name);
@@ -131,6 +131,7 @@ void writeRobots(const h5::Handle& s, const Scene& scene) {
     encoders.push_back(&r.encoders);
     if (r.laser) with_laser.push_back(i);
     if (r.amcl) with_amcl.push_back(i);
+    if (r.formation) with_formation.push_back(i);
   }
   h5::writeStrings(g, "name", names);
   writeDoubles(g, "start", start, 3);
@@ -148,6 +149,13 @@ void writeRobots(const h5::Handle& s, const Scene& scene) {
   std::vector<const LaserParams*> lasers;
   for (const std::size_t i : with_laser) lasers.push_back(&*scene.robots[i].laser);
   writeStructTable(h5::createGroup(laser, "params"), lasers);
+
+  // The formations the scenario gives (robots.<name>.formation), in the same way.
+  const h5::Handle formation = h5::createGroup(g, "formation");
+  h5::writeU64(formation, "robot", rowsOf(with_formation));
+  std::vector<const FormationSpec*> formations;
+  for (const std::size_t i : with_formation) formations.push_back(&*scene.robots[i].formation);
+  writeStructTable(h5::createGroup(formation, "params"), formations);
 
   const h5::Handle amcl = h5::createGroup(g, "amcl");
   h5::writeU64(amcl, "robot", rowsOf(with_amcl));
@@ -537,6 +545,22 @@ void readRobots(const Reader& rd, const h5::Handle& s, Scene& scene) {
   const auto lasers = readStructTable<LaserParams>(rd, rd.group(laser, "params", lkey + "/params"),
                                                    lkey + "/params", names_of(with_laser));
   for (std::size_t k = 0; k < with_laser.size(); ++k) scene.robots[with_laser[k]].laser = lasers[k];
+
+  // Files written before formsim measured scenario formations have no such group: none.
+  const std::string fkey = key + "/formation";
+  if (rd.has(g, "formation", fkey)) {
+    const h5::Handle formation = rd.group(g, "formation", fkey);
+    const std::vector<std::size_t> with_formation = robotRows(rd, formation, fkey, n);
+    const auto formations =
+        readStructTable<FormationSpec>(rd, rd.group(formation, "params", fkey + "/params"),
+                                       fkey + "/params", names_of(with_formation));
+    for (std::size_t k = 0; k < with_formation.size(); ++k) {
+      RobotSpec& r = scene.robots[with_formation[k]];
+      if (r.leader.empty())
+        throw rd.error(fkey + "/robot", r.name + ": a formation for a robot without a leader");
+      r.formation = formations[k];
+    }
+  }
 
   const std::string akey = key + "/amcl";
   const h5::Handle amcl = rd.group(g, "amcl", akey);

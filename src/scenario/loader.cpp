@@ -459,6 +459,15 @@ RobotSpec readRobot(MapReader r, const std::string& name, const ScenarioSpec& sp
   readSensing(r, rs, 1.0 / spec.dt);
   rs.leader = r.text("leader", "");
   if (!rs.leader.empty()) checkRobotReference(r, "leader", rs.leader);
+  if (r.has("formation")) {
+    if (rs.leader.empty())
+      throw r.error("formation", "a formation is measured from the robot's leader: give it one");
+    MapReader fr = r.map("formation");
+    rs.formation = readFields(fr, FormationSpec::schema());
+    fr.finish();
+  } else {
+    r.consume("formation");
+  }
   if (r.has("path")) {
     rs.path = readPath(r.map("path"), scenario_file);
   } else {

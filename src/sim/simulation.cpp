@@ -181,7 +181,9 @@ struct Simulation::State {
       m.path = r.spec->path ? &*r.spec->path : nullptr;
       m.localized = r.spec->localization != LocalizationKind::kTruth;
       m.leader = r.leader;
-      if (r.leader >= 0) m.formation = r.controller->formationGoal();
+      // The scenario's formation, where it gives one, is the yardstick; else the controller's.
+      if (r.leader >= 0)
+        m.formation = r.spec->formation ? r.spec->formation->goal() : r.controller->formationGoal();
       if (m.formation)
         m.formation_reference = referencePath(static_cast<int>(i), m.formation->kind);
       RobotRecordSetup& rec = recorded[i];

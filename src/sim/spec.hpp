@@ -66,6 +66,8 @@ struct RobotSpec {
   bool record_scans = false;     ///< write every scan to the run file
   std::optional<AmclSpec> amcl;  ///< with LocalizationKind::kAmcl
   std::string leader;            ///< empty for none
+  /// `formation`: what the metrics judge it against instead of its controller's goal.
+  std::optional<FormationSpec> formation;
 };
 
 struct ScenarioSpec {

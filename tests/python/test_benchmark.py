@@ -197,3 +197,27 @@ def test_the_interval_is_students_t():
     assert mean == pytest.approx(7 / 3)
     assert half == pytest.approx(4.303 * np.std([1.0, 2.0, 4.0], ddof=1) / math.sqrt(3))
     assert math.isnan(benchmark.interval([1.0])[1]) and math.isnan(benchmark.interval([])[0])
+
+
+def test_place_variables_of_a_wedge(tmp_path):
+    text = SUITE.replace("scenario: " + SCENARIOS + "/platoon_10.yaml",
+                         "scenario: " + SCENARIOS + "/wedge5.yaml").replace(
+        "places: {r1: [-2, 0], r2: [-2, 0], r3: [-2, 0], r4: [-2, 0], r5: [-2, 0], r6: [-2, 0],\n"
+        "             r7: [-2, 0], r8: [-2, 0], r9: [-2, 0]}",
+        "places: {r1: [-1, 1], r2: [-1, -1], r3: [-1, 1], r4: [-1, -1]}")
+    suite = benchmark.load_suite(write(tmp_path, text))
+    wedge = [t for t in suite.tasks if t.id == "column"][0]
+    v = benchmark.place_variables(wedge, "r3")  # behind r1, which is behind r0
+    assert v["leader"] == "r1" and v["root"] == "r0" and v["root_place"] == [-2.0, 2.0]
+    assert v["distance"] == pytest.approx(math.sqrt(2))
+    assert v["bearing"] == pytest.approx(3 * math.pi / 4)
+    # Nearest other than its leader and the robots behind it: r0 (2.83 m), not r2 (3.16 m).
+    assert v["second"] == "r0" and v["second_distance"] == pytest.approx(math.sqrt(8))
+    assert v["followers"] == "r1, r2, r4" and v["siblings"] == ""
+    assert benchmark.place_variables(wedge, "r1")["siblings"] == "r2"
+    # A controller naming {second} applies to the wedge, not to a lone follower.
+    ll = benchmark.Controller(id="ll", type="separation_separation",
+                              params={"second": "{second}"})
+    eight = [t for t in suite.tasks if t.id == "eight"][0]
+    assert benchmark.applies(wedge, ll) and not benchmark.applies(eight, ll)
+    assert not benchmark.applies(wedge, suite.controllers[0])  # distance follower: a column only

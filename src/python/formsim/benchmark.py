@@ -15,6 +15,7 @@ resumed, so the benchmark is resumable like any sweep. The report reads the swee
 import argparse
 import math
 import os
+import re
 import subprocess
 import sys
 from dataclasses import dataclass, field
@@ -318,20 +319,69 @@ def load_suite(path):
 
 # --- cells ---------------------------------------------------------------------------------
 
-def place_variables(task, robot):
-    """What a controller's parameters may name for a follower: its leader, its place [along,
-    left] from it (m, in the leader's frame), distance and bearing (rad, from the leader's
-    heading, counter-clockwise), and its place from the formation's leader (the chain's sum)."""
-    along, left = task.places[robot]
-    root, r = [0.0, 0.0], robot
+def _root_place(task, robot):
+    """A robot's place from the formation's leader: the places summed along its chain."""
+    place, r = [0.0, 0.0], robot
     while task.leaders.get(r):
         a, b = task.places[r]
-        root[0] += a
-        root[1] += b
+        place[0] += a
+        place[1] += b
         r = task.leaders[r]
+    return place, r
+
+
+def _descends(task, robot, ancestor):
+    r = task.leaders.get(robot)
+    while r:
+        if r == ancestor:
+            return True
+        r = task.leaders.get(r)
+    return False
+
+
+def place_variables(task, robot):
+    """What a controller's parameters may name for a follower (docs/benchmark.md): its leader,
+    its place [along, left] from it (m, in the leader's frame), distance and bearing (rad, from
+    the leader's heading, counter-clockwise), its place from the formation's leader (the chain's
+    sum), the robot nearest its place other than its leader and those behind it (`second`,
+    None when there is none: a controller that needs it does not apply to the task), and the
+    other followers by name."""
+    along, left = task.places[robot]
+    root_place, root = _root_place(task, robot)
+    second, second_distance = None, None
+    for other in task.robots:
+        if other in (robot, task.leaders[robot]) or _descends(task, other, robot):
+            continue
+        d = math.dist(root_place, _root_place(task, other)[0])
+        if second is None or d < second_distance - 1e-12:
+            second, second_distance = other, d
+    followers = [r for r in task.robots if r in task.places and r != robot]
+    siblings = [r for r in followers if task.leaders[r] == task.leaders[robot]]
     return {"leader": task.leaders[robot], "place": [along, left], "along": along, "left": left,
             "distance": math.hypot(along, left), "bearing": math.atan2(left, along),
-            "root": r, "root_place": root}
+            "root": root, "root_place": root_place, "second": second,
+            "second_distance": second_distance, "followers": ", ".join(followers),
+            "siblings": ", ".join(siblings)}
+
+
+def _names(template):
+    """The variables a parameter template names."""
+    if isinstance(template, str):
+        return set(re.findall(r"\{(\w+)\}", template))
+    if isinstance(template, dict):
+        return set().union(*(_names(v) for v in template.values())) if template else set()
+    if isinstance(template, list):
+        return set().union(*(_names(v) for v in template)) if template else set()
+    return set()
+
+
+def applies(task, controller):
+    """Whether a controller applies to a task: a column-only one needs every place on its
+    leader's track, and every variable its parameters name must exist for every follower."""
+    if controller.column_only and not all(left == 0.0 for _, left in task.places.values()):
+        return False
+    names = _names(controller.params)
+    return all(place_variables(task, f).get(n) is not None for f in task.places for n in names)
 
 
 def _fill(template, variables):
@@ -367,9 +417,8 @@ SCENARIO_CONTROLLERS = Controller(id="scenario", type=None, params={})
 def cells(suite):
     out = []
     for task in suite.tasks:
-        column = all(left == 0.0 for _, left in task.places.values())
         for c in suite.controllers if task.places else [SCENARIO_CONTROLLERS]:
-            if c.column_only and not column:
+            if task.places and not applies(task, c):
                 continue
             for f in suite.filters:
                 out.append(Cell(task, c, f, [(loc, net) for loc in task.localization
