@@ -8,7 +8,7 @@ function(formsim_module name)
   target_link_libraries(formsim_${name} PUBLIC ${M_DEPS} PRIVATE formsim_warnings)
 endfunction()
 
-foreach(module core spatial config maps path physics robot network control sensors localization metrics sim
+foreach(module core spatial config maps path physics robot network control sensors localization safety metrics sim
                scenario io batch view cli python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt AND
      NOT module IN_LIST FORMSIM_EXCLUDE)

@@ -1,0 +1,3 @@
+formsim_module(safety
+  SOURCES qp_solver.cpp
+  DEPS formsim::core)
