@@ -1,3 +1,3 @@
 formsim_module(safety
-  SOURCES qp_solver.cpp
-  DEPS formsim::core)
+  SOURCES qp_solver.cpp barrier_filter.cpp
+  DEPS formsim::core formsim::network formsim::sensors)
