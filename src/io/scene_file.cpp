@@ -149,6 +149,19 @@ void writeRobots(const h5::Handle& s, const Scene& scene) {
   for (const std::size_t i : with_laser) lasers.push_back(&*scene.robots[i].laser);
   writeStructTable(h5::createGroup(laser, "params"), lasers);
 
+  // Safety filters, like the lasers; only when some robot has one, so that the scene of a run
+  // without filters is the file it was before filters existed.
+  std::vector<std::size_t> with_filter;
+  for (std::size_t i = 0; i < scene.robots.size(); ++i)
+    if (scene.robots[i].safety_filter) with_filter.push_back(i);
+  if (!with_filter.empty()) {
+    const h5::Handle filter = h5::createGroup(g, "safety_filter");
+    h5::writeU64(filter, "robot", rowsOf(with_filter));
+    std::vector<const BarrierFilterParams*> filters;
+    for (const std::size_t i : with_filter) filters.push_back(&*scene.robots[i].safety_filter);
+    writeStructTable(h5::createGroup(filter, "params"), filters);
+  }
+
   const h5::Handle amcl = h5::createGroup(g, "amcl");
   h5::writeU64(amcl, "robot", rowsOf(with_amcl));
   std::vector<const AmclParams*> params;
@@ -537,6 +550,16 @@ void readRobots(const Reader& rd, const h5::Handle& s, Scene& scene) {
   const auto lasers = readStructTable<LaserParams>(rd, rd.group(laser, "params", lkey + "/params"),
                                                    lkey + "/params", names_of(with_laser));
   for (std::size_t k = 0; k < with_laser.size(); ++k) scene.robots[with_laser[k]].laser = lasers[k];
+
+  if (h5::exists(g, "safety_filter")) {
+    const std::string fkey = key + "/safety_filter";
+    const h5::Handle filter = rd.group(g, "safety_filter", fkey);
+    const std::vector<std::size_t> with_filter = robotRows(rd, filter, fkey, n);
+    const auto filters = readStructTable<BarrierFilterParams>(
+        rd, rd.group(filter, "params", fkey + "/params"), fkey + "/params", names_of(with_filter));
+    for (std::size_t k = 0; k < with_filter.size(); ++k)
+      scene.robots[with_filter[k]].safety_filter = filters[k];
+  }
 
   const std::string akey = key + "/amcl";
   const h5::Handle amcl = rd.group(g, "amcl", akey);

@@ -446,6 +446,31 @@ const ControllerInfo& readController(MapReader c, const ControllerRegistry& regi
   return *info;
 }
 
+// safety_filter: the barrier filter's parameters, checked against the robot's own body and
+// sensors (whether it can hear anyone is checked once every robot is read).
+void readSafetyFilter(MapReader& r, RobotSpec& rs) {
+  if (!r.has("safety_filter")) {
+    r.consume("safety_filter");
+    return;
+  }
+  MapReader fr = r.map("safety_filter");
+  const BarrierFilterParams f = readFields(fr, BarrierFilterParams::schema());
+  // Two bodies whose look-ahead points keep D_s apart cannot touch only if D_s covers both
+  // bodies' half diagonals and look-aheads.
+  const double needed = std::hypot(rs.body.length, rs.body.width) + 2.0 * f.look_ahead;
+  if (f.safe_distance < needed)
+    throw fr.error(
+        "safe_distance",
+        cat("safe_distance ", formatNumber(f.safe_distance),
+            " m is smaller than the robot's body: two bodies of diagonal ",
+            formatNumber(std::hypot(rs.body.length, rs.body.width)), " m with look-ahead ",
+            formatNumber(f.look_ahead), " m can touch below ", formatNumber(needed), " m"));
+  if (f.use_laser && !rs.laser)
+    throw fr.error("use_laser", "use_laser needs a laser: add robots." + rs.name + ".laser");
+  fr.finish();
+  rs.safety_filter = f;
+}
+
 RobotSpec readRobot(MapReader r, const std::string& name, const ScenarioSpec& spec,
                     const ControllerRegistry& registry) {
   const std::string& scenario_file = spec.source_file;
@@ -464,6 +489,7 @@ RobotSpec readRobot(MapReader r, const std::string& name, const ScenarioSpec& sp
   } else {
     r.consume("path");
   }
+  readSafetyFilter(r, rs);
   const ControllerInfo& info = readController(r.map("controller"), registry, rs);
   if (info.needs_path && !rs.path)
     throw r.error("path", "controller '" + rs.controller_type + "' needs a path");
@@ -501,6 +527,16 @@ void readRobots(MapReader& top, ScenarioSpec& spec, const ControllerRegistry& re
                             formatNumber(spec.robots[pair->first].start.x) + ", " +
                             formatNumber(spec.robots[pair->first].start.y) + ")");
   checkFormationGraph(spec, robots);
+  // A filter hears only the other filtered robots' announcements (and sees its laser).
+  const auto filtered =
+      std::count_if(spec.robots.begin(), spec.robots.end(),
+                    [](const RobotSpec& r) { return r.safety_filter.has_value(); });
+  for (const RobotSpec& r : spec.robots)
+    if (r.safety_filter && filtered < 2 && !r.safety_filter->use_laser)
+      throw robots.map(r.name).error(
+          "safety_filter",
+          "the filter can hear nobody: no other robot has a safety_filter to announce its pose, "
+          "and use_laser is false");
 }
 
 // What lasers see and AMCL localises in is built only when some robot has a laser.

@@ -1,6 +1,7 @@
 #include "sim/simulation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -39,10 +40,20 @@ struct RobotState {
   std::vector<std::uint8_t> beams_read;  // the beams the scan's readers read; empty: all
   std::unique_ptr<AmclLocalizer> amcl;
   bool controller_reads_laser = false;  // ControllerInfo::reads_laser
+  bool filter_reads_laser = false;      // safety_filter.use_laser
   ControlOutput output;                 // scratch of the control step
+  // With a safety filter: the controller's command (cmd is the filtered one), the filter, what
+  // it did over the run and this tick's reading of it.
+  Twist nominal;
+  std::optional<BarrierFilter> filter;
+  FilterOutcome::State filter_state = FilterOutcome::State::kPassed;
+  std::uint64_t filter_ticks = 0, filter_modified = 0, filter_braked = 0, filter_brakes = 0;
+  std::array<double, 3> filter_reading{};
 };
 
 constexpr const char* kScanSeries = "scan";  // the laser's ranges in the run file
+// The safety filter's state (0 passed, 1 modified, 2 braked) and the nominal v, omega, per tick.
+constexpr const char* kFilterSeries = "safety_filter";
 
 // Static bodies before any robot, in the geometry's order.
 void addStaticGeometry(PhysicsWorld& physics, const StaticGeometry& g) {
@@ -61,14 +72,30 @@ void writeFormationAttrs(const FormationGoal& g, RobotResult& rr) {
   }
 }
 
+// A filtered robot's record of its filter: the fraction of ticks it changed or braked the
+// command, the ticks it braked and how often it began to.
+void writeFilterMetrics(const RobotState& r, MetricMap& out) {
+  if (!r.filter) return;
+  const double ticks = static_cast<double>(std::max<std::uint64_t>(1, r.filter_ticks));
+  out["filter_active"] = static_cast<double>(r.filter_modified + r.filter_braked) / ticks;
+  out["filter_braked"] = static_cast<double>(r.filter_braked) / ticks;
+  out["filter_brakes"] = static_cast<double>(r.filter_brakes);
+}
+
 }  // namespace
 
 struct Simulation::State {
   const ScenarioSpec& spec;
   PhysicsWorld physics;
   Network network;
+  // The safety filters' announcements travel apart from the controllers' messages, so a
+  // controller never reads them and a run without filters has exactly the traffic it had.
+  Network safety_network;
+  bool any_filter = false;
   std::vector<RobotState> robots;
   std::vector<std::vector<Message>> inboxes;
+  std::vector<std::vector<Message>> safety_inboxes;
+  std::uint64_t safety_seq = 0;
   std::uint64_t tick = 0;
   std::uint64_t seq = 0;
   bool all_finished = false;
@@ -95,7 +122,7 @@ struct Simulation::State {
   std::vector<ParticleCloud> clouds;            // scratch: the clouds the recorder may keep
 
   State(const ScenarioSpec& s, const ControllerRegistry& registry)
-      : spec(s), physics(s.dt), network(s.seed) {
+      : spec(s), physics(s.dt), network(s.seed), safety_network(streamSeed(s.seed, "", "safety")) {
     addStaticGeometry(physics, spec.built_world.geometry);
     physics.setRobotCollisions(spec.world.robot_collisions);
     physics.setStepEveryBody(spec.world.step_every_body);
@@ -130,10 +157,12 @@ struct Simulation::State {
                                     "'; valid types: " + registry.typeList());
       r.controller = info->create();
       r.controller_reads_laser = info->reads_laser;
+      r.filter_reads_laser = rs.laser && rs.safety_filter && rs.safety_filter->use_laser;
       r.controller->configure(rs.controller_params, controllerContext(spec, rs));
       r.controller->reset(r.estimate);
       // A scan that only the filter reads needs only the filter's beams.
-      if (r.laser && r.amcl && !rs.record_scans && !r.controller_reads_laser) {
+      if (r.laser && r.amcl && !rs.record_scans && !r.controller_reads_laser &&
+          !r.filter_reads_laser) {
         r.beams_read = r.amcl->beamsRead(static_cast<std::size_t>(rs.laser->beams));
         r.laser->caster().prepareHitBounds();  // here, not in the tick loop
       }
@@ -149,6 +178,7 @@ struct Simulation::State {
         if (o.from == rs.leader && o.to == rs.name) params = o.params;
       network.addLink(l, static_cast<int>(i), rs.leader, rs.name, params);
     }
+    buildFilters();
     buildObservers();
     sense_positions.resize(robots.size());
     grid_bodies.resize(robots.size());
@@ -160,8 +190,25 @@ struct Simulation::State {
       max_body_reach = std::max(max_body_reach, 0.5 * std::hypot(rs.body.length, rs.body.width));
     std::size_t scans_read = 0;
     for (const RobotState& r : robots)
-      scans_read += r.laser && (r.spec->record_scans || r.controller_reads_laser || r.amcl);
+      scans_read += r.laser && (r.spec->record_scans || r.controller_reads_laser ||
+                                r.filter_reads_laser || r.amcl);
     prepare_every_body = 4 * scans_read >= robots.size();
+  }
+
+  // Each filtered robot announces to every other filtered robot.
+  void buildFilters() {
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      const RobotSpec& rs = spec.robots[i];
+      if (!rs.safety_filter) continue;
+      any_filter = true;
+      const FilterLimits limits{rs.body.maxSpeed(), 0.5 * rs.body.wheel_separation};
+      robots[i].filter.emplace(*rs.safety_filter, limits, robots.size(), spec.dt);
+      for (std::size_t j = 0; j < robots.size(); ++j)
+        if (j != i && spec.robots[j].safety_filter)
+          safety_network.addLink(static_cast<int>(i), static_cast<int>(j), rs.name,
+                                 spec.robots[j].name, spec.network);
+    }
+    if (any_filter) safety_inboxes.resize(robots.size());
   }
 
   // The metrics and the recorder: what each robot is measured on and which series it keeps.
@@ -183,6 +230,7 @@ struct Simulation::State {
         rec.readings.push_back(kScanSeries);
         rec.reading_every.push_back(static_cast<std::uint64_t>(r.spec->laser->every));
       }
+      if (r.filter) rec.readings.push_back(kFilterSeries);  // every tick
       rec.formation = m.formation.has_value();
       rec.localized = m.localized;
       if (r.amcl && r.spec->amcl->record_particles_every) {
@@ -196,8 +244,11 @@ struct Simulation::State {
     // Everything a run records is known now: no allocation in the tick loop from here on.
     metrics->reserve(static_cast<std::size_t>(spec.max_ticks));
     std::vector<std::size_t> beams;
-    for (const RobotState& r : robots)
-      beams.push_back(r.spec->laser ? static_cast<std::size_t>(r.spec->laser->beams) : 0);
+    for (const RobotState& r : robots) {
+      const std::size_t laser_beams =
+          r.spec->laser ? static_cast<std::size_t>(r.spec->laser->beams) : 0;
+      beams.push_back(r.filter ? std::max<std::size_t>(laser_beams, 3) : laser_beams);
+    }
     recorder->reserve(spec.max_ticks, beams);
     robot_ticks.resize(robots.size());
     readings.resize(robots.size());
@@ -222,7 +273,9 @@ struct Simulation::State {
     sense();
     localize();
     network.deliver(tick, inboxes);  // 3 communicate
+    if (any_filter) hearAnnouncements();
     control();
+    if (any_filter) filterCommands();  // 4b safety filter
     actuate();
     physics.step();  // 6 physics
     countWheels();
@@ -240,7 +293,7 @@ struct Simulation::State {
       const bool due = r.laser && tick % static_cast<std::uint64_t>(r.spec->laser->every) == 0;
       // A due scan that nobody reads is skipped, not cast (it would not change any result).
       r.scanned = due && (r.spec->record_scans || r.controller_reads_laser ||
-                          (r.amcl && r.amcl->wantsScan(r.odom.pose())));
+                          r.filter_reads_laser || (r.amcl && r.amcl->wantsScan(r.odom.pose())));
       if (due && !r.scanned) r.laser->skipScan();
       if (r.scanned) scan(i);
     }
@@ -329,6 +382,7 @@ struct Simulation::State {
     out.outbox.clear();
     r.controller->compute(obs, out);
     r.cmd = out.cmd;
+    r.nominal = out.cmd;
     r.waiting = out.waiting;
     inboxes[i].clear();
     for (Message& m : out.outbox) {
@@ -336,6 +390,42 @@ struct Simulation::State {
       m.sent_tick = tick;
       m.seq = seq++;
       network.send(static_cast<int>(i), m, tick);
+    }
+  }
+
+  // 3b: the filters learn where their neighbours were, as announced.
+  void hearAnnouncements() {
+    safety_network.deliver(tick, safety_inboxes);
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      if (!robots[i].filter) continue;
+      for (const Message& m : safety_inboxes[i])
+        robots[i].filter->hear(static_cast<std::size_t>(spec.robotIndex(m.from)), m.data,
+                               m.sent_tick);
+      safety_inboxes[i].clear();
+    }
+  }
+
+  // 4b safety filter: every tick (the neighbours move between control steps), from the held
+  // nominal command; then the robot announces its pose and the command it will drive.
+  void filterCommands() {
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      RobotState& r = robots[i];
+      if (!r.filter) continue;
+      const LaserScan* scan = r.laser && r.filter->params().use_laser ? &r.scan : nullptr;
+      const FilterOutcome o = r.filter->filter(r.estimate, r.nominal, tick, scan,
+                                               r.laser ? r.spec->laser->mount : Pose2{});
+      r.cmd = o.cmd;
+      ++r.filter_ticks;
+      r.filter_modified += o.state == FilterOutcome::State::kModified;
+      r.filter_braked += o.state == FilterOutcome::State::kBraked;
+      r.filter_brakes += o.state == FilterOutcome::State::kBraked &&
+                         r.filter_state != FilterOutcome::State::kBraked;
+      r.filter_state = o.state;
+      r.filter_reading = {static_cast<double>(o.state), r.nominal.v, r.nominal.omega};
+      if (!r.filter->announces(tick)) continue;
+      Message m{kTopicSafetyPose, r.spec->name, tick, safety_seq++,
+                r.filter->announcement(r.estimate, r.cmd)};
+      safety_network.send(static_cast<int>(i), m, tick);
     }
   }
 
@@ -409,6 +499,7 @@ struct Simulation::State {
       t.particles = r.amcl ? r.amcl->particleCount() : 0;
       readings[i].clear();
       if (r.scanned && r.spec->record_scans) readings[i].push_back({kScanSeries, r.scan.ranges});
+      if (r.filter) readings[i].push_back({kFilterSeries, r.filter_reading});
       t.readings = readings[i];
     }
     return {tick, spec.dt, static_cast<double>(tick + 1) * spec.dt, robot_ticks};
@@ -445,6 +536,7 @@ const LaserScan* Simulation::latestScan(std::size_t i) const {
 MetricMap Simulation::metrics(std::size_t i) const {
   MetricMap out;
   state_->metrics->write(i, out);
+  writeFilterMetrics(state_->robots[i], out);
   return out;
 }
 RunResult Simulation::result() const { return collect(*state_, /*take=*/false); }
@@ -474,6 +566,7 @@ RunResult Simulation::collect(State& s, bool take) {
       for (const Vec2& p : r.spec->path->points())
         rr.path_xy.insert(rr.path_xy.end(), {p.x(), p.y()});
     s.metrics->write(i, rr.metrics);
+    writeFilterMetrics(r, rr.metrics);
     out.robots.push_back(std::move(rr));
   }
   return out;

@@ -22,6 +22,7 @@
 #include "path/path.hpp"
 #include "robot/odometry.hpp"
 #include "robot/volksbot.hpp"
+#include "safety/barrier_filter.hpp"
 #include "sensors/laser.hpp"
 
 namespace formsim {
@@ -66,6 +67,9 @@ struct RobotSpec {
   bool record_scans = false;     ///< write every scan to the run file
   std::optional<AmclSpec> amcl;  ///< with LocalizationKind::kAmcl
   std::string leader;            ///< empty for none
+  /// `safety_filter`: the command is filtered after control, the pose announced to every other
+  /// robot with a filter (over links with `network`'s settings).
+  std::optional<BarrierFilterParams> safety_filter;
 };
 
 struct ScenarioSpec {

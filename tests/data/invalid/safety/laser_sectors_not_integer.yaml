@@ -1,0 +1,13 @@
+# expect: robots.a.safety_filter.laser_sectors
+# line: 8
+robots:
+  a:
+    start: [0, 0, 0]
+    path: {type: line}
+    controller: {type: giovanni}
+    safety_filter: {type: barrier, laser_sectors: 2.5}
+  b:
+    start: [0, 3, 0]
+    path: {type: line, from: [0, 3], to: [5, 3]}
+    controller: {type: giovanni}
+    safety_filter: {type: barrier}
