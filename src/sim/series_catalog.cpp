@@ -32,6 +32,11 @@ constexpr std::array kSeries = {
     SeriesDescription{"contact_time", "s", "the time of each contact begin"},
     SeriesDescription{"waiting", "1", "1 at the records where a safety rule held the robot",
                       "time"},
+    SeriesDescription{"safety_filter", "1, m/s, rad/s",
+                      "safety filter, every tick: state (0 passed, 1 changed, 2 braked) and the "
+                      "controller's nominal v, omega",
+                      "safety_filter_time"},
+    SeriesDescription{"safety_filter_time", "s", "the start of each tick the safety filter ran"},
     SeriesDescription{"particle_time", "s", "the time of each kept particle cloud"},
     SeriesDescription{"particle_offset", "1",
                       "cloud k is rows [offset[k], offset[k + 1]) of particle_pose/weight"},
