@@ -7,7 +7,7 @@ function(formsim_bench name)
   target_compile_definitions(${name} PRIVATE FORMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()
 
-foreach(dir sim localization scale)
+foreach(dir sim localization scale safety)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt AND NOT dir IN_LIST FORMSIM_EXCLUDE)
     add_subdirectory(${dir})
   endif()

@@ -37,3 +37,6 @@ add_dependencies(swarm_test formsim)
 # Issue 12: no heap allocation in the tick loop (a counting operator new of its own binary).
 formsim_test(tick_allocation_test SOURCES tick_allocation_test.cpp scenario_runs.cpp
              DEPS formsim::scenario formsim::sim)
+# Issue 24: the barrier-certificate safety filter by simulation (crossing, swap of 8, brake).
+formsim_test(safety_filter_test SOURCES safety_filter_test.cpp scenario_runs.cpp
+             DEPS formsim::scenario formsim::sim)
