@@ -56,6 +56,7 @@ BarrierFilter::BarrierFilter(const BarrierFilterParams& params, const FilterLimi
       static_cast<Eigen::Index>(4 + robots + static_cast<std::size_t>(params.laser_sectors));
   A_.resize(capacity, 2);
   b_.resize(capacity);
+  solver_.reserve(2, capacity);
 }
 
 MessageData BarrierFilter::announcement(const Pose2& estimate, const Twist& cmd) const {

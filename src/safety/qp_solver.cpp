@@ -23,15 +23,9 @@ Givens givens(double a, double b) {
 
 }  // namespace
 
-// Internally the constraints are Goldfarb and Idnani's n_i' x >= c_i with n_i = -A_i', c_i = -b_i,
-// so their multipliers u are lambda's entries.
-QpResult DenseQpSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& H,
-                              const Eigen::Ref<const Eigen::VectorXd>& g,
-                              const Eigen::Ref<const Eigen::MatrixXd>& A,
-                              const Eigen::Ref<const Eigen::VectorXd>& b) {
-  const Eigen::Index n = H.rows();
-  const Eigen::Index m = A.rows();
-  QpResult result;
+void DenseQpSolver::reserve(Eigen::Index n, Eigen::Index m) {
+  if (lambda_.size() < m) lambda_.resize(m);
+  active_.reserve(static_cast<std::size_t>(n + 1));
   if (L_.rows() != n) {
     L_.resize(n, n);
     J_.resize(n, n);
@@ -43,7 +37,18 @@ QpResult DenseQpSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& H,
     u_.resize(n);
     np_.resize(n);
   }
-  if (lambda_.size() < m) lambda_.resize(m);
+}
+
+// Internally the constraints are Goldfarb and Idnani's n_i' x >= c_i with n_i = -A_i', c_i = -b_i,
+// so their multipliers u are lambda's entries.
+QpResult DenseQpSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& H,
+                              const Eigen::Ref<const Eigen::VectorXd>& g,
+                              const Eigen::Ref<const Eigen::MatrixXd>& A,
+                              const Eigen::Ref<const Eigen::VectorXd>& b) {
+  const Eigen::Index n = H.rows();
+  const Eigen::Index m = A.rows();
+  QpResult result;
+  reserve(n, m);
   m_ = m;
   active_.clear();
   lambda_.head(m).setZero();

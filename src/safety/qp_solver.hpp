@@ -49,6 +49,10 @@ class DenseQpSolver {
                  const Eigen::Ref<const Eigen::MatrixXd>& A,
                  const Eigen::Ref<const Eigen::VectorXd>& b);
 
+  /// Makes room for problems of up to n variables and m rows, so that solving them allocates
+  /// nothing.
+  void reserve(Eigen::Index n, Eigen::Index m);
+
   /// The solution (or last iterate) of the last solve, n values.
   const Eigen::VectorXd& x() const { return x_; }
   /// One multiplier per row of A (0 for the inactive ones): H x + g + A' lambda = 0.

@@ -208,7 +208,11 @@ struct Simulation::State {
           safety_network.addLink(static_cast<int>(i), static_cast<int>(j), rs.name,
                                  spec.robots[j].name, spec.network);
     }
-    if (any_filter) safety_inboxes.resize(robots.size());
+    if (any_filter) {
+      safety_inboxes.resize(robots.size());
+      // Room for a few ticks' announcements from everyone (jitter bunches them).
+      for (std::vector<Message>& inbox : safety_inboxes) inbox.reserve(4 * robots.size());
+    }
   }
 
   // The metrics and the recorder: what each robot is measured on and which series it keeps.

@@ -122,5 +122,9 @@ TEST(TickAllocations, NoneInALaserSwarmThatRecordsItsScans) {
   EXPECT_EQ(allocationsWhileTicking(spec, 200, 2000), 0);
 }
 
+// Issue 24: the safety filters' announcements, QPs and series.
+TEST(TickAllocations, NoneWithSafetyFilters) {
+  EXPECT_EQ(allocationsWhileTicking(loadShipped("swap8_barrier"), 200, 2000), 0);
+}
 }  // namespace
 }  // namespace formsim
