@@ -30,6 +30,7 @@ CASES = [
     ("platoon_10", 2, {"duration": 40}, "stretch"),
     ("platoon_50", 1, {"duration": 10}, "run"),
     ("v_formation", 6, {"duration": 40}, "tick"),
+    ("swap8_barrier", 2, {"duration": 15}, "stretch"),
 ]
 
 
