@@ -150,12 +150,27 @@ void writeRobots(const h5::Handle& s, const Scene& scene) {
   for (const std::size_t i : with_laser) lasers.push_back(&*scene.robots[i].laser);
   writeStructTable(h5::createGroup(laser, "params"), lasers);
 
-  // The formations the scenario gives (robots.<name>.formation), in the same way.
-  const h5::Handle formation = h5::createGroup(g, "formation");
-  h5::writeU64(formation, "robot", rowsOf(with_formation));
-  std::vector<const FormationSpec*> formations;
-  for (const std::size_t i : with_formation) formations.push_back(&*scene.robots[i].formation);
-  writeStructTable(h5::createGroup(formation, "params"), formations);
+  // The formations the scenario gives (robots.<name>.formation), in the same way, and only
+  // when some robot has one.
+  if (!with_formation.empty()) {
+    const h5::Handle formation = h5::createGroup(g, "formation");
+    h5::writeU64(formation, "robot", rowsOf(with_formation));
+    std::vector<const FormationSpec*> formations;
+    for (const std::size_t i : with_formation) formations.push_back(&*scene.robots[i].formation);
+    writeStructTable(h5::createGroup(formation, "params"), formations);
+  }
+  // Safety filters, like the lasers; only when some robot has one, so that the scene of a run
+  // without filters is the file it was before filters existed.
+  std::vector<std::size_t> with_filter;
+  for (std::size_t i = 0; i < scene.robots.size(); ++i)
+    if (scene.robots[i].safety_filter) with_filter.push_back(i);
+  if (!with_filter.empty()) {
+    const h5::Handle filter = h5::createGroup(g, "safety_filter");
+    h5::writeU64(filter, "robot", rowsOf(with_filter));
+    std::vector<const BarrierFilterParams*> filters;
+    for (const std::size_t i : with_filter) filters.push_back(&*scene.robots[i].safety_filter);
+    writeStructTable(h5::createGroup(filter, "params"), filters);
+  }
 
   const h5::Handle amcl = h5::createGroup(g, "amcl");
   h5::writeU64(amcl, "robot", rowsOf(with_amcl));
@@ -547,19 +562,28 @@ void readRobots(const Reader& rd, const h5::Handle& s, Scene& scene) {
   for (std::size_t k = 0; k < with_laser.size(); ++k) scene.robots[with_laser[k]].laser = lasers[k];
 
   // Files written before formsim measured scenario formations have no such group: none.
-  const std::string fkey = key + "/formation";
-  if (rd.has(g, "formation", fkey)) {
-    const h5::Handle formation = rd.group(g, "formation", fkey);
-    const std::vector<std::size_t> with_formation = robotRows(rd, formation, fkey, n);
+  const std::string gkey = key + "/formation";
+  if (rd.has(g, "formation", gkey)) {
+    const h5::Handle formation = rd.group(g, "formation", gkey);
+    const std::vector<std::size_t> with_formation = robotRows(rd, formation, gkey, n);
     const auto formations =
-        readStructTable<FormationSpec>(rd, rd.group(formation, "params", fkey + "/params"),
-                                       fkey + "/params", names_of(with_formation));
+        readStructTable<FormationSpec>(rd, rd.group(formation, "params", gkey + "/params"),
+                                       gkey + "/params", names_of(with_formation));
     for (std::size_t k = 0; k < with_formation.size(); ++k) {
       RobotSpec& r = scene.robots[with_formation[k]];
       if (r.leader.empty())
-        throw rd.error(fkey + "/robot", r.name + ": a formation for a robot without a leader");
+        throw rd.error(gkey + "/robot", r.name + ": a formation for a robot without a leader");
       r.formation = formations[k];
     }
+  }
+  if (h5::exists(g, "safety_filter")) {
+    const std::string fkey = key + "/safety_filter";
+    const h5::Handle filter = rd.group(g, "safety_filter", fkey);
+    const std::vector<std::size_t> with_filter = robotRows(rd, filter, fkey, n);
+    const auto filters = readStructTable<BarrierFilterParams>(
+        rd, rd.group(filter, "params", fkey + "/params"), fkey + "/params", names_of(with_filter));
+    for (std::size_t k = 0; k < with_filter.size(); ++k)
+      scene.robots[with_filter[k]].safety_filter = filters[k];
   }
 
   const std::string akey = key + "/amcl";

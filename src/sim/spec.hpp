@@ -22,6 +22,7 @@
 #include "path/path.hpp"
 #include "robot/odometry.hpp"
 #include "robot/volksbot.hpp"
+#include "safety/barrier_filter.hpp"
 #include "sensors/laser.hpp"
 
 namespace formsim {
@@ -68,6 +69,9 @@ struct RobotSpec {
   std::string leader;            ///< empty for none
   /// `formation`: what the metrics judge it against instead of its controller's goal.
   std::optional<FormationSpec> formation;
+  /// `safety_filter`: the command is filtered after control, the pose announced to every other
+  /// robot with a filter (over links with `network`'s settings).
+  std::optional<BarrierFilterParams> safety_filter;
 };
 
 struct ScenarioSpec {

@@ -41,3 +41,6 @@ formsim_test(tick_allocation_test SOURCES tick_allocation_test.cpp scenario_runs
 # converge by simulation from offset starts.
 formsim_test(baseline_formation_test SOURCES baseline_formation_test.cpp scenario_runs.cpp
              DEPS formsim::scenario formsim::sim)
+# Issue 24: the barrier-certificate safety filter by simulation (crossing, swap of 8, brake).
+formsim_test(safety_filter_test SOURCES safety_filter_test.cpp scenario_runs.cpp
+             DEPS formsim::scenario formsim::sim)

@@ -36,6 +36,7 @@ CASES = [
     ("virtual_structure_wedge", 4, {"duration": 20}, "stretch"),
     ("wedge5", 2, {"duration": 30}, "tick"),
     ("warehouse_gap", 3, {"duration": 20}, "stretch"),
+    ("swap8_barrier", 2, {"duration": 15}, "stretch"),
 ]
 
 
