@@ -19,9 +19,14 @@ localizations:
   odometry: {localization: odometry, encoders.noise_density: 0.00055}
   amcl: {localization: amcl}
 
+# Without a filter, and with the barrier-certificate safety filter on every robot
+# (docs/scenario.md, robots.<name>.safety_filter), keeping look-ahead points 1 m apart.
 filters:
   off: null
+  barrier: {type: barrier, safe_distance: 1.0, gamma: 10, look_ahead: 0.05}
 
+# Every follower is judged against its place in the task (robots.<name>.formation), whatever
+# goal its controller declares, so that every row is measured by the same yardstick.
 # Each follower's parameters from its place in the task (docs/benchmark.md): {leader},
 # {place} = [along, left] from its leader (m, leader's frame), {along}, {left}, {distance},
 # {bearing} (rad), {root}, {root_place} (from the formation's leader), {second} and
@@ -64,9 +69,14 @@ tasks:
     places: {r1: [-2, 0], r2: [-2, 0], r3: [-2, 0], r4: [-2, 0], r5: [-2, 0], r6: [-2, 0],
              r7: [-2, 0], r8: [-2, 0], r9: [-2, 0]}
     localization: [truth, odometry]
+    measure: along_track   # a column: each judged by its distance behind its leader on the track
     set: {duration: 90}
   warehouse_gap:
     what: "A wedge of three on AMCL in nav2's warehouse map, through a 1.9 m gap narrower than the 2.4 m wedge: the formation must give way and form again."
     scenario: ../scenarios/warehouse_gap.yaml
     places: {left: [-1.2, 1.2], right: [-1.2, -1.2]}
     localization: [amcl]
+  swap8:
+    what: "The antipodal swap: 8 robots on a 4 m circle each drive through the centre to the opposite point (the collision test; no formation, the scenario's path followers)."
+    scenario: ../scenarios/swap8.yaml
+    localization: [odometry]

@@ -78,6 +78,10 @@ void expectSceneOf(const ScenarioSpec& spec, const Scene& s) {
     EXPECT_EQ(a.record_scans, b.record_scans) << at;
     ASSERT_EQ(a.laser.has_value(), b.laser.has_value()) << at;
     if (a.laser) expectSame(*a.laser, *b.laser, at + ".laser");
+    ASSERT_EQ(a.formation.has_value(), b.formation.has_value()) << at;
+    if (a.formation) expectSame(*a.formation, *b.formation, at + ".formation");
+    ASSERT_EQ(a.safety_filter.has_value(), b.safety_filter.has_value()) << at;
+    if (a.safety_filter) expectSame(*a.safety_filter, *b.safety_filter, at + ".safety_filter");
     ASSERT_EQ(a.amcl.has_value(), b.amcl.has_value()) << at;
     if (a.amcl) {
       expectSame(a.amcl->params, b.amcl->params, at + ".amcl");
@@ -149,7 +153,7 @@ TEST(SceneFile, EveryShippedScenarioRoundTrips) {
 }
 
 // What no shipped scenario sets: boxes, walls, per-link settings, outages, plugins, a global
-// AMCL start, another control rate.
+// AMCL start, another control rate, a scenario formation, a safety filter.
 TEST(SceneFile, TheRarerPartsRoundTrip) {
   ControllerRegistry registry = builtinControllers();
   ScenarioSpec spec =
@@ -173,6 +177,14 @@ TEST(SceneFile, TheRarerPartsRoundTrip) {
   spec.robots[0].record_scans = true;
   spec.record_events = true;
   spec.steady_after = 12.5;
+  FormationSpec formation;
+  formation.kind = "along_track";
+  formation.along_track = 1.75;
+  formation.band = 0.3;
+  spec.robots[1].formation = formation;
+  BarrierFilterParams filter;
+  filter.safe_distance = 1.25;
+  spec.robots[0].safety_filter = filter;
   expectSceneOf(spec, roundTrip(spec, "rare"));
 }
 

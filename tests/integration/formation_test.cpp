@@ -20,6 +20,32 @@ const Series& series(const RunResult& r, const std::string& robot, const std::st
   throw std::out_of_range(robot + "/" + name);
 }
 
+// robots.<name>.formation: the scenario's yardstick. Giving the offset follower its own offset
+// changes nothing; a controller that declares no goal (consensus) gets formation metrics by it.
+TEST(ScenarioFormation, TheFollowersOwnGoalMeasuresTheSameAndConsensusIsMeasuredByIt) {
+  const RunResult own = runShipped("eight_offset", {"duration=40"});
+  const RunResult given =
+      runShipped("eight_offset", {"duration=40", "robots.follower.formation={offset: [1, 1]}"});
+  EXPECT_EQ(own.hash(), given.hash());
+  const RunResult moved = runShipped(
+      "eight_offset", {"duration=40", "robots.follower.formation={offset: [1.5, 1], band: 0.2}"});
+  EXPECT_NE(metric(moved, "follower", "formation_error_mean"),
+            metric(own, "follower", "formation_error_mean"));
+  // The trajectories are the same: only what is measured moved.
+  EXPECT_EQ(series(moved, "follower", "truth").data, series(own, "follower", "truth").data);
+
+  const RunResult bare = runShipped("consensus4", {"duration=30"});
+  for (const RobotResult& r : bare.robots) EXPECT_EQ(r.metrics.count("formation_error_mean"), 0u);
+  // consensus4's r0 holds place (-1, 0.75) from its leader in world axes; the leader drives along
+  // +x, so that is (-1, 0.75) in its path frame too.
+  const RunResult measured =
+      runShipped("consensus4", {"duration=30", "robots.r0.formation={offset: [-1, 0.75]}"});
+  const double e = metric(measured, "r0", "formation_error_mean");
+  EXPECT_TRUE(std::isfinite(e));
+  EXPECT_LT(e, 0.6);
+  EXPECT_EQ(series(measured, "r0", "truth").data, series(bare, "r0", "truth").data);
+}
+
 TEST(DistanceFollower, HoldsTheDistanceFromACommonStart) {
   // Both start at P(0,0): both variants hold d_target to about 0.1 m; the thesis's (3.5)
   // errors were 0.137 m and 0.133 m (the start-up wait included).

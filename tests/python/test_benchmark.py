@@ -221,3 +221,16 @@ def test_place_variables_of_a_wedge(tmp_path):
     eight = [t for t in suite.tasks if t.id == "eight"][0]
     assert benchmark.applies(wedge, ll) and not benchmark.applies(eight, ll)
     assert not benchmark.applies(wedge, suite.controllers[0])  # distance follower: a column only
+
+
+def test_the_swap_with_filters_is_the_swap_and_a_filter_on_every_robot():
+    def lines(name):
+        with open(os.path.join(SCENARIOS, name)) as f:
+            return [line.split("#")[0].rstrip() for line in f
+                    if line.strip() and not line.startswith("#")]
+    plain, filtered = lines("swap8.yaml"), lines("swap8_barrier.yaml")
+    filters = [line for line in filtered if line.strip().startswith("safety_filter:")]
+    assert len(filters) == 8 and len(set(filters)) == 1
+    rest = [line for line in filtered if line not in filters]
+    assert [line for line in plain if not line.startswith("name:")] == \
+        [line for line in rest if not line.startswith("name:")]

@@ -37,6 +37,7 @@ CASES = [
     ("wedge5", 2, {"duration": 30}, "tick"),
     ("warehouse_gap", 3, {"duration": 20}, "stretch"),
     ("swap8_barrier", 2, {"duration": 15}, "stretch"),
+    ("swap8", 1, {"duration": 15}, "tick"),
 ]
 
 

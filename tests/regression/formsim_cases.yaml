@@ -27,3 +27,11 @@ cases:
     what: "wedge of three on AMCL through a gap narrower than the wedge (benchmark task)"
     scenario: "../../scenarios/warehouse_gap.yaml"
     mode: ensemble
+  - id: "swap8"
+    what: "antipodal swap of eight path followers without filters: they collide at the centre"
+    scenario: "../../scenarios/swap8.yaml"
+    mode: ensemble
+  - id: "swap8_barrier"
+    what: "the same with the barrier safety filter on every robot: no contact, a ring at the centre"
+    scenario: "../../scenarios/swap8_barrier.yaml"
+    mode: ensemble

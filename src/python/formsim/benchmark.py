@@ -128,6 +128,7 @@ class Task:
     localization: list
     networks: list
     set: dict = field(default_factory=dict)   # dotted key -> value, before the cell's own
+    measure: str = "offset"   # how every follower is judged: robots.<name>.formation's kind
 
 
 @dataclass
@@ -268,7 +269,7 @@ def load_suite(path):
         if problem:
             raise tl.error(problem, tid)
         t = tl.map(tid)
-        t.valid = ("what", "scenario", "places", "localization", "networks", "set")
+        t.valid = ("what", "scenario", "places", "localization", "networks", "set", "measure")
         scenario = os.path.normpath(os.path.join(here, t.value("scenario", kind=str)))
         leaders = _scenario_robots(scenario, lambda m: t.error(m, "scenario"))
         if not t.has("places") and not any(leaders.values()):
@@ -306,7 +307,13 @@ def load_suite(path):
                        else "a list of the suite's networks: " + ", ".join(networks))
         tasks.append(Task(id=tid, what=t.value("what", "", str), scenario=scenario,
                           places=places, leaders=leaders, robots=list(leaders),
-                          localization=loc, networks=nets, set=t.value("set", {}, dict)))
+                          localization=loc, networks=nets, set=t.value("set", {}, dict),
+                          measure=t.value("measure", "offset", str,
+                                          lambda v: None if v in ("offset", "along_track")
+                                          else "offset or along_track")))
+        if tasks[-1].measure == "along_track" and any(left != 0.0 or along >= 0.0 for along, left
+                                                      in places.values()):
+            raise t.error("along_track measures a column: every place [-d, 0], d > 0", "measure")
         t.finish()
     tl.finish()
     if not tasks:
@@ -436,6 +443,12 @@ def experiment_text(suite, cell):
         if robot in cell.task.places:
             params = _fill(cell.controller.params, place_variables(cell.task, robot))
             sets[f"robots.{robot}.controller"] = {"type": cell.controller.type, **params}
+            # One yardstick: every controller judged against the task's places, whatever goal
+            # it declares (or none).
+            along, left = cell.task.places[robot]
+            sets[f"robots.{robot}.formation"] = (
+                {"offset": [along, left]} if cell.task.measure == "offset"
+                else {"kind": "along_track", "along_track": -along})
         spec = suite.filters[cell.filter]
         if spec is not None:
             sets[f"robots.{robot}.safety_filter"] = spec
