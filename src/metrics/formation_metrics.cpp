@@ -86,6 +86,8 @@ void FormationMetrics::write(MetricMap& out) const {
   out["distance_error_rms_steady"] = steady_.rms();
   out["formation_error_sum"] = formation_error_.sum();  // (2.12)
   out["formation_error_mean"] = formation_error_.mean();
+  out["formation_error_rms"] = formation_error_.rms();
+  out["formation_error_max"] = formation_error_.max();
   out["formation_error_integral"] = integral_;
   out["time_in_formation"] = ticks_ > 0.0 ? in_band_ticks_ / ticks_ : 0.0;
   out["wait_time"] = wait_time_;

@@ -37,7 +37,8 @@ void RunMetrics::add(const TickView& tick) {
     r.tracking.add(t.estimate, t.truth, t.odom);
     // Against the truth the estimate was formed from, not the truth after the step.
     if (r.localization) r.localization->add(t.estimate, t.truth_before);
-    r.tracking.addContacts(t.contacts_begun, t.touching, tick.dt);
+    r.tracking.addContacts(t.contacts_begun, t.robot_contacts_begun, t.touching, tick.dt);
+    r.tracking.addCommand(t.cmd);
   }
 }
 

@@ -29,6 +29,7 @@ struct RobotTick {
   bool waiting = false;               ///< held by a safety rule
   bool finished = false;              ///< its controller has reported its task done
   int contacts_begun = 0;             ///< contacts that began in this tick's physics step
+  int robot_contacts_begun = 0;       ///< those of them with another robot
   bool touching = false;              ///< in contact after the step
   std::size_t particles = 0;          ///< AMCL's particle count (0 without AMCL)
   std::span<const Reading> readings;  ///< sensor readings to keep, taken this tick

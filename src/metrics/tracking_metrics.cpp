@@ -1,5 +1,6 @@
 #include "metrics/tracking_metrics.hpp"
 
+#include <cmath>
 #include <cstring>
 
 #include "metrics/percentile.hpp"
@@ -32,9 +33,18 @@ void TrackingMetrics::add(const Pose2& seen, const Pose2& truth, const Pose2& od
   has_sample_ = true;
 }
 
-void TrackingMetrics::addContacts(int begun, bool touching, double dt) {
+void TrackingMetrics::addContacts(int begun, int robots_begun, bool touching, double dt) {
   collisions_ += begun;
+  robot_collisions_ += robots_begun;
   if (touching) contact_time_ += dt;
+}
+
+// The integral of |dv/dt| + |domega/dt| over the run, for piecewise-constant commands: how much
+// the controller made the robot accelerate and turn (issue 24's control effort).
+void TrackingMetrics::addCommand(const Twist& cmd) {
+  if (last_cmd_)
+    control_effort_ += std::abs(cmd.v - last_cmd_->v) + std::abs(cmd.omega - last_cmd_->omega);
+  last_cmd_ = cmd;
 }
 
 void TrackingMetrics::write(MetricMap& out, double distance_travelled) const {
@@ -50,6 +60,8 @@ void TrackingMetrics::write(MetricMap& out, double distance_travelled) const {
   out["distance_travelled"] = distance_travelled;
   out["collisions"] = collisions_;
   out["contact_time"] = contact_time_;
+  out["robot_collisions"] = robot_collisions_;
+  out["control_effort"] = control_effort_;
 }
 
 }  // namespace formsim

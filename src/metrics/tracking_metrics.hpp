@@ -25,7 +25,10 @@ class TrackingMetrics {
   /// One sample: the pose the controller saw, the true pose, the odometry pose.
   void add(const Pose2& seen, const Pose2& truth, const Pose2& odom);
   /// Adds contact counts: `begun` contact begin events this tick, `touching` whether in contact.
-  void addContacts(int begun, bool touching, double dt);
+  /// `begun` contacts began this tick, `robots_begun` of them with another robot; the robot
+  /// drove `cmd`.
+  void addContacts(int begun, int robots_begun, bool touching, double dt);
+  void addCommand(const Twist& cmd);
 
   void write(MetricMap& out, double distance_travelled) const;
   /// Makes room for `ticks` samples, so that add() does not allocate during the run.
@@ -47,7 +50,9 @@ class TrackingMetrics {
   std::vector<double> path_errors_;  // m, per tick, for the p95
   Pose2 last_truth_, last_odom_;
   bool has_sample_ = false;
-  double collisions_ = 0.0, contact_time_ = 0.0;
+  double collisions_ = 0.0, contact_time_ = 0.0, robot_collisions_ = 0.0;
+  double control_effort_ = 0.0;  // sum of |dv| + |domega| between ticks
+  std::optional<Twist> last_cmd_;
 };
 
 }  // namespace formsim

@@ -494,9 +494,12 @@ struct Simulation::State {
 
   // The view fills only the scratch it points into; the robots and the world are read.
   TickView tickView() {
-    for (RobotTick& t : robot_ticks) t.contacts_begun = 0;
-    for (const ContactEvent& c : physics.contactsBegun())
-      ++robot_ticks[static_cast<std::size_t>(c.robot)].contacts_begun;
+    for (RobotTick& t : robot_ticks) t.contacts_begun = t.robot_contacts_begun = 0;
+    for (const ContactEvent& c : physics.contactsBegun()) {
+      RobotTick& t = robot_ticks[static_cast<std::size_t>(c.robot)];
+      ++t.contacts_begun;
+      if (c.other >= 0) ++t.robot_contacts_begun;
+    }
     for (std::size_t i = 0; i < robots.size(); ++i) {
       const RobotState& r = robots[i];
       RobotTick& t = robot_ticks[i];

@@ -98,13 +98,25 @@ TEST(Determinism, RecordingTheScansChangesNothingTheFilterSees) {
 
 // The reference run's fingerprint. A deliberate change to the simulation updates it (the test
 // prints the new value); an accidental one - a float transform at -O2, a reordered draw - fails.
-constexpr std::uint64_t kGoldenEightSingle = 0xa4b7a4dfb49839a6ULL;
+constexpr std::uint64_t kGoldenEightSingle = 0x70f50e0713bc4a39ULL;
 
 TEST(Determinism, GoldenHashOfTheReferenceRun) {
   const RunResult r = runScenario(loadShipped("eight_single"), builtinControllers());
   char actual[32];
   std::snprintf(actual, sizeof actual, "0x%016llxULL", static_cast<unsigned long long>(r.hash()));
   EXPECT_EQ(r.hash(), kGoldenEightSingle) << "actual hash: " << actual;
+}
+
+// The hash covers every metric, so a metric added moves it. Without the metrics issue 24 added
+// (robot_collisions and control_effort for every robot; eight_single has no follower for
+// formation_error_rms and _max) the run is the one whose hash was 0xa4b7a4dfb49839a6 before
+// them: the new metrics changed what is measured, not what was simulated.
+TEST(Determinism, TheMetricsAddedLaterMovedNothingElse) {
+  RunResult r = runScenario(loadShipped("eight_single"), builtinControllers());
+  for (RobotResult& robot : r.robots)
+    for (const char* added : {"robot_collisions", "control_effort"})
+      ASSERT_EQ(robot.metrics.erase(added), 1u) << added;
+  EXPECT_EQ(r.hash(), 0xa4b7a4dfb49839a6ULL);
 }
 
 }  // namespace

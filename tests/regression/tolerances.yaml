@@ -17,6 +17,8 @@ rules:
   # moves averaged metrics by <= 5e-6, a 1e-3 change of a gain or speed by >= 1e-3.
   - {name: count, case: "*", metric: collisions, kind: abs, tol: 0,
      why: "integer contact count; any change is a change of behaviour"}
+  - {name: robot_count, case: "*", metric: robot_collisions, kind: abs, tol: 0,
+     why: "integer count of contacts with other robots; any change is a change of behaviour"}
   - {name: contact, case: "*", metric: contact_time, kind: abs, tol: 0.02,
      why: "contact duration (s); two ticks"}
   - {name: fraction, case: "*", metric: time_in_formation, kind: abs, tol: 0.005,

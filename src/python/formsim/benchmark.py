@@ -543,13 +543,20 @@ def _every(row, task, metric, how):
 
 COLUMNS = [
     ("formation error mean (m)", lambda r, t: _followers(r, t, "formation_error_mean")),
-    ("distance error RMS (m)", lambda r, t: _followers(r, t, "distance_error_rms")),
+    ("formation error RMS (m)", lambda r, t: _followers(r, t, "formation_error_rms")),
+    ("formation error max (m)", lambda r, t: _followers(r, t, "formation_error_max", np.max)),
     ("leader tracking RMS (m)", lambda r, t: _leaders(r, t, "tracking_error_rms")),
     ("min separation (m)", lambda r, t: _every(r, t, "min_separation", np.min)),
-    ("contacts", lambda r, t: _every(r, t, "collisions", np.sum)),
+    # A contact between two robots begins for both of them.
+    ("robot contacts", lambda r, t: _every(r, t, "robot_collisions", np.sum) / 2),
+    ("other contacts", lambda r, t: _every(r, t, "collisions", np.sum)
+     - _every(r, t, "robot_collisions", np.sum)),
     ("contact time (s)", lambda r, t: _every(r, t, "contact_time", np.sum)),
     ("time to formation (s)", lambda r, t: _followers(r, t, "time_to_formation", np.max)),
+    ("control effort", lambda r, t: _every(r, t, "control_effort", np.mean)),
     ("wait time (s)", lambda r, t: _followers(r, t, "wait_time", np.sum)),
+    ("filter active", lambda r, t: _every(r, t, "filter_active", np.mean)),
+    ("brakes", lambda r, t: _every(r, t, "filter_brakes", np.sum)),
     ("CPU s per run", lambda r, t: r.get("wall_time", math.nan)),
 ]
 
