@@ -1,7 +1,7 @@
 """Parallel efficiency of a sweep whose runs use a Python controller (issue 23's target: at least
 0.9 with 2 workers; not a test).
 
-    /usr/bin/python3 bench/python/sweep_bench.py [--build build/release] [--repeat 3] [--seeds 16]
+    /usr/bin/python3 bench/python/sweep_bench.py [--build build/release] [--repeat 3] [--seeds 64]
 
 `formsim sweep` of eight_single with examples/python/giovanni.py (`giovanni_py`) over --seeds
 seeds, with -j 1 and -j 2, interleaved, --repeat times; and the same with the built-in
@@ -49,7 +49,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--build", default=os.path.join(TOP, "build", "release"))
     parser.add_argument("--repeat", type=int, default=3)
-    parser.add_argument("--seeds", type=int, default=16)
+    parser.add_argument("--seeds", type=int, default=64)
     args = parser.parse_args()
     cli = os.path.join(args.build, "src", "cli", "formsim")
     print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores; "
