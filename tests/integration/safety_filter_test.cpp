@@ -6,8 +6,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "scenario_runs.hpp"
@@ -101,14 +103,17 @@ void expectSafe(const Approach& with, int seed) {
 }
 constexpr const char* kJitteryNetwork = "{latency: 5, jitter: 3, loss: 0.05}";
 
-TEST(SafetyFilter, CrossingPathFollowersCollideWithoutAndKeepTheirDistanceWith) {
+// Over the seeds: the pair of runs `make(seed)` gives (with the filter, without) comes closer than
+// `without_below` and touches without it, and keeps the safe distance with it.
+void expectSafeOverSeeds(const char* what, double without_below,
+                         const std::function<std::pair<ScenarioSpec, ScenarioSpec>(int)>& make) {
   double worst_with = std::numeric_limits<double>::infinity(), worst_without = 0.0;
   double worst_believed = worst_with;
   for (int seed = 1; seed <= kSeeds; ++seed) {
-    const std::string s = "seed=" + std::to_string(seed);
-    const Approach without = run(fromText(crossing(false, kJitteryNetwork), {s}));
-    const Approach with = run(fromText(crossing(true, kJitteryNetwork), {s}));
-    EXPECT_LT(without.closest, 0.6) << "seed " << seed;
+    const auto [with_spec, without_spec] = make(seed);
+    const Approach with = run(with_spec);
+    const Approach without = run(without_spec);
+    EXPECT_LT(without.closest, without_below) << "seed " << seed;
     EXPECT_GT(without.contacts, 0.0) << "seed " << seed;
     expectSafe(with, seed);
     worst_with = std::min(worst_with, with.closest);
@@ -116,15 +121,21 @@ TEST(SafetyFilter, CrossingPathFollowersCollideWithoutAndKeepTheirDistanceWith) 
     worst_without = std::max(worst_without, without.closest);
   }
   std::printf(
-      "crossing, %d seeds: closest approach without filter at most %.3f m, with at least "
-      "%.3f m (believed %.3f m)\n",
-      kSeeds, worst_without, worst_with, worst_believed);
+      "%s, %d seeds: closest approach without filter at most %.3f m, with at least %.3f m "
+      "(believed %.3f m)\n",
+      what, kSeeds, worst_without, worst_with, worst_believed);
+}
+
+TEST(SafetyFilter, CrossingPathFollowersCollideWithoutAndKeepTheirDistanceWith) {
+  expectSafeOverSeeds("crossing", 0.6, [](int seed) {
+    const std::string s = "seed=" + std::to_string(seed);
+    return std::make_pair(fromText(crossing(true, kJitteryNetwork), {s}),
+                          fromText(crossing(false, kJitteryNetwork), {s}));
+  });
 }
 
 TEST(SafetyFilter, AntipodalSwapOfEightKeepsTheSafeDistance) {
-  double worst_with = std::numeric_limits<double>::infinity(), worst_without = 0.0;
-  double worst_believed = worst_with;
-  for (int seed = 1; seed <= kSeeds; ++seed) {
+  expectSafeOverSeeds("swap8", 1.0, [](int seed) {
     ScenarioSpec with_spec =
         loadShipped("swap8_barrier",
                     {"seed=" + std::to_string(seed), "robots.r0.encoders.noise_density=0.00055",
@@ -132,19 +143,8 @@ TEST(SafetyFilter, AntipodalSwapOfEightKeepsTheSafeDistance) {
     with_spec.record_every = 100;
     ScenarioSpec without_spec = with_spec;
     for (RobotSpec& r : without_spec.robots) r.safety_filter.reset();
-    const Approach with = run(with_spec);
-    const Approach without = run(without_spec);
-    EXPECT_LT(without.closest, 1.0) << "seed " << seed;
-    EXPECT_GT(without.contacts, 0.0) << "seed " << seed;
-    expectSafe(with, seed);
-    worst_with = std::min(worst_with, with.closest);
-    worst_believed = std::min(worst_believed, with.closest_believed);
-    worst_without = std::max(worst_without, without.closest);
-  }
-  std::printf(
-      "swap8, %d seeds: closest approach without filter at most %.3f m, with at least "
-      "%.3f m (believed %.3f m)\n",
-      kSeeds, worst_without, worst_with, worst_believed);
+    return std::make_pair(with_spec, without_spec);
+  });
 }
 
 TEST(SafetyFilter, ChangesNoCommandWhenRobotsAreFarApart) {

@@ -108,6 +108,16 @@ class _Node:
     def map(self, name):
         return _Node(self.file, self.raw(name), self._sub(name))
 
+    def names(self):
+        """The keys of a map of named entries (tasks, controllers, ...), each checked to be a
+        name; every key is then valid here."""
+        self.valid = tuple(self.items)
+        for name in self.items:
+            problem = _nonempty_name(name)
+            if problem:
+                raise self.error(problem, name)
+        return list(self.items)
+
     def finish(self):
         for name in self.items:
             if name not in self.used:
@@ -197,12 +207,8 @@ def load_suite(path):
     networks = {"clean": {}}
     if top.has("networks"):
         nets = top.map("networks")
-        nets.valid = tuple(nets.items)
         networks = {}
-        for n in nets.items:
-            problem = _nonempty_name(n)
-            if problem:
-                raise nets.error(problem, n)
+        for n in nets.names():
             m = nets.map(n)
             m.valid = ("latency", "jitter", "loss")
             networks[n] = {k: m.value(k, kind=(int, float)) for k in m.valid if m.has(k)}
@@ -212,12 +218,8 @@ def load_suite(path):
     localizations = {k: {"localization": k} for k in ("truth", "odometry", "amcl")}
     if top.has("localizations"):
         ll = top.map("localizations")
-        ll.valid = tuple(ll.items)
         localizations = {}
-        for n in ll.items:
-            problem = _nonempty_name(n)
-            if problem:
-                raise ll.error(problem, n)
+        for n in ll.names():
             v = ll.value(n, kind=dict)
             if "localization" not in v:
                 raise ll.error("needs 'localization' (truth, odometry or amcl), and may set "
@@ -228,9 +230,8 @@ def load_suite(path):
     filters = {"off": None}
     if top.has("filters"):
         fl = top.map("filters")
-        fl.valid = tuple(fl.items)
         filters = {}
-        for n in fl.items:
+        for n in fl.names():
             v = fl.value(n)
             if v is not None and not isinstance(v, dict):
                 raise fl.error("expected null (no filter) or a safety_filter map", n)
@@ -241,11 +242,7 @@ def load_suite(path):
 
     controllers = []
     cl = top.map("controllers")
-    cl.valid = tuple(cl.items)
-    for cid in cl.items:
-        problem = _nonempty_name(cid)
-        if problem:
-            raise cl.error(problem, cid)
+    for cid in cl.names():
         c = cl.map(cid)
         c.valid = ("type", "params", "plugin", "column_only")
         plugin = c.value("plugin", "", str)
@@ -263,11 +260,7 @@ def load_suite(path):
 
     tasks = []
     tl = top.map("tasks")
-    tl.valid = tuple(tl.items)
-    for tid in tl.items:
-        problem = _nonempty_name(tid)
-        if problem:
-            raise tl.error(problem, tid)
+    for tid in tl.names():
         t = tl.map(tid)
         t.valid = ("what", "scenario", "places", "localization", "networks", "set", "measure")
         scenario = os.path.normpath(os.path.join(here, t.value("scenario", kind=str)))
