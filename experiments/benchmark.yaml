@@ -24,6 +24,9 @@ localizations:
 filters:
   off: null
   barrier: {type: barrier, safe_distance: 1.0, gamma: 10, look_ahead: 0.05}
+  # The same with the laser's returns as obstacles (robots with a laser): shelves and pillars,
+  # and the other robots where they truly are, whatever the robot believes.
+  barrier_laser: {type: barrier, safe_distance: 1.0, gamma: 10, look_ahead: 0.05, use_laser: true}
 
 # Every follower is judged against its place in the task (robots.<name>.formation), whatever
 # goal its controller declares, so that every row is measured by the same yardstick.
@@ -48,6 +51,7 @@ tasks:
     scenario: ../scenarios/eight_offset.yaml
     places: {follower: [1, 1]}
     localization: [truth, odometry]
+    filters: [off, barrier]
   eight_r15_amcl:
     what: "The same on AMCL in the lab map (laser, 300 particles a robot)."
     scenario: ../scenarios/eight_offset_amcl.yaml
@@ -58,11 +62,13 @@ tasks:
     scenario: ../scenarios/eight_offset_r1.yaml
     places: {follower: [1, 1]}
     localization: [truth, odometry]
+    filters: [off, barrier]
   wedge5:
     what: "A wedge of five: r0 leads around a circle, two wings of two, 1 m back and 1 m out."
     scenario: ../scenarios/wedge5.yaml
     places: {r1: [-1, 1], r2: [-1, -1], r3: [-1, 1], r4: [-1, -1]}
     localization: [truth, odometry]
+    filters: [off, barrier]
   platoon10:
     what: "A platoon of ten 2 m apart on a 20 m x 10 m rectangle (string stability down the chain)."
     scenario: ../scenarios/platoon_10.yaml
@@ -71,12 +77,15 @@ tasks:
     localization: [truth, odometry]
     measure: along_track   # a column: each judged by its distance behind its leader on the track
     set: {duration: 90}
+    filters: [off, barrier]
   warehouse_gap:
     what: "A wedge of three on AMCL in nav2's warehouse map, through a 1.9 m gap narrower than the 2.4 m wedge: the formation must give way and form again."
     scenario: ../scenarios/warehouse_gap.yaml
     places: {left: [-1.2, 1.2], right: [-1.2, -1.2]}
     localization: [amcl]
+    filters: [off, barrier, barrier_laser]
   swap8:
     what: "The antipodal swap: 8 robots on a 4 m circle each drive through the centre to the opposite point (the collision test; no formation, the scenario's path followers)."
     scenario: ../scenarios/swap8.yaml
     localization: [odometry]
+    filters: [off, barrier]

@@ -234,3 +234,15 @@ def test_the_swap_with_filters_is_the_swap_and_a_filter_on_every_robot():
     rest = [line for line in filtered if line not in filters]
     assert [line for line in plain if not line.startswith("name:")] == \
         [line for line in rest if not line.startswith("name:")]
+
+
+def test_a_task_runs_the_filters_it_names_and_off_is_a_name_not_false(tmp_path):
+    text = SUITE.replace("controllers:\n", "filters:\n  off: null\n  barrier: {type: barrier}\n"
+                         "controllers:\n").replace("    set: {duration: 10}\n",
+                                                   "    set: {duration: 10}\n    filters: [off]\n")
+    suite = benchmark.load_suite(write(tmp_path, text))
+    ids = {c.id for c in benchmark.cells(suite)}
+    assert ids == {"eight.offset.off", "eight.offset.barrier", "column.distance.off",
+                   "column.offset.off"}
+    with pytest.raises(formsim.ConfigError, match="a list of the suite's filters: off, barrier"):
+        benchmark.load_suite(write(tmp_path, text.replace("filters: [off]", "filters: [no]")))

@@ -108,6 +108,17 @@ class _Node:
     def map(self, name):
         return _Node(self.file, self.raw(name), self._sub(name))
 
+    def name_list(self, name, default, valid, what):
+        """A list of names as written (`off` stays the text "off", which YAML 1.1 would read as
+        false), each one of `valid` (the suite's `what`)."""
+        if name not in self.items:
+            return list(default)
+        node = self.raw(name)
+        if not isinstance(node, yaml.SequenceNode) or not node.value or not all(
+                isinstance(n, yaml.ScalarNode) and n.value in valid for n in node.value):
+            raise self.error(f"a list of the suite's {what}: " + ", ".join(valid), name)
+        return [n.value for n in node.value]
+
     def names(self):
         """The keys of a map of named entries (tasks, controllers, ...), each checked to be a
         name; every key is then valid here."""
@@ -139,6 +150,7 @@ class Task:
     networks: list
     set: dict = field(default_factory=dict)   # dotted key -> value, before the cell's own
     measure: str = "offset"   # how every follower is judged: robots.<name>.formation's kind
+    filters: list = None      # the suite's filter settings it runs with (None: every one)
 
 
 @dataclass
@@ -262,7 +274,8 @@ def load_suite(path):
     tl = top.map("tasks")
     for tid in tl.names():
         t = tl.map(tid)
-        t.valid = ("what", "scenario", "places", "localization", "networks", "set", "measure")
+        t.valid = ("what", "scenario", "places", "localization", "networks", "set", "measure",
+                   "filters")
         scenario = os.path.normpath(os.path.join(here, t.value("scenario", kind=str)))
         leaders = _scenario_robots(scenario, lambda m: t.error(m, "scenario"))
         if not t.has("places") and not any(leaders.values()):
@@ -292,15 +305,14 @@ def load_suite(path):
                 if a < b and leaders[a] == leaders[b] and places[a] == places[b]:
                     raise pl.error(f"'{a}' and '{b}' have the same place behind "
                                    f"'{leaders[a]}'", b)
-        loc = t.value("localization", [next(iter(localizations))], list,
-                      lambda v: None if v and all(x in localizations for x in v)
-                      else "a list of the suite's localizations: " + ", ".join(localizations))
-        nets = t.value("networks", list(networks), list,
-                       lambda v: None if v and all(x in networks for x in v)
-                       else "a list of the suite's networks: " + ", ".join(networks))
+        loc = t.name_list("localization", [next(iter(localizations))], localizations,
+                          "localizations")
+        task_filters = t.name_list("filters", filters, filters, "filters")
+        nets = t.name_list("networks", networks, networks, "networks")
         tasks.append(Task(id=tid, what=t.value("what", "", str), scenario=scenario,
                           places=places, leaders=leaders, robots=list(leaders),
                           localization=loc, networks=nets, set=t.value("set", {}, dict),
+                          filters=task_filters,
                           measure=t.value("measure", "offset", str,
                                           lambda v: None if v in ("offset", "along_track")
                                           else "offset or along_track")))
@@ -420,7 +432,7 @@ def cells(suite):
         for c in suite.controllers if task.places else [SCENARIO_CONTROLLERS]:
             if task.places and not applies(task, c):
                 continue
-            for f in suite.filters:
+            for f in task.filters if task.filters is not None else suite.filters:
                 out.append(Cell(task, c, f, [(loc, net) for loc in task.localization
                                              for net in task.networks]))
     return out
