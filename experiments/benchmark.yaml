@@ -64,7 +64,7 @@ tasks:
     localization: [truth, odometry]
     filters: [off, barrier]
   wedge5:
-    what: "A wedge of five: r0 leads around a circle, two wings of two, 1 m back and 1 m out."
+    what: "A wedge of five behind a leader on a lemniscate (a = 8 m), two wings of two, 1 m back and 1 m out."
     scenario: ../scenarios/wedge5.yaml
     places: {r1: [-1, 1], r2: [-1, -1], r3: [-1, 1], r4: [-1, -1]}
     localization: [truth, odometry]

@@ -132,6 +132,36 @@ Path makeCircle(const CircleParams& p) {
   return Path(repeatLaps(t.take(), p.laps));
 }
 
+Path makeLemniscate(const LemniscateParams& p) {
+  if (!(p.a > 0.0) || !(p.spacing > 0.0)) throw std::invalid_argument("a and spacing must be > 0");
+  // Arc length by a fine polyline in t (the curve has no closed-form length parametrisation),
+  // then points every `spacing` along it; the last point closes the lap on the first.
+  const double rot = p.rotation * kDeg;
+  const auto at = [&](double t) {
+    const double s = std::sin(t), c = std::cos(t), d = 1.0 + s * s;
+    const Vec2 q(p.a * c / d, p.a * s * c / d);
+    return Vec2(p.center.x() + std::cos(rot) * q.x() - std::sin(rot) * q.y(),
+                p.center.y() + std::sin(rot) * q.x() + std::cos(rot) * q.y());
+  };
+  constexpr int kFine = 20000;
+  const double t0 = std::numbers::pi / 2;
+  std::vector<Vec2> lap{at(t0)};
+  double along = 0.0, next = p.spacing;
+  Vec2 prev = lap.front();
+  for (int k = 1; k <= kFine; ++k) {
+    const Vec2 q = at(t0 - 2.0 * std::numbers::pi * k / kFine);
+    const double step = (q - prev).norm();
+    while (along + step >= next && step > 0.0) {
+      lap.push_back(prev + (next - along) / step * (q - prev));
+      next += p.spacing;
+    }
+    along += step;
+    prev = q;
+  }
+  if ((lap.back() - lap.front()).norm() > 1e-9 * p.a) lap.push_back(lap.front());
+  return Path(repeatLaps(std::move(lap), p.laps));
+}
+
 Path makeRectangle(const RectangleParams& p) {
   if (!(p.width > 0.0) || !(p.height > 0.0)) throw std::invalid_argument("sides must be > 0");
   std::vector<Vec2> pts;

@@ -77,6 +77,31 @@ struct CircleParams {
   }
 };
 
+/// The lemniscate of Bernoulli, the figure-eight benchmarks call a lemniscate: x = a cos t /
+/// (1 + sin² t), y = a sin t cos t / (1 + sin² t), turned by `rotation` about `center`, from its
+/// crossing point (t = pi/2) through the right loop first, points `spacing` apart along it.
+struct LemniscateParams {
+  Vec2 center = Vec2::Zero();
+  double a = 4.0;         ///< m, half its width (the loops' far ends are at +-a)
+  double rotation = 0.0;  ///< degrees, of the long axis from x
+  double spacing = 0.2;   ///< m
+  int laps = 1;
+
+  static const Schema<LemniscateParams>& schema() {
+    using P = LemniscateParams;
+    static const Schema<P> s =
+        Schema<P>()
+            .vec2("center", &P::center, "m", kWorldCoordinate, "crossing point [x, y]")
+            .number("a", &P::a, "m", Range::closed(0.5, 1000.0),
+                    "half the width: the loops' far ends are a from the centre")
+            .number("rotation", &P::rotation, "deg", Range::closed(-360.0, 360.0),
+                    "angle of the long axis from x")
+            .number("spacing", &P::spacing, "m", Range::closed(0.01, 100.0), "point spacing")
+            .integer("laps", &P::laps, Range::closed(1, 1000), "times around the figure");
+    return s;
+  }
+};
+
 struct RectangleParams {
   Vec2 corner = Vec2::Zero();  ///< first corner; the rectangle runs counter-clockwise from it
   double width = 4.0;          ///< along x, m
@@ -136,6 +161,7 @@ Path makeEight(const EightParams& p);
 Path makeLine(const LineParams& p);
 Path makeCircle(const CircleParams& p);
 Path makeRectangle(const RectangleParams& p);
+Path makeLemniscate(const LemniscateParams& p);
 
 /// Reads "x,y" rows (a header row and '#' comments are allowed). Throws ConfigError naming
 /// the file and line of a bad row.

@@ -97,6 +97,8 @@ std::vector<PathKindInfo> pathKinds() {
       generator<LineParams, makeLine>("line", "a straight line"),
       generator<CircleParams, makeCircle>("circle", "a circle, laps times"),
       generator<RectangleParams, makeRectangle>("rectangle", "a rectangle, counter-clockwise"),
+      generator<LemniscateParams, makeLemniscate>("lemniscate",
+                                                  "a lemniscate of Bernoulli (a figure eight)"),
       {"points", "inline points", PointsParams::schema().specs(),
        [](const ParamSet& p, const std::string&) {
          return Path(PointsParams::schema().from(p).points);

@@ -35,3 +35,7 @@ cases:
     what: "the same with the barrier safety filter on every robot: no contact, a ring at the centre"
     scenario: "../../scenarios/swap8_barrier.yaml"
     mode: ensemble
+  - id: "wedge5"
+    what: "a wedge of five offset followers behind a leader on a lemniscate"
+    scenario: "../../scenarios/wedge5.yaml"
+    mode: ensemble

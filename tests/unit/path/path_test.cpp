@@ -67,6 +67,39 @@ TEST(Eight, StartsAtOriginTowardTopRightAndCloses) {
   EXPECT_GT(e.length(), expected_length * 0.99);  // chords are slightly shorter than arcs
 }
 
+// The lemniscate of Bernoulli: every point on (x^2 + y^2)^2 = a^2 (x^2 - y^2) in its own frame,
+// points a spacing apart, a lap of length 2 varpi a (varpi the lemniscate constant), from the
+// crossing point into the right loop, turned and moved as asked.
+TEST(Lemniscate, LiesOnTheCurveEvenlySpacedAndCloses) {
+  LemniscateParams p;
+  p.a = 3.0;
+  p.spacing = 0.1;
+  p.center = Vec2(1.0, -2.0);
+  p.rotation = 30.0;
+  const Path l = makeLemniscate(p);
+  const double r = 30.0 * std::numbers::pi / 180.0;
+  for (const Vec2& q : l.points()) {
+    const Vec2 d = q - p.center;
+    const double x = std::cos(r) * d.x() + std::sin(r) * d.y();
+    const double y = -std::sin(r) * d.x() + std::cos(r) * d.y();
+    // On chords of a 20,000-piece polyline: within 1e-6 of a^4 (sub-micrometre).
+    EXPECT_NEAR((x * x + y * y) * (x * x + y * y), p.a * p.a * (x * x - y * y), 1e-4);
+  }
+  EXPECT_NEAR((l.points().front() - p.center).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((l.points().back() - p.center).norm(), 0.0, 1e-9);
+  constexpr double kVarpi = 2.622057554292119;
+  // Chords 0.1 m long are shorter than the arcs they cut (by 2e-4 here).
+  EXPECT_LT(l.length(), 2.0 * kVarpi * p.a);
+  EXPECT_GT(l.length(), 2.0 * kVarpi * p.a * (1.0 - 5e-4));
+  for (std::size_t i = 1; i + 1 < l.points().size(); ++i)
+    EXPECT_NEAR((l.points()[i] - l.points()[i - 1]).norm(), p.spacing, 1e-3) << i;
+  // Into the right loop: the first step goes along +x of the figure's frame (rotated by 30 deg).
+  const Vec2 first = l.points()[1] - l.points()[0];
+  EXPECT_GT(std::cos(r) * first.x() + std::sin(r) * first.y(), 0.0);
+  p.laps = 2;
+  EXPECT_NEAR(makeLemniscate(p).length(), 2.0 * l.length(), 1e-9);
+}
+
 TEST(Eight, HasTwoLeftAndTwoRightCurvesAndDenserCurves) {
   const Path e = makeEight({});
   // Count turning runs by the sign of the heading change between segments.
