@@ -15,6 +15,7 @@
 #include "control/plugin.hpp"
 #include "maps/ros_map.hpp"
 #include "path/generators.hpp"
+#include "scenario/formation_check.hpp"
 #include "scenario/sections.hpp"
 #include "scenario/start_check.hpp"
 
@@ -182,6 +183,29 @@ void checkFormationGraph(const ScenarioSpec& spec, MapReader& robots) {
                  "the formation graph has a cycle through '" + spec.robots[at].name + "'");
     for (at = i; at < spec.robots.size() && state[at] == 1; at = leader[at]) state[at] = 2;
   }
+}
+
+// A dry run of every controller's configure() catches bad parameter combinations now; what
+// the configured controllers say (whom they hear, which place they hold) is checked across
+// robots.
+void checkControllers(const ScenarioSpec& spec, MapReader& robots,
+                      const ControllerRegistry& registry) {
+  std::vector<std::vector<std::string>> listens(spec.robots.size());
+  std::vector<std::optional<FormationGoal>> goals(spec.robots.size());
+  for (std::size_t i = 0; i < spec.robots.size(); ++i) {
+    const RobotSpec& rs = spec.robots[i];
+    const std::unique_ptr<Controller> c = registry.find(rs.controller_type)->create();
+    c->configure(rs.controller_params, controllerContext(spec, rs));
+    listens[i] = c->listensTo();
+    goals[i] = rs.formation ? std::optional(rs.formation->goal()) : c->formationGoal();
+  }
+  std::optional<FormationProblem> problem = communicationProblem(spec.robots, listens);
+  if (!problem && spec.world.robot_collisions) problem = overlappingPlaces(spec.robots, goals);
+  if (!problem) return;
+  const RobotSpec& r = spec.robots[problem->robot];
+  if (problem->section == "controller")
+    throw r.controller_params.error(problem->key, problem->message);
+  throw robots.map(r.name).map(problem->section).error(problem->key, problem->message);
 }
 
 }  // namespace
@@ -536,6 +560,7 @@ void readRobots(MapReader& top, ScenarioSpec& spec, const ControllerRegistry& re
                             formatNumber(spec.robots[pair->first].start.x) + ", " +
                             formatNumber(spec.robots[pair->first].start.y) + ")");
   checkFormationGraph(spec, robots);
+  checkControllers(spec, robots, registry);
   // A filter hears only the other filtered robots' announcements (and sees its laser).
   const auto filtered =
       std::count_if(spec.robots.begin(), spec.robots.end(),
@@ -606,12 +631,6 @@ ScenarioSpec readScenario(const std::shared_ptr<YamlSource>& source, YAML::Node&
   buildSensing(spec, world);
   readLinks(top, spec);
   top.finish();
-
-  // A dry run of every controller's configure() catches bad parameter combinations now.
-  for (const RobotSpec& rs : spec.robots)
-    registry.find(rs.controller_type)
-        ->create()
-        ->configure(rs.controller_params, controllerContext(spec, rs));
 
   spec.resolved_yaml = writeYaml(resolved);
   return spec;

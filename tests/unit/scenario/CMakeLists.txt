@@ -1,4 +1,4 @@
-formsim_test(scenario_test SOURCES scenario_test.cpp schema_sections_test.cpp start_check_test.cpp
+formsim_test(scenario_test SOURCES scenario_test.cpp schema_sections_test.cpp start_check_test.cpp formation_check_test.cpp
                            loader_source_test.cpp
              DEPS formsim::scenario)
 formsim_test(list_test SOURCES list_test.cpp DEPS formsim_cli)
