@@ -24,9 +24,12 @@ localizations:
 filters:
   off: null
   barrier: {type: barrier, safe_distance: 1.0, gamma: 10, look_ahead: 0.05}
-  # The same with the laser's returns as obstacles (robots with a laser): shelves and pillars,
-  # and the other robots where they truly are, whatever the robot believes.
-  barrier_laser: {type: barrier, safe_distance: 1.0, gamma: 10, look_ahead: 0.05, use_laser: true}
+  # The same with the laser's returns as obstacles: shelves and pillars, and the other robots
+  # where they truly are, whatever the robot believes (on odometry the announced poses drift
+  # apart from the true ones, and only a sensor sees the truth). `laser` is given to every robot
+  # whose scenario has none (a SICK LMS-like 270 deg scan that only the filter reads).
+  barrier_laser: {type: barrier, safe_distance: 1.0, gamma: 10, look_ahead: 0.05, use_laser: true,
+                  laser: {beams: 91, range_max: 4.0, every: 1}}
 
 # Every follower is judged against its place in the task (robots.<name>.formation), whatever
 # goal its controller declares, so that every row is measured by the same yardstick.
@@ -51,7 +54,7 @@ tasks:
     scenario: ../scenarios/eight_offset.yaml
     places: {follower: [1, 1]}
     localization: [truth, odometry]
-    filters: [off, barrier]
+    filters: [off, barrier, barrier_laser]
   eight_r15_amcl:
     what: "The same on AMCL in the lab map (laser, 300 particles a robot)."
     scenario: ../scenarios/eight_offset_amcl.yaml
@@ -62,13 +65,13 @@ tasks:
     scenario: ../scenarios/eight_offset_r1.yaml
     places: {follower: [1, 1]}
     localization: [truth, odometry]
-    filters: [off, barrier]
+    filters: [off, barrier, barrier_laser]
   wedge5:
     what: "A wedge of five behind a leader on a lemniscate (a = 8 m), two wings of two, 1 m back and 1 m out."
     scenario: ../scenarios/wedge5.yaml
     places: {r1: [-1, 1], r2: [-1, -1], r3: [-1, 1], r4: [-1, -1]}
     localization: [truth, odometry]
-    filters: [off, barrier]
+    filters: [off, barrier, barrier_laser]
   platoon10:
     what: "A platoon of ten 2 m apart on a 20 m x 10 m rectangle (string stability down the chain)."
     scenario: ../scenarios/platoon_10.yaml
@@ -77,7 +80,7 @@ tasks:
     localization: [truth, odometry]
     measure: along_track   # a column: each judged by its distance behind its leader on the track
     set: {duration: 90}
-    filters: [off, barrier]
+    filters: [off, barrier, barrier_laser]
   warehouse_gap:
     what: "A wedge of three on AMCL in nav2's warehouse map, through a 1.9 m gap narrower than the 2.4 m wedge: the formation must give way and form again."
     scenario: ../scenarios/warehouse_gap.yaml
@@ -88,4 +91,4 @@ tasks:
     what: "The antipodal swap: 8 robots on a 4 m circle each drive through the centre to the opposite point (the collision test; no formation, the scenario's path followers)."
     scenario: ../scenarios/swap8.yaml
     localization: [odometry]
-    filters: [off, barrier]
+    filters: [off, barrier, barrier_laser]

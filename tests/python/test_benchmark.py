@@ -246,3 +246,61 @@ def test_a_task_runs_the_filters_it_names_and_off_is_a_name_not_false(tmp_path):
                    "column.offset.off"}
     with pytest.raises(formsim.ConfigError, match="a list of the suite's filters: off, barrier"):
         benchmark.load_suite(write(tmp_path, text.replace("filters: [off]", "filters: [no]")))
+
+
+LASER_SUITE = f"""name: laser
+seeds: 4
+localizations:
+  odometry: {{localization: odometry, encoders.noise_density: 0.00055}}
+  amcl: {{localization: amcl}}
+filters:
+  barrier: {{type: barrier, safe_distance: 1.0, gamma: 10, look_ahead: 0.05}}
+  barrier_laser: {{type: barrier, safe_distance: 1.0, gamma: 10, look_ahead: 0.05,
+                  use_laser: true, laser: {{beams: 91, range_max: 4.0, every: 1}}}}
+controllers:
+  offset: {{type: offset_follower, params: {{offset: "{{place}}", speed_rule: along_track}}}}
+tasks:
+  column:
+    scenario: {SCENARIOS}/platoon_10.yaml
+    places: {{r1: [-2, 0], r2: [-2, 0], r3: [-2, 0], r4: [-2, 0], r5: [-2, 0], r6: [-2, 0],
+             r7: [-2, 0], r8: [-2, 0], r9: [-2, 0]}}
+    localization: [odometry]
+    measure: along_track
+    set: {{duration: 90}}
+  lab:
+    scenario: {SCENARIOS}/eight_offset_amcl.yaml
+    places: {{follower: [1, 1]}}
+    localization: [amcl]
+"""
+
+
+def test_a_laser_filter_brings_a_laser_to_robots_without_one_and_keeps_theirs(tmp_path):
+    suite = benchmark.load_suite(write(tmp_path, LASER_SUITE))
+    cells = {c.id: c for c in benchmark.cells(suite)}
+    column = benchmark.experiment_text(suite, cells["column.offset.barrier_laser"])
+    assert column.count('.laser: {"beams": 91, "range_max": 4.0, "every": 1}') == 10
+    assert ".laser:" not in benchmark.experiment_text(suite, cells["column.offset.barrier"])
+    # The lab's robots have their AMCL laser: it stays as the scenario gives it.
+    lab = benchmark.experiment_text(suite, cells["lab.offset.barrier_laser"])
+    assert ".laser:" not in lab and lab.count('"use_laser": true') == 2
+    benchmark.check_cells(suite)
+    with pytest.raises(formsim.ConfigError, match="'laser' is the robots.<name>.laser map"):
+        benchmark.load_suite(write(tmp_path, LASER_SUITE.replace(
+            "laser: {{beams: 91, range_max: 4.0, every: 1}}".replace("{{", "{").replace("}}", "}"),
+            "laser: 91")))
+
+
+def test_on_odometry_only_the_laser_keeps_a_column_apart(tmp_path):
+    # Each robot's odometry drifts its own way, so the poses the filters announce drift apart
+    # from the true ones: the broadcast barrier lets followers touch, the laser sees the truth.
+    text = LASER_SUITE.split("  lab:")[0]
+    suite = benchmark.load_suite(write(tmp_path, text))
+    files = benchmark.run_cells(suite, str(tmp_path / "out"), jobs=2, quiet=True, log=lambda m: None)
+    contacts = {}
+    for cell_id, path in files.items():
+        runs = formsim.open(path).runs
+        assert len(runs) == 4 and (runs["status"] == "ok").all()
+        contacts[cell_id.split(".")[-1]] = runs[[f"r{i}.robot_collisions" for i in range(10)]] \
+            .to_numpy().sum(axis=1)
+    assert contacts["barrier"].sum() > 0, contacts
+    assert (contacts["barrier_laser"] == 0).all(), contacts

@@ -151,6 +151,7 @@ class Task:
     set: dict = field(default_factory=dict)   # dotted key -> value, before the cell's own
     measure: str = "offset"   # how every follower is judged: robots.<name>.formation's kind
     filters: list = None      # the suite's filter settings it runs with (None: every one)
+    lasers: set = field(default_factory=set)   # the robots its scenario gives a laser
 
 
 @dataclass
@@ -190,7 +191,8 @@ def _scenario_robots(path, where):
     robots = (doc or {}).get("robots") if isinstance(doc, dict) else None
     if not isinstance(robots, dict) or not robots:
         raise where(f"the scenario {path} has no robots")
-    return {name: (spec or {}).get("leader") for name, spec in robots.items()}
+    return ({name: (spec or {}).get("leader") for name, spec in robots.items()},
+            {name for name, spec in robots.items() if (spec or {}).get("laser") is not None})
 
 
 def load_suite(path):
@@ -247,6 +249,9 @@ def load_suite(path):
             v = fl.value(n)
             if v is not None and not isinstance(v, dict):
                 raise fl.error("expected null (no filter) or a safety_filter map", n)
+            if v is not None and "laser" in v and not isinstance(v["laser"], dict):
+                raise fl.error("'laser' is the robots.<name>.laser map given to every robot "
+                               "that has none", n)
             filters[n] = v
         fl.finish()
         if not filters:
@@ -277,7 +282,7 @@ def load_suite(path):
         t.valid = ("what", "scenario", "places", "localization", "networks", "set", "measure",
                    "filters")
         scenario = os.path.normpath(os.path.join(here, t.value("scenario", kind=str)))
-        leaders = _scenario_robots(scenario, lambda m: t.error(m, "scenario"))
+        leaders, lasers = _scenario_robots(scenario, lambda m: t.error(m, "scenario"))
         if not t.has("places") and not any(leaders.values()):
             t.items["places"] = (None, yaml.MappingNode("tag:yaml.org,2002:map", [],
                                                         start_mark=t.node.start_mark))
@@ -310,7 +315,7 @@ def load_suite(path):
         task_filters = t.name_list("filters", filters, filters, "filters")
         nets = t.name_list("networks", networks, networks, "networks")
         tasks.append(Task(id=tid, what=t.value("what", "", str), scenario=scenario,
-                          places=places, leaders=leaders, robots=list(leaders),
+                          places=places, leaders=leaders, robots=list(leaders), lasers=lasers,
                           localization=loc, networks=nets, set=t.value("set", {}, dict),
                           filters=task_filters,
                           measure=t.value("measure", "offset", str,
@@ -456,7 +461,13 @@ def experiment_text(suite, cell):
                 else {"kind": "along_track", "along_track": -along})
         spec = suite.filters[cell.filter]
         if spec is not None:
+            # A filter that sees with a laser brings one to robots without (their controllers
+            # do not read it: only the filter does); a robot's own laser is kept as it is.
+            spec = dict(spec)
+            laser = spec.pop("laser", None)
             sets[f"robots.{robot}.safety_filter"] = spec
+            if laser is not None and robot not in cell.task.lasers:
+                sets[f"robots.{robot}.laser"] = laser
     zip_axes = {}
     robot_keys = sorted({k for loc, _ in cell.disturbances for k in suite.localizations[loc]})
     for robot in cell.task.robots:
