@@ -127,6 +127,7 @@ Outcome executeRun(const Experiment& x, const Combinations& combinations, const 
       }
     }
     RunResult result = sim.takeResult();
+    row.ticks = result.ticks;
     for (const RobotResult& r : result.robots)
       for (const auto& [k, v] : r.metrics) row.metrics[r.name + "/" + k] = v;
     classifyRun(x.criteria, result, timed_out, row);
@@ -262,6 +263,7 @@ Outcome decodeOutcome(const Experiment& x, const RunPoint& p, const ChildEnd& en
     row.status = sent->status;
     row.message = std::move(sent->message);
     row.wall_time = sent->wall_time;
+    row.ticks = sent->ticks;
     row.metrics = std::move(sent->metrics);
     o.abandoned = flag == "abandoned\n";
     o.series_written = flag == "series\n";

@@ -75,7 +75,8 @@ std::string shortNumber(double v) {
 std::string runRowRecord(const RunRow& row) {
   std::string out = "run\t" + std::to_string(row.index) + '\t' + std::to_string(row.seed) + '\t' +
                     escape(toString(row.status)) + '\t' + hexDouble(row.wall_time) + '\t' +
-                    escape(row.message) + '\t' + std::to_string(row.metrics.size());
+                    std::to_string(row.ticks) + '\t' + escape(row.message) + '\t' +
+                    std::to_string(row.metrics.size());
   for (const auto& [k, v] : row.metrics) out += '\t' + escape(k) + '\t' + hexDouble(v);
   return out;
 }
@@ -84,19 +85,25 @@ std::optional<RunRow> parseRunRowRecord(std::string_view text) {
   const std::vector<std::string> f = splitTabs(text);
   RunRow row;
   if (f.size() < 7 || f[0] != "run") return std::nullopt;
+  // The ticks follow the wall time; a journal from before formsim recorded them lacks that
+  // field (then the ticks read 0, unknown). The field count's parity tells the two apart:
+  // 8 + 2 count with the ticks, 7 + 2 count without.
+  const bool with_ticks = f.size() % 2 == 0;
+  const std::size_t head = with_ticks ? 8 : 7;
   std::uint64_t count = 0;
   if (!parseU64(f[1], row.index) || !parseU64(f[2], row.seed) ||
-      !parseDouble(f[4], row.wall_time) || !parseU64(f[6], count) || count > (f.size() - 7) / 2 ||
-      f.size() != 7 + 2 * count)
+      !parseDouble(f[4], row.wall_time) || (with_ticks && !parseU64(f[5], row.ticks)) ||
+      f.size() < head || !parseU64(f[head - 1], count) || count > (f.size() - head) / 2 ||
+      f.size() != head + 2 * count)
     return std::nullopt;
   const std::optional<RunStatus> status = parseRunStatus(unescape(f[3]));
   if (!status) return std::nullopt;
   row.status = *status;
-  row.message = unescape(f[5]);
+  row.message = unescape(f[head - 2]);
   for (std::size_t i = 0; i < count; ++i) {
     double v = 0.0;
-    if (!parseDouble(f[8 + 2 * i], v)) return std::nullopt;
-    row.metrics[unescape(f[7 + 2 * i])] = v;
+    if (!parseDouble(f[head + 1 + 2 * i], v)) return std::nullopt;
+    row.metrics[unescape(f[head + 2 * i])] = v;
   }
   return row;
 }

@@ -56,6 +56,7 @@ void writeSweepCsv(std::ostream& out, const SweepTable& t, const std::set<std::s
     add("message", r.message);
     add("cause", std::string(toString(r.cause())));
     add("wall_time", exactNumber(r.wall_time));
+    add("ticks", std::to_string(r.ticks));
     out << line.text() << "\n";
   }
 }

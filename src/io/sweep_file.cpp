@@ -115,7 +115,7 @@ namespace {
 void writeRuns(const h5::Handle& f, const SweepTable& t) {
   const std::size_t n = t.rows.size();
   h5::Handle runs = h5::createGroup(f, "runs");
-  std::vector<std::uint64_t> index, seed;
+  std::vector<std::uint64_t> index, seed, ticks;
   std::vector<std::string> status, message, cause;
   std::vector<double> wall;
   for (const RunRow& r : t.rows) {
@@ -125,6 +125,7 @@ void writeRuns(const h5::Handle& f, const SweepTable& t) {
     message.push_back(r.message);
     cause.emplace_back(toString(r.cause()));
     wall.push_back(r.wall_time);
+    ticks.push_back(r.ticks);
   }
   h5::writeU64(runs, "index", index);
   h5::writeU64(runs, "seed", seed);
@@ -135,6 +136,7 @@ void writeRuns(const h5::Handle& f, const SweepTable& t) {
   // Derived from message (BreakCause), for readers that select broken runs by cause.
   h5::writeStrings(runs, "cause", cause);
   h5::writeMatrix(runs, "wall_time", wall, n, 0);
+  h5::writeU64(runs, "ticks", ticks);
 }
 
 void copySeries(const h5::Handle& f, const std::map<std::uint64_t, SeriesRef>& series) {
@@ -170,6 +172,10 @@ void readBaseColumns(const std::string& path, const h5::Handle& runs, SweepTable
   checkSize(status.size(), "status");
   checkSize(message.size(), "message");
   checkSize(wall.size(), "wall_time");
+  // Files from before formsim recorded ticks have none: their rows read 0 (unknown).
+  const std::vector<std::uint64_t> ticks =
+      h5::exists(runs, "ticks") ? h5::readU64(runs, "ticks") : std::vector<std::uint64_t>(n, 0);
+  checkSize(ticks.size(), "ticks");
   t.rows.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const std::optional<RunStatus> s = parseRunStatus(status[i]);
@@ -179,6 +185,7 @@ void readBaseColumns(const std::string& path, const h5::Handle& runs, SweepTable
     t.rows[i].status = *s;
     t.rows[i].message = message[i];
     t.rows[i].wall_time = wall[i];
+    t.rows[i].ticks = ticks[i];
   }
 }
 
@@ -256,7 +263,7 @@ std::string exactText(double v) {
 
 bool RunRow::sameResult(const RunRow& o) const {
   if (index != o.index || seed != o.seed || status != o.status || message != o.message ||
-      !(params == o.params))
+      ticks != o.ticks || !(params == o.params))
     return false;
   // A metric that is absent equals one that is NaN: both are written as NaN.
   const auto covered = [](const RunRow& a, const RunRow& b) {
@@ -322,7 +329,7 @@ std::vector<std::string> columnNames(const SweepTable& t) {
   std::vector<std::string> names = {"index", "seed"};
   for (const std::string& k : t.param_keys) names.push_back("params/" + k);
   for (const std::string& k : metricKeys(t.rows)) names.push_back("metrics/" + k);
-  names.insert(names.end(), {"status", "message", "cause", "wall_time"});
+  names.insert(names.end(), {"status", "message", "cause", "wall_time", "ticks"});
   return names;
 }
 

@@ -82,6 +82,9 @@ struct RunRow {
   RunStatus status = RunStatus::ok;
   std::string message;     ///< why it broke or failed, empty when ok
   double wall_time = 0.0;  ///< s, not part of determinism
+  /// Simulated ticks the run took (to its end or its break); 0 when not known: a failed run,
+  /// or a file or journal written before formsim recorded them.
+  std::uint64_t ticks = 0;
 
   /// Why it broke (none unless broken), from the message.
   BreakCause cause() const {
@@ -145,7 +148,7 @@ void checkSweepFile(const std::string& path, bool with_series = true);
 void checkSweepFilesInChild(const std::vector<std::string>& paths, bool with_series = true);
 
 /// Column names of /runs in export order: index, seed, params/..., metrics/..., status,
-/// message, wall_time.
+/// message, wall_time, ticks.
 std::vector<std::string> columnNames(const SweepTable& table);
 
 }  // namespace formsim

@@ -305,7 +305,7 @@ py::dict readRuns(const std::string& path) {
     const SweepTable t = readSweepFile(path);
     const std::size_t n = t.rows.size();
     py::array_t<std::uint64_t> index(static_cast<py::ssize_t>(n)),
-        seed(static_cast<py::ssize_t>(n));
+        seed(static_cast<py::ssize_t>(n)), ticks(static_cast<py::ssize_t>(n));
     py::array_t<double> wall(static_cast<py::ssize_t>(n));
     py::list status, cause, message;
     for (std::size_t i = 0; i < n; ++i) {
@@ -313,6 +313,7 @@ py::dict readRuns(const std::string& path) {
       index.mutable_data()[i] = r.index;
       seed.mutable_data()[i] = r.seed;
       wall.mutable_data()[i] = r.wall_time;
+      ticks.mutable_data()[i] = r.ticks;
       status.append(py::str(std::string(toString(r.status))));
       cause.append(py::str(std::string(toString(r.cause()))));
       message.append(py::str(r.message));
@@ -365,6 +366,7 @@ py::dict readRuns(const std::string& path) {
     d["cause"] = std::move(cause);
     d["message"] = std::move(message);
     d["wall_time"] = std::move(wall);
+    d["ticks"] = std::move(ticks);
     d["series"] = std::move(with_series);
     return d;
   });

@@ -145,7 +145,7 @@ TEST(StringTables, StatusesSurviveTheJournalAndTheSweepFile) {
   EXPECT_EQ(h5::readStrings(f, "/runs/cause"), (std::vector<std::string>{"", "collision", ""}));
   EXPECT_EQ(c.rows[1].cause(), BreakCause::collision);  // the journal keeps it, via the message
   // The CSV export spells them the same way, and is written atomically.
-  writeSweepCsvFile(dir + "/s.csv", back, {"wall_time", "message"}, false);
+  writeSweepCsvFile(dir + "/s.csv", back, {"wall_time", "message", "ticks"}, false);
   EXPECT_EQ(slurp(dir + "/s.csv"),
             "index,seed,status,cause\n0,0,ok,\n1,0,broken,collision\n2,0,failed,\n");
 }

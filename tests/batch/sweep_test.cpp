@@ -81,6 +81,9 @@ TEST(Sweep, ARowEqualsTheSingleRunOfItsScenario) {
   const RunResult r = runScenario(loadScenario(x.base_file, lo, registry), registry);
   for (const auto& [k, v] : r.robots[0].metrics)
     EXPECT_EQ(t.rows[7].metrics.at("solo/" + k), v) << k;
+  // The row knows how long the run was simulated (cost per robot-tick needs it).
+  EXPECT_EQ(t.rows[7].ticks, r.ticks);
+  EXPECT_GT(r.ticks, 0u);
 }
 
 TEST(Sweep, IdenticalWithOneAndTwoThreads) {

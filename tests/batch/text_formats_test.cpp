@@ -235,6 +235,7 @@ RunRow awkwardRow() {
   r.status = RunStatus::broken;
   r.message = "collision\tof a and b\nat 50% of\r the lap";
   r.wall_time = 0.1;
+  r.ticks = std::numeric_limits<std::uint64_t>::max();
   r.metrics["a/tracking_error_rms"] = 1.0 / 3.0;
   r.metrics["a/localization_error"] = std::nan("");
   r.metrics["b/time_to_wait"] = std::numeric_limits<double>::infinity();
@@ -250,7 +251,16 @@ TEST(RunRowText, TheRecordIsPinned) {
   r.message = "50%\tdone\n";
   r.wall_time = 0.5;
   r.metrics["a/x"] = 1.0;
-  EXPECT_EQ(runRowRecord(r), "run\t7\t2\tfailed\t0x1p-1\t50%25%09done%0A\t1\ta/x\t0x1p+0");
+  r.ticks = 1234;
+  EXPECT_EQ(runRowRecord(r), "run\t7\t2\tfailed\t0x1p-1\t1234\t50%25%09done%0A\t1\ta/x\t0x1p+0");
+  // A journal from before the ticks were recorded lacks that field: it reads, ticks unknown.
+  const std::optional<RunRow> old =
+      parseRunRowRecord("run\t7\t2\tfailed\t0x1p-1\t50%25%09done%0A\t1\ta/x\t0x1p+0");
+  ASSERT_TRUE(old);
+  EXPECT_EQ(old->ticks, 0u);
+  EXPECT_EQ(old->message, r.message);
+  EXPECT_EQ(old->metrics.at("a/x"), 1.0);
+  EXPECT_FALSE(parseRunRowRecord("run\t7\t2\tfailed\t0x1p-1\t12x\tdone\t1\ta/x\t0x1p+0"));
 }
 
 TEST(RunRowText, TheRecordReadsBackExactly) {
@@ -265,6 +275,7 @@ TEST(RunRowText, TheRecordReadsBackExactly) {
   EXPECT_EQ(back->seed, r.seed);
   EXPECT_EQ(back->message, r.message);
   EXPECT_EQ(back->wall_time, r.wall_time);
+  EXPECT_EQ(back->ticks, r.ticks);
   EXPECT_EQ(std::signbit(back->metrics.at("b/min_gap")), true);
   // Anything else is no record: a torn line, a wrong count, a stray word.
   for (const std::string& bad :

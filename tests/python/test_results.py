@@ -209,6 +209,10 @@ def test_sweep_provenance_and_series_view(smoke_sweep):
     assert run.index == 5 and run.seed == runs.loc[5, "seed"]
     assert run.robots == ["solo"]
     assert run.metrics["solo"]["distance_travelled"] == runs.loc[5, "solo.distance_travelled"]
+    # The row's simulated ticks are the run's (the benchmark's cost per robot-tick needs them).
+    # (C++'s Sweep.ARowEqualsTheSingleRunOfItsScenario checks the value itself.)
+    assert runs["ticks"].dtype == np.uint64 and (runs["ticks"] > 0).all()
+    assert runs.loc[5, "ticks"] * 0.01 >= run.time[-1]
     assert run.scene["robots"]["solo"]["controller_params"]["speed"] == \
         runs.loc[5, "robots.solo.controller.speed"]
     with h5py.File(path) as h:

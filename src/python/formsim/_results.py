@@ -140,7 +140,8 @@ class SweepFile:
     ``runs`` is ``/runs`` as a pandas DataFrame, one row per run in stored order, indexed by
     the run index (named ``index``), with the columns ``seed``, one per swept parameter (its
     dotted key, float64 or str), ``status`` (ok, broken, failed), ``cause`` (why a broken run
-    broke, "" otherwise), ``message``, ``wall_time`` and then every metric as ``robot.metric``
+    broke, "" otherwise), ``message``, ``wall_time``, ``ticks`` (simulated; 0 when unknown)
+    and then every metric as ``robot.metric``
     (NaN where a run lacks it). ``series(index)`` is a :class:`RunView` of a run whose series
     were kept. Provenance: ``formsim_version``, ``git_revision``, ``experiment`` (resolved YAML),
     ``experiment_hash``, ``experiment_file``, ``scenario`` (the resolved base scenario),
@@ -169,6 +170,7 @@ class SweepFile:
         columns["cause"] = t["cause"]
         columns["message"] = t["message"]
         columns["wall_time"] = t["wall_time"]
+        columns["ticks"] = t["ticks"]
         for name, col in t["metrics"]:
             column = name.replace("/", ".", 1)
             self._metric_columns.add(column)

@@ -539,22 +539,31 @@ def run_cells(suite, out, jobs=0, quiet=False, log=print):
 # --- the report ----------------------------------------------------------------------------
 
 # The columns of a ranking table: (title, how one run's value comes from its row, unit).
+def _finite(row, robots, metric):
+    values = [row.get(f"{r}.{metric}", math.nan) for r in robots]
+    return [v for v in values if v is not None and np.isfinite(v)]
+
+
 def _followers(row, task, metric, how=np.nanmean):
-    values = [row.get(f"{f}.{metric}", math.nan) for f in task.places]
-    values = [v for v in values if v is not None and np.isfinite(v)]
+    values = _finite(row, task.places, metric)
     return float(how(values)) if values else math.nan
 
 
 def _leaders(row, task, metric):
-    values = [row.get(f"{r}.{metric}", math.nan) for r in task.robots if not task.leaders[r]]
-    values = [v for v in values if v is not None and np.isfinite(v)]
+    values = _finite(row, [r for r in task.robots if not task.leaders[r]], metric)
     return float(np.mean(values)) if values else math.nan
 
 
 def _every(row, task, metric, how):
-    values = [row.get(f"{r}.{metric}", math.nan) for r in task.robots]
-    values = [v for v in values if v is not None and np.isfinite(v)]
+    values = _finite(row, task.robots, metric)
     return float(how(values)) if values else math.nan
+
+
+def _cpu_per_robot_tick(row, task):
+    # µs of the run's wall time per robot and simulated tick (unknown: a file without ticks).
+    ticks = row.get("ticks", 0)
+    return row.get("wall_time", math.nan) * 1e6 / (ticks * len(task.robots)) if ticks \
+        else math.nan
 
 
 COLUMNS = [
@@ -573,7 +582,7 @@ COLUMNS = [
     ("wait time (s)", lambda r, t: _followers(r, t, "wait_time", np.sum)),
     ("filter active", lambda r, t: _every(r, t, "filter_active", np.mean)),
     ("brakes", lambda r, t: _every(r, t, "filter_brakes", np.sum)),
-    ("CPU s per run", lambda r, t: r.get("wall_time", math.nan)),
+    ("CPU µs per robot-tick", _cpu_per_robot_tick),
 ]
 
 
