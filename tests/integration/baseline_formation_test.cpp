@@ -7,6 +7,8 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <utility>
+#include <vector>
 
 #include "scenario_runs.hpp"
 
@@ -70,21 +72,28 @@ TEST(SeparationBearing, LAndPsiConvergeExponentiallyBehindALeaderOnALine) {
   }
 }
 
-TEST(SeparationBearing, HoldsItsPlaceOnTheEight) {
-  // From 0.8 m off its place: within 5 cm in l and 0.05 rad in psi after 15 s, for the rest
-  // of the Eight (its R = 1.5 m curves included); formsim's formation error (the axle's centre
-  // against leader + place on the leader's path) stays small too.
-  const RunResult r = testing_support::runShipped("eight_separation_bearing");
+// eight_separation_bearing's follower against its l = 1.2 m, psi = 3 pi / 4 (at d = 0.2 m
+// ahead of its axle): the largest errors in l (m) and psi (rad) from `from` s to the end.
+std::pair<double, double> worstSeparationBearingAfter(const RunResult& r, double from) {
   const auto poses = truths(r);
   const std::vector<Pose2>& lead = poses.at("leader");
   const std::vector<Pose2>& me = poses.at("follower");
   double worst_l = 0.0, worst_psi = 0.0;
-  for (std::size_t i = at(r, 15.0); i < me.size(); ++i) {
+  for (std::size_t i = at(r, from); i < me.size(); ++i) {
     const Vec2 rel = ahead(me[i], 0.2) - lead[i].position();
     worst_l = std::max(worst_l, std::abs(rel.norm() - 1.2));
     worst_psi = std::max(
         worst_psi, std::abs(wrapAngle(std::atan2(rel.y(), rel.x()) - lead[i].theta - 2.35619449)));
   }
+  return {worst_l, worst_psi};
+}
+
+TEST(SeparationBearing, HoldsItsPlaceOnTheEight) {
+  // From 0.8 m off its place: within 5 cm in l and 0.05 rad in psi after 15 s, for the rest
+  // of the Eight (its R = 1.5 m curves included); formsim's formation error (the axle's centre
+  // against leader + place on the leader's path) stays small too.
+  const RunResult r = testing_support::runShipped("eight_separation_bearing");
+  const auto [worst_l, worst_psi] = worstSeparationBearingAfter(r, 15.0);
   EXPECT_LT(worst_l, 0.05);
   EXPECT_LT(worst_psi, 0.05);
   EXPECT_EQ(r.end_reason, EndReason::finished);
@@ -99,17 +108,7 @@ TEST(SeparationBearing, HoldsOnTheBenchmarksDegradedNetworkOnEverySeed) {
     const RunResult r = testing_support::runShipped(
         "eight_separation_bearing", {"seed=" + std::to_string(seed), "network.latency=10",
                                      "network.jitter=3", "network.loss=0.05"});
-    const auto poses = truths(r);
-    const std::vector<Pose2>& lead = poses.at("leader");
-    const std::vector<Pose2>& me = poses.at("follower");
-    double worst_l = 0.0, worst_psi = 0.0;
-    for (std::size_t i = at(r, 15.0); i < me.size(); ++i) {
-      const Vec2 rel = ahead(me[i], 0.2) - lead[i].position();
-      worst_l = std::max(worst_l, std::abs(rel.norm() - 1.2));
-      worst_psi =
-          std::max(worst_psi,
-                   std::abs(wrapAngle(std::atan2(rel.y(), rel.x()) - lead[i].theta - 2.35619449)));
-    }
+    const auto [worst_l, worst_psi] = worstSeparationBearingAfter(r, 15.0);
     EXPECT_LT(worst_l, 0.1) << "seed " << seed;
     EXPECT_LT(worst_psi, 0.1) << "seed " << seed;
   }
