@@ -95,6 +95,26 @@ void writeStructTable(const h5::Handle& g, const std::vector<const T*>& rows) {
   writeParamTable(g, sets);
 }
 
+// A table of the robots that have the optional section `member`: `robot` (rows of the robot
+// table) and `params`, one row each. `always`: written even when no robot has one (lasers, which
+// scenes have always had); otherwise absent then, so that the scene of a run without the
+// section is the file it was before the section existed.
+template <class T>
+void writeRobotTable(const h5::Handle& g, const std::string& name, const Scene& scene,
+                     std::optional<T> RobotSpec::*member, bool always) {
+  std::vector<std::size_t> with;
+  std::vector<const T*> rows;
+  for (std::size_t i = 0; i < scene.robots.size(); ++i)
+    if (const std::optional<T>& v = scene.robots[i].*member) {
+      with.push_back(i);
+      rows.push_back(&*v);
+    }
+  if (with.empty() && !always) return;
+  const h5::Handle t = h5::createGroup(g, name);
+  h5::writeU64(t, "robot", rowsOf(with));
+  writeStructTable(h5::createGroup(t, "params"), rows);
+}
+
 void writeOutages(const h5::Handle& g, const std::vector<const LinkParams*>& links) {
   std::vector<std::uint64_t> begin, end, offset{0};
   for (const LinkParams* l : links) {
@@ -117,7 +137,7 @@ void writeRobots(const h5::Handle& s, const Scene& scene) {
   std::vector<bool> record_scans;
   std::vector<const VolksbotParams*> body;
   std::vector<const EncoderParams*> encoders;
-  std::vector<std::size_t> with_laser, with_amcl, with_formation;
+  std::vector<std::size_t> with_amcl;
   for (std::size_t i = 0; i < scene.robots.size(); ++i) {
     const RobotSpec& r = scene.robots[i];
     names.push_back(r.name);
@@ -129,9 +149,7 @@ void writeRobots(const h5::Handle& s, const Scene& scene) {
     record_scans.push_back(r.record_scans);
     body.push_back(&r.body);
     encoders.push_back(&r.encoders);
-    if (r.laser) with_laser.push_back(i);
     if (r.amcl) with_amcl.push_back(i);
-    if (r.formation) with_formation.push_back(i);
   }
   h5::writeStrings(g, "name", names);
   writeDoubles(g, "start", start, 3);
@@ -143,34 +161,11 @@ void writeRobots(const h5::Handle& s, const Scene& scene) {
   writeStructTable(h5::createGroup(g, "body"), body);
   writeStructTable(h5::createGroup(g, "encoders"), encoders);
 
-  // Lasers and AMCL: tables of the robots that have one, `robot` indexing the rows above.
-  const h5::Handle laser = h5::createGroup(g, "laser");
-  h5::writeU64(laser, "robot", rowsOf(with_laser));
-  std::vector<const LaserParams*> lasers;
-  for (const std::size_t i : with_laser) lasers.push_back(&*scene.robots[i].laser);
-  writeStructTable(h5::createGroup(laser, "params"), lasers);
-
-  // The formations the scenario gives (robots.<name>.formation), in the same way, and only
-  // when some robot has one.
-  if (!with_formation.empty()) {
-    const h5::Handle formation = h5::createGroup(g, "formation");
-    h5::writeU64(formation, "robot", rowsOf(with_formation));
-    std::vector<const FormationSpec*> formations;
-    for (const std::size_t i : with_formation) formations.push_back(&*scene.robots[i].formation);
-    writeStructTable(h5::createGroup(formation, "params"), formations);
-  }
-  // Safety filters, like the lasers; only when some robot has one, so that the scene of a run
-  // without filters is the file it was before filters existed.
-  std::vector<std::size_t> with_filter;
-  for (std::size_t i = 0; i < scene.robots.size(); ++i)
-    if (scene.robots[i].safety_filter) with_filter.push_back(i);
-  if (!with_filter.empty()) {
-    const h5::Handle filter = h5::createGroup(g, "safety_filter");
-    h5::writeU64(filter, "robot", rowsOf(with_filter));
-    std::vector<const BarrierFilterParams*> filters;
-    for (const std::size_t i : with_filter) filters.push_back(&*scene.robots[i].safety_filter);
-    writeStructTable(h5::createGroup(filter, "params"), filters);
-  }
+  // Lasers, AMCL, the formations the scenario gives (robots.<name>.formation) and safety
+  // filters: tables of the robots that have one, `robot` indexing the rows above.
+  writeRobotTable(g, "laser", scene, &RobotSpec::laser, true);
+  writeRobotTable(g, "formation", scene, &RobotSpec::formation, false);
+  writeRobotTable(g, "safety_filter", scene, &RobotSpec::safety_filter, false);
 
   const h5::Handle amcl = h5::createGroup(g, "amcl");
   h5::writeU64(amcl, "robot", rowsOf(with_amcl));
@@ -512,6 +507,26 @@ std::vector<std::vector<Outage>> readOutages(const Reader& rd, const h5::Handle&
   return out;
 }
 
+// Reads a table writeRobotTable wrote into `member` of the robots it names (`names`: the robot
+// table's), and returns their rows. An optional table that is absent, as in files from before
+// its section existed, names none.
+template <class T>
+std::vector<std::size_t> readRobotTable(const Reader& rd, const h5::Handle& g,
+                                        const std::string& name, const std::string& key,
+                                        bool required, const std::vector<std::string>& names,
+                                        Scene& scene, std::optional<T> RobotSpec::*member) {
+  const std::string tkey = key + "/" + name;
+  if (!required && !rd.has(g, name, tkey)) return {};
+  const h5::Handle t = rd.group(g, name, tkey);
+  const std::vector<std::size_t> with = robotRows(rd, t, tkey, names.size());
+  std::vector<std::string> of;
+  for (const std::size_t i : with) of.push_back(names[i]);
+  const std::vector<T> rows =
+      readStructTable<T>(rd, rd.group(t, "params", tkey + "/params"), tkey + "/params", of);
+  for (std::size_t k = 0; k < with.size(); ++k) scene.robots[with[k]].*member = rows[k];
+  return with;
+}
+
 void readRobots(const Reader& rd, const h5::Handle& s, Scene& scene) {
   const std::string key = "scene/robots";
   const h5::Handle g = rd.group(s, "robots", key);
@@ -554,37 +569,13 @@ void readRobots(const Reader& rd, const h5::Handle& s, Scene& scene) {
     for (const std::size_t i : rows) out.push_back(names[i]);
     return out;
   };
-  const std::string lkey = key + "/laser";
-  const h5::Handle laser = rd.group(g, "laser", lkey);
-  const std::vector<std::size_t> with_laser = robotRows(rd, laser, lkey, n);
-  const auto lasers = readStructTable<LaserParams>(rd, rd.group(laser, "params", lkey + "/params"),
-                                                   lkey + "/params", names_of(with_laser));
-  for (std::size_t k = 0; k < with_laser.size(); ++k) scene.robots[with_laser[k]].laser = lasers[k];
-
-  // Files written before formsim measured scenario formations have no such group: none.
-  const std::string gkey = key + "/formation";
-  if (rd.has(g, "formation", gkey)) {
-    const h5::Handle formation = rd.group(g, "formation", gkey);
-    const std::vector<std::size_t> with_formation = robotRows(rd, formation, gkey, n);
-    const auto formations =
-        readStructTable<FormationSpec>(rd, rd.group(formation, "params", gkey + "/params"),
-                                       gkey + "/params", names_of(with_formation));
-    for (std::size_t k = 0; k < with_formation.size(); ++k) {
-      RobotSpec& r = scene.robots[with_formation[k]];
-      if (r.leader.empty())
-        throw rd.error(gkey + "/robot", r.name + ": a formation for a robot without a leader");
-      r.formation = formations[k];
-    }
-  }
-  if (h5::exists(g, "safety_filter")) {
-    const std::string fkey = key + "/safety_filter";
-    const h5::Handle filter = rd.group(g, "safety_filter", fkey);
-    const std::vector<std::size_t> with_filter = robotRows(rd, filter, fkey, n);
-    const auto filters = readStructTable<BarrierFilterParams>(
-        rd, rd.group(filter, "params", fkey + "/params"), fkey + "/params", names_of(with_filter));
-    for (std::size_t k = 0; k < with_filter.size(); ++k)
-      scene.robots[with_filter[k]].safety_filter = filters[k];
-  }
+  readRobotTable(rd, g, "laser", key, true, names, scene, &RobotSpec::laser);
+  for (const std::size_t i :
+       readRobotTable(rd, g, "formation", key, false, names, scene, &RobotSpec::formation))
+    if (scene.robots[i].leader.empty())
+      throw rd.error(key + "/formation/robot",
+                     names[i] + ": a formation for a robot without a leader");
+  readRobotTable(rd, g, "safety_filter", key, false, names, scene, &RobotSpec::safety_filter);
 
   const std::string akey = key + "/amcl";
   const h5::Handle amcl = rd.group(g, "amcl", akey);
