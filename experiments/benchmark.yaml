@@ -27,9 +27,10 @@ filters:
   # The same with the laser's returns as obstacles: shelves and pillars, and the other robots
   # where they truly are, whatever the robot believes (on odometry the announced poses drift
   # apart from the true ones, and only a sensor sees the truth). `laser` is given to every robot
-  # whose scenario has none (a SICK LMS-like 270 deg scan that only the filter reads).
+  # whose scenario has none (a SICK LMS-like 270 deg scan that only the filter reads). The laser
+  # looks forward, so the filter lets no robot back up blind (max_reverse: 0).
   barrier_laser: {type: barrier, safe_distance: 1.0, gamma: 10, look_ahead: 0.05, use_laser: true,
-                  laser: {beams: 91, range_max: 4.0, every: 1}}
+                  max_reverse: 0, laser: {beams: 91, range_max: 4.0, every: 1}}
 
 # Every follower is judged against its place in the task (robots.<name>.formation), whatever
 # goal its controller declares, so that every row is measured by the same yardstick.

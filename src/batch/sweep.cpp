@@ -424,7 +424,8 @@ SweepSummary runSweep(const SweepOptions& options) {
   // What exists decides: refuse, start over, or take over the runs already done.
   const SweepPaths paths(options.output);
   const ShardOf shard{options.shard_k, options.shard_n};
-  if (options.memory_limit_mb > 0 && !options.isolate)
+  // Sweeps of Python controllers run every run in a child already (usesPython).
+  if (options.memory_limit_mb > 0 && !options.isolate && !usesPython(x))
     throw ConfigError("--memory-limit", 0, "", "needs --isolate (the limit is a child's)");
   const ResumeMode mode{options.resume, options.force, options.series, options.retry_failed};
   const bool output_existed = fs::exists(paths.output);

@@ -35,7 +35,9 @@ const Schema<BarrierFilterParams>& BarrierFilterParams::schema() {
           .number("obstacle_distance", &P::obstacle_distance, "m", Range::above(0.0, 100.0),
                   "D_o: least distance between the look-ahead point and a laser return")
           .integer("laser_sectors", &P::laser_sectors, Range::closed(1, 360),
-                   "the nearest return of each of this many equal sectors of the scan is kept");
+                   "the nearest return of each of this many equal sectors of the scan is kept")
+          .number("max_reverse", &P::max_reverse, "m/s", Range::closed(0.0, 100.0),
+                  "fastest backward speed of the filtered command (100: no limit)");
   return s;
 }
 
@@ -53,7 +55,7 @@ BarrierFilter::BarrierFilter(const BarrierFilterParams& params, const FilterLimi
       neighbours_(robots),
       sector_best_(static_cast<std::size_t>(params.laser_sectors)) {
   const Eigen::Index capacity =
-      static_cast<Eigen::Index>(4 + robots + static_cast<std::size_t>(params.laser_sectors));
+      static_cast<Eigen::Index>(5 + robots + static_cast<std::size_t>(params.laser_sectors));
   A_.resize(capacity, 2);
   b_.resize(capacity);
   solver_.reserve(2, capacity);
@@ -158,9 +160,10 @@ FilterOutcome BarrierFilter::filter(const Pose2& estimate, const Twist& nominal,
       }
     }
   }
-  if (rows_ == 0) return out;
+  const bool reverse_ok = nominal.v >= -params_.max_reverse;
+  if (rows_ == 0 && reverse_ok) return out;
   // A nominal command inside every barrier passes unchanged.
-  bool safe = true;
+  bool safe = reverse_ok;
   for (int i = 0; i < rows_ && safe; ++i)
     safe = A_(i, 0) * nominal.v + A_(i, 1) * nominal.omega <= b_(i);
   if (safe) return out;
@@ -171,6 +174,12 @@ FilterOutcome BarrierFilter::filter(const Pose2& estimate, const Twist& nominal,
     A_(rows_, 0) = row[0];
     A_(rows_, 1) = row[1];
     b_(rows_) = w;
+    ++rows_;
+  }
+  if (params_.max_reverse < w) {  // -v <= max_reverse
+    A_(rows_, 0) = -1.0;
+    A_(rows_, 1) = 0.0;
+    b_(rows_) = params_.max_reverse;
     ++rows_;
   }
   const double l2 = params_.look_ahead * params_.look_ahead;

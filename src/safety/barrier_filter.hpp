@@ -51,6 +51,11 @@ struct BarrierFilterParams {
   double laser_range = 1.0;        ///< m: returns nearer than this are obstacles
   double obstacle_distance = 0.5;  ///< D_o between the look-ahead point and a return, m
   int laser_sectors = 16;          ///< the nearest return of each of this many sectors is kept
+  /// m/s the filtered command may drive backwards. A laser that looks forward cannot see what
+  /// a reversing robot drives into, and neighbours' announcements are only as good as their
+  /// localisation: 0 keeps a robot from backing blind into another. The default, above any
+  /// wheel's speed, sets no limit.
+  double max_reverse = 100.0;
 
   void validate(const ParamSet& at) const;
   static const Schema<BarrierFilterParams>& schema();

@@ -304,3 +304,23 @@ def test_on_odometry_only_the_laser_keeps_a_column_apart(tmp_path):
             .to_numpy().sum(axis=1)
     assert contacts["barrier"].sum() > 0, contacts
     assert (contacts["barrier_laser"] == 0).all(), contacts
+
+
+def test_a_cell_the_suite_changed_runs_again_and_the_others_do_not(tmp_path):
+    text = SUITE.split("  column:")[0].replace("seeds: 3", "seeds: 2") \
+        .replace("set: {duration: 15}", "set: {duration: 5}")
+    out = str(tmp_path / "out")
+    logged = []
+    suite = benchmark.load_suite(write(tmp_path, text))
+    first = benchmark.run_cells(suite, out, jobs=2, quiet=True, log=logged.append)
+    before = formsim.open(first["eight.offset.off"]).runs
+    assert len(logged) == 1
+    # The same suite again runs nothing; one with a longer duration runs the cell again, and
+    # its rows are the new experiment's, not the old file's.
+    benchmark.run_cells(suite, out, jobs=2, quiet=True, log=logged.append)
+    assert len(logged) == 1
+    longer = benchmark.load_suite(write(tmp_path, text.replace("duration: 5", "duration: 6")))
+    again = benchmark.run_cells(longer, out, jobs=2, quiet=True, log=logged.append)
+    assert len(logged) == 2 and "eight.offset.off" in logged[-1]
+    after = formsim.open(again["eight.offset.off"]).runs
+    assert (after["ticks"] > before["ticks"]).all()

@@ -139,6 +139,22 @@ def test_a_sweep_of_a_python_controller_fails_only_the_runs_that_raise(tmp_path,
     assert a.equals(b)
 
 
+def test_a_memory_limit_needs_no_isolate_when_the_runs_are_processes_anyway(tmp_path, cli):
+    # A sweep of a Python controller runs each run in a child: the limit is that child's.
+    picky_scenario(tmp_path)
+    experiment = write_sweep(tmp_path)
+    out = tmp_path / "limited.h5"
+    r = run(cli, "sweep", experiment, "-o", str(out), "--memory-limit", "4000")
+    assert r.returncode == 0, r.stderr
+    assert "3 ok, 0 broken, 6 failed" in r.stdout, r.stdout
+    # A sweep whose runs would be threads still needs --isolate for a limit.
+    plain = tmp_path / "plain.yaml"
+    plain.write_text(f"base: {os.path.join(TOP, 'scenarios', 'eight_single.yaml')}\nseeds: 2\n"
+                     "set: {duration: 1}\n")
+    r = run(cli, "sweep", str(plain), "-o", str(tmp_path / "plain.h5"), "--memory-limit", "4000")
+    assert r.returncode == 2 and "needs --isolate" in r.stderr, r.stderr
+
+
 def test_a_sweep_of_a_python_controller_from_python_runs_in_processes(tmp_path):
     picky_scenario(tmp_path)
     runs = formsim.sweep(write_sweep(tmp_path, seeds=2), jobs=2, output=str(tmp_path / "s.h5"))

@@ -443,9 +443,9 @@ def cells(suite):
     return out
 
 
-def experiment_text(suite, cell):
-    """The cell's experiment file: the task's scenario with the controller under test on every
-    follower, the filter on every robot, and the disturbances as one zip axis."""
+def _cell_settings(suite, cell):
+    """The cell's fixed settings and its disturbances' zip axes ({key: [one value per
+    disturbance]}, empty when there is one disturbance: then fixed too)."""
     sets = dict(cell.task.set)
     if cell.controller.plugin:
         sets["plugins"] = [cell.controller.plugin]
@@ -485,6 +485,13 @@ def experiment_text(suite, cell):
     if len(cell.disturbances) == 1:  # no axis: the one disturbance is fixed
         sets.update({k: v[0] for k, v in zip_axes.items()})
         zip_axes = {}
+    return sets, zip_axes
+
+
+def experiment_text(suite, cell):
+    """The cell's experiment file: the task's scenario with the controller under test on every
+    follower, the filter on every robot, and the disturbances as one zip axis."""
+    sets, zip_axes = _cell_settings(suite, cell)
     lines = [f"# Written by formsim.benchmark from {suite.file}: cell {cell.id}.",
              f"name: {cell.id}", f"base: {_flow_yaml(cell.task.scenario, 'base')}",
              f"seeds: {suite.seeds}"]
@@ -521,11 +528,16 @@ def run_cells(suite, out, jobs=0, quiet=False, log=print):
         os.makedirs(folder, exist_ok=True)
         experiment = os.path.join(folder, f"{cell.controller.id}.{cell.filter}.yaml")
         output = os.path.join(folder, f"{cell.controller.id}.{cell.filter}.h5")
+        journal = output + ".journal"
         text = experiment_text(suite, cell)
         if not os.path.exists(experiment) or open(experiment).read() != text:
+            # The suite changed this cell (a filter's parameter, a task's set): its runs are
+            # of another experiment, so they go, and the cell runs again.
+            for stale in (output, journal):
+                if os.path.exists(stale):
+                    os.remove(stale)
             with open(experiment, "w") as f:
                 f.write(text)
-        journal = output + ".journal"
         done = os.path.exists(output) and not os.path.exists(journal)
         if not done:
             log(f"benchmark: {cell.id} ({len(cell.disturbances)} disturbances x {suite.seeds} "
@@ -723,13 +735,10 @@ def _median_view(suite, cell, disturbance, runs, values, out, formsim_cli, log):
 
 def _overrides_of(suite, cell, disturbance):
     """The cell's set: and one disturbance's zip values, as --set overrides."""
-    text = experiment_text(suite, cell)
-    doc = yaml.safe_load(text)
+    sets, zip_axes = _cell_settings(suite, cell)
     k = cell.disturbances.index(disturbance)
-    out = [f"{key}={_flow_yaml(v, key)}" for key, v in (doc.get("set") or {}).items()]
-    for key, v in ((doc.get("sweep") or {}).get("zip") or {}).items():
-        out.append(f"{key}={_flow_yaml(v[k], key)}")
-    return out
+    return [f"{key}={_flow_yaml(v, key)}" for key, v in sets.items()] + \
+        [f"{key}={_flow_yaml(v[k], key)}" for key, v in zip_axes.items()]
 
 
 def _default_cli():

@@ -114,6 +114,34 @@ TEST(BarrierFilter, BrakesWhenBoxedInAndKeepsTheWheelLimits) {
   EXPECT_LE(std::abs(b.cmd.v) + 0.22 * std::abs(b.cmd.omega), 0.2 + 1e-12);
 }
 
+TEST(BarrierFilter, MaxReverseLimitsBackingWithOrWithoutNeighbours) {
+  BarrierFilterParams p = params();
+  p.max_reverse = 0.0;
+  // Nobody near: a reversing command is stopped, a forward one passes bit for bit.
+  BarrierFilter f(p, {}, 2, kDt);
+  FilterOutcome o = f.filter({0.0, 0.0, 0.0}, {-0.3, 0.4}, 0);
+  EXPECT_EQ(o.state, State::kModified);
+  EXPECT_NEAR(o.cmd.v, 0.0, 1e-12);
+  EXPECT_NEAR(o.cmd.omega, 0.4, 1e-9);  // turning in place stays allowed
+  o = f.filter({0.0, 0.0, 0.0}, {0.3, 0.1}, 0);
+  EXPECT_EQ(o.state, State::kPassed);
+  EXPECT_EQ(o.cmd, (Twist{0.3, 0.1}));
+  // Inside D_s on one side, where the unlimited filter backs off: it may not, and it brakes
+  // rather than drive on into the neighbour.
+  BarrierFilter g(p, {0.2, 0.22}, 2, kDt);
+  announce(g, {0.93, 0.0, 0.0}, {0.0, 0.0}, 0);
+  o = g.filter({0.0, 0.0, 0.0}, {0.3, 0.0}, 0);
+  EXPECT_GE(o.cmd.v, -1e-12);
+  EXPECT_LE(o.cmd.v, 1e-12);
+  // A limit of 0.1 m/s lets it back off that fast and no faster.
+  p.max_reverse = 0.1;
+  BarrierFilter h(p, {0.2, 0.22}, 2, kDt);
+  announce(h, {0.93, 0.0, 0.0}, {0.0, 0.0}, 0);
+  o = h.filter({0.0, 0.0, 0.0}, {0.3, 0.0}, 0);
+  EXPECT_GE(o.cmd.v, -0.1 - 1e-12);
+  EXPECT_LT(o.cmd.v, 0.0);
+}
+
 TEST(BarrierFilter, ForgetsAnnouncementsAfterTheTimeoutAndKeepsTheNewest) {
   BarrierFilterParams p = params();
   p.neighbour_timeout = 0.2;  // 20 ticks
