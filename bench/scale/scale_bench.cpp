@@ -1,13 +1,16 @@
 // How formsim's cost grows with the robot count and the path length (issue 12), one thread:
 //   N robots each on its own circle (giovanni, truth localization, no sensing), and N wandering
 //   robots each reading a 24-beam laser every tick (the ARGoS foot-bot random-walk workload),
-//   N = 2 ... 10,000; two robots on paths of 10^2 ... 10^5 points (laps of the Eight, which
-//   coincide, and one long line, which does not); start-up (load, validate, build) of N robots.
+//   N = 2 ... 10,000; N robots wandering without sensing among walls and boxes, touching
+//   (issue 25's bare tick), Volksbot- or foot-bot-sized; two robots on paths of 10^2 ... 10^5
+//   points (laps of the Eight, which coincide, and one long line, which does not); start-up (load,
+//   validate, build) of N robots.
 // Counters: us_per_robot_tick, realtime_factor (simulated s / wall s), ticks_per_s. Report
 // medians: scale_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // (scripts/bench_scale.sh runs this and writes the table in docs/performance.md's layout).
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -71,6 +74,62 @@ std::string swarmText(std::size_t robots, bool laser) {
   return formsim::cli::generateScenario(o);
 }
 
+// Replaces the one line that starts with `from` (up to its end) by `to`, everywhere.
+std::string replaceAll(std::string text, const std::string& from, const std::string& to) {
+  for (std::size_t at = text.find(from); at != std::string::npos;
+       at = text.find(from, at + to.size()))
+    text.replace(at, from.size(), to);
+  return text;
+}
+
+// Issue 25's bare tick, shaped as the ARGoS kit's (../shared/argos-bench/gen_fs_swarm.py) runs
+// it in both simulators: `generate swarm --controller wander` without a laser, so the walk is
+// open loop (avoid_distance 0) and the robots bump into each other, the walls of a square of
+// side max(4, ceil(sqrt N)) m and max(2, N / 10) boxes of 0.4 m on interior lattice points
+// (corners of the 1 m start grid, so none covers a start). The kit draws the boxes' points
+// with Python's random.Random(1); here every k-th point is taken, the same count and density.
+// `contacts` false: robots pass through each other (physics.robot_collisions: false), walls
+// and boxes still stop them. `footbot`: a body of 0.17 x 0.17 m (wheel separation 0.14 m)
+// instead of the Volksbot's 0.58 x 0.52 m.
+std::string wanderText(std::size_t robots, bool contacts, bool footbot) {
+  formsim::cli::GenerateOptions o;
+  o.kind = "swarm";
+  o.robots = robots;
+  o.controller = "wander";
+  o.spacing = 1.0;
+  o.duration = kSwarmSeconds;
+  std::string text = formsim::cli::generateScenario(o);
+  const std::size_t walls = text.find("    - points: ");
+  const double side = std::max(4.0, std::ceil(std::sqrt(static_cast<double>(robots))));
+  const double h = side / 2.0;
+  const std::string hs = std::to_string(h);
+  text.replace(walls, text.find('\n', walls) - walls,
+               "    - points: [[-" + hs + ", -" + hs + "], [" + hs + ", -" + hs + "], [" + hs +
+                   ", " + hs + "], [-" + hs + ", " + hs + "]]");
+  const auto lo = static_cast<long>(std::ceil(-h + 0.5)),
+             hi = static_cast<long>(std::floor(h - 0.5));
+  std::vector<std::pair<long, long>> points;
+  for (long x = lo; x <= hi; ++x)
+    for (long y = lo; y <= hi; ++y) points.emplace_back(x, y);
+  const std::size_t boxes = std::max<std::size_t>(2, robots / 10);
+  std::string list = "  boxes:\n";
+  for (std::size_t k = 0; k < boxes; ++k) {
+    const auto& [x, y] = points[k * points.size() / boxes];
+    list += "    - {center: [" + std::to_string(x) + ", " + std::to_string(y) +
+            "], size: [0.4, 0.4]}\n";
+  }
+  text.replace(text.find("robots:\n"), 0, list);
+  if (!contacts) text.replace(text.find("world:\n"), 0, "physics:\n  robot_collisions: false\n");
+  text = replaceAll(text, "    controller: {type: wander, speed: 0.3}",
+                    "    controller: {type: wander, speed: 0.3, avoid_distance: 0, "
+                    "stop_distance: 0}");
+  if (footbot)
+    text = replaceAll(text, "    localization: truth\n",
+                      "    localization: truth\n"
+                      "    body: {length: 0.17, width: 0.17, wheel_separation: 0.14}\n");
+  return text;
+}
+
 ScenarioSpec load(const std::string& file, ControllerRegistry& registry,
                   std::vector<std::string> sets = {}) {
   formsim::LoadOptions o;
@@ -119,6 +178,20 @@ void BM_Swarm(benchmark::State& state) {
 BENCHMARK(BM_Swarm)
     ->ArgNames({"robots", "laser"})
     ->ArgsProduct({{2, 10, 100, 1000, 10000}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
+
+void BM_Wander(benchmark::State& state) {
+  const auto robots = static_cast<std::size_t>(state.range(0));
+  ControllerRegistry registry = formsim::builtinControllers();
+  const std::string file =
+      scratch("wander.yaml", wanderText(robots, state.range(1) != 0, state.range(2) != 0));
+  const ScenarioSpec spec = load(file, registry);
+  stepTicks(state, spec, registry, std::max<std::size_t>(1, 20000 / robots));
+}
+BENCHMARK(BM_Wander)
+    ->ArgNames({"robots", "contacts", "footbot"})
+    ->ArgsProduct({{2, 100, 1000}, {1, 0}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);
 
