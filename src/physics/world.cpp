@@ -32,6 +32,8 @@ constexpr std::uint16_t kOverlapCategory = 0x0004;
 void prepareBox2dContactTables() {
   static std::once_flag once;
   std::call_once(once, [] {
+    // The reference that links box2d_timer.cpp's stopped clock into every program with a world.
+    static_cast<void>(box2dClockStopped());
     b2World scratch(b2Vec2(0.0f, 0.0f));
     b2CircleShape disc;
     disc.m_radius = 1.0f;

@@ -17,6 +17,10 @@ struct ContactEvent {
   int other = -1;  ///< the other robot's index, or -1 for static geometry
 };
 
+/// True where Box2D's profiling clock is stopped in this program (box2d_timer.cpp): its
+/// b2Profile then reads 0, and no step pays for the clock.
+bool box2dClockStopped();
+
 class PhysicsWorld {
  public:
   /// `dt` is the fixed physics step, s.
