@@ -210,6 +210,11 @@ void writeWorld(const h5::Handle& s, const WorldSpec& world) {
   const h5::Handle g = h5::createGroup(s, "world");
   h5::writeAttr(g, "robot_collisions", std::uint64_t{world.robot_collisions});
   h5::writeAttr(g, "step_every_body", std::uint64_t{world.step_every_body});
+  h5::writeAttr(g, "velocity_iterations",
+                static_cast<std::uint64_t>(world.solver.velocity_iterations));
+  h5::writeAttr(g, "position_iterations",
+                static_cast<std::uint64_t>(world.solver.position_iterations));
+  h5::writeAttr(g, "continuous", std::uint64_t{world.solver.continuous});
   h5::writeAttr(g, "map_file", world.map_file);
 
   const h5::Handle boxes = h5::createGroup(g, "boxes");
@@ -641,6 +646,18 @@ void readWorld(const Reader& rd, const h5::Handle& s, WorldSpec& world) {
   const h5::Handle g = rd.group(s, "world", key);
   world.robot_collisions = rd.u64Attr(g, "robot_collisions", key + "/robot_collisions") != 0;
   world.step_every_body = rd.u64Attr(g, "step_every_body", key + "/step_every_body") != 0;
+  // Files written before issue 25 ran Box2D's defaults.
+  if (h5::hasAttr(g, "velocity_iterations")) {
+    world.solver.velocity_iterations =
+        static_cast<int>(rd.u64Attr(g, "velocity_iterations", key + "/velocity_iterations"));
+    world.solver.position_iterations =
+        static_cast<int>(rd.u64Attr(g, "position_iterations", key + "/position_iterations"));
+    world.solver.continuous = rd.u64Attr(g, "continuous", key + "/continuous") != 0;
+    for (const auto& [name, n] :
+         {std::pair{"velocity_iterations", world.solver.velocity_iterations},
+          std::pair{"position_iterations", world.solver.position_iterations}})
+      if (n < 1 || n > 1000) throw rd.error(key + "/" + name, "not in [1, 1000]");
+  }
   world.map_file = rd.textAttr(g, "map_file", key + "/map_file");
 
   const std::string bkey = key + "/boxes";

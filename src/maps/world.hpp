@@ -29,6 +29,13 @@ struct WorldSpec {
   std::vector<Wall> walls;  ///< polylines; a closed one is a polygon's outline
   bool robot_collisions = true;
   bool step_every_body = false;  ///< see PhysicsWorld::step
+  /// Box2D's solver (physics.velocity_iterations, position_iterations, continuous).
+  struct Solver {
+    int velocity_iterations = 8;  ///< Box2D's recommended 8
+    int position_iterations = 3;  ///< Box2D's recommended 3
+    bool continuous = true;       ///< time of impact; robots are bullets
+  };
+  Solver solver;
   /// A ROS map (occupied cells become static geometry), when the scenario names one.
   std::shared_ptr<const OccupancyMap> map;
   std::string map_file;

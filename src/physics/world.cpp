@@ -14,9 +14,6 @@
 namespace formsim {
 
 namespace {
-// Box2D's recommended solver iterations for a stable, repeatable step.
-constexpr int kVelocityIterations = 8;
-constexpr int kPositionIterations = 3;
 // Fixture user data: robot index + 1, 0 for static geometry.
 constexpr std::uintptr_t kStaticTag = 0;
 constexpr std::uint16_t kRobotCategory = 0x0002;
@@ -92,6 +89,9 @@ struct PhysicsWorld::Impl {
   ContactBuffer contacts;
   bool robot_collisions = true;
   bool step_every_body = false;
+  // Box2D's recommended solver iterations for a stable, repeatable step (setSolver).
+  int velocity_iterations = 8, position_iterations = 3;
+  bool continuous = true;
 
   // Free flight (see step()). Per robot: the radius of a circle about its centre that holds
   // its fixtures with Box2D's skin; whether Box2D's centre of mass is its origin exactly, which
@@ -186,7 +186,7 @@ int PhysicsWorld::addRobot(const Pose2& start, double length, double width, doub
   bd.position.Set(static_cast<float>(start.x), static_cast<float>(start.y));
   bd.angle = static_cast<float>(start.theta);
   bd.allowSleep = false;
-  bd.bullet = true;  // robots must not tunnel through each other
+  bd.bullet = impl_->continuous;  // robots must not tunnel through each other
   b2Body* body = impl_->world.CreateBody(&bd);
   b2PolygonShape box;
   box.SetAsBox(static_cast<float>(0.5 * length), static_cast<float>(0.5 * width));
@@ -229,6 +229,17 @@ int PhysicsWorld::addRobot(const Pose2& start, double length, double width, doub
   impl_->driven.push_back(false);
   impl_->contacts.touching.push_back(0);
   return static_cast<int>(impl_->robots.size()) - 1;
+}
+
+void PhysicsWorld::setSolver(int velocity_iterations, int position_iterations, bool continuous) {
+  if (!impl_->robots.empty())
+    throw std::logic_error("setSolver must be called before robots are added");
+  if (velocity_iterations < 1 || position_iterations < 1)
+    throw std::invalid_argument("Box2D's solver needs at least one iteration of each kind");
+  impl_->velocity_iterations = velocity_iterations;
+  impl_->position_iterations = position_iterations;
+  impl_->continuous = continuous;
+  impl_->world.SetContinuousPhysics(continuous);
 }
 
 void PhysicsWorld::setRobotCollisions(bool enabled) {
@@ -446,7 +457,7 @@ void PhysicsWorld::Impl::stepBox2d(Stats& stats) {
   }
   if (any_stepped) {
     ++stats.box2d_steps;
-    world.Step(static_cast<float>(dt), kVelocityIterations, kPositionIterations);
+    world.Step(static_cast<float>(dt), velocity_iterations, position_iterations);
   }
   if (!any_free) return;
   for (std::size_t i = 0; i < robots.size(); ++i) {

@@ -38,6 +38,10 @@ class PhysicsWorld {
 
   /// A robot with a box footprint (length along its heading). Returns its index.
   int addRobot(const Pose2& start, double length, double width, double mass);
+  /// Box2D's solver iterations a step (b2World::Step's arguments), and whether robots get
+  /// continuous collision (time of impact against everything, as bullets). Box2D's own
+  /// recommendations, 8, 3 and true, unless a scenario asks otherwise. Call before adding robots.
+  void setSolver(int velocity_iterations, int position_iterations, bool continuous);
   /// When false, robots pass through each other (they still hit static geometry); their
   /// overlaps are still reported as contacts. Call before adding robots.
   void setRobotCollisions(bool enabled);

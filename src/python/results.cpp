@@ -154,6 +154,9 @@ py::dict worldDict(const WorldSpec& w) {
   d["walls"] = std::move(walls);
   d["robot_collisions"] = w.robot_collisions;
   d["step_every_body"] = w.step_every_body;
+  d["velocity_iterations"] = w.solver.velocity_iterations;
+  d["position_iterations"] = w.solver.position_iterations;
+  d["continuous"] = w.solver.continuous;
   d["map_file"] = w.map_file;
   if (w.map) {
     const OccupancyMap& m = *w.map;

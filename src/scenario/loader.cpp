@@ -252,6 +252,8 @@ void readRunSettings(MapReader& top, const LoadOptions& options, YAML::Node& res
   spec.dt = 1.0 / physics.rate;
   spec.world.robot_collisions = physics.robot_collisions;
   spec.world.step_every_body = physics.step_every_body;
+  spec.world.solver = {physics.velocity_iterations, physics.position_iterations,
+                       physics.continuous};
   const double duration = top.number("duration", 120.0, 0.0, 1e7);
   spec.max_ticks = static_cast<std::uint64_t>(std::llround(duration * physics.rate));
   spec.steady_after = readSection<MetricsSection>(top.map("metrics")).steady_after;

@@ -20,7 +20,16 @@ const Schema<PhysicsSection>& PhysicsSection::schema() {
                    "false: robots pass through each other (overlaps still count as collisions)")
           .boolean("step_every_body", &P::step_every_body,
                    "true: Box2D steps every robot every tick; false: robots that cannot touch "
-                   "anything this tick move as Box2D would move them, without Box2D (faster)");
+                   "anything this tick move as Box2D would move them, without Box2D (faster)")
+          .integer("velocity_iterations", &P::velocity_iterations, Range::closed(1, 1000),
+                   "Box2D's velocity iterations a step (b2World::Step); fewer: cheaper "
+                   "contacts, softer pushes (ARGoS's dynamics2d iterations)")
+          .integer("position_iterations", &P::position_iterations, Range::closed(1, 1000),
+                   "Box2D's position iterations a step (b2World::Step); fewer: cheaper "
+                   "contacts, deeper overlaps")
+          .boolean("continuous", &P::continuous,
+                   "false: no time of impact (Box2D's continuous collision, robots as bullets); "
+                   "cheaper contacts, fast robots could pass through thin walls");
   return s;
 }
 

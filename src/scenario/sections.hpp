@@ -17,6 +17,9 @@ struct PhysicsSection {
   double rate = 100.0;           ///< Hz; one tick is 1/rate s
   bool robot_collisions = true;  ///< false: robots pass through each other
   bool step_every_body = false;  ///< true: no free flight (PhysicsWorld::step)
+  int velocity_iterations = 8;   ///< Box2D's velocity solver iterations a step (Box2D: 8)
+  int position_iterations = 3;   ///< Box2D's position solver iterations a step (Box2D: 3)
+  bool continuous = true;        ///< Box2D's continuous collision (time of impact) for robots
   static const Schema<PhysicsSection>& schema();
 };
 

@@ -126,6 +126,8 @@ struct Simulation::State {
     addStaticGeometry(physics, spec.built_world.geometry);
     physics.setRobotCollisions(spec.world.robot_collisions);
     physics.setStepEveryBody(spec.world.step_every_body);
+    physics.setSolver(spec.world.solver.velocity_iterations, spec.world.solver.position_iterations,
+                      spec.world.solver.continuous);
 
     robots.resize(spec.robots.size());
     inboxes.resize(spec.robots.size());

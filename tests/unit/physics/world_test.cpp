@@ -6,6 +6,7 @@
 #include <box2d/box2d.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -118,6 +119,35 @@ TEST(PhysicsWorld, WithRobotCollisionsOffOverlapsAreStillCounted) {
   ASSERT_EQ(events.size(), 1u);
   EXPECT_EQ(events[0].other, -1);
   EXPECT_LT(w.pose(0).x, 4.0 - 0.29 + 0.02);
+}
+
+// ARGoS's dynamics2d setting (one iteration) without time of impact: contacts are cheaper and
+// softer, and still hold a robot driven at 0.5 m/s against a wall and against another robot
+// (at 0.5 m/s a step moves 5 mm, far less than a body, so nothing tunnels).
+TEST(PhysicsWorld, OneIterationWithoutTimeOfImpactStillHoldsRobotsApart) {
+  PhysicsWorld w(kDt);
+  w.setSolver(1, 1, false);
+  w.addWall({{4.0, -5.0}, {4.0, 5.0}}, false);
+  w.addRobot({0.0, 0.0, 0.0}, kLength, kWidth, kMass);
+  w.addRobot({2.0, 0.0, 0.0}, kLength, kWidth, kMass);
+  double gap_min = 1.0;
+  for (int i = 0; i < 1000; ++i) {  // 10 s: robot 0 pushes robot 1, then both meet the wall
+    w.drive(0, {0.5, 0.0});
+    w.step();
+    gap_min = std::min(gap_min, w.pose(1).x - w.pose(0).x - kLength);
+  }
+  EXPECT_GT(gap_min, -0.03);                           // overlaps of at most Box2D's skins
+  EXPECT_LT(w.pose(1).x, 4.0 - 0.5 * kLength + 0.03);  // the wall holds the pushed robot
+  EXPECT_GT(w.pose(1).x, 2.0 + 0.5);                   // which was pushed
+  EXPECT_GT(w.touching(0), 0);
+}
+
+TEST(PhysicsWorld, TheSolverIsSetBeforeRobotsAndTakesAnIterationOfEach) {
+  PhysicsWorld w(kDt);
+  EXPECT_THROW(w.setSolver(0, 3, true), std::invalid_argument);
+  EXPECT_THROW(w.setSolver(8, 0, true), std::invalid_argument);
+  w.addRobot({0.0, 0.0, 0.0}, kLength, kWidth, kMass);
+  EXPECT_THROW(w.setSolver(1, 1, false), std::logic_error);
 }
 
 TEST(PhysicsWorld, CollisionsCanOnlyBeSwitchedBeforeRobotsExist) {
