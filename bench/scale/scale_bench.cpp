@@ -181,17 +181,25 @@ BENCHMARK(BM_Swarm)
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);
 
+// `solver` 1: ARGoS's benchmark setting in Box2D's terms, one velocity and one position
+// iteration and no time of impact (physics.velocity_iterations, position_iterations,
+// continuous; docs/scenario.md): results differ from the default's.
 void BM_Wander(benchmark::State& state) {
   const auto robots = static_cast<std::size_t>(state.range(0));
   ControllerRegistry registry = formsim::builtinControllers();
   const std::string file =
       scratch("wander.yaml", wanderText(robots, state.range(1) != 0, state.range(2) != 0));
-  const ScenarioSpec spec = load(file, registry);
+  std::vector<std::string> sets;
+  if (state.range(3) != 0)
+    sets = {"physics.velocity_iterations=1", "physics.position_iterations=1",
+            "physics.continuous=false"};
+  const ScenarioSpec spec = load(file, registry, sets);
   stepTicks(state, spec, registry, std::max<std::size_t>(1, 20000 / robots));
 }
 BENCHMARK(BM_Wander)
-    ->ArgNames({"robots", "contacts", "footbot"})
-    ->ArgsProduct({{2, 100, 1000}, {1, 0}, {0, 1}})
+    ->ArgNames({"robots", "contacts", "footbot", "solver"})
+    ->ArgsProduct({{2, 100, 1000}, {1, 0}, {0, 1}, {0}})
+    ->ArgsProduct({{100, 1000}, {1}, {0, 1}, {1}})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);
 
