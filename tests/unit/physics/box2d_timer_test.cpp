@@ -33,7 +33,7 @@ TEST(Box2dTimer, StepsReadNoClock) {
   world.CreateBody(&def)->CreateFixture(&box, 1.0f);
   def.position.Set(0.5f, 0.0f);  // overlapping the first
   world.CreateBody(&def)->CreateFixture(&box, 1.0f);
-  world.Step(0.01f, 8, 3);  // makes the contact and begins it (b2Profile: this step)
+  world.Step(0.01f, 8, 3);       // makes the contact and begins it (b2Profile: this step)
   ASSERT_EQ(listener.begun, 1);  // the step did spend the 20 ms
   // Box2D's clock would read >= 20 ms for the step and its collide phase.
   EXPECT_EQ(world.GetProfile().step, 0.0f);
