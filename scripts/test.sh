@@ -17,8 +17,9 @@ jobs=$(nproc)
 ctest --test-dir "$top/build/release" --output-on-failure -j "$jobs"
 
 "$top/scripts/build.sh" asan
+# Not the regression cases' numbers (Release checks them) nor the slow tests.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir "$top/build/asan" --output-on-failure -j "$jobs" -LE slow
+  ctest --test-dir "$top/build/asan" --output-on-failure -j "$jobs" -LE 'slow|regression'
 
 # The fuzzers, each for a bounded time from its seeds and its kept corpus; a crash fails.
 "$top/scripts/fuzz.sh" --ci "${FORMSIM_CI_FUZZ_SECONDS:-45}"
