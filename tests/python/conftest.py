@@ -30,3 +30,14 @@ def scenario():
 @pytest.fixture
 def cli():
     return CLI
+
+
+@pytest.fixture
+def python_handles_ctrl_c():
+    # A process started with SIGINT ignored (a background job of a non-interactive shell, as
+    # `nohup cmd &` starts one) gets no KeyboardInterrupt: Python installs its handler only
+    # where SIGINT is not ignored. Tests of what Ctrl-C does install it, as a terminal has it.
+    import signal
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    yield
+    signal.signal(signal.SIGINT, previous)

@@ -267,7 +267,7 @@ def test_dict_scenario_paths_resolve_against_the_working_directory(monkeypatch):
     assert "lab.yaml" in str(e.value)
 
 
-def test_ctrl_c_stops_a_sweep_that_resume_finishes(tmp_path):
+def test_ctrl_c_stops_a_sweep_that_resume_finishes(tmp_path, python_handles_ctrl_c):
     # SIGINT during formsim.sweep ends it as it ends `formsim sweep`: the runs done are in the
     # file, KeyboardInterrupt follows, and resume=True runs the rest.
     import signal

@@ -224,7 +224,7 @@ def test_largest_seed_is_taken(scenario):
     assert formsim.Simulation(scenario("eight_single"), seed=2**53 - 1).seed == 2**53 - 1
 
 
-def test_ctrl_c_stops_a_long_run_at_a_tick_boundary(scenario):
+def test_ctrl_c_stops_a_long_run_at_a_tick_boundary(scenario, python_handles_ctrl_c):
     # SIGINT during run() (which runs without the GIL) is a KeyboardInterrupt soon after, with
     # the simulation at a whole tick that can be stepped on.
     import signal
