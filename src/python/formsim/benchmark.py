@@ -551,24 +551,23 @@ def run_cells(suite, out, jobs=0, quiet=False, log=print):
 # --- the report ----------------------------------------------------------------------------
 
 # The columns of a ranking table: (title, how one run's value comes from its row, unit).
-def _finite(row, robots, metric):
+def _over(row, robots, metric, how=np.mean):
+    """`how` of the robots' finite values of `metric` in a run's row; NaN when none has one."""
     values = [row.get(f"{r}.{metric}", math.nan) for r in robots]
-    return [v for v in values if v is not None and np.isfinite(v)]
-
-
-def _followers(row, task, metric, how=np.nanmean):
-    values = _finite(row, task.places, metric)
+    values = [v for v in values if v is not None and np.isfinite(v)]
     return float(how(values)) if values else math.nan
+
+
+def _followers(row, task, metric, how=np.mean):
+    return _over(row, task.places, metric, how)
 
 
 def _leaders(row, task, metric):
-    values = _finite(row, [r for r in task.robots if not task.leaders[r]], metric)
-    return float(np.mean(values)) if values else math.nan
+    return _over(row, [r for r in task.robots if not task.leaders[r]], metric)
 
 
 def _every(row, task, metric, how):
-    values = _finite(row, task.robots, metric)
-    return float(how(values)) if values else math.nan
+    return _over(row, task.robots, metric, how)
 
 
 def _cpu_per_robot_tick(row, task):
