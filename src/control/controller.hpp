@@ -14,6 +14,7 @@
 #include "core/formation_goal.hpp"
 #include "core/params.hpp"
 #include "core/pose.hpp"
+#include "core/pose_confidence.hpp"
 #include "network/message.hpp"
 #include "path/path.hpp"
 #include "sensors/laser_scan.hpp"
@@ -53,6 +54,10 @@ struct Observation {
   /// when the robot has no laser or none was due this tick (laser.every). Only controllers
   /// whose ControllerInfo says reads_laser get one: a scan nobody reads is not cast.
   const LaserScan* scan = nullptr;
+  /// How sure the localizer is of `pose`, as of its last filter update (its covariance, best
+  /// cluster, recovery signal and the localized rule); null when the robot's localization says
+  /// nothing of it (truth, odometry).
+  const PoseConfidence* confidence = nullptr;
 };
 
 /// What a controller produces at a control step.

@@ -13,8 +13,9 @@
 /// Bumped whenever Controller, ControllerInfo, ControllerContext, Observation or ControlOutput
 /// change layout (2: ControllerContext carries the body limits; 3: Observation carries the
 /// laser scan, ControllerInfo says reads_laser, ControllerContext carries a seed; 4: Controller
-/// has listensTo(), ControllerContext carries tick_period and robot_exists).
-#define FORMSIM_PLUGIN_API_VERSION 4
+/// has listensTo(), ControllerContext carries tick_period and robot_exists; 5: Observation
+/// carries the localizer's confidence).
+#define FORMSIM_PLUGIN_API_VERSION 5
 
 namespace formsim {
 

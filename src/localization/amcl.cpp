@@ -64,7 +64,20 @@ const Schema<AmclParams>& AmclParams::schema() {
           .number("z_hit", &A::z_hit, "", weight, "weight of the hit part")
           .number("z_max", &A::z_max, "", weight, "weight of the max-range part (beam model)")
           .number("z_rand", &A::z_rand, "", weight, "weight of the random part")
-          .number("z_short", &A::z_short, "", weight, "weight of the short part (beam model)");
+          .number("z_short", &A::z_short, "", weight, "weight of the short part (beam model)")
+          .number("localized_min_weight", &A::localized_min_weight, "", Range::above(0.0, 1.0),
+                  "formsim extension: localized needs the best cluster's weight >= this")
+          .number("localized_max_position_std", &A::localized_max_position_std, "m",
+                  Range::above(0.0, 1e4),
+                  "formsim extension: localized needs the position std <= this (>= map cell)")
+          .number("localized_max_heading_std", &A::localized_max_heading_std, "rad",
+                  Range::above(0.0, 10.0),
+                  "formsim extension: localized needs the heading std <= this")
+          .number("localized_min_fit", &A::localized_min_fit, "", Range::closed(0.0, 1.0),
+                  "formsim extension: localized needs the scan's per-beam likelihood at the "
+                  "estimate >= this")
+          .integer("localized_updates", &A::localized_updates, Range::closed(1, 1000000),
+                   "formsim extension: localized after this many passing updates in a row");
   return s;
 }
 
@@ -96,6 +109,12 @@ void AmclParams::validate(const ParamSet& p) const {
   if (laser_min_range > 0.0 && laser_max_range > 0.0 && laser_min_range >= laser_max_range) {
     throw p.error("laser_min_range", "must be below laser_max_range");
   }
+}
+
+bool meetsLocalizedBounds(const AmclParams& p, const PoseConfidence& c) {
+  return c.best_weight >= p.localized_min_weight &&
+         c.positionStd() <= p.localized_max_position_std &&
+         c.headingStd() <= p.localized_max_heading_std && c.fit >= p.localized_min_fit;
 }
 
 Pose2 composePose(const Pose2& a, const Pose2& b) {
@@ -163,6 +182,7 @@ void AmclLocalizer::initialize(const Pose2& mean, const Eigen::Matrix3d& cov) {
   estimate_ = PoseHypothesis{1.0, mean, cov};
   odom_init_ = false;  // the next update() takes its odometry as the reference
   resample_count_ = 0;
+  resetConfidence();
 }
 
 void AmclLocalizer::initializeGlobal() {
@@ -170,6 +190,33 @@ void AmclLocalizer::initializeGlobal() {
   estimate_ = filter_.computeEstimate();
   odom_init_ = false;
   resample_count_ = 0;
+  resetConfidence();
+}
+
+// An initial belief is a guess, however narrow: localized needs filter updates that agree.
+void AmclLocalizer::resetConfidence() {
+  passing_ = 0;
+  confidence_.covariance = estimate_.covariance;
+  confidence_.best_weight = estimate_.weight;
+  confidence_.clusters = static_cast<std::uint32_t>(filter_.hypotheses().size());
+  confidence_.recovery = 0.0;
+  confidence_.fit = 0.0;
+  confidence_.localized = false;
+  confidence_.updates = updates_;
+}
+
+// The weights of this update's correction, before resampling evens them: the clusters' weights
+// are the posterior's, and the recovery signal is the one this update's resampling uses.
+void AmclLocalizer::judgeUpdate() {
+  confidence_.covariance = estimate_.covariance;
+  confidence_.best_weight = estimate_.weight;
+  confidence_.clusters = static_cast<std::uint32_t>(filter_.hypotheses().size());
+  confidence_.recovery = filter_.recoveryProbability();
+  // The scan just set, at the pose the filter now reports: no draw, nothing the filter keeps.
+  confidence_.fit = std::exp(sensor_.averageExponent() * sensor_.logLikelihood(estimate_.mean));
+  confidence_.updates = updates_;
+  passing_ = meetsLocalizedBounds(params_, confidence_) ? passing_ + 1 : 0;
+  confidence_.localized = passing_ >= params_.localized_updates;
 }
 
 bool AmclLocalizer::wantsScan(const Pose2& odom) const {
@@ -204,6 +251,7 @@ bool AmclLocalizer::update(const Pose2& odom, const LaserScan* scan, const Pose2
   estimate_ = filter_.computeEstimate();
   filter_odom_ = odom;
   ++updates_;
+  judgeUpdate();
   // Resampling every resample_interval-th update.
   if (++resample_count_ % params_.resample_interval == 0) filter_.resample(free_, rng_);
   return true;

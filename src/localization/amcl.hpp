@@ -9,6 +9,7 @@
 
 #include "core/params.hpp"
 #include "core/pose.hpp"
+#include "core/pose_confidence.hpp"
 #include "core/random.hpp"
 #include "core/schema.hpp"
 #include "localization/motion_model.hpp"
@@ -57,11 +58,25 @@ struct AmclParams {
   double z_rand = 0.5;
   double z_short = 0.05;
 
+  // formsim extension (not in nav2): when the filter counts as localized (docs/localization.md,
+  // "When is a robot localized"). Each filter update is judged on its heaviest cluster; the
+  // robot is localized once localized_updates updates in a row pass. They decide only what is
+  // recorded and reported, never the filter.
+  double localized_min_weight = 0.9;        ///< the heaviest cluster's weight at least this
+  double localized_max_position_std = 0.2;  ///< m, worst-direction position std at most this
+  double localized_max_heading_std = 0.1;   ///< rad, heading std at most this
+  double localized_min_fit = 0.0;           ///< per-beam scan likelihood at the estimate
+  int localized_updates = 3;                ///< consecutive passing updates; typical 3
+
   /// Checks the combinations (min_particles <= max_particles, the z_* weights, do_beamskip
   /// false ...); throws at.error(key, ...).
   void validate(const ParamSet& at) const;
   static const Schema<AmclParams>& schema();
 };
+
+/// Whether one filter update's confidence passes the localized bounds (weight, position and
+/// heading std); the localizer counts the passing updates in a row.
+bool meetsLocalizedBounds(const AmclParams& params, const PoseConfidence& c);
 
 /// AmclParams::schema().specs().
 std::vector<ParamSpec> amclParamSpecs();
@@ -105,6 +120,9 @@ class AmclLocalizer {
   const Pose2& filterPose() const { return estimate_.mean; }
   /// Covariance (x, y, yaw) of the heaviest cluster at the last filter update.
   Eigen::Matrix3d covariance() const { return estimate_.covariance; }
+  /// How sure the filter was at its last update (before the first: the initial belief's
+  /// covariance, not localized).
+  const PoseConfidence& confidence() const { return confidence_; }
   std::size_t particleCount() const { return filter_.particles().size(); }
   const ParticleFilter& filter() const { return filter_; }
   const AmclParams& params() const { return params_; }
@@ -119,11 +137,16 @@ class AmclLocalizer {
   FreeSpaceSampler free_;
   ParticleFilter filter_;
   PoseHypothesis estimate_;
+  PoseConfidence confidence_;
+  int passing_ = 0;    // filter updates in a row that met the localized bounds
   Pose2 filter_odom_;  // odometry at the last filter update
   bool odom_init_ = false;
   bool force_update_ = false;
   int resample_count_ = 0;
   std::uint64_t updates_ = 0;
+
+  void resetConfidence();
+  void judgeUpdate();
 };
 
 /// Pose composition a (+) b and the relative pose a^-1 (+) b.

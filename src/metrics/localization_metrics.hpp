@@ -2,6 +2,7 @@
 // pose that pose was formed from (both taken before the physics step).
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "core/pose.hpp"
@@ -37,6 +38,23 @@ class LocalizationMetrics {
   bool converged_ = false;
   RunningStats error_, heading_error_;
   std::vector<double> errors_;  // position error per converged tick, for the p95
+};
+
+/// When a robot with AMCL is localized by its filter's own rule (PoseConfidence::localized,
+/// AmclParams::localized_*): how long it took and how much of the run it held. Judged on the
+/// belief the controller acted on each tick, so a run that never localizes says so in both.
+class LocalizedTime {
+ public:
+  /// One tick: whether the rule held in its localize phase, and the tick's start time (s).
+  void add(bool localized, double tick_start);
+  /// time_to_localize (s from the start to the first tick localized; +infinity if never: a
+  /// failure must not vanish from a mean as a NaN is dropped or read as "not measured") and
+  /// localized_fraction (of the ticks, in [0, 1]).
+  void write(MetricMap& out) const;
+
+ private:
+  double first_ = -1.0;  // s; < 0: not yet
+  std::uint64_t ticks_ = 0, localized_ticks_ = 0;
 };
 
 }  // namespace formsim

@@ -23,6 +23,7 @@ namespace formsim {
 struct RobotMetricsSetup {
   const Path* path = nullptr;  ///< the robot's known path; null: no path metrics
   bool localized = false;      ///< localisation error is measured (not for ground truth)
+  bool confidence = false;     ///< the localizer judges itself (AMCL): time_to_localize, ...
   int leader = -1;             ///< index of the robot it follows, -1 for none
   std::optional<FormationGoal> formation;     ///< followers that declare a formation
   const Path* formation_reference = nullptr;  ///< the path the formation is judged on
@@ -48,6 +49,7 @@ class RunMetrics {
     TrackingMetrics tracking;
     std::optional<FormationMetrics> formation;
     std::optional<LocalizationMetrics> localization;
+    std::optional<LocalizedTime> localized;
     SeparationMetrics separation;
     double distance_travelled = 0.0;  // m, true poses
   };

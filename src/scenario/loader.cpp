@@ -408,10 +408,22 @@ std::uint64_t readParticleRecording(MapReader& ar, double physics_rate) {
   return static_cast<std::uint64_t>(std::llround(every));
 }
 
-AmclSpec readAmcl(MapReader ar, const Pose2& start, double physics_rate) {
+AmclSpec readAmcl(MapReader ar, const Pose2& start, double physics_rate, double map_resolution) {
   AmclSpec a;
   a.record_particles_every = readParticleRecording(ar, physics_rate);
   a.params = readFields(ar, AmclParams::schema(), AmclParams{}, rosOnlyAmclKeys());
+  // The likelihood field tells poses apart only down to a cell: a spread below one is met by a
+  // cloud that collapsed onto a few copies (particle depletion), not by what the scans say.
+  if (a.params.localized_max_position_std < map_resolution)
+    throw ar.error(
+        "localized_max_position_std",
+        cat(ar.has("localized_max_position_std") ? "" : "the default: ", "a position std of ",
+            formatNumber(a.params.localized_max_position_std), " m (variance ",
+            formatNumber(a.params.localized_max_position_std * a.params.localized_max_position_std),
+            " m^2) is below the sensing grid's cell of ", formatNumber(map_resolution),
+            " m: the laser cannot tell poses that close apart, so the bound could "
+            "only be met by a collapsed particle cloud; use at least ",
+            formatNumber(map_resolution), " m"));
   readInitialPose(ar, start, a);
   // nav2_amcl's defaults: 0.5 m and pi/12 rad standard deviations.
   const std::vector<double> cov = ar.has("initial_cov") ? ar.numbers("initial_cov", 3)
@@ -428,7 +440,7 @@ AmclSpec readAmcl(MapReader ar, const Pose2& start, double physics_rate) {
 }
 
 // localization, laser and amcl: what the robot senses and how it localises.
-void readSensing(MapReader& r, RobotSpec& rs, double physics_rate) {
+void readSensing(MapReader& r, RobotSpec& rs, double physics_rate, double map_resolution) {
   const std::vector<std::string> kinds(kLocalizationNames.begin(), kLocalizationNames.end());
   rs.localization = *parseLocalizationKind(
       r.choice("localization", std::string(toString(rs.localization)), kinds));
@@ -443,7 +455,7 @@ void readSensing(MapReader& r, RobotSpec& rs, double physics_rate) {
   if (rs.localization == LocalizationKind::kAmcl) {
     if (!rs.laser)
       throw r.error("localization", "amcl needs a laser: add robots." + rs.name + ".laser");
-    rs.amcl = readAmcl(r.map("amcl"), rs.start, physics_rate);
+    rs.amcl = readAmcl(r.map("amcl"), rs.start, physics_rate, map_resolution);
   } else if (r.has("amcl")) {
     throw r.error("amcl", "amcl parameters need localization: amcl");
   } else {
@@ -507,7 +519,9 @@ RobotSpec readRobot(MapReader r, const std::string& name, const ScenarioSpec& sp
   if (const std::string problem = startProblem(spec.world, rs); !problem.empty())
     throw r.error("start", problem);
   rs.encoders = readEncoders(r.map("encoders"));
-  readSensing(r, rs, 1.0 / spec.dt);
+  // AMCL localises in the scenario's ROS map, else in the walls rasterised (buildWorld).
+  readSensing(r, rs, 1.0 / spec.dt,
+              spec.world.map ? spec.world.map->resolution : kRasterResolution);
   rs.leader = r.text("leader", "");
   if (!rs.leader.empty()) checkRobotReference(r, "leader", rs.leader);
   if (r.has("formation")) {

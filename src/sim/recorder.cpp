@@ -64,7 +64,10 @@ void Recorder::reserve(std::uint64_t ticks, const std::vector<std::size_t>& valu
                                       ? std::max<std::uint64_t>(1, r.setup.reading_every[k])
                                       : 1;
       const std::size_t n = static_cast<std::size_t>(ticks / every + 1);
-      r.readings[2 * k].data.reserve(n * (i < values.size() ? values[i] : 1));
+      const std::size_t width = k < r.setup.reading_values.size() ? r.setup.reading_values[k]
+                                : i < values.size()               ? values[i]
+                                                                  : 1;
+      r.readings[2 * k].data.reserve(n * width);
       r.readings[2 * k + 1].data.reserve(n);
     }
   }

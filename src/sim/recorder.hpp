@@ -28,6 +28,9 @@ struct RobotRecordSetup {
   /// The estimate is not the truth (odometry, AMCL): localisation and heading error are kept,
   /// as the localisation metrics are measured, only then.
   bool localized = false;
+  /// Values in a row of each reading, for reserve(); a reading without one: reserve()'s value
+  /// count of the robot.
+  std::vector<std::size_t> reading_values = {};
 };
 
 /// A robot's AMCL particles as the record phase sees them: the particles of the last filter

@@ -37,6 +37,14 @@ constexpr std::array kSeries = {
                       "controller's nominal v, omega",
                       "safety_filter_time"},
     SeriesDescription{"safety_filter_time", "s", "the start of each tick the safety filter ran"},
+    SeriesDescription{"amcl_confidence", "m^2, m^2, m rad, m^2, m rad, rad^2, 1, 1, 1, 1, 1",
+                      "AMCL, every filter update: the estimate's covariance xx, xy, x theta, yy, "
+                      "y theta, theta theta (heaviest cluster), that cluster's weight, the "
+                      "cluster count, the scan's per-beam likelihood at the estimate (fit), the "
+                      "recovery signal max(0, 1 - w_fast / w_slow) (0 with "
+                      "recovery off) and 1 when the localized rule holds",
+                      "amcl_confidence_time"},
+    SeriesDescription{"amcl_confidence_time", "s", "the start of each tick AMCL updated"},
     SeriesDescription{"particle_time", "s", "the time of each kept particle cloud"},
     SeriesDescription{"particle_offset", "1",
                       "cloud k is rows [offset[k], offset[k + 1]) of particle_pose/weight"},

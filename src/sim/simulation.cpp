@@ -5,6 +5,7 @@
 #include <cmath>
 #include <optional>
 #include <stdexcept>
+#include <tuple>
 
 #include "localization/amcl.hpp"
 #include "metrics/run_metrics.hpp"
@@ -39,9 +40,11 @@ struct RobotState {
   bool scanned = false;                  // a scan was taken this tick
   std::vector<std::uint8_t> beams_read;  // the beams the scan's readers read; empty: all
   std::unique_ptr<AmclLocalizer> amcl;
-  bool controller_reads_laser = false;  // ControllerInfo::reads_laser
-  bool filter_reads_laser = false;      // safety_filter.use_laser
-  ControlOutput output;                 // scratch of the control step
+  bool amcl_updated = false;                // the filter ran an update this tick
+  std::array<double, 11> confidence_row{};  // its kConfidenceSeries row
+  bool controller_reads_laser = false;      // ControllerInfo::reads_laser
+  bool filter_reads_laser = false;          // safety_filter.use_laser
+  ControlOutput output;                     // scratch of the control step
   // With a safety filter: the controller's command (cmd is the filtered one), the filter, what
   // it did over the run and this tick's reading of it.
   Twist nominal;
@@ -54,6 +57,18 @@ struct RobotState {
 constexpr const char* kScanSeries = "scan";  // the laser's ranges in the run file
 // The safety filter's state (0 passed, 1 modified, 2 braked) and the nominal v, omega, per tick.
 constexpr const char* kFilterSeries = "safety_filter";
+// AMCL's confidence at each filter update: its covariance, best cluster, fit, recovery and
+// whether the localized rule holds (series_catalog.cpp).
+constexpr const char* kConfidenceSeries = "amcl_confidence";
+
+std::array<double, 11> confidenceRow(const PoseConfidence& c) {
+  const Eigen::Matrix3d& v = c.covariance;
+  // clang-format off
+  return {v(0, 0), v(0, 1), v(0, 2), v(1, 1), v(1, 2), v(2, 2),
+          c.best_weight, static_cast<double>(c.clusters), c.fit, c.recovery,
+          c.localized ? 1.0 : 0.0};
+  // clang-format on
+}
 
 // Static bodies before any robot, in the geometry's order.
 void addStaticGeometry(PhysicsWorld& physics, const StaticGeometry& g) {
@@ -233,6 +248,7 @@ struct Simulation::State {
       RobotMetricsSetup& m = measured[i];
       m.path = r.spec->path ? &*r.spec->path : nullptr;
       m.localized = r.spec->localization != LocalizationKind::kTruth;
+      m.confidence = r.amcl != nullptr;
       m.leader = r.leader;
       // The scenario's formation, where it gives one, is the yardstick; else the controller's.
       if (r.leader >= 0)
@@ -244,6 +260,12 @@ struct Simulation::State {
       if (r.spec->record_scans) {
         rec.readings.push_back(kScanSeries);
         rec.reading_every.push_back(static_cast<std::uint64_t>(r.spec->laser->every));
+        rec.reading_values.push_back(static_cast<std::size_t>(r.spec->laser->beams));
+      }
+      if (r.amcl) {  // at most one update a scan
+        rec.readings.push_back(kConfidenceSeries);
+        rec.reading_every.push_back(static_cast<std::uint64_t>(r.spec->laser->every));
+        rec.reading_values.push_back(std::tuple_size_v<decltype(r.confidence_row)>);
       }
       if (r.filter) rec.readings.push_back(kFilterSeries);  // every tick
       rec.formation = m.formation.has_value();
@@ -363,7 +385,9 @@ struct Simulation::State {
           r.estimate = r.odom.pose();
           break;
         case LocalizationKind::kAmcl:
-          r.amcl->update(r.odom.pose(), r.scanned ? &r.scan : nullptr, r.spec->laser->mount);
+          r.amcl_updated =
+              r.amcl->update(r.odom.pose(), r.scanned ? &r.scan : nullptr, r.spec->laser->mount);
+          if (r.amcl_updated) r.confidence_row = confidenceRow(r.amcl->confidence());
           r.estimate = r.amcl->pose(r.odom.pose());
           break;
       }
@@ -390,6 +414,7 @@ struct Simulation::State {
     obs.pose = r.estimate;
     obs.inbox = inboxes[i];
     obs.scan = r.scanned && r.controller_reads_laser ? &r.scan : nullptr;
+    obs.confidence = r.amcl ? &r.amcl->confidence() : nullptr;
     // Reused: the outbox keeps its capacity from step to step.
     ControlOutput& out = r.output;
     out.cmd = {};
@@ -515,8 +540,10 @@ struct Simulation::State {
       t.finished = r.finish_tick.has_value();
       t.touching = physics.touching(r.body) > 0;
       t.particles = r.amcl ? r.amcl->particleCount() : 0;
+      t.confidence = r.amcl ? &r.amcl->confidence() : nullptr;
       readings[i].clear();
       if (r.scanned && r.spec->record_scans) readings[i].push_back({kScanSeries, r.scan.ranges});
+      if (r.amcl_updated) readings[i].push_back({kConfidenceSeries, r.confidence_row});
       if (r.filter) readings[i].push_back({kFilterSeries, r.filter_reading});
       t.readings = readings[i];
     }
@@ -549,6 +576,11 @@ Twist Simulation::command(std::size_t i) const { return state_->robots[i].cmd; }
 const LaserScan* Simulation::latestScan(std::size_t i) const {
   const RobotState& r = state_->robots[i];
   return r.laser ? &r.scan : nullptr;
+}
+
+const PoseConfidence* Simulation::confidence(std::size_t i) const {
+  const RobotState& r = state_->robots[i];
+  return r.amcl ? &r.amcl->confidence() : nullptr;
 }
 
 MetricMap Simulation::metrics(std::size_t i) const {

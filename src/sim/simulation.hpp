@@ -48,6 +48,9 @@ class Simulation {
   /// has no laser. A due scan that nothing reads (no recording, no controller or filter asking)
   /// is not cast, so a scan is only as recent as its last reader made it.
   const LaserScan* latestScan(std::size_t robot) const;
+  /// The localizer's confidence as of its last update (what the controller sees); null without
+  /// AMCL.
+  const PoseConfidence* confidence(std::size_t robot) const;
   /// Teleports a robot (a "kidnapping"): true pose only, the robot's belief is untouched.
   void teleport(std::size_t robot, const Pose2& pose);
 

@@ -2,7 +2,10 @@
 // by the thesis's e_max = 10 cm, odometry drifting, kidnapping recovery, global localisation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "scenario_runs.hpp"
 
@@ -94,6 +97,132 @@ TEST(AmclSim, GlobalLocalisationConvergesInTheLab) {
   ASSERT_GE(converged_at, 0.0) << "no convergence within 60 s";
   EXPECT_LT(converged_at, 30.0);
   std::printf("global localisation: converged after %.1f s\n", converged_at);
+}
+
+// The amcl_confidence series' columns (series_catalog.cpp).
+constexpr std::size_t kWeightCol = 6, kRecoveryCol = 9, kLocalizedCol = 10, kConfidenceCols = 11;
+
+// A good initial pose (the shipped lab runs start the belief at the start pose, 10 cm std):
+// the rule holds within the first few filter updates, not at the start (an initial belief is a
+// guess), and time_to_localize is the first update it held at, from the recorded series.
+TEST(AmclConfidence, AGoodInitialPoseIsLocalizedWithinTheFirstUpdates) {
+  const RunResult r = runShipped("eight_single_amcl", {"duration=30"});
+  const RobotResult& robot = r.robots.at(0);
+  const Series* c = robot.find("amcl_confidence");
+  const Series* t = robot.find("amcl_confidence_time");
+  ASSERT_NE(c, nullptr);
+  ASSERT_NE(t, nullptr);
+  ASSERT_EQ(c->cols, kConfidenceCols);
+  ASSERT_EQ(c->rows(), t->data.size());
+  ASSERT_GT(c->rows(), 20u);
+  std::size_t first = c->rows();
+  for (std::size_t k = 0; k < c->rows() && first == c->rows(); ++k)
+    if (c->data[k * kConfidenceCols + kLocalizedCol] == 1.0) first = k;
+  // localized_updates (3) passing updates in a row: the third update at the earliest.
+  EXPECT_GE(first, 2u);
+  EXPECT_LE(first, 4u);
+  EXPECT_DOUBLE_EQ(metric(r, "solo", "time_to_localize"), t->data.at(first));
+  EXPECT_GT(metric(r, "solo", "localized_fraction"), 0.9);
+  for (std::size_t k = first; k < c->rows(); ++k)
+    EXPECT_GE(c->data[k * kConfidenceCols + kWeightCol], 0.9) << "update " << k;
+}
+
+struct Localizing {
+  bool first_update_localized = true;
+  double localized_at = -1.0;  // s; < 0: never
+  double error_then = 0.0;     // m, the estimate's error when the rule first held
+};
+
+Localizing runUntilLocalized(const ScenarioSpec& spec, std::uint64_t ticks) {
+  Simulation sim(spec, builtinControllers());
+  Localizing out;
+  EXPECT_FALSE(sim.confidence(0)->localized);
+  while (!sim.done() && sim.tick() < ticks) {
+    sim.step();
+    const PoseConfidence& c = *sim.confidence(0);
+    if (c.updates == 1) out.first_update_localized = c.localized;
+    if (c.localized && out.localized_at < 0.0) {
+      out.localized_at = static_cast<double>(sim.tick()) * spec.dt;
+      out.error_then = positionError(sim, 0);
+    }
+  }
+  return out;
+}
+
+// From a uniform belief over the lab the rule is false at the start and at the first update
+// (however peaked one scan makes the weights), and holds later for most seeds. The product of
+// 50 beams gives one particle of the uniform draw nearly all the weight, so the cloud collapses
+// at once, right or wrong, and the covariance and best weight alone cannot tell which (the
+// default rule holds on a wrong pose in most of these seeds, docs/localization.md). The fit
+// bound can: with localized_min_fit 0.8 the rule, where it holds, holds on the right pose.
+TEST(AmclConfidence, GlobalLocalizationIsLocalizedOnlyLaterForMostSeeds) {
+  const int seeds = 8;
+  int localized = 0, right = 0, fit_localized = 0, fit_right = 0;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    const std::vector<std::string> sets = {"seed=" + std::to_string(seed),
+                                           "robots.solo.amcl.global_localization=true"};
+    const Localizing l = runUntilLocalized(loadShipped("eight_single_amcl", sets), 3000);
+    EXPECT_FALSE(l.first_update_localized) << "seed " << seed;
+    localized += l.localized_at >= 0.0;
+    right += l.localized_at >= 0.0 && l.error_then < 0.3;
+    std::vector<std::string> fit_sets = sets;
+    fit_sets.push_back("robots.solo.amcl.localized_min_fit=0.8");
+    const Localizing f = runUntilLocalized(loadShipped("eight_single_amcl", fit_sets), 3000);
+    EXPECT_FALSE(f.first_update_localized) << "seed " << seed;
+    if (f.localized_at < 0.0) continue;
+    ++fit_localized;
+    fit_right += f.error_then < 0.3;
+    EXPECT_LT(f.error_then, 0.3) << "seed " << seed << " localized at " << f.localized_at << " s";
+  }
+  std::printf(
+      "global localization in 30 s: default rule %d of %d seeds (%d right), "
+      "with the fit bound %d (%d right)\n",
+      localized, seeds, right, fit_localized, fit_right);
+  EXPECT_GE(localized, 6);
+  EXPECT_GE(fit_localized, 5);
+}
+
+// A kidnapping: the scans stop fitting the belief, and the recovery signal rises from its
+// tracking level, in every seed of an ensemble.
+TEST(AmclConfidence, AKidnappingRaisesTheRecoverySignal) {
+  const std::uint64_t kidnap = 2000;
+  for (int seed = 1; seed <= 4; ++seed) {
+    const ScenarioSpec spec =
+        loadShipped("eight_single_amcl",
+                    {"seed=" + std::to_string(seed), "robots.solo.amcl.recovery_alpha_slow=0.001",
+                     "robots.solo.amcl.recovery_alpha_fast=0.1"});
+    Simulation sim(spec, builtinControllers());
+    double before = 0.0, after = 0.0;
+    bool localized_before = false;
+    while (!sim.done() && sim.tick() < kidnap + 500) {
+      if (sim.tick() == kidnap) {
+        const Pose2 p = sim.truePose(0);
+        sim.teleport(0, {p.x - 1.5, p.y, p.theta + 0.5});
+      }
+      sim.step();
+      const PoseConfidence& c = *sim.confidence(0);
+      if (sim.tick() > kidnap - 1000 && sim.tick() <= kidnap) {
+        before = std::max(before, c.recovery);
+        localized_before = c.localized;
+      }
+      if (sim.tick() > kidnap) after = std::max(after, c.recovery);
+    }
+    std::printf("seed %d: recovery signal %.3f before the kidnapping, %.3f after\n", seed, before,
+                after);
+    EXPECT_TRUE(localized_before) << "seed " << seed;
+    EXPECT_LT(before, 0.15) << "seed " << seed;
+    EXPECT_GT(after, 0.25) << "seed " << seed;
+  }
+}
+
+// Recovery off: the signal is 0 whatever happens.
+TEST(AmclConfidence, TheRecoverySignalIsZeroWithRecoveryOff) {
+  const RunResult r = runShipped("eight_single_amcl", {"duration=20"});
+  const Series* c = r.robots.at(0).find("amcl_confidence");
+  ASSERT_NE(c, nullptr);
+  ASSERT_GT(c->rows(), 0u);
+  for (std::size_t k = 0; k < c->rows(); ++k)
+    EXPECT_EQ(c->data[k * kConfidenceCols + kRecoveryCol], 0.0);
 }
 
 }  // namespace

@@ -369,5 +369,65 @@ TEST(Amcl, BeamModelAlsoTracks) {
   EXPECT_LE(s.max, 0.15);
 }
 
+// The position std is the worst direction's: a bound holds however the map is turned.
+TEST(AmclConfidence, PositionStdIsTheLargestAxisOfTheEllipse) {
+  PoseConfidence c;
+  c.covariance.diagonal() << 0.04, 0.01, 0.0025;
+  EXPECT_DOUBLE_EQ(c.positionStd(), 0.2);
+  EXPECT_DOUBLE_EQ(c.headingStd(), 0.05);
+  // The same ellipse turned by 30 degrees.
+  const double a = 0.5235987755982988, ca = std::cos(a), sa = std::sin(a);
+  Eigen::Matrix2d r;
+  r << ca, -sa, sa, ca;
+  c.covariance.topLeftCorner<2, 2>() = r * Eigen::Vector2d(0.04, 0.01).asDiagonal() * r.transpose();
+  EXPECT_NEAR(c.positionStd(), 0.2, 1e-12);
+}
+
+// Each bound on its own fails an update; all of them together pass it.
+TEST(AmclConfidence, EveryBoundOfTheRuleCounts) {
+  AmclParams p;  // 0.9, 0.2 m, 0.1 rad
+  PoseConfidence c;
+  c.best_weight = 0.95;
+  c.covariance.diagonal() << 0.01, 0.01, 0.005;
+  EXPECT_TRUE(meetsLocalizedBounds(p, c));
+  PoseConfidence light = c, wide = c, turned = c;
+  light.best_weight = 0.85;
+  wide.covariance(1, 1) = 0.05;  // 0.22 m along y
+  turned.covariance(2, 2) = 0.0121;
+  EXPECT_FALSE(meetsLocalizedBounds(p, light));
+  EXPECT_FALSE(meetsLocalizedBounds(p, wide));
+  EXPECT_FALSE(meetsLocalizedBounds(p, turned));
+}
+
+// In the localizer: not localized at initialisation, localized after localized_updates passing
+// updates in a row, and an initialisation starts the count again.
+TEST(AmclConfidence, LocalizedAfterTheConsecutiveUpdatesAndResetByAnInitialisation) {
+  const OccupancyMap& map = labMap();
+  AmclParams p = robotConfig();
+  p.localized_updates = 4;
+  AmclLocalizer amcl(p, map, 11);
+  const Pose2 start{0.0, 0.0, 0.3};
+  amcl.initialize(start, Eigen::Vector3d(0.0004, 0.0004, 0.0001).asDiagonal());
+  EXPECT_FALSE(amcl.confidence().localized);
+  LaserScanner laser(noisyLaser(), map, 5);
+  LaserScan scan;
+  std::uint64_t localized_at = 0;
+  Pose2 truth = start;
+  for (int k = 0; k < 12; ++k) {
+    truth = composePose(truth, {0.15, 0.0, 0.05});
+    laser.scan(truth, {}, scan);
+    amcl.forceUpdate();
+    ASSERT_TRUE(amcl.update(truth, &scan, laser.params().mount));
+    const PoseConfidence& c = amcl.confidence();
+    EXPECT_EQ(c.updates, static_cast<std::uint64_t>(k + 1));
+    EXPECT_GE(c.clusters, 1u);
+    EXPECT_EQ(c.recovery, 0.0);  // recovery off
+    if (c.localized && localized_at == 0) localized_at = c.updates;
+  }
+  EXPECT_EQ(localized_at, 4u);
+  amcl.initialize(start, Eigen::Vector3d(0.0004, 0.0004, 0.0001).asDiagonal());
+  EXPECT_FALSE(amcl.confidence().localized);
+}
+
 }  // namespace
 }  // namespace formsim

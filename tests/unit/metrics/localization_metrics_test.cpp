@@ -70,5 +70,32 @@ TEST(Percentile, NearestRank) {
   EXPECT_EQ(nearestRankPercentile({5.0, 1.0, 4.0, 2.0, 3.0}, 0.2), 1.0);
 }
 
+// time_to_localize is the start of the first localized tick; the fraction counts every tick.
+TEST(LocalizedTime, TimesTheFirstLocalizedTickAndCountsTheFraction) {
+  LocalizedTime m;
+  m.add(false, 0.0);
+  m.add(false, 0.01);
+  m.add(true, 0.02);
+  m.add(false, 0.03);  // lost again: the time stays the first, the fraction counts it out
+  MetricMap out;
+  m.write(out);
+  EXPECT_DOUBLE_EQ(out.at("time_to_localize"), 0.02);
+  EXPECT_DOUBLE_EQ(out.at("localized_fraction"), 0.25);
+}
+
+// A robot that never localizes: a defined value that no mean can hide, not a NaN.
+TEST(LocalizedTime, NeverLocalizedIsInfinitelyLateAndZeroOfTheRun) {
+  LocalizedTime m;
+  for (int k = 0; k < 10; ++k) m.add(false, 0.01 * k);
+  MetricMap out;
+  m.write(out);
+  EXPECT_TRUE(std::isinf(out.at("time_to_localize")));
+  EXPECT_GT(out.at("time_to_localize"), 0.0);
+  EXPECT_EQ(out.at("localized_fraction"), 0.0);
+  MetricMap empty;
+  LocalizedTime{}.write(empty);
+  EXPECT_EQ(empty.at("localized_fraction"), 0.0);
+}
+
 }  // namespace
 }  // namespace formsim
