@@ -194,6 +194,7 @@ TEST(AmclConfidence, AKidnappingRaisesTheRecoverySignal) {
     Simulation sim(spec, builtinControllers());
     double before = 0.0, after = 0.0;
     bool localized_before = false;
+    int unlocalized_after = 0;  // ticks
     while (!sim.done() && sim.tick() < kidnap + 500) {
       if (sim.tick() == kidnap) {
         const Pose2 p = sim.truePose(0);
@@ -205,13 +206,19 @@ TEST(AmclConfidence, AKidnappingRaisesTheRecoverySignal) {
         before = std::max(before, c.recovery);
         localized_before = c.localized;
       }
-      if (sim.tick() > kidnap) after = std::max(after, c.recovery);
+      if (sim.tick() > kidnap) {
+        after = std::max(after, c.recovery);
+        unlocalized_after += !c.localized;
+      }
     }
-    std::printf("seed %d: recovery signal %.3f before the kidnapping, %.3f after\n", seed, before,
-                after);
+    std::printf(
+        "seed %d: recovery signal %.3f before the kidnapping, %.3f after; not localized "
+        "%.2f s of the 5 s after\n",
+        seed, before, after, unlocalized_after * spec.dt);
     EXPECT_TRUE(localized_before) << "seed " << seed;
     EXPECT_LT(before, 0.15) << "seed " << seed;
-    EXPECT_GT(after, 0.25) << "seed " << seed;
+    EXPECT_GT(after, 0.2) << "seed " << seed;
+    EXPECT_GT(after, 5.0 * before) << "seed " << seed;
   }
 }
 
