@@ -64,6 +64,8 @@ struct PyObservation {
   std::vector<Message> inbox;
   bool has_scan = false;
   LaserScan scan;
+  bool has_confidence = false;
+  PoseConfidence confidence;
 };
 
 // Classes registered outside a plugin file (added to every new Simulation's registry), and
@@ -164,6 +166,10 @@ class PyController final : public Controller {
     if (reads_laser_ && obs.scan != nullptr) {
       o.has_scan = true;
       o.scan = *obs.scan;
+    }
+    if (obs.confidence != nullptr) {
+      o.has_confidence = true;
+      o.confidence = *obs.confidence;
     }
     double v = 0.0, omega = 0.0;
     {
@@ -426,7 +432,27 @@ void bindControllers(py::module_& m) {
       .def_property_readonly("scan_angle_increment",
                              [](const PyObservation& o) { return o.scan.angle_increment; })
       .def_property_readonly("scan_range_max",
-                             [](const PyObservation& o) { return o.scan.range_max; });
+                             [](const PyObservation& o) { return o.scan.range_max; })
+      .def_property_readonly(
+          "confidence",
+          [](const PyObservation& o) -> py::object {
+            if (!o.has_confidence) return py::none();
+            const PoseConfidence& c = o.confidence;
+            py::array_t<double> cov({3, 3});
+            for (int r = 0; r < 3; ++r)
+              for (int k = 0; k < 3; ++k) cov.mutable_at(r, k) = c.covariance(r, k);
+            py::dict d;
+            d["covariance"] = cov;
+            d["best_weight"] = c.best_weight;
+            d["clusters"] = c.clusters;
+            d["fit"] = c.fit;
+            d["recovery"] = c.recovery;
+            d["localized"] = c.localized;
+            d["updates"] = c.updates;
+            return d;
+          },
+          "AMCL's confidence as of its last update (dict: covariance 3x3 of x, y, theta, "
+          "best_weight, clusters, fit, recovery, localized, updates), or None without AMCL.");
 
   m.def("register_controller", &registerController, py::arg("type"), py::arg("cls"),
         py::arg("description"), py::arg("params"), py::arg("needs_path"), py::arg("needs_leader"),

@@ -159,6 +159,39 @@ def test_a_laser_reading_controller_gets_the_scan():
     assert np.all(np.isfinite(scans[-1]))
 
 
+def test_a_controller_sees_how_sure_amcl_is():
+    seen = []
+
+    class Asker(formsim.Controller):
+        def command(self, obs):
+            seen.append(obs.confidence)
+            return 0.3, 0.2  # moves, so that the filter updates
+
+    formsim.register_controller("asker", Asker)
+    sim = formsim.Simulation(os.path.join(TOP, "scenarios", "eight_single_amcl.yaml"),
+                             set=solo("{type: asker}"))
+    sim.step(300)
+    first, last = seen[0], seen[-1]
+    # Tick 0 has run the first update (localize comes before control): not localized yet.
+    assert first["localized"] is False and first["updates"] == 1
+    assert last["updates"] >= 3 and last["localized"] is True
+    assert last["covariance"].shape == (3, 3) and last["covariance"][0, 0] > 0.0
+    assert 0.9 <= last["best_weight"] <= 1.0 + 1e-9 and last["clusters"] >= 1  # weights sum to 1
+    assert 0.0 < last["fit"] <= 1.0 and last["recovery"] == 0.0
+    got = []  # an odometry robot's localization has nothing to say
+
+    class Quiet(formsim.Controller):
+        def command(self, obs):
+            got.append(obs.confidence)
+            return 0.0, 0.0
+
+    formsim.register_controller("quiet", Quiet)
+    sim = formsim.Simulation(os.path.join(TOP, "scenarios", "eight_single.yaml"),
+                             set=solo("{type: quiet}"))
+    sim.step(2)
+    assert got == [None, None]
+
+
 class Drawer(formsim.Controller):
     draws = {}
 
