@@ -18,7 +18,8 @@ struct PoseConfidence {
   std::uint32_t clusters = 0;  ///< pose hypotheses (clusters of the weighted particles)
   /// How well the update's scan fits the estimate: the laser model's likelihood of the scan at
   /// the estimated pose, per beam (the geometric mean over the beams AMCL reads), in (0, 1] for
-  /// the likelihood field (z_hit + z_rand / range for a beam exactly on a wall). A belief that
+  /// the likelihood field (z_hit + z_rand / range for a beam exactly on a wall); with
+  /// laser_beam_combination nav2_cube_sum it is that model's 1 + sum p^3 instead. A belief that
   /// collapsed onto a wrong pose is as narrow as a right one; its scans fit it worse.
   double fit = 0.0;
   /// Augmented MCL's max(0, 1 - w_fast / w_slow), in [0, 1): rises when the scans fit the belief
