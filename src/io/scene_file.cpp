@@ -166,6 +166,7 @@ void writeRobots(const h5::Handle& s, const Scene& scene) {
   writeRobotTable(g, "laser", scene, &RobotSpec::laser, true);
   writeRobotTable(g, "formation", scene, &RobotSpec::formation, false);
   writeRobotTable(g, "safety_filter", scene, &RobotSpec::safety_filter, false);
+  writeRobotTable(g, "localization_gate", scene, &RobotSpec::gate, false);
 
   const h5::Handle amcl = h5::createGroup(g, "amcl");
   h5::writeU64(amcl, "robot", rowsOf(with_amcl));
@@ -581,6 +582,11 @@ void readRobots(const Reader& rd, const h5::Handle& s, Scene& scene) {
       throw rd.error(key + "/formation/robot",
                      names[i] + ": a formation for a robot without a leader");
   readRobotTable(rd, g, "safety_filter", key, false, names, scene, &RobotSpec::safety_filter);
+  for (const std::size_t i :
+       readRobotTable(rd, g, "localization_gate", key, false, names, scene, &RobotSpec::gate))
+    if (scene.robots[i].localization != LocalizationKind::kAmcl)
+      throw rd.error(key + "/localization_gate/robot",
+                     names[i] + ": a localization gate for a robot without AMCL");
 
   const std::string akey = key + "/amcl";
   const h5::Handle amcl = rd.group(g, "amcl", akey);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/pose.hpp"
@@ -27,17 +28,52 @@ class LocalizationMetrics {
   /// initial convergence does not dominate the statistics.
   static constexpr double kConvergedWithin = 0.1;
 
-  void add(const Pose2& estimate, const Pose2& truth);
+  /// One tick: the estimate the controller used and the truth it was formed from; the estimate
+  /// carried to the end of the tick and the truth then (the final errors compare those); and
+  /// whether the localizer's own rule held (for the localized part).
+  void add(const Pose2& estimate, const Pose2& truth, const Pose2& estimate_after,
+           const Pose2& truth_after, bool localized);
   bool converged() const { return converged_; }
-  /// localization_error_rms / _max / _p95 (m), heading_error_rms (rad); NaN if never converged.
-  void write(MetricMap& out) const;
+  /// Over three parts of the run, each with a value even when the part is empty (+infinity,
+  /// as a failure, never NaN, which a mean drops or reads as "not measured"):
+  /// localization_error_rms / _max / _p95 (m) and heading_error_rms (rad) from convergence;
+  /// the same with `_whole` over every tick; with `judged`, the same with `_localized` over
+  /// the ticks the localizer's rule held. Also localization_error_final (m) and
+  /// heading_error_final (rad, absolute) at the end.
+  void write(MetricMap& out, bool judged) const;
   /// Makes room for `ticks` samples, so that add() does not allocate during the run.
-  void reserve(std::size_t ticks) { errors_.reserve(ticks); }
+  void reserve(std::size_t ticks);
 
  private:
+  // One part of the run's errors.
+  struct Part {
+    RunningStats error, heading;
+    std::vector<double> errors;  // for the p95
+    void add(double err, double heading_err);
+    void write(MetricMap& out, const std::string& suffix) const;
+  };
   bool converged_ = false;
-  RunningStats error_, heading_error_;
-  std::vector<double> errors_;  // position error per converged tick, for the p95
+  Part converged_part_, whole_, localized_;
+  double final_error_ = 0.0, final_heading_ = 0.0;
+};
+
+/// A gated robot (localization.until_localized): when it first acted, the kidnappings its gate
+/// detected and how long it took to trust its estimate again, and the contacts it had while
+/// the gate held it (which the gate's behaviours must avoid).
+class GateMetrics {
+ public:
+  /// One tick: the gate's state (GateState, 0 acting), the tick's start time (s) and the
+  /// contacts that began in it.
+  void add(int state, double tick_start, int contacts_begun);
+  /// time_to_act (s; +infinity if never), kidnaps_detected, time_to_relocalize (s, the longest
+  /// from a detected kidnapping to acting again; +infinity if the last one never ended; 0
+  /// without one), contacts_unlocalized (contacts begun while not localized).
+  void write(MetricMap& out) const;
+
+ private:
+  double first_act_ = -1.0, kidnapped_at_ = -1.0, worst_relocalize_ = 0.0;
+  int previous_ = -1;
+  std::uint64_t kidnaps_ = 0, contacts_ = 0;
 };
 
 /// When a robot with AMCL is localized by its filter's own rule (PoseConfidence::localized,

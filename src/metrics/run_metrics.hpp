@@ -24,6 +24,7 @@ struct RobotMetricsSetup {
   const Path* path = nullptr;  ///< the robot's known path; null: no path metrics
   bool localized = false;      ///< localisation error is measured (not for ground truth)
   bool confidence = false;     ///< the localizer judges itself (AMCL): time_to_localize, ...
+  bool gated = false;          ///< localization.until_localized: time_to_act, ...
   int leader = -1;             ///< index of the robot it follows, -1 for none
   std::optional<FormationGoal> formation;     ///< followers that declare a formation
   const Path* formation_reference = nullptr;  ///< the path the formation is judged on
@@ -50,6 +51,7 @@ class RunMetrics {
     std::optional<FormationMetrics> formation;
     std::optional<LocalizationMetrics> localization;
     std::optional<LocalizedTime> localized;
+    std::optional<GateMetrics> gate;
     SeparationMetrics separation;
     double distance_travelled = 0.0;  // m, true poses
   };

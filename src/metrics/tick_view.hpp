@@ -36,6 +36,9 @@ struct RobotTick {
   /// AMCL's confidence as of its last update (this tick's, if it ran); null without AMCL.
   const PoseConfidence* confidence = nullptr;
   std::span<const Reading> readings;  ///< sensor readings to keep, taken this tick
+  /// A gated robot's GateState (control/localization_gate.hpp) as its controller phase left
+  /// it: 0 acting; -1 without a gate.
+  int gate = -1;
 };
 
 /// One finished tick.

@@ -114,6 +114,7 @@ py::dict robotDict(const RobotSpec& r) {
   d["leader"] = r.leader;
   d["laser"] = r.laser ? py::object(structDict(*r.laser)) : py::none();
   d["record_scans"] = r.record_scans;
+  d["localization_gate"] = r.gate ? py::object(structDict(*r.gate)) : py::none();
   if (r.amcl) {
     py::dict a = structDict(r.amcl->params);
     a["initial_pose"] = poseArray(r.amcl->initial_pose);

@@ -439,11 +439,58 @@ AmclSpec readAmcl(MapReader ar, const Pose2& start, double physics_rate, double 
   return a;
 }
 
-// localization, laser and amcl: what the robot senses and how it localises.
+// `localization.until_localized` and its keys, checked against the robot's localizer, laser
+// and body once those are read.
+void checkGate(MapReader& lr, const RobotSpec& rs) {
+  const LocalizationGateParams& g = *rs.gate;
+  if (g.until_localized == "explore" && !rs.laser)
+    throw lr.error("until_localized",
+                   "explore steers away from laser returns: add robots." + rs.name + ".laser");
+  if (rs.localization != LocalizationKind::kAmcl)
+    throw lr.error(
+        "until_localized",
+        cat("needs a localizer that says when it is localized (kind: amcl); ",
+            toString(rs.localization), " is never lost, so there is nothing to wait for"));
+  if (g.rotate_speed > rs.body.maxAngularSpeed() * (1.0 + 1e-12))
+    throw lr.error("rotate_speed", cat("out of range: the robot turns at most ",
+                                       formatNumber(rs.body.maxAngularSpeed()), " rad/s, got ",
+                                       formatNumber(g.rotate_speed)));
+  if (g.explore_speed > rs.body.maxSpeed() * (1.0 + 1e-12))
+    throw lr.error("explore_speed",
+                   cat("out of range: the robot drives at most ", formatNumber(rs.body.maxSpeed()),
+                       " m/s, got ", formatNumber(g.explore_speed)));
+  const AmclParams& a = rs.amcl->params;
+  if (g.watch_kidnapping && (a.recovery_alpha_slow == 0.0 || a.recovery_alpha_fast == 0.0))
+    throw lr.error(
+        "watch_kidnapping",
+        "AMCL's recovery is off (amcl.recovery_alpha_slow or recovery_alpha_fast is 0), so its "
+        "recovery signal is always 0 and a kidnapping would never be seen: set both (e.g. 0.001 "
+        "and 0.1), or watch_kidnapping: false");
+}
+
+// localization (a kind, or a map of the kind and the gate's keys), laser and amcl: what the
+// robot senses, how it localises and whether it waits to trust its estimate.
 void readSensing(MapReader& r, RobotSpec& rs, double physics_rate, double map_resolution) {
   const std::vector<std::string> kinds(kLocalizationNames.begin(), kLocalizationNames.end());
-  rs.localization = *parseLocalizationKind(
-      r.choice("localization", std::string(toString(rs.localization)), kinds));
+  const std::string def(toString(rs.localization));
+  std::optional<MapReader> loc;
+  // Through a const node: yaml-cpp's non-const operator[] would add the key it looks up.
+  const YAML::Node robot = r.node();
+  if (r.has("localization") && robot["localization"].IsMap()) {
+    loc.emplace(r.map("localization"));
+    rs.localization = *parseLocalizationKind(loc->choice("kind", def, kinds));
+    const auto& gate = LocalizationGateParams::schema();
+    bool any = false;
+    std::vector<std::string> keys;
+    for (const ParamSpec& p : gate.specs()) {
+      any = any || loc->has(p.name);
+      keys.push_back(p.name);
+    }
+    if (any) rs.gate = readFields(*loc, gate);
+    loc->finish(keys);
+  } else {
+    rs.localization = *parseLocalizationKind(r.choice("localization", def, kinds));
+  }
   if (r.has("laser")) {
     MapReader lr = r.map("laser");
     rs.record_scans = lr.boolean("record", false);
@@ -461,6 +508,7 @@ void readSensing(MapReader& r, RobotSpec& rs, double physics_rate, double map_re
   } else {
     r.consume("amcl");
   }
+  if (rs.gate) checkGate(*loc, rs);
 }
 
 const ControllerInfo& readController(MapReader c, const ControllerRegistry& registry,

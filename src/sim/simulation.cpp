@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "control/localization_gate.hpp"
 #include "localization/amcl.hpp"
 #include "metrics/run_metrics.hpp"
 #include "metrics/tick_view.hpp"
@@ -42,9 +43,22 @@ struct RobotState {
   std::unique_ptr<AmclLocalizer> amcl;
   bool amcl_updated = false;                // the filter ran an update this tick
   std::array<double, 11> confidence_row{};  // its kConfidenceSeries row
-  bool controller_reads_laser = false;      // ControllerInfo::reads_laser
-  bool filter_reads_laser = false;          // safety_filter.use_laser
-  ControlOutput output;                     // scratch of the control step
+  // With `localization.until_localized`: the gate, and this tick's row of kGateSeries when its
+  // state changed (a row at each change, the first at tick 0).
+  std::optional<LocalizationGate> gate;
+  std::array<double, 3> gate_row{};
+  bool gate_changed = false;
+  // Held at the start until the robots of its formation are ready: its own gate's trust and
+  // the readiness heard from every other gated robot linked to it (`ready_peers`, and which
+  // of them have been heard). A robot starts once; after that only its own gate holds it.
+  std::vector<int> ready_peers;
+  std::vector<bool> heard_ready;
+  std::size_t heard_count = 0;
+  bool started = true;
+  std::uint64_t acting_since = 0;       // the tick it started acting
+  bool controller_reads_laser = false;  // ControllerInfo::reads_laser
+  bool filter_reads_laser = false;      // safety_filter.use_laser
+  ControlOutput output;                 // scratch of the control step
   // With a safety filter: the controller's command (cmd is the filtered one), the filter, what
   // it did over the run and this tick's reading of it.
   Twist nominal;
@@ -60,6 +74,12 @@ constexpr const char* kFilterSeries = "safety_filter";
 // AMCL's confidence at each filter update: its covariance, best cluster, fit, recovery and
 // whether the localized rule holds (series_catalog.cpp).
 constexpr const char* kConfidenceSeries = "amcl_confidence";
+// A gated robot's state (GateState), whether the localized rule holds and the recovery signal,
+// at each change of state.
+constexpr const char* kGateSeries = "localized";
+constexpr const char* kTopicReady = "localized";  // a gated robot's readiness to its formation
+// s a ready robot keeps telling its formation after it started, for peers behind lost messages.
+constexpr double kReadyRepeat = 1.0;
 
 std::array<double, 11> confidenceRow(const PoseConfidence& c) {
   const Eigen::Matrix3d& v = c.covariance;
@@ -107,6 +127,10 @@ struct Simulation::State {
   // controller never reads them and a run without filters has exactly the traffic it had.
   Network safety_network;
   bool any_filter = false;
+  // Gated robots' readiness, apart from the controllers' messages like the filters'.
+  Network gate_network;
+  bool any_gate = false;
+  std::vector<std::vector<Message>> gate_inboxes;
   std::vector<RobotState> robots;
   std::vector<std::vector<Message>> inboxes;
   std::vector<std::vector<Message>> safety_inboxes;
@@ -137,7 +161,11 @@ struct Simulation::State {
   std::vector<ParticleCloud> clouds;            // scratch: the clouds the recorder may keep
 
   State(const ScenarioSpec& s, const ControllerRegistry& registry)
-      : spec(s), physics(s.dt), network(s.seed), safety_network(streamSeed(s.seed, "", "safety")) {
+      : spec(s),
+        physics(s.dt),
+        network(s.seed),
+        safety_network(streamSeed(s.seed, "", "safety")),
+        gate_network(streamSeed(s.seed, "", "gate")) {
     addStaticGeometry(physics, spec.built_world.geometry);
     physics.setRobotCollisions(spec.world.robot_collisions);
     physics.setStepEveryBody(spec.world.step_every_body);
@@ -178,8 +206,10 @@ struct Simulation::State {
       r.controller->configure(rs.controller_params, controllerContext(spec, rs));
       r.controller->reset(r.estimate);
       // A scan that only the filter reads needs only the filter's beams.
+      if (rs.gate)
+        r.gate.emplace(*rs.gate, rs.amcl->params.localized_updates, rs.gate->wait_for_formation);
       if (r.laser && r.amcl && !rs.record_scans && !r.controller_reads_laser &&
-          !r.filter_reads_laser) {
+          !r.filter_reads_laser && !(r.gate && r.gate->readsLaser())) {
         r.beams_read = r.amcl->beamsRead(static_cast<std::size_t>(rs.laser->beams));
         r.laser->caster().prepareHitBounds();  // here, not in the tick loop
       }
@@ -203,6 +233,7 @@ struct Simulation::State {
         network.addLink(spec.robotIndex(from), static_cast<int>(i), from, spec.robots[i].name,
                         spec.network);
     buildFilters();
+    buildGates();
     buildObservers();
     sense_positions.resize(robots.size());
     grid_bodies.resize(robots.size());
@@ -215,7 +246,7 @@ struct Simulation::State {
     std::size_t scans_read = 0;
     for (const RobotState& r : robots)
       scans_read += r.laser && (r.spec->record_scans || r.controller_reads_laser ||
-                                r.filter_reads_laser || r.amcl);
+                                r.filter_reads_laser || r.amcl || r.gate);
     prepare_every_body = 4 * scans_read >= robots.size();
   }
 
@@ -239,6 +270,45 @@ struct Simulation::State {
     }
   }
 
+  // The formations' start: a gated robot that waits for its formation is a ready peer of every
+  // robot linked to it (by a leader or a controller's listensTo, either way, transitively),
+  // which then starts only once it has heard that peer ready; the peer tells them over links
+  // with `network`'s settings.
+  void buildGates() {
+    for (const RobotState& r : robots) any_gate = any_gate || r.gate.has_value();
+    if (!any_gate) return;
+    const std::size_t n = robots.size();
+    std::vector<std::size_t> root(n);
+    for (std::size_t i = 0; i < n; ++i) root[i] = i;
+    const auto find = [&](std::size_t i) {
+      while (root[i] != i) i = root[i] = root[root[i]];
+      return i;
+    };
+    const auto join = [&](int a, std::size_t b) {
+      if (a >= 0) root[find(static_cast<std::size_t>(a))] = find(b);
+    };
+    for (std::size_t i = 0; i < n; ++i) {
+      join(robots[i].leader, i);
+      for (const std::string& from : robots[i].controller->listensTo())
+        join(spec.robotIndex(from), i);
+    }
+    for (std::size_t j = 0; j < n; ++j) {
+      const RobotState& peer = robots[j];
+      if (!peer.gate || !peer.spec->gate->wait_for_formation) continue;
+      for (std::size_t i = 0; i < n; ++i)
+        if (i != j && find(i) == find(j)) {
+          robots[i].ready_peers.push_back(static_cast<int>(j));
+          gate_network.addLink(static_cast<int>(j), static_cast<int>(i), peer.spec->name,
+                               robots[i].spec->name, spec.network);
+        }
+    }
+    for (RobotState& r : robots) {
+      r.heard_ready.assign(r.ready_peers.size(), false);
+      r.started = !r.gate && r.ready_peers.empty();
+    }
+    gate_inboxes.resize(n);
+  }
+
   // The metrics and the recorder: what each robot is measured on and which series it keeps.
   void buildObservers() {
     std::vector<RobotMetricsSetup> measured(robots.size());
@@ -249,6 +319,7 @@ struct Simulation::State {
       m.path = r.spec->path ? &*r.spec->path : nullptr;
       m.localized = r.spec->localization != LocalizationKind::kTruth;
       m.confidence = r.amcl != nullptr;
+      m.gated = r.gate.has_value();
       m.leader = r.leader;
       // The scenario's formation, where it gives one, is the yardstick; else the controller's.
       if (r.leader >= 0)
@@ -268,6 +339,11 @@ struct Simulation::State {
         rec.reading_values.push_back(std::tuple_size_v<decltype(r.confidence_row)>);
       }
       if (r.filter) rec.readings.push_back(kFilterSeries);  // every tick
+      if (r.gate) {                                         // at changes
+        rec.readings.push_back(kGateSeries);
+        rec.reading_every.push_back(1);
+        rec.reading_values.push_back(std::tuple_size_v<decltype(r.gate_row)>);
+      }
       rec.formation = m.formation.has_value();
       rec.localized = m.localized;
       if (r.amcl && r.spec->amcl->record_particles_every) {
@@ -309,9 +385,12 @@ struct Simulation::State {
   void step() {
     sense();
     localize();
+    if (any_gate) gateRobots();      // 2b localization gate
     network.deliver(tick, inboxes);  // 3 communicate
     if (any_filter) hearAnnouncements();
+    if (any_gate) hearReadiness();
     control();
+    if (any_gate) announceReadiness();
     if (any_filter) filterCommands();  // 4b safety filter
     actuate();
     physics.step();  // 6 physics
@@ -329,8 +408,9 @@ struct Simulation::State {
       RobotState& r = robots[i];
       const bool due = r.laser && tick % static_cast<std::uint64_t>(r.spec->laser->every) == 0;
       // A due scan that nobody reads is skipped, not cast (it would not change any result).
-      r.scanned = due && (r.spec->record_scans || r.controller_reads_laser ||
-                          r.filter_reads_laser || (r.amcl && r.amcl->wantsScan(r.odom.pose())));
+      r.scanned =
+          due && (r.spec->record_scans || r.controller_reads_laser || r.filter_reads_laser ||
+                  (r.gate && r.gate->readsLaser()) || (r.amcl && r.amcl->wantsScan(r.odom.pose())));
       if (due && !r.scanned) r.laser->skipScan();
       if (r.scanned) scan(i);
     }
@@ -394,11 +474,73 @@ struct Simulation::State {
     }
   }
 
-  // 4 control: controllers whose rate divides the tick compute; their outboxes are sent.
+  // 2b: each gate judges the estimate its localizer just formed.
+  void gateRobots() {
+    for (RobotState& r : robots) {
+      if (!r.gate) continue;
+      r.gate_changed = r.gate->update(r.amcl->confidence(), r.amcl_updated) || tick == 0;
+      if (r.gate_changed) recordGate(r);
+    }
+  }
+
+  void recordGate(RobotState& r) {
+    const PoseConfidence& c = r.amcl->confidence();
+    r.gate_row = {static_cast<double>(r.gate->state()), c.localized ? 1.0 : 0.0, c.recovery};
+    r.gate_changed = true;
+  }
+
+  // 3c: readiness heard; a robot whose formation is ready starts.
+  void hearReadiness() {
+    gate_network.deliver(tick, gate_inboxes);
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      RobotState& r = robots[i];
+      for (const Message& m : gate_inboxes[i]) {
+        const int from = spec.robotIndex(m.from);
+        for (std::size_t k = 0; k < r.ready_peers.size(); ++k)
+          if (r.ready_peers[k] == from && !r.heard_ready[k]) {
+            r.heard_ready[k] = true;
+            ++r.heard_count;
+          }
+      }
+      gate_inboxes[i].clear();
+      if (r.started || r.heard_count < r.ready_peers.size()) continue;
+      if (r.gate && !(r.gate->ready() && (r.gate->acting() || r.gate->formationReady()))) continue;
+      if (r.gate) recordGate(r);
+      r.started = true;
+      r.acting_since = tick;
+      // Its first step: the estimate it trusts now, not the one it was built with.
+      if (r.gate) r.controller->reset(r.estimate);
+    }
+  }
+
+  // 4c: a gated robot that is ready tells its formation, until a while after it started.
+  void announceReadiness() {
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      const RobotState& r = robots[i];
+      if (!r.gate || !r.gate->ready() || !r.spec->gate->wait_for_formation) continue;
+      if (r.started && static_cast<double>(tick - r.acting_since) * spec.dt > kReadyRepeat)
+        continue;
+      gate_network.send(static_cast<int>(i), Message{kTopicReady, r.spec->name, tick, 0, {}}, tick);
+    }
+  }
+
+  // Whether the robot's controller drives this tick: not while its gate holds it, nor before
+  // its formation started.
+  bool acts(const RobotState& r) const { return r.started && (!r.gate || r.gate->acting()); }
+
+  // 4 control: controllers whose rate divides the tick compute; their outboxes are sent. A
+  // robot held by its gate drives the gate's command instead (its inbox keeps what arrives).
   void control() {
     bool finished = true;
     for (std::size_t i = 0; i < robots.size(); ++i) {
-      if (tick % static_cast<std::uint64_t>(robots[i].spec->control_every) == 0) controlStep(i);
+      RobotState& r = robots[i];
+      if (any_gate && !acts(r)) {
+        r.cmd = r.nominal =
+            r.gate ? r.gate->command(r.scan.ranges.empty() ? nullptr : &r.scan) : Twist{};
+        r.waiting = true;
+      } else if (tick % static_cast<std::uint64_t>(r.spec->control_every) == 0) {
+        controlStep(i);
+      }
       const bool done = robots[i].controller->finished();
       if (done && !robots[i].finish_tick) robots[i].finish_tick = tick;
       finished = finished && done;
@@ -545,6 +687,8 @@ struct Simulation::State {
       if (r.scanned && r.spec->record_scans) readings[i].push_back({kScanSeries, r.scan.ranges});
       if (r.amcl_updated) readings[i].push_back({kConfidenceSeries, r.confidence_row});
       if (r.filter) readings[i].push_back({kFilterSeries, r.filter_reading});
+      if (r.gate_changed) readings[i].push_back({kGateSeries, r.gate_row});
+      t.gate = r.gate ? static_cast<int>(r.gate->state()) : -1;
       t.readings = readings[i];
     }
     return {tick, spec.dt, static_cast<double>(tick + 1) * spec.dt, robot_ticks};

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "control/controller.hpp"
+#include "control/localization_gate.hpp"
 #include "core/enum_names.hpp"
 #include "core/params.hpp"
 #include "core/pose.hpp"
@@ -66,6 +67,8 @@ struct RobotSpec {
   std::optional<LaserParams> laser;
   bool record_scans = false;     ///< write every scan to the run file
   std::optional<AmclSpec> amcl;  ///< with LocalizationKind::kAmcl
+  /// `localization.until_localized` and its keys: the robot acts only on a trusted estimate.
+  std::optional<LocalizationGateParams> gate;
   std::string leader;            ///< empty for none
   /// `formation`: what the metrics judge it against instead of its controller's goal.
   std::optional<FormationSpec> formation;

@@ -98,7 +98,7 @@ TEST(Determinism, RecordingTheScansChangesNothingTheFilterSees) {
 
 // The reference run's fingerprint. A deliberate change to the simulation updates it (the test
 // prints the new value); an accidental one - a float transform at -O2, a reordered draw - fails.
-constexpr std::uint64_t kGoldenEightSingle = 0x70f50e0713bc4a39ULL;
+constexpr std::uint64_t kGoldenEightSingle = 0x7d167ca2c0370c48ULL;
 
 TEST(Determinism, GoldenHashOfTheReferenceRun) {
   const RunResult r = runScenario(loadShipped("eight_single"), builtinControllers());
@@ -114,9 +114,24 @@ TEST(Determinism, GoldenHashOfTheReferenceRun) {
 TEST(Determinism, TheMetricsAddedLaterMovedNothingElse) {
   RunResult r = runScenario(loadShipped("eight_single"), builtinControllers());
   for (RobotResult& robot : r.robots)
-    for (const char* added : {"robot_collisions", "control_effort"})
+    for (const char* added :
+         {"robot_collisions", "control_effort", "localization_error_rms_whole",
+          "localization_error_max_whole", "localization_error_p95_whole", "heading_error_rms_whole",
+          "localization_error_final", "heading_error_final"})  // the last six: issue 26's
       ASSERT_EQ(robot.metrics.erase(added), 1u) << added;
   EXPECT_EQ(r.hash(), 0xa4b7a4dfb49839a6ULL);
+}
+
+// Issue 26 added, for every robot that localizes (eight_single's odometry), the error over the
+// whole run and at its end; without them the run is the one whose hash was 0x70f50e0713bc4a39.
+TEST(Determinism, TheWholeRunAndFinalLocalizationErrorsMovedNothingElse) {
+  RunResult r = runScenario(loadShipped("eight_single"), builtinControllers());
+  for (RobotResult& robot : r.robots)
+    for (const char* added : {"localization_error_rms_whole", "localization_error_max_whole",
+                              "localization_error_p95_whole", "heading_error_rms_whole",
+                              "localization_error_final", "heading_error_final"})
+      ASSERT_EQ(robot.metrics.erase(added), 1u) << added;
+  EXPECT_EQ(r.hash(), 0x70f50e0713bc4a39ULL);
 }
 
 }  // namespace

@@ -1,0 +1,90 @@
+#include "control/localization_gate.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "control/wander_controller.hpp"
+
+namespace formsim {
+
+const Schema<LocalizationGateParams>& LocalizationGateParams::schema() {
+  using G = LocalizationGateParams;
+  static const Schema<G> s =
+      Schema<G>()
+          .choice("until_localized", &G::until_localized, {"stop", "rotate", "explore"},
+                  "while the estimate is not trusted: stop, rotate in place, or explore slowly "
+                  "away from laser returns (the controller does not run)")
+          .required()
+          .number("rotate_speed", &G::rotate_speed, "rad/s", Range::above(0.0, 100.0),
+                  "turn rate of rotate and of explore's turns")
+          .number("explore_speed", &G::explore_speed, "m/s", Range::above(0.0, 10.0),
+                  "explore: forward speed while the way ahead is clear")
+          .number("explore_clearance", &G::explore_clearance, "m", Range::above(0.0, 100.0),
+                  "explore: a laser return this near in the front 120 degrees turns the robot")
+          .number("kidnap_signal", &G::kidnap_signal, "", Range::above(0.0, 1.0),
+                  "AMCL's recovery signal 1 - w_fast/w_slow at or above which a robot that "
+                  "acts counts as kidnapped and stops acting until trusted again")
+          .boolean("watch_kidnapping", &G::watch_kidnapping,
+                   "stop acting when the recovery signal says kidnapped (needs AMCL's recovery)")
+          .boolean("wait_for_formation", &G::wait_for_formation,
+                   "at the start, act only once every robot linked to this one is localized");
+  return s;
+}
+
+void LocalizationGateParams::validate(const ParamSet&) const {}
+
+LocalizationGate::LocalizationGate(const LocalizationGateParams& params,
+                                   std::uint64_t trusted_updates, bool waits_for_formation)
+    : params_(params),
+      trusted_updates_(trusted_updates),
+      waits_for_formation_(waits_for_formation),
+      explore_(params.until_localized == "explore"),
+      rotate_(params.until_localized == "rotate") {}
+
+bool LocalizationGate::update(const PoseConfidence& c, bool updated) {
+  if (!updated) return false;
+  const GateState before = state_;
+  const bool kidnapped = params_.watch_kidnapping && c.recovery >= params_.kidnap_signal;
+  if (kidnapped) {
+    trusted_in_row_ = 0;
+    if (state_ == GateState::kActing) state_ = GateState::kRelocalizing;
+    // Lost again before the formation started: back to localizing like the others.
+    if (state_ == GateState::kWaitingForFormation) state_ = GateState::kLocalizing;
+    return state_ != before;
+  }
+  // The rule's own window may predate a kidnapping (a collapsed cloud stays narrow): the gate
+  // counts its own run of trusted updates.
+  trusted_in_row_ = c.localized ? trusted_in_row_ + 1 : 0;
+  if (trusted_in_row_ < trusted_updates_) return false;
+  if (state_ == GateState::kLocalizing)
+    state_ = waits_for_formation_ ? GateState::kWaitingForFormation : GateState::kActing;
+  else if (state_ == GateState::kRelocalizing)
+    state_ = GateState::kActing;
+  return state_ != before;
+}
+
+bool LocalizationGate::formationReady() {
+  if (state_ != GateState::kWaitingForFormation) return false;
+  state_ = GateState::kActing;
+  return true;
+}
+
+Twist LocalizationGate::command(const LaserScan* scan) {
+  // Waiting for the formation: the robot is localized and stands.
+  if (state_ == GateState::kWaitingForFormation || (!rotate_ && !explore_)) return {};
+  if (rotate_) return {0.0, params_.rotate_speed};
+  if (scan == nullptr || scan->ranges.empty())
+    return turning_ ? Twist{0.0, turn_left_ ? params_.rotate_speed : -params_.rotate_speed}
+                    : Twist{};
+  const FrontClearance c = frontClearance(*scan, 2.0 * std::numbers::pi / 3.0);
+  // Hysteresis: a turn keeps its side until the way is clear, so it does not dither.
+  if (c.nearest < params_.explore_clearance) {
+    if (!turning_) turn_left_ = c.left_freer;
+    turning_ = true;
+    return {0.0, turn_left_ ? params_.rotate_speed : -params_.rotate_speed};
+  }
+  turning_ = false;
+  return {params_.explore_speed, 0.0};
+}
+
+}  // namespace formsim

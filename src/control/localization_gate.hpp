@@ -1,0 +1,83 @@
+// A robot acts on its estimate only once it trusts it. Until its localizer is localized (the
+// filter's own rule, PoseConfidence::localized) with a quiet recovery signal, and again from a
+// detected kidnapping (the recovery signal at or above kidnap_signal) until it is, the gate
+// drives the robot itself - stopped, rotating in place to gather scans, or exploring slowly
+// away from laser returns - and its controller does not run. At the start a robot of a formation
+// also waits for the others' localization, heard over the network (Simulation owns that part).
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "core/params.hpp"
+#include "core/pose.hpp"
+#include "core/pose_confidence.hpp"
+#include "core/schema.hpp"
+#include "sensors/laser_scan.hpp"
+
+namespace formsim {
+
+struct LocalizationGateParams {
+  /// What the robot does while it does not trust its estimate: "stop", "rotate" in place (as
+  /// nav2 users do for global localization), or "explore": forward at explore_speed while the
+  /// scan ahead is clear, turning in place away from returns.
+  std::string until_localized = "rotate";
+  double rotate_speed = 0.4;       ///< rad/s of rotate, and of explore's turns
+  double explore_speed = 0.1;      ///< m/s
+  double explore_clearance = 0.8;  ///< m: a return this near in the front 120 degrees turns it
+  /// The recovery signal max(0, 1 - w_fast / w_slow) at or above which the robot counts as
+  /// kidnapped (lost while acting): AMCL tracking in the lab stays <= 0.10, a kidnapping
+  /// raises it to 0.28-0.66. Needs AMCL's recovery on.
+  double kidnap_signal = 0.25;
+  bool watch_kidnapping = true;    ///< stop acting when the signal says kidnapped
+  bool wait_for_formation = true;  ///< at the start, wait until every robot linked is ready
+
+  void validate(const ParamSet& at) const;
+  static const Schema<LocalizationGateParams>& schema();
+};
+
+/// Where a gated robot is. The values are what the `localized` series records.
+enum class GateState : std::uint8_t {
+  kActing = 0,               ///< the controller drives
+  kLocalizing = 1,           ///< from the start until trusted
+  kWaitingForFormation = 2,  ///< trusted, waiting for the formation's other robots
+  kRelocalizing = 3,         ///< from a detected kidnapping until trusted again
+};
+
+class LocalizationGate {
+ public:
+  /// `trusted_updates`: filter updates in a row the estimate must be trusted (AMCL's
+  /// localized_updates); `waits_for_formation`: whether the start waits for other robots.
+  LocalizationGate(const LocalizationGateParams& params, std::uint64_t trusted_updates,
+                   bool waits_for_formation);
+
+  /// After the localize phase: the localizer's confidence and whether it updated this tick.
+  /// True when the state changed.
+  bool update(const PoseConfidence& confidence, bool updated);
+  /// The formation is ready (every other robot heard): a waiting robot starts to act. True
+  /// when the state changed.
+  bool formationReady();
+
+  GateState state() const { return state_; }
+  bool acting() const { return state_ == GateState::kActing; }
+  /// Trusted and not kidnapped: what the robot tells its formation.
+  bool ready() const {
+    return state_ == GateState::kActing || state_ == GateState::kWaitingForFormation;
+  }
+  /// Whether the gate reads the laser (explore).
+  bool readsLaser() const { return explore_; }
+  /// The command while not acting; `scan` (explore's, may be null: then it turns in place).
+  Twist command(const LaserScan* scan);
+  const LocalizationGateParams& params() const { return params_; }
+
+ private:
+  LocalizationGateParams params_;
+  std::uint64_t trusted_updates_;
+  bool waits_for_formation_;
+  bool explore_, rotate_;
+  GateState state_ = GateState::kLocalizing;
+  std::uint64_t trusted_in_row_ = 0;
+  bool turning_ = false, turn_left_ = true;  // explore's turn in place and its side
+};
+
+}  // namespace formsim
