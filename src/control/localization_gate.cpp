@@ -24,6 +24,11 @@ const Schema<LocalizationGateParams>& LocalizationGateParams::schema() {
           .number("kidnap_signal", &G::kidnap_signal, "", Range::above(0.0, 1.0),
                   "AMCL's recovery signal 1 - w_fast/w_slow at or above which a robot that "
                   "acts counts as kidnapped and stops acting until trusted again")
+          .number("trust_signal", &G::trust_signal, "", Range::closed(0.0, 1.0),
+                  "the recovery signal must be below this for the estimate to be trusted "
+                  "(at most kidnap_signal)")
+          .number("min_turn", &G::min_turn, "rad", Range::closed(0.0, 1e4),
+                  "rotate: the least turn at the start before the estimate is trusted")
           .boolean("watch_kidnapping", &G::watch_kidnapping,
                    "stop acting when the recovery signal says kidnapped (needs AMCL's recovery)")
           .boolean("wait_for_formation", &G::wait_for_formation,
@@ -31,15 +36,23 @@ const Schema<LocalizationGateParams>& LocalizationGateParams::schema() {
   return s;
 }
 
-void LocalizationGateParams::validate(const ParamSet&) const {}
+void LocalizationGateParams::validate(const ParamSet& at) const {
+  if (trust_signal > kidnap_signal)
+    throw at.error("trust_signal",
+                   "must be at most kidnap_signal = " + formatNumber(kidnap_signal) + ", got " +
+                       formatNumber(trust_signal) +
+                       " (a robot would count as kidnapped while trusted)");
+}
 
 LocalizationGate::LocalizationGate(const LocalizationGateParams& params,
-                                   std::uint64_t trusted_updates, bool waits_for_formation)
+                                   std::uint64_t trusted_updates, bool waits_for_formation,
+                                   double period)
     : params_(params),
       trusted_updates_(trusted_updates),
       waits_for_formation_(waits_for_formation),
       explore_(params.until_localized == "explore"),
-      rotate_(params.until_localized == "rotate") {}
+      rotate_(params.until_localized == "rotate"),
+      period_(period) {}
 
 bool LocalizationGate::update(const PoseConfidence& c, bool updated) {
   if (!updated) return false;
@@ -54,8 +67,10 @@ bool LocalizationGate::update(const PoseConfidence& c, bool updated) {
   }
   // The rule's own window may predate a kidnapping (a collapsed cloud stays narrow): the gate
   // counts its own run of trusted updates.
-  trusted_in_row_ = c.localized ? trusted_in_row_ + 1 : 0;
+  const bool quiet = !params_.watch_kidnapping || c.recovery < params_.trust_signal;
+  trusted_in_row_ = c.localized && quiet ? trusted_in_row_ + 1 : 0;
   if (trusted_in_row_ < trusted_updates_) return false;
+  if (state_ == GateState::kLocalizing && rotate_ && turned_ < params_.min_turn) return false;
   if (state_ == GateState::kLocalizing)
     state_ = waits_for_formation_ ? GateState::kWaitingForFormation : GateState::kActing;
   else if (state_ == GateState::kRelocalizing)
@@ -72,7 +87,10 @@ bool LocalizationGate::formationReady() {
 Twist LocalizationGate::command(const LaserScan* scan) {
   // Waiting for the formation: the robot is localized and stands.
   if (state_ == GateState::kWaitingForFormation || (!rotate_ && !explore_)) return {};
-  if (rotate_) return {0.0, params_.rotate_speed};
+  if (rotate_) {
+    if (state_ == GateState::kLocalizing) turned_ += params_.rotate_speed * period_;
+    return {0.0, params_.rotate_speed};
+  }
   if (scan == nullptr || scan->ranges.empty())
     return turning_ ? Twist{0.0, turn_left_ ? params_.rotate_speed : -params_.rotate_speed}
                     : Twist{};

@@ -29,6 +29,14 @@ struct LocalizationGateParams {
   /// kidnapped (lost while acting): AMCL tracking in the lab stays <= 0.10, a kidnapping
   /// raises it to 0.28-0.66. Needs AMCL's recovery on.
   double kidnap_signal = 0.25;
+  /// The signal must be below this for the estimate to be trusted (hysteresis under
+  /// kidnap_signal): a wrong pose that explains the scans nearly as well as the right one (a
+  /// room's mirror image) keeps the signal between the two, and the filter injecting.
+  double trust_signal = 0.05;
+  /// rad: rotate turns at least this much at the start before it trusts anything - scans from
+  /// every side, which a collapsed wrong belief explains unevenly (its signal rises) - as nav2
+  /// users spin once for global localization.
+  double min_turn = 6.283185307179586;
   bool watch_kidnapping = true;    ///< stop acting when the signal says kidnapped
   bool wait_for_formation = true;  ///< at the start, wait until every robot linked is ready
 
@@ -48,8 +56,9 @@ class LocalizationGate {
  public:
   /// `trusted_updates`: filter updates in a row the estimate must be trusted (AMCL's
   /// localized_updates); `waits_for_formation`: whether the start waits for other robots.
+  /// `period`: s between two command() calls (the tick), for rotate's turn at the start.
   LocalizationGate(const LocalizationGateParams& params, std::uint64_t trusted_updates,
-                   bool waits_for_formation);
+                   bool waits_for_formation, double period);
 
   /// After the localize phase: the localizer's confidence and whether it updated this tick.
   /// True when the state changed.
@@ -64,6 +73,10 @@ class LocalizationGate {
   bool ready() const {
     return state_ == GateState::kActing || state_ == GateState::kWaitingForFormation;
   }
+  /// Whether the localizer should update on this tick's scan without motion: a stopped robot
+  /// gets no motion-triggered updates (AMCL's update_min_d/a), so stop asks for them as nav2
+  /// users call its request_nomotion_update.
+  bool wantsUpdatesStanding() const { return !rotate_ && !explore_ && !acting(); }
   /// Whether the gate reads the laser (explore).
   bool readsLaser() const { return explore_; }
   /// The command while not acting; `scan` (explore's, may be null: then it turns in place).
@@ -77,6 +90,8 @@ class LocalizationGate {
   bool explore_, rotate_;
   GateState state_ = GateState::kLocalizing;
   std::uint64_t trusted_in_row_ = 0;
+  double turned_ = 0.0;                      // rad rotate has turned at the start
+  double period_ = 0.0;                      // s between two commands
   bool turning_ = false, turn_left_ = true;  // explore's turn in place and its side
 };
 

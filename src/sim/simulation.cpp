@@ -207,7 +207,8 @@ struct Simulation::State {
       r.controller->reset(r.estimate);
       // A scan that only the filter reads needs only the filter's beams.
       if (rs.gate)
-        r.gate.emplace(*rs.gate, rs.amcl->params.localized_updates, rs.gate->wait_for_formation);
+        r.gate.emplace(*rs.gate, rs.amcl->params.localized_updates, rs.gate->wait_for_formation,
+                       spec.dt);
       if (r.laser && r.amcl && !rs.record_scans && !r.controller_reads_laser &&
           !r.filter_reads_laser && !(r.gate && r.gate->readsLaser())) {
         r.beams_read = r.amcl->beamsRead(static_cast<std::size_t>(rs.laser->beams));
@@ -407,6 +408,7 @@ struct Simulation::State {
     for (std::size_t i = 0; i < robots.size(); ++i) {
       RobotState& r = robots[i];
       const bool due = r.laser && tick % static_cast<std::uint64_t>(r.spec->laser->every) == 0;
+      if (due && r.gate && r.gate->wantsUpdatesStanding()) r.amcl->forceUpdate();
       // A due scan that nobody reads is skipped, not cast (it would not change any result).
       r.scanned =
           due && (r.spec->record_scans || r.controller_reads_laser || r.filter_reads_laser ||
@@ -713,6 +715,9 @@ Pose2 Simulation::truePose(std::size_t i) const {
 }
 Pose2 Simulation::estimate(std::size_t i) const { return state_->robots[i].estimate; }
 Pose2 Simulation::odometry(std::size_t i) const { return state_->robots[i].odom.pose(); }
+bool Simulation::acting(std::size_t i) const {
+  return !state_->any_gate || state_->acts(state_->robots[i]);
+}
 void Simulation::teleport(std::size_t i, const Pose2& pose) {
   state_->physics.setPose(state_->robots[i].body, pose);
 }

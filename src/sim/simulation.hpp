@@ -1,9 +1,11 @@
 // spec + seed -> run state -> tick loop -> result. Simulation::step() is the one function that
 // owns the tick order, one function per phase:
 //   1 sense       encoders are read (the wheel turns of the previous physics step), lasers scan
-//   2 localize    odometry integrates the counts; the estimate each controller sees is formed
+//   2 localize    odometry integrates the counts; the estimate each controller sees is formed;
+//                 a gated robot's gate judges it (localization.until_localized)
 //   3 communicate messages due this tick are delivered to inboxes
-//   4 control     controllers whose rate divides the tick compute a command; outboxes are sent
+//   4 control     controllers whose rate divides the tick compute a command (a robot its gate
+//                 holds drives the gate's); outboxes are sent
 //   5 actuate     commands become wheel speeds (limits), encoders count, bodies get velocities
 //   6 physics     Box2D steps by dt; contact events are buffered and counted
 //   7 record      RunMetrics and the Recorder get a const TickView of the finished tick;
@@ -51,6 +53,9 @@ class Simulation {
   /// The localizer's confidence as of its last update (what the controller sees); null without
   /// AMCL.
   const PoseConfidence* confidence(std::size_t robot) const;
+  /// Whether the robot's controller drives this tick (its gate and its formation's start let
+  /// it): always true without `localization.until_localized` in the run.
+  bool acting(std::size_t robot) const;
   /// Teleports a robot (a "kidnapping"): true pose only, the robot's belief is untouched.
   void teleport(std::size_t robot, const Pose2& pose);
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -230,6 +231,158 @@ TEST(AmclConfidence, TheRecoverySignalIsZeroWithRecoveryOff) {
   ASSERT_GT(c->rows(), 0u);
   for (std::size_t k = 0; k < c->rows(); ++k)
     EXPECT_EQ(c->data[k * kConfidenceCols + kRecoveryCol], 0.0);
+}
+
+// --- The localization gate (localization.until_localized) ------------------------------------
+
+const std::string kRecoveryOn[] = {"robots.solo.amcl.recovery_alpha_slow=0.001",
+                                   "robots.solo.amcl.recovery_alpha_fast=0.1"};
+
+std::vector<std::string> gatedSolo(int seed, const std::string& gate) {
+  return {"seed=" + std::to_string(seed), "robots.solo.localization={kind: amcl, " + gate + "}",
+          kRecoveryOn[0], kRecoveryOn[1]};
+}
+
+// From a uniform belief the robot turns in place until its estimate is trusted, touches
+// nothing meanwhile, and only then follows its path: in every seed of an ensemble.
+TEST(LocalizationGate, GlobalLocalizationRotatesInPlaceUntilTrustedThenFollows) {
+  int acted = 0;
+  for (int seed = 1; seed <= 6; ++seed) {
+    std::vector<std::string> sets = gatedSolo(seed, "until_localized: rotate");
+    sets.insert(sets.end(), {"robots.solo.amcl.global_localization=true", "duration=40"});
+    const ScenarioSpec spec = loadShipped("eight_single_amcl", sets);
+    Simulation sim(spec, builtinControllers());
+    const Vec2 start = sim.truePose(0).position();
+    double turned = 0.0, last = sim.truePose(0).theta, moved_while_gated = 0.0;
+    std::uint64_t acting_at = 0;
+    while (!sim.done()) {
+      sim.step();
+      const Pose2 p = sim.truePose(0);
+      if (acting_at == 0 && sim.acting(0)) acting_at = sim.tick();
+      if (acting_at != 0) continue;
+      moved_while_gated = std::max(moved_while_gated, (p.position() - start).norm());
+      turned += std::abs(wrapAngle(p.theta - last));
+      last = p.theta;
+    }
+    const RunResult r = sim.takeResult();
+    std::printf("seed %d: acting at %.2f s after turning %.2f rad, %llu ticks\n", seed,
+                static_cast<double>(acting_at) * spec.dt, turned,
+                static_cast<unsigned long long>(sim.tick()));
+    EXPECT_LT(moved_while_gated, 0.05) << "seed " << seed;  // turning in place only
+    EXPECT_EQ(metric(r, "solo", "contacts_unlocalized"), 0.0) << "seed " << seed;
+    if (acting_at == 0) continue;
+    ++acted;
+    EXPECT_GT(turned, 0.1) << "seed " << seed;
+    EXPECT_DOUBLE_EQ(metric(r, "solo", "time_to_act"),
+                     static_cast<double>(acting_at - 1) * spec.dt);
+    EXPECT_GE(metric(r, "solo", "time_to_act"), metric(r, "solo", "time_to_localize"));
+    EXPECT_GT(metric(r, "solo", "distance_travelled"), 1.0) << "seed " << seed;
+    const Series* gate = r.robots.at(0).find("localized");
+    ASSERT_NE(gate, nullptr);
+    ASSERT_GE(gate->rows(), 2u);
+    EXPECT_EQ(gate->data.front(), 1.0);  // localizing at tick 0
+    EXPECT_EQ(gate->data[(gate->rows() - 1) * gate->cols], 0.0) << "seed " << seed;  // acting
+  }
+  EXPECT_GE(acted, 5);
+}
+
+// Stop holds the robot still until trusted, AMCL updating on every scan without motion (nav2's
+// request_nomotion_update); the start's belief is wide.
+TEST(LocalizationGate, StopHoldsTheRobotWhereItIsUntilTrusted) {
+  for (int seed = 1; seed <= 3; ++seed) {
+    std::vector<std::string> sets = gatedSolo(seed, "until_localized: stop");
+    sets.insert(sets.end(), {"robots.solo.amcl.initial_cov=[0.04, 0.04, 0.01]", "duration=10"});
+    const ScenarioSpec spec = loadShipped("eight_single_amcl", sets);
+    Simulation sim(spec, builtinControllers());
+    const Pose2 start = sim.truePose(0);
+    while (!sim.done() && !sim.acting(0)) {
+      sim.step();
+      if (!sim.acting(0)) {
+        EXPECT_LT((sim.truePose(0).position() - start.position()).norm(), 1e-4);
+        EXPECT_LT(std::abs(wrapAngle(sim.truePose(0).theta - start.theta)), 1e-4);
+      }
+    }
+    EXPECT_TRUE(sim.acting(0)) << "seed " << seed;
+    EXPECT_GT(sim.tick(), 8u) << "seed " << seed;  // several scans, every 4 ticks
+    EXPECT_LT(positionError(sim, 0), 0.1) << "seed " << seed;
+  }
+}
+
+// A kidnapping while acting: the recovery signal closes the gate, the robot stops driving its
+// path and turns in place until it trusts its estimate again, then goes on; in every seed.
+TEST(LocalizationGate, AKidnappedRobotStopsActingUntilItTrustsItsEstimateAgain) {
+  const std::uint64_t kidnap = 2000;
+  int recovered = 0;
+  const int seeds = 6;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    std::vector<std::string> sets = gatedSolo(seed, "until_localized: rotate");
+    sets.push_back("duration=80");
+    const ScenarioSpec spec = loadShipped("eight_single_amcl", sets);
+    Simulation sim(spec, builtinControllers());
+    Vec2 held_at;
+    bool held = false;
+    double moved_while_held = 0.0, error_on_release = -1.0;
+    while (!sim.done()) {
+      if (sim.tick() == kidnap) {
+        const Pose2 p = sim.truePose(0);
+        sim.teleport(0, {p.x - 1.5, p.y, p.theta + 0.5});
+      }
+      sim.step();
+      // A good initial pose is trusted within the first updates, long before the kidnapping.
+      if (sim.tick() == kidnap) {
+        ASSERT_TRUE(sim.acting(0)) << "seed " << seed;
+      }
+      if (sim.tick() <= kidnap) continue;
+      if (!sim.acting(0)) {
+        if (!held) held_at = sim.truePose(0).position();
+        held = true;
+        moved_while_held =
+            std::max(moved_while_held, (sim.truePose(0).position() - held_at).norm());
+      } else if (held && error_on_release < 0.0) {
+        error_on_release = positionError(sim, 0);
+      }
+    }
+    const RunResult r = sim.takeResult();
+    EXPECT_TRUE(held) << "seed " << seed << ": the kidnapping was not detected";
+    EXPECT_GE(metric(r, "solo", "kidnaps_detected"), 1.0) << "seed " << seed;
+    // Braking from 0.3 m/s at the wheels' acceleration limit, then turning in place only.
+    EXPECT_LT(moved_while_held, 0.15) << "seed " << seed;
+    EXPECT_EQ(metric(r, "solo", "contacts_unlocalized"), 0.0) << "seed " << seed;
+    const double relocalize = metric(r, "solo", "time_to_relocalize");
+    std::printf("seed %d: kidnapping detected, acting again after %.2f s, %.3f m off then\n", seed,
+                relocalize, error_on_release);
+    if (error_on_release < 0.0) continue;
+    recovered += error_on_release < 0.2;
+  }
+  EXPECT_GE(recovered, seeds - 1);
+}
+
+// A formation does not start on a lost robot: the leader (on AMCL with a good initial pose,
+// no gate) waits until its globally localizing follower is trusted, heard over the network.
+TEST(LocalizationGate, AFormationStartsOnlyOnceItsLostFollowerIsLocalized) {
+  for (int seed = 1; seed <= 3; ++seed) {
+    const ScenarioSpec spec = loadShipped(
+        "eight_distance_amcl",
+        {"seed=" + std::to_string(seed),
+         "robots.follower.localization={kind: amcl, until_localized: rotate, watch_kidnapping: "
+         "false}",
+         "robots.follower.amcl.global_localization=true", "duration=60"});
+    Simulation sim(spec, builtinControllers());
+    const std::size_t leader = static_cast<std::size_t>(spec.robotIndex("leader"));
+    const std::size_t follower = static_cast<std::size_t>(spec.robotIndex("follower"));
+    const Vec2 leader_start = sim.truePose(leader).position();
+    std::uint64_t follower_ready = 0, leader_moves = 0;
+    while (!sim.done() && leader_moves == 0) {
+      sim.step();
+      if (follower_ready == 0 && sim.acting(follower)) follower_ready = sim.tick();
+      if ((sim.truePose(leader).position() - leader_start).norm() > 1e-3) leader_moves = sim.tick();
+      if (follower_ready == 0) {
+        EXPECT_FALSE(sim.acting(leader)) << "seed " << seed;
+      }
+    }
+    ASSERT_GT(follower_ready, 0u) << "seed " << seed;
+    EXPECT_GE(leader_moves, follower_ready) << "seed " << seed;
+  }
 }
 
 }  // namespace

@@ -6,6 +6,6 @@ robots:
     laser: {}
     localization:
       kind: amcl
-      until_localized: stop
+      until_localized: rotate
     path: {type: line}
     controller: {type: leader}
