@@ -15,7 +15,8 @@ def test_without_the_package_every_script_says_how_to_get_it(tmp_path):
     env = dict(SCRIPT_ENV, PYTHONPATH=str(tmp_path))
     procs = {name: start_script(name, tmp_path / "x.h5", *args, env=env)
              for name, args in [("plot_run.py", ()), ("report.py", ()),
-                                ("plot_sweep.py", ("--x", "k", "--y", "r/m"))]}
+                                ("plot_sweep.py", ("--x", "k", "--y", "r/m")),
+                                ("localization_success.py", ())]}
     for name, proc in procs.items():
         result = finish(proc)
         assert result.returncode == 2, (name, result.stderr)
