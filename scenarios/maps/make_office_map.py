@@ -108,12 +108,14 @@ def edge(rect, side):
 
 
 class Office:
-    def __init__(self, size, seed):
+    def __init__(self, size, seed, unmapped=0.0):
         self.S = size
         self.d = Draw(seed)
         self.walls, self.cuts, self.furniture, self.keep_out = [], [], [], []
         self.rooms, self.corridors = [], []
         self.layout()
+        # Drawn after the layout, and only when asked, so that --unmapped 0 draws nothing more.
+        self.unmapped = [r for r in self.rooms if unmapped > 0 and self.d.chance(unmapped)]
 
     # Corridors and bands -----------------------------------------------------------------
     def bands(self, count):
@@ -426,6 +428,14 @@ class Office:
             fill(c, FREE)
         for f in self.furniture:
             fill(f, OCC)
+        # Rooms a SLAM run never entered: their doors closed, their inside unknown.
+        for room in self.unmapped:
+            rx0, rx1, ry0, ry1 = room.rect
+            h = WALL / 2
+            for w in ((rx0 - h, rx1 + h, ry0 - h, ry0 + h), (rx0 - h, rx1 + h, ry1 - h, ry1 + h),
+                      (rx0 - h, rx0 + h, ry0 - h, ry1 + h), (rx1 - h, rx1 + h, ry0 - h, ry1 + h)):
+                fill(w, OCC)
+            fill((rx0 + h + 1e-6, rx1 - h - 1e-6, ry0 + h + 1e-6, ry1 - h - 1e-6), UNKNOWN)
         return grid, (x0, y0), centres
 
 
@@ -654,17 +664,23 @@ def main(argv=None):
     ap.add_argument("--resolution", type=float, default=0.05, help="m per cell")
     ap.add_argument("--route-min", type=float, help="m (default 12 at size 20, 25 at 50)")
     ap.add_argument("--route-max", type=float, help="m (default 15 at size 20, 35 at 50)")
+    ap.add_argument("--unmapped", type=float, default=0.0,
+                    help="fraction of rooms left unknown with their doors closed, as in a SLAM "
+                         "map of a floor whose closed rooms were never entered (default 0)")
     ap.add_argument("--out", default=os.path.dirname(os.path.abspath(__file__)))
     a = ap.parse_args(argv)
     if a.size < 14:
         ap.error("--size must be at least 14 m")
+    if not 0.0 <= a.unmapped < 1.0:
+        ap.error("--unmapped must be in [0, 1)")
     lo = a.route_min if a.route_min is not None else 12.0 + (a.size - 20.0) * 13.0 / 30.0
     hi = a.route_max if a.route_max is not None else 15.0 + (a.size - 20.0) * 20.0 / 30.0
     command = (f"make_office_map.py --size {a.size:g} --seed {a.seed} --name {a.name}"
                + (f" --resolution {a.resolution:g}" if a.resolution != 0.05 else "")
+               + (f" --unmapped {a.unmapped:g}" if a.unmapped else "")
                + (f" --route-min {a.route_min:g}" if a.route_min is not None else "")
                + (f" --route-max {a.route_max:g}" if a.route_max is not None else ""))
-    office = Office(a.size, a.seed)
+    office = Office(a.size, a.seed, a.unmapped)
     grid, origin, _ = office.raster(a.resolution)
     rt = route(office, grid, origin, a.resolution, lo, hi)
     write(a.out, a.name, grid, origin, a.resolution, rt, command)

@@ -19,7 +19,8 @@ import yaml
 from conftest import TOP, formsim_cli
 
 MAPS = os.path.join(TOP, "scenarios", "maps")
-OFFICES = {"office20": (12.0, 15.0), "office50": (25.0, 35.0)}   # route length bounds, m
+OFFICES = {"office20": (12.0, 15.0), "office50": (25.0, 35.0),   # route length bounds, m
+           "office50_slam": (25.0, 35.0)}
 
 
 def read_map(name):
