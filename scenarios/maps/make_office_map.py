@@ -3,7 +3,7 @@
 for a scenario (NAME_route.yaml), deterministically from --seed.
 
 usage: make_office_map.py --size S --seed N --name NAME [--resolution R]
-                          [--route-min M --route-max M] [--out DIR]
+                          [--route-min M --route-max M] [--unmapped F] [--out DIR]
 
 Made for global localization (issue 26): a laser of 20 m and 270 degrees must find no two places
 of the floor that look alike, so nothing in the layout repeats. The rules:
@@ -26,20 +26,26 @@ of the floor that look alike, so nothing in the layout repeats. The rules:
   one onto another corridor side it has, and with probability 1/4 a door into the next room of
   its strip row.
 - Furniture, placed by rejection sampling, never within 1.5 m of either side of a door, and at
-  least 0.4 m from each other: in each room about one piece per 8 m^2 (open-plan rooms one per
-  5 m^2): tables of 1.2-2.0 x 0.7-1.0 m (drawn as their four 0.06-0.1 m legs, or, one in three,
+  least 0.4 m from each other: in each room about one piece per 6 m^2 (open-plan rooms one per
+  4 m^2; times a random 0.6-1.4 per room): tables of 1.2-2.0 x 0.7-1.0 m (drawn as their four 0.06-0.1 m legs, or, one in three,
   as a solid desk), cabinets of 0.4-0.6 m depth and 0.8-2.0 m length against a random wall, and
   pillars of 0.3-0.5 m; in each corridor about one cabinet or pillar against a wall per 8 m of
   its length, away from the crossings.
+- --unmapped F (default 0): each room, with probability F, is left as a SLAM run of the floor
+  leaves a room it never entered: its doors closed (its outline walls drawn again over the door
+  gaps) and its inside unknown, so a uniform start cloud covers only the mapped part. Drawn
+  after the layout, so the same seed gives the same walls, doors and furniture.
 - The route: from a start in a room, out of its door and along the corridors into another room,
   of a length in [--route-min, --route-max] (default 12-15 m at S = 20, 25-35 m at S = 50,
-  linear in S). It is planned on the raster: a Dijkstra search over the cells 0.1 m apart whose
-  clearance (distance from the cell's centre to the nearest occupied cell's square) is at least
-  0.7 m, with a cost that prefers the middle of corridors, then simplified into straight
-  segments and its corners rounded with arcs of up to 1 m radius sampled every 0.15 m. Every
-  point and every segment of the written route (checked every 0.01 m) is at least 0.6 m clear of
-  every occupied cell's square, and so is the start, so a 0.58 x 0.52 m robot can turn on the
-  spot there. The start heading is the first segment's.
+  linear in S), starting at a random free cell of a random room with 0.8 m of clearance. It is
+  planned on the raster: a Dijkstra search over the cells 0.1 m apart whose clearance (the
+  distance from the cell's centre to the nearest occupied cell's centre, less half a cell's
+  diagonal: a lower bound of the distance to that cell's square) is at least 0.7 m, with a cost
+  that prefers the middle of corridors, then simplified into straight segments and its corners
+  rounded with arcs of up to 1 m radius sampled every 0.15 m. Every segment of the written route
+  (rounded to 1 mm; the exact distance of the segment to each occupied cell's centre, less half a
+  diagonal) is at least 0.6 m clear of every occupied cell's square, and so is the start, so a
+  0.58 x 0.52 m robot can turn on the spot there. The start heading is the first segment's.
 
 NAME_route.yaml holds `start: [x, y, yaw]`, `points: [[x, y], ...]`, the route's length and its
 smallest clearance, and the command that wrote it; scenarios/NAME_global.yaml copies start and
