@@ -38,6 +38,9 @@ CASES = [
     ("warehouse_gap", 3, {"duration": 20}, "stretch"),
     ("swap8_barrier", 2, {"duration": 15}, "stretch"),
     ("swap8", 1, {"duration": 15}, "tick"),
+    ("office20_global", 3, {"duration": 20}, "stretch"),
+    ("office50_global", 2, {"duration": 20}, "tick"),
+    ("office50_slam_global", 1, {"duration": 20}, "run"),
 ]
 
 
