@@ -39,3 +39,22 @@ cases:
     what: "a wedge of five offset followers behind a leader on a lemniscate"
     scenario: "../../scenarios/wedge5.yaml"
     mode: ensemble
+  # The office scenarios start AMCL from a uniform cloud; members that never localize have
+  # time_to_localize = +inf, which formsim regress cannot compare yet (inf - inf is NaN: the mean
+  # row fails against itself). Until it can, these cases guard the same robot, map and route
+  # with the filter started on the true start pose.
+  - id: "office20_tracking"
+    what: "AMCL from the start pose along the generated 20 m office's route (office20_global)"
+    scenario: "../../scenarios/office20_global.yaml"
+    set: [robots.solo.amcl.global_localization=false]
+    mode: ensemble
+  - id: "office50_tracking"
+    what: "AMCL from the start pose along the generated 50 m office's route (office50_global)"
+    scenario: "../../scenarios/office50_global.yaml"
+    set: [robots.solo.amcl.global_localization=false]
+    mode: ensemble
+  - id: "office50_slam_tracking"
+    what: "the same on the office with half its rooms unmapped (office50_slam_global)"
+    scenario: "../../scenarios/office50_slam_global.yaml"
+    set: [robots.solo.amcl.global_localization=false]
+    mode: ensemble
