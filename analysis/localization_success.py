@@ -14,9 +14,9 @@ a run is a success when both hold:
   recorder's |estimate - truth| and wrapped heading difference of the last record; with
   `record.every` > 1 that is the last recorded instant).
 It prints one row per robot and run (file, seed, finish time, final errors, the
-`time_to_localize` and `collisions` metrics, the verdict) and the success rate with its 95 % Wilson score
-interval; --json prints the same as one JSON object instead. A file formsim cannot read, or
-input without a single AMCL robot, is exit 2 naming it. The files are read by the formsim
+`time_to_localize` and `collisions` metrics, the verdict) and the success rate with its 95 %
+Wilson score interval; --json prints the same as one JSON object instead. A file formsim cannot
+read, or input without a single AMCL robot, is exit 2 naming it. The files are read by the formsim
 package (formsim.open); nothing the simulation records is computed again here.
 """
 

@@ -19,18 +19,21 @@ of the floor that look alike, so nothing in the layout repeats. The rules:
   dimension) is 9 m or more and that faces a corridor on the opposite side too is first split at
   40-60 % of its depth into two halves, each served by its own corridor. Each half is cut into
   strips across its corridor side, 2.5-6.5 m wide (a remainder under 2.5 m joins its neighbour),
-  and the two halves are cut independently. One block in four (at random) stays one open-plan
+  and the two halves are cut independently. A strip deeper than 10 m (a half backed by the outer
+  wall) is split at 40-65 % of its depth into a front room on the corridor and a back room
+  entered through it. One block of at most 250 m^2 in four (at random) stays one open-plan
   room. Rooms are outlined by 0.15 m walls centred on their edges.
-- Doors: every room has one door onto its corridor side, 1.0-1.8 m wide (open-plan rooms 2.0-3.0
-  m), at a random place at least 0.4 m from the room's corners; with probability 1/2 a second
-  one onto another corridor side it has, and with probability 1/4 a door into the next room of
-  its strip row.
+- Doors: every room has one door onto its corridor side, 1.0-1.8 m wide (open-plan rooms
+  2.0-3.0 m; a back room's, into its front room, 1.0-1.6 m), at a random place at least 0.4 m
+  from the room's corners and from where another room's wall meets this one; with probability
+  1/2 a second one onto another corridor side it has, and with probability 1/4 a door into the
+  next room of its strip row.
 - Furniture, placed by rejection sampling, never within 1.5 m of either side of a door, and at
   least 0.4 m from each other: in each room about one piece per 6 m^2 (open-plan rooms one per
-  4 m^2; times a random 0.6-1.4 per room): tables of 1.2-2.0 x 0.7-1.0 m (drawn as their four 0.06-0.1 m legs, or, one in three,
-  as a solid desk), cabinets of 0.4-0.6 m depth and 0.8-2.0 m length against a random wall, and
-  pillars of 0.3-0.5 m; in each corridor about one cabinet or pillar against a wall per 8 m of
-  its length, away from the crossings.
+  4 m^2; times a random 0.6-1.4 per room): tables of 1.2-2.0 x 0.7-1.0 m (drawn as their four
+  0.06-0.1 m legs, or, one in three, as a solid desk), cabinets of 0.4-0.6 m depth and 0.8-2.0
+  m length against a random wall, and pillars of 0.3-0.5 m; in each corridor about one cabinet
+  or pillar against a wall per 8 m of its length, away from the crossings.
 - --unmapped F (default 0): each room, with probability F, is left as a SLAM run of the floor
   leaves a room it never entered: its doors closed (its outline walls drawn again over the door
   gaps) and its inside unknown, so a uniform start cloud covers only the mapped part. Drawn
@@ -235,14 +238,19 @@ class Office:
             if depth > 10.0:
                 f = self.d.u(0.4, 0.65)
                 rx0, rx1, ry0, ry1 = r
+                # The front room, the back room, and the back room's side towards the front.
                 if main == "S":
-                    r, back, inner = (rx0, rx1, ry0, ry0 + f * depth), (rx0, rx1, ry0 + f * depth, ry1), "S"
+                    cut = ry0 + f * depth
+                    r, back, inner = (rx0, rx1, ry0, cut), (rx0, rx1, cut, ry1), "S"
                 elif main == "N":
-                    r, back, inner = (rx0, rx1, ry1 - f * depth, ry1), (rx0, rx1, ry0, ry1 - f * depth), "N"
+                    cut = ry1 - f * depth
+                    r, back, inner = (rx0, rx1, cut, ry1), (rx0, rx1, ry0, cut), "N"
                 elif main == "W":
-                    r, back, inner = (rx0, rx0 + f * depth, ry0, ry1), (rx0 + f * depth, rx1, ry0, ry1), "W"
+                    cut = rx0 + f * depth
+                    r, back, inner = (rx0, cut, ry0, ry1), (cut, rx1, ry0, ry1), "W"
                 else:
-                    r, back, inner = (rx1 - f * depth, rx1, ry0, ry1), (rx0, rx1 - f * depth, ry0, ry1), "E"
+                    cut = rx1 - f * depth
+                    r, back, inner = (cut, rx1, ry0, ry1), (rx0, cut, ry0, ry1), "E"
             room = Room(r, self.corridor_sides_of(r, rect, block_sides) | {main})
             room.main = main
             row.append(room)
@@ -442,7 +450,7 @@ class Office:
                       (rx0 - h, rx0 + h, ry0 - h, ry1 + h), (rx1 - h, rx1 + h, ry0 - h, ry1 + h)):
                 fill(w, OCC)
             fill((rx0 + h + 1e-6, rx1 - h - 1e-6, ry0 + h + 1e-6, ry1 - h - 1e-6), UNKNOWN)
-        return grid, (x0, y0), centres
+        return grid, (x0, y0)
 
 
 # Clearance and the route -------------------------------------------------------------------
@@ -489,7 +497,7 @@ def polyline_clearance(points, occ_xy, res):
                for k in range(len(points) - 1))
 
 
-def plan(free_clear, start, res, origin):
+def plan(free_clear, start, res):
     """Dijkstra over the search nodes from START (node index): (cost, length, parent)."""
     h, w = free_clear.shape
     ok = free_clear >= PLAN_CLEARANCE
@@ -600,7 +608,6 @@ def route(office, grid, origin, res, lo, hi):
                 return n
         return None
 
-    rooms = [n for n, r in enumerate(office.rooms)]
     cells = np.nonzero(coarse.ravel() >= 0.8)[0]
     by_room = {}
     for k in cells:
@@ -608,12 +615,12 @@ def route(office, grid, origin, res, lo, hi):
         if n is not None:
             by_room.setdefault(n, []).append(k)
     for _attempt in range(40):
-        start_room = rooms[office.d.index(len(rooms))]
+        start_room = office.d.index(len(office.rooms))
         if start_room not in by_room:
             continue
         candidates = by_room[start_room]
         start = candidates[office.d.index(len(candidates))]
-        _, length, parent = plan(coarse, int(start), res, origin)
+        _, length, parent = plan(coarse, int(start), res)
         ends = [k for n, ks in sorted(by_room.items()) if n != start_room for k in ks
                 if lo + 1.0 <= length[k] <= hi + 1.5]
         if not ends:
@@ -687,7 +694,7 @@ def main(argv=None):
                + (f" --route-min {a.route_min:g}" if a.route_min is not None else "")
                + (f" --route-max {a.route_max:g}" if a.route_max is not None else ""))
     office = Office(a.size, a.seed, a.unmapped)
-    grid, origin, _ = office.raster(a.resolution)
+    grid, origin = office.raster(a.resolution)
     rt = route(office, grid, origin, a.resolution, lo, hi)
     write(a.out, a.name, grid, origin, a.resolution, rt, command)
     print(f"{a.name}: {grid.shape[1]}x{grid.shape[0]} cells, {len(office.rooms)} rooms, "
