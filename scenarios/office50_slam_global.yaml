@@ -1,8 +1,8 @@
 # office50_global on a map as SLAM draws such a floor (maps/office50_slam.yaml: the same layout,
 # with half the rooms never entered: their doors closed and their inside unknown, so the uniform
 # start cloud covers only what was mapped), the case of issue 26's real office map. The
-# 26.5 m route (maps/office50_slam_route.yaml, copied here; tests/analysis/test_office_maps.py
-# checks the copy) takes 88 s at 0.3 m/s; the duration leaves a minute more. Success
+# 25.3 m route (maps/office50_slam_route.yaml, copied here; tests/analysis/test_office_maps.py
+# checks the copy) takes 84 s at 0.3 m/s; the duration leaves a minute more. Success
 # over seeds: analysis/localization_success.py; out of the loop: analysis/open_loop_amcl.py.
 name: office50_slam_global
 seed: 1
@@ -13,7 +13,7 @@ world:
   map: maps/office50_slam.yaml
 robots:
   solo:
-    start: [25.025, 38.225, 1.1076]
+    start: [20.825, 30.825, -0.4182]
     body: {e_d: 1.002, e_b: 1.01}
     encoders: {noise_density: 0.00055, slip_rate: 0.33, slip_fraction: 0.2}
     localization: amcl
@@ -45,16 +45,16 @@ robots:
       type: points
       max_segment: 0.5    # a near steering target: on a long segment giovanni swings 0.5 m off it
       points: [
-      [25.025, 38.225], [25.452, 39.08], [25.505, 39.173], [25.568, 39.26], [25.64, 39.34],
-      [25.69, 39.39], [25.785, 39.463], [25.897, 39.509], [26.016, 39.525], [27.974, 39.525],
-      [28.104, 39.514], [28.231, 39.479], [28.35, 39.424], [28.457, 39.348], [28.55, 39.255],
-      [28.6, 39.195], [28.678, 39.086], [28.74, 38.967], [28.785, 38.84], [28.811, 38.708],
-      [28.817, 38.574], [28.742, 35.209], [28.75, 35.062], [28.779, 34.917], [28.83, 34.778],
-      [28.9, 34.648], [28.988, 34.53], [29.093, 34.426], [29.212, 34.339], [29.343, 34.27],
-      [29.482, 34.221], [31.221, 33.753], [31.326, 33.731], [31.433, 33.72], [43.014, 33.164],
-      [43.149, 33.148], [43.281, 33.114], [43.407, 33.062], [43.525, 32.994], [43.633, 32.91],
-      [43.728, 32.813], [43.809, 32.703], [43.874, 32.583], [43.923, 32.456], [43.953, 32.323],
-      [44.225, 30.625]]
+      [20.825, 30.825], [21.32, 30.605], [21.45, 30.558], [21.585, 30.531], [21.723, 30.524],
+      [21.86, 30.538], [21.994, 30.571], [22.121, 30.623], [22.349, 30.737], [22.463, 30.804],
+      [22.568, 30.886], [22.661, 30.98], [22.74, 31.086], [22.805, 31.202], [22.854, 31.325],
+      [23.392, 32.999], [23.446, 33.133], [23.519, 33.258], [23.609, 33.371], [23.714, 33.47],
+      [23.833, 33.553], [23.963, 33.617], [24.1, 33.663], [24.242, 33.688], [24.387, 33.692],
+      [36.296, 33.174], [36.436, 33.158], [36.573, 33.122], [36.703, 33.068], [36.824, 32.996],
+      [36.934, 32.908], [37.03, 32.805], [37.111, 32.689], [37.174, 32.564], [37.22, 32.43],
+      [37.246, 32.292], [37.253, 32.151], [37.239, 32.011], [36.977, 30.439], [36.934, 30.309],
+      [36.852, 30.199], [36.741, 30.12], [36.61, 30.08], [36.295, 30.035], [36.225, 30.028],
+      [36.154, 30.025], [32.525, 30.025]]
     controller:
       type: giovanni
       speed: 0.3

@@ -36,8 +36,9 @@ of the floor that look alike, so nothing in the layout repeats. The rules:
   or pillar against a wall per 8 m of its length, away from the crossings.
 - --unmapped F (default 0): each room, with probability F, is left as a SLAM run of the floor
   leaves a room it never entered: its doors closed (its outline walls drawn again over the door
-  gaps) and its inside unknown, so a uniform start cloud covers only the mapped part. Drawn
-  after the layout, so the same seed gives the same walls, doors and furniture.
+  gaps) and its inside unknown, and so is every room reached only through such rooms, so a
+  uniform start cloud covers only the mapped part. Drawn after the layout, so the same seed
+  gives the same walls, doors and furniture.
 - The route: from a start in a room, out of its door and along the corridors into another room,
   of a length in [--route-min, --route-max] (default 12-15 m at S = 20, 25-35 m at S = 50,
   linear in S), starting at a random free cell of a random room with 0.8 m of clearance. It is
@@ -122,9 +123,27 @@ class Office:
         self.d = Draw(seed)
         self.walls, self.cuts, self.furniture, self.keep_out = [], [], [], []
         self.rooms, self.corridors = [], []
+        self.links = []                       # (room, room or None for a corridor): the doors
         self.layout()
         # Drawn after the layout, and only when asked, so that --unmapped 0 draws nothing more.
         self.unmapped = [r for r in self.rooms if unmapped > 0 and self.d.chance(unmapped)]
+        # A room reached only through unmapped ones was never entered either.
+        reached = set()
+        grew = True
+        while grew:
+            grew = False
+            for a, b in self.links:
+                for x, y in ((a, b), (b, a)):
+                    if x is None or x in self.unmapped or id(x) in reached:
+                        continue
+                    if y is None or (y not in self.unmapped and id(y) in reached):
+                        reached.add(id(x))
+                        grew = True
+        lost = [r for r in self.rooms if r not in self.unmapped and id(r) not in reached]
+        if lost and unmapped == 0:
+            sys.exit(f"make_office_map.py: error: seed {seed}: {len(lost)} room(s) without a way "
+                     "in; try another --seed")
+        self.unmapped += lost
 
     # Corridors and bands -----------------------------------------------------------------
     def bands(self, count):
@@ -257,7 +276,7 @@ class Office:
             self.rooms.append(room)
             if back is not None:
                 behind = Room(back, self.corridor_sides_of(back, rect, block_sides))
-                behind.through = inner
+                behind.through, behind.front = inner, room
                 self.rooms.append(behind)
         for k in range(len(row) - 1):
             row[k].next_in_row = (row[k + 1], "E" if horiz else "N")
@@ -293,7 +312,9 @@ class Office:
 
     def door(self, room, side, width):
         horiz, fixed, a, b = edge(room.rect, side)
-        if b - a < width + 0.8:
+        # A narrow room gets a narrower door, but never one under 1.0 m.
+        width = min(width, b - a - 0.8)
+        if width < 1.0:
             return False
         # Not where another room's wall meets this one (the door would open onto a junction).
         ends = [(c[0] if horiz else c[1]) for other in self.rooms
@@ -320,22 +341,27 @@ class Office:
     def add_doors(self, room):
         sides = sorted(room.corridor_sides)
         if getattr(room, "through", None):
-            self.door(room, room.through, self.d.u(1.0, 1.6))
+            if self.door(room, room.through, self.d.u(1.0, 1.6)):
+                self.links.append((room, room.front))
             if sides and self.d.chance(0.5):
-                self.door(room, sides[self.d.index(len(sides))], self.d.u(1.0, 1.8))
+                if self.door(room, sides[self.d.index(len(sides))], self.d.u(1.0, 1.8)):
+                    self.links.append((room, None))
             return
         main = getattr(room, "main", None) or sides[self.d.index(len(sides))]
         wide = (2.0, 3.0) if room.open_plan else (1.0, 1.8)
-        self.door(room, main, self.d.u(*wide))
+        if self.door(room, main, self.d.u(*wide)):
+            self.links.append((room, None))
         others = [s for s in sides if s != main]
         if others and (room.open_plan or self.d.chance(0.5)):
-            self.door(room, others[self.d.index(len(others))], self.d.u(*wide))
+            if self.door(room, others[self.d.index(len(others))], self.d.u(*wide)):
+                self.links.append((room, None))
 
     def interior_doors(self):
         for room in self.rooms:
             nxt = getattr(room, "next_in_row", None)
             if nxt and self.d.chance(0.25):
-                self.door(room, nxt[1], self.d.u(1.0, 1.6))
+                if self.door(room, nxt[1], self.d.u(1.0, 1.6)):
+                    self.links.append((room, nxt[0]))
 
     # Furniture ----------------------------------------------------------------------------
     def place(self, rect, gap=0.4):
