@@ -1,7 +1,7 @@
 """analysis/localization_success.py: its verdict on real runs of the lab (eight_single_amcl on a
 short line) agrees with what the run files themselves hold — the robot's finish_time attribute
 and its last truth and estimate rows, read here with h5py — for a run that succeeds, one that
-completes its path on a wrong belief, and one localized but cut short; and the Wilson interval."""
+completes its path on a wrong belief, and one localized but cut short; a sweep's stored runs judged as the same runs' files; and the Wilson interval."""
 
 import json
 import math
@@ -111,3 +111,19 @@ def test_wilson_interval():
     lo, hi = localization_success.wilson(10, 20)
     assert lo + hi == pytest.approx(1.0) and lo == pytest.approx(0.2993, abs=1e-4)
     assert localization_success.wilson(0, 0) == (0.0, 1.0)
+
+
+def test_a_sweeps_stored_runs_are_judged_as_the_same_runs_files(tmp_path):
+    experiment = tmp_path / "exp.yaml"
+    experiment.write_text(f"name: lab_line\nbase: {LAB}\nseeds: 2\nset:\n  duration: 14\n"
+                          f"  robots.solo.path: {{type: line, from: [0, 0], to: [2.5, 2.5], "
+                          f"spacing: 0.5}}\n")
+    formsim_cli("sweep", experiment, "-o", tmp_path / "s.h5", "--series", "-q")
+    for seed in (1, 2):
+        formsim_cli("run", LAB, "--set", LINE, "--set", "duration=14", "--seed", seed, "-o",
+                    tmp_path / f"{seed}.h5")
+    swept = verdicts(tmp_path / "s.h5")["rows"]
+    runs = verdicts(tmp_path / "1.h5", tmp_path / "2.h5")["rows"]
+    assert [r["seed"] for r in swept] == [1, 2] and all(r["completed"] for r in swept)
+    keys = ("seed", "finish_time", "final_position_error", "final_heading_error", "success")
+    assert [[r[k] for k in keys] for r in swept] == [[r[k] for k in keys] for r in runs]
