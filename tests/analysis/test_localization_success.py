@@ -1,7 +1,8 @@
 """analysis/localization_success.py: its verdict on real runs of the lab (eight_single_amcl on a
 short line) agrees with what the run files themselves hold — the robot's finish_time attribute
 and its last truth and estimate rows, read here with h5py — for a run that succeeds, one that
-completes its path on a wrong belief, and one localized but cut short; a sweep's stored runs judged as the same runs' files; and the Wilson interval."""
+completes its path on a wrong belief, and one localized but cut short; a sweep's stored runs
+are judged as the same seeds' run files; and the Wilson interval."""
 
 import json
 import math
