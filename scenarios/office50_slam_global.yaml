@@ -1,8 +1,8 @@
 # office50_global on a map as SLAM draws such a floor (maps/office50_slam.yaml: the same layout,
 # with half the rooms never entered: their doors closed and their inside unknown, so the uniform
 # start cloud covers only what was mapped), the case of issue 26's real office map. The
-# 25.3 m route (maps/office50_slam_route.yaml, copied here; tests/analysis/test_office_maps.py
-# checks the copy) takes 84 s at 0.3 m/s; the duration leaves a minute more. Success
+# 30.1 m route (maps/office50_slam_route.yaml, copied here; tests/analysis/test_office_maps.py
+# checks the copy) takes 100 s at 0.3 m/s; the duration leaves a minute more. Success
 # over seeds: analysis/localization_success.py; out of the loop: analysis/open_loop_amcl.py.
 name: office50_slam_global
 seed: 1
@@ -13,7 +13,7 @@ world:
   map: maps/office50_slam.yaml
 robots:
   solo:
-    start: [20.825, 30.825, -0.4182]
+    start: [25.925, 15.325, -2.4886]
     body: {e_d: 1.002, e_b: 1.01}
     encoders: {noise_density: 0.00055, slip_rate: 0.33, slip_fraction: 0.2}
     localization: amcl
@@ -45,16 +45,15 @@ robots:
       type: points
       max_segment: 0.5    # a near steering target: on a long segment giovanni swings 0.5 m off it
       points: [
-      [20.825, 30.825], [21.32, 30.605], [21.45, 30.558], [21.585, 30.531], [21.723, 30.524],
-      [21.86, 30.538], [21.994, 30.571], [22.121, 30.623], [22.349, 30.737], [22.463, 30.804],
-      [22.568, 30.886], [22.661, 30.98], [22.74, 31.086], [22.805, 31.202], [22.854, 31.325],
-      [23.392, 32.999], [23.446, 33.133], [23.519, 33.258], [23.609, 33.371], [23.714, 33.47],
-      [23.833, 33.553], [23.963, 33.617], [24.1, 33.663], [24.242, 33.688], [24.387, 33.692],
-      [36.296, 33.174], [36.436, 33.158], [36.573, 33.122], [36.703, 33.068], [36.824, 32.996],
-      [36.934, 32.908], [37.03, 32.805], [37.111, 32.689], [37.174, 32.564], [37.22, 32.43],
-      [37.246, 32.292], [37.253, 32.151], [37.239, 32.011], [36.977, 30.439], [36.934, 30.309],
-      [36.852, 30.199], [36.741, 30.12], [36.61, 30.08], [36.295, 30.035], [36.225, 30.028],
-      [36.154, 30.025], [32.525, 30.025]]
+      [25.925, 15.325], [24.598, 14.31], [24.477, 14.232], [24.344, 14.173], [24.205, 14.136],
+      [24.061, 14.121], [23.916, 14.129], [23.775, 14.16], [23.675, 14.19], [23.54, 14.242],
+      [23.415, 14.315], [23.302, 14.406], [23.205, 14.514], [23.126, 14.635], [23.067, 14.767],
+      [22.787, 15.551], [22.753, 15.668], [22.734, 15.788], [22.729, 15.91], [23.103, 32.528],
+      [23.116, 32.67], [23.149, 32.808], [23.202, 32.941], [23.273, 33.064], [23.361, 33.176],
+      [23.463, 33.275], [23.579, 33.358], [23.706, 33.424], [23.84, 33.471], [23.98, 33.498],
+      [24.122, 33.505], [27.483, 33.44], [27.624, 33.427], [27.762, 33.394], [27.894, 33.342],
+      [28.017, 33.272], [28.129, 33.186], [28.228, 33.084], [28.312, 32.969], [28.378, 32.844],
+      [28.426, 32.71], [29.125, 30.225]]
     controller:
       type: giovanni
       speed: 0.3

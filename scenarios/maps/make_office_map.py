@@ -18,7 +18,8 @@ of the floor that look alike, so nothing in the layout repeats. The rules:
   whose depth across its main corridor side (the side facing a corridor along the block's longer
   dimension) is 9 m or more and that faces a corridor on the opposite side too is first split at
   40-60 % of its depth into two halves, each served by its own corridor. Each half is cut into
-  strips across its corridor side, 2.5-6.5 m wide (a remainder under 2.5 m joins its neighbour),
+  strips across its corridor side, 2.5-6.5 m wide and each at least 1 m wider or narrower than
+  the one before (a remainder under 2.5 m joins its neighbour),
   and the two halves are cut independently. A strip deeper than 10 m (a half backed by the outer
   wall) is split at 40-65 % of its depth into a front room on the corridor and a back room
   entered through it. One block of at most 250 m^2 in four (at random) stays one open-plan
@@ -240,13 +241,19 @@ class Office:
     def strips(self, rect, main, block_sides, horiz):
         x0, x1, y0, y1 = rect
         a, b = (x0, x1) if horiz else (y0, y1)
-        cuts, pos = [a], a
-        while b - pos > 6.5:
-            pos += self.d.u(2.5, 6.5)
-            cuts.append(pos)
-        if b - cuts[-1] < 2.5 and len(cuts) > 1:
-            cuts.pop()
-        cuts.append(b)
+        # Neighbours at least 1 m apart in width: two rooms alike side by side are one scan
+        # translated by a room's width (office20's start room and its neighbour were).
+        for _attempt in range(30):
+            cuts, pos = [a], a
+            while b - pos > 6.5:
+                pos += self.d.u(2.5, 6.5)
+                cuts.append(pos)
+            if b - cuts[-1] < 2.5 and len(cuts) > 1:
+                cuts.pop()
+            cuts.append(b)
+            widths = [cuts[k + 1] - cuts[k] for k in range(len(cuts) - 1)]
+            if all(abs(widths[k + 1] - widths[k]) >= 1.0 for k in range(len(widths) - 1)):
+                break
         row = []
         for k in range(len(cuts) - 1):
             r = (cuts[k], cuts[k + 1], y0, y1) if horiz else (x0, x1, cuts[k], cuts[k + 1])
