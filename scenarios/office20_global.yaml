@@ -1,8 +1,8 @@
 # One Volksbot crossing the generated 20 m x 20 m office (maps/office20.yaml, written by
 # maps/make_office_map.py) from a room along the corridors into another room, steering on AMCL
 # that starts from a uniform cloud over the whole floor (global localization, issue 26). Sensors
-# and odometry as eight_single_amcl. The 12.4 m route (maps/office20_route.yaml, copied
-# here; tests/analysis/test_office_maps.py checks the copy) takes 41 s at 0.3 m/s; the
+# and odometry as eight_single_amcl. The 14.9 m route (maps/office20_route.yaml, copied
+# here; tests/analysis/test_office_maps.py checks the copy) takes 50 s at 0.3 m/s; the
 # duration leaves a minute more. Success (path completed and the final estimate within 0.2 m and
 # 0.1 rad of the truth) over seeds: analysis/localization_success.py.
 name: office20_global
@@ -14,7 +14,7 @@ world:
   map: maps/office20.yaml
 robots:
   solo:
-    start: [7.825, 14.325, -1.3908]
+    start: [14.125, 4.525, 2.5959]
     body: {e_d: 1.002, e_b: 1.01}
     encoders: {noise_density: 0.00055, slip_rate: 0.33, slip_fraction: 0.2}
     localization: amcl
@@ -46,11 +46,15 @@ robots:
       type: points
       max_segment: 0.5    # a near steering target: on a long segment giovanni swings 0.5 m off it
       points: [
-      [7.825, 14.325], [8.059, 13.039], [8.097, 12.894], [8.155, 12.757], [8.234, 12.629],
-      [8.331, 12.515], [8.444, 12.417], [8.57, 12.337], [8.706, 12.276], [8.851, 12.236],
-      [8.999, 12.219], [9.149, 12.223], [12.584, 12.589], [12.705, 12.615], [12.818, 12.666],
-      [12.918, 12.739], [12.999, 12.832], [13.06, 12.94], [13.164, 13.183], [13.199, 13.279],
-      [13.225, 13.378], [13.24, 13.479], [13.725, 18.425]]
+      [14.125, 4.525], [11.421, 6.167], [11.322, 6.219], [11.218, 6.261], [10.995, 6.335],
+      [10.869, 6.389], [10.752, 6.462], [10.649, 6.552], [10.562, 6.658], [10.206, 7.167],
+      [10.142, 7.271], [10.091, 7.382], [10.055, 7.498], [10.032, 7.618], [10.025, 7.74],
+      [10.025, 9.388], [10.034, 9.524], [10.062, 9.657], [10.561, 11.438], [10.606, 11.567],
+      [10.669, 11.688], [10.748, 11.8], [10.842, 11.9], [10.948, 11.986], [11.065, 12.057],
+      [11.19, 12.111], [11.322, 12.148], [13.638, 12.625], [13.766, 12.668], [13.88, 12.74],
+      [13.973, 12.838], [14.039, 12.955], [14.076, 13.085], [14.08, 13.22], [14.057, 13.475],
+      [14.034, 13.606], [13.992, 13.732], [13.93, 13.85], [13.85, 13.957], [13.755, 14.05],
+      [13.46, 14.296], [13.422, 14.318], [13.38, 14.325], [13.325, 14.325]]
     controller:
       type: giovanni
       speed: 0.3

@@ -1,8 +1,8 @@
 # office50_global on a map as SLAM draws such a floor (maps/office50_slam.yaml: the same layout,
 # with half the rooms never entered: their doors closed and their inside unknown, so the uniform
 # start cloud covers only what was mapped), the case of issue 26's real office map. The
-# 30.1 m route (maps/office50_slam_route.yaml, copied here; tests/analysis/test_office_maps.py
-# checks the copy) takes 100 s at 0.3 m/s; the duration leaves a minute more. Success
+# 32.7 m route (maps/office50_slam_route.yaml, copied here; tests/analysis/test_office_maps.py
+# checks the copy) takes 109 s at 0.3 m/s; the duration leaves a minute more. Success
 # over seeds: analysis/localization_success.py; out of the loop: analysis/open_loop_amcl.py.
 name: office50_slam_global
 seed: 1
@@ -13,7 +13,7 @@ world:
   map: maps/office50_slam.yaml
 robots:
   solo:
-    start: [25.925, 15.325, -2.4886]
+    start: [39.525, 11.125, 3.0172]
     body: {e_d: 1.002, e_b: 1.01}
     encoders: {noise_density: 0.00055, slip_rate: 0.33, slip_fraction: 0.2}
     localization: amcl
@@ -45,15 +45,15 @@ robots:
       type: points
       max_segment: 0.5    # a near steering target: on a long segment giovanni swings 0.5 m off it
       points: [
-      [25.925, 15.325], [24.598, 14.31], [24.477, 14.232], [24.344, 14.173], [24.205, 14.136],
-      [24.061, 14.121], [23.916, 14.129], [23.775, 14.16], [23.675, 14.19], [23.54, 14.242],
-      [23.415, 14.315], [23.302, 14.406], [23.205, 14.514], [23.126, 14.635], [23.067, 14.767],
-      [22.787, 15.551], [22.753, 15.668], [22.734, 15.788], [22.729, 15.91], [23.103, 32.528],
-      [23.116, 32.67], [23.149, 32.808], [23.202, 32.941], [23.273, 33.064], [23.361, 33.176],
-      [23.463, 33.275], [23.579, 33.358], [23.706, 33.424], [23.84, 33.471], [23.98, 33.498],
-      [24.122, 33.505], [27.483, 33.44], [27.624, 33.427], [27.762, 33.394], [27.894, 33.342],
-      [28.017, 33.272], [28.129, 33.186], [28.228, 33.084], [28.312, 32.969], [28.378, 32.844],
-      [28.426, 32.71], [29.125, 30.225]]
+      [39.525, 11.125], [38.645, 11.235], [38.51, 11.262], [38.381, 11.308], [38.26, 11.373],
+      [38.15, 11.454], [38.053, 11.551], [37.97, 11.661], [37.905, 11.781], [37.858, 11.91],
+      [37.83, 12.044], [37.041, 18.043], [37.012, 18.185], [36.962, 18.321], [36.893, 18.449],
+      [36.806, 18.566], [36.704, 18.669], [36.587, 18.756], [36.459, 18.824], [36.322, 18.874],
+      [36.18, 18.904], [36.035, 18.912], [24.21, 18.739], [24.07, 18.727], [23.932, 18.696],
+      [23.8, 18.645], [23.677, 18.576], [23.564, 18.49], [23.465, 18.389], [23.381, 18.276],
+      [23.314, 18.151], [23.265, 18.019], [23.235, 17.88], [23.225, 17.739], [23.225, 10.336],
+      [23.239, 10.201], [23.282, 10.073], [23.351, 9.956], [23.443, 9.857], [23.555, 9.779],
+      [23.68, 9.727], [23.813, 9.703], [23.949, 9.707], [24.08, 9.74], [25.125, 10.125]]
     controller:
       type: giovanni
       speed: 0.3

@@ -19,7 +19,8 @@ of the floor that look alike, so nothing in the layout repeats. The rules:
   dimension) is 9 m or more and that faces a corridor on the opposite side too is first split at
   40-60 % of its depth into two halves, each served by its own corridor. Each half is cut into
   strips across its corridor side, 2.5-6.5 m wide and each at least 1 m wider or narrower than
-  the one before (a remainder under 2.5 m joins its neighbour),
+  the one before (a remainder under 2.5 m joins its neighbour), and, where 30 draws find one,
+  of a size (either way round) not within 0.4 m in both sides of a room cut before,
   and the two halves are cut independently. A strip deeper than 10 m (a half backed by the outer
   wall) is split at 40-65 % of its depth into a front room on the corridor and a back room
   entered through it. One block of at most 250 m^2 in four (at random) stays one open-plan
@@ -125,6 +126,7 @@ class Office:
         self.walls, self.cuts, self.furniture, self.keep_out = [], [], [], []
         self.rooms, self.corridors = [], []
         self.links = []                       # (room, room or None for a corridor): the doors
+        self.sizes = []                       # (width, depth) of the strips cut so far
         self.layout()
         # Drawn after the layout, and only when asked, so that --unmapped 0 draws nothing more.
         self.unmapped = [r for r in self.rooms if unmapped > 0 and self.d.chance(unmapped)]
@@ -211,6 +213,7 @@ class Office:
         x0, x1, y0, y1 = rect
         if (x1 - x0) * (y1 - y0) <= 250.0 and self.d.chance(0.25):
             self.rooms.append(Room(rect, sides, open_plan=True))
+            self.sizes.append((x1 - x0, y1 - y0))
             return
         # The main side: a corridor side along the block's longer dimension if there is one.
         long_sides = ("S", "N") if x1 - x0 >= y1 - y0 else ("W", "E")
@@ -238,9 +241,16 @@ class Office:
         for half, side in halves:
             self.strips(half, side, sides, horiz)
 
+    def alike(self, w, d):
+        """Whether a room of W x D m would have nearly the size of one cut before (either way
+        round): from inside, two rooms of one size differ only by their furniture."""
+        return any(abs(w - a) < 0.4 and abs(d - b) < 0.4 or abs(w - b) < 0.4 and abs(d - a) < 0.4
+                   for a, b in self.sizes)
+
     def strips(self, rect, main, block_sides, horiz):
         x0, x1, y0, y1 = rect
         a, b = (x0, x1) if horiz else (y0, y1)
+        depth = (y1 - y0) if horiz else (x1 - x0)
         # Neighbours at least 1 m apart in width: two rooms alike side by side are one scan
         # translated by a room's width (office20's start room and its neighbour were).
         for _attempt in range(30):
@@ -252,17 +262,24 @@ class Office:
                 cuts.pop()
             cuts.append(b)
             widths = [cuts[k + 1] - cuts[k] for k in range(len(cuts) - 1)]
-            if all(abs(widths[k + 1] - widths[k]) >= 1.0 for k in range(len(widths) - 1)):
+            if all(abs(widths[k + 1] - widths[k]) >= 1.0 for k in range(len(widths) - 1)) and \
+                    (depth > 10.0 or not any(self.alike(w, depth) for w in widths)):
                 break
         row = []
         for k in range(len(cuts) - 1):
             r = (cuts[k], cuts[k + 1], y0, y1) if horiz else (x0, x1, cuts[k], cuts[k + 1])
             # A strip deeper than 10 m: a front room on the corridor and a back room behind it,
             # entered through the front room.
-            depth = (y1 - y0) if horiz else (x1 - x0)
             back = None
-            if depth > 10.0:
-                f = self.d.u(0.4, 0.65)
+            if depth <= 10.0:
+                self.sizes.append((widths[k], depth))
+            else:
+                for _attempt in range(20):
+                    f = self.d.u(0.4, 0.65)
+                    if not (self.alike(widths[k], f * depth)
+                            or self.alike(widths[k], (1 - f) * depth)):
+                        break
+                self.sizes += [(widths[k], f * depth), (widths[k], (1 - f) * depth)]
                 rx0, rx1, ry0, ry1 = r
                 # The front room, the back room, and the back room's side towards the front.
                 if main == "S":
