@@ -7,7 +7,7 @@
 # 0.1 rad of the truth) over seeds: analysis/localization_success.py.
 name: office50_global
 seed: 1
-duration: 180
+duration: 400
 physics:
   rate: 100
 world:
@@ -17,7 +17,8 @@ robots:
     start: [35.325, 9.525, 0.7854]
     body: {e_d: 1.002, e_b: 1.01}
     encoders: {noise_density: 0.00055, slip_rate: 0.33, slip_fraction: 0.2}
-    localization: amcl
+    # Acts only on an estimate it trusts: turns in place until AMCL is localized (issue 26).
+    localization: {kind: amcl, until_localized: rotate, rotate_speed: 0.8}
     laser:
       every: 4              # 25 Hz
       beams: 271

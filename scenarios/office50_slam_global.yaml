@@ -6,7 +6,7 @@
 # over seeds: analysis/localization_success.py; out of the loop: analysis/open_loop_amcl.py.
 name: office50_slam_global
 seed: 1
-duration: 180
+duration: 400
 physics:
   rate: 100
 world:
@@ -16,7 +16,8 @@ robots:
     start: [39.525, 11.125, 3.0172]
     body: {e_d: 1.002, e_b: 1.01}
     encoders: {noise_density: 0.00055, slip_rate: 0.33, slip_fraction: 0.2}
-    localization: amcl
+    # Acts only on an estimate it trusts: turns in place until AMCL is localized (issue 26).
+    localization: {kind: amcl, until_localized: rotate, rotate_speed: 0.8}
     laser:
       every: 4              # 25 Hz
       beams: 271

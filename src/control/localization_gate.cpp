@@ -29,8 +29,12 @@ const Schema<LocalizationGateParams>& LocalizationGateParams::schema() {
                   "(at most kidnap_signal)")
           .number("min_turn", &G::min_turn, "rad", Range::closed(0.0, 1e4),
                   "rotate: the least turn at the start before the estimate is trusted")
+          .number("kidnap_jump", &G::kidnap_jump, "m", Range::above(0.0, 1e4),
+                  "an update that moves the estimate this far from the odometry's motion "
+                  "counts as a kidnapping")
           .boolean("watch_kidnapping", &G::watch_kidnapping,
-                   "stop acting when the recovery signal says kidnapped (needs AMCL's recovery)")
+                   "stop acting when the recovery signal or a jump says kidnapped (needs AMCL's "
+                   "recovery)")
           .boolean("wait_for_formation", &G::wait_for_formation,
                    "at the start, act only once every robot linked to this one is localized");
   return s;
@@ -54,23 +58,34 @@ LocalizationGate::LocalizationGate(const LocalizationGateParams& params,
       rotate_(params.until_localized == "rotate"),
       period_(period) {}
 
-bool LocalizationGate::update(const PoseConfidence& c, bool updated) {
+bool LocalizationGate::update(const PoseConfidence& c, bool updated, double jump) {
   if (!updated) return false;
   const GateState before = state_;
-  const bool kidnapped = params_.watch_kidnapping && c.recovery >= params_.kidnap_signal;
+  // A jump while localizing is the filter converging, not a kidnapping.
+  const bool jumped = state_ == GateState::kActing && jump >= params_.kidnap_jump;
+  const bool kidnapped =
+      params_.watch_kidnapping && (c.recovery >= params_.kidnap_signal || jumped);
   if (kidnapped) {
     trusted_in_row_ = 0;
+    turned_ = 0.0;
     if (state_ == GateState::kActing) state_ = GateState::kRelocalizing;
     // Lost again before the formation started: back to localizing like the others.
     if (state_ == GateState::kWaitingForFormation) state_ = GateState::kLocalizing;
     return state_ != before;
+  }
+  // Trust needs one belief over the whole turn: a jump while not acting (the filter moving to
+  // another mode) starts the turn and the count again.
+  if (state_ != GateState::kActing && jump >= params_.kidnap_jump) {
+    trusted_in_row_ = 0;
+    turned_ = 0.0;
+    return false;
   }
   // The rule's own window may predate a kidnapping (a collapsed cloud stays narrow): the gate
   // counts its own run of trusted updates.
   const bool quiet = !params_.watch_kidnapping || c.recovery < params_.trust_signal;
   trusted_in_row_ = c.localized && quiet ? trusted_in_row_ + 1 : 0;
   if (trusted_in_row_ < trusted_updates_) return false;
-  if (state_ == GateState::kLocalizing && rotate_ && turned_ < params_.min_turn) return false;
+  if (state_ != GateState::kActing && rotate_ && turned_ < params_.min_turn) return false;
   if (state_ == GateState::kLocalizing)
     state_ = waits_for_formation_ ? GateState::kWaitingForFormation : GateState::kActing;
   else if (state_ == GateState::kRelocalizing)
@@ -88,7 +103,7 @@ Twist LocalizationGate::command(const LaserScan* scan) {
   // Waiting for the formation: the robot is localized and stands.
   if (state_ == GateState::kWaitingForFormation || (!rotate_ && !explore_)) return {};
   if (rotate_) {
-    if (state_ == GateState::kLocalizing) turned_ += params_.rotate_speed * period_;
+    if (state_ != GateState::kWaitingForFormation) turned_ += params_.rotate_speed * period_;
     return {0.0, params_.rotate_speed};
   }
   if (scan == nullptr || scan->ranges.empty())

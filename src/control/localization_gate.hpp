@@ -33,11 +33,17 @@ struct LocalizationGateParams {
   /// kidnap_signal): a wrong pose that explains the scans nearly as well as the right one (a
   /// room's mirror image) keeps the signal between the two, and the filter injecting.
   double trust_signal = 0.05;
-  /// rad: rotate turns at least this much at the start before it trusts anything - scans from
+  /// rad: rotate turns at least this much at the start, and again from a detected kidnapping,
+  /// before it trusts anything - scans from
   /// every side, which a collapsed wrong belief explains unevenly (its signal rises) - as nav2
   /// users spin once for global localization.
   double min_turn = 6.283185307179586;
-  bool watch_kidnapping = true;    ///< stop acting when the signal says kidnapped
+  /// m: an update that moves the estimate this far from where the odometry carried it also
+  /// counts as a kidnapping: a filter that injects particles all along (its signal never quiet
+  /// on a cluttered floor) can jump to a new mode without the signal ever crossing
+  /// kidnap_signal, and a jump of metres is never tracking.
+  double kidnap_jump = 1.0;
+  bool watch_kidnapping = true;    ///< stop acting when the signal or a jump says kidnapped
   bool wait_for_formation = true;  ///< at the start, wait until every robot linked is ready
 
   void validate(const ParamSet& at) const;
@@ -60,9 +66,10 @@ class LocalizationGate {
   LocalizationGate(const LocalizationGateParams& params, std::uint64_t trusted_updates,
                    bool waits_for_formation, double period);
 
-  /// After the localize phase: the localizer's confidence and whether it updated this tick.
-  /// True when the state changed.
-  bool update(const PoseConfidence& confidence, bool updated);
+  /// After the localize phase: the localizer's confidence, whether it updated this tick and
+  /// how far (m) that update moved the estimate from where the odometry carried it. True when
+  /// the state changed.
+  bool update(const PoseConfidence& confidence, bool updated, double jump);
   /// The formation is ready (every other robot heard): a waiting robot starts to act. True
   /// when the state changed.
   bool formationReady();

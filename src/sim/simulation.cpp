@@ -47,6 +47,7 @@ struct RobotState {
   // state changed (a row at each change, the first at tick 0).
   std::optional<LocalizationGate> gate;
   std::array<double, 3> gate_row{};
+  Pose2 gate_estimate, gate_odom;  // the estimate and odometry at the last filter update
   bool gate_changed = false;
   // Held at the start until the robots of its formation are ready: its own gate's trust and
   // the readiness heard from every other gated robot linked to it (`ready_peers`, and which
@@ -206,6 +207,8 @@ struct Simulation::State {
       r.controller->configure(rs.controller_params, controllerContext(spec, rs));
       r.controller->reset(r.estimate);
       // A scan that only the filter reads needs only the filter's beams.
+      r.gate_estimate = r.estimate;
+      r.gate_odom = r.odom.pose();
       if (rs.gate)
         r.gate.emplace(*rs.gate, rs.amcl->params.localized_updates, rs.gate->wait_for_formation,
                        spec.dt);
@@ -480,7 +483,16 @@ struct Simulation::State {
   void gateRobots() {
     for (RobotState& r : robots) {
       if (!r.gate) continue;
-      r.gate_changed = r.gate->update(r.amcl->confidence(), r.amcl_updated) || tick == 0;
+      // How far the update moved the estimate from where the odometry carried the last one.
+      double jump = 0.0;
+      if (r.amcl_updated) {
+        const Pose2 carried =
+            composePose(r.gate_estimate, relativePose(r.gate_odom, r.odom.pose()));
+        jump = (r.estimate.position() - carried.position()).norm();
+        r.gate_estimate = r.estimate;
+        r.gate_odom = r.odom.pose();
+      }
+      r.gate_changed = r.gate->update(r.amcl->confidence(), r.amcl_updated, jump) || tick == 0;
       if (r.gate_changed) recordGate(r);
     }
   }

@@ -3,6 +3,8 @@ formsim_test(sim_test SOURCES giovanni_sim_test.cpp determinism_test.cpp formati
                       localization_test.cpp
                       scenario_runs.cpp
              DEPS formsim::scenario formsim::sim)
+formsim_test(gate_ensemble_test SOURCES gate_ensemble_test.cpp scenario_runs.cpp
+             DEPS formsim::scenario formsim::sim LABELS slow)
 formsim_test(fidelity_test SOURCES odometry_fidelity_test.cpp scenario_runs.cpp
              DEPS formsim::scenario formsim::sim)
 formsim_test(cli_test SOURCES cli_test.cpp DEPS formsim::io formsim::scenario nlohmann_json::nlohmann_json)
