@@ -135,6 +135,9 @@ std::string xmlEscape(const std::string& s) {
 }
 
 bool withinTolerance(const BaselineRow& row, double now) {
+  // Equal is within any tolerance: also +inf against +inf, whose difference is NaN.
+  if (now == row.baseline) return true;
+  if (std::isinf(row.baseline) || std::isinf(now)) return false;  // one never happened
   if (std::isnan(row.baseline) || std::isnan(now))
     return std::isnan(row.baseline) && std::isnan(now);
   // Baselines are stored to 12 significant digits; allow that rounding on top of the tolerance.
@@ -151,6 +154,7 @@ double quantileOf(const std::vector<double>& sorted, double q) {
   const double h = q * static_cast<double>(sorted.size() - 1);
   const auto lo = static_cast<std::size_t>(std::floor(h));
   const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
+  if (sorted[hi] == sorted[lo]) return sorted[lo];  // also two infinite members: not inf - inf
   return sorted[lo] + (h - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
 }
 

@@ -91,6 +91,24 @@ TEST(Regress, CompareNamesWhatMovedAndWhatIsMissing) {
   EXPECT_NE(formatMoved(worse).find("1.2"), std::string::npos);
 }
 
+// A metric that is +infinity for a failure (time_to_localize of a run that never localizes)
+// equals itself in a baseline, and a quantile between two infinite members is infinite, not
+// the NaN of inf - inf; a finite value against an infinite baseline still moves.
+TEST(Regress, InfiniteValuesCompareEqualToThemselves) {
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(quantileOf({1.0, inf, inf}, 0.9), inf);
+  EXPECT_EQ(quantileOf({1.0, 2.0, inf}, 0.25), 1.5);
+  Baseline b;
+  b.rows = {{"r", "t", "mean", inf, inf, ""}, {"r", "u", "q0.9", inf, 0.0, ""}};
+  EXPECT_TRUE(
+      compareWithBaseline("x", b, {{"r", "t", "mean", inf, 0, ""}, {"r", "u", "q0.9", inf, 0, ""}})
+          .moved.empty());
+  EXPECT_EQ(
+      compareWithBaseline("x", b, {{"r", "t", "mean", inf, 0, ""}, {"r", "u", "q0.9", 3.0, 0, ""}})
+          .moved.size(),
+      1u);
+}
+
 TEST(Regress, JunitCountsFailures) {
   CaseOutcome pass, fail;
   pass.id = "a";
