@@ -239,6 +239,7 @@ BreakCriteria readBreak(const std::shared_ptr<const YamlSource>& source, MapRead
   c.timeout = b.number("timeout", 0.0, 0.0, 1e9);
   c.never_finished = b.boolean("never_finished", false);
   c.collision = b.boolean("collision", false);
+  c.never_localized = b.boolean("never_localized", false);
   for (const YAML::Node& m : b.sequence("metrics")) {
     MapReader r(source, m, b.keyOf("metrics"), YAML::Node(YAML::NodeType::Map));
     MetricBound bound;
@@ -303,6 +304,8 @@ std::string canonicalYaml(const Experiment& x, const std::string& description) {
   br["timeout"] = x.criteria.timeout;
   br["never_finished"] = x.criteria.never_finished;
   br["collision"] = x.criteria.collision;
+  // Only when set, so that experiments without it resolve (and hash) as they did before it.
+  if (x.criteria.never_localized) br["never_localized"] = true;
   YAML::Node bounds(YAML::NodeType::Sequence);
   for (const MetricBound& b : x.criteria.bounds) {
     YAML::Node m(YAML::NodeType::Map);

@@ -36,9 +36,10 @@ struct MetricBound {
 
 /// When a run that completed counts as broken (docs/batch.md, "Statuses").
 struct BreakCriteria {
-  double timeout = 0.0;         ///< wall seconds per run, 0 = none; e.g. 600
-  bool never_finished = false;  ///< ended by the duration, not by every controller finishing
-  bool collision = false;       ///< any robot's `collisions` metric > 0
+  double timeout = 0.0;          ///< wall seconds per run, 0 = none; e.g. 600
+  bool never_finished = false;   ///< ended by the duration, not by every controller finishing
+  bool collision = false;        ///< any robot's `collisions` metric > 0
+  bool never_localized = false;  ///< a robot's time_to_localize is infinite (AMCL never localized)
   std::vector<MetricBound> bounds;
 };
 

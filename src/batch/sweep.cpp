@@ -381,6 +381,12 @@ void classifyRun(const BreakCriteria& criteria, const RunResult& result, bool ti
         reasons.push_back("collision: " + r.name + " (" + exactText(it->second) + ")");
     }
   }
+  if (criteria.never_localized)
+    for (const RobotResult& r : result.robots) {
+      const auto it = r.metrics.find("time_to_localize");
+      if (it != r.metrics.end() && std::isinf(it->second))
+        reasons.push_back(std::string(toString(BreakCause::never_localized)) + ": " + r.name);
+    }
   if (criteria.never_finished && result.end_reason != EndReason::finished && !timed_out)
     reasons.push_back(unfinishedReason(result));
   for (const MetricBound& b : criteria.bounds) {

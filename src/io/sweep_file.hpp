@@ -51,17 +51,21 @@ inline std::ostream& operator<<(std::ostream& os, RunStatus s) { return os << to
 /// make it fall back). Messages are `cause: detail` pieces joined by "; "; the cause column is
 /// derived from them, so it needs no field of its own in the journal.
 enum class BreakCause {
-  none,                  ///< not broken
-  timeout,               ///< the per-run wall-time limit
-  collision,             ///< `collision:` or a bound with `cause: collision`
+  none,       ///< not broken
+  timeout,    ///< the per-run wall-time limit
+  collision,  ///< `collision:` or a bound with `cause: collision`
+  /// `never_localized:`; a robot with AMCL was never localized (time_to_localize infinite):
+  /// before stalling, since a robot that never trusted its estimate cannot finish
+  never_localized,
   stalled_at_track_end,  ///< ended by the duration; some robot finished, another did not
   never_finished,        ///< ended by the duration; no robot finished
   lost_formation,        ///< a bound with `cause: lost_formation`
   metric_bound,          ///< any other metric bound
 };
-inline constexpr std::array<std::string_view, 7> kBreakCauseNames = {"",
+inline constexpr std::array<std::string_view, 8> kBreakCauseNames = {"",
                                                                      "timeout",
                                                                      "collision",
+                                                                     "never_localized",
                                                                      "stalled_at_track_end",
                                                                      "never_finished",
                                                                      "lost_formation",

@@ -205,6 +205,15 @@ TEST(Sweep, BrokenRunsNameTheirCause) {
   EXPECT_EQ(row.cause(), BreakCause::stalled_at_track_end) << row.message;
   EXPECT_NE(row.message.find("follower did not finish (leader at 61.25 s)"), std::string::npos)
       << row.message;
+  // A robot whose AMCL never localized names that, before the stall it explains.
+  c.never_localized = true;
+  r.robots[1].metrics["time_to_localize"] = std::numeric_limits<double>::infinity();
+  r.robots[0].metrics["time_to_localize"] = 0.4;
+  classifyRun(c, r, false, row);
+  EXPECT_EQ(row.cause(), BreakCause::never_localized) << row.message;
+  EXPECT_NE(row.message.find("never_localized: follower"), std::string::npos) << row.message;
+  EXPECT_EQ(row.message.find("never_localized: leader"), std::string::npos) << row.message;
+  c.never_localized = false;
   r.end_reason = EndReason::finished;
   classifyRun(c, r, false, row);
   EXPECT_EQ(row.cause(), BreakCause::lost_formation) << row.message;
