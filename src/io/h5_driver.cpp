@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <mutex>
 #include <new>
 #include <vector>
 
@@ -39,6 +40,31 @@ struct File {
 
 // The error of a close or a truncate at close, when the file is gone: finish() asks for it.
 int g_closing_error = 0;
+
+// The files open with this driver, so that writeError tells one of them from another driver's
+// handle by its address alone: asking libhdf5 for the file's driver copies its whole access
+// property list, and a writer asks after every dataset (13 % of writing a 1,000-robot run
+// file went there).
+std::mutex g_open_mutex;
+std::vector<const File*> g_open;
+
+void opened(const File* f) {
+  const std::lock_guard<std::mutex> lock(g_open_mutex);
+  g_open.push_back(f);
+}
+
+void closed(const File* f) {
+  const std::lock_guard<std::mutex> lock(g_open_mutex);
+  g_open.erase(std::remove(g_open.begin(), g_open.end(), f), g_open.end());
+}
+
+// The first write error of `handle` when it is one of this driver's open files, else 0.
+int errorOf(const void* handle) {
+  const std::lock_guard<std::mutex> lock(g_open_mutex);
+  for (const File* f : g_open)
+    if (static_cast<const void*>(f) == handle) return f->error;
+  return 0;
+}
 
 // The same limit as sec2: the largest offset an off_t holds.
 constexpr haddr_t kMaxAddr = (static_cast<haddr_t>(1) << (8 * sizeof(off_t) - 1)) - 1;
@@ -82,6 +108,14 @@ H5FD_t* open(const char* name, unsigned flags, hid_t, haddr_t maxaddr) {
   f->device = st.st_dev;
   f->inode = st.st_ino;
   f->state = s;
+  try {
+    opened(f);
+  } catch (const std::bad_alloc&) {
+    delete f;
+    delete s;
+    ::close(fd);
+    return nullptr;
+  }
   return &f->pub;
 }
 
@@ -89,6 +123,7 @@ herr_t close(H5FD_t* file) {
   File* f = self(file);
   if (::close(f->fd) != 0 && f->error == 0) f->error = errno;
   g_closing_error = f->error;
+  closed(f);
   delete f->state;
   delete f;
   return 0;
@@ -219,14 +254,10 @@ hid_t guardedDriver() {
 int writeError(hid_t obj) {
   const hid_t file = H5Iget_file_id(obj);
   if (file < 0) return 0;
-  int error = 0;
-  const hid_t fapl = H5Fget_access_plist(file);
-  if (fapl >= 0 && H5Pget_driver(fapl) == guardedDriver()) {
-    void* handle = nullptr;
-    if (H5Fget_vfd_handle(file, fapl, &handle) >= 0 && handle != nullptr)
-      error = static_cast<File*>(handle)->error;
-  }
-  if (fapl >= 0) H5Pclose(fapl);
+  // The access list is only read by the family and multi drivers; this one ignores it.
+  void* handle = nullptr;
+  const int error =
+      H5Fget_vfd_handle(file, H5P_DEFAULT, &handle) >= 0 && handle != nullptr ? errorOf(handle) : 0;
   H5Fclose(file);
   return error;
 }
