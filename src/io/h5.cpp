@@ -230,6 +230,12 @@ Handle createFile(const std::string& path) {
   Handle fapl = make(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "file access property list");
   check(H5Pset_libver_bounds(id(fapl), H5F_LIBVER_V18, H5F_LIBVER_LATEST), "set format bounds");
   check(H5Pset_driver(id(fapl), guardedDriver(), nullptr), "set the file driver");
+  // A writer closes each object it made for good: its metadata leaves the cache then, in the
+  // order the objects were made (so the driver gets few, long writes), instead of filling the
+  // cache with ~3.5 KB of heap an object and being evicted in scattered small writes once the
+  // cache is full (a 1,000-robot run file: 46 MB of heap and 22,000 writes of 8-1,136 bytes).
+  // Which bytes the file holds does not change, only when they are written.
+  check(H5Pset_evict_on_close(id(fapl), 1), "set evict on close");
   return make(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, id(fapl)), H5Fclose,
               "file " + path + " for writing");
 }
@@ -255,6 +261,21 @@ Handle createGroup(const Handle& parent, const std::string& name) {
   Handle lcpl = make(H5Pcreate(H5P_LINK_CREATE), H5Pclose, "link property list");
   check(H5Pset_create_intermediate_group(id(lcpl), 1), "set intermediate groups");
   return make(H5Gcreate2(id(parent), name.c_str(), id(lcpl), H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
+              "group " + name + " for writing");
+}
+
+Handle createGroup(const Handle& parent, const std::string& name, std::size_t links,
+                   std::size_t name_length) {
+  // libhdf5 sizes a new group's header for 4 links of 8 bytes; one that holds more grows by a
+  // continuation block per overflow, each a piece of metadata of its own. Past 8 links a group
+  // moves them to a heap and a B-tree, so a larger estimate would only leave the header empty.
+  Handle gcpl = make(H5Pcreate(H5P_GROUP_CREATE), H5Pclose, "group creation property list");
+  const auto clamp = [](std::size_t v, std::size_t hi) {
+    return static_cast<unsigned>(std::min<std::size_t>(v, hi));
+  };
+  check(H5Pset_est_link_info(id(gcpl), clamp(links, 8), clamp(name_length, 255)),
+        "size group " + name);
+  return make(H5Gcreate2(id(parent), name.c_str(), H5P_DEFAULT, id(gcpl), H5P_DEFAULT), H5Gclose,
               "group " + name + " for writing");
 }
 
@@ -356,35 +377,50 @@ double readDoubleAttr(const Handle& obj, const std::string& name) {
   return readNumberAttr<double>(obj, name, H5T_NATIVE_DOUBLE);
 }
 
+namespace {
+// Creates the dataset `name` of `file_type` over `space`, writes `data` (from `mem_type`; none
+// when null), gives it `attrs` and closes it, checking its writes. Without a `dcpl` the dataset
+// takes libhdf5's default list, which it shares instead of copying one into every dataset.
+void writeDataset(const Handle& parent, const std::string& name, hid_t file_type, hid_t mem_type,
+                  const Handle& space, const Handle& dcpl, const void* data,
+                  const StringAttrs& attrs) {
+  Handle ds = make(H5Dcreate2(id(parent), name.c_str(), file_type, id(space), H5P_DEFAULT,
+                              dcpl.isOpen() ? id(dcpl) : H5P_DEFAULT, H5P_DEFAULT),
+                   H5Dclose, "dataset " + name);
+  if (data != nullptr)
+    check(H5Dwrite(id(ds), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write " + name);
+  for (const auto& [key, value] : attrs) writeAttr(ds, key, value);
+  closeChecked(ds, name);
+}
+}  // namespace
+
 void writeMatrix(const Handle& parent, const std::string& name, const std::vector<double>& data,
-                 std::size_t rows, std::size_t cols, bool compress) {
+                 std::size_t rows, std::size_t cols, bool compress, const StringAttrs& attrs) {
   const hsize_t dims[2] = {rows, cols};
   Handle space = make(H5Screate_simple(cols ? 2 : 1, dims, nullptr), H5Sclose, "space of " + name);
-  Handle dcpl = make(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset properties");
+  Handle dcpl;
   if (rows > 0) {
+    dcpl = make(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset properties");
     const hsize_t chunk[2] = {std::min<hsize_t>(rows, 4096), cols ? cols : 1};
     check(H5Pset_chunk(id(dcpl), cols ? 2 : 1, chunk), "chunk " + name);
     if (compress) check(H5Pset_deflate(id(dcpl), 4), "compress " + name);
     checksummed(dcpl, name);
   }
-  Handle ds = make(H5Dcreate2(id(parent), name.c_str(), H5T_IEEE_F64LE, id(space), H5P_DEFAULT,
-                              id(dcpl), H5P_DEFAULT),
-                   H5Dclose, "dataset " + name);
-  if (!data.empty())
-    check(H5Dwrite(id(ds), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()),
-          "write " + name);
-  closeChecked(ds, name);
+  writeDataset(parent, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, space, dcpl,
+               data.empty() ? nullptr : data.data(), attrs);
 }
 
 namespace {
 // A (rows x cols) numeric dataset (1-D when cols == 0) of `file_type` from memory of
 // `mem_type`, chunked and checksummed like every other; shuffled then deflated with `compress`.
 void writeArray(const Handle& parent, const std::string& name, hid_t file_type, hid_t mem_type,
-                const void* data, std::size_t rows, std::size_t cols, bool compress) {
+                const void* data, std::size_t rows, std::size_t cols, bool compress,
+                const StringAttrs& attrs) {
   const hsize_t dims[2] = {rows, cols};
   Handle space = make(H5Screate_simple(cols ? 2 : 1, dims, nullptr), H5Sclose, "space of " + name);
-  Handle dcpl = make(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset properties");
+  Handle dcpl;
   if (rows > 0) {
+    dcpl = make(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset properties");
     const hsize_t chunk[2] = {std::min<hsize_t>(rows, 1u << 15), cols ? cols : 1};
     check(H5Pset_chunk(id(dcpl), cols ? 2 : 1, chunk), "chunk " + name);
     if (compress) {
@@ -393,26 +429,22 @@ void writeArray(const Handle& parent, const std::string& name, hid_t file_type, 
     }
     checksummed(dcpl, name);
   }
-  Handle ds = make(H5Dcreate2(id(parent), name.c_str(), file_type, id(space), H5P_DEFAULT, id(dcpl),
-                              H5P_DEFAULT),
-                   H5Dclose, "dataset " + name);
-  if (rows > 0)
-    check(H5Dwrite(id(ds), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write " + name);
-  closeChecked(ds, name);
+  writeDataset(parent, name, file_type, mem_type, space, dcpl, rows > 0 ? data : nullptr, attrs);
 }
 }  // namespace
 
 void writeFloats(const Handle& parent, const std::string& name, const std::vector<float>& data,
-                 std::size_t rows, std::size_t cols, bool compress) {
+                 std::size_t rows, std::size_t cols, bool compress, const StringAttrs& attrs) {
   if (data.size() != rows * (cols ? cols : 1))
     throw std::runtime_error("HDF5: " + name + " has " + std::to_string(data.size()) +
                              " values, not rows x cols");
-  writeArray(parent, name, H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, data.data(), rows, cols, compress);
+  writeArray(parent, name, H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, data.data(), rows, cols, compress,
+             attrs);
 }
 
 void writeU8(const Handle& parent, const std::string& name, const std::vector<std::uint8_t>& v,
-             bool compress) {
-  writeArray(parent, name, H5T_STD_U8LE, H5T_NATIVE_UINT8, v.data(), v.size(), 0, compress);
+             bool compress, const StringAttrs& attrs) {
+  writeArray(parent, name, H5T_STD_U8LE, H5T_NATIVE_UINT8, v.data(), v.size(), 0, compress, attrs);
 }
 
 void writeI8(const Handle& parent, const std::string& name, const std::vector<std::int8_t>& v,
@@ -420,17 +452,12 @@ void writeI8(const Handle& parent, const std::string& name, const std::vector<st
   if (v.size() != rows * (cols ? cols : 1))
     throw std::runtime_error("HDF5: " + name + " has " + std::to_string(v.size()) +
                              " values, not rows x cols");
-  writeArray(parent, name, H5T_STD_I8LE, H5T_NATIVE_INT8, v.data(), rows, cols, compress);
+  writeArray(parent, name, H5T_STD_I8LE, H5T_NATIVE_INT8, v.data(), rows, cols, compress, {});
 }
 
 void writeScalar(const Handle& parent, const std::string& name, double value) {
-  Handle space = scalarSpace();
-  Handle ds = make(H5Dcreate2(id(parent), name.c_str(), H5T_IEEE_F64LE, id(space), H5P_DEFAULT,
-                              H5P_DEFAULT, H5P_DEFAULT),
-                   H5Dclose, "dataset " + name);
-  check(H5Dwrite(id(ds), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &value),
-        "write " + name);
-  closeChecked(ds, name);
+  writeDataset(parent, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, scalarSpace(), Handle(), &value,
+               {});
 }
 
 void writeStrings(const Handle& parent, const std::string& name,
@@ -442,8 +469,9 @@ void writeStrings(const Handle& parent, const std::string& name,
   for (std::size_t i = 0; i < v.size(); ++i) std::copy(v[i].begin(), v[i].end(), &buf[i * width]);
   const hsize_t dims[1] = {v.size()};
   Handle space = make(H5Screate_simple(1, dims, nullptr), H5Sclose, "space of " + name);
-  Handle dcpl = make(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset properties");
+  Handle dcpl;
   if (!v.empty()) {
+    dcpl = make(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset properties");
     const hsize_t chunk[1] = {
         std::max<hsize_t>(1, std::min<hsize_t>(v.size(), (1u << 20) / width))};
     check(H5Pset_chunk(id(dcpl), 1, chunk), "chunk " + name);
@@ -451,30 +479,22 @@ void writeStrings(const Handle& parent, const std::string& name,
     if (buf.size() > (64u << 10)) check(H5Pset_deflate(id(dcpl), 4), "compress " + name);
     checksummed(dcpl, name);
   }
-  Handle ds = make(
-      H5Dcreate2(id(parent), name.c_str(), id(type), id(space), H5P_DEFAULT, id(dcpl), H5P_DEFAULT),
-      H5Dclose, "dataset " + name);
-  if (!v.empty())
-    check(H5Dwrite(id(ds), id(type), H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()), "write " + name);
-  closeChecked(ds, name);
+  writeDataset(parent, name, id(type), id(type), space, dcpl, v.empty() ? nullptr : buf.data(), {});
 }
 
-void writeU64(const Handle& parent, const std::string& name, const std::vector<std::uint64_t>& v) {
+void writeU64(const Handle& parent, const std::string& name, const std::vector<std::uint64_t>& v,
+              const StringAttrs& attrs) {
   const hsize_t dims[1] = {v.size()};
   Handle space = make(H5Screate_simple(1, dims, nullptr), H5Sclose, "space of " + name);
-  Handle dcpl = make(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset properties");
+  Handle dcpl;
   if (!v.empty()) {
+    dcpl = make(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset properties");
     const hsize_t chunk[1] = {std::min<hsize_t>(v.size(), 1u << 16)};
     check(H5Pset_chunk(id(dcpl), 1, chunk), "chunk " + name);
     checksummed(dcpl, name);
   }
-  Handle ds = make(H5Dcreate2(id(parent), name.c_str(), H5T_STD_U64LE, id(space), H5P_DEFAULT,
-                              id(dcpl), H5P_DEFAULT),
-                   H5Dclose, "dataset " + name);
-  if (!v.empty())
-    check(H5Dwrite(id(ds), H5T_NATIVE_UINT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()),
-          "write " + name);
-  closeChecked(ds, name);
+  writeDataset(parent, name, H5T_STD_U64LE, H5T_NATIVE_UINT64, space, dcpl,
+               v.empty() ? nullptr : v.data(), attrs);
 }
 
 std::vector<double> readDoubles(const Handle& parent, const std::string& name) {

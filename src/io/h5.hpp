@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace formsim::h5 {
@@ -38,6 +39,11 @@ void flush(const Handle& file);
 /// that a writer never renames a file whose last bytes were lost into place.
 void finish(Handle& file);
 Handle createGroup(const Handle& parent, const std::string& name);  ///< creates intermediates
+/// A group that will hold about `links` links of names about `name_length` bytes long: its
+/// header is made big enough for them at once (up to the 8 a group keeps in its header), so
+/// that adding them does not grow it piece by piece. Intermediate groups are not created.
+Handle createGroup(const Handle& parent, const std::string& name, std::size_t links,
+                   std::size_t name_length);
 Handle openGroup(const Handle& parent, const std::string& name);
 /// A group or a dataset (e.g. to give a dataset attributes).
 Handle openObject(const Handle& parent, const std::string& name);
@@ -58,16 +64,21 @@ double readDoubleAttr(const Handle& obj, const std::string& name);
 bool hasAttr(const Handle& obj, const std::string& name);
 void removeAttr(const Handle& obj, const std::string& name);
 
+/// String attributes (name, value) a dataset is given as it is written: the same attributes
+/// as writeAttr on the dataset afterwards, without opening it again.
+using StringAttrs = std::vector<std::pair<std::string, std::string>>;
+
 /// A (rows x cols) double dataset (1-D when cols == 0), optionally chunked + gzip.
 void writeMatrix(const Handle& parent, const std::string& name, const std::vector<double>& data,
-                 std::size_t rows, std::size_t cols, bool compress = false);
+                 std::size_t rows, std::size_t cols, bool compress = false,
+                 const StringAttrs& attrs = {});
 /// A (rows x cols) float32 dataset (1-D when cols == 0), chunked; with `compress` byte-shuffled
 /// and gzip-compressed (what a float array of millions of values needs).
 void writeFloats(const Handle& parent, const std::string& name, const std::vector<float>& data,
-                 std::size_t rows, std::size_t cols, bool compress);
+                 std::size_t rows, std::size_t cols, bool compress, const StringAttrs& attrs = {});
 /// A 1-D uint8 dataset (flags), optionally chunked + gzip.
 void writeU8(const Handle& parent, const std::string& name, const std::vector<std::uint8_t>& v,
-             bool compress = false);
+             bool compress = false, const StringAttrs& attrs = {});
 /// A (rows x cols) int8 dataset (1-D when cols == 0), chunked; with `compress` gzip-compressed
 /// (an occupancy grid: mostly runs of one value).
 void writeI8(const Handle& parent, const std::string& name, const std::vector<std::int8_t>& v,
@@ -75,7 +86,8 @@ void writeI8(const Handle& parent, const std::string& name, const std::vector<st
 void writeScalar(const Handle& parent, const std::string& name, double value);
 /// 1-D datasets of strings and integers (columns of tables).
 void writeStrings(const Handle& parent, const std::string& name, const std::vector<std::string>& v);
-void writeU64(const Handle& parent, const std::string& name, const std::vector<std::uint64_t>& v);
+void writeU64(const Handle& parent, const std::string& name, const std::vector<std::uint64_t>& v,
+              const StringAttrs& attrs = {});
 
 std::vector<double> readDoubles(const Handle& parent, const std::string& name);
 std::vector<std::uint64_t> readU64(const Handle& parent, const std::string& name);

@@ -17,16 +17,28 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Gives every dataset under `g` its `unit`, `description` and `rows` from sim/series_catalog.hpp,
-// so the file says what each series is (one table; readers walk the file, not a copy of it).
-void describeDatasets(const h5::Handle& g) {
-  for (const std::string& name : h5::children(g))
-    if (const SeriesDescription* d = describeSeries(name)) {
-      h5::Handle ds = h5::openObject(g, name);
-      h5::writeAttr(ds, "unit", std::string(d->unit));
-      h5::writeAttr(ds, "description", std::string(d->description));
-      if (!d->rows.empty()) h5::writeAttr(ds, "rows", std::string(d->rows));
-    }
+// A dataset's `unit`, `description` and `rows` from sim/series_catalog.hpp, given to it as it is
+// written, so the file says what each series is (one table; readers walk the file, not a copy
+// of it). None for a name the catalog does not describe.
+h5::StringAttrs describe(const std::string& name) {
+  h5::StringAttrs attrs;
+  if (const SeriesDescription* d = describeSeries(name)) {
+    attrs.emplace_back("unit", d->unit);
+    attrs.emplace_back("description", d->description);
+    if (!d->rows.empty()) attrs.emplace_back("rows", d->rows);
+  }
+  return attrs;
+}
+
+// The average length of `names`, for a group's size estimate.
+template <typename Range, typename Name>
+std::size_t meanLength(const Range& items, Name name) {
+  std::size_t n = 0, total = 0;
+  for (const auto& item : items) {
+    total += name(item).size();
+    ++n;
+  }
+  return n == 0 ? 0 : (total + n - 1) / n;
 }
 
 std::vector<std::string> childrenOf(const h5::Handle& root, const char* group) {
@@ -36,28 +48,41 @@ std::vector<std::string> childrenOf(const h5::Handle& root, const char* group) {
 
 // The run's datasets and metrics under `group` (a run file's root, or a series part's).
 void writeRunGroup(const h5::Handle& group, const RunResult& result, bool compress) {
-  h5::writeMatrix(group, "time", result.time, result.time.size(), 0, compress);
-  describeDatasets(group);
+  h5::writeMatrix(group, "time", result.time, result.time.size(), 0, compress, describe("time"));
+  h5::Handle robots, metrics;
   for (const RobotResult& r : result.robots) {
-    h5::Handle g = h5::createGroup(group, "robots/" + r.name);
+    if (!robots.isOpen()) robots = h5::createGroup(group, "robots");
+    const std::size_t links = r.series.size() + !r.path_xy.empty() + r.contact_time.has_value() +
+                              r.waiting.has_value() + 4 * r.particle_clouds.has_value();
+    h5::Handle g = h5::createGroup(
+        robots, r.name, links,
+        meanLength(r.series, [](const Series& s) -> const std::string& { return s.name; }));
     for (const auto& [k, v] : r.attrs) h5::writeAttr(g, k, v);
     for (const auto& [k, v] : r.number_attrs) h5::writeAttr(g, k, v);
     for (const Series& s : r.series)
-      h5::writeMatrix(g, s.name, s.data, s.rows(), s.cols == 1 ? 0 : s.cols, compress);
-    if (!r.path_xy.empty()) h5::writeMatrix(g, "path", r.path_xy, r.path_xy.size() / 2, 2);
+      h5::writeMatrix(g, s.name, s.data, s.rows(), s.cols == 1 ? 0 : s.cols, compress,
+                      describe(s.name));
+    if (!r.path_xy.empty())
+      h5::writeMatrix(g, "path", r.path_xy, r.path_xy.size() / 2, 2, false, describe("path"));
     // The opt-in series: only written when the scenario asked for them.
     if (r.contact_time)
-      h5::writeMatrix(g, "contact_time", *r.contact_time, r.contact_time->size(), 0, compress);
-    if (r.waiting) h5::writeU8(g, "waiting", *r.waiting, compress);
+      h5::writeMatrix(g, "contact_time", *r.contact_time, r.contact_time->size(), 0, compress,
+                      describe("contact_time"));
+    if (r.waiting) h5::writeU8(g, "waiting", *r.waiting, compress, describe("waiting"));
     if (const ParticleClouds* c = r.particle_clouds ? &*r.particle_clouds : nullptr) {
-      h5::writeMatrix(g, "particle_time", c->time, c->time.size(), 0, compress);
-      h5::writeU64(g, "particle_offset", c->offset);
+      h5::writeMatrix(g, "particle_time", c->time, c->time.size(), 0, compress,
+                      describe("particle_time"));
+      h5::writeU64(g, "particle_offset", c->offset, describe("particle_offset"));
       // Millions of rows at 25 Hz: always compressed, also in a run file.
-      h5::writeFloats(g, "particle_pose", c->pose, c->pose.size() / 3, 3, true);
-      h5::writeFloats(g, "particle_weight", c->weight, c->weight.size(), 0, true);
+      h5::writeFloats(g, "particle_pose", c->pose, c->pose.size() / 3, 3, true,
+                      describe("particle_pose"));
+      h5::writeFloats(g, "particle_weight", c->weight, c->weight.size(), 0, true,
+                      describe("particle_weight"));
     }
-    describeDatasets(g);
-    h5::Handle m = h5::createGroup(group, "metrics/" + r.name);
+    if (!metrics.isOpen()) metrics = h5::createGroup(group, "metrics");
+    h5::Handle m = h5::createGroup(
+        metrics, r.name, r.metrics.size(),
+        meanLength(r.metrics, [](const auto& kv) -> const std::string& { return kv.first; }));
     for (const auto& [k, v] : r.metrics) h5::writeScalar(m, k, v);
   }
 }
