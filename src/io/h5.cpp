@@ -460,8 +460,8 @@ void writeScalar(const Handle& parent, const std::string& name, double value) {
                {});
 }
 
-void writeStrings(const Handle& parent, const std::string& name,
-                  const std::vector<std::string>& v) {
+void writeStrings(const Handle& parent, const std::string& name, const std::vector<std::string>& v,
+                  const StringAttrs& attrs) {
   std::size_t width = 1;
   for (const std::string& s : v) width = std::max(width, s.size());
   Handle type = fixedStringType(width);
@@ -479,7 +479,8 @@ void writeStrings(const Handle& parent, const std::string& name,
     if (buf.size() > (64u << 10)) check(H5Pset_deflate(id(dcpl), 4), "compress " + name);
     checksummed(dcpl, name);
   }
-  writeDataset(parent, name, id(type), id(type), space, dcpl, v.empty() ? nullptr : buf.data(), {});
+  writeDataset(parent, name, id(type), id(type), space, dcpl, v.empty() ? nullptr : buf.data(),
+               attrs);
 }
 
 void writeU64(const Handle& parent, const std::string& name, const std::vector<std::uint64_t>& v,

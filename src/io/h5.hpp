@@ -85,7 +85,8 @@ void writeI8(const Handle& parent, const std::string& name, const std::vector<st
              std::size_t rows, std::size_t cols, bool compress);
 void writeScalar(const Handle& parent, const std::string& name, double value);
 /// 1-D datasets of strings and integers (columns of tables).
-void writeStrings(const Handle& parent, const std::string& name, const std::vector<std::string>& v);
+void writeStrings(const Handle& parent, const std::string& name, const std::vector<std::string>& v,
+                  const StringAttrs& attrs = {});
 void writeU64(const Handle& parent, const std::string& name, const std::vector<std::uint64_t>& v,
               const StringAttrs& attrs = {});
 

@@ -35,12 +35,13 @@ std::vector<std::uint64_t> rowsOf(const std::vector<std::size_t>& robots) {
 // ---- writing ----
 
 void writeDoubles(const h5::Handle& g, const std::string& name, const std::vector<double>& v,
-                  std::size_t cols = 0) {
-  h5::writeMatrix(g, name, v, cols ? v.size() / cols : v.size(), cols, true);
+                  std::size_t cols = 0, const h5::StringAttrs& attrs = {}) {
+  h5::writeMatrix(g, name, v, cols ? v.size() / cols : v.size(), cols, true, attrs);
 }
 
-void writeFlags(const h5::Handle& g, const std::string& name, const std::vector<bool>& v) {
-  h5::writeU8(g, name, std::vector<std::uint8_t>(v.begin(), v.end()), true);
+void writeFlags(const h5::Handle& g, const std::string& name, const std::vector<bool>& v,
+                const h5::StringAttrs& attrs = {}) {
+  h5::writeU8(g, name, std::vector<std::uint8_t>(v.begin(), v.end()), true, attrs);
 }
 
 // Rows of the same parameters (every row declares the names of the first).
@@ -49,24 +50,26 @@ void writeParamTable(const h5::Handle& g, const std::vector<ParamSet>& rows) {
   for (const auto& [name, first] : rows.front().values()) {
     std::vector<const ParamValue*> col;
     for (const ParamSet& r : rows) col.push_back(&r.value(name));
+    // Each column is given its type as it is made (reopening it would read it back).
+    const h5::StringAttrs type = {{"type", typeName(first.type)}};
     switch (first.type) {
       case ParamType::kNumber:
       case ParamType::kInteger: {
         std::vector<double> v;
         for (const ParamValue* p : col) v.push_back(p->number);
-        writeDoubles(g, name, v);
+        writeDoubles(g, name, v, 0, type);
         break;
       }
       case ParamType::kBool: {
         std::vector<bool> v;
         for (const ParamValue* p : col) v.push_back(p->flag);
-        writeFlags(g, name, v);
+        writeFlags(g, name, v, type);
         break;
       }
       case ParamType::kString: {
         std::vector<std::string> v;
         for (const ParamValue* p : col) v.push_back(p->text);
-        h5::writeStrings(g, name, v);
+        h5::writeStrings(g, name, v, type);
         break;
       }
       case ParamType::kVector:
@@ -81,10 +84,10 @@ void writeParamTable(const h5::Handle& g, const std::vector<ParamSet>& rows) {
         }
         writeDoubles(c, "values", values);
         h5::writeU64(c, "offset", offset);
+        h5::writeAttr(c, "type", typeName(first.type));
         break;
       }
     }
-    h5::writeAttr(h5::openObject(g, name), "type", typeName(first.type));
   }
 }
 
