@@ -449,7 +449,8 @@ long MapReader::integer(const std::string& name, long def, long min, long max) {
     checkRange(name, c, d, static_cast<double>(min), static_cast<double>(max));
     v = static_cast<long>(d);
   }
-  put(name, YAML::Node(v));
+  // The decimal text yaml-cpp's own conversion writes, without the stringstream it builds.
+  put(name, YAML::Node(std::to_string(v)));
   return v;
 }
 
