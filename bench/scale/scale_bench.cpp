@@ -18,6 +18,7 @@
 #include <system_error>
 
 #include "cli/generate_command.hpp"
+#include "io/run_file.hpp"
 #include "scenario/loader.hpp"
 #include "sim/simulation.hpp"
 
@@ -264,5 +265,43 @@ void BM_Startup(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Startup)->Arg(1000)->Arg(8000)->Unit(benchmark::kMillisecond);
+
+// The workload of issue 25's start-up target, `formsim generate swarm --robots N --controller
+// wander --duration 0.01` (no laser, one tick), as `formsim run` does it in-process: `part` 0
+// the whole of it (load, build, the tick, the run file), 1 only writing the run file of that
+// tick (a group of four series and seven metrics a robot: ~11 datasets, 2 groups, 14
+// attributes), 2 only the load. The run file goes to the scratch folder; the process start,
+// dynamic linking and exit are outside (`perf stat formsim run` has them).
+void BM_StartupOneTick(benchmark::State& state) {
+  const auto robots = static_cast<std::size_t>(state.range(0));
+  const auto part = state.range(1);
+  formsim::cli::GenerateOptions o;
+  o.kind = "swarm";
+  o.robots = robots;
+  o.controller = "wander";
+  o.duration = 0.01;
+  const std::string file = scratch("one_tick.yaml", formsim::cli::generateScenario(o));
+  const std::string out = scratch("one_tick.h5", "");
+  ControllerRegistry registry = formsim::builtinControllers();
+  const ScenarioSpec loaded = load(file, registry);
+  const formsim::RunResult ran = formsim::runScenario(loaded, registry);
+  for (auto _ : state) {
+    if (part == 1) {
+      formsim::writeRunFile(out, loaded, ran, true);
+      continue;
+    }
+    ControllerRegistry r = formsim::builtinControllers();
+    const ScenarioSpec spec = load(file, r);
+    if (part == 2) {
+      benchmark::DoNotOptimize(spec.robots.data());
+      continue;
+    }
+    formsim::writeRunFile(out, spec, formsim::runScenario(spec, r), true);
+  }
+}
+BENCHMARK(BM_StartupOneTick)
+    ->ArgNames({"robots", "part"})
+    ->ArgsProduct({{1000}, {0, 1, 2}})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
