@@ -325,12 +325,17 @@ std::string MapReader::keyOf(const std::string& name) const {
 }
 
 YAML::Node MapReader::put(const std::string& name, const YAML::Node& value) {
-  for (auto kv : out_)
-    if (kv.first.IsScalar() && kv.first.Scalar() == name) {
-      kv.second = value;  // the entry itself: an iterator's nodes are the map's
-      return kv.second;
-    }
+  // While every entry of out_ is one this reader wrote, a name it has not written is not there:
+  // no walk of the map (each step copies two nodes), which made a map of k keys k^2/2 steps.
+  const bool only_mine = out_.size() == written_.size();
+  if (!only_mine || std::find(written_.begin(), written_.end(), name) != written_.end())
+    for (auto kv : out_)
+      if (kv.first.IsScalar() && kv.first.Scalar() == name) {
+        kv.second = value;  // the entry itself: an iterator's nodes are the map's
+        return kv.second;
+      }
   out_.force_insert(name, value);  // appended, where out_[name] would have put it
+  written_.push_back(name);
   return value;
 }
 

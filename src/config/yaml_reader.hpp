@@ -139,6 +139,7 @@ class MapReader {
   std::string key_;
   YAML::Node out_;
   std::vector<std::string> known_;
+  std::vector<std::string> written_;  // the keys put() appended to out_, in order
   // The map's entries by key, built at the first lookup: yaml-cpp's own lookup converts every
   // key it passes to a string, which made reading a map quadratic in its size.
   mutable std::vector<std::pair<std::string, YAML::Node>> index_;
