@@ -115,5 +115,22 @@ TEST(MapReader, TheResolvedTreeHoldsEachKeyOnceInTheOrderRead) {
   EXPECT_EQ(writeYaml(out), "a: 1\nb: 2\nname: x\nflag: true\nv: [1, 2]\nm:\n  c: 3\nabsent: 6");
 }
 
+// A key something else already wrote into the reader's output (the loader sets the seed
+// itself) is replaced, not appended a second time: the reader appends without looking only
+// while every entry of its output is one it wrote.
+TEST(MapReader, AKeyAnotherWriterPutIsReplacedNotRepeated) {
+  const YAML::Node n = YAML::Load("seed: 4\nname: x\n");
+  auto source = std::make_shared<YamlSource>();
+  source->file = "test.yaml";
+  YAML::Node out(YAML::NodeType::Map);
+  MapReader r(source, n, "", out);
+  r.text("name", "");
+  out["seed"] = 9;  // written beside the reader, as readRunSettings does for --seed
+  r.integer("seed", 1, 0, 100);
+  r.text("name", "");
+  r.number("extra", 2.5);
+  EXPECT_EQ(writeYaml(out), "name: x\nseed: 4\nextra: 2.5");
+}
+
 }  // namespace
 }  // namespace formsim
