@@ -50,7 +50,12 @@ std::vector<std::string> childrenOf(const h5::Handle& root, const char* group) {
 void writeRunGroup(const h5::Handle& group, const RunResult& result, bool compress) {
   h5::writeMatrix(group, "time", result.time, result.time.size(), 0, compress, describe("time"));
   h5::Handle robots, metrics;
+  std::size_t written = 0;
   for (const RobotResult& r : result.robots) {
+    // Closing an object walks every dirty entry of libhdf5's metadata cache to flush its own
+    // (evict-on-close), and the links of /robots and /metrics keep adding some: writing them
+    // out every 64 robots keeps that walk short.
+    if (++written % 64 == 0) h5::flush(group);
     if (!robots.isOpen()) robots = h5::createGroup(group, "robots");
     const std::size_t links = r.series.size() + !r.path_xy.empty() + r.contact_time.has_value() +
                               r.waiting.has_value() + 4 * r.particle_clouds.has_value();
@@ -106,6 +111,10 @@ void writeRunFile(const std::string& path, const ScenarioSpec& spec, const RunRe
       path,
       [&](const std::string& tmp) {
         h5::Handle f = h5::createFile(tmp);
+        writeRunGroup(f, result, false);
+        writeScene(f, sceneOf(spec));
+        // The root's attributes last: the resolved scenario (~670 KB for 1,000 robots) fills
+        // the root's attribute heap, whose dirty blocks every close above would walk.
         h5::writeAttr(f, "formsim_version", std::string(kVersion));
         h5::writeAttr(f, "git_revision", std::string(kGitRevision));
         h5::writeAttr(f, "kind", std::string("run"));
@@ -116,8 +125,6 @@ void writeRunFile(const std::string& path, const ScenarioSpec& spec, const RunRe
         h5::writeAttr(f, "dt", spec.dt);
         h5::writeAttr(f, "ticks", result.ticks);
         h5::writeAttr(f, "end_reason", std::string(toString(result.end_reason)));
-        writeRunGroup(f, result, false);
-        writeScene(f, sceneOf(spec));
         h5::finish(f);
       },
       force ? Replace::allowed : Replace::never);
