@@ -30,7 +30,8 @@ h5::StringAttrs describe(const std::string& name) {
   return attrs;
 }
 
-// The average length of `names`, for a group's size estimate.
+// The average length of the names `name` gives for `items` (rounded up), for a group's size
+// estimate.
 template <typename Range, typename Name>
 std::size_t meanLength(const Range& items, Name name) {
   std::size_t n = 0, total = 0;
