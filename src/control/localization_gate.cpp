@@ -50,13 +50,34 @@ void LocalizationGateParams::validate(const ParamSet& at) const {
 
 LocalizationGate::LocalizationGate(const LocalizationGateParams& params,
                                    std::uint64_t trusted_updates, bool waits_for_formation,
-                                   double period)
+                                   double period, double reach, const Pose2& mount)
     : params_(params),
       trusted_updates_(trusted_updates),
       waits_for_formation_(waits_for_formation),
       explore_(params.until_localized == "explore"),
       rotate_(params.until_localized == "rotate"),
-      period_(period) {}
+      period_(period),
+      reach_(reach),
+      mount_(mount) {}
+
+std::optional<Vec2> LocalizationGate::inTheWay(const LaserScan& scan) const {
+  // Returns within the swept circle plus a margin; beams not cast read NaN and are skipped. One
+  // or two are a laser's spurious short readings (short_prob); a wall that near is many beams.
+  constexpr int kBeams = 3;
+  const double r = reach_ + 0.05;
+  std::optional<Vec2> nearest;
+  int near = 0;
+  for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+    const double d = scan.ranges[i];
+    if (!(d < scan.range_max) || d > r + std::hypot(mount_.x, mount_.y)) continue;
+    const double a = mount_.theta + scan.angle(i);
+    const Vec2 p = mount_.position() + Vec2(d * std::cos(a), d * std::sin(a));
+    if (p.norm() >= r) continue;
+    ++near;
+    if (!nearest || p.norm() < nearest->norm()) nearest = p;
+  }
+  return near >= kBeams ? nearest : std::nullopt;
+}
 
 bool LocalizationGate::update(const PoseConfidence& c, bool updated, double jump) {
   if (!updated) return false;
@@ -68,6 +89,7 @@ bool LocalizationGate::update(const PoseConfidence& c, bool updated, double jump
   if (kidnapped) {
     trusted_in_row_ = 0;
     turned_ = 0.0;
+    backed_ = 0.0;
     if (state_ == GateState::kActing) state_ = GateState::kRelocalizing;
     // Lost again before the formation started: back to localizing like the others.
     if (state_ == GateState::kWaitingForFormation) state_ = GateState::kLocalizing;
@@ -102,6 +124,16 @@ bool LocalizationGate::formationReady() {
 Twist LocalizationGate::command(const LaserScan* scan) {
   // Waiting for the formation: the robot is localized and stands.
   if (state_ == GateState::kWaitingForFormation || (!rotate_ && !explore_)) return {};
+  const std::optional<Vec2> block = scan ? inTheWay(*scan) : std::nullopt;
+  standing_ = false;
+  if (block) {
+    if (block->x() > 0.0 && backed_ < kBackOut) {
+      backed_ += kBackSpeed * period_;
+      return {-kBackSpeed, 0.0};
+    }
+    standing_ = true;
+    return {};
+  }
   if (rotate_) {
     if (state_ != GateState::kWaitingForFormation) turned_ += params_.rotate_speed * period_;
     return {0.0, params_.rotate_speed};

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "core/params.hpp"
@@ -62,9 +63,11 @@ class LocalizationGate {
  public:
   /// `trusted_updates`: filter updates in a row the estimate must be trusted (AMCL's
   /// localized_updates); `waits_for_formation`: whether the start waits for other robots.
-  /// `period`: s between two command() calls (the tick), for rotate's turn at the start.
+  /// `period`: s between two command() calls (the tick), for rotate's turn at the start;
+  /// `reach`: m from the body's centre to its farthest corner (what a turn in place sweeps);
+  /// `mount`: the laser's pose on the body.
   LocalizationGate(const LocalizationGateParams& params, std::uint64_t trusted_updates,
-                   bool waits_for_formation, double period);
+                   bool waits_for_formation, double period, double reach, const Pose2& mount);
 
   /// After the localize phase: the localizer's confidence, whether it updated this tick and
   /// how far (m) that update moved the estimate from where the odometry carried it. True when
@@ -77,16 +80,21 @@ class LocalizationGate {
   GateState state() const { return state_; }
   bool acting() const { return state_ == GateState::kActing; }
   /// Trusted and not kidnapped: what the robot tells its formation.
+  /// m a held robot backs out of a return in front of it, at kBackSpeed.
+  static constexpr double kBackOut = 0.3, kBackSpeed = 0.1;
   bool ready() const {
     return state_ == GateState::kActing || state_ == GateState::kWaitingForFormation;
   }
   /// Whether the localizer should update on this tick's scan without motion: a stopped robot
   /// gets no motion-triggered updates (AMCL's update_min_d/a), so stop asks for them as nav2
   /// users call its request_nomotion_update.
-  bool wantsUpdatesStanding() const { return !rotate_ && !explore_ && !acting(); }
-  /// Whether the gate reads the laser (explore).
+  bool wantsUpdatesStanding() const { return !acting() && (standing_ || (!rotate_ && !explore_)); }
+  /// Whether the gate reads every beam of the laser (explore; rotate reads what is cast).
   bool readsLaser() const { return explore_; }
-  /// The command while not acting; `scan` (explore's, may be null: then it turns in place).
+  /// The command while not acting, from the latest scan (null before the first). A robot
+  /// that would sweep a laser return by turning in place (it drove into a wall on a wrong
+  /// estimate before the gate caught it) first backs out, at most kBackOut along the way it
+  /// came (free: it was just there), then stands, AMCL updating without motion.
   Twist command(const LaserScan* scan);
   const LocalizationGateParams& params() const { return params_; }
 
@@ -100,6 +108,12 @@ class LocalizationGate {
   double turned_ = 0.0;                      // rad rotate has turned at the start
   double period_ = 0.0;                      // s between two commands
   bool turning_ = false, turn_left_ = true;  // explore's turn in place and its side
+  double reach_;
+  Pose2 mount_;
+  bool standing_ = false;  // too near something to turn: stands
+  double backed_ = 0.0;    // m backed out since the gate last held the robot
+  // The nearest laser return within what a turn in place sweeps, in the body frame; none: nullopt.
+  std::optional<Vec2> inTheWay(const LaserScan& scan) const;
 };
 
 }  // namespace formsim

@@ -211,7 +211,7 @@ struct Simulation::State {
       r.gate_odom = r.odom.pose();
       if (rs.gate)
         r.gate.emplace(*rs.gate, rs.amcl->params.localized_updates, rs.gate->wait_for_formation,
-                       spec.dt);
+                       spec.dt, 0.5 * std::hypot(rs.body.length, rs.body.width), rs.laser->mount);
       if (r.laser && r.amcl && !rs.record_scans && !r.controller_reads_laser &&
           !r.filter_reads_laser && !(r.gate && r.gate->readsLaser())) {
         r.beams_read = r.amcl->beamsRead(static_cast<std::size_t>(rs.laser->beams));

@@ -56,10 +56,11 @@ TEST(OfficeGlobalLocalization, InTheLoopAtLeastNinetyPercentOfSeedsEndWhereThePa
 // Halfway along the 15 m corridor of office50's route the robot is carried 6 m back along it
 // and turned 2.5 rad, its odometry none the wiser. The gate must see it (AMCL's recovery signal,
 // or the estimate jumping to another mode) and hold the robot turning in place until it trusts
-// its estimate again. A corridor is the hard case: poses a few metres apart along it look
-// alike, so AMCL can settle on one of them and the robot drive on it (into a wall) until the
-// next jump. Measured when written: detected in 20 of 20 seeds, the route ended in 13, and 11
-// seeds had contacts while relocalizing, all after driving on such an estimate.
+// its estimate again, touching nothing meanwhile. A corridor is the hard case: poses a few
+// metres apart along it look alike, so AMCL can settle on one of them and the robot drive on it
+// into a wall until the next jump; held there, it backs out the way it came and stands rather
+// than turn into the wall. Measured when written: detected in 20 of 20 seeds, the route ended in
+// 13, no contact while relocalizing in 20.
 TEST(OfficeKidnapping, AFarKidnappingIsDetectedAndTheRouteStillEnds) {
   int ok = 0, detected = 0, clean = 0;
   for (int seed = 1; seed <= kSeeds; ++seed) {
@@ -92,7 +93,7 @@ TEST(OfficeKidnapping, AFarKidnappingIsDetectedAndTheRouteStillEnds) {
               detected, ok, clean, kSeeds);
   EXPECT_GE(detected, 19);
   EXPECT_GE(ok, 10);
-  EXPECT_GE(clean, 7);
+  EXPECT_GE(clean, kSeeds - 1);
 }
 
 }  // namespace

@@ -308,6 +308,35 @@ TEST(LocalizationGate, StopHoldsTheRobotWhereItIsUntilTrusted) {
   }
 }
 
+// Explore drives slowly and turns away from laser returns while it localizes: it moves (unlike
+// rotate), touches nothing, and acts once trusted; in every seed of an ensemble.
+TEST(LocalizationGate, ExploreWandersWithoutTouchingUntilTrusted) {
+  int acted = 0;
+  for (int seed = 1; seed <= 4; ++seed) {
+    std::vector<std::string> sets =
+        gatedSolo(seed, "until_localized: explore, explore_speed: 0.15, explore_clearance: 0.8");
+    sets.insert(sets.end(), {"robots.solo.amcl.global_localization=true", "duration=60"});
+    const ScenarioSpec spec = loadShipped("eight_single_amcl", sets);
+    Simulation sim(spec, builtinControllers());
+    const Vec2 start = sim.truePose(0).position();
+    double moved_while_gated = 0.0;
+    while (!sim.done()) {
+      sim.step();
+      if (sim.acting(0)) continue;
+      moved_while_gated = std::max(moved_while_gated, (sim.truePose(0).position() - start).norm());
+      EXPECT_LE(sim.command(0).v, 0.15 + 1e-12) << "seed " << seed;
+    }
+    const RunResult r = sim.takeResult();
+    EXPECT_EQ(metric(r, "solo", "contacts_unlocalized"), 0.0) << "seed " << seed;
+    // Held long enough to drive somewhere, it did (rotate would have stayed put).
+    if (metric(r, "solo", "time_to_act") > 5.0) {
+      EXPECT_GT(moved_while_gated, 0.2) << "seed " << seed;
+    }
+    acted += std::isfinite(metric(r, "solo", "time_to_act"));
+  }
+  EXPECT_GE(acted, 3);
+}
+
 // A kidnapping while acting: the recovery signal closes the gate, the robot stops driving its
 // path and turns in place until it trusts its estimate again, then goes on; in every seed.
 TEST(LocalizationGate, AKidnappedRobotStopsActingUntilItTrustsItsEstimateAgain) {
