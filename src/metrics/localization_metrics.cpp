@@ -12,43 +12,57 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
-void LocalizationMetrics::Part::add(double err, double heading_err) {
-  error.add(err);
-  heading.add(heading_err);
-  errors.push_back(err);
-}
-
-void LocalizationMetrics::Part::write(MetricMap& out, const std::string& suffix) const {
-  const bool any = !errors.empty();
-  out["localization_error_rms" + suffix] = any ? error.rms() : kInf;
-  out["localization_error_max" + suffix] = any ? error.max() : kInf;
-  out["heading_error_rms" + suffix] = any ? heading.rms() : kInf;
-  out["localization_error_p95" + suffix] = any ? nearestRankPercentile(errors, 0.95) : kInf;
+template <class In>
+void LocalizationMetrics::writePart(MetricMap& out, const std::string& suffix, In in) const {
+  // Summed in tick order, as a RunningStats would: the same bits.
+  double sum_sq = 0.0, heading_sq = 0.0, max = -kInf;
+  std::vector<double> part;
+  part.reserve(errors_.size());
+  for (std::size_t i = 0; i < errors_.size(); ++i) {
+    if (!in(i)) continue;
+    const double e = errors_[i], h = headings_[i];
+    sum_sq += e * e;
+    heading_sq += h * h;
+    max = std::max(max, e);
+    part.push_back(e);
+  }
+  const bool any = !part.empty();
+  const double n = static_cast<double>(part.size());
+  out["localization_error_rms" + suffix] = any ? std::sqrt(sum_sq / n) : kInf;
+  out["localization_error_max" + suffix] = any ? max : kInf;
+  out["heading_error_rms" + suffix] = any ? std::sqrt(heading_sq / n) : kInf;
+  out["localization_error_p95" + suffix] =
+      any ? nearestRankPercentile(std::move(part), 0.95) : kInf;
 }
 
 void LocalizationMetrics::reserve(std::size_t ticks) {
-  for (Part* p : {&converged_part_, &whole_, &localized_}) p->errors.reserve(ticks);
+  errors_.reserve(ticks);
+  headings_.reserve(ticks);
+  localized_.reserve(ticks);
 }
 
 void LocalizationMetrics::add(const Pose2& estimate, const Pose2& truth,
                               const Pose2& estimate_after, const Pose2& truth_after,
                               bool localized) {
   const double err = positionError(estimate, truth);
-  const double heading = headingError(estimate, truth);
-  whole_.add(err, heading);
-  if (localized) localized_.add(err, heading);
-  final_error_ = positionError(estimate_after, truth_after);
-  final_heading_ = std::abs(headingError(estimate_after, truth_after));
-  if (!converged_ && err <= kConvergedWithin) converged_ = true;
-  if (converged_) converged_part_.add(err, heading);
+  errors_.push_back(err);
+  headings_.push_back(headingError(estimate, truth));
+  localized_.push_back(localized);
+  last_estimate_ = estimate_after;
+  last_truth_ = truth_after;
+  if (!converged_ && err <= kConvergedWithin) {
+    converged_ = true;
+    converged_from_ = errors_.size() - 1;
+  }
 }
 
 void LocalizationMetrics::write(MetricMap& out, bool judged) const {
-  converged_part_.write(out, "");
-  whole_.write(out, "_whole");
-  if (judged) localized_.write(out, "_localized");
-  out["localization_error_final"] = final_error_;
-  out["heading_error_final"] = final_heading_;
+  const std::size_t from = converged_ ? converged_from_ : errors_.size();
+  writePart(out, "", [from](std::size_t i) { return i >= from; });
+  writePart(out, "_whole", [](std::size_t) { return true; });
+  if (judged) writePart(out, "_localized", [this](std::size_t i) { return localized_[i] != 0; });
+  out["localization_error_final"] = positionError(last_estimate_, last_truth_);
+  out["heading_error_final"] = std::abs(headingError(last_estimate_, last_truth_));
 }
 
 void GateMetrics::add(int state, double tick_start, int contacts_begun) {

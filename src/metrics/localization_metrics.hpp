@@ -45,16 +45,15 @@ class LocalizationMetrics {
   void reserve(std::size_t ticks);
 
  private:
-  // One part of the run's errors.
-  struct Part {
-    RunningStats error, heading;
-    std::vector<double> errors;  // for the p95
-    void add(double err, double heading_err);
-    void write(MetricMap& out, const std::string& suffix) const;
-  };
+  // The part of the ticks `in` selects, as metrics named with `suffix`.
+  template <class In>
+  void writePart(MetricMap& out, const std::string& suffix, In in) const;
+  // Per tick, so that each part is a pass at the end rather than three accumulators a tick.
+  std::vector<double> errors_, headings_;
+  std::vector<std::uint8_t> localized_;
   bool converged_ = false;
-  Part converged_part_, whole_, localized_;
-  double final_error_ = 0.0, final_heading_ = 0.0;
+  std::size_t converged_from_ = 0;    // the first converged tick
+  Pose2 last_estimate_, last_truth_;  // after the last tick's step, for the final errors
 };
 
 /// A gated robot (localization.until_localized): when it first acted, the kidnappings its gate
