@@ -69,7 +69,7 @@ struct RobotSpec {
   std::optional<AmclSpec> amcl;  ///< with LocalizationKind::kAmcl
   /// `localization.until_localized` and its keys: the robot acts only on a trusted estimate.
   std::optional<LocalizationGateParams> gate;
-  std::string leader;            ///< empty for none
+  std::string leader;  ///< empty for none
   /// `formation`: what the metrics judge it against instead of its controller's goal.
   std::optional<FormationSpec> formation;
   /// `safety_filter`: the command is filtered after control, the pose announced to every other
