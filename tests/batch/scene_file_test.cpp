@@ -82,6 +82,8 @@ void expectSceneOf(const ScenarioSpec& spec, const Scene& s) {
     if (a.formation) expectSame(*a.formation, *b.formation, at + ".formation");
     ASSERT_EQ(a.safety_filter.has_value(), b.safety_filter.has_value()) << at;
     if (a.safety_filter) expectSame(*a.safety_filter, *b.safety_filter, at + ".safety_filter");
+    ASSERT_EQ(a.gate.has_value(), b.gate.has_value()) << at;  // the office scenarios have one
+    if (a.gate) expectSame(*a.gate, *b.gate, at + ".localization");
     ASSERT_EQ(a.amcl.has_value(), b.amcl.has_value()) << at;
     if (a.amcl) {
       expectSame(a.amcl->params, b.amcl->params, at + ".amcl");
