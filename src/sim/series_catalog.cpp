@@ -45,6 +45,13 @@ constexpr std::array kSeries = {
                       "recovery off) and 1 when the localized rule holds",
                       "amcl_confidence_time"},
     SeriesDescription{"amcl_confidence_time", "s", "the start of each tick AMCL updated"},
+    SeriesDescription{"localized", "1, 1, 1",
+                      "localization.until_localized, at tick 0 and each change of the gate: its "
+                      "state (0 acting, 1 localizing, 2 waiting for the formation, 3 "
+                      "relocalizing after a kidnapping), 1 when AMCL's localized rule holds, and "
+                      "the recovery signal",
+                      "localized_time"},
+    SeriesDescription{"localized_time", "s", "the start of each tick the gate changed"},
     SeriesDescription{"particle_time", "s", "the time of each kept particle cloud"},
     SeriesDescription{"particle_offset", "1",
                       "cloud k is rows [offset[k], offset[k + 1]) of particle_pose/weight"},

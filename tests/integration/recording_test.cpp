@@ -8,6 +8,7 @@
 #include <numeric>
 
 #include "scenario_runs.hpp"
+#include "sim/series_catalog.hpp"
 
 namespace formsim {
 namespace {
@@ -235,6 +236,29 @@ TEST(Recording, DerivedSeriesAreWhatTheyMeanAndTheMetricsTheirStatistics) {
     EXPECT_FALSE(robot.metrics.count("localization_error_rms")) << robot.name;
   }
   EXPECT_TRUE(truth.robots[1].find("target_distance") && truth.robots[1].find("distance_error"));
+}
+
+// A file describes itself: every series a run records has its unit and meaning in the catalog
+// the run file writer reads (sim/series_catalog.cpp), whichever sensors, filters and gates made
+// it. A series the catalog lacks is written bare.
+TEST(Recording, EverySeriesARunRecordsIsDescribed) {
+  const std::vector<std::pair<const char*, std::vector<std::string>>> runs = {
+      {"eight_offset_amcl",
+       {"duration=2", "record.events=true", "robots.leader.laser.record=true",
+        "robots.leader.amcl.record_particles=25"}},
+      {"swap8_barrier", {"duration=2"}},
+      {"office20_global", {"duration=2"}},
+      {"eight_distance", {"duration=2"}}};
+  std::size_t seen = 0;
+  for (const auto& [scenario, sets] : runs) {
+    const RunResult r = runShipped(scenario, sets);
+    for (const RobotResult& robot : r.robots)
+      for (const Series& series : robot.series) {
+        EXPECT_NE(describeSeries(series.name), nullptr) << scenario << " " << series.name;
+        ++seen;
+      }
+  }
+  EXPECT_GT(seen, 40u);
 }
 
 }  // namespace
