@@ -73,13 +73,17 @@ def main():
     small = [pgm(10, 8, False), pgm(10, 8, True)]
     for p in sorted((top / "scenarios/maps").glob("*.yaml")) + sorted((top / "tests/data/maps").glob("*.yaml")):
         meta = yaml.safe_load(p.read_text())
+        if not isinstance(meta, dict) or "image" not in meta:
+            continue  # not a ROS map: an office's route (make_office_map.py) sits beside it
+        image_file = p.parent / meta["image"]
         meta["image"] = "image.pgm"
         text = yaml.safe_dump(meta, sort_keys=False).encode()
         for image in small:
             put(out, "map", text + SEPARATOR + image)
         put(out, "map", p.read_bytes().replace(str(yaml.safe_load(p.read_text())["image"]).encode(), b"image.pgm"))
-        if p.parent.name == "maps" and p.parent.parent.name == "scenarios":
-            put(out, "map", text + SEPARATOR + (p.parent / yaml.safe_load(p.read_text())["image"]).read_bytes())
+        # The shipped images whole, where small enough to be a seed (the 1 MB offices are not).
+        if p.parent.name == "maps" and p.parent.parent.name == "scenarios" and image_file.stat().st_size < 200_000:
+            put(out, "map", text + SEPARATOR + image_file.read_bytes())
 
 
 if __name__ == "__main__":
