@@ -87,8 +87,7 @@ bool LocalizationGate::update(const PoseConfidence& c, bool updated, double jump
   const bool kidnapped =
       params_.watch_kidnapping && (c.recovery >= params_.kidnap_signal || jumped);
   if (kidnapped) {
-    trusted_in_row_ = 0;
-    turned_ = 0.0;
+    restartTrust();
     backed_ = 0.0;
     if (state_ == GateState::kActing) state_ = GateState::kRelocalizing;
     // Lost again before the formation started: back to localizing like the others.
@@ -98,8 +97,7 @@ bool LocalizationGate::update(const PoseConfidence& c, bool updated, double jump
   // Trust needs one belief over the whole turn: a jump while not acting (the filter moving to
   // another mode) starts the turn and the count again.
   if (state_ != GateState::kActing && jump >= params_.kidnap_jump) {
-    trusted_in_row_ = 0;
-    turned_ = 0.0;
+    restartTrust();
     return false;
   }
   // The rule's own window may predate a kidnapping (a collapsed cloud stays narrow): the gate

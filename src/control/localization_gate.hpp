@@ -114,6 +114,11 @@ class LocalizationGate {
   double backed_ = 0.0;    // m backed out since the gate last held the robot
   // The nearest laser return within what a turn in place sweeps, in the body frame; none: nullopt.
   std::optional<Vec2> inTheWay(const LaserScan& scan) const;
+  // Trust starts over: its run of trusted updates and the turn it needs.
+  void restartTrust() {
+    trusted_in_row_ = 0;
+    turned_ = 0.0;
+  }
 };
 
 }  // namespace formsim

@@ -206,12 +206,12 @@ struct Simulation::State {
       r.filter_reads_laser = rs.laser && rs.safety_filter && rs.safety_filter->use_laser;
       r.controller->configure(rs.controller_params, controllerContext(spec, rs));
       r.controller->reset(r.estimate);
-      // A scan that only the filter reads needs only the filter's beams.
       r.gate_estimate = r.estimate;
       r.gate_odom = r.odom.pose();
       if (rs.gate)
         r.gate.emplace(*rs.gate, rs.amcl->params.localized_updates, rs.gate->wait_for_formation,
                        spec.dt, 0.5 * std::hypot(rs.body.length, rs.body.width), rs.laser->mount);
+      // A scan that only the filter reads needs only the filter's beams.
       if (r.laser && r.amcl && !rs.record_scans && !r.controller_reads_laser &&
           !r.filter_reads_laser && !(r.gate && r.gate->readsLaser())) {
         r.beams_read = r.amcl->beamsRead(static_cast<std::size_t>(rs.laser->beams));
