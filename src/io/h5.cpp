@@ -157,11 +157,34 @@ Handle typeOf(hid_t type_id, const std::string& what) {
   return make(type_id, H5Tclose, "type of " + what);
 }
 
-// A Fletcher-32 checksum per chunk, checked by every reader (h5py too): a flipped byte in the
-// data is an error, not a silently different number. Last in the pipeline, so it covers the
-// bytes as stored.
-void checksummed(const Handle& dcpl, const std::string& name) {
+// How a dataset of `bytes` bytes is stored. An empty one takes libhdf5's default list, which it
+// shares instead of copying one into every dataset. One of at most kCompactBytes is compact: its
+// values live in its object header, which libhdf5 checksums like every header of this format
+// (version 2 headers, from the 1.8 floor of createFile), so it needs no chunk, chunk index or
+// filter of its own, and costs a third less to write. A larger one is chunked as `chunk` says
+// and gets a Fletcher-32 checksum per chunk, last in the pipeline so that it covers the bytes as
+// stored. Either way every reader (h5py too) checks what it reads: a flipped byte in the data is
+// an error, not a silently different number.
+struct Chunking {
+  int rank = 1;
+  hsize_t dims[2] = {1, 1};
+  bool shuffle = false;
+  bool deflate = false;
+};
+constexpr std::size_t kCompactBytes = 1024;
+
+Handle creationList(std::size_t bytes, const Chunking& c, const std::string& name) {
+  if (bytes == 0) return Handle();
+  Handle dcpl = make(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset properties");
+  if (bytes <= kCompactBytes) {
+    check(H5Pset_layout(id(dcpl), H5D_COMPACT), "compact layout " + name);
+    return dcpl;
+  }
+  check(H5Pset_chunk(id(dcpl), c.rank, c.dims), "chunk " + name);
+  if (c.shuffle) check(H5Pset_shuffle(id(dcpl)), "shuffle " + name);
+  if (c.deflate) check(H5Pset_deflate(id(dcpl), 4), "compress " + name);
   check(H5Pset_fletcher32(id(dcpl)), "checksum " + name);
+  return dcpl;
 }
 
 Handle scalarSpace() { return make(H5Screate(H5S_SCALAR), H5Sclose, "scalar space"); }
@@ -398,38 +421,27 @@ void writeMatrix(const Handle& parent, const std::string& name, const std::vecto
                  std::size_t rows, std::size_t cols, bool compress, const StringAttrs& attrs) {
   const hsize_t dims[2] = {rows, cols};
   Handle space = make(H5Screate_simple(cols ? 2 : 1, dims, nullptr), H5Sclose, "space of " + name);
-  Handle dcpl;
-  if (rows > 0) {
-    dcpl = make(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset properties");
-    const hsize_t chunk[2] = {std::min<hsize_t>(rows, 4096), cols ? cols : 1};
-    check(H5Pset_chunk(id(dcpl), cols ? 2 : 1, chunk), "chunk " + name);
-    if (compress) check(H5Pset_deflate(id(dcpl), 4), "compress " + name);
-    checksummed(dcpl, name);
-  }
-  writeDataset(parent, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, space, dcpl,
+  const Chunking chunking{
+      cols ? 2 : 1, {std::min<hsize_t>(rows, 4096), cols ? cols : 1}, false, compress};
+  writeDataset(parent, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, space,
+               creationList(rows > 0 ? data.size() * sizeof(double) : 0, chunking, name),
                data.empty() ? nullptr : data.data(), attrs);
 }
 
 namespace {
 // A (rows x cols) numeric dataset (1-D when cols == 0) of `file_type` from memory of
-// `mem_type`, chunked and checksummed like every other; shuffled then deflated with `compress`.
+// `mem_type`, stored and checksummed like every other (creationList); a chunked one shuffled
+// then deflated with `compress`.
 void writeArray(const Handle& parent, const std::string& name, hid_t file_type, hid_t mem_type,
                 const void* data, std::size_t rows, std::size_t cols, bool compress,
                 const StringAttrs& attrs) {
   const hsize_t dims[2] = {rows, cols};
   Handle space = make(H5Screate_simple(cols ? 2 : 1, dims, nullptr), H5Sclose, "space of " + name);
-  Handle dcpl;
-  if (rows > 0) {
-    dcpl = make(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset properties");
-    const hsize_t chunk[2] = {std::min<hsize_t>(rows, 1u << 15), cols ? cols : 1};
-    check(H5Pset_chunk(id(dcpl), cols ? 2 : 1, chunk), "chunk " + name);
-    if (compress) {
-      check(H5Pset_shuffle(id(dcpl)), "shuffle " + name);
-      check(H5Pset_deflate(id(dcpl), 4), "compress " + name);
-    }
-    checksummed(dcpl, name);
-  }
-  writeDataset(parent, name, file_type, mem_type, space, dcpl, rows > 0 ? data : nullptr, attrs);
+  const Chunking chunking{
+      cols ? 2 : 1, {std::min<hsize_t>(rows, 1u << 15), cols ? cols : 1}, compress, compress};
+  const std::size_t bytes = rows * (cols ? cols : 1) * H5Tget_size(file_type);
+  writeDataset(parent, name, file_type, mem_type, space, creationList(bytes, chunking, name),
+               rows > 0 ? data : nullptr, attrs);
 }
 }  // namespace
 
@@ -456,8 +468,8 @@ void writeI8(const Handle& parent, const std::string& name, const std::vector<st
 }
 
 void writeScalar(const Handle& parent, const std::string& name, double value) {
-  writeDataset(parent, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, scalarSpace(), Handle(), &value,
-               {});
+  writeDataset(parent, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, scalarSpace(),
+               creationList(sizeof value, {}, name), &value, {});
 }
 
 void writeStrings(const Handle& parent, const std::string& name, const std::vector<std::string>& v,
@@ -469,16 +481,13 @@ void writeStrings(const Handle& parent, const std::string& name, const std::vect
   for (std::size_t i = 0; i < v.size(); ++i) std::copy(v[i].begin(), v[i].end(), &buf[i * width]);
   const hsize_t dims[1] = {v.size()};
   Handle space = make(H5Screate_simple(1, dims, nullptr), H5Sclose, "space of " + name);
-  Handle dcpl;
-  if (!v.empty()) {
-    dcpl = make(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset properties");
-    const hsize_t chunk[1] = {
-        std::max<hsize_t>(1, std::min<hsize_t>(v.size(), (1u << 20) / width))};
-    check(H5Pset_chunk(id(dcpl), 1, chunk), "chunk " + name);
-    // Every string is padded to the longest: compress a column where that adds up.
-    if (buf.size() > (64u << 10)) check(H5Pset_deflate(id(dcpl), 4), "compress " + name);
-    checksummed(dcpl, name);
-  }
+  // Every string is padded to the longest: compress a column where that adds up.
+  const Chunking chunking{
+      1,
+      {std::max<hsize_t>(1, std::min<hsize_t>(v.size(), (1u << 20) / width)), 1},
+      false,
+      buf.size() > (64u << 10)};
+  const Handle dcpl = creationList(buf.size(), chunking, name);
   writeDataset(parent, name, id(type), id(type), space, dcpl, v.empty() ? nullptr : buf.data(),
                attrs);
 }
@@ -487,13 +496,8 @@ void writeU64(const Handle& parent, const std::string& name, const std::vector<s
               const StringAttrs& attrs) {
   const hsize_t dims[1] = {v.size()};
   Handle space = make(H5Screate_simple(1, dims, nullptr), H5Sclose, "space of " + name);
-  Handle dcpl;
-  if (!v.empty()) {
-    dcpl = make(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset properties");
-    const hsize_t chunk[1] = {std::min<hsize_t>(v.size(), 1u << 16)};
-    check(H5Pset_chunk(id(dcpl), 1, chunk), "chunk " + name);
-    checksummed(dcpl, name);
-  }
+  const Chunking chunking{1, {std::min<hsize_t>(v.size(), 1u << 16), 1}};
+  const Handle dcpl = creationList(v.size() * sizeof(std::uint64_t), chunking, name);
   writeDataset(parent, name, H5T_STD_U64LE, H5T_NATIVE_UINT64, space, dcpl,
                v.empty() ? nullptr : v.data(), attrs);
 }

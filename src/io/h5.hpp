@@ -68,19 +68,22 @@ void removeAttr(const Handle& obj, const std::string& name);
 /// as writeAttr on the dataset afterwards, without opening it again.
 using StringAttrs = std::vector<std::pair<std::string, std::string>>;
 
-/// A (rows x cols) double dataset (1-D when cols == 0), optionally chunked + gzip.
+// Every dataset below is checksummed: up to 1 KB compact (the values in the checksummed object
+// header), larger chunked with a Fletcher-32 checksum per chunk (h5.cpp, creationList).
+
+/// A (rows x cols) double dataset (1-D when cols == 0); with `compress` (and over 1 KB) gzip.
 void writeMatrix(const Handle& parent, const std::string& name, const std::vector<double>& data,
                  std::size_t rows, std::size_t cols, bool compress = false,
                  const StringAttrs& attrs = {});
-/// A (rows x cols) float32 dataset (1-D when cols == 0), chunked; with `compress` byte-shuffled
-/// and gzip-compressed (what a float array of millions of values needs).
+/// A (rows x cols) float32 dataset (1-D when cols == 0); with `compress` (and over 1 KB)
+/// byte-shuffled and gzip-compressed (what a float array of millions of values needs).
 void writeFloats(const Handle& parent, const std::string& name, const std::vector<float>& data,
                  std::size_t rows, std::size_t cols, bool compress, const StringAttrs& attrs = {});
-/// A 1-D uint8 dataset (flags), optionally chunked + gzip.
+/// A 1-D uint8 dataset (flags); with `compress` (and over 1 KB) gzip.
 void writeU8(const Handle& parent, const std::string& name, const std::vector<std::uint8_t>& v,
              bool compress = false, const StringAttrs& attrs = {});
-/// A (rows x cols) int8 dataset (1-D when cols == 0), chunked; with `compress` gzip-compressed
-/// (an occupancy grid: mostly runs of one value).
+/// A (rows x cols) int8 dataset (1-D when cols == 0); with `compress` (and over 1 KB)
+/// gzip-compressed (an occupancy grid: mostly runs of one value).
 void writeI8(const Handle& parent, const std::string& name, const std::vector<std::int8_t>& v,
              std::size_t rows, std::size_t cols, bool compress);
 void writeScalar(const Handle& parent, const std::string& name, double value);

@@ -5,11 +5,13 @@
 #include <algorithm>
 #include <csignal>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
+#include <vector>
 
 #include "core/config_error.hpp"
 #include "core/hash.hpp"
@@ -453,6 +455,54 @@ TEST(RunFile, AScenarioOfHundredsOfRobotsIsWrittenWhole) {
   t.attrs.run_count = 0;
   writeSweepFile(dir + "/s.h5", t);
   EXPECT_EQ(readSweepFile(dir + "/s.h5").attrs.experiment, t.attrs.experiment);
+}
+
+// Every value a run file holds is checksummed, the scalar metrics too: a metric's 8 bytes live in
+// its dataset's object header (compact), which HDF5 checksums, so a flipped byte there is an
+// error for every reader, never another number read silently (docs/hdf5_layout.md).
+TEST(RunFile, AFlippedByteInAMetricIsAnErrorNeverAnotherNumber) {
+  const std::string dir = folder("flipped");
+  ControllerRegistry registry = builtinControllers();
+  LoadOptions options;
+  options.overrides = {"duration=3"};
+  const ScenarioSpec spec = loadScenario(
+      std::string(FORMSIM_SOURCE_DIR) + "/scenarios/eight_distance.yaml", options, registry);
+  writeRunFile(dir + "/run.h5", spec, runScenario(spec, registry), false);
+  const RunFileInfo intact = readRunFile(dir + "/run.h5");
+  const std::string bytes = slurp(dir + "/run.h5");
+  int metrics_checked = 0, flips = 0, errors = 0;
+  for (const auto& [robot, metrics] : intact.metrics) {
+    for (const auto& [name, value] : metrics) {
+      // A value whose bytes are common in the file (0, 1, small integers) cannot be found.
+      char raw[sizeof(double)];
+      std::memcpy(raw, &value, sizeof raw);
+      std::vector<std::size_t> at;
+      for (std::size_t p = bytes.find(std::string(raw, sizeof raw)); p != std::string::npos;
+           p = bytes.find(std::string(raw, sizeof raw), p + 1))
+        at.push_back(p);
+      if (at.empty() || at.size() > 3) continue;
+      ++metrics_checked;
+      for (const std::size_t p : at) {
+        for (const std::size_t k : {std::size_t{0}, sizeof(double) - 1}) {
+          std::string damaged = bytes;
+          damaged[p + k] = static_cast<char>(damaged[p + k] ^ 0x01);
+          std::ofstream(dir + "/flip.h5", std::ios::binary) << damaged;
+          ++flips;
+          try {
+            const RunFileInfo read = readRunFile(dir + "/flip.h5");
+            EXPECT_EQ(read.metrics.at(robot).at(name), value)
+                << robot << "/" << name << ": byte " << p + k << " flipped";
+          } catch (const std::exception&) {
+            ++errors;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GE(metrics_checked, 10);
+  // Both flips of each metric's own bytes at least; other places holding the same bytes may be
+  // checksummed data too.
+  EXPECT_GE(errors, 2 * metrics_checked) << flips << " flips";
 }
 
 }  // namespace
