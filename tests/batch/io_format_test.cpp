@@ -8,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -488,13 +489,18 @@ TEST(RunFile, AFlippedByteInAMetricIsAnErrorNeverAnotherNumber) {
           damaged[p + k] = static_cast<char>(damaged[p + k] ^ 0x01);
           std::ofstream(dir + "/flip.h5", std::ios::binary) << damaged;
           ++flips;
+          std::optional<RunFileInfo> read;
           try {
-            const RunFileInfo read = readRunFile(dir + "/flip.h5");
-            EXPECT_EQ(read.metrics.at(robot).at(name), value)
-                << robot << "/" << name << ": byte " << p + k << " flipped";
-          } catch (const std::exception&) {
+            read = readRunFile(dir + "/flip.h5");
+          } catch (const std::runtime_error&) {  // a ConfigError or an HDF5 error
             ++errors;
+            continue;
           }
+          const auto of = read->metrics.find(robot);
+          ASSERT_TRUE(of != read->metrics.end() && of->second.count(name) == 1)
+              << robot << "/" << name << ": byte " << p + k << " flipped";
+          EXPECT_EQ(of->second.at(name), value)
+              << robot << "/" << name << ": byte " << p + k << " flipped";
         }
       }
     }
