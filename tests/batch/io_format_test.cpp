@@ -489,10 +489,13 @@ TEST(RunFile, AFlippedByteInAMetricIsAnErrorNeverAnotherNumber) {
           damaged[p + k] = static_cast<char>(damaged[p + k] ^ 0x01);
           std::ofstream(dir + "/flip.h5", std::ios::binary) << damaged;
           ++flips;
+          // As `formsim info` reads it: first in a child (libhdf5 leaks on some damaged files,
+          // and may crash on others), then, where that succeeded, here.
           std::optional<RunFileInfo> read;
           try {
+            readInChild({dir + "/flip.h5"}, "run", [](const std::string& f) { readRunFile(f); });
             read = readRunFile(dir + "/flip.h5");
-          } catch (const std::runtime_error&) {  // a ConfigError or an HDF5 error
+          } catch (const ConfigError&) {
             ++errors;
             continue;
           }
