@@ -475,11 +475,11 @@ TEST(RunFile, AFlippedByteInAMetricIsAnErrorNeverAnotherNumber) {
   for (const auto& [robot, metrics] : intact.metrics) {
     for (const auto& [name, value] : metrics) {
       // A value whose bytes are common in the file (0, 1, small integers) cannot be found.
-      char raw[sizeof(double)];
-      std::memcpy(raw, &value, sizeof raw);
+      std::string needle(sizeof(double), '\0');
+      std::memcpy(needle.data(), &value, sizeof(double));
       std::vector<std::size_t> at;
-      for (std::size_t p = bytes.find(std::string(raw, sizeof raw)); p != std::string::npos;
-           p = bytes.find(std::string(raw, sizeof raw), p + 1))
+      for (std::size_t p = bytes.find(needle); p != std::string::npos;
+           p = bytes.find(needle, p + 1))
         at.push_back(p);
       if (at.empty() || at.size() > 3) continue;
       ++metrics_checked;

@@ -75,12 +75,13 @@ def main():
         meta = yaml.safe_load(p.read_text())
         if not isinstance(meta, dict) or "image" not in meta:
             continue  # not a ROS map: an office's route (make_office_map.py) sits beside it
-        image_file = p.parent / meta["image"]
+        image_name = str(meta["image"])
+        image_file = p.parent / image_name
         meta["image"] = "image.pgm"
         text = yaml.safe_dump(meta, sort_keys=False).encode()
         for image in small:
             put(out, "map", text + SEPARATOR + image)
-        put(out, "map", p.read_bytes().replace(str(yaml.safe_load(p.read_text())["image"]).encode(), b"image.pgm"))
+        put(out, "map", p.read_bytes().replace(image_name.encode(), b"image.pgm"))
         # The shipped images whole, where small enough to be a seed (the 1 MB offices are not).
         if p.parent.name == "maps" and p.parent.parent.name == "scenarios" and image_file.stat().st_size < 200_000:
             put(out, "map", text + SEPARATOR + image_file.read_bytes())
