@@ -14,6 +14,29 @@ namespace {
 // The heap grows by this much at a time, so that it can be backed by huge pages in one madvise
 // before anything is allocated from it. Untouched pages cost nothing.
 constexpr int kHeapStep = 64 << 20;
+constexpr std::uintptr_t kHugePage = 2 << 20;
+
+// Where the kernel puts the heap is no 2 MB boundary, so the stretch below the first boundary
+// keeps small pages: there every 4 KB first touched is a page fault (300 a run on average, ~10
+// us each on a VM), and fresh blocks are cut from it before any huge page. A block that spans
+// it from the heap's top, held for the process's life and never touched, moves the top to the
+// boundary. The stretch costs address space only.
+void skipSmallPages(std::uintptr_t heap_end) {
+  // keepcost is the size of the top chunk, which ends at the break of a contiguous heap.
+  const std::uintptr_t top = heap_end - mallinfo2().keepcost;
+  const std::uintptr_t boundary = (top + kHugePage - 1) & ~(kHugePage - 1);
+  if (boundary - top < kHugePage / 64 || boundary >= heap_end) return;
+  // A chunk is its request and a size field, in 16-byte steps: top and boundary are 16-byte
+  // aligned, so this request's chunk ends exactly at the boundary.
+  static void* held = nullptr;
+  held = std::malloc(boundary - top - sizeof(std::size_t));
+  // glibc may have served the request from a free block elsewhere: then it moved no top.
+  if (heap_end - mallinfo2().keepcost != boundary) {
+    std::free(held);
+    held = nullptr;
+  }
+}
+
 }  // namespace
 
 void setUpHeap() {
@@ -40,7 +63,9 @@ void setUpHeap() {
   // Only the 2 MB-aligned stretches of the range can get huge pages; a heap grown later lies
   // past it and keeps small pages. An allocator that does not use brk (a sanitizer's) leaves
   // the range empty. Without THP, madvise fails and nothing is lost.
-  if (to > from) madvise(reinterpret_cast<void*>(from), to - from, MADV_HUGEPAGE);
+  if (to <= from) return;
+  madvise(reinterpret_cast<void*>(from), to - from, MADV_HUGEPAGE);
+  skipSmallPages(after);
 }
 
 }  // namespace formsim::cli

@@ -13,6 +13,14 @@
 
 namespace {
 
+// The heap is set up before the program's other static initialisers run, HDF5's library set-up
+// among them (io/h5.cpp): what they allocate comes from huge pages too, not from small pages
+// that each fault on first touch.
+struct HeapFirst {
+  HeapFirst() { formsim::cli::setUpHeap(); }
+};
+__attribute__((init_priority(101))) const HeapFirst kHeapFirst;
+
 int run(int argc, char** argv) {
   CLI::App app{"formsim - deterministic leader-follower formation simulator"};
   app.require_subcommand(1);
@@ -36,7 +44,6 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  formsim::cli::setUpHeap();
   // Every command catches its own errors (cli/commands.hpp, guarded); this is for what is
   // outside them: building the command line under a tiny address space.
   try {
