@@ -3,9 +3,11 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <mutex>
 #include <stdexcept>
 #include <type_traits>
 
@@ -116,14 +118,32 @@ Handle variableStringType() {
   return t;
 }
 
+// A handle to `h`'s identifier that does not close it: for the identifiers the process shares.
+Handle borrow(const Handle& h) { return Access::make(Access::id(h), nullptr, "shared handle"); }
+
 // Fixed-length strings of `size` bytes, padded with NULs: the bytes live in the object itself,
 // so reading them needs no heap lookup.
-Handle fixedStringType(std::size_t size) {
+Handle makeFixedStringType(std::size_t size) {
   Handle t = make(H5Tcopy(H5T_C_S1), H5Tclose, "string type");
   check(H5Tset_size(id(t), std::max<std::size_t>(size, 1)), "set string size");
   check(H5Tset_strpad(id(t), H5T_STR_NULLPAD), "set string padding");
   check(H5Tset_cset(id(t), H5T_CSET_UTF8), "set string charset");
   return t;
+}
+
+// The string types of the short lengths that names, units and descriptions have, made once for
+// the process: a run file of 1,000 robots writes ~10,000 string attributes, and each would
+// otherwise make, set up and close a type of its own. libhdf5 copies a type into the object it
+// describes, so one type serves every object.
+constexpr std::size_t kSharedStringTypes = 256;
+Handle fixedStringType(std::size_t size) {
+  size = std::max<std::size_t>(size, 1);
+  if (size > kSharedStringTypes) return makeFixedStringType(size);
+  static std::mutex guard;
+  static std::array<Handle, kSharedStringTypes + 1> shared;
+  const std::lock_guard lock(guard);
+  if (!shared[size].isOpen()) shared[size] = makeFixedStringType(size);
+  return borrow(shared[size]);
 }
 
 // The bytes of a fixed-length string up to its first NUL.
@@ -175,11 +195,16 @@ constexpr std::size_t kCompactBytes = 1024;
 
 Handle creationList(std::size_t bytes, const Chunking& c, const std::string& name) {
   if (bytes == 0) return Handle();
-  Handle dcpl = make(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset properties");
   if (bytes <= kCompactBytes) {
-    check(H5Pset_layout(id(dcpl), H5D_COMPACT), "compact layout " + name);
-    return dcpl;
+    // One list for every compact dataset of the process (a swarm's run file has thousands).
+    static const Handle compact = [&] {
+      Handle dcpl = make(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset properties");
+      check(H5Pset_layout(id(dcpl), H5D_COMPACT), "compact layout " + name);
+      return dcpl;
+    }();
+    return borrow(compact);
   }
+  Handle dcpl = make(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset properties");
   check(H5Pset_chunk(id(dcpl), c.rank, c.dims), "chunk " + name);
   if (c.shuffle) check(H5Pset_shuffle(id(dcpl)), "shuffle " + name);
   if (c.deflate) check(H5Pset_deflate(id(dcpl), 4), "compress " + name);
@@ -187,7 +212,11 @@ Handle creationList(std::size_t bytes, const Chunking& c, const std::string& nam
   return dcpl;
 }
 
-Handle scalarSpace() { return make(H5Screate(H5S_SCALAR), H5Sclose, "scalar space"); }
+// One scalar dataspace for the process: every metric and attribute is over it.
+Handle scalarSpace() {
+  static const Handle scalar = make(H5Screate(H5S_SCALAR), H5Sclose, "scalar space");
+  return borrow(scalar);
+}
 
 Handle openDataset(const Handle& parent, const std::string& name) {
   return make(H5Dopen2(id(parent), name.c_str(), H5P_DEFAULT), H5Dclose, "dataset " + name);
