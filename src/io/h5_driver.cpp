@@ -25,7 +25,13 @@ struct Kept {
 // HDF5's H5FD_t is at its start.
 struct State {
   std::vector<Kept> kept;  // in write order: a later one wins where they overlap
+  std::size_t unflushed = 0;  // bytes written since the disk was last asked to take them
 };
+
+// Every this many bytes written, the kernel is asked to start writing them to the disk (and
+// not to wait for them): most of a file is then on its way while libhdf5 writes the rest, and
+// the writer's fsync at the end (writeAtomically) waits for the last part only.
+constexpr std::size_t kFlushStep = 512 << 10;
 
 struct File {
   H5FD_t pub;  // filled in by libhdf5; first, as HDF5 casts between the two
@@ -198,6 +204,12 @@ herr_t write(H5FD_t* file, H5FD_mem_t, hid_t, haddr_t addr, size_t size, const v
     done += static_cast<size_t>(n);
     if (done == size) {
       f->eof = std::max<haddr_t>(f->eof, addr + size);
+      f->state->unflushed += size;
+      if (f->state->unflushed >= kFlushStep) {
+        // Only a hint: where it fails (a file system without it), the fsync does the work.
+        ::sync_file_range(f->fd, 0, 0, SYNC_FILE_RANGE_WRITE);
+        f->state->unflushed = 0;
+      }
       return 0;
     }
   }
