@@ -24,7 +24,7 @@ struct Kept {
 // What a file needs beyond HDF5's part; behind a pointer, so that File is standard-layout and
 // HDF5's H5FD_t is at its start.
 struct State {
-  std::vector<Kept> kept;  // in write order: a later one wins where they overlap
+  std::vector<Kept> kept;     // in write order: a later one wins where they overlap
   std::size_t unflushed = 0;  // bytes written since the disk was last asked to take them
 };
 
