@@ -164,7 +164,7 @@ SweepAxis readAxis(const std::shared_ptr<const YamlSource>& source, const std::s
     if (node.size() == 0) throw source->error(where, node, "a swept key needs at least one value");
     for (const YAML::Node& item : node) axis.values.push_back(valueOf(item));
   } else if (node.IsMap()) {
-    MapReader r(source, node, where, YAML::Node(YAML::NodeType::Map));
+    MapReader r(source, node, where);
     const double start = r.requiredNumber("start");
     const double stop = r.requiredNumber("stop");
     const double step = r.requiredNumber("step");
@@ -241,7 +241,7 @@ BreakCriteria readBreak(const std::shared_ptr<const YamlSource>& source, MapRead
   c.collision = b.boolean("collision", false);
   c.never_localized = b.boolean("never_localized", false);
   for (const YAML::Node& m : b.sequence("metrics")) {
-    MapReader r(source, m, b.keyOf("metrics"), YAML::Node(YAML::NodeType::Map));
+    MapReader r(source, m, b.keyOf("metrics"));
     MetricBound bound;
     bound.line = lineOf(m);
     const std::string name = r.text("metric", "");
@@ -577,7 +577,7 @@ Experiment loadExperiment(const std::string& file, const ExperimentOptions& opti
   Experiment x;
   x.file = file;
   x.strict = options.strict;
-  MapReader top(source, root, "", YAML::Node(YAML::NodeType::Map));
+  MapReader top(source, root, "");
   x.name = top.text("name", fs::path(file).stem().string());
   const std::string description = top.text("description", "");
   x.base = top.text("base", "");

@@ -81,7 +81,7 @@ std::vector<ToleranceRule> readRules(const std::shared_ptr<const YamlSource>& so
                                      const std::vector<YAML::Node>& items, const std::string& key) {
   std::vector<ToleranceRule> rules;
   for (const YAML::Node& n : items) {
-    MapReader r(source, n, key, YAML::Node(YAML::NodeType::Map));
+    MapReader r(source, n, key);
     ToleranceRule rule;
     rule.name = r.text("name", "");
     rule.case_glob = r.text("case", "*");
@@ -182,7 +182,7 @@ RegressSuite loadRegressSuite(const std::string& file) {
   auto source = std::make_shared<YamlSource>();
   source->file = file;
   YAML::Node root = loadYamlMap(file, "regression cases");
-  MapReader top(source, root, "", YAML::Node(YAML::NodeType::Map));
+  MapReader top(source, root, "");
   const std::string dir = fs::path(file).parent_path().string();
   RegressSuite suite;
   suite.file = file;
@@ -194,8 +194,7 @@ RegressSuite loadRegressSuite(const std::string& file) {
       const std::string rules_file = resolve(dir, top.text("tolerances", ""));
       auto rsource = std::make_shared<YamlSource>();
       rsource->file = rules_file;
-      MapReader rtop(rsource, loadYamlMap(rules_file, "tolerance rules"), "",
-                     YAML::Node(YAML::NodeType::Map));
+      MapReader rtop(rsource, loadYamlMap(rules_file, "tolerance rules"), "");
       suite.rules = readRules(rsource, rtop.sequence("rules"), "rules");
       rtop.finish();
     } else {
@@ -210,7 +209,7 @@ RegressSuite loadRegressSuite(const std::string& file) {
   if (items.empty()) throw top.error("cases", "no cases");
   for (std::size_t i = 0; i < items.size(); ++i) {
     const std::string key = "cases[" + std::to_string(i) + "]";
-    MapReader r(source, items[i], key, YAML::Node(YAML::NodeType::Map));
+    MapReader r(source, items[i], key);
     RegressCase c;
     c.line = yaml::lineOf(items[i]);
     c.id = r.text("id", "");

@@ -33,10 +33,17 @@ std::string show(const YAML::Node& n) {
 
 // The shortest text that reads back as exactly v (std::to_chars), so resolved scenarios say
 // 0.3, not 0.29999999999999999.
-YAML::Node exactNode(double v) {
+std::string exactText(double v) {
   char buf[64];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return YAML::Node(std::string(buf, r.ptr));
+  return std::string(buf, r.ptr);
+}
+
+std::vector<std::string> texts(const std::vector<double>& v) {
+  std::vector<std::string> t;
+  t.reserve(v.size());
+  for (const double x : v) t.push_back(exactText(x));
+  return t;
 }
 
 std::string fmt(double v) {
@@ -314,8 +321,8 @@ std::string didYouMean(const std::string& word, const std::vector<std::string>& 
 }
 
 MapReader::MapReader(std::shared_ptr<const YamlSource> source, YAML::Node node, std::string key,
-                     YAML::Node out)
-    : source_(std::move(source)), node_(node), key_(std::move(key)), out_(out) {
+                     ResolvedMap out)
+    : source_(std::move(source)), node_(node), key_(std::move(key)), out_(std::move(out)) {
   if (node_.IsDefined() && !node_.IsNull() && !node_.IsMap())
     throw source_->error(key_, node_, "expected a map, got " + show(node_));
 }
@@ -324,19 +331,12 @@ std::string MapReader::keyOf(const std::string& name) const {
   return key_.empty() ? name : key_ + "." + name;
 }
 
-YAML::Node MapReader::put(const std::string& name, const YAML::Node& value) {
-  // While every entry of out_ is one this reader wrote, a name it has not written is not there:
-  // no walk of the map (each step copies two nodes), which made a map of k keys k^2/2 steps.
+bool MapReader::mayHold(const std::string& name) {
   const bool only_mine = out_.size() == written_.size();
-  if (!only_mine || std::find(written_.begin(), written_.end(), name) != written_.end())
-    for (auto kv : out_)
-      if (kv.first.IsScalar() && kv.first.Scalar() == name) {
-        kv.second = value;  // the entry itself: an iterator's nodes are the map's
-        return kv.second;
-      }
-  out_.force_insert(name, value);  // appended, where out_[name] would have put it
-  written_.push_back(name);
-  return value;
+  const bool held =
+      !only_mine || std::find(written_.begin(), written_.end(), name) != written_.end();
+  if (!held) written_.push_back(name);
+  return held;
 }
 
 YAML::Node MapReader::child(const std::string& name) const {
@@ -434,7 +434,7 @@ double MapReader::number(const std::string& name, double def, double min, double
     v = toNumber(name, c);
     checkRange(name, c, v, min, max);
   }
-  put(name, exactNode(v));
+  out_.putScalar(name, exactText(v), mayHold(name));
   return v;
 }
 
@@ -455,7 +455,7 @@ long MapReader::integer(const std::string& name, long def, long min, long max) {
     v = static_cast<long>(d);
   }
   // The decimal text yaml-cpp's own conversion writes, without the stringstream it builds.
-  put(name, YAML::Node(std::to_string(v)));
+  out_.putScalar(name, std::to_string(v), mayHold(name));
   return v;
 }
 
@@ -471,7 +471,7 @@ bool MapReader::boolean(const std::string& name, bool def) {
       throw source_->error(keyOf(name), c, "expected true or false, got " + show(c));
     }
   }
-  put(name, YAML::Node(v));
+  out_.putScalar(name, v ? "true" : "false", mayHold(name));  // yaml-cpp's own spelling
   return v;
 }
 
@@ -483,7 +483,7 @@ std::string MapReader::text(const std::string& name, const std::string& def) {
     if (!c.IsScalar()) throw source_->error(keyOf(name), c, "expected a string, got " + show(c));
     v = c.Scalar();
   }
-  put(name, YAML::Node(v));
+  out_.putScalar(name, v, mayHold(name));
   return v;
 }
 
@@ -510,21 +510,14 @@ std::vector<double> MapReader::numbers(const std::string& name, std::size_t size
                              "numbers, got " + show(c));
   std::vector<double> v;
   for (const YAML::Node& x : c) v.push_back(toNumber(name, x));
-  YAML::Node seq(YAML::NodeType::Sequence);
-  for (double x : v) seq.push_back(exactNode(x));
-  seq.SetStyle(YAML::EmitterStyle::Flow);
-  put(name, seq);
+  out_.putList(name, texts(v), true, mayHold(name));
   return v;
 }
 
 Vec2 MapReader::vec2(const std::string& name, const Vec2& def) {
   if (!has(name)) {
     known_.push_back(name);
-    YAML::Node seq(YAML::NodeType::Sequence);
-    seq.push_back(exactNode(def.x()));
-    seq.push_back(exactNode(def.y()));
-    seq.SetStyle(YAML::EmitterStyle::Flow);
-    put(name, seq);
+    out_.putList(name, {exactText(def.x()), exactText(def.y())}, true, mayHold(name));
     return def;
   }
   const std::vector<double> v = numbers(name, 2);
@@ -548,42 +541,36 @@ std::vector<Vec2> MapReader::points(const std::string& name, std::size_t min_poi
     throw error(name,
                 "expected a list of at least " + std::to_string(min_points) + " [x, y] points");
   std::vector<Vec2> pts;
-  YAML::Node seq(YAML::NodeType::Sequence);
+  std::vector<std::vector<std::string>> out;
   for (std::size_t i = 0; i < c.size(); ++i) {
     const YAML::Node p = c[i];
     if (!p.IsSequence() || p.size() != 2)
       throw source_->error(keyOf(name) + "[" + std::to_string(i) + "]", p,
                            "expected a point [x, y], got " + show(p));
     pts.emplace_back(toNumber(name, p[0]), toNumber(name, p[1]));
-    YAML::Node q(YAML::NodeType::Sequence);
-    q.push_back(exactNode(pts.back().x()));
-    q.push_back(exactNode(pts.back().y()));
-    q.SetStyle(YAML::EmitterStyle::Flow);
-    seq.push_back(q);
+    out.push_back({exactText(pts.back().x()), exactText(pts.back().y())});
   }
-  put(name, seq);
+  out_.putLists(name, out, mayHold(name));
   return pts;
 }
 
 MapReader MapReader::map(const std::string& name) {
   known_.push_back(name);
-  YAML::Node sub(YAML::NodeType::Map);
-  return MapReader(source_, child(name), keyOf(name), put(name, sub));
+  return MapReader(source_, child(name), keyOf(name), out_.putMap(name, mayHold(name)));
 }
 
 std::vector<std::pair<std::string, MapReader>> MapReader::entries(const std::string& name) {
   known_.push_back(name);
-  YAML::Node sub(YAML::NodeType::Map);
-  YAML::Node out = put(name, sub);
+  ResolvedMap out = out_.putMap(name, mayHold(name));
   std::vector<std::pair<std::string, MapReader>> items;
   const YAML::Node c = child(name);
   if (!c.IsDefined() || c.IsNull()) return items;
   if (!c.IsMap()) throw source_->error(keyOf(name), c, "expected a map, got " + show(c));
   for (const auto& kv : c) {
     const std::string k = kv.first.Scalar();
-    YAML::Node entry(YAML::NodeType::Map);
-    out.force_insert(k, entry);  // no lookup: the keys are distinct (checkDuplicateKeys)
-    items.emplace_back(k, MapReader(source_, kv.second, keyOf(name) + "." + k, entry));
+    // No lookup: the keys are distinct (checkDuplicateKeys).
+    items.emplace_back(k,
+                       MapReader(source_, kv.second, keyOf(name) + "." + k, out.putMap(k, false)));
   }
   return items;
 }
@@ -603,7 +590,7 @@ std::vector<YAML::Node> MapReader::sequence(const std::string& name) {
   if (!c.IsDefined() || c.IsNull()) return items;
   if (!c.IsSequence()) throw source_->error(keyOf(name), c, "expected a list, got " + show(c));
   for (const YAML::Node& x : c) items.push_back(x);
-  put(name, YAML::Clone(c));
+  out_.putYaml(name, YAML::Clone(c), mayHold(name));
   return items;
 }
 
@@ -653,10 +640,7 @@ ParamValue MapReader::readValue(const ParamSpec& s) {
 std::vector<double> MapReader::readVector(const ParamSpec& s) {
   if (!has(s.name) && !s.required) {
     known_.push_back(s.name);
-    YAML::Node seq(YAML::NodeType::Sequence);
-    for (double x : s.def.vec) seq.push_back(exactNode(x));
-    seq.SetStyle(YAML::EmitterStyle::Flow);
-    put(s.name, seq);
+    out_.putList(s.name, texts(s.def.vec), true, mayHold(s.name));
     return s.def.vec;
   }
   const std::vector<double> v = numbers(s.name, s.vec_size);
@@ -669,8 +653,7 @@ std::vector<double> MapReader::readPoints(const ParamSpec& s) {
   std::vector<double> flat;
   if (!has(s.name) && !s.required) {
     known_.push_back(s.name);
-    YAML::Node seq(YAML::NodeType::Sequence);
-    put(s.name, seq);
+    out_.putList(s.name, {}, false, mayHold(s.name));
     return s.def.vec;
   }
   const std::vector<Vec2> pts = points(s.name, s.vec_size);

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "config/resolved_tree.hpp"
 #include "core/config_error.hpp"
 #include "core/params.hpp"
 #include "core/pose.hpp"
@@ -75,9 +76,10 @@ class MapReader {
  public:
   static constexpr double kInf = std::numeric_limits<double>::infinity();
 
-  /// `node` must be a map (or null/absent, read as an empty map).
+  /// `node` must be a map (or null/absent, read as an empty map). What is read goes to `out`
+  /// (a default one keeps nothing).
   MapReader(std::shared_ptr<const YamlSource> source, YAML::Node node, std::string key,
-            YAML::Node out);
+            ResolvedMap out = {});
 
   const std::string& key() const { return key_; }
   std::string keyOf(const std::string& name) const;
@@ -123,9 +125,9 @@ class MapReader {
 
  private:
   YAML::Node child(const std::string& name) const;
-  // out_[name] = value, and the stored node, without yaml-cpp's keyed lookup: it converts every
-  // key it passes to a string, so a section of k parameters made O(k^2) strings.
-  YAML::Node put(const std::string& name, const YAML::Node& value);
+  // Whether out_ may hold an entry `name` already: only when something else wrote to it or this
+  // reader did under that name, so that a section of k parameters is not k^2/2 comparisons.
+  bool mayHold(const std::string& name);
   double toNumber(const std::string& name, const YAML::Node& n) const;
   void checkSpecRange(const ParamSpec& s, const YAML::Node& at, double v) const;
   ParamValue readValue(const ParamSpec& s);
@@ -137,9 +139,9 @@ class MapReader {
   std::shared_ptr<const YamlSource> source_;
   YAML::Node node_;
   std::string key_;
-  YAML::Node out_;
+  ResolvedMap out_;
   std::vector<std::string> known_;
-  std::vector<std::string> written_;  // the keys put() appended to out_, in order
+  std::vector<std::string> written_;  // the keys this reader wrote to out_, in order
   // The map's entries by key, built at the first lookup: yaml-cpp's own lookup converts every
   // key it passes to a string, which made reading a map quadratic in its size.
   mutable std::vector<std::pair<std::string, YAML::Node>> index_;

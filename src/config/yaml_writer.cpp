@@ -81,7 +81,62 @@ bool emit(YAML::Emitter& e, const YAML::Node& n, std::unordered_set<const void*>
   return false;
 }
 
+// The same calls for a resolved tree's node: its own nodes are never shared and carry no tag,
+// so only a copy of input YAML inside it can make the walk give up.
+bool emit(YAML::Emitter& e, const ResolvedTree& t, std::uint32_t i,
+          std::unordered_set<const void*>& seen) {
+  using Kind = ResolvedTree::Kind;
+  const ResolvedTree::Node& n = t.nodes[i];
+  switch (n.kind) {
+    case Kind::kScalar:
+      if (plainAsItIs(n.text))
+        e.WriteStreamable(Verbatim{n.text});
+      else
+        e << n.text;
+      return true;
+    case Kind::kYaml:
+      return emit(e, t.yaml[n.yaml], seen);
+    case Kind::kFlowList:
+      e << YAML::Flow;
+      [[fallthrough]];
+    case Kind::kList:
+      e.RestoreGlobalModifiedSettings();
+      e << YAML::BeginSeq;
+      for (const std::uint32_t c : n.items)
+        if (!emit(e, t, c, seen)) return false;
+      e << YAML::EndSeq;
+      return true;
+    case Kind::kMap:
+      e.RestoreGlobalModifiedSettings();
+      e << YAML::BeginMap;
+      for (std::size_t k = 0; k < n.keys.size(); ++k) {
+        e << YAML::Key;
+        if (plainAsItIs(n.keys[k]))
+          e.WriteStreamable(Verbatim{n.keys[k]});
+        else
+          e << n.keys[k];
+        e << YAML::Value;
+        if (!emit(e, t, n.items[k], seen)) return false;
+      }
+      e << YAML::EndMap;
+      return true;
+  }
+  return false;
+}
+
 }  // namespace
+
+std::string writeYaml(const ResolvedMap& map) {
+  if (!map.keeps()) return writeYaml(YAML::Node(YAML::NodeType::Map));
+  {
+    YAML::Emitter e;
+    std::unordered_set<const void*> seen;
+    if (emit(e, map.tree(), map.index(), seen)) return e.c_str();
+  }
+  // A copy of input YAML with a node reached twice (an anchor and its alias): the emitter
+  // writes the whole tree, as it did when the tree was yaml-cpp's.
+  return writeYaml(map.toYaml());
+}
 
 std::string writeYaml(const YAML::Node& node) {
   {

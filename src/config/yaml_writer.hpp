@@ -6,6 +6,8 @@
 
 #include <string>
 
+#include "config/resolved_tree.hpp"
+
 namespace formsim {
 
 /// The text `YAML::Emitter << node` gives, byte for byte, about three times faster on a
@@ -14,5 +16,9 @@ namespace formsim {
 /// through the emitter. A tree with a node reached twice (which the emitter writes with an
 /// anchor and an alias) is handed to the emitter whole.
 std::string writeYaml(const YAML::Node& node);
+
+/// The text `YAML::Emitter << map.toYaml()` gives, without building that tree: a resolved
+/// scenario's text (config/resolved_tree.hpp).
+std::string writeYaml(const ResolvedMap& map);
 
 }  // namespace formsim

@@ -262,12 +262,12 @@ bool optionalFlag(MapReader& r, const std::string& name) {
 }
 
 // name, seed, physics, duration, metrics, record: the run's clock and what is recorded.
-void readRunSettings(MapReader& top, const LoadOptions& options, YAML::Node& resolved,
+void readRunSettings(MapReader& top, const LoadOptions& options, ResolvedMap& resolved,
                      ScenarioSpec& spec) {
   spec.name = top.text("name", fs::path(spec.source_file).stem().string());
   if (options.seed) {
     top.consume("seed");
-    resolved["seed"] = *options.seed;
+    resolved.putScalar("seed", std::to_string(*options.seed), true);
     spec.seed = *options.seed;
   } else {
     spec.seed = static_cast<std::uint64_t>(top.integer("seed", 1, 0, 9007199254740991L));
@@ -309,7 +309,7 @@ std::vector<T> readList(MapReader& parent, const std::string& name, const Schema
   std::vector<T> items;
   const std::string key = parent.keyOf(name);
   for (const YAML::Node& n : parent.sequence(name)) {
-    MapReader r(parent.sourcePtr(), n, key, YAML::Node(YAML::NodeType::Map));
+    MapReader r(parent.sourcePtr(), n, key);
     items.push_back(readFields(r, schema));
     r.finish();
   }
@@ -659,7 +659,7 @@ void buildSensing(ScenarioSpec& spec, MapReader& world) {
 void readLinks(MapReader& top, ScenarioSpec& spec) {
   const auto index = robotIndices(spec);
   for (const YAML::Node& l : top.sequence("links")) {
-    MapReader lr(top.sourcePtr(), l, "links", YAML::Node(YAML::NodeType::Map));
+    MapReader lr(top.sourcePtr(), l, "links");
     ScenarioSpec::LinkOverride o;
     o.from = lr.text("from", "");
     o.to = lr.text("to", "");
@@ -680,7 +680,7 @@ namespace {
 
 ScenarioSpec readScenario(const std::shared_ptr<YamlSource>& source, YAML::Node& root,
                           const LoadOptions& options, ControllerRegistry& registry) {
-  YAML::Node resolved(YAML::NodeType::Map);
+  ResolvedMap resolved = ResolvedMap::root();
   MapReader top(source, root, "", resolved);
   ScenarioSpec spec;
   spec.source_file = source->file;

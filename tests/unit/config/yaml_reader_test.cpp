@@ -19,7 +19,7 @@ namespace {
 MapReader reader(const YAML::Node& n) {
   auto source = std::make_shared<YamlSource>();
   source->file = "test.yaml";
-  return MapReader(source, n, "", YAML::Node(YAML::NodeType::Map));
+  return MapReader(source, n, "");
 }
 
 TEST(MapReader, NumbersAreYamlCppsConversionBitForBit) {
@@ -101,7 +101,7 @@ TEST(MapReader, TheResolvedTreeHoldsEachKeyOnceInTheOrderRead) {
   const YAML::Node n = YAML::Load("b: 2\na: 1\nm: {c: 3}\nflag: true\nname: x\nv: [1, 2]\n");
   auto source = std::make_shared<YamlSource>();
   source->file = "test.yaml";
-  YAML::Node out(YAML::NodeType::Map);
+  ResolvedMap out = ResolvedMap::root();
   MapReader r(source, n, "", out);
   r.number("a", 0.0);
   r.number("b", 0.0);
@@ -122,10 +122,11 @@ TEST(MapReader, AKeyAnotherWriterPutIsReplacedNotRepeated) {
   const YAML::Node n = YAML::Load("seed: 4\nname: x\n");
   auto source = std::make_shared<YamlSource>();
   source->file = "test.yaml";
-  YAML::Node out(YAML::NodeType::Map);
+  ResolvedMap out = ResolvedMap::root();
   MapReader r(source, n, "", out);
   r.text("name", "");
-  out["seed"] = 9;  // written beside the reader, as readRunSettings does for --seed
+  out.putScalar("seed", "9",
+                true);  // written beside the reader, as readRunSettings does for --seed
   r.integer("seed", 1, 0, 100);
   r.text("name", "");
   r.number("extra", 2.5);
