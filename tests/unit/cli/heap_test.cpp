@@ -45,13 +45,19 @@ Mapping mappingHolding(const void* p) {
   return {};
 }
 
-TEST(Heap, ARunsBlocksComeFromAHeapBackedByHugePages) {
+// Why this process's heap cannot be backed by huge pages, "" when it can.
+std::string whyNoHugePageHeap() {
   std::ifstream thp("/sys/kernel/mm/transparent_hugepage/enabled");
   std::string modes;
   std::getline(thp, modes);
   if (modes.empty() || modes.find("[never]") != std::string::npos)
-    GTEST_SKIP() << "this kernel offers no transparent huge pages";
-  if (kSanitizerAllocator) GTEST_SKIP() << "a sanitizer's allocator does not use the heap";
+    return "this kernel offers no transparent huge pages";
+  if (kSanitizerAllocator) return "a sanitizer's allocator does not use the heap";
+  return "";
+}
+
+TEST(Heap, ARunsBlocksComeFromAHeapBackedByHugePages) {
+  if (const std::string why = whyNoHugePageHeap(); !why.empty()) GTEST_SKIP() << why;
   setUpHeap();
   // 4 MB: past glibc's default mmap threshold (128 KB), so without setUpHeap a mapping of its
   // own, which a free unmaps and the next block of that size faults in afresh.
@@ -104,12 +110,7 @@ long minorFaults() {
 }
 
 TEST(Heap, FreshBlocksStartOnHugePagesWhereverTheKernelPutTheHeap) {
-  std::ifstream thp("/sys/kernel/mm/transparent_hugepage/enabled");
-  std::string modes;
-  std::getline(thp, modes);
-  if (modes.empty() || modes.find("[never]") != std::string::npos)
-    GTEST_SKIP() << "this kernel offers no transparent huge pages";
-  if (kSanitizerAllocator) GTEST_SKIP() << "a sanitizer's allocator does not use the heap";
+  if (const std::string why = whyNoHugePageHeap(); !why.empty()) GTEST_SKIP() << why;
   // The worst place for the heap to begin, which the kernel's randomisation picks as well as
   // any other: just past a 2 MB boundary, so that nearly 2 MB lie below the next one. The
   // heap's free top is used up first, so that its next blocks come from past that break.

@@ -6,22 +6,16 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "config/yaml_writer.hpp"
+#include "yaml_files.hpp"
 
 namespace formsim {
 namespace {
 
-namespace fs = std::filesystem;
-
-std::string emitterText(const YAML::Node& n) {
-  YAML::Emitter e;
-  e << n;
-  return e.c_str();
-}
+using yaml_files::emitterText;
 
 const std::vector<std::string> kScalars = {
     "0.58", "-1",   "1e-06", "+3",    ".5",   "-.inf", ".nan", "true", "no",    "leader",
@@ -47,24 +41,14 @@ TEST(ResolvedTree, WrittenAsTheEmitterWritesItsYamlCppTwin) {
   root.putMap("empty_map", false);
   ResolvedMap deep = root.putMap("a", false).putMap("b", false).putMap("c", false);
   deep.putList("v", {"1", "2"}, true, false);
-  int files = 0;
   ResolvedMap copies = root.putMap("files", false);
-  for (const char* dir : {"scenarios", "experiments", "tests/data"}) {
-    for (const auto& entry : fs::recursive_directory_iterator(fs::path(FORMSIM_SOURCE_DIR) / dir)) {
-      const std::string ext = entry.path().extension().string();
-      if (!entry.is_regular_file() || (ext != ".yaml" && ext != ".yml")) continue;
-      YAML::Node n;
-      try {
-        n = YAML::LoadFile(entry.path().string());
-      } catch (const YAML::Exception&) {
-        continue;  // an invalid case that does not even parse
-      }
-      // Only trees the emitter writes without anchors: one alias would send the whole tree to
-      // the emitter (the next test), and the rest of this one would go untested.
-      if (emitterText(n).find("&1") != std::string::npos) continue;
-      copies.putYaml(std::string("f").append(std::to_string(files++)), YAML::Clone(n), false);
-    }
-  }
+  int copied = 0;
+  const int files = yaml_files::forEachRepositoryYaml([&](const auto&, const YAML::Node& n) {
+    // Only trees the emitter writes without anchors: one alias would send the whole tree to
+    // the emitter (the next test), and the rest of this one would go untested.
+    if (emitterText(n).find("&1") != std::string::npos) return;
+    copies.putYaml(std::string("f").append(std::to_string(copied++)), YAML::Clone(n), false);
+  });
   EXPECT_GT(files, 100);
   const std::string text = writeYaml(root);
   EXPECT_EQ(text, emitterText(root.toYaml()));

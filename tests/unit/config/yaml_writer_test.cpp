@@ -5,37 +5,20 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <string>
 #include <vector>
+
+#include "yaml_files.hpp"
 
 namespace formsim {
 namespace {
 
-namespace fs = std::filesystem;
-
-std::string emitterText(const YAML::Node& n) {
-  YAML::Emitter e;
-  e << n;
-  return e.c_str();
-}
+using yaml_files::emitterText;
 
 TEST(YamlWriter, SameTextAsTheEmitterForEveryYamlFileHere) {
-  int files = 0;
-  for (const char* dir : {"scenarios", "experiments", "tests/data"}) {
-    for (const auto& entry : fs::recursive_directory_iterator(fs::path(FORMSIM_SOURCE_DIR) / dir)) {
-      const std::string ext = entry.path().extension().string();
-      if (!entry.is_regular_file() || (ext != ".yaml" && ext != ".yml")) continue;
-      YAML::Node n;
-      try {
-        n = YAML::LoadFile(entry.path().string());
-      } catch (const YAML::Exception&) {
-        continue;  // an invalid case that does not even parse
-      }
-      ++files;
-      EXPECT_EQ(writeYaml(n), emitterText(n)) << entry.path();
-    }
-  }
+  const int files = yaml_files::forEachRepositoryYaml([](const auto& path, const YAML::Node& n) {
+    EXPECT_EQ(writeYaml(n), emitterText(n)) << path;
+  });
   EXPECT_GT(files, 100);
 }
 
