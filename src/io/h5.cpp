@@ -177,8 +177,8 @@ Handle typeOf(hid_t type_id, const std::string& what) {
   return make(type_id, H5Tclose, "type of " + what);
 }
 
-// How a dataset of `bytes` bytes is stored. An empty one takes libhdf5's default list, which it
-// shares instead of copying one into every dataset. One of at most kCompactBytes is compact: its
+// How a dataset of `bytes` bytes is stored (untimed, like every object formsim writes). An
+// empty one gets no storage of its own. One of at most kCompactBytes is compact: its
 // values live in its object header, which libhdf5 checksums like every header of this format
 // (version 2 headers, from the 1.8 floor of createFile), so it needs no chunk, chunk index or
 // filter of its own, and costs a third less to write. A larger one is chunked as `chunk` says
@@ -193,18 +193,31 @@ struct Chunking {
 };
 constexpr std::size_t kCompactBytes = 1024;
 
+// A creation list (of a file, group or dataset) whose objects record no times: libhdf5 would
+// stamp every object header with four clock times, so that two runs of one scenario and seed,
+// a second apart, wrote different bytes (every header and its checksum). Without them a file
+// is a function of what it holds.
+Handle untimedList(hid_t list_class, const std::string& what) {
+  Handle list = make(H5Pcreate(list_class), H5Pclose, what + " properties");
+  check(H5Pset_obj_track_times(id(list), 0), "untime " + what);
+  return list;
+}
+
 Handle creationList(std::size_t bytes, const Chunking& c, const std::string& name) {
-  if (bytes == 0) return Handle();
+  if (bytes == 0) {
+    static const Handle empty = untimedList(H5P_DATASET_CREATE, "dataset");
+    return borrow(empty);
+  }
   if (bytes <= kCompactBytes) {
     // One list for every compact dataset of the process (a swarm's run file has thousands).
     static const Handle compact = [&] {
-      Handle dcpl = make(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset properties");
+      Handle dcpl = untimedList(H5P_DATASET_CREATE, "dataset");
       check(H5Pset_layout(id(dcpl), H5D_COMPACT), "compact layout " + name);
       return dcpl;
     }();
     return borrow(compact);
   }
-  Handle dcpl = make(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset properties");
+  Handle dcpl = untimedList(H5P_DATASET_CREATE, "dataset");
   check(H5Pset_chunk(id(dcpl), c.rank, c.dims), "chunk " + name);
   if (c.shuffle) check(H5Pset_shuffle(id(dcpl)), "shuffle " + name);
   if (c.deflate) check(H5Pset_deflate(id(dcpl), 4), "compress " + name);
@@ -288,7 +301,8 @@ Handle createFile(const std::string& path) {
   // cache is full (a 1,000-robot run file: 46 MB of heap and 22,000 writes of 8-1,136 bytes).
   // Which bytes the file holds does not change, only when they are written.
   check(H5Pset_evict_on_close(id(fapl), 1), "set evict on close");
-  return make(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, id(fapl)), H5Fclose,
+  const Handle fcpl = untimedList(H5P_FILE_CREATE, "file");  // its root group's header
+  return make(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, id(fcpl), id(fapl)), H5Fclose,
               "file " + path + " for writing");
 }
 
@@ -312,7 +326,8 @@ void finish(Handle& file) {
 Handle createGroup(const Handle& parent, const std::string& name) {
   Handle lcpl = make(H5Pcreate(H5P_LINK_CREATE), H5Pclose, "link property list");
   check(H5Pset_create_intermediate_group(id(lcpl), 1), "set intermediate groups");
-  return make(H5Gcreate2(id(parent), name.c_str(), id(lcpl), H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
+  const Handle gcpl = untimedList(H5P_GROUP_CREATE, "group " + name);
+  return make(H5Gcreate2(id(parent), name.c_str(), id(lcpl), id(gcpl), H5P_DEFAULT), H5Gclose,
               "group " + name + " for writing");
 }
 
@@ -321,7 +336,7 @@ Handle createGroup(const Handle& parent, const std::string& name, std::size_t li
   // libhdf5 sizes a new group's header for 4 links of 8 bytes; one that holds more grows by a
   // continuation block per overflow, each a piece of metadata of its own. Past 8 links a group
   // moves them to a heap and a B-tree, so a larger estimate would only leave the header empty.
-  Handle gcpl = make(H5Pcreate(H5P_GROUP_CREATE), H5Pclose, "group creation property list");
+  Handle gcpl = untimedList(H5P_GROUP_CREATE, "group " + name);
   const auto clamp = [](std::size_t v, std::size_t hi) {
     return static_cast<unsigned>(std::min<std::size_t>(v, hi));
   };
@@ -431,13 +446,13 @@ double readDoubleAttr(const Handle& obj, const std::string& name) {
 
 namespace {
 // Creates the dataset `name` of `file_type` over `space`, writes `data` (from `mem_type`; none
-// when null), gives it `attrs` and closes it, checking its writes. Without a `dcpl` the dataset
-// takes libhdf5's default list, which it shares instead of copying one into every dataset.
+// when null) with the creation list `dcpl` (creationList), gives it `attrs` and closes it,
+// checking its writes.
 void writeDataset(const Handle& parent, const std::string& name, hid_t file_type, hid_t mem_type,
                   const Handle& space, const Handle& dcpl, const void* data,
                   const StringAttrs& attrs) {
-  Handle ds = make(H5Dcreate2(id(parent), name.c_str(), file_type, id(space), H5P_DEFAULT,
-                              dcpl.isOpen() ? id(dcpl) : H5P_DEFAULT, H5P_DEFAULT),
+  Handle ds = make(H5Dcreate2(id(parent), name.c_str(), file_type, id(space), H5P_DEFAULT, id(dcpl),
+                              H5P_DEFAULT),
                    H5Dclose, "dataset " + name);
   if (data != nullptr)
     check(H5Dwrite(id(ds), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write " + name);

@@ -514,5 +514,52 @@ TEST(RunFile, AFlippedByteInAMetricIsAnErrorNeverAnotherNumber) {
   EXPECT_GE(errors, 2 * metrics_checked) << flips << " flips";
 }
 
+// The version-2 object headers ("OHDR", version, flags) of an HDF5 file's bytes, and how many
+// of them record times (flag bit 5: access, modification, change and birth times follow).
+struct HeaderCount {
+  int headers = 0, timed = 0;
+};
+HeaderCount objectHeaders(const std::string& bytes) {
+  HeaderCount c;
+  for (std::size_t p = bytes.find("OHDR\x02"); p != std::string::npos && p + 5 < bytes.size();
+       p = bytes.find("OHDR\x02", p + 1)) {
+    ++c.headers;
+    if (static_cast<unsigned char>(bytes[p + 5]) & 0x20) ++c.timed;
+  }
+  return c;
+}
+
+// A file is a function of what it holds: no object header records when it was written, so two
+// runs of one scenario and seed write the same bytes whenever they run. Every writer: the run
+// file (its root, groups, scene, series and metrics) and the sweep file.
+TEST(RunFile, NoObjectRecordsWhenItWasWritten) {
+  const std::string dir = folder("untimed");
+  ControllerRegistry registry = builtinControllers();
+  LoadOptions options;
+  options.overrides = {"duration=2"};
+  const ScenarioSpec spec = loadScenario(
+      std::string(FORMSIM_SOURCE_DIR) + "/scenarios/eight_offset.yaml", options, registry);
+  const RunResult result = runScenario(spec, registry);
+  writeRunFile(dir + "/run.h5", spec, result, false);
+  const HeaderCount run = objectHeaders(slurp(dir + "/run.h5"));
+  EXPECT_GT(run.headers, 50);
+  EXPECT_EQ(run.timed, 0) << "of " << run.headers << " object headers";
+
+  SweepTable t;
+  t.attrs.experiment = "name: x\n";
+  t.attrs.experiment_hash = "abc";
+  t.attrs.run_count = 1;
+  t.param_keys = {"k"};
+  t.param_numeric = {true};
+  RunRow r;
+  r.status = RunStatus::ok;
+  r.params.push_back(SweepValue::fromNumber(1.0));
+  t.rows.push_back(r);
+  writeSweepFile(dir + "/s.h5", t);
+  const HeaderCount sweep = objectHeaders(slurp(dir + "/s.h5"));
+  EXPECT_GT(sweep.headers, 5);
+  EXPECT_EQ(sweep.timed, 0) << "of " << sweep.headers << " object headers";
+}
+
 }  // namespace
 }  // namespace formsim
