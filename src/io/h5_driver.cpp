@@ -23,9 +23,23 @@ struct Kept {
 
 // What a file needs beyond HDF5's part; behind a pointer, so that File is standard-layout and
 // HDF5's H5FD_t is at its start.
+// A file the driver creates is built in memory first, up to kImageBytes: libhdf5 writes a run
+// file of 1,000 robots in ~11,500 pieces (object headers, heaps, B-tree nodes, each on its own
+// when its object is closed), and as many system calls were a tenth of writing it. The image
+// goes to the file in one piece at each flush and at the close, where a failure is the file's
+// first error as a failed write is. Past the image, writes go to the file as they come.
+constexpr std::size_t kImageBytes = 64 << 20;
+constexpr std::size_t kBulkBytes = 64 << 10;
+
 struct State {
   std::vector<Kept> kept;     // in write order: a later one wins where they overlap
   std::size_t unflushed = 0;  // bytes written since the disk was last asked to take them
+  // Bytes [0, image.size()) of a created file: every write there went to the image, which holds
+  // them for reads too. It grows up to kImageBytes, and stops growing ("frozen") when memory
+  // for it runs out, or when the file was opened rather than created.
+  std::vector<unsigned char> image;
+  bool frozen = true;
+  std::size_t dirty_from = 0, dirty_to = 0;  // what of the image the file does not have yet
 };
 
 // Every this many bytes written, the kernel is asked to start writing them to the disk (and
@@ -84,6 +98,19 @@ void pushSystemError(const char* what, int error) {
            "%s: errno = %d, error message = '%s'", what, error, std::strerror(error));
 }
 
+// Writes `size` bytes at `addr` to the file, or records why it could not (the first error) and
+// keeps them for reads; -1 only when there is no memory left to keep them in.
+herr_t writeOut(File* f, haddr_t addr, size_t size, const unsigned char* in);
+
+// The part of the image the file does not have yet, written to it.
+void writeImage(File* f) {
+  State& s = *f->state;
+  if (s.dirty_from >= s.dirty_to) return;
+  // On failure the image still holds the bytes (writeOut keeps nothing it covers).
+  writeOut(f, s.dirty_from, s.dirty_to - s.dirty_from, s.image.data() + s.dirty_from);
+  s.dirty_from = s.dirty_to = 0;
+}
+
 H5FD_t* open(const char* name, unsigned flags, hid_t, haddr_t maxaddr) {
   if (maxaddr == 0 || maxaddr > kMaxAddr) return nullptr;
   int o = (flags & H5F_ACC_RDWR) ? O_RDWR : O_RDONLY;
@@ -110,6 +137,8 @@ H5FD_t* open(const char* name, unsigned flags, hid_t, haddr_t maxaddr) {
     return nullptr;
   }
   f->fd = fd;
+  // An empty file, new or truncated, is imaged; one with contents is read and written in place.
+  s->frozen = st.st_size != 0 || !(flags & H5F_ACC_RDWR);
   f->eof = static_cast<haddr_t>(st.st_size);
   f->device = st.st_dev;
   f->inode = st.st_ino;
@@ -127,6 +156,7 @@ H5FD_t* open(const char* name, unsigned flags, hid_t, haddr_t maxaddr) {
 
 herr_t close(H5FD_t* file) {
   File* f = self(file);
+  writeImage(f);
   if (::close(f->fd) != 0 && f->error == 0) f->error = errno;
   g_closing_error = f->error;
   closed(f);
@@ -165,9 +195,19 @@ herr_t getHandle(H5FD_t* file, hid_t, void** handle) {
   return 0;
 }
 
+herr_t flush(H5FD_t* file, hid_t, hbool_t) {
+  writeImage(self(file));
+  return 0;
+}
+
 herr_t read(H5FD_t* file, H5FD_mem_t, hid_t, haddr_t addr, size_t size, void* buffer) {
   File* f = self(file);
   auto* out = static_cast<unsigned char*>(buffer);
+  const std::vector<unsigned char>& image = f->state->image;
+  if (addr + size <= image.size()) {
+    std::memcpy(out, image.data() + addr, size);
+    return 0;
+  }
   // What is on the disk; past its end, zeros (as sec2 reads).
   for (size_t done = 0; done < size;) {
     const ssize_t n = ::pread(f->fd, out + done, size - done, static_cast<off_t>(addr + done));
@@ -182,18 +222,48 @@ herr_t read(H5FD_t* file, H5FD_mem_t, hid_t, haddr_t addr, size_t size, void* bu
     }
     done += static_cast<size_t>(n);
   }
-  // Then what was kept in memory over it.
+  // Then what was kept in memory over it, and the image, which holds every byte it covers.
   for (const Kept& k : f->state->kept) {
     const haddr_t from = std::max(addr, k.addr);
     const haddr_t to = std::min<haddr_t>(addr + size, k.addr + k.bytes.size());
     if (from < to) std::memcpy(out + (from - addr), k.bytes.data() + (from - k.addr), to - from);
   }
+  if (addr < image.size())
+    std::memcpy(out, image.data() + addr, std::min<haddr_t>(size, image.size() - addr));
   return 0;
 }
 
 herr_t write(H5FD_t* file, H5FD_mem_t, hid_t, haddr_t addr, size_t size, const void* buffer) {
   File* f = self(file);
   const auto* in = static_cast<const unsigned char*>(buffer);
+  State& s = *f->state;
+  // Bulk data (a chunk of a long series) is written best as it comes, and imaging it would only
+  // copy it once more through fresh memory: its first write past the image ends the image.
+  if (!s.frozen && size >= kBulkBytes && addr >= s.image.size()) s.frozen = true;
+  const std::size_t limit = s.frozen ? s.image.size() : kImageBytes;
+  if (addr < limit) {
+    const std::size_t part = std::min<haddr_t>(size, limit - addr);
+    if (s.image.size() < addr + part) {
+      try {
+        s.image.resize(addr + part);
+      } catch (const std::bad_alloc&) {
+        s.frozen = true;  // no more room: from here on, past the image, straight to the file
+        return write(file, H5FD_MEM_DEFAULT, H5P_DEFAULT, addr, size, buffer);
+      }
+    }
+    std::memcpy(s.image.data() + addr, in, part);
+    s.dirty_from = s.dirty_from < s.dirty_to ? std::min<std::size_t>(s.dirty_from, addr) : addr;
+    s.dirty_to = std::max<std::size_t>(s.dirty_to, addr + part);
+    f->eof = std::max<haddr_t>(f->eof, addr + part);
+    if (part == size) return 0;
+    addr += part;
+    in += part;
+    size -= part;
+  }
+  return writeOut(f, addr, size, in);
+}
+
+herr_t writeOut(File* f, haddr_t addr, size_t size, const unsigned char* in) {
   for (size_t done = 0; f->error == 0 && done < size;) {
     const ssize_t n = ::pwrite(f->fd, in + done, size - done, static_cast<off_t>(addr + done));
     if (n < 0 && errno == EINTR) continue;
@@ -213,18 +283,21 @@ herr_t write(H5FD_t* file, H5FD_mem_t, hid_t, haddr_t addr, size_t size, const v
       return 0;
     }
   }
-  // Failed now or before: keep it, so that libhdf5 reads back what it wrote.
+  f->eof = std::max<haddr_t>(f->eof, addr + size);
+  // Failed now or before: what the image holds stays there for reads; the rest is kept, so
+  // that libhdf5 reads back what it wrote.
+  if (addr + size <= f->state->image.size()) return 0;
   try {
     f->state->kept.push_back({addr, std::vector<unsigned char>(in, in + size)});
   } catch (const std::bad_alloc&) {
     return -1;  // nothing left to keep it in: libhdf5's own error path, the last resort
   }
-  f->eof = std::max<haddr_t>(f->eof, addr + size);
   return 0;
 }
 
 herr_t truncate(H5FD_t* file, hid_t, hbool_t closing) {
   File* f = self(file);
+  writeImage(f);
   if (f->eoa == f->eof) return 0;
   if (f->error == 0 && ::ftruncate(f->fd, static_cast<off_t>(f->eoa)) != 0) f->error = errno;
   f->eof = f->eoa;
@@ -248,6 +321,7 @@ H5FD_class_t makeClass() {
   c.read = read;
   c.write = write;
   c.truncate = truncate;
+  c.flush = flush;
   // One free list per kind of data, as sec2 (H5FD_FLMAP_DICHOTOMY).
   const H5FD_mem_t map[H5FD_MEM_NTYPES] = H5FD_FLMAP_DICHOTOMY;
   std::copy(std::begin(map), std::end(map), std::begin(c.fl_map));

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
@@ -512,6 +513,55 @@ TEST(RunFile, AFlippedByteInAMetricIsAnErrorNeverAnotherNumber) {
   // Both flips of each metric's own bytes at least; other places holding the same bytes may be
   // checksummed data too.
   EXPECT_GE(errors, 2 * metrics_checked) << flips << " flips";
+}
+
+// The file driver builds a new file's many small pieces in memory and writes them at the end;
+// bulk data (chunks of 64 KB and more) ends that and goes to the file as it comes, and what is
+// written after it, into the part held in memory or past it, goes where it belongs. Every value
+// reads back, every checksum holds, and the same file reopened and added to keeps all of it.
+TEST(HdfFile, SmallPiecesAroundBulkDataReadBackAsWritten) {
+  const std::string path = folder("image") + "/f.h5";
+  const auto small = [](int g) {
+    std::vector<double> m(30);
+    for (std::size_t i = 0; i < m.size(); ++i) m[i] = g * 100.0 + static_cast<double>(i);
+    return m;
+  };
+  std::vector<double> bulk(60000 * 3);
+  for (std::size_t i = 0; i < bulk.size(); ++i) bulk[i] = std::sin(static_cast<double>(i));
+  {
+    h5::Handle file = h5::createFile(path);
+    for (int g = 0; g < 600; ++g) {
+      if (g == 300) h5::writeMatrix(file, "bulk", bulk, 60000, 3, false, {});
+      const h5::Handle group = h5::createGroup(file, std::string("g").append(std::to_string(g)));
+      h5::writeScalar(group, "v", g);
+      h5::writeMatrix(group, "m", small(g), 10, 3, false, {});
+    }
+    // A header written before the bulk data, changed after it.
+    h5::writeAttr(h5::openGroup(file, "g0"), "late", std::string("after the bulk data"));
+    h5::finish(file);
+  }
+  const auto check = [&](int groups) {
+    EXPECT_NO_THROW(h5::readEveryObject(path));
+    const h5::Handle file = h5::openFile(path, false);
+    EXPECT_EQ(h5::readDoubles(file, "bulk"), bulk);
+    for (int g = 0; g < groups; ++g) {
+      const h5::Handle group = h5::openGroup(file, std::string("g").append(std::to_string(g)));
+      ASSERT_EQ(h5::readDoubles(group, "v"), std::vector<double>{static_cast<double>(g)}) << g;
+      ASSERT_EQ(h5::readDoubles(group, "m"), small(g)) << g;
+    }
+    EXPECT_EQ(h5::readStringAttr(h5::openGroup(file, "g0"), "late"), "after the bulk data");
+  };
+  check(600);
+  {
+    h5::Handle file = h5::openFile(path, true);
+    for (int g = 600; g < 700; ++g) {
+      const h5::Handle group = h5::createGroup(file, std::string("g").append(std::to_string(g)));
+      h5::writeScalar(group, "v", g);
+      h5::writeMatrix(group, "m", small(g), 10, 3, false, {});
+    }
+    h5::finish(file);
+  }
+  check(700);
 }
 
 // The version-2 object headers ("OHDR", version, flags) of an HDF5 file's bytes, and how many
