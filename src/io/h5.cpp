@@ -315,6 +315,7 @@ void flush(const Handle& file) { check(H5Fflush(id(file), H5F_SCOPE_GLOBAL), "fl
 
 void finish(Handle& file) {
   flush(file);
+  writeImage(id(file));
   checkWrites(id(file), "write the file");
   takeClosingError();
   check(Access::close(file), "close the file");

@@ -33,7 +33,8 @@ class Handle {
 bool isHdf5File(const std::string& path);
 Handle createFile(const std::string& path);  ///< truncates
 Handle openFile(const std::string& path, bool writable);
-/// Writes everything buffered for `file` to the operating system (not yet to the disk).
+/// Writes what libhdf5 buffers for `file` out of its caches: to the operating system, but for
+/// a new file's small pieces, which the file driver keeps in memory until finish (or the close).
 void flush(const Handle& file);
 /// Flushes and closes a file being written; throws when either fails (a full disk, EIO), so
 /// that a writer never renames a file whose last bytes were lost into place.

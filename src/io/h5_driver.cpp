@@ -21,16 +21,18 @@ struct Kept {
   std::vector<unsigned char> bytes;
 };
 
-// What a file needs beyond HDF5's part; behind a pointer, so that File is standard-layout and
-// HDF5's H5FD_t is at its start.
 // A file the driver creates is built in memory first, up to kImageBytes: libhdf5 writes a run
 // file of 1,000 robots in ~11,500 pieces (object headers, heaps, B-tree nodes, each on its own
-// when its object is closed), and as many system calls were a tenth of writing it. The image
-// goes to the file in one piece at each flush and at the close, where a failure is the file's
-// first error as a failed write is. Past the image, writes go to the file as they come.
+// when its object is closed), and as many system calls were a fifth of writing it. The image
+// goes to the file in one piece when the writer finishes the file (writeImage) or closes it,
+// where a failure is the file's first error, as a failed write is; libhdf5's own flushes on
+// the way (a run file's every 64 robots) leave it in memory, or each would write it all again.
+// Past the image, writes go to the file as they come.
 constexpr std::size_t kImageBytes = 64 << 20;
 constexpr std::size_t kBulkBytes = 64 << 10;
 
+// What a file needs beyond HDF5's part; behind a pointer, so that File is standard-layout and
+// HDF5's H5FD_t is at its start.
 struct State {
   std::vector<Kept> kept;     // in write order: a later one wins where they overlap
   std::size_t unflushed = 0;  // bytes written since the disk was last asked to take them
@@ -103,7 +105,7 @@ void pushSystemError(const char* what, int error) {
 herr_t writeOut(File* f, haddr_t addr, size_t size, const unsigned char* in);
 
 // The part of the image the file does not have yet, written to it.
-void writeImage(File* f) {
+void writeImagePart(File* f) {
   State& s = *f->state;
   if (s.dirty_from >= s.dirty_to) return;
   // On failure the image still holds the bytes (writeOut keeps nothing it covers).
@@ -156,7 +158,7 @@ H5FD_t* open(const char* name, unsigned flags, hid_t, haddr_t maxaddr) {
 
 herr_t close(H5FD_t* file) {
   File* f = self(file);
-  writeImage(f);
+  writeImagePart(f);
   if (::close(f->fd) != 0 && f->error == 0) f->error = errno;
   g_closing_error = f->error;
   closed(f);
@@ -192,11 +194,6 @@ haddr_t getEof(const H5FD_t* file, H5FD_mem_t) { return self(file)->eof; }
 
 herr_t getHandle(H5FD_t* file, hid_t, void** handle) {
   *handle = file;
-  return 0;
-}
-
-herr_t flush(H5FD_t* file, hid_t, hbool_t) {
-  writeImage(self(file));
   return 0;
 }
 
@@ -297,7 +294,6 @@ herr_t writeOut(File* f, haddr_t addr, size_t size, const unsigned char* in) {
 
 herr_t truncate(H5FD_t* file, hid_t, hbool_t closing) {
   File* f = self(file);
-  writeImage(f);
   if (f->eoa == f->eof) return 0;
   if (f->error == 0 && ::ftruncate(f->fd, static_cast<off_t>(f->eoa)) != 0) f->error = errno;
   f->eof = f->eoa;
@@ -321,7 +317,6 @@ H5FD_class_t makeClass() {
   c.read = read;
   c.write = write;
   c.truncate = truncate;
-  c.flush = flush;
   // One free list per kind of data, as sec2 (H5FD_FLMAP_DICHOTOMY).
   const H5FD_mem_t map[H5FD_MEM_NTYPES] = H5FD_FLMAP_DICHOTOMY;
   std::copy(std::begin(map), std::end(map), std::begin(c.fl_map));
@@ -346,6 +341,20 @@ int writeError(hid_t obj) {
       H5Fget_vfd_handle(file, H5P_DEFAULT, &handle) >= 0 && handle != nullptr ? errorOf(handle) : 0;
   H5Fclose(file);
   return error;
+}
+
+void writeImage(hid_t file_object) {
+  const hid_t file = H5Iget_file_id(file_object);
+  if (file < 0) return;
+  void* handle = nullptr;
+  File* f = nullptr;
+  if (H5Fget_vfd_handle(file, H5P_DEFAULT, &handle) >= 0 && handle != nullptr) {
+    const std::lock_guard<std::mutex> lock(g_open_mutex);
+    for (const File* o : g_open)
+      if (static_cast<const void*>(o) == handle) f = const_cast<File*>(o);
+  }
+  if (f != nullptr) writeImagePart(f);
+  H5Fclose(file);
 }
 
 int takeClosingError() {
