@@ -1,20 +1,37 @@
 #include "config/yaml_writer.hpp"
 
-#include <ostream>
 #include <unordered_set>
+
+namespace formsim {
+namespace {
+
+// A scalar's text that the emitter writes as it is, placed like every scalar (Write(std::string)
+// would first run its format checks over it).
+struct Verbatim {
+  const std::string& text;
+};
+
+}  // namespace
+}  // namespace formsim
+
+// yaml-cpp's WriteStreamable places a scalar, streams the value into a std::stringstream made
+// for it and writes that stream's text: a third of writing a swarm's resolved scenario went to
+// making those streams. A Verbatim is its text already: placed the same way (PrepareNode,
+// StartedScalar, as the template does), it goes to the emitter's stream directly. The bytes are
+// the template's own (tests/unit/config: every file here and every scalar kind, against the
+// emitter's writing of the same tree).
+template <>
+YAML::Emitter& YAML::Emitter::WriteStreamable<formsim::Verbatim>(formsim::Verbatim value) {
+  if (!good()) return *this;
+  PrepareNode(EmitterNodeType::Scalar);
+  m_stream << value.text;
+  StartedScalar();
+  return *this;
+}
 
 namespace formsim {
 
 namespace {
-
-// Streamed by Emitter::WriteStreamable, which places a scalar like Write(std::string) does but
-// writes it as it is. The conversion only lets the template's floating-point branch (NaN and
-// infinity spelling) compile; it is never taken for a type that is not floating-point.
-struct Verbatim {
-  const std::string& text;
-  explicit(false) operator double() const { return 0.0; }
-};
-std::ostream& operator<<(std::ostream& out, const Verbatim& v) { return out << v.text; }
 
 bool nameChar(char c) {
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
