@@ -296,15 +296,21 @@ TEST(SweepFile, ReadsOldVariableLengthStringFiles) {
   EXPECT_NO_THROW(checkSweepFile(old));
 }
 
-// New files hold fixed-length strings only: nothing in them goes through the global heap.
-TEST(SweepFile, WritesFixedLengthStringsThatReadBack) {
-  const std::string dir = folder("fixed");
+// A sweep table of `runs` runs over one parameter "k", its rows left to the caller.
+SweepTable oneParameterTable(std::uint64_t runs, bool numeric) {
   SweepTable t;
   t.attrs.experiment = "name: x\n";
   t.attrs.experiment_hash = "abc";
-  t.attrs.run_count = 2;
+  t.attrs.run_count = runs;
   t.param_keys = {"k"};
-  t.param_numeric = {false};
+  t.param_numeric = {numeric};
+  return t;
+}
+
+// New files hold fixed-length strings only: nothing in them goes through the global heap.
+TEST(SweepFile, WritesFixedLengthStringsThatReadBack) {
+  const std::string dir = folder("fixed");
+  SweepTable t = oneParameterTable(2, false);
   for (std::uint64_t i = 0; i < 2; ++i) {
     RunRow r;
     r.index = i;
@@ -459,17 +465,22 @@ TEST(RunFile, AScenarioOfHundredsOfRobotsIsWrittenWhole) {
   EXPECT_EQ(readSweepFile(dir + "/s.h5").attrs.experiment, t.attrs.experiment);
 }
 
+// Runs the shipped scenario `name` for `seconds` and writes its run file to `path`.
+void writeShortRun(const std::string& name, const std::string& seconds, const std::string& path) {
+  ControllerRegistry registry = builtinControllers();
+  LoadOptions options;
+  options.overrides = {"duration=" + seconds};
+  const ScenarioSpec spec = loadScenario(
+      std::string(FORMSIM_SOURCE_DIR) + "/scenarios/" + name + ".yaml", options, registry);
+  writeRunFile(path, spec, runScenario(spec, registry), false);
+}
+
 // Every value a run file holds is checksummed, the scalar metrics too: a metric's 8 bytes live in
 // its dataset's object header (compact), which HDF5 checksums, so a flipped byte there is an
 // error for every reader, never another number read silently (docs/hdf5_layout.md).
 TEST(RunFile, AFlippedByteInAMetricIsAnErrorNeverAnotherNumber) {
   const std::string dir = folder("flipped");
-  ControllerRegistry registry = builtinControllers();
-  LoadOptions options;
-  options.overrides = {"duration=3"};
-  const ScenarioSpec spec = loadScenario(
-      std::string(FORMSIM_SOURCE_DIR) + "/scenarios/eight_distance.yaml", options, registry);
-  writeRunFile(dir + "/run.h5", spec, runScenario(spec, registry), false);
+  writeShortRun("eight_distance", "3", dir + "/run.h5");
   const RunFileInfo intact = readRunFile(dir + "/run.h5");
   const std::string bytes = slurp(dir + "/run.h5");
   int metrics_checked = 0, flips = 0, errors = 0;
@@ -584,23 +595,12 @@ HeaderCount objectHeaders(const std::string& bytes) {
 // file (its root, groups, scene, series and metrics) and the sweep file.
 TEST(RunFile, NoObjectRecordsWhenItWasWritten) {
   const std::string dir = folder("untimed");
-  ControllerRegistry registry = builtinControllers();
-  LoadOptions options;
-  options.overrides = {"duration=2"};
-  const ScenarioSpec spec = loadScenario(
-      std::string(FORMSIM_SOURCE_DIR) + "/scenarios/eight_offset.yaml", options, registry);
-  const RunResult result = runScenario(spec, registry);
-  writeRunFile(dir + "/run.h5", spec, result, false);
+  writeShortRun("eight_offset", "2", dir + "/run.h5");
   const HeaderCount run = objectHeaders(slurp(dir + "/run.h5"));
   EXPECT_GT(run.headers, 50);
   EXPECT_EQ(run.timed, 0) << "of " << run.headers << " object headers";
 
-  SweepTable t;
-  t.attrs.experiment = "name: x\n";
-  t.attrs.experiment_hash = "abc";
-  t.attrs.run_count = 1;
-  t.param_keys = {"k"};
-  t.param_numeric = {true};
+  SweepTable t = oneParameterTable(1, true);
   RunRow r;
   r.status = RunStatus::ok;
   r.params.push_back(SweepValue::fromNumber(1.0));
