@@ -21,6 +21,15 @@ ResolvedTree::Node scalar(std::string text) {
   return n;
 }
 
+// A list of scalars, written [a, b] (flow) or as a block.
+std::uint32_t addList(ResolvedTree& t, std::vector<std::string> items, bool flow) {
+  ResolvedTree::Node list;
+  list.kind = flow ? Kind::kFlowList : Kind::kList;
+  list.items.reserve(items.size());
+  for (std::string& item : items) list.items.push_back(add(t, scalar(std::move(item))));
+  return add(t, std::move(list));
+}
+
 YAML::Node toYamlNode(const ResolvedTree& t, std::uint32_t i) {
   const ResolvedTree::Node& n = t.nodes[i];
   switch (n.kind) {
@@ -74,11 +83,7 @@ void ResolvedMap::putScalar(const std::string& key, std::string text, bool may_e
 void ResolvedMap::putList(const std::string& key, std::vector<std::string> items, bool flow,
                           bool may_exist) {
   if (!tree_) return;
-  ResolvedTree::Node list;
-  list.kind = flow ? Kind::kFlowList : Kind::kList;
-  list.items.reserve(items.size());
-  for (std::string& item : items) list.items.push_back(add(*tree_, scalar(std::move(item))));
-  put(key, add(*tree_, std::move(list)), may_exist);
+  put(key, addList(*tree_, std::move(items), flow), may_exist);
 }
 
 void ResolvedMap::putLists(const std::string& key,
@@ -86,12 +91,8 @@ void ResolvedMap::putLists(const std::string& key,
   if (!tree_) return;
   ResolvedTree::Node list;
   list.kind = Kind::kList;
-  for (const std::vector<std::string>& inner : items) {
-    ResolvedTree::Node flow;
-    flow.kind = Kind::kFlowList;
-    for (const std::string& item : inner) flow.items.push_back(add(*tree_, scalar(item)));
-    list.items.push_back(add(*tree_, std::move(flow)));
-  }
+  for (const std::vector<std::string>& inner : items)
+    list.items.push_back(addList(*tree_, inner, true));
   put(key, add(*tree_, std::move(list)), may_exist);
 }
 

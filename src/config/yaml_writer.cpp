@@ -50,6 +50,14 @@ bool plainAsItIs(const std::string& s) {
   return true;
 }
 
+// A scalar as the emitter writes it: as it is where it would be plain and unchanged.
+void emitScalar(YAML::Emitter& e, const std::string& text) {
+  if (plainAsItIs(text))
+    e.WriteStreamable(Verbatim{text});
+  else
+    e << text;
+}
+
 // The calls yaml-cpp's EmitFromEvents makes for the events of a node (NodeEvents), in order.
 // Returns false, having written a part, where the emitter would not write what this walk does:
 // a node reached twice (an alias), an undefined node, a tag of its own. A node's identity is
@@ -65,10 +73,7 @@ bool emit(YAML::Emitter& e, const YAML::Node& n, std::unordered_set<const void*>
       e << YAML::Null;
       return true;
     case YAML::NodeType::Scalar:
-      if (plainAsItIs(n.Scalar()))
-        e.WriteStreamable(Verbatim{n.Scalar()});
-      else
-        e << n.Scalar();
+      emitScalar(e, n.Scalar());
       return true;
     case YAML::NodeType::Sequence:
     case YAML::NodeType::Map: {
@@ -106,10 +111,7 @@ bool emit(YAML::Emitter& e, const ResolvedTree& t, std::uint32_t i,
   const ResolvedTree::Node& n = t.nodes[i];
   switch (n.kind) {
     case Kind::kScalar:
-      if (plainAsItIs(n.text))
-        e.WriteStreamable(Verbatim{n.text});
-      else
-        e << n.text;
+      emitScalar(e, n.text);
       return true;
     case Kind::kYaml:
       return emit(e, t.yaml[n.yaml], seen);
@@ -128,10 +130,7 @@ bool emit(YAML::Emitter& e, const ResolvedTree& t, std::uint32_t i,
       e << YAML::BeginMap;
       for (std::size_t k = 0; k < n.keys.size(); ++k) {
         e << YAML::Key;
-        if (plainAsItIs(n.keys[k]))
-          e.WriteStreamable(Verbatim{n.keys[k]});
-        else
-          e << n.keys[k];
+        emitScalar(e, n.keys[k]);
         e << YAML::Value;
         if (!emit(e, t, n.items[k], seen)) return false;
       }

@@ -80,14 +80,6 @@ void closed(const File* f) {
   g_open.erase(std::remove(g_open.begin(), g_open.end(), f), g_open.end());
 }
 
-// The first write error of `handle` when it is one of this driver's open files, else 0.
-int errorOf(const void* handle) {
-  const std::lock_guard<std::mutex> lock(g_open_mutex);
-  for (const File* f : g_open)
-    if (static_cast<const void*>(f) == handle) return f->error;
-  return 0;
-}
-
 // The same limit as sec2: the largest offset an off_t holds.
 constexpr haddr_t kMaxAddr = (static_cast<haddr_t>(1) << (8 * sizeof(off_t) - 1)) - 1;
 
@@ -332,30 +324,32 @@ hid_t guardedDriver() {
   return id;
 }
 
-int writeError(hid_t obj) {
+namespace {
+// Calls use(f) with the File behind `obj` (any object of a file) when this driver opened it.
+template <class Use>
+void withOwnFile(hid_t obj, Use use) {
   const hid_t file = H5Iget_file_id(obj);
-  if (file < 0) return 0;
+  if (file < 0) return;
   // The access list is only read by the family and multi drivers; this one ignores it.
   void* handle = nullptr;
-  const int error =
-      H5Fget_vfd_handle(file, H5P_DEFAULT, &handle) >= 0 && handle != nullptr ? errorOf(handle) : 0;
+  File* own = nullptr;
+  if (H5Fget_vfd_handle(file, H5P_DEFAULT, &handle) >= 0 && handle != nullptr) {
+    const std::lock_guard<std::mutex> lock(g_open_mutex);
+    for (const File* f : g_open)
+      if (static_cast<const void*>(f) == handle) own = const_cast<File*>(f);
+  }
+  if (own != nullptr) use(own);
   H5Fclose(file);
+}
+}  // namespace
+
+int writeError(hid_t obj) {
+  int error = 0;
+  withOwnFile(obj, [&](const File* f) { error = f->error; });
   return error;
 }
 
-void writeImage(hid_t file_object) {
-  const hid_t file = H5Iget_file_id(file_object);
-  if (file < 0) return;
-  void* handle = nullptr;
-  File* f = nullptr;
-  if (H5Fget_vfd_handle(file, H5P_DEFAULT, &handle) >= 0 && handle != nullptr) {
-    const std::lock_guard<std::mutex> lock(g_open_mutex);
-    for (const File* o : g_open)
-      if (static_cast<const void*>(o) == handle) f = const_cast<File*>(o);
-  }
-  if (f != nullptr) writeImagePart(f);
-  H5Fclose(file);
-}
+void writeImage(hid_t file_object) { withOwnFile(file_object, writeImagePart); }
 
 int takeClosingError() {
   const int error = g_closing_error;
