@@ -26,7 +26,7 @@ struct Kept {
 // when its object is closed), and as many system calls were a fifth of writing it. The image
 // goes to the file in one piece when the writer finishes the file (writeImage) or closes it,
 // where a failure is the file's first error, as a failed write is; libhdf5's own flushes on
-// the way (a run file's every 64 robots) leave it in memory, or each would write it all again.
+// the way (a run file's every 8 robots) leave it in memory, or each would write it all again.
 // Past the image, writes go to the file as they come.
 constexpr std::size_t kImageBytes = 64 << 20;
 constexpr std::size_t kBulkBytes = 64 << 10;

@@ -55,8 +55,9 @@ void writeRunGroup(const h5::Handle& group, const RunResult& result, bool compre
   for (const RobotResult& r : result.robots) {
     // Closing an object walks every dirty entry of libhdf5's metadata cache to flush its own
     // (evict-on-close), and the links of /robots and /metrics keep adding some: writing them
-    // out every 64 robots keeps that walk short.
-    if (++written % 64 == 0) h5::flush(group);
+    // out every 8 robots keeps that walk short. A flush costs no system call while the driver
+    // images the file (io/h5_driver.cpp), so it can come often.
+    if (++written % 8 == 0) h5::flush(group);
     if (!robots.isOpen()) robots = h5::createGroup(group, "robots");
     const std::size_t links = r.series.size() + !r.path_xy.empty() + r.contact_time.has_value() +
                               r.waiting.has_value() + 4 * r.particle_clouds.has_value();
