@@ -8,39 +8,50 @@ namespace {
 
 using Kind = ResolvedTree::Kind;
 
+// Indices and offsets are 32-bit: a tree that large (4 GB of text) was never read from YAML.
 std::uint32_t add(ResolvedTree& t, ResolvedTree::Node node) {
-  // Indices are 32-bit: a tree that large (4 billion values) was never read from YAML.
-  t.nodes.push_back(std::move(node));
+  t.nodes.push_back(node);
   return static_cast<std::uint32_t>(t.nodes.size() - 1);
 }
 
-ResolvedTree::Node scalar(std::string text) {
-  ResolvedTree::Node n;
-  n.kind = Kind::kScalar;
-  n.text = std::move(text);
-  return n;
+ResolvedTree::Text addText(ResolvedTree& t, std::string_view text) {
+  const ResolvedTree::Text span{static_cast<std::uint32_t>(t.chars.size()),
+                                static_cast<std::uint32_t>(text.size())};
+  t.chars.append(text);
+  return span;
+}
+
+std::uint32_t addScalar(ResolvedTree& t, std::string_view text) {
+  const ResolvedTree::Text span = addText(t, text);
+  return add(t, {Kind::kScalar, span.at, span.size});
+}
+
+// A list of the nodes `items`, its items kept side by side.
+std::uint32_t addItems(ResolvedTree& t, Kind kind, const std::vector<std::uint32_t>& items) {
+  const auto at = static_cast<std::uint32_t>(t.items.size());
+  t.items.insert(t.items.end(), items.begin(), items.end());
+  return add(t, {kind, at, static_cast<std::uint32_t>(items.size())});
 }
 
 // A list of scalars, written [a, b] (flow) or as a block.
-std::uint32_t addList(ResolvedTree& t, std::vector<std::string> items, bool flow) {
-  ResolvedTree::Node list;
-  list.kind = flow ? Kind::kFlowList : Kind::kList;
-  list.items.reserve(items.size());
-  for (std::string& item : items) list.items.push_back(add(t, scalar(std::move(item))));
-  return add(t, std::move(list));
+std::uint32_t addList(ResolvedTree& t, const std::vector<std::string>& items, bool flow) {
+  std::vector<std::uint32_t> scalars;
+  scalars.reserve(items.size());
+  for (const std::string& item : items) scalars.push_back(addScalar(t, item));
+  return addItems(t, flow ? Kind::kFlowList : Kind::kList, scalars);
 }
 
 YAML::Node toYamlNode(const ResolvedTree& t, std::uint32_t i) {
   const ResolvedTree::Node& n = t.nodes[i];
   switch (n.kind) {
     case Kind::kScalar:
-      return YAML::Node(n.text);
+      return YAML::Node(std::string(t.text(n)));
     case Kind::kYaml:
-      return t.yaml[n.yaml];
+      return t.yaml[n.a];
     case Kind::kList:
     case Kind::kFlowList: {
       YAML::Node seq(YAML::NodeType::Sequence);
-      for (const std::uint32_t c : n.items) seq.push_back(toYamlNode(t, c));
+      for (std::uint32_t k = 0; k < n.b; ++k) seq.push_back(toYamlNode(t, t.items[n.a + k]));
       if (n.kind == Kind::kFlowList) seq.SetStyle(YAML::EmitterStyle::Flow);
       return seq;
     }
@@ -48,8 +59,8 @@ YAML::Node toYamlNode(const ResolvedTree& t, std::uint32_t i) {
       break;
   }
   YAML::Node map(YAML::NodeType::Map);
-  for (std::size_t k = 0; k < n.keys.size(); ++k)
-    map.force_insert(n.keys[k], toYamlNode(t, n.items[k]));
+  for (std::uint32_t e = n.a; e != ResolvedTree::kNone; e = t.entries[e].next)
+    map.force_insert(std::string(t.text(t.entries[e].key)), toYamlNode(t, t.entries[e].value));
   return map;
 }
 
@@ -61,48 +72,49 @@ ResolvedMap ResolvedMap::root() {
   return ResolvedMap(std::move(tree), 0);
 }
 
-std::size_t ResolvedMap::size() const { return tree_ ? tree_->nodes[index_].keys.size() : 0; }
+std::size_t ResolvedMap::size() const { return tree_ ? tree_->nodes[index_].count : 0; }
 
 void ResolvedMap::put(const std::string& key, std::uint32_t value, bool may_exist) {
-  ResolvedTree::Node& map = tree_->nodes[index_];
+  ResolvedTree& t = *tree_;
   if (may_exist)
-    for (std::size_t k = 0; k < map.keys.size(); ++k)
-      if (map.keys[k] == key) {
-        map.items[k] = value;  // the entry keeps its place; its old value is left unreferenced
+    for (std::uint32_t e = t.nodes[index_].a; e != ResolvedTree::kNone; e = t.entries[e].next)
+      if (t.text(t.entries[e].key) == key) {
+        t.entries[e].value = value;  // the entry keeps its place; its old value is unreferenced
         return;
       }
-  map.keys.push_back(key);
-  map.items.push_back(value);
+  const auto entry = static_cast<std::uint32_t>(t.entries.size());
+  t.entries.push_back({addText(t, key), value, ResolvedTree::kNone});
+  ResolvedTree::Node& map = t.nodes[index_];
+  (map.count == 0 ? map.a : t.entries[map.b].next) = entry;
+  map.b = entry;
+  ++map.count;
 }
 
-void ResolvedMap::putScalar(const std::string& key, std::string text, bool may_exist) {
+void ResolvedMap::putScalar(const std::string& key, std::string_view text, bool may_exist) {
   if (!tree_) return;
-  put(key, add(*tree_, scalar(std::move(text))), may_exist);
+  put(key, addScalar(*tree_, text), may_exist);
 }
 
-void ResolvedMap::putList(const std::string& key, std::vector<std::string> items, bool flow,
+void ResolvedMap::putList(const std::string& key, const std::vector<std::string>& items, bool flow,
                           bool may_exist) {
   if (!tree_) return;
-  put(key, addList(*tree_, std::move(items), flow), may_exist);
+  put(key, addList(*tree_, items, flow), may_exist);
 }
 
 void ResolvedMap::putLists(const std::string& key,
                            const std::vector<std::vector<std::string>>& items, bool may_exist) {
   if (!tree_) return;
-  ResolvedTree::Node list;
-  list.kind = Kind::kList;
-  for (const std::vector<std::string>& inner : items)
-    list.items.push_back(addList(*tree_, inner, true));
-  put(key, add(*tree_, std::move(list)), may_exist);
+  std::vector<std::uint32_t> lists;
+  lists.reserve(items.size());
+  for (const std::vector<std::string>& inner : items) lists.push_back(addList(*tree_, inner, true));
+  put(key, addItems(*tree_, Kind::kList, lists), may_exist);
 }
 
 void ResolvedMap::putYaml(const std::string& key, YAML::Node copy, bool may_exist) {
   if (!tree_) return;
-  ResolvedTree::Node n;
-  n.kind = Kind::kYaml;
-  n.yaml = static_cast<std::uint32_t>(tree_->yaml.size());
+  const auto index = static_cast<std::uint32_t>(tree_->yaml.size());
   tree_->yaml.push_back(std::move(copy));
-  put(key, add(*tree_, std::move(n)), may_exist);
+  put(key, add(*tree_, {Kind::kYaml, index}), may_exist);
 }
 
 ResolvedMap ResolvedMap::putMap(const std::string& key, bool may_exist) {

@@ -14,22 +14,40 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace formsim {
 
-/// The arena of a tree; node 0 is its top map.
+/// The arena of a tree; node 0 is its top map. Every text (scalars and keys) is a span of one
+/// string and every node and map entry 16 bytes: a 1,000-robot scenario's tree holds ~100,000
+/// scalars, and with a std::string and two vectors a node (96 bytes) it was the largest block
+/// of memory a run touched (9 MB), each page of it first zeroed by the kernel.
 struct ResolvedTree {
   enum class Kind : std::uint8_t { kMap, kList, kFlowList, kScalar, kYaml };
+  static constexpr std::uint32_t kNone = ~std::uint32_t{0};
+  struct Text {
+    std::uint32_t at = 0, size = 0;  // in `chars`
+  };
   struct Node {
     Kind kind = Kind::kMap;
-    std::string text;                  // kScalar: the scalar's text
-    std::vector<std::string> keys;     // kMap: the entries' keys, in order
-    std::vector<std::uint32_t> items;  // kMap: the entries' values (beside keys); lists: items
-    std::uint32_t yaml = 0;            // kYaml: the copy's index in `yaml`
+    // kScalar: its text's span in `chars`; kList, kFlowList: the span of its items in `items`;
+    // kMap: its first and last entries (kNone while empty) and how many; kYaml: `yaml`'s index.
+    std::uint32_t a = kNone, b = kNone, count = 0;
   };
+  struct Entry {
+    Text key;
+    std::uint32_t value = 0;     // a node
+    std::uint32_t next = kNone;  // the map's next entry
+  };
+  std::string chars;
   std::vector<Node> nodes;
+  std::vector<Entry> entries;
+  std::vector<std::uint32_t> items;
   std::vector<YAML::Node> yaml;
+
+  std::string_view text(Text t) const { return std::string_view(chars).substr(t.at, t.size); }
+  std::string_view text(const Node& scalar) const { return text(Text{scalar.a, scalar.b}); }
 };
 
 /// A map of a resolved tree, or of none: a default one keeps nothing (a reader whose output no
@@ -46,9 +64,10 @@ class ResolvedMap {
 
   // Each put gives `key` its value: in place of the value of an earlier entry of that key when
   // `may_exist` (a linear search), else as a new last entry.
-  void putScalar(const std::string& key, std::string text, bool may_exist);
+  void putScalar(const std::string& key, std::string_view text, bool may_exist);
   /// A list of scalars, written [a, b] (flow) or as a block.
-  void putList(const std::string& key, std::vector<std::string> items, bool flow, bool may_exist);
+  void putList(const std::string& key, const std::vector<std::string>& items, bool flow,
+               bool may_exist);
   /// A block list of flow lists (points [x, y]).
   void putLists(const std::string& key, const std::vector<std::vector<std::string>>& items,
                 bool may_exist);

@@ -1,5 +1,6 @@
 #include "config/yaml_writer.hpp"
 
+#include <string_view>
 #include <unordered_set>
 
 namespace formsim {
@@ -8,7 +9,7 @@ namespace {
 // A scalar's text that the emitter writes as it is, placed like every scalar (Write(std::string)
 // would first run its format checks over it).
 struct Verbatim {
-  const std::string& text;
+  std::string_view text;
 };
 
 }  // namespace
@@ -24,7 +25,7 @@ template <>
 YAML::Emitter& YAML::Emitter::WriteStreamable<formsim::Verbatim>(formsim::Verbatim value) {
   if (!good()) return *this;
   PrepareNode(EmitterNodeType::Scalar);
-  m_stream << value.text;
+  m_stream.write(value.text.data(), value.text.size());
   StartedScalar();
   return *this;
 }
@@ -42,7 +43,7 @@ bool nameChar(char c) {
 // would choose a plain scalar and write the text unchanged: not a null word, at most 1,024
 // characters (longer ones change the key format), only [A-Za-z0-9_.+-], so that no indicator,
 // blank, ':', '#', flow character or non-ASCII byte is present, and not a lone '-'.
-bool plainAsItIs(const std::string& s) {
+bool plainAsItIs(std::string_view s) {
   if (s.empty() || s.size() > 1024 || s == "null" || s == "Null" || s == "NULL") return false;
   if (s == "-") return false;
   for (const char c : s)
@@ -51,11 +52,11 @@ bool plainAsItIs(const std::string& s) {
 }
 
 // A scalar as the emitter writes it: as it is where it would be plain and unchanged.
-void emitScalar(YAML::Emitter& e, const std::string& text) {
+void emitScalar(YAML::Emitter& e, std::string_view text) {
   if (plainAsItIs(text))
     e.WriteStreamable(Verbatim{text});
   else
-    e << text;
+    e << std::string(text);
 }
 
 // The calls yaml-cpp's EmitFromEvents makes for the events of a node (NodeEvents), in order.
@@ -111,28 +112,28 @@ bool emit(YAML::Emitter& e, const ResolvedTree& t, std::uint32_t i,
   const ResolvedTree::Node& n = t.nodes[i];
   switch (n.kind) {
     case Kind::kScalar:
-      emitScalar(e, n.text);
+      emitScalar(e, t.text(n));
       return true;
     case Kind::kYaml:
-      return emit(e, t.yaml[n.yaml], seen);
+      return emit(e, t.yaml[n.a], seen);
     case Kind::kFlowList:
       e << YAML::Flow;
       [[fallthrough]];
     case Kind::kList:
       e.RestoreGlobalModifiedSettings();
       e << YAML::BeginSeq;
-      for (const std::uint32_t c : n.items)
-        if (!emit(e, t, c, seen)) return false;
+      for (std::uint32_t k = 0; k < n.b; ++k)
+        if (!emit(e, t, t.items[n.a + k], seen)) return false;
       e << YAML::EndSeq;
       return true;
     case Kind::kMap:
       e.RestoreGlobalModifiedSettings();
       e << YAML::BeginMap;
-      for (std::size_t k = 0; k < n.keys.size(); ++k) {
+      for (std::uint32_t k = n.a; k != ResolvedTree::kNone; k = t.entries[k].next) {
         e << YAML::Key;
-        emitScalar(e, n.keys[k]);
+        emitScalar(e, t.text(t.entries[k].key));
         e << YAML::Value;
-        if (!emit(e, t, n.items[k], seen)) return false;
+        if (!emit(e, t, t.entries[k].value, seen)) return false;
       }
       e << YAML::EndMap;
       return true;
