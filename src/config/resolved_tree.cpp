@@ -1,5 +1,7 @@
 #include "config/resolved_tree.hpp"
 
+#include <limits>
+#include <stdexcept>
 #include <utility>
 
 namespace formsim {
@@ -8,13 +10,16 @@ namespace {
 
 using Kind = ResolvedTree::Kind;
 
-// Indices and offsets are 32-bit: a tree that large (4 GB of text) was never read from YAML.
+// Indices are 32-bit: the reader stops a document at 2 million values (yaml_reader.cpp).
 std::uint32_t add(ResolvedTree& t, ResolvedTree::Node node) {
   t.nodes.push_back(node);
   return static_cast<std::uint32_t>(t.nodes.size() - 1);
 }
 
 ResolvedTree::Text addText(ResolvedTree& t, std::string_view text) {
+  // Offsets are 32-bit too; no bound stops one long scalar, so this does, rather than wrap.
+  if (text.size() > std::numeric_limits<std::uint32_t>::max() - t.chars.size())
+    throw std::length_error("the resolved scenario would hold more than 4 GiB of text");
   const ResolvedTree::Text span{static_cast<std::uint32_t>(t.chars.size()),
                                 static_cast<std::uint32_t>(text.size())};
   t.chars.append(text);
