@@ -31,19 +31,20 @@ std::uint32_t addScalar(ResolvedTree& t, std::string_view text) {
   return add(t, {Kind::kScalar, span.at, span.size});
 }
 
-// A list of the nodes `items`, its items kept side by side.
+// A list of the nodes `items`, made before it (a list of lists), its items kept side by side.
 std::uint32_t addItems(ResolvedTree& t, Kind kind, const std::vector<std::uint32_t>& items) {
   const auto at = static_cast<std::uint32_t>(t.items.size());
   t.items.insert(t.items.end(), items.begin(), items.end());
   return add(t, {kind, at, static_cast<std::uint32_t>(items.size())});
 }
 
-// A list of scalars, written [a, b] (flow) or as a block.
+// A list of scalars, written [a, b] (flow) or as a block. Making a scalar adds no item, so the
+// list's items go side by side as they are made.
 std::uint32_t addList(ResolvedTree& t, const std::vector<std::string>& items, bool flow) {
-  std::vector<std::uint32_t> scalars;
-  scalars.reserve(items.size());
-  for (const std::string& item : items) scalars.push_back(addScalar(t, item));
-  return addItems(t, flow ? Kind::kFlowList : Kind::kList, scalars);
+  const auto at = static_cast<std::uint32_t>(t.items.size());
+  for (const std::string& item : items) t.items.push_back(addScalar(t, item));
+  return add(t,
+             {flow ? Kind::kFlowList : Kind::kList, at, static_cast<std::uint32_t>(items.size())});
 }
 
 YAML::Node toYamlNode(const ResolvedTree& t, std::uint32_t i) {

@@ -331,14 +331,6 @@ std::string MapReader::keyOf(const std::string& name) const {
   return key_.empty() ? name : key_ + "." + name;
 }
 
-bool MapReader::mayHold(const std::string& name) {
-  const bool only_mine = out_.size() == written_.size();
-  const bool held =
-      !only_mine || std::find(written_.begin(), written_.end(), name) != written_.end();
-  if (!held) written_.push_back(name);
-  return held;
-}
-
 YAML::Node MapReader::child(const std::string& name) const {
   const YAML::Node& n = node_;
   if (!n.IsDefined() || !n.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
@@ -434,7 +426,7 @@ double MapReader::number(const std::string& name, double def, double min, double
     v = toNumber(name, c);
     checkRange(name, c, v, min, max);
   }
-  out_.putScalar(name, exactText(v), mayHold(name));
+  out_.putScalar(name, exactText(v), true);
   return v;
 }
 
@@ -455,7 +447,7 @@ long MapReader::integer(const std::string& name, long def, long min, long max) {
     v = static_cast<long>(d);
   }
   // The decimal text yaml-cpp's own conversion writes, without the stringstream it builds.
-  out_.putScalar(name, std::to_string(v), mayHold(name));
+  out_.putScalar(name, std::to_string(v), true);
   return v;
 }
 
@@ -471,7 +463,7 @@ bool MapReader::boolean(const std::string& name, bool def) {
       throw source_->error(keyOf(name), c, "expected true or false, got " + show(c));
     }
   }
-  out_.putScalar(name, v ? "true" : "false", mayHold(name));  // yaml-cpp's own spelling
+  out_.putScalar(name, v ? "true" : "false", true);  // yaml-cpp's own spelling
   return v;
 }
 
@@ -483,7 +475,7 @@ std::string MapReader::text(const std::string& name, const std::string& def) {
     if (!c.IsScalar()) throw source_->error(keyOf(name), c, "expected a string, got " + show(c));
     v = c.Scalar();
   }
-  out_.putScalar(name, v, mayHold(name));
+  out_.putScalar(name, v, true);
   return v;
 }
 
@@ -510,14 +502,14 @@ std::vector<double> MapReader::numbers(const std::string& name, std::size_t size
                              "numbers, got " + show(c));
   std::vector<double> v;
   for (const YAML::Node& x : c) v.push_back(toNumber(name, x));
-  out_.putList(name, texts(v), true, mayHold(name));
+  out_.putList(name, texts(v), true, true);
   return v;
 }
 
 Vec2 MapReader::vec2(const std::string& name, const Vec2& def) {
   if (!has(name)) {
     known_.push_back(name);
-    out_.putList(name, {exactText(def.x()), exactText(def.y())}, true, mayHold(name));
+    out_.putList(name, {exactText(def.x()), exactText(def.y())}, true, true);
     return def;
   }
   const std::vector<double> v = numbers(name, 2);
@@ -550,18 +542,18 @@ std::vector<Vec2> MapReader::points(const std::string& name, std::size_t min_poi
     pts.emplace_back(toNumber(name, p[0]), toNumber(name, p[1]));
     out.push_back({exactText(pts.back().x()), exactText(pts.back().y())});
   }
-  out_.putLists(name, out, mayHold(name));
+  out_.putLists(name, out, true);
   return pts;
 }
 
 MapReader MapReader::map(const std::string& name) {
   known_.push_back(name);
-  return MapReader(source_, child(name), keyOf(name), out_.putMap(name, mayHold(name)));
+  return MapReader(source_, child(name), keyOf(name), out_.putMap(name, true));
 }
 
 std::vector<std::pair<std::string, MapReader>> MapReader::entries(const std::string& name) {
   known_.push_back(name);
-  ResolvedMap out = out_.putMap(name, mayHold(name));
+  ResolvedMap out = out_.putMap(name, true);
   std::vector<std::pair<std::string, MapReader>> items;
   const YAML::Node c = child(name);
   if (!c.IsDefined() || c.IsNull()) return items;
@@ -590,7 +582,7 @@ std::vector<YAML::Node> MapReader::sequence(const std::string& name) {
   if (!c.IsDefined() || c.IsNull()) return items;
   if (!c.IsSequence()) throw source_->error(keyOf(name), c, "expected a list, got " + show(c));
   for (const YAML::Node& x : c) items.push_back(x);
-  out_.putYaml(name, YAML::Clone(c), mayHold(name));
+  out_.putYaml(name, YAML::Clone(c), true);
   return items;
 }
 
@@ -640,7 +632,7 @@ ParamValue MapReader::readValue(const ParamSpec& s) {
 std::vector<double> MapReader::readVector(const ParamSpec& s) {
   if (!has(s.name) && !s.required) {
     known_.push_back(s.name);
-    out_.putList(s.name, texts(s.def.vec), true, mayHold(s.name));
+    out_.putList(s.name, texts(s.def.vec), true, true);
     return s.def.vec;
   }
   const std::vector<double> v = numbers(s.name, s.vec_size);
@@ -653,7 +645,7 @@ std::vector<double> MapReader::readPoints(const ParamSpec& s) {
   std::vector<double> flat;
   if (!has(s.name) && !s.required) {
     known_.push_back(s.name);
-    out_.putList(s.name, {}, false, mayHold(s.name));
+    out_.putList(s.name, {}, false, true);
     return s.def.vec;
   }
   const std::vector<Vec2> pts = points(s.name, s.vec_size);

@@ -125,9 +125,6 @@ class MapReader {
 
  private:
   YAML::Node child(const std::string& name) const;
-  // Whether out_ may hold an entry `name` already: only when something else wrote to it or this
-  // reader did under that name, so that a section of k parameters is not k^2/2 comparisons.
-  bool mayHold(const std::string& name);
   double toNumber(const std::string& name, const YAML::Node& n) const;
   void checkSpecRange(const ParamSpec& s, const YAML::Node& at, double v) const;
   ParamValue readValue(const ParamSpec& s);
@@ -141,7 +138,6 @@ class MapReader {
   std::string key_;
   ResolvedMap out_;
   std::vector<std::string> known_;
-  std::vector<std::string> written_;  // the keys this reader wrote to out_, in order
   // The map's entries by key, built at the first lookup: yaml-cpp's own lookup converts every
   // key it passes to a string, which made reading a map quadratic in its size.
   mutable std::vector<std::pair<std::string, YAML::Node>> index_;
